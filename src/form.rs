@@ -1,0 +1,305 @@
+//! The state of a calculator's fields and its URL form, without web types:
+//! raw text as typed → validated [`Value`]s, and query string ↔ field state.
+
+use crate::i18n::{t, t_fmt};
+use crate::model::{Bound, Calculator, Input, InputKind, Value, Values};
+use crate::units::{format_plain, has_explicit_unit, parse_quantity, split_number_text, Quantity, Unit};
+
+/// What a person has entered in one field.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FieldState {
+    /// The text exactly as typed (never rewritten while typing).
+    pub text: String,
+    /// The display unit symbol a bare number is read in.
+    pub unit: &'static str,
+    /// The "massive (∞)" toggle.
+    pub massive: bool,
+}
+
+impl FieldState {
+    pub fn default_for(input: &Input) -> Self {
+        match &input.kind {
+            InputKind::Number { default, .. } | InputKind::List { default, .. } => FieldState {
+                text: default.to_string(),
+                unit: input.default_unit().map_or("", |u| u.symbol),
+                massive: false,
+            },
+            InputKind::Choice { default, .. } => {
+                FieldState { text: default.to_string(), unit: "", massive: false }
+            }
+        }
+    }
+}
+
+/// Text of the literal `inf` that selects the massive toggle in URLs.
+pub const MASSIVE: &str = "inf";
+
+fn unit_of(input: &Input, symbol: &str) -> Unit {
+    let quantity = input.quantity().unwrap_or(Quantity::Dimensionless);
+    quantity.find_unit(symbol).unwrap_or_else(|| quantity.si_unit())
+}
+
+/// Reads a field state from a URL value (`10km/h`, `0.5`, `inf`, `series`,
+/// `12,8,5`). A bare number is SI. `Err` carries a notice for the page.
+pub fn from_query_value(input: &Input, raw: &str) -> Result<FieldState, String> {
+    let raw = raw.trim();
+    let fallback = || t_fmt("notice.bad_value", &[input.id, raw]);
+    match &input.kind {
+        InputKind::Number { quantity, massive, .. } => {
+            if raw.eq_ignore_ascii_case(MASSIVE) || raw == "∞" {
+                return if *massive {
+                    Ok(FieldState { massive: true, ..FieldState::default_for(input) })
+                } else {
+                    Err(fallback())
+                };
+            }
+            let si_unit = quantity.si_unit();
+            parse_quantity(raw, *quantity, si_unit).map_err(|_| fallback())?;
+            Ok(split_text_and_unit(raw, *quantity, si_unit))
+        }
+        InputKind::List { quantity, .. } => {
+            let state = FieldState {
+                text: raw.to_string(),
+                unit: quantity.si_unit().symbol,
+                massive: false,
+            };
+            validate(input, &state).map(|_| state).map_err(|_| fallback())
+        }
+        InputKind::Choice { options, .. } => options
+            .iter()
+            .find(|o| **o == raw)
+            .map(|o| FieldState { text: o.to_string(), unit: "", massive: false })
+            .ok_or_else(fallback),
+    }
+}
+
+/// `10km/h` → text `10`, unit `km/h`; a bare number keeps `default_unit`.
+fn split_text_and_unit(raw: &str, quantity: Quantity, default_unit: Unit) -> FieldState {
+    if let Some((number, unit_text)) = split_number_text(raw) {
+        if let Some(unit) = quantity.find_unit(unit_text).filter(|_| !unit_text.trim().is_empty()) {
+            return FieldState { text: number.to_string(), unit: unit.symbol, massive: false };
+        }
+    }
+    FieldState { text: raw.to_string(), unit: default_unit.symbol, massive: false }
+}
+
+/// Reads a preset's text (a number in the field's default unit unless it
+/// carries its own, or an option id) into a field state.
+pub fn from_preset_value(input: &Input, raw: &str) -> FieldState {
+    match &input.kind {
+        InputKind::Number { quantity, massive, .. } => {
+            if *massive && raw == MASSIVE {
+                return FieldState { massive: true, ..FieldState::default_for(input) };
+            }
+            let unit = input.default_unit().unwrap_or_else(|| quantity.si_unit());
+            split_text_and_unit(raw, *quantity, unit)
+        }
+        _ => FieldState { text: raw.to_string(), ..FieldState::default_for(input) },
+    }
+}
+
+/// The URL form of a field: what [`from_query_value`] reads back to the
+/// same value.
+pub fn to_query_value(input: &Input, state: &FieldState) -> String {
+    match &input.kind {
+        InputKind::Number { quantity, .. } => {
+            if state.massive {
+                MASSIVE.to_string()
+            } else {
+                let text: String = state.text.trim().chars().filter(|c| !c.is_whitespace()).collect();
+                if has_explicit_unit(&text) || state.unit == quantity.si_unit().symbol {
+                    text
+                } else {
+                    format!("{text}{}", state.unit)
+                }
+            }
+        }
+        InputKind::List { .. } => match validate(input, state) {
+            Ok(Value::List(values)) => {
+                values.iter().map(|v| format_plain(*v)).collect::<Vec<_>>().join(",")
+            }
+            _ => state.text.trim().to_string(),
+        },
+        InputKind::Choice { .. } => state.text.clone(),
+    }
+}
+
+/// Is the URL form of `state` the default one (so it can be left out)?
+pub fn is_default(input: &Input, state: &FieldState) -> bool {
+    *state == FieldState::default_for(input)
+}
+
+fn check_bounds(value: f64, min: Bound, max: Bound) -> Result<f64, String> {
+    let text = |v: f64| format_plain(v);
+    match min {
+        Bound::Inclusive(m) if value < m => {
+            return Err(if m == 0.0 {
+                t("error.negative").to_string()
+            } else {
+                t_fmt("error.min_inclusive", &[&text(m)])
+            })
+        }
+        Bound::Exclusive(m) if value <= m => {
+            return Err(if m == 0.0 {
+                t("error.not_positive").to_string()
+            } else {
+                t_fmt("error.min_exclusive", &[&text(m)])
+            })
+        }
+        _ => {}
+    }
+    match max {
+        Bound::Inclusive(m) if value > m => Err(t_fmt("error.max_inclusive", &[&text(m)])),
+        Bound::Exclusive(m) if value >= m => Err(t_fmt("error.max_exclusive", &[&text(m)])),
+        _ => Ok(value),
+    }
+}
+
+/// Validates one field: the value, or a sentence for the field's alert.
+/// Bounds are in SI (the message shows them in SI units).
+pub fn validate(input: &Input, state: &FieldState) -> Result<Value, String> {
+    match &input.kind {
+        InputKind::Number { quantity, min, max, massive, .. } => {
+            if state.massive && *massive {
+                return Ok(Value::Massive);
+            }
+            let unit = unit_of(input, state.unit);
+            let si = parse_quantity(&state.text, *quantity, unit).map_err(|e| e.to_string())?;
+            check_bounds(si, *min, *max)
+                .map(Value::Number)
+                .map_err(|m| with_si_unit(m, *quantity))
+        }
+        InputKind::List { quantity, min, .. } => {
+            let unit = unit_of(input, state.unit);
+            let items: Vec<&str> =
+                state.text.split([',', ';']).map(str::trim).filter(|s| !s.is_empty()).collect();
+            if items.is_empty() {
+                return Err(t("error.empty_list").to_string());
+            }
+            items
+                .iter()
+                .enumerate()
+                .map(|(n, item)| {
+                    parse_quantity(item, *quantity, unit)
+                        .map_err(|e| e.to_string())
+                        .and_then(|v| check_bounds(v, *min, Bound::None).map_err(|m| with_si_unit(m, *quantity)))
+                        .map_err(|m| t_fmt("error.list_item", &[&(n + 1).to_string(), &m]))
+                })
+                .collect::<Result<Vec<_>, _>>()
+                .map(Value::List)
+        }
+        InputKind::Choice { options, .. } => options
+            .iter()
+            .find(|o| **o == state.text)
+            .map(|o| Value::Choice(o))
+            .ok_or_else(|| t("error.choice").to_string()),
+    }
+}
+
+fn with_si_unit(message: String, quantity: Quantity) -> String {
+    let symbol = quantity.si_unit().symbol;
+    if symbol.is_empty() || !message.contains(char::is_numeric) {
+        message
+    } else {
+        message.replacen('.', &format!(" {symbol}."), 1).replace(" .", ".")
+    }
+}
+
+/// Is `input` needed with the current choices?
+pub fn is_active(calc: &Calculator, input: &Input, states: &[FieldState]) -> bool {
+    match &input.when {
+        None => true,
+        Some(condition) => calc
+            .inputs
+            .iter()
+            .position(|i| i.id == condition.input)
+            .is_some_and(|n| condition.any_of.contains(&states[n].text.as_str())),
+    }
+}
+
+/// Validates every active field. `Err` lists (input id, message) for each
+/// invalid one.
+pub fn collect_values(calc: &Calculator, states: &[FieldState]) -> Result<Values, Vec<(&'static str, String)>> {
+    let mut values = Values::default();
+    let mut errors = Vec::new();
+    for (input, state) in calc.inputs.iter().zip(states) {
+        if !is_active(calc, input, states) {
+            continue;
+        }
+        match validate(input, state) {
+            Ok(v) => {
+                values.0.insert(input.id, v);
+            }
+            Err(message) => errors.push((input.id, message)),
+        }
+    }
+    if errors.is_empty() {
+        Ok(values)
+    } else {
+        Err(errors)
+    }
+}
+
+/// Splits a query string (`?a=1&b=2`) into decoded key/value pairs.
+pub fn parse_query(search: &str) -> Vec<(String, String)> {
+    search
+        .trim_start_matches('?')
+        .split('&')
+        .filter(|p| !p.is_empty())
+        .map(|pair| {
+            let (k, v) = pair.split_once('=').unwrap_or((pair, ""));
+            (percent_decode(k), percent_decode(v))
+        })
+        .collect()
+}
+
+fn percent_decode(text: &str) -> String {
+    let bytes = text.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        match bytes[i] {
+            b'+' => out.push(b' '),
+            b'%' if i + 2 < bytes.len() => {
+                match u8::from_str_radix(&text[i + 1..i + 3], 16) {
+                    Ok(b) => {
+                        out.push(b);
+                        i += 2;
+                    }
+                    Err(_) => out.push(b'%'),
+                }
+            }
+            b => out.push(b),
+        }
+        i += 1;
+    }
+    String::from_utf8_lossy(&out).into_owned()
+}
+
+/// Encodes a query component, leaving `/`, `:` and `,` readable.
+pub fn percent_encode(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for b in text.bytes() {
+        match b {
+            b'A'..=b'Z' | b'a'..=b'z' | b'0'..=b'9' | b'-' | b'.' | b'_' | b'~' | b'/' | b':' | b',' => {
+                out.push(b as char)
+            }
+            _ => out.push_str(&format!("%{b:02X}")),
+        }
+    }
+    out
+}
+
+/// Builds the query for a calculator state: `c=<id>` and every non-default field.
+pub fn build_query(calc: &Calculator, states: &[FieldState], extra: &[(&str, &str)]) -> String {
+    let mut parts = vec![format!("c={}", percent_encode(calc.id))];
+    for (key, value) in extra {
+        parts.push(format!("{}={}", percent_encode(key), percent_encode(value)));
+    }
+    for (input, state) in calc.inputs.iter().zip(states) {
+        if !is_default(input, state) {
+            parts.push(format!("{}={}", percent_encode(input.id), percent_encode(&to_query_value(input, state))));
+        }
+    }
+    format!("?{}", parts.join("&"))
+}

@@ -1,0 +1,12 @@
+//! Impacts and vibrations: calculators after J. Menčík (2018).
+//!
+//! Data flows one way: URL query → field states ([`form`]) → validated
+//! values → a calculator's pure `compute` (using [`physics`]) → results
+//! and plots ([`plot`]).
+
+pub mod form;
+pub mod i18n;
+pub mod model;
+pub mod physics;
+pub mod plot;
+pub mod units;

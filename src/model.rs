@@ -1,0 +1,280 @@
+//! The declarative description of a calculator and the data that flows
+//! through it. No web types: calculators are plain data plus a pure
+//! `compute` function, and the UI renders any of them the same way.
+//!
+//! User-visible text is not stored here; it is looked up in the language
+//! tables under keys derived from the ids (see [`crate::i18n`]):
+//! `<calc>.title`, `<calc>.summary`, `<calc>.in.<input>`, `<calc>.out.<output>`,
+//! `<calc>.opt.<input>.<option>`, `<calc>.preset.<preset>`, `<calc>.plot.<plot>`,
+//! `<calc>.about`.
+
+use std::collections::HashMap;
+
+use crate::physics::Fault;
+use crate::plot::Plot;
+use crate::units::{Quantity, Unit};
+
+/// One calculator of the product.
+pub struct Calculator {
+    /// Public id, used in the URL (`?c=<id>`).
+    pub id: &'static str,
+    /// Book chapter (2–8) that groups it in the index.
+    pub chapter: u8,
+    /// Book section(s), e.g. `"2.5–2.6"`.
+    pub section: &'static str,
+    /// Key formulas with the book's equation numbers.
+    pub equations: &'static [Equation],
+    pub inputs: &'static [Input],
+    pub outputs: &'static [Output],
+    /// Ids of the plots `compute` draws, in display order.
+    pub plots: &'static [&'static str],
+    pub presets: &'static [Preset],
+    /// Maps valid inputs to results, plots and notes.
+    pub compute: fn(&Values) -> Result<Computed, CalcError>,
+}
+
+/// A formula shown on the calculator page.
+pub struct Equation {
+    /// The book's equation number, e.g. `"2.30"`; empty if the formula is a
+    /// corrected one the book does not print.
+    pub number: &'static str,
+    /// MathML content (the inside of a `<math>` element).
+    pub mathml: &'static str,
+}
+
+/// A bound of a numeric input.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Bound {
+    None,
+    /// The value may equal the bound.
+    Inclusive(f64),
+    /// The value must differ from the bound.
+    Exclusive(f64),
+}
+
+/// What kind of value an input takes.
+pub enum InputKind {
+    /// A number of some quantity, typed with or without a unit.
+    Number {
+        quantity: Quantity,
+        /// Default text, a bare number in `unit`.
+        default: &'static str,
+        /// Default display unit symbol.
+        unit: &'static str,
+        min: Bound,
+        max: Bound,
+        /// May be set to an infinite ("massive") value by a toggle.
+        massive: bool,
+    },
+    /// One of a fixed set of option ids.
+    Choice { options: &'static [&'static str], default: &'static str },
+    /// Comma-separated numbers of one quantity, each > `min`.
+    List { quantity: Quantity, default: &'static str, unit: &'static str, min: Bound },
+}
+
+/// An input is needed only while another (choice) input has one of some values.
+pub struct Condition {
+    pub input: &'static str,
+    pub any_of: &'static [&'static str],
+}
+
+/// One input field.
+pub struct Input {
+    /// Public id, used in the URL and as `data-in`.
+    pub id: &'static str,
+    /// Symbol as shown (plain Unicode, e.g. `"m₁"`).
+    pub symbol: &'static str,
+    pub kind: InputKind,
+    /// Shown and needed only when this holds.
+    pub when: Option<Condition>,
+}
+
+/// How a result is displayed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum OutputKind {
+    /// A number of a quantity, shown in `unit` (default display unit symbol).
+    Number { quantity: Quantity, unit: &'static str },
+    /// A list of numbers of one quantity.
+    List { quantity: Quantity, unit: &'static str },
+    /// A word (an option-like id such as `under`) or true/false.
+    Text,
+}
+
+/// One result row.
+pub struct Output {
+    /// Public id, used as `data-out`.
+    pub id: &'static str,
+    pub symbol: &'static str,
+    pub kind: OutputKind,
+}
+
+/// A set of input values, e.g. one of the book's worked examples.
+pub struct Preset {
+    pub id: &'static str,
+    /// Input id and text (a number with an optional unit, or an option id).
+    pub values: &'static [(&'static str, &'static str)],
+}
+
+/// A validated input value.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Value {
+    /// SI value.
+    Number(f64),
+    /// The "massive (∞)" toggle.
+    Massive,
+    Choice(&'static str),
+    /// SI values.
+    List(Vec<f64>),
+}
+
+/// The validated inputs a compute function reads.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Values(pub HashMap<&'static str, Value>);
+
+impl Values {
+    fn get(&self, id: &'static str) -> Result<&Value, CalcError> {
+        self.0.get(id).ok_or_else(|| CalcError::missing(id))
+    }
+
+    /// A finite number (SI).
+    pub fn num(&self, id: &'static str) -> Result<f64, CalcError> {
+        match self.get(id)? {
+            Value::Number(v) => Ok(*v),
+            _ => Err(CalcError::missing(id)),
+        }
+    }
+
+    /// A number that may be "massive": `None` means infinite.
+    pub fn num_or_massive(&self, id: &'static str) -> Result<Option<f64>, CalcError> {
+        match self.get(id)? {
+            Value::Number(v) => Ok(Some(*v)),
+            Value::Massive => Ok(None),
+            _ => Err(CalcError::missing(id)),
+        }
+    }
+
+    /// The option id of a choice input.
+    pub fn choice(&self, id: &'static str) -> Result<&'static str, CalcError> {
+        match self.get(id)? {
+            Value::Choice(c) => Ok(c),
+            _ => Err(CalcError::missing(id)),
+        }
+    }
+
+    /// A list of numbers (SI).
+    pub fn list(&self, id: &'static str) -> Result<&[f64], CalcError> {
+        match self.get(id)? {
+            Value::List(v) => Ok(v),
+            _ => Err(CalcError::missing(id)),
+        }
+    }
+}
+
+/// A result value.
+#[derive(Debug, Clone, PartialEq)]
+pub enum OutValue {
+    Number(f64),
+    List(Vec<f64>),
+    /// An id-like word; displayed through `<calc>.val.<word>` if present.
+    Word(&'static str),
+    Bool(bool),
+}
+
+/// A note computed with the results, e.g. where the book prints another value.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Note {
+    /// Language-table key of a template with `{0}`, `{1}` … placeholders.
+    pub key: &'static str,
+    /// Already formatted arguments (numbers with units).
+    pub args: Vec<String>,
+}
+
+/// Everything a calculator produces for one set of inputs.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Computed {
+    /// Results that apply to these inputs; rows for other outputs are hidden.
+    pub values: Vec<(&'static str, OutValue)>,
+    pub plots: Vec<Plot>,
+    pub notes: Vec<Note>,
+}
+
+impl Computed {
+    pub fn num(&mut self, id: &'static str, value: f64) -> &mut Self {
+        self.values.push((id, OutValue::Number(value)));
+        self
+    }
+
+    pub fn word(&mut self, id: &'static str, value: &'static str) -> &mut Self {
+        self.values.push((id, OutValue::Word(value)));
+        self
+    }
+
+    pub fn flag(&mut self, id: &'static str, value: bool) -> &mut Self {
+        self.values.push((id, OutValue::Bool(value)));
+        self
+    }
+
+    pub fn note(&mut self, key: &'static str, args: Vec<String>) -> &mut Self {
+        self.notes.push(Note { key, args });
+        self
+    }
+
+    pub fn value(&self, id: &str) -> Option<&OutValue> {
+        self.values.iter().find(|(k, _)| *k == id).map(|(_, v)| v)
+    }
+}
+
+/// Why a calculator could not compute: a sentence, and the input it is about.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CalcError {
+    pub input: Option<&'static str>,
+    pub message: String,
+}
+
+impl CalcError {
+    fn missing(id: &'static str) -> Self {
+        CalcError { input: Some(id), message: format!("{id} is missing.") }
+    }
+}
+
+impl<E: Fault> From<E> for CalcError {
+    fn from(error: E) -> Self {
+        CalcError { input: error.input(), message: sentence(error.to_string()) }
+    }
+}
+
+/// Physics messages end with a full stop on screen.
+fn sentence(mut text: String) -> String {
+    if !text.ends_with(['.', '!', '?']) {
+        text.push('.');
+    }
+    text
+}
+
+impl Calculator {
+    pub fn input(&self, id: &str) -> Option<&'static Input>
+    where
+        Self: 'static,
+    {
+        self.inputs.iter().find(|i| i.id == id)
+    }
+}
+
+impl Input {
+    /// The default display unit of a numeric or list input.
+    pub fn default_unit(&self) -> Option<Unit> {
+        match &self.kind {
+            InputKind::Number { quantity, unit, .. } | InputKind::List { quantity, unit, .. } => {
+                quantity.find_unit(unit).or(Some(quantity.si_unit()))
+            }
+            InputKind::Choice { .. } => None,
+        }
+    }
+
+    pub fn quantity(&self) -> Option<Quantity> {
+        match &self.kind {
+            InputKind::Number { quantity, .. } | InputKind::List { quantity, .. } => Some(*quantity),
+            InputKind::Choice { .. } => None,
+        }
+    }
+}

@@ -1,0 +1,91 @@
+//! Pure physics of the book, one module per topic. No web or UI types here:
+//! every function takes and returns plain SI `f64` values and reports bad
+//! parameters as typed errors that carry a human sentence.
+
+pub mod collision;
+pub mod spring_impact;
+
+use thiserror::Error;
+
+/// A parameter that a physics function cannot work with.
+///
+/// `name` is the public input id of the parameter (`"m1"`, `"k"`, …), so the
+/// UI can show the message next to the right field.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ParamError {
+    #[error("{name} must be a finite number")]
+    NotFinite { name: &'static str },
+    #[error("{name} must be greater than zero (got {value})")]
+    NotPositive { name: &'static str, value: f64 },
+    #[error("{name} must not be negative (got {value})")]
+    Negative { name: &'static str, value: f64 },
+    #[error("{name} must lie between {min} and {max} (got {value})")]
+    OutOfRange { name: &'static str, value: f64, min: f64, max: f64 },
+}
+
+impl ParamError {
+    /// The public input id at fault.
+    pub fn input(&self) -> &'static str {
+        match self {
+            ParamError::NotFinite { name }
+            | ParamError::NotPositive { name, .. }
+            | ParamError::Negative { name, .. }
+            | ParamError::OutOfRange { name, .. } => name,
+        }
+    }
+}
+
+/// Errors of every physics module implement this, so the UI can place the
+/// message next to the input that caused it (or above the results if none).
+pub trait Fault: std::error::Error {
+    /// The public input id that the error is about, if it is about one.
+    fn input(&self) -> Option<&'static str>;
+}
+
+impl Fault for ParamError {
+    fn input(&self) -> Option<&'static str> {
+        Some(ParamError::input(self))
+    }
+}
+
+/// `value` if it is finite and > 0.
+pub fn positive(name: &'static str, value: f64) -> Result<f64, ParamError> {
+    finite(name, value)?;
+    if value > 0.0 {
+        Ok(value)
+    } else {
+        Err(ParamError::NotPositive { name, value })
+    }
+}
+
+/// `value` if it is finite and ≥ 0.
+pub fn non_negative(name: &'static str, value: f64) -> Result<f64, ParamError> {
+    finite(name, value)?;
+    if value >= 0.0 {
+        Ok(value)
+    } else {
+        Err(ParamError::Negative { name, value })
+    }
+}
+
+/// `value` if it is finite and within `[min, max]`.
+pub fn in_range(name: &'static str, value: f64, min: f64, max: f64) -> Result<f64, ParamError> {
+    finite(name, value)?;
+    if (min..=max).contains(&value) {
+        Ok(value)
+    } else {
+        Err(ParamError::OutOfRange { name, value, min, max })
+    }
+}
+
+/// `value` if it is finite.
+pub fn finite(name: &'static str, value: f64) -> Result<f64, ParamError> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(ParamError::NotFinite { name })
+    }
+}
+
+/// Standard gravity used by the book, m/s².
+pub const G_STANDARD: f64 = 9.81;

@@ -1,0 +1,144 @@
+//! What a plot shows, as plain data in SI units. Calculators build these;
+//! [`canvas`] draws them. Keeping the data free of web types lets native
+//! tests check every plot a calculator produces (no NaN, sensible ranges).
+
+pub mod canvas;
+
+use crate::units::Quantity;
+
+/// One chart: axes, curves, marked points and an optional cursor.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Plot {
+    /// Public id (`canvas[data-plot]`); its title is `<calc>.plot.<id>`.
+    pub id: &'static str,
+    pub x: Axis,
+    pub y: Axis,
+    pub series: Vec<Series>,
+    pub markers: Vec<Marker>,
+    /// A vertical line that the user may drag to set an input.
+    pub cursor: Option<Cursor>,
+}
+
+/// An axis: the symbol of the plotted quantity and how to show its unit.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Axis {
+    /// Symbol, e.g. `"t"`, `"F"`, `"(v/v₀)²"`.
+    pub symbol: &'static str,
+    pub quantity: Quantity,
+    /// Display unit symbol; `None` picks a decimal prefix that fits the data.
+    pub unit: Option<&'static str>,
+    /// Include zero in the range.
+    pub include_zero: bool,
+}
+
+impl Axis {
+    pub fn new(symbol: &'static str, quantity: Quantity) -> Self {
+        Axis { symbol, quantity, unit: None, include_zero: true }
+    }
+
+    pub fn unit(mut self, unit: &'static str) -> Self {
+        self.unit = Some(unit);
+        self
+    }
+}
+
+/// How a curve is drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Style {
+    Solid,
+    /// For parts that are not the main result (e.g. the return stroke).
+    Dashed,
+}
+
+/// A curve through points in SI units.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Series {
+    /// Legend text: a language-table key or a literal such as `F(x)`.
+    pub label: String,
+    pub points: Vec<(f64, f64)>,
+    pub style: Style,
+    /// Index into the palette, so related curves share a colour.
+    pub color: usize,
+}
+
+impl Series {
+    pub fn new(label: impl Into<String>, points: Vec<(f64, f64)>, color: usize) -> Self {
+        Series { label: label.into(), points, style: Style::Solid, color }
+    }
+
+    pub fn dashed(mut self) -> Self {
+        self.style = Style::Dashed;
+        self
+    }
+}
+
+/// A marked point with a short label (e.g. the stop, the current state).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Marker {
+    pub x: f64,
+    pub y: f64,
+    pub label: String,
+}
+
+/// A draggable vertical cursor at `x` that writes its position to `input`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Cursor {
+    pub x: f64,
+    pub input: &'static str,
+}
+
+/// Samples `f` on `n + 1` evenly spaced points of `[a, b]`, dropping any
+/// non-finite value so that no NaN reaches a plot.
+pub fn sample(a: f64, b: f64, n: usize, f: impl Fn(f64) -> f64) -> Vec<(f64, f64)> {
+    let n = n.max(1);
+    (0..=n)
+        .map(|i| a + (b - a) * i as f64 / n as f64)
+        .map(|x| (x, f(x)))
+        .filter(|(x, y)| x.is_finite() && y.is_finite())
+        .collect()
+}
+
+/// The display unit (symbol, factor) that suits values up to `max_abs`:
+/// the largest unit with an engineering prefix (10³ⁿ) not exceeding it.
+pub fn auto_unit(quantity: Quantity, max_abs: f64) -> (&'static str, f64) {
+    if quantity == Quantity::Angle {
+        let deg = quantity.units()[0];
+        return (deg.symbol, deg.factor);
+    }
+    let decimal: Vec<_> = quantity
+        .units()
+        .iter()
+        .filter(|u| {
+            let l = u.factor.log10();
+            (l - l.round()).abs() < 1e-9 && (l.round() as i64).rem_euclid(3) == 0
+        })
+        .collect();
+    let best = decimal
+        .iter()
+        .filter(|u| u.factor <= max_abs * (1.0 + 1e-12))
+        .max_by(|a, b| a.factor.total_cmp(&b.factor))
+        .or_else(|| decimal.iter().min_by(|a, b| a.factor.total_cmp(&b.factor)));
+    best.map_or(("", 1.0), |u| (u.symbol, u.factor))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn picks_a_fitting_prefix() {
+        assert_eq!(auto_unit(Quantity::Force, 62113.0).0, "kN");
+        assert_eq!(auto_unit(Quantity::Time, 0.07).0, "ms");
+        assert_eq!(auto_unit(Quantity::Length, 0.12).0, "mm");
+        assert_eq!(auto_unit(Quantity::Length, 3.0).0, "m");
+        assert_eq!(auto_unit(Quantity::Velocity, 2.7).0, "m/s");
+        assert_eq!(auto_unit(Quantity::Dimensionless, 0.5).0, "");
+    }
+
+    #[test]
+    fn sampling_drops_non_finite_values() {
+        let points = sample(-1.0, 1.0, 4, |x| 1.0 / x);
+        assert!(points.iter().all(|(_, y)| y.is_finite()));
+        assert_eq!(points.len(), 4);
+    }
+}
