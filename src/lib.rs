@@ -4,9 +4,12 @@
 //! values → a calculator's pure `compute` (using [`physics`]) → results
 //! and plots ([`plot`]).
 
+pub mod calculators;
 pub mod form;
 pub mod i18n;
 pub mod model;
+pub mod numerics;
 pub mod physics;
 pub mod plot;
+pub mod ui;
 pub mod units;

@@ -15,8 +15,8 @@ fn table() -> &'static HashMap<&'static str, &'static str> {
 }
 
 /// The text for `key`, or the key itself where the table has none.
-pub fn t(key: &str) -> &str {
-    table().get(key).copied().unwrap_or(key)
+pub fn t(key: &str) -> String {
+    table().get(key).map_or_else(|| key.to_string(), |s| s.to_string())
 }
 
 /// The text for `key`, if the table has it.
@@ -26,7 +26,7 @@ pub fn lookup(key: &str) -> Option<&'static str> {
 
 /// The text for `key` with `{0}`, `{1}` … replaced by `args`.
 pub fn t_fmt(key: &str, args: &[&str]) -> String {
-    let mut text = t(key).to_string();
+    let mut text = t(key);
     for (n, arg) in args.iter().enumerate() {
         text = text.replace(&format!("{{{n}}}"), arg);
     }

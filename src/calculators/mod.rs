@@ -1,0 +1,33 @@
+//! The registry: every calculator of the product, each in its own module as
+//! a declarative description plus a pure compute function.
+
+mod spring_impact;
+
+use crate::model::Calculator;
+
+/// All calculators, in the book's order.
+pub static ALL: &[&Calculator] = &[&spring_impact::CALCULATOR];
+
+/// The calculator with this public id.
+pub fn find(id: &str) -> Option<&'static Calculator> {
+    ALL.iter().copied().find(|c| c.id == id)
+}
+
+/// Calculators grouped by chapter, in order.
+pub fn chapters() -> Vec<(u8, Vec<&'static Calculator>)> {
+    let mut groups: Vec<(u8, Vec<&'static Calculator>)> = Vec::new();
+    for calc in ALL.iter().copied() {
+        match groups.iter_mut().find(|(c, _)| *c == calc.chapter) {
+            Some((_, list)) => list.push(calc),
+            None => groups.push((calc.chapter, vec![calc])),
+        }
+    }
+    groups.sort_by_key(|(c, _)| *c);
+    groups
+}
+
+/// A number formatted with its unit for notes, e.g. `62.16 kN`.
+pub(crate) fn with_unit(si: f64, quantity: crate::units::Quantity, unit: &str) -> String {
+    let u = quantity.find_unit(unit).unwrap_or_else(|| quantity.si_unit());
+    format!("{} {}", crate::units::format_sig(u.from_si(si), 4), u.symbol)
+}

@@ -1,0 +1,100 @@
+//! The list of all calculators, grouped by chapter, with a search box.
+
+use leptos::prelude::*;
+
+use crate::calculators;
+use crate::i18n::{t, t_fmt};
+use crate::ui::Navigator;
+
+fn matches(id: &str, query: &str) -> bool {
+    let query = query.trim().to_lowercase();
+    if query.is_empty() {
+        return true;
+    }
+    let haystack = format!(
+        "{} {} {}",
+        id,
+        t(&format!("{id}.title")),
+        t(&format!("{id}.summary"))
+    )
+    .to_lowercase();
+    query.split_whitespace().all(|word| haystack.contains(word))
+}
+
+#[component]
+pub fn Index() -> impl IntoView {
+    let query = RwSignal::new(String::new());
+    let navigator = use_context::<Navigator>();
+    let chapters = calculators::chapters();
+    let any_match = move || {
+        let q = query.get();
+        calculators::ALL.iter().any(|c| matches(c.id, &q))
+    };
+    view! {
+        <section class="index" data-index="">
+            <p class="lead">{t("site.subtitle")}</p>
+            <label class="search">
+                <span>{t("site.search")}</span>
+                <input
+                    type="search"
+                    data-search=""
+                    placeholder=t("site.search_placeholder")
+                    prop:value=move || query.get()
+                    on:input=move |ev| query.set(event_target_value(&ev))
+                />
+            </label>
+            <Show when=move || !any_match()>
+                <p class="empty">{t("site.no_match")}</p>
+            </Show>
+            {chapters
+                .into_iter()
+                .map(|(chapter, calcs)| {
+                    let ids: Vec<&'static str> = calcs.iter().map(|c| c.id).collect();
+                    let ids_for_hide = ids.clone();
+                    view! {
+                        <div
+                            class="chapter"
+                            hidden=move || {
+                                let q = query.get();
+                                !ids_for_hide.iter().any(|id| matches(id, &q))
+                            }
+                        >
+                            <h2>
+                                <span class="chapter-no">{t_fmt("site.chapter", &[&chapter.to_string()])}</span>
+                                {t(&format!("chapter.{chapter}"))}
+                            </h2>
+                            <ul class="cards">
+                                {calcs
+                                    .into_iter()
+                                    .map(|calc| {
+                                        let id = calc.id;
+                                        let href = format!("?c={id}");
+                                        view! {
+                                            <li hidden=move || !matches(id, &query.get())>
+                                                <a
+                                                    class="card"
+                                                    href=href.clone()
+                                                    data-calc=id
+                                                    on:click=move |ev| {
+                                                        if let Some(Navigator(go)) = navigator {
+                                                            ev.prevent_default();
+                                                            go.run(format!("?c={id}"));
+                                                        }
+                                                    }
+                                                >
+                                                    <span class="card-title">{t(&format!("{id}.title"))}</span>
+                                                    <span class="card-section">{t_fmt("site.section", &[calc.section])}</span>
+                                                    <span class="card-summary">{t(&format!("{id}.summary"))}</span>
+                                                </a>
+                                            </li>
+                                        }
+                                    })
+                                    .collect_view()}
+                            </ul>
+                        </div>
+                    }
+                })
+                .collect_view()}
+        </section>
+    }
+}

@@ -1,0 +1,134 @@
+//! The web interface: a generic page that renders any [`Calculator`]
+//! description, the index, and the URL ↔ state plumbing.
+
+mod field;
+mod index;
+mod page;
+mod plot_view;
+mod results;
+
+use leptos::prelude::*;
+
+use crate::calculators;
+use crate::form::{from_query_value, parse_query, FieldState};
+use crate::i18n::{t, t_fmt};
+use crate::model::Calculator;
+
+/// Which view the URL asks for, with the field states read from it.
+#[derive(Clone)]
+pub enum Route {
+    Index,
+    Calculator { calc: &'static Calculator, states: Vec<FieldState> },
+}
+
+/// Reads the route from a query string; the notices say what was not understood.
+pub fn route_from_query(search: &str) -> (Route, Vec<String>) {
+    let pairs = parse_query(search);
+    let mut notices = Vec::new();
+    let Some((_, id)) = pairs.iter().find(|(k, _)| k == "c") else {
+        return (Route::Index, notices);
+    };
+    let Some(calc) = calculators::find(id) else {
+        notices.push(t_fmt("notice.unknown_calculator", &[id]));
+        return (Route::Index, notices);
+    };
+    let mut states: Vec<FieldState> = calc.inputs.iter().map(FieldState::default_for).collect();
+    for (key, value) in pairs.iter().filter(|(k, _)| k != "c") {
+        match calc.inputs.iter().position(|i| i.id == key) {
+            Some(n) => match from_query_value(&calc.inputs[n], value) {
+                Ok(state) => states[n] = state,
+                Err(notice) => notices.push(notice),
+            },
+            None => notices.push(t_fmt("notice.unknown_key", &[key])),
+        }
+    }
+    (Route::Calculator { calc, states }, notices)
+}
+
+fn current_search() -> String {
+    window().location().search().unwrap_or_default()
+}
+
+/// Puts `query` in the address bar: a new history entry, or in place.
+pub fn set_url(query: &str, push: bool) {
+    let Ok(history) = window().history() else { return };
+    let path = window().location().pathname().unwrap_or_default();
+    let url = if query.is_empty() { path } else { format!("{path}{query}") };
+    let result = if push {
+        history.push_state_with_url(&wasm_bindgen::JsValue::NULL, "", Some(&url))
+    } else {
+        history.replace_state_with_url(&wasm_bindgen::JsValue::NULL, "", Some(&url))
+    };
+    if result.is_err() {
+        leptos::logging::warn!("could not update the URL");
+    }
+}
+
+/// The application: index or one calculator, chosen by `?c=`.
+#[component]
+pub fn App() -> impl IntoView {
+    let (initial_route, initial_notices) = route_from_query(&current_search());
+    let route = RwSignal::new(initial_route);
+    let notices = RwSignal::new(initial_notices);
+    // Bumped on every navigation so the page is rebuilt from the new state.
+    let generation = RwSignal::new(0u32);
+
+    let navigate = move |query: String| {
+        set_url(&query, true);
+        let (r, n) = route_from_query(&query);
+        notices.set(n);
+        route.set(r);
+        generation.update(|g| *g += 1);
+        window().scroll_to_with_x_and_y(0.0, 0.0);
+    };
+    provide_context(Navigator(Callback::new(navigate)));
+
+    let on_popstate = window_event_listener(leptos::ev::popstate, move |_| {
+        let (r, n) = route_from_query(&current_search());
+        notices.set(n);
+        route.set(r);
+        generation.update(|g| *g += 1);
+    });
+    on_cleanup(move || on_popstate.remove());
+
+    view! {
+        <div class="app">
+            <header class="site-header">
+                <a class="brand" href="./" on:click=move |ev| {
+                    ev.prevent_default();
+                    navigate(String::new());
+                }>
+                    <span class="brand-mark" aria-hidden="true">"⟂"</span>
+                    {t("site.title")}
+                </a>
+            </header>
+            <Show when=move || !notices.get().is_empty()>
+                <div class="notices" role="status" data-notice="">
+                    {move || notices.get().into_iter().map(|n| view! { <p>{n}</p> }).collect_view()}
+                </div>
+            </Show>
+            <main>
+                {move || {
+                    generation.track();
+                    match route.get() {
+                        Route::Index => view! { <index::Index/> }.into_any(),
+                        Route::Calculator { calc, states } => {
+                            view! { <page::CalculatorPage calc=calc initial=states/> }.into_any()
+                        }
+                    }
+                }}
+            </main>
+            <footer class="site-footer">{t("site.footer")}</footer>
+        </div>
+    }
+}
+
+/// Navigation to another query (a calculator, a preset, the index).
+#[derive(Clone, Copy)]
+pub struct Navigator(pub Callback<String>);
+
+pub fn navigate(query: String) {
+    if let Some(Navigator(callback)) = use_context::<Navigator>() {
+        callback.run(query);
+    }
+}

@@ -1,0 +1,233 @@
+//! One calculator page, rendered from its description: inputs, presets,
+//! results, plots, formulas and notes.
+
+use leptos::prelude::*;
+
+use crate::form::{build_query, collect_values, from_preset_value, is_active, FieldState};
+use crate::i18n::{lookup, t, t_fmt};
+use crate::model::{CalcError, Calculator, Computed};
+use crate::ui::field::Field;
+use crate::ui::plot_view::PlotView;
+use crate::ui::results::Results;
+use crate::ui::{navigate, set_url};
+
+/// What the current inputs give.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Outcome {
+    /// Some inputs are invalid: (input id, message).
+    Invalid(Vec<(&'static str, String)>),
+    /// The inputs are valid one by one but the physics rejects them.
+    Failed(CalcError),
+    Computed(Computed),
+}
+
+impl Outcome {
+    /// The message to show next to input `id`, if any.
+    pub fn error_for(&self, id: &str) -> Option<String> {
+        match self {
+            Outcome::Invalid(errors) => errors.iter().find(|(k, _)| *k == id).map(|(_, m)| m.clone()),
+            Outcome::Failed(CalcError { input: Some(k), message }) if *k == id => Some(message.clone()),
+            _ => None,
+        }
+    }
+
+    pub fn computed(&self) -> Option<&Computed> {
+        match self {
+            Outcome::Computed(c) => Some(c),
+            _ => None,
+        }
+    }
+}
+
+pub fn evaluate(calc: &Calculator, states: &[FieldState]) -> Outcome {
+    match collect_values(calc, states) {
+        Err(errors) => Outcome::Invalid(errors),
+        Ok(values) => match (calc.compute)(&values) {
+            Ok(computed) => Outcome::Computed(computed),
+            Err(error) => Outcome::Failed(error),
+        },
+    }
+}
+
+/// The field signals of a page, shared with its parts.
+#[derive(Clone, Copy)]
+pub struct Fields {
+    pub calc: &'static Calculator,
+    pub signals: StoredValue<Vec<RwSignal<FieldState>>>,
+}
+
+impl Fields {
+    pub fn get(&self, id: &str) -> Option<RwSignal<FieldState>> {
+        let n = self.calc.inputs.iter().position(|i| i.id == id)?;
+        self.signals.with_value(|s| s.get(n).copied())
+    }
+
+    pub fn states(&self) -> Vec<FieldState> {
+        self.signals.with_value(|s| s.iter().map(|f| f.get()).collect())
+    }
+
+    fn set_all(&self, states: Vec<FieldState>) {
+        self.signals.with_value(|s| {
+            for (signal, state) in s.iter().zip(states) {
+                signal.set(state);
+            }
+        });
+    }
+}
+
+#[component]
+pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> impl IntoView {
+    let signals: Vec<RwSignal<FieldState>> = initial.into_iter().map(RwSignal::new).collect();
+    let fields = Fields { calc, signals: StoredValue::new(signals) };
+    let states = Memo::new(move |_| fields.states());
+    let outcome = Memo::new(move |_| states.with(|s| evaluate(calc, s)));
+
+    // Editing keeps the address bar in step, in place.
+    Effect::new(move |previous: Option<()>| {
+        let query = states.with(|s| build_query(calc, s, &[]));
+        if previous.is_some() {
+            set_url(&query, false);
+        }
+    });
+
+    let apply_preset = move |values: &'static [(&'static str, &'static str)]| {
+        let mut states: Vec<FieldState> = calc.inputs.iter().map(FieldState::default_for).collect();
+        for (id, text) in values {
+            if let Some(n) = calc.inputs.iter().position(|i| i.id == *id) {
+                states[n] = from_preset_value(&calc.inputs[n], text);
+            }
+        }
+        set_url(&build_query(calc, &states, &[]), true);
+        fields.set_all(states);
+    };
+
+    let copied = RwSignal::new(false);
+    let copy_link = move |_| {
+        let href = window().location().href().unwrap_or_default();
+        let _ = window().navigator().clipboard().write_text(&href);
+        copied.set(true);
+        set_timeout(move || copied.set(false), std::time::Duration::from_millis(1500));
+    };
+
+    let id = calc.id;
+    let about = lookup(&format!("{id}.about"));
+    view! {
+        <section class="calculator" data-calculator=id>
+            <nav class="crumbs">
+                <a href="./" on:click=move |ev| {
+                    ev.prevent_default();
+                    navigate(String::new());
+                }>{"← "}{t("site.back")}</a>
+                <span class="crumb-chapter">
+                    {t_fmt("site.chapter", &[&calc.chapter.to_string()])} " · "
+                    {t_fmt("site.section", &[calc.section])}
+                </span>
+            </nav>
+            <h1>{t(&format!("{id}.title"))}</h1>
+            <p class="lead">{t(&format!("{id}.summary"))}</p>
+            <div class="layout">
+                <div class="column inputs-column">
+                    <Show when=move || !calc.presets.is_empty()>
+                        <div class="presets" role="group" aria-label=t("page.presets")>
+                            <h2>{t("page.presets")}</h2>
+                            {calc
+                                .presets
+                                .iter()
+                                .map(|preset| {
+                                    view! {
+                                        <button
+                                            type="button"
+                                            data-preset=preset.id
+                                            on:click=move |_| apply_preset(preset.values)
+                                        >
+                                            {t(&format!("{id}.preset.{}", preset.id))}
+                                        </button>
+                                    }
+                                })
+                                .collect_view()}
+                        </div>
+                    </Show>
+                    <form class="inputs" on:submit=|ev| ev.prevent_default()>
+                        <h2>{t("page.inputs")}</h2>
+                        {calc
+                            .inputs
+                            .iter()
+                            .enumerate()
+                            .map(|(n, input)| {
+                                let signal = fields.signals.with_value(|s| s[n]);
+                                let active = move || states.with(|s| is_active(calc, input, s));
+                                let error = move || outcome.with(|o| o.error_for(input.id));
+                                view! {
+                                    <Show when=active>
+                                        <Field calc=calc input=input state=signal error=Signal::derive(error)/>
+                                    </Show>
+                                }
+                            })
+                            .collect_view()}
+                        <div class="form-actions">
+                            <button type="button" class="secondary" on:click=move |_| {
+                                let defaults = calc.inputs.iter().map(FieldState::default_for).collect::<Vec<_>>();
+                                set_url(&build_query(calc, &defaults, &[]), true);
+                                fields.set_all(defaults);
+                            }>{t("page.reset")}</button>
+                            <button type="button" class="secondary" data-copy-link="" on:click=copy_link>
+                                {move || if copied.get() { t("page.copied") } else { t("page.copy_link") }}
+                            </button>
+                        </div>
+                    </form>
+                </div>
+                <div class="column results-column">
+                    <Results calc=calc outcome=outcome/>
+                    <Show when=move || !calc.plots.is_empty()>
+                        <div class="plots">
+                            {calc
+                                .plots
+                                .iter()
+                                .map(|plot_id| view! { <PlotView calc=calc plot_id=*plot_id outcome=outcome fields=fields/> })
+                                .collect_view()}
+                        </div>
+                    </Show>
+                </div>
+            </div>
+            <div class="explain">
+                <Show when=move || !calc.equations.is_empty()>
+                    <section class="formulas">
+                        <h2>{t("page.formulas")}</h2>
+                        {calc
+                            .equations
+                            .iter()
+                            .map(|eq| {
+                                let math = format!("<math display=\"block\">{}</math>", eq.mathml);
+                                let number = if eq.number.is_empty() { String::new() } else { format!("({})", eq.number) };
+                                view! {
+                                    <div class="equation">
+                                        <div class="math" inner_html=math></div>
+                                        <span class="eq-number">{number}</span>
+                                    </div>
+                                }
+                            })
+                            .collect_view()}
+                    </section>
+                </Show>
+                <section class="notes">
+                    <h2>{t("page.notes")}</h2>
+                    {about.map(|text| view! { <div class="about" inner_html=text></div> })}
+                    {move || {
+                        outcome.with(|o| {
+                            o.computed()
+                                .map(|c| {
+                                    c.notes
+                                        .iter()
+                                        .map(|note| {
+                                            let args: Vec<&str> = note.args.iter().map(String::as_str).collect();
+                                            view! { <p class="note" data-note=note.key>{t_fmt(note.key, &args)}</p> }
+                                        })
+                                        .collect_view()
+                                })
+                        })
+                    }}
+                </section>
+            </div>
+        </section>
+    }
+}

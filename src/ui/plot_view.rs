@@ -1,0 +1,114 @@
+//! A canvas that redraws its plot whenever the results or its size change,
+//! and turns a drag on the plot into a new value of the plot's cursor input.
+
+use leptos::html::Canvas;
+use leptos::prelude::*;
+use wasm_bindgen::JsValue;
+
+use crate::i18n::t;
+use crate::plot::canvas::{draw, Frame};
+use crate::ui::page::{Fields, Outcome};
+use crate::units::format_plain;
+
+fn mark_draw_finished(canvas: &web_sys::HtmlCanvasElement) {
+    let count = canvas
+        .get_attribute("data-drawn")
+        .and_then(|c| c.parse::<u64>().ok())
+        .unwrap_or(0);
+    let _ = canvas.set_attribute("data-drawn", &(count + 1).to_string());
+    if let Some(performance) = window().performance() {
+        let _ = js_sys::Reflect::set(&window(), &JsValue::from_str("__impactsLastDraw"), &JsValue::from_f64(performance.now()));
+    }
+}
+
+fn clear(canvas: &web_sys::HtmlCanvasElement) {
+    use wasm_bindgen::JsCast;
+    if let Ok(Some(context)) = canvas.get_context("2d") {
+        if let Ok(context) = context.dyn_into::<web_sys::CanvasRenderingContext2d>() {
+            context.clear_rect(0.0, 0.0, f64::from(canvas.width()), f64::from(canvas.height()));
+        }
+    }
+}
+
+#[component]
+pub fn PlotView(
+    calc: &'static crate::model::Calculator,
+    plot_id: &'static str,
+    outcome: Memo<Outcome>,
+    fields: Fields,
+) -> impl IntoView {
+    let canvas_ref = NodeRef::<Canvas>::new();
+    let frame = StoredValue::new(None::<Frame>);
+    let size = RwSignal::new(0u32);
+    let on_resize = window_event_listener(leptos::ev::resize, move |_| size.update(|s| *s += 1));
+    on_cleanup(move || on_resize.remove());
+
+    let title = t(&format!("{}.plot.{plot_id}", calc.id)).to_string();
+    let title_for_draw = title.clone();
+    let plot = Memo::new(move |_| {
+        outcome.with(|o| o.computed().and_then(|c| c.plots.iter().find(|p| p.id == plot_id).cloned()))
+    });
+    let has_plot = move || plot.with(Option::is_some);
+
+    Effect::new(move |_| {
+        size.track();
+        let Some(canvas) = canvas_ref.get() else { return };
+        plot.with(|p| match p {
+            Some(p) => match draw(&canvas, p, &title_for_draw, window().device_pixel_ratio()) {
+                Ok(f) => {
+                    frame.set_value(Some(f));
+                    mark_draw_finished(&canvas);
+                }
+                Err(e) => leptos::logging::error!("plot {plot_id}: {e}"),
+            },
+            None => {
+                frame.set_value(None);
+                clear(&canvas);
+            }
+        });
+    });
+
+    let cursor_input = move || plot.with(|p| p.as_ref().and_then(|p| p.cursor.as_ref().map(|c| c.input)));
+    let drag_to = move |css_x: f64| {
+        let (Some(input_id), Some(f)) = (cursor_input(), frame.get_value()) else { return };
+        let Some(signal) = fields.get(input_id) else { return };
+        let Some(input) = calc.inputs.iter().find(|i| i.id == input_id) else { return };
+        let quantity = input.quantity().unwrap_or(crate::units::Quantity::Dimensionless);
+        let si = f.x_at(css_x);
+        signal.update(|s| {
+            let unit = quantity.find_unit(s.unit).unwrap_or_else(|| quantity.si_unit());
+            s.text = format_plain(unit.from_si(si));
+        });
+    };
+    let dragging = StoredValue::new(false);
+
+    view! {
+        <figure class="plot" class:draggable=move || cursor_input().is_some()>
+            <canvas
+                node_ref=canvas_ref
+                data-plot=plot_id
+                role="img"
+                aria-label=title.clone()
+                on:pointerdown=move |ev| {
+                    if cursor_input().is_some() {
+                        dragging.set_value(true);
+                        if let Some(canvas) = canvas_ref.get() {
+                            let _ = canvas.set_pointer_capture(ev.pointer_id());
+                        }
+                        drag_to(f64::from(ev.offset_x()));
+                    }
+                }
+                on:pointermove=move |ev| {
+                    if dragging.get_value() {
+                        drag_to(f64::from(ev.offset_x()));
+                    }
+                }
+                on:pointerup=move |_| dragging.set_value(false)
+                on:pointercancel=move |_| dragging.set_value(false)
+            ></canvas>
+            <Show when=move || !has_plot()>
+                <div class="plot-empty">{title.clone()}" — "{t("page.fix_inputs")}</div>
+            </Show>
+        </figure>
+    }
+}

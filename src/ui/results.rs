@@ -1,0 +1,141 @@
+//! The results table: value, unit picker and machine-readable attributes
+//! (`data-out`, `data-si`, `data-value`) for every result.
+
+use leptos::prelude::*;
+
+use crate::i18n::{lookup, t};
+use crate::model::{Calculator, OutValue, Output, OutputKind};
+use crate::ui::page::Outcome;
+use crate::units::format_sig;
+
+/// Significant digits of displayed results.
+const DIGITS: usize = 4;
+
+fn display_number(si: f64, quantity: crate::units::Quantity, unit: &str) -> String {
+    let unit = quantity.find_unit(unit).unwrap_or_else(|| quantity.si_unit());
+    format_sig(unit.from_si(si), DIGITS)
+}
+
+#[component]
+fn ResultRow(calc: &'static Calculator, output: &'static Output, outcome: Memo<Outcome>, shown: Memo<bool>) -> impl IntoView {
+    let id = output.id;
+    let value = move || outcome.with(|o| o.computed().and_then(|c| c.value(id).cloned()));
+    let (quantity, default_unit) = match output.kind {
+        OutputKind::Number { quantity, unit } | OutputKind::List { quantity, unit } => (Some(quantity), unit),
+        OutputKind::Text => (None, ""),
+    };
+    let unit = RwSignal::new(default_unit);
+    let text = move || {
+        let u = unit.get();
+        match (value(), quantity) {
+            (Some(OutValue::Number(v)), Some(q)) => display_number(v, q, u),
+            (Some(OutValue::List(vs)), Some(q)) => {
+                vs.iter().map(|v| display_number(*v, q, u)).collect::<Vec<_>>().join(", ")
+            }
+            (Some(OutValue::Word(w)), _) => lookup(&format!("{}.val.{w}", calc.id)).unwrap_or(w).to_string(),
+            (Some(OutValue::Bool(b)), _) => t(if b { "page.yes" } else { "page.no" }).to_string(),
+            _ => t("page.no_result").to_string(),
+        }
+    };
+    let data_si = move || match value() {
+        Some(OutValue::Number(v)) => Some(format!("{v:e}")),
+        Some(OutValue::List(vs)) => Some(vs.iter().map(|v| format!("{v:e}")).collect::<Vec<_>>().join(",")),
+        _ => None,
+    };
+    let data_value = move || match value() {
+        Some(OutValue::Word(w)) => Some(w.to_string()),
+        Some(OutValue::Bool(b)) => Some(b.to_string()),
+        _ => None,
+    };
+    let units = quantity.map(|q| q.units()).unwrap_or(&[]);
+    view! {
+        <tr hidden=move || !shown.get()>
+            <th scope="row" class="symbol">{output.symbol}</th>
+            <td class="name">{t(&format!("{}.out.{id}", calc.id))}</td>
+            <td class="value">
+                <output data-out=id data-si=data_si data-value=data_value>{text}</output>
+            </td>
+            <td class="unit">
+                {if units.len() > 1 {
+                    view! {
+                        <select
+                            class="unit"
+                            data-unit-out=id
+                            aria-label=output.symbol
+                            on:change=move |ev| {
+                                let symbol = event_target_value(&ev);
+                                if let Some(u) = units.iter().find(|u| u.symbol == symbol) {
+                                    unit.set(u.symbol);
+                                }
+                            }
+                        >
+                            {units
+                                .iter()
+                                .map(|u| {
+                                    let symbol = u.symbol;
+                                    view! { <option value=symbol selected=symbol == default_unit>{symbol}</option> }
+                                })
+                                .collect_view()}
+                        </select>
+                    }
+                    .into_any()
+                } else {
+                    view! { <span>{units.first().map_or("", |u| u.symbol)}</span> }.into_any()
+                }}
+            </td>
+        </tr>
+    }
+}
+
+#[component]
+pub fn Results(calc: &'static Calculator, outcome: Memo<Outcome>) -> impl IntoView {
+    // While inputs are invalid, keep showing the rows that applied last.
+    let last_ids = StoredValue::new(Vec::<&'static str>::new());
+    let present = Memo::new(move |_| {
+        outcome.with(|o| match o.computed() {
+            Some(c) => {
+                let ids: Vec<&'static str> = c.values.iter().map(|(k, _)| *k).collect();
+                last_ids.set_value(ids.clone());
+                ids
+            }
+            None => last_ids.get_value(),
+        })
+    });
+    let failure = move || {
+        outcome.with(|o| match o {
+            Outcome::Failed(e) => Some(e.message.clone()),
+            Outcome::Invalid(_) => Some(t("page.fix_inputs").to_string()),
+            Outcome::Computed(_) => None,
+        })
+    };
+    view! {
+        <section class="results" aria-live="polite">
+            <h2>{t("page.results")}</h2>
+            {move || {
+                failure()
+                    .map(|message| {
+                        let is_physics = outcome.with(|o| matches!(o, Outcome::Failed(e) if e.input.is_none()));
+                        if is_physics {
+                            view! { <p class="error" role="alert" data-err="">{message}</p> }.into_any()
+                        } else {
+                            view! { <p class="hint">{message}</p> }.into_any()
+                        }
+                    })
+            }}
+            <table>
+                <tbody>
+                    {calc
+                        .outputs
+                        .iter()
+                        .map(|output| {
+                            let shown = Memo::new(move |_| {
+                                present.with(|ids| ids.is_empty() || ids.contains(&output.id))
+                            });
+                            view! { <ResultRow calc=calc output=output outcome=outcome shown=shown/> }
+                        })
+                        .collect_view()}
+                </tbody>
+            </table>
+        </section>
+    }
+}
