@@ -82,7 +82,7 @@ pub struct Condition {
 pub struct Input {
     /// Public id, used in the URL and as `data-in`.
     pub id: &'static str,
-    /// Symbol as shown (plain Unicode, e.g. `"m₁"`).
+    /// Symbol as shown (plain Unicode, e.g. `"m₁"`; `_` starts a subscript).
     pub symbol: &'static str,
     pub kind: InputKind,
     /// Shown and needed only when this holds.
@@ -104,8 +104,23 @@ pub enum OutputKind {
 pub struct Output {
     /// Public id, used as `data-out`.
     pub id: &'static str,
+    /// Symbol as shown; `_` starts a subscript (`F_max`).
     pub symbol: &'static str,
     pub kind: OutputKind,
+}
+
+impl Output {
+    pub const fn number(id: &'static str, symbol: &'static str, quantity: Quantity, unit: &'static str) -> Self {
+        Output { id, symbol, kind: OutputKind::Number { quantity, unit } }
+    }
+
+    pub const fn list(id: &'static str, symbol: &'static str, quantity: Quantity, unit: &'static str) -> Self {
+        Output { id, symbol, kind: OutputKind::List { quantity, unit } }
+    }
+
+    pub const fn text(id: &'static str, symbol: &'static str) -> Self {
+        Output { id, symbol, kind: OutputKind::Text }
+    }
 }
 
 /// A set of input values, e.g. one of the book's worked examples.
@@ -251,16 +266,64 @@ fn sentence(mut text: String) -> String {
     text
 }
 
-impl Calculator {
-    pub fn input(&self, id: &str) -> Option<&'static Input>
-    where
-        Self: 'static,
-    {
-        self.inputs.iter().find(|i| i.id == id)
-    }
-}
-
 impl Input {
+    /// A numeric input with no bounds; chain the bound methods below.
+    pub const fn number(id: &'static str, symbol: &'static str, quantity: Quantity, default: &'static str, unit: &'static str) -> Self {
+        Input {
+            id,
+            symbol,
+            kind: InputKind::Number { quantity, default, unit, min: Bound::None, max: Bound::None, massive: false },
+            when: None,
+        }
+    }
+
+    /// A choice among option ids; the options' labels are `<calc>.opt.<id>.<option>`.
+    pub const fn choice(id: &'static str, options: &'static [&'static str], default: &'static str) -> Self {
+        Input { id, symbol: "", kind: InputKind::Choice { options, default }, when: None }
+    }
+
+    /// A comma-separated list of values each greater than zero.
+    pub const fn positive_list(id: &'static str, symbol: &'static str, quantity: Quantity, default: &'static str, unit: &'static str) -> Self {
+        Input { id, symbol, kind: InputKind::List { quantity, default, unit, min: Bound::Exclusive(0.0) }, when: None }
+    }
+
+    /// Sets the bounds of a numeric input.
+    pub const fn bounds(self, min: Bound, max: Bound) -> Self {
+        match self.kind {
+            InputKind::Number { quantity, default, unit, massive, .. } => Input {
+                kind: InputKind::Number { quantity, default, unit, min, max, massive },
+                ..self
+            },
+            kind => Input { kind, ..self },
+        }
+    }
+
+    /// Must be greater than zero.
+    pub const fn positive(self) -> Self {
+        self.bounds(Bound::Exclusive(0.0), Bound::None)
+    }
+
+    /// Must not be negative.
+    pub const fn non_negative(self) -> Self {
+        self.bounds(Bound::Inclusive(0.0), Bound::None)
+    }
+
+    /// Offers the "massive (∞)" toggle.
+    pub const fn or_massive(self) -> Self {
+        match self.kind {
+            InputKind::Number { quantity, default, unit, min, max, .. } => Input {
+                kind: InputKind::Number { quantity, default, unit, min, max, massive: true },
+                ..self
+            },
+            kind => Input { kind, ..self },
+        }
+    }
+
+    /// Needed only while choice `input` has one of the values `any_of`.
+    pub const fn when(self, input: &'static str, any_of: &'static [&'static str]) -> Self {
+        Input { when: Some(Condition { input, any_of }), ..self }
+    }
+
     /// The default display unit of a numeric or list input.
     pub fn default_unit(&self) -> Option<Unit> {
         match &self.kind {

@@ -1,12 +1,24 @@
 //! The registry: every calculator of the product, each in its own module as
 //! a declarative description plus a pure compute function.
 
+mod ballistic_pendulum;
+mod collision;
+mod hammer;
+mod oblique;
+mod restitution;
 mod spring_impact;
 
 use crate::model::Calculator;
 
 /// All calculators, in the book's order.
-pub static ALL: &[&Calculator] = &[&spring_impact::CALCULATOR];
+pub static ALL: &[&Calculator] = &[
+    &collision::CALCULATOR,
+    &restitution::CALCULATOR,
+    &oblique::CALCULATOR,
+    &hammer::CALCULATOR,
+    &ballistic_pendulum::CALCULATOR,
+    &spring_impact::CALCULATOR,
+];
 
 /// The calculator with this public id.
 pub fn find(id: &str) -> Option<&'static Calculator> {

@@ -1,12 +1,12 @@
 //! Sec. 2.7: impact of a rigid body on a linear spring.
 
 use crate::calculators::with_unit;
-use crate::model::{Bound, CalcError, Calculator, Computed, Condition, Equation, Input, InputKind, Output, OutputKind, Preset, Values};
+use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
 use crate::physics::spring_impact::spring_impact;
 use crate::plot::{Axis, Marker, Plot, Series};
 use crate::units::{Quantity, G_UNIT};
 
-const VERTICAL: Condition = Condition { input: "direction", any_of: &["vertical"] };
+const VERTICAL: &[&str] = &["vertical"];
 
 pub static CALCULATOR: Calculator = Calculator {
     id: "spring-impact",
@@ -20,24 +20,24 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "", mathml: "<mtext>falling:</mtext><mspace width=\"0.5em\"/><msub><mi>x</mi><mi>b</mi></msub><mo>=</mo><msub><mi>x</mi><mi>s</mi></msub><mo>+</mo><msqrt><msubsup><mi>x</mi><mi>s</mi><mn>2</mn></msubsup><mo>+</mo><msup><mrow><mo>(</mo><mi>v</mi><mo>/</mo><mi>ω</mi><mo>)</mo></mrow><mn>2</mn></msup></msqrt><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>x</mi><mi>s</mi></msub><mo>=</mo><mi>m</mi><mi>g</mi><mo>/</mo><mi>k</mi><mo>,</mo><mspace width=\"0.5em\"/><mi>v</mi><mo>=</mo><msqrt><msubsup><mi>v</mi><mn>0</mn><mn>2</mn></msubsup><mo>+</mo><mn>2</mn><mi>g</mi><mi>h</mi></msqrt>" },
     ],
     inputs: &[
-        Input { id: "m", symbol: "m", kind: InputKind::Number { quantity: Quantity::Mass, default: "1000", unit: "kg", min: Bound::Exclusive(0.0), max: Bound::None, massive: false }, when: None },
-        Input { id: "v0", symbol: "v₀", kind: InputKind::Number { quantity: Quantity::Velocity, default: "10", unit: "km/h", min: Bound::Inclusive(0.0), max: Bound::None, massive: false }, when: None },
-        Input { id: "k", symbol: "k", kind: InputKind::Number { quantity: Quantity::Stiffness, default: "500", unit: "N/mm", min: Bound::Exclusive(0.0), max: Bound::None, massive: false }, when: None },
-        Input { id: "direction", symbol: "", kind: InputKind::Choice { options: &["horizontal", "vertical"], default: "horizontal" }, when: None },
-        Input { id: "h", symbol: "h", kind: InputKind::Number { quantity: Quantity::Length, default: "0", unit: "m", min: Bound::Inclusive(0.0), max: Bound::None, massive: false }, when: Some(VERTICAL) },
-        Input { id: "g", symbol: "g", kind: InputKind::Number { quantity: Quantity::Acceleration, default: "9.81", unit: "m/s²", min: Bound::Exclusive(0.0), max: Bound::None, massive: false }, when: Some(VERTICAL) },
+        Input::number("m", "m", Quantity::Mass, "1000", "kg").positive(),
+        Input::number("v0", "v₀", Quantity::Velocity, "10", "km/h").non_negative(),
+        Input::number("k", "k", Quantity::Stiffness, "500", "N/mm").positive(),
+        Input::choice("direction", &["horizontal", "vertical"], "horizontal"),
+        Input::number("h", "h", Quantity::Length, "0", "m").non_negative().when("direction", VERTICAL),
+        Input::number("g", "g", Quantity::Acceleration, "9.81", "m/s²").positive().when("direction", VERTICAL),
     ],
     outputs: &[
-        Output { id: "F_max", symbol: "F_max", kind: OutputKind::Number { quantity: Quantity::Force, unit: "kN" } },
-        Output { id: "a_max", symbol: "a_max", kind: OutputKind::Number { quantity: Quantity::Acceleration, unit: "m/s²" } },
-        Output { id: "a_max_g", symbol: "a_max/g", kind: OutputKind::Number { quantity: Quantity::Dimensionless, unit: "" } },
-        Output { id: "x_b", symbol: "x_b", kind: OutputKind::Number { quantity: Quantity::Length, unit: "mm" } },
-        Output { id: "t_b", symbol: "t_b", kind: OutputKind::Number { quantity: Quantity::Time, unit: "ms" } },
-        Output { id: "omega", symbol: "ω", kind: OutputKind::Number { quantity: Quantity::AngularFrequency, unit: "rad/s" } },
-        Output { id: "E_kin", symbol: "E_kin", kind: OutputKind::Number { quantity: Quantity::Energy, unit: "J" } },
-        Output { id: "CFE", symbol: "CFE", kind: OutputKind::Number { quantity: Quantity::Dimensionless, unit: "" } },
-        Output { id: "v_contact", symbol: "v", kind: OutputKind::Number { quantity: Quantity::Velocity, unit: "m/s" } },
-        Output { id: "t_contact", symbol: "t_c", kind: OutputKind::Number { quantity: Quantity::Time, unit: "ms" } },
+        Output::number("F_max", "F_max", Quantity::Force, "kN"),
+        Output::number("a_max", "a_max", Quantity::Acceleration, "m/s²"),
+        Output::number("a_max_g", "a_max/g", Quantity::Dimensionless, ""),
+        Output::number("x_b", "x_b", Quantity::Length, "mm"),
+        Output::number("t_b", "t_b", Quantity::Time, "ms"),
+        Output::number("omega", "ω", Quantity::AngularFrequency, "rad/s"),
+        Output::number("E_kin", "E_kin", Quantity::Energy, "J"),
+        Output::number("CFE", "CFE", Quantity::Dimensionless, ""),
+        Output::number("v_contact", "v", Quantity::Velocity, "m/s"),
+        Output::number("t_contact", "t_c", Quantity::Time, "ms"),
     ],
     plots: &["displacement", "force"],
     presets: &[

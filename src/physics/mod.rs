@@ -4,6 +4,8 @@
 
 pub mod collision;
 pub mod spring_impact;
+pub mod springs;
+pub mod stopping;
 
 use thiserror::Error;
 

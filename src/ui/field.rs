@@ -6,6 +6,7 @@ use leptos::prelude::*;
 use crate::form::FieldState;
 use crate::i18n::{t, t_fmt};
 use crate::model::{Calculator, Input, InputKind};
+use crate::ui::unit_label;
 use crate::units::{format_plain, has_explicit_unit, parse_quantity};
 
 /// Converts the field's value to `new_unit` when the unit picker changes,
@@ -104,7 +105,7 @@ pub fn Field(
                                             let symbol = u.symbol;
                                             view! {
                                                 <option value=symbol selected=move || state.with(|s| s.unit == symbol)>
-                                                    {symbol}
+                                                    {unit_label(symbol)}
                                                 </option>
                                             }
                                         })
@@ -171,7 +172,7 @@ pub fn Field(
                             .map(|u| {
                                 let symbol = u.symbol;
                                 view! {
-                                    <option value=symbol selected=move || state.with(|s| s.unit == symbol)>{symbol}</option>
+                                    <option value=symbol selected=move || state.with(|s| s.unit == symbol)>{unit_label(symbol)}</option>
                                 }
                             })
                             .collect_view()}
@@ -185,7 +186,7 @@ pub fn Field(
     view! {
         <div class="field" class:invalid=invalid>
             <label for=dom_id.clone()>
-                <span class="symbol">{input.symbol}</span>
+                <span class="symbol">{crate::ui::symbol(input.symbol)}</span>
                 <span class="name">{label}</span>
             </label>
             {control}

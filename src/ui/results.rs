@@ -6,6 +6,7 @@ use leptos::prelude::*;
 use crate::i18n::{lookup, t};
 use crate::model::{Calculator, OutValue, Output, OutputKind};
 use crate::ui::page::Outcome;
+use crate::ui::unit_label;
 use crate::units::format_sig;
 
 /// Significant digits of displayed results.
@@ -50,7 +51,7 @@ fn ResultRow(calc: &'static Calculator, output: &'static Output, outcome: Memo<O
     let units = quantity.map(|q| q.units()).unwrap_or(&[]);
     view! {
         <tr hidden=move || !shown.get()>
-            <th scope="row" class="symbol">{output.symbol}</th>
+            <th scope="row" class="symbol">{crate::ui::symbol(output.symbol)}</th>
             <td class="name">{t(&format!("{}.out.{id}", calc.id))}</td>
             <td class="value">
                 <output data-out=id data-si=data_si data-value=data_value>{text}</output>
@@ -73,7 +74,7 @@ fn ResultRow(calc: &'static Calculator, output: &'static Output, outcome: Memo<O
                                 .iter()
                                 .map(|u| {
                                     let symbol = u.symbol;
-                                    view! { <option value=symbol selected=symbol == default_unit>{symbol}</option> }
+                                    view! { <option value=symbol selected=symbol == default_unit>{unit_label(symbol)}</option> }
                                 })
                                 .collect_view()}
                         </select>
