@@ -2,7 +2,7 @@
 //! raw text as typed → validated [`Value`]s, and query string ↔ field state.
 
 use crate::i18n::{t, t_fmt};
-use crate::model::{Bound, Calculator, Input, InputKind, Value, Values};
+use crate::model::{Bound, CalcError, Calculator, Computed, Input, InputKind, Value, Values};
 use crate::units::{format_plain, has_explicit_unit, parse_quantity, split_number_text, Quantity, Unit};
 
 /// What a person has entered in one field.
@@ -302,4 +302,42 @@ pub fn build_query(calc: &Calculator, states: &[FieldState], extra: &[(&str, &st
         }
     }
     format!("?{}", parts.join("&"))
+}
+
+/// What the current inputs give.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Outcome {
+    /// Some inputs are invalid: (input id, message).
+    Invalid(Vec<(&'static str, String)>),
+    /// The inputs are valid one by one but the physics rejects them.
+    Failed(CalcError),
+    Computed(Computed),
+}
+
+impl Outcome {
+    /// The message to show next to input `id`, if any.
+    pub fn error_for(&self, id: &str) -> Option<String> {
+        match self {
+            Outcome::Invalid(errors) => errors.iter().find(|(k, _)| *k == id).map(|(_, m)| m.clone()),
+            Outcome::Failed(CalcError { input: Some(k), message }) if *k == id => Some(message.clone()),
+            _ => None,
+        }
+    }
+
+    pub fn computed(&self) -> Option<&Computed> {
+        match self {
+            Outcome::Computed(c) => Some(c),
+            _ => None,
+        }
+    }
+}
+
+pub fn evaluate(calc: &Calculator, states: &[FieldState]) -> Outcome {
+    match collect_values(calc, states) {
+        Err(errors) => Outcome::Invalid(errors),
+        Ok(values) => match (calc.compute)(&values) {
+            Ok(computed) => Outcome::Computed(computed),
+            Err(error) => Outcome::Failed(error),
+        },
+    }
 }

@@ -212,8 +212,9 @@ enum Motion {
     Spring { omega: f64 },
     Friction { omega: f64, x_e: f64 },
     Viscous(Viscous),
-    /// Integrated in τ = ω t, ξ = x ω/v0, u = v/v0:
-    /// ξ' = u, u' = −ξ − (ρ/2) u|u| with ρ = R v0/ω.
+    /// Integrated in τ = ω t, η = x/x_b, u = v/v0 (all of order one even
+    /// for strong damping, where x_b ≪ v0/ω): with ξ_b = x_b ω/v0 and
+    /// ρ = R v0/ω, η' = u/ξ_b, u' = −ξ_b η − (ρ/2) u|u|.
     Quadratic { omega: f64, rho: f64, forward: Solution<2>, back: Solution<2> },
 }
 
@@ -361,8 +362,7 @@ pub fn stop(m: f64, v0: f64, resistance: Resistance) -> Result<Stopping, Stoppin
             if !rho.is_finite() {
                 return Err(StoppingError::OutOfRange);
             }
-            let ratio = lambert_w0_branch_ratio(rho).ok_or(StoppingError::OutOfRange)?;
-            let xi_b = ratio; // x_b ω/v0 = (1 + W₀)/ρ
+            let xi_b = lambert_w0_branch_ratio(rho).ok_or(StoppingError::OutOfRange)?; // x_b ω/v0
             s.omega = Some(omega);
             s.x_b = v0 / omega * xi_b;
             s.e_el = 0.5 * k * s.x_b * s.x_b;
@@ -374,11 +374,11 @@ pub fn stop(m: f64, v0: f64, resistance: Resistance) -> Result<Stopping, Stoppin
             // x_sep = x_b − ln(1 + R x_b)/R, with ẋ² = 2ω² x_sep/R there.
             let y = rho * xi_b; // R x_b
             let psi = ln1p_defect(y); // (1 − ln(1+y)/y)/y
-            let xi_sep = xi_b * y * psi;
-            s.x_sep = Some(v0 / omega * xi_sep);
+            let eta_sep = y * psi; // x_sep/x_b
+            s.x_sep = Some(s.x_b * eta_sep);
             s.v_sep = Some(-v0 * xi_b * (2.0 * psi).sqrt());
 
-            let rhs = move |_: f64, y: &[f64; 2]| [y[1], -y[0] - 0.5 * rho * y[1] * y[1].abs()];
+            let rhs = move |_: f64, y: &[f64; 2]| [y[1] / xi_b, -xi_b * y[0] - 0.5 * rho * y[1] * y[1].abs()];
             let opts = ode::Options { rtol: 1e-11, atol: 1e-13, ..ode::Options::default() };
             let forward =
                 ode::solve_until(rhs, 0.0, [0.0, 1.0], TAU_MAX, &opts, |_, y| y[1], Direction::Falling)?;
@@ -389,10 +389,10 @@ pub fn stop(m: f64, v0: f64, resistance: Resistance) -> Result<Stopping, Stoppin
             let back = ode::solve_until(
                 rhs,
                 tau_b,
-                [xi_b, 0.0],
+                [1.0, 0.0],
                 tau_b + TAU_MAX,
                 &opts,
-                move |_, y| y[0] - xi_sep,
+                move |_, y| y[0] - eta_sep,
                 Direction::Falling,
             )?;
             if !back.event {
@@ -561,7 +561,7 @@ impl Stopping {
                 let sol = if tau <= forward.t { forward } else { back };
                 let tau = tau.clamp(sol.t_start(), sol.t);
                 let y = sol.sample(tau).unwrap_or(sol.y);
-                let (x, v) = (y[0] * v0 / omega, y[1] * v0);
+                let (x, v) = (y[0] * self.x_b, y[1] * v0);
                 let a = -(omega * omega * x) - 0.5 * rho * omega / v0 * v * v.abs();
                 (x, v, a)
             }

@@ -3,51 +3,13 @@
 
 use leptos::prelude::*;
 
-use crate::form::{build_query, collect_values, from_preset_value, is_active, FieldState};
+use crate::form::{build_query, evaluate, from_preset_value, is_active, FieldState};
 use crate::i18n::{lookup, t, t_fmt};
-use crate::model::{CalcError, Calculator, Computed};
+use crate::model::Calculator;
 use crate::ui::field::Field;
 use crate::ui::plot_view::PlotView;
 use crate::ui::results::Results;
 use crate::ui::{navigate, set_url};
-
-/// What the current inputs give.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Outcome {
-    /// Some inputs are invalid: (input id, message).
-    Invalid(Vec<(&'static str, String)>),
-    /// The inputs are valid one by one but the physics rejects them.
-    Failed(CalcError),
-    Computed(Computed),
-}
-
-impl Outcome {
-    /// The message to show next to input `id`, if any.
-    pub fn error_for(&self, id: &str) -> Option<String> {
-        match self {
-            Outcome::Invalid(errors) => errors.iter().find(|(k, _)| *k == id).map(|(_, m)| m.clone()),
-            Outcome::Failed(CalcError { input: Some(k), message }) if *k == id => Some(message.clone()),
-            _ => None,
-        }
-    }
-
-    pub fn computed(&self) -> Option<&Computed> {
-        match self {
-            Outcome::Computed(c) => Some(c),
-            _ => None,
-        }
-    }
-}
-
-pub fn evaluate(calc: &Calculator, states: &[FieldState]) -> Outcome {
-    match collect_values(calc, states) {
-        Err(errors) => Outcome::Invalid(errors),
-        Ok(values) => match (calc.compute)(&values) {
-            Ok(computed) => Outcome::Computed(computed),
-            Err(error) => Outcome::Failed(error),
-        },
-    }
-}
 
 /// The field signals of a page, shared with its parts.
 #[derive(Clone, Copy)]

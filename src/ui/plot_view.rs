@@ -7,7 +7,8 @@ use wasm_bindgen::JsValue;
 
 use crate::i18n::t;
 use crate::plot::canvas::{draw, Frame};
-use crate::ui::page::{Fields, Outcome};
+use crate::form::Outcome;
+use crate::ui::page::Fields;
 use crate::units::format_plain;
 
 fn mark_draw_finished(canvas: &web_sys::HtmlCanvasElement) {

@@ -5,7 +5,7 @@ use leptos::prelude::*;
 
 use crate::i18n::{lookup, t};
 use crate::model::{Calculator, OutValue, Output, OutputKind};
-use crate::ui::page::Outcome;
+use crate::form::Outcome;
 use crate::ui::unit_label;
 use crate::units::format_sig;
 

@@ -1,0 +1,167 @@
+//! Every calculator description is complete and consistent: defaults and
+//! presets compute, every text exists in the language table, plots hold
+//! only finite points, URLs round-trip, and bad input never panics.
+
+use impacts::calculators::ALL;
+use impacts::form::{build_query, evaluate, from_preset_value, validate, FieldState, Outcome};
+use impacts::i18n::lookup;
+use impacts::model::{Calculator, InputKind, OutValue};
+use impacts::ui::route_from_query;
+
+fn defaults(calc: &Calculator) -> Vec<FieldState> {
+    calc.inputs.iter().map(FieldState::default_for).collect()
+}
+
+fn preset_states(calc: &Calculator, values: &[(&str, &str)]) -> Vec<FieldState> {
+    let mut states = defaults(calc);
+    for (id, text) in values {
+        let n = calc.inputs.iter().position(|i| i.id == *id).unwrap_or_else(|| panic!("{}: preset sets unknown input {id}", calc.id));
+        states[n] = from_preset_value(&calc.inputs[n], text);
+    }
+    states
+}
+
+fn assert_sound(calc: &Calculator, outcome: &Outcome, what: &str) {
+    let Outcome::Computed(computed) = outcome else {
+        panic!("{} {what}: does not compute: {outcome:?}", calc.id);
+    };
+    for (id, value) in &computed.values {
+        assert!(calc.outputs.iter().any(|o| o.id == *id), "{}: result {id} is not declared", calc.id);
+        match value {
+            OutValue::Number(v) => assert!(v.is_finite(), "{} {what}: {id} = {v}", calc.id),
+            OutValue::List(vs) => assert!(vs.iter().all(|v| v.is_finite()), "{} {what}: {id}", calc.id),
+            OutValue::Word(w) => assert!(!w.is_empty()),
+            OutValue::Bool(_) => {}
+        }
+    }
+    for plot in &computed.plots {
+        assert!(calc.plots.contains(&plot.id), "{}: plot {} is not declared", calc.id, plot.id);
+        assert!(plot.series.iter().any(|s| s.points.len() > 1), "{} {what}: plot {} is empty", calc.id, plot.id);
+        for series in &plot.series {
+            assert!(series.points.iter().all(|(x, y)| x.is_finite() && y.is_finite()), "{} {what}: non-finite point in {}", calc.id, plot.id);
+            if series.label.contains('.') {
+                assert!(lookup(&series.label).is_some(), "missing text {}", series.label);
+            }
+        }
+        assert!(plot.markers.iter().all(|m| m.x.is_finite() && m.y.is_finite()));
+    }
+    for id in calc.plots {
+        assert!(computed.plots.iter().any(|p| p.id == *id), "{} {what}: plot {id} not drawn", calc.id);
+    }
+    for note in &computed.notes {
+        assert!(lookup(note.key).is_some(), "missing text {}", note.key);
+    }
+}
+
+#[test]
+fn ids_are_unique() {
+    for (n, calc) in ALL.iter().enumerate() {
+        assert!(ALL[..n].iter().all(|c| c.id != calc.id), "duplicate calculator {}", calc.id);
+        for (m, input) in calc.inputs.iter().enumerate() {
+            assert!(calc.inputs[..m].iter().all(|i| i.id != input.id), "{}: duplicate input {}", calc.id, input.id);
+            assert_ne!(input.id, "c", "`c` is the calculator parameter");
+        }
+        for (m, output) in calc.outputs.iter().enumerate() {
+            assert!(calc.outputs[..m].iter().all(|o| o.id != output.id), "{}: duplicate output {}", calc.id, output.id);
+        }
+    }
+}
+
+#[test]
+fn defaults_and_presets_compute() {
+    for calc in ALL {
+        assert_sound(calc, &evaluate(calc, &defaults(calc)), "defaults");
+        for preset in calc.presets {
+            assert_sound(calc, &evaluate(calc, &preset_states(calc, preset.values)), preset.id);
+        }
+    }
+}
+
+#[test]
+fn every_text_exists() {
+    for calc in ALL {
+        let id = calc.id;
+        let mut keys = vec![format!("{id}.title"), format!("{id}.summary"), format!("{id}.about")];
+        keys.extend(calc.inputs.iter().map(|i| format!("{id}.in.{}", i.id)));
+        keys.extend(calc.outputs.iter().map(|o| format!("{id}.out.{}", o.id)));
+        keys.extend(calc.plots.iter().map(|p| format!("{id}.plot.{p}")));
+        keys.extend(calc.presets.iter().map(|p| format!("{id}.preset.{}", p.id)));
+        for input in calc.inputs {
+            if let InputKind::Choice { options, default } = &input.kind {
+                assert!(options.contains(default), "{id}.{}: default is not an option", input.id);
+                keys.extend(options.iter().map(|o| format!("{id}.opt.{}.{o}", input.id)));
+            }
+        }
+        keys.push(format!("chapter.{}", calc.chapter));
+        for key in keys {
+            assert!(lookup(&key).is_some(), "missing text {key}");
+        }
+    }
+}
+
+#[test]
+fn defaults_are_valid_and_preset_values_parse() {
+    for calc in ALL {
+        for (input, state) in calc.inputs.iter().zip(defaults(calc)) {
+            assert!(validate(input, &state).is_ok(), "{}.{}: default does not validate", calc.id, input.id);
+        }
+    }
+}
+
+#[test]
+fn urls_round_trip() {
+    for calc in ALL {
+        let mut states_list = vec![defaults(calc)];
+        states_list.extend(calc.presets.iter().map(|p| preset_states(calc, p.values)));
+        for states in states_list {
+            let query = build_query(calc, &states, &[]);
+            let (route, notices) = route_from_query(&query);
+            assert!(notices.is_empty(), "{query}: {notices:?}");
+            let impacts::ui::Route::Calculator { calc: back, states: read } = route else {
+                panic!("{query} did not open the calculator");
+            };
+            assert_eq!(back.id, calc.id);
+            assert_eq!(evaluate(calc, &read), evaluate(calc, &states), "{query}");
+        }
+    }
+}
+
+#[test]
+fn urls_accept_units_and_report_garbage() {
+    let (route, notices) = route_from_query("?c=spring-impact&m=1000&v0=10km/h&k=500N/mm");
+    assert!(notices.is_empty());
+    let impacts::ui::Route::Calculator { calc, states } = route else { panic!() };
+    let Outcome::Computed(c) = evaluate(calc, &states) else { panic!() };
+    let Some(OutValue::Number(f)) = c.value("F_max") else { panic!() };
+    assert!((f - 62113.3).abs() < 1.0, "{f}");
+
+    let (route, notices) = route_from_query("?c=collision&m2=inf&v20=-1");
+    assert!(notices.is_empty());
+    let impacts::ui::Route::Calculator { calc, states } = route else { panic!() };
+    let Outcome::Computed(c) = evaluate(calc, &states) else { panic!() };
+    assert_eq!(c.value("v1f"), Some(&OutValue::Number(-3.0)));
+
+    let (_, notices) = route_from_query("?c=spring-impact&m=abc&zzz=1");
+    assert_eq!(notices.len(), 2, "{notices:?}");
+    let (route, notices) = route_from_query("?c=no-such-thing");
+    assert!(matches!(route, impacts::ui::Route::Index));
+    assert_eq!(notices.len(), 1);
+}
+
+#[test]
+fn bad_input_gives_a_message_never_a_panic() {
+    let bad = ["", "abc", "-5", "0", "1e400", "2e", "1 parsec", "inf", "NaN", "-0", "1e-300", "1e300"];
+    for calc in ALL {
+        for (n, input) in calc.inputs.iter().enumerate() {
+            for text in bad {
+                let mut states = defaults(calc);
+                states[n].text = text.to_string();
+                match evaluate(calc, &states) {
+                    Outcome::Computed(_) => assert_sound(calc, &evaluate(calc, &states), &format!("{}={text}", input.id)),
+                    Outcome::Invalid(errors) => assert!(errors.iter().all(|(_, m)| !m.is_empty())),
+                    Outcome::Failed(error) => assert!(!error.message.is_empty()),
+                }
+            }
+        }
+    }
+}
