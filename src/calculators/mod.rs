@@ -7,6 +7,8 @@ mod hammer;
 mod oblique;
 mod restitution;
 mod spring_impact;
+mod springs;
+mod springs_limited;
 
 use crate::model::Calculator;
 
@@ -18,6 +20,8 @@ pub static ALL: &[&Calculator] = &[
     &hammer::CALCULATOR,
     &ballistic_pendulum::CALCULATOR,
     &spring_impact::CALCULATOR,
+    &springs::CALCULATOR,
+    &springs_limited::CALCULATOR,
 ];
 
 /// The calculator with this public id.
