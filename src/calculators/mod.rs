@@ -8,6 +8,7 @@ mod oblique;
 mod restitution;
 mod spring_impact;
 mod springs;
+mod stopping_compare;
 mod springs_limited;
 
 use crate::model::Calculator;
@@ -20,6 +21,7 @@ pub static ALL: &[&Calculator] = &[
     &hammer::CALCULATOR,
     &ballistic_pendulum::CALCULATOR,
     &spring_impact::CALCULATOR,
+    &stopping_compare::CALCULATOR,
     &springs::CALCULATOR,
     &springs_limited::CALCULATOR,
 ];
