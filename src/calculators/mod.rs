@@ -8,6 +8,7 @@ mod oblique;
 mod restitution;
 mod spring_impact;
 mod springs;
+mod stopping;
 mod stopping_compare;
 mod springs_limited;
 
@@ -21,6 +22,7 @@ pub static ALL: &[&Calculator] = &[
     &hammer::CALCULATOR,
     &ballistic_pendulum::CALCULATOR,
     &spring_impact::CALCULATOR,
+    &stopping::CALCULATOR,
     &stopping_compare::CALCULATOR,
     &springs::CALCULATOR,
     &springs_limited::CALCULATOR,

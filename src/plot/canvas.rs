@@ -124,7 +124,9 @@ fn render<DB: DrawingBackend>(
         None => auto_unit(plot.y.quantity, y_range.max_abs()),
     };
     let pad = 0.05 * (y_range.max - y_range.min);
-    let (x0, x1) = (x_range.min / x_factor, x_range.max / x_factor);
+    // A little room on the right so end markers and their labels show.
+    let x_pad = 0.03 * (x_range.max - x_range.min);
+    let (x0, x1) = (x_range.min / x_factor, (x_range.max + x_pad) / x_factor);
     let (y0, y1) = ((y_range.min - pad) / y_factor, (y_range.max + pad) / y_factor);
 
     let mut chart = ChartBuilder::on(root)
