@@ -67,6 +67,8 @@ pub enum StoppingError {
     Integration(#[from] OdeError),
     #[error("the numerical integration found no stop before ω·t = {tau_max}")]
     NoStop { tau_max: f64 },
+    #[error("{n} samples were asked for; at most {max} are provided")]
+    TooManySamples { n: usize, max: usize },
 }
 
 impl Fault for StoppingError {
@@ -81,7 +83,8 @@ impl Fault for StoppingError {
             StoppingError::NoDesign { input } => Some(input),
             StoppingError::OutOfRange
             | StoppingError::Integration(_)
-            | StoppingError::NoStop { .. } => None,
+            | StoppingError::NoStop { .. }
+            | StoppingError::TooManySamples { .. } => None,
         }
     }
 }
@@ -215,7 +218,7 @@ enum Motion {
     /// Integrated in τ = ω t, η = x/x_b, u = v/v0 (all of order one even
     /// for strong damping, where x_b ≪ v0/ω): with ξ_b = x_b ω/v0 and
     /// ρ = R v0/ω, η' = u/ξ_b, u' = −ξ_b η − (ρ/2) u|u|.
-    Quadratic { omega: f64, rho: f64, forward: Solution<2>, back: Solution<2> },
+    Quadratic { omega: f64, r: f64, forward: Solution<2>, back: Solution<2> },
 }
 
 /// Works out how the body is stopped: t_b, x_b, peak force, energies and
@@ -232,7 +235,8 @@ enum Motion {
 ///   `x_b_book`). Correct: x = (v0/ω) sin ωt − (F_t/k)(1 − cos ωt),
 ///   t_b = atan(m ω v0/F_t)/ω, x_b = (√(F_t² + k m v0²) − F_t)/k, the root of
 ///   the energy balance (4.39)–(4.40) ½ m v0² = F_t x_b + ½ k x_b².
-///   F_max = k x_b + F_t.
+///   F_max = k x_b + F_t. With static = kinetic friction (errata D3) the
+///   body rebounds only if k x_b > F_t; F_t = 0 is the bare spring.
 /// - Spring + viscous damper, Eqs. (4.42)–(4.53), N = b/(2m):
 ///   under x = (v0/ω₁) e^{−Nt} sin ω₁t, t_b = atan2(ω₁, N)/ω₁;
 ///   critical x = v0 t e^{−Nt}, t_b = 1/N;
@@ -240,7 +244,9 @@ enum Motion {
 ///   The force k x + b ẋ starts at b v0; it has an interior maximum at
 ///   t = 3t_b − π/ω₁ when δ < ½, otherwise it only falls: F_max is the
 ///   largest of these candidates and k x_b.
-/// - Spring + quadratic damper: the book's (4.57)–(4.60) carry wrong signs;
+/// - Spring + quadratic damper, (4.54) read as ẍ + ½ R ẋ|ẋ| + ω² x = 0
+///   (errata B13: the printed ½ R ẋ² holds only for ẋ > 0). The book's
+///   (4.57)–(4.60) carry wrong signs;
 ///   (4.60) x_b = R v0²/(2ω²) grows with R and vanishes for R → 0 (errata
 ///   A2; reported as `x_b_book`). With z = ẋ², dz/dx + R z = −2ω² x gives
 ///   z(x) = (v0² − 2ω²/R²) e^{−Rx} + (2ω²/R²)(1 − Rx), and z(x_b) = 0 gives
@@ -249,7 +255,11 @@ enum Motion {
 ///   cancellation. The force along the stroke is
 ///   F(x) = (m ω²/R)[1 + (β − 1) e^{−Rx}], monotone, so
 ///   F_max = max(½ m R v0², k x_b). The time course (t_b, x(t)) is
-///   integrated numerically (DOPRI5, rtol 1e-11), as the book says.
+///   integrated numerically, as the book says (DOPRI5 at rtol 1e-12 in
+///   scaled variables; t_b to ≈1e-12 relative for moderate damping. For
+///   ρ = R v0/ω ≫ 1 the stop time is ill-conditioned, since the
+///   deceleration at the stop is only k x_b/m, and the error grows to ≈1e-9
+///   at ρ = 1e7).
 ///
 /// Energies: W_dis = F_t x_b for constant force and friction; for the
 /// dampers W_dis = E_kin − ½ k x_b² (work–energy theorem).
@@ -379,7 +389,7 @@ pub fn stop(m: f64, v0: f64, resistance: Resistance) -> Result<Stopping, Stoppin
             s.v_sep = Some(-v0 * xi_b * (2.0 * psi).sqrt());
 
             let rhs = move |_: f64, y: &[f64; 2]| [y[1] / xi_b, -xi_b * y[0] - 0.5 * rho * y[1] * y[1].abs()];
-            let opts = ode::Options { rtol: 1e-11, atol: 1e-13, ..ode::Options::default() };
+            let opts = ode::Options { rtol: 1e-12, atol: 1e-14, ..ode::Options::default() };
             let forward =
                 ode::solve_until(rhs, 0.0, [0.0, 1.0], TAU_MAX, &opts, |_, y| y[1], Direction::Falling)?;
             if !forward.event {
@@ -400,7 +410,7 @@ pub fn stop(m: f64, v0: f64, resistance: Resistance) -> Result<Stopping, Stoppin
             }
             s.t_b = tau_b / omega;
             s.t_sep = Some(back.t / omega);
-            s.motion = Motion::Quadratic { omega, rho, forward, back };
+            s.motion = Motion::Quadratic { omega, r, forward, back };
         }
     }
     s.a_max = s.f_max / m;
@@ -416,6 +426,9 @@ pub fn stop(m: f64, v0: f64, resistance: Resistance) -> Result<Stopping, Stoppin
     Ok(s)
 }
 
+/// Largest number of states `course` returns.
+pub const MAX_SAMPLES: usize = 1_000_000;
+
 /// Bound on ω·t for the numerical stroke; the stop comes before ω t ≈ 2
 /// even for extreme damping.
 const TAU_MAX: f64 = 100.0;
@@ -430,14 +443,24 @@ impl Stopping {
     /// zero force. Without rebound the body stays at x_b, at rest.
     pub fn state_at(&self, t: f64) -> Result<State, StoppingError> {
         let t = non_negative("t", t)?;
-        Ok(self.state(t))
+        let st = self.state(t);
+        // Only the free flight can leave the range, for absurdly large t.
+        if [st.x, st.v, st.a, st.force].iter().all(|v| v.is_finite()) {
+            Ok(st)
+        } else {
+            Err(StoppingError::OutOfRange)
+        }
     }
 
-    /// `n` states at uniform times 0 … t_end (both included) for plots.
+    /// `n` states at uniform times 0 … t_end [s] (both included; input id
+    /// `t`) for plots; at most `MAX_SAMPLES`.
     pub fn course(&self, t_end: f64, n: usize) -> Result<Vec<State>, StoppingError> {
         let t_end = non_negative("t", t_end)?;
+        if n > MAX_SAMPLES {
+            return Err(StoppingError::TooManySamples { n, max: MAX_SAMPLES });
+        }
         let step = if n > 1 { t_end / (n - 1) as f64 } else { 0.0 };
-        Ok((0..n).map(|i| self.state(step * i as f64)).collect())
+        (0..n).map(|i| self.state_at(step * i as f64)).collect()
     }
 
     /// The state at the stop: (t_b, x_b, v = 0) with the force just before it.
@@ -472,8 +495,7 @@ impl Stopping {
             Motion::Constant { decel } => 2.0 * decel * d,
             Motion::Spring { omega } => omega * omega * d * (self.x_b + x),
             Motion::Friction { omega, x_e } => omega * omega * d * (self.x_b + x + 2.0 * x_e),
-            Motion::Quadratic { omega, rho, .. } => {
-                let r = rho * omega / self.v0;
+            Motion::Quadratic { omega, r, .. } => {
                 let yb = r * self.x_b;
                 2.0 * omega * omega * d * (self.x_b - (1.0 - yb) * d * expm1_defect(r * d))
             }
@@ -556,13 +578,13 @@ impl Stopping {
                 let (x, v) = (vis.x(t), vis.v(t));
                 (x, v, -(2.0 * vis.n * v + vis.omega * vis.omega * x))
             }
-            Motion::Quadratic { omega, rho, forward, back } => {
+            Motion::Quadratic { omega, r, forward, back } => {
                 let tau = omega * t;
                 let sol = if tau <= forward.t { forward } else { back };
                 let tau = tau.clamp(sol.t_start(), sol.t);
                 let y = sol.sample(tau).unwrap_or(sol.y);
                 let (x, v) = (y[0] * self.x_b, y[1] * v0);
-                let a = -(omega * omega * x) - 0.5 * rho * omega / v0 * v * v.abs();
+                let a = -(omega * omega * x) - 0.5 * r * v * v.abs();
                 (x, v, a)
             }
         };

@@ -172,7 +172,7 @@ fn render<DB: DrawingBackend>(
         if !series.label.is_empty() {
             let dash = series.style == Style::Dashed;
             drawn.label(t(&series.label)).legend(move |(x, y)| {
-                let len = px(22.0);
+                let len = px(20.0);
                 if dash {
                     PathElement::new(vec![(x, y), (x + len / 3, y)], style)
                 } else {
@@ -211,6 +211,7 @@ fn render<DB: DrawingBackend>(
         chart
             .configure_series_labels()
             .label_font(font(11.0))
+            .legend_area_size(px(26.0))
             .background_style(WHITE.mix(0.85))
             .border_style(RGBColor(0xcc, 0xcc, 0xcc))
             .position(SeriesLabelPosition::UpperRight)
