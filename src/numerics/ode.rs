@@ -175,7 +175,14 @@ pub fn solve<const N: usize, F>(
 where
     F: FnMut(f64, &[f64; N]) -> [f64; N],
 {
-    run(f, t0, y0, t_end, options, None::<(fn(f64, &[f64; N]) -> f64, Direction)>)
+    run(
+        f,
+        t0,
+        y0,
+        t_end,
+        options,
+        None::<(fn(f64, &[f64; N]) -> f64, Direction)>,
+    )
 }
 
 /// Integrates y' = f(t, y) from (t0, y0) until g(t, y) crosses zero in
@@ -276,13 +283,22 @@ where
     G: FnMut(f64, &[f64; N]) -> f64,
 {
     if !(opt.rtol > 0.0 && opt.rtol.is_finite() && opt.atol > 0.0 && opt.atol.is_finite()) {
-        return Err(OdeError::InvalidOptions("rtol and atol must be finite and positive"));
+        return Err(OdeError::InvalidOptions(
+            "rtol and atol must be finite and positive",
+        ));
     }
-    if opt.h_max.is_nan() || opt.h_max <= 0.0 || opt.h_init.is_some_and(|h| !(h > 0.0 && h.is_finite())) {
-        return Err(OdeError::InvalidOptions("h_init and h_max must be positive"));
+    if opt.h_max.is_nan()
+        || opt.h_max <= 0.0
+        || opt.h_init.is_some_and(|h| !(h > 0.0 && h.is_finite()))
+    {
+        return Err(OdeError::InvalidOptions(
+            "h_init and h_max must be positive",
+        ));
     }
     if !(t0.is_finite() && t_end.is_finite() && t_end >= t0) {
-        return Err(OdeError::InvalidOptions("t0 and t_end must be finite with t_end ≥ t0"));
+        return Err(OdeError::InvalidOptions(
+            "t0 and t_end must be finite with t_end ≥ t0",
+        ));
     }
     if !all_finite(&y0) {
         return Err(OdeError::NonFinite { t: t0 });
@@ -327,7 +343,10 @@ where
     let mut rejected_last = false;
     loop {
         if sol.accepted + sol.rejected >= opt.max_steps {
-            return Err(OdeError::TooManySteps { t, max_steps: opt.max_steps });
+            return Err(OdeError::TooManySteps {
+                t,
+                max_steps: opt.max_steps,
+            });
         }
         if h.is_nan() || 0.1 * h <= t.abs() * f64::EPSILON {
             return Err(OdeError::StepTooSmall { t });
@@ -344,16 +363,25 @@ where
         let k4 = f(t + C4 * h, &y4);
         let y5 = combo(&y, h, &[(A51, &k1), (A52, &k2), (A53, &k3), (A54, &k4)]);
         let k5 = f(t + C5 * h, &y5);
-        let y6 = combo(&y, h, &[(A61, &k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)]);
+        let y6 = combo(
+            &y,
+            h,
+            &[(A61, &k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)],
+        );
         let t_new = if last { t_end } else { t + h };
         let k6 = f(t_new, &y6);
-        let y_new = combo(&y, h, &[(A71, &k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)]);
+        let y_new = combo(
+            &y,
+            h,
+            &[(A71, &k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)],
+        );
         let k7 = f(t_new, &y_new);
         sol.evaluations += 6;
 
         let mut err = 0.0;
         for i in 0..N {
-            let e = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+            let e =
+                h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
             let sk = opt.atol + opt.rtol * y[i].abs().max(y_new[i].abs());
             err += (e / sk) * (e / sk);
         }
@@ -377,7 +405,8 @@ where
             r[1][i] = dy;
             r[2][i] = bspl;
             r[3][i] = dy - h * k7[i] - bspl;
-            r[4][i] = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
+            r[4][i] =
+                h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
         }
         let step = DenseStep { t, h, r };
 
@@ -394,7 +423,11 @@ where
                         .map_err(|_| OdeError::NonFinite { t })?
                 };
                 sol.t = t_ev;
-                sol.y = if t_ev == t_new { y_new } else { step.eval(t_ev) };
+                sol.y = if t_ev == t_new {
+                    y_new
+                } else {
+                    step.eval(t_ev)
+                };
                 sol.event = true;
                 if opt.keep_steps {
                     sol.steps.push(step);
@@ -426,7 +459,8 @@ where
 }
 
 /// Hairer's `hinit`: a first step from the size of f and of its change over
-/// a trial Euler step.
+/// a trial Euler step. Norms are scaled so that a huge f (a fast initial
+/// transient) does not overflow to a zero step.
 fn initial_step<const N: usize, F>(
     f: &mut F,
     t0: f64,
@@ -439,26 +473,33 @@ where
     F: FnMut(f64, &[f64; N]) -> [f64; N],
 {
     let sk = |i: usize| opt.atol + opt.rtol * y0[i].abs();
-    let (mut dnf, mut dny) = (0.0, 0.0);
-    for i in 0..N {
-        dnf += (f0[i] / sk(i)).powi(2);
-        dny += (y0[i] / sk(i)).powi(2);
-    }
-    let mut h = if dnf <= 1e-10 || dny <= 1e-10 { 1e-6 } else { (dny / dnf).sqrt() * 0.01 };
+    let nf = norm((0..N).map(|i| f0[i] / sk(i)));
+    let ny = norm((0..N).map(|i| y0[i] / sk(i)));
+    let mut h = if nf <= 1e-5 || ny <= 1e-5 {
+        1e-6
+    } else {
+        0.01 * (ny / nf)
+    };
     h = h.min(opt.h_max);
     let y1 = combo(y0, h, &[(1.0, f0)]);
     let f1 = f(t0 + h, &y1);
     *evaluations += 1;
-    let mut der2 = 0.0;
-    for i in 0..N {
-        der2 += ((f1[i] - f0[i]) / sk(i)).powi(2);
-    }
-    let der2 = der2.sqrt() / h;
-    let der12 = der2.max(dnf.sqrt());
-    let h1 = if der12.is_nan() || der12 <= 1e-15 {
+    // h1 = (0.01/max(|f1 − f0|/h, |f0|))^(1/5), arranged so that no
+    // intermediate overflows.
+    let nd = norm((0..N).map(|i| (f1[i] - f0[i]) / sk(i)));
+    let h1 = if nd.is_nan() || (nd / h).max(nf) <= 1e-15 {
         (h * 1e-3).max(1e-6)
     } else {
-        (0.01 / der12).powf(0.2)
+        (0.01 * h / nd).powf(0.2).min((0.01 / nf).powf(0.2))
     };
     (100.0 * h).min(h1).min(opt.h_max)
+}
+
+/// Euclidean norm without overflow or underflow of the squares.
+fn norm(v: impl Iterator<Item = f64> + Clone) -> f64 {
+    let scale = v.clone().fold(0.0, |m: f64, x| m.max(x.abs()));
+    if scale == 0.0 || !scale.is_finite() {
+        return scale;
+    }
+    scale * v.map(|x| (x / scale).powi(2)).sum::<f64>().sqrt()
 }

@@ -103,6 +103,7 @@ pub fn brent<F: FnMut(f64) -> f64>(
             return Err(RootError::NonFinite { x: b });
         }
     }
-    Err(RootError::NoConvergence { iterations: max_iter })
+    Err(RootError::NoConvergence {
+        iterations: max_iter,
+    })
 }
-

@@ -59,7 +59,10 @@ pub fn combine(stiffnesses: &[f64], arrangement: Arrangement) -> Result<Combined
     }
     for (i, &k) in stiffnesses.iter().enumerate() {
         if !(k.is_finite() && k > 0.0) {
-            return Err(SpringsError::BadStiffness { index: i + 1, value: k });
+            return Err(SpringsError::BadStiffness {
+                index: i + 1,
+                value: k,
+            });
         }
     }
     let (k, c) = match arrangement {
@@ -75,7 +78,9 @@ pub fn combine(stiffnesses: &[f64], arrangement: Arrangement) -> Result<Combined
     if [k, c].iter().all(|v| v.is_finite() && *v > 0.0) {
         Ok(Combined { k, c })
     } else {
-        Err(SpringsError::OutOfRange { input: Some("k_list") })
+        Err(SpringsError::OutOfRange {
+            input: Some("k_list"),
+        })
     }
 }
 
@@ -127,8 +132,19 @@ impl LimitedSeries {
         let f_knee = k1 * delta1;
         let x_knee = delta1 * (1.0 + k1 / k2);
         let e_knee = 0.5 * f_knee * x_knee;
-        let s = LimitedSeries { k1, k2, delta1, k_series, f_knee, x_knee, e_knee };
-        if [k_series, f_knee, x_knee, e_knee].iter().all(|v| v.is_finite() && *v > 0.0) {
+        let s = LimitedSeries {
+            k1,
+            k2,
+            delta1,
+            k_series,
+            f_knee,
+            x_knee,
+            e_knee,
+        };
+        if [k_series, f_knee, x_knee, e_knee]
+            .iter()
+            .all(|v| v.is_finite() && *v > 0.0)
+        {
             Ok(s)
         } else {
             Err(SpringsError::OutOfRange { input: None })
@@ -188,7 +204,12 @@ impl LimitedSeries {
             (self.x_knee + d, self.f_knee + self.k2 * d, true)
         };
         if [e, x, force].iter().all(|v| v.is_finite()) {
-            Ok(Absorbed { e, x, force, beyond_knee })
+            Ok(Absorbed {
+                e,
+                x,
+                force,
+                beyond_knee,
+            })
         } else {
             Err(SpringsError::OutOfRange { input })
         }

@@ -67,6 +67,11 @@ pub enum StoppingError {
     Integration(#[from] OdeError),
     #[error("the numerical integration found no stop before ω·t = {tau_max}")]
     NoStop { tau_max: f64 },
+    #[error(
+        "the damping parameter R·v0/ω = {rho} exceeds {max}: the damper alone stops the body \
+         almost at once, beyond the range of this calculation"
+    )]
+    DampingTooStrong { rho: f64, max: f64 },
     #[error("{n} samples were asked for; at most {max} are provided")]
     TooManySamples { n: usize, max: usize },
 }
@@ -81,6 +86,7 @@ impl Fault for StoppingError {
                 Some("x_allow")
             }
             StoppingError::NoDesign { input } => Some(input),
+            StoppingError::DampingTooStrong { .. } => Some("R"),
             StoppingError::OutOfRange
             | StoppingError::Integration(_)
             | StoppingError::NoStop { .. }
@@ -211,14 +217,26 @@ pub struct Stopping {
 /// What `state_at` needs for each case.
 #[derive(Debug, Clone, PartialEq)]
 enum Motion {
-    Constant { decel: f64 },
-    Spring { omega: f64 },
-    Friction { omega: f64, x_e: f64 },
+    Constant {
+        decel: f64,
+    },
+    Spring {
+        omega: f64,
+    },
+    Friction {
+        omega: f64,
+        x_e: f64,
+    },
     Viscous(Viscous),
     /// Integrated in τ = ω t, η = x/x_b, u = v/v0 (all of order one even
     /// for strong damping, where x_b ≪ v0/ω): with ξ_b = x_b ω/v0 and
     /// ρ = R v0/ω, η' = u/ξ_b, u' = −ξ_b η − (ρ/2) u|u|.
-    Quadratic { omega: f64, r: f64, forward: Solution<2>, back: Solution<2> },
+    Quadratic {
+        omega: f64,
+        r: f64,
+        forward: Solution<2>,
+        back: Solution<2>,
+    },
 }
 
 /// Works out how the body is stopped: t_b, x_b, peak force, energies and
@@ -258,8 +276,8 @@ enum Motion {
 ///   integrated numerically, as the book says (DOPRI5 at rtol 1e-12 in
 ///   scaled variables; t_b to ≈1e-12 relative for moderate damping. For
 ///   ρ = R v0/ω ≫ 1 the stop time is ill-conditioned, since the
-///   deceleration at the stop is only k x_b/m, and the error grows to ≈1e-9
-///   at ρ = 1e7).
+///   deceleration at the stop is only k x_b/m, and the error grows to ≈6e-9
+///   at ρ = 1e7; ρ is limited to `RHO_MAX`).
 ///
 /// Energies: W_dis = F_t x_b for constant force and friction; for the
 /// dampers W_dis = E_kin − ½ k x_b² (work–energy theorem).
@@ -369,8 +387,11 @@ pub fn stop(m: f64, v0: f64, resistance: Resistance) -> Result<Stopping, Stoppin
             let r = non_negative("R", r)?;
             let omega = (k / m).sqrt();
             let rho = r * v0 / omega;
-            if !rho.is_finite() {
+            if !(rho.is_finite() && omega > 0.0) {
                 return Err(StoppingError::OutOfRange);
+            }
+            if rho > RHO_MAX {
+                return Err(StoppingError::DampingTooStrong { rho, max: RHO_MAX });
             }
             let xi_b = lambert_w0_branch_ratio(rho).ok_or(StoppingError::OutOfRange)?; // x_b ω/v0
             s.omega = Some(omega);
@@ -388,10 +409,23 @@ pub fn stop(m: f64, v0: f64, resistance: Resistance) -> Result<Stopping, Stoppin
             s.x_sep = Some(s.x_b * eta_sep);
             s.v_sep = Some(-v0 * xi_b * (2.0 * psi).sqrt());
 
-            let rhs = move |_: f64, y: &[f64; 2]| [y[1] / xi_b, -xi_b * y[0] - 0.5 * rho * y[1] * y[1].abs()];
-            let opts = ode::Options { rtol: 1e-12, atol: 1e-14, ..ode::Options::default() };
-            let forward =
-                ode::solve_until(rhs, 0.0, [0.0, 1.0], TAU_MAX, &opts, |_, y| y[1], Direction::Falling)?;
+            let rhs = move |_: f64, y: &[f64; 2]| {
+                [y[1] / xi_b, -xi_b * y[0] - 0.5 * rho * y[1] * y[1].abs()]
+            };
+            let opts = ode::Options {
+                rtol: 1e-12,
+                atol: 1e-14,
+                ..ode::Options::default()
+            };
+            let forward = ode::solve_until(
+                rhs,
+                0.0,
+                [0.0, 1.0],
+                TAU_MAX,
+                &opts,
+                |_, y| y[1],
+                Direction::Falling,
+            )?;
             if !forward.event {
                 return Err(StoppingError::NoStop { tau_max: TAU_MAX });
             }
@@ -406,25 +440,51 @@ pub fn stop(m: f64, v0: f64, resistance: Resistance) -> Result<Stopping, Stoppin
                 Direction::Falling,
             )?;
             if !back.event {
-                return Err(StoppingError::NoStop { tau_max: tau_b + TAU_MAX });
+                return Err(StoppingError::NoStop {
+                    tau_max: tau_b + TAU_MAX,
+                });
             }
             s.t_b = tau_b / omega;
             s.t_sep = Some(back.t / omega);
-            s.motion = Motion::Quadratic { omega, r, forward, back };
+            s.motion = Motion::Quadratic {
+                omega,
+                r,
+                forward,
+                back,
+            };
         }
     }
     s.a_max = s.f_max / m;
     s.cfe = (e_kin / s.x_b) / s.f_max;
-    let fields = [s.t_b, s.x_b, s.f_max, s.a_max, s.e_kin, s.w_dis, s.e_el, s.cfe];
-    let optional = [
-        s.t_sep, s.x_sep, s.v_sep, s.omega, s.n, s.zeta, s.omega_d, s.f_damper_initial, s.t_b_book, s.x_b_book,
+    let fields = [
+        s.t_b, s.x_b, s.f_max, s.a_max, s.e_kin, s.w_dis, s.e_el, s.cfe,
     ];
-    let all_finite = fields.iter().chain(optional.iter().flatten()).all(|v| v.is_finite());
+    let optional = [
+        s.t_sep,
+        s.x_sep,
+        s.v_sep,
+        s.omega,
+        s.n,
+        s.zeta,
+        s.omega_d,
+        s.f_damper_initial,
+        s.t_b_book,
+        s.x_b_book,
+    ];
+    let all_finite = fields
+        .iter()
+        .chain(optional.iter().flatten())
+        .all(|v| v.is_finite());
     if !all_finite || s.t_b <= 0.0 || s.x_b <= 0.0 {
         return Err(StoppingError::OutOfRange);
     }
     Ok(s)
 }
+
+/// Largest ρ = R v0/ω of the quadratic case. The integration cost grows
+/// like ln ρ (≈2000 steps, a few tenths of a millisecond, at the limit);
+/// beyond it x_b < 1e-10·v0/ω.
+pub const RHO_MAX: f64 = 1e12;
 
 /// Largest number of states `course` returns.
 pub const MAX_SAMPLES: usize = 1_000_000;
@@ -457,7 +517,10 @@ impl Stopping {
     pub fn course(&self, t_end: f64, n: usize) -> Result<Vec<State>, StoppingError> {
         let t_end = non_negative("t", t_end)?;
         if n > MAX_SAMPLES {
-            return Err(StoppingError::TooManySamples { n, max: MAX_SAMPLES });
+            return Err(StoppingError::TooManySamples {
+                n,
+                max: MAX_SAMPLES,
+            });
         }
         let step = if n > 1 { t_end / (n - 1) as f64 } else { 0.0 };
         (0..n).map(|i| self.state_at(step * i as f64)).collect()
@@ -472,7 +535,13 @@ impl Stopping {
             | Resistance::SpringViscous { k, .. }
             | Resistance::SpringQuadratic { k, .. } => k * self.x_b,
         };
-        State { t: self.t_b, x: self.x_b, v: 0.0, a: -force / self.m, force }
+        State {
+            t: self.t_b,
+            x: self.x_b,
+            v: 0.0,
+            a: -force / self.m,
+            force,
+        }
     }
 
     /// Speed on the braking stroke at compression 0 ≤ x ≤ x_b [m]; `None`
@@ -545,11 +614,23 @@ impl Stopping {
         let m = self.m;
         let v0 = self.v0;
         if t > self.t_b && !self.rebounds {
-            return State { t, x: self.x_b, v: 0.0, a: 0.0, force: 0.0 };
+            return State {
+                t,
+                x: self.x_b,
+                v: 0.0,
+                a: 0.0,
+                force: 0.0,
+            };
         }
         if let (Some(t_sep), Some(x_sep), Some(v_sep)) = (self.t_sep, self.x_sep, self.v_sep) {
             if t > t_sep {
-                return State { t, x: x_sep + v_sep * (t - t_sep), v: v_sep, a: 0.0, force: 0.0 };
+                return State {
+                    t,
+                    x: x_sep + v_sep * (t - t_sep),
+                    v: v_sep,
+                    a: 0.0,
+                    force: 0.0,
+                };
             }
         }
         let (x, v, a) = match &self.motion {
@@ -578,7 +659,12 @@ impl Stopping {
                 let (x, v) = (vis.x(t), vis.v(t));
                 (x, v, -(2.0 * vis.n * v + vis.omega * vis.omega * x))
             }
-            Motion::Quadratic { omega, r, forward, back } => {
+            Motion::Quadratic {
+                omega,
+                r,
+                forward,
+                back,
+            } => {
                 let tau = omega * t;
                 let sol = if tau <= forward.t { forward } else { back };
                 let tau = tau.clamp(sol.t_start(), sol.t);
@@ -588,7 +674,13 @@ impl Stopping {
                 (x, v, a)
             }
         };
-        State { t, x, v, a, force: -m * a }
+        State {
+            t,
+            x,
+            v,
+            a,
+            force: -m * a,
+        }
     }
 }
 
@@ -603,10 +695,16 @@ struct Viscous {
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum ViscousKind {
-    Under { wd: f64 },
+    Under {
+        wd: f64,
+    },
     Critical,
     /// α = √(N² − ω²); λ₁ = −ω²/(N + α) (slow), λ₂ = −(N + α) (fast).
-    Over { alpha: f64, l1: f64, l2: f64 },
+    Over {
+        alpha: f64,
+        l1: f64,
+        l2: f64,
+    },
 }
 
 /// |δ − 1| below this counts as critical: only rounding separates them, and
@@ -621,10 +719,16 @@ impl Viscous {
         let kind = if (delta - 1.0).abs() <= CRITICAL_BAND {
             ViscousKind::Critical
         } else if delta < 1.0 {
-            ViscousKind::Under { wd: ((omega - n) * (omega + n)).sqrt() }
+            ViscousKind::Under {
+                wd: ((omega - n) * (omega + n)).sqrt(),
+            }
         } else {
             let alpha = ((n - omega) * (n + omega)).sqrt();
-            ViscousKind::Over { alpha, l1: -omega * omega / (n + alpha), l2: -(n + alpha) }
+            ViscousKind::Over {
+                alpha,
+                l1: -omega * omega / (n + alpha),
+                l2: -(n + alpha),
+            }
         };
         Viscous { v0, n, omega, kind }
     }
@@ -749,11 +853,17 @@ pub enum DesignCase {
     ConstantForce,
     Spring,
     /// Friction force F_t ≥ 0 fixed.
-    SpringFriction { f_t: f64 },
+    SpringFriction {
+        f_t: f64,
+    },
     /// Damper constant b ≥ 0 fixed.
-    SpringViscous { b: f64 },
+    SpringViscous {
+        b: f64,
+    },
     /// Damping constant R ≥ 0 fixed.
-    SpringQuadratic { r: f64 },
+    SpringQuadratic {
+        r: f64,
+    },
 }
 
 /// A designed element.
@@ -781,7 +891,12 @@ pub struct Design {
 /// F_allow > F_t). Viscous and quadratic: Brent's method on ln k, bracketed
 /// from the stiffness below which the damper's force at impact (b v0 or
 /// ½ m R v0²) is the peak, so F_allow must exceed that force.
-pub fn design_for_force(m: f64, v0: f64, case: DesignCase, f_allow: f64) -> Result<Design, StoppingError> {
+pub fn design_for_force(
+    m: f64,
+    v0: f64,
+    case: DesignCase,
+    f_allow: f64,
+) -> Result<Design, StoppingError> {
     let m = positive("m", m)?;
     let v0 = positive("v0", v0)?;
     let f = positive("F_allow", f_allow)?;
@@ -808,7 +923,13 @@ pub fn design_for_force(m: f64, v0: f64, case: DesignCase, f_allow: f64) -> Resu
             }
             let x_b = mv2 / (f_t + f);
             let k = (f - f_t) / x_b;
-            finish(Design { resistance: Resistance::SpringFriction { k, f_t }, parameter: "k", value: k, x_b, f_max: f })
+            finish(Design {
+                resistance: Resistance::SpringFriction { k, f_t },
+                parameter: "k",
+                value: k,
+                x_b,
+                f_max: f,
+            })
         }
         DesignCase::SpringViscous { b } => {
             let b = non_negative("b", b)?;
@@ -817,7 +938,10 @@ pub fn design_for_force(m: f64, v0: f64, case: DesignCase, f_allow: f64) -> Resu
             }
             let f_start = b * v0;
             if f <= f_start {
-                return Err(StoppingError::ForceNotAboveDamperStart { f_allow: f, f_start });
+                return Err(StoppingError::ForceNotAboveDamperStart {
+                    f_allow: f,
+                    f_start,
+                });
             }
             // Below k = b²/m (δ ≥ ½) the peak is b v0 whatever k is.
             let k = solve_k(b * b / m, Grow::Up, "F_allow", |k| {
@@ -834,7 +958,10 @@ pub fn design_for_force(m: f64, v0: f64, case: DesignCase, f_allow: f64) -> Resu
             }
             let f_start = 0.5 * m * r * v0 * v0;
             if f <= f_start {
-                return Err(StoppingError::ForceNotAboveDamperStart { f_allow: f, f_start });
+                return Err(StoppingError::ForceNotAboveDamperStart {
+                    f_allow: f,
+                    f_start,
+                });
             }
             // β = 1 at k = m R² v0²/2; for smaller k the peak is ½ m R v0².
             let k = solve_k(0.5 * m * (r * v0).powi(2), Grow::Up, "F_allow", |k| {
@@ -856,7 +983,12 @@ pub fn design_for_force(m: f64, v0: f64, case: DesignCase, f_allow: f64) -> Resu
 /// quadratic: x_b falls from ∞ to 0. Both by Brent's method on ln k,
 /// bracketed below the undamped k = m v0²/x_allow² (damping only shortens
 /// the stroke).
-pub fn design_for_distance(m: f64, v0: f64, case: DesignCase, x_allow: f64) -> Result<Design, StoppingError> {
+pub fn design_for_distance(
+    m: f64,
+    v0: f64,
+    case: DesignCase,
+    x_allow: f64,
+) -> Result<Design, StoppingError> {
     let m = positive("m", m)?;
     let v0 = positive("v0", v0)?;
     let x = positive("x_allow", x_allow)?;
@@ -865,7 +997,13 @@ pub fn design_for_distance(m: f64, v0: f64, case: DesignCase, x_allow: f64) -> R
     match case {
         DesignCase::ConstantForce => {
             let f_t = 0.5 * mv2 / x;
-            finish(Design { resistance: Resistance::ConstantForce { f_t }, parameter: "F_t", value: f_t, x_b: x, f_max: f_t })
+            finish(Design {
+                resistance: Resistance::ConstantForce { f_t },
+                parameter: "F_t",
+                value: f_t,
+                x_b: x,
+                f_max: f_t,
+            })
         }
         DesignCase::Spring => finish(Design {
             resistance: Resistance::Spring { k: k_spring },
@@ -877,10 +1015,19 @@ pub fn design_for_distance(m: f64, v0: f64, case: DesignCase, x_allow: f64) -> R
         DesignCase::SpringFriction { f_t } => {
             let f_t = non_negative("F_t", f_t)?;
             if f_t * x >= 0.5 * mv2 {
-                return Err(StoppingError::FrictionStopsSooner { x_allow: x, x_friction: 0.5 * mv2 / f_t });
+                return Err(StoppingError::FrictionStopsSooner {
+                    x_allow: x,
+                    x_friction: 0.5 * mv2 / f_t,
+                });
             }
             let k = (mv2 - 2.0 * f_t * x) / (x * x);
-            finish(Design { resistance: Resistance::SpringFriction { k, f_t }, parameter: "k", value: k, x_b: x, f_max: k * x + f_t })
+            finish(Design {
+                resistance: Resistance::SpringFriction { k, f_t },
+                parameter: "k",
+                value: k,
+                x_b: x,
+                f_max: k * x + f_t,
+            })
         }
         DesignCase::SpringViscous { b } => {
             let b = non_negative("b", b)?;
@@ -889,7 +1036,10 @@ pub fn design_for_distance(m: f64, v0: f64, case: DesignCase, x_allow: f64) -> R
             }
             let x_damper = m * v0 / b;
             if x >= x_damper {
-                return Err(StoppingError::DamperStopsSooner { x_allow: x, x_damper });
+                return Err(StoppingError::DamperStopsSooner {
+                    x_allow: x,
+                    x_damper,
+                });
             }
             let k = solve_k(k_spring, Grow::Down, "x_allow", |k| {
                 let vis = Viscous::new(m, k, b, v0);
@@ -923,17 +1073,32 @@ fn design_viscous(m: f64, v0: f64, k: f64, b: f64) -> Result<Design, StoppingErr
     let t_b = vis.t_b();
     let x_b = vis.x(t_b);
     let f_max = vis.f_max(m, k, t_b, x_b);
-    finish(Design { resistance: Resistance::SpringViscous { k, b }, parameter: "k", value: k, x_b, f_max })
+    finish(Design {
+        resistance: Resistance::SpringViscous { k, b },
+        parameter: "k",
+        value: k,
+        x_b,
+        f_max,
+    })
 }
 
 /// The designed quadratic element with its x_b and F_max from the closed forms.
 fn design_quadratic(m: f64, v0: f64, k: f64, r: f64) -> Result<Design, StoppingError> {
     let (x_b, f_max) = quadratic_peak(m, v0, k, r).ok_or(StoppingError::OutOfRange)?;
-    finish(Design { resistance: Resistance::SpringQuadratic { k, r }, parameter: "k", value: k, x_b, f_max })
+    finish(Design {
+        resistance: Resistance::SpringQuadratic { k, r },
+        parameter: "k",
+        value: k,
+        x_b,
+        f_max,
+    })
 }
 
 fn finish(d: Design) -> Result<Design, StoppingError> {
-    if [d.value, d.x_b, d.f_max].iter().all(|v| v.is_finite() && *v > 0.0) {
+    if [d.value, d.x_b, d.f_max]
+        .iter()
+        .all(|v| v.is_finite() && *v > 0.0)
+    {
         Ok(d)
     } else {
         Err(StoppingError::OutOfRange)
@@ -951,7 +1116,12 @@ enum Grow {
 
 /// Root of g(k) = 0 on a log scale: widen from `k_start` by factors of 4
 /// until the sign changes, then Brent's method in ln k to ~1e-15.
-fn solve_k(k_start: f64, grow: Grow, input: &'static str, mut g: impl FnMut(f64) -> f64) -> Result<f64, StoppingError> {
+fn solve_k(
+    k_start: f64,
+    grow: Grow,
+    input: &'static str,
+    mut g: impl FnMut(f64) -> f64,
+) -> Result<f64, StoppingError> {
     let none = StoppingError::NoDesign { input };
     if !(k_start > 1e-300 && k_start < 1e300) {
         return Err(none);
@@ -972,8 +1142,14 @@ fn solve_k(k_start: f64, grow: Grow, input: &'static str, mut g: impl FnMut(f64)
             return Err(none);
         }
     }
-    let (lo, hi) = if inner < outer { (inner, outer) } else { (outer, inner) };
-    brent(&mut h, lo, hi, 1e-15, 200).map(f64::exp).map_err(|_| none)
+    let (lo, hi) = if inner < outer {
+        (inner, outer)
+    } else {
+        (outer, inner)
+    };
+    brent(&mut h, lo, hi, 1e-15, 200)
+        .map(f64::exp)
+        .map_err(|_| none)
 }
 
 // ---------------------------------------------------------------------------

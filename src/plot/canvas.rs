@@ -7,7 +7,8 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
-use web_sys::HtmlCanvasElement;
+use wasm_bindgen::{JsCast, JsValue};
+use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
 use super::{auto_unit, Plot, Style};
 use crate::i18n::t;
@@ -78,6 +79,11 @@ fn axis_title(symbol: &str, unit: &str) -> String {
 }
 
 /// Draws `plot` with `title` on `canvas` at its current CSS size.
+///
+/// plotters draws the frame: grid, tick labels, axis titles and legend.
+/// The curves, markers and cursor go straight to the 2D context, as one
+/// path per curve with sub-pixel coordinates and native dashes: crisper
+/// than integer pixels and several times faster than segment-wise dashing.
 pub fn draw(canvas: &HtmlCanvasElement, plot: &Plot, title: &str, dpr: f64) -> Result<Frame, String> {
     let css_width = f64::from(canvas.client_width().max(200));
     let css_height = f64::from(canvas.client_height().max(150));
@@ -87,17 +93,111 @@ pub fn draw(canvas: &HtmlCanvasElement, plot: &Plot, title: &str, dpr: f64) -> R
         canvas.set_width(width);
         canvas.set_height(height);
     }
+    let context: CanvasRenderingContext2d = canvas
+        .get_context("2d")
+        .ok()
+        .flatten()
+        .and_then(|c| c.dyn_into().ok())
+        .ok_or("no 2d context")?;
     let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("no 2d context")?;
     let root = backend.into_drawing_area();
-    render(&root, plot, title, dpr).map_err(|e| e.to_string())
+    render(&root, &context, plot, title, dpr).map_err(|e| e.to_string())
 }
 
-fn render<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
+/// Maps display-unit data coordinates to device pixels of the plotting area.
+struct Mapping {
+    x0: f64,
+    x1: f64,
+    y0: f64,
+    y1: f64,
+    left: f64,
+    right: f64,
+    top: f64,
+    bottom: f64,
+    x_factor: f64,
+    y_factor: f64,
+}
+
+impl Mapping {
+    /// Device pixels of an SI point.
+    fn px(&self, x: f64, y: f64) -> (f64, f64) {
+        let fx = (x / self.x_factor - self.x0) / (self.x1 - self.x0);
+        let fy = (y / self.y_factor - self.y0) / (self.y1 - self.y0);
+        (self.left + fx * (self.right - self.left), self.bottom - fy * (self.bottom - self.top))
+    }
+}
+
+fn css_color(color: RGBColor) -> String {
+    format!("rgb({},{},{})", color.0, color.1, color.2)
+}
+
+fn stroke_path(ctx: &CanvasRenderingContext2d, map: &Mapping, points: &[(f64, f64)], color: &str, width: f64, dash: &[f64]) {
+    let mut finite = points.iter().filter(|(x, y)| x.is_finite() && y.is_finite());
+    let Some(&(x, y)) = finite.next() else { return };
+    ctx.begin_path();
+    let (px, py) = map.px(x, y);
+    ctx.move_to(px, py);
+    for &(x, y) in finite {
+        let (px, py) = map.px(x, y);
+        ctx.line_to(px, py);
+    }
+    let pattern = js_sys::Array::new();
+    for d in dash {
+        pattern.push(&JsValue::from_f64(*d));
+    }
+    let _ = ctx.set_line_dash(&pattern);
+    ctx.set_stroke_style_str(color);
+    ctx.set_line_width(width);
+    ctx.stroke();
+}
+
+/// Curves, cursor and markers, clipped to the plotting area.
+fn draw_data(ctx: &CanvasRenderingContext2d, map: &Mapping, plot: &Plot, dpr: f64) {
+    ctx.save();
+    ctx.begin_path();
+    ctx.rect(map.left, map.top, map.right - map.left, map.bottom - map.top);
+    ctx.clip();
+    ctx.set_line_join("round");
+    ctx.set_line_cap("butt");
+    for series in &plot.series {
+        let color = css_color(PALETTE[series.color % PALETTE.len()]);
+        let dash: &[f64] = match series.style {
+            Style::Solid => &[],
+            Style::Dashed => &[6.0 * dpr, 4.0 * dpr],
+        };
+        stroke_path(ctx, map, &series.points, &color, 2.0 * dpr, dash);
+    }
+    if let Some(cursor) = &plot.cursor {
+        let top = map.y1 * map.y_factor;
+        let bottom = map.y0 * map.y_factor;
+        stroke_path(ctx, map, &[(cursor.x, bottom), (cursor.x, top)], "rgba(36,41,47,0.75)", 1.5 * dpr, &[3.0 * dpr, 3.0 * dpr]);
+    }
+    ctx.restore();
+    let _ = ctx.set_line_dash(&js_sys::Array::new());
+    ctx.set_font(&format!("{}px sans-serif", 11.0 * dpr));
+    ctx.set_text_baseline("bottom");
+    for marker in &plot.markers {
+        if !(marker.x.is_finite() && marker.y.is_finite()) {
+            continue;
+        }
+        let (px, py) = map.px(marker.x, marker.y);
+        ctx.begin_path();
+        let _ = ctx.arc(px, py, 4.0 * dpr, 0.0, std::f64::consts::TAU);
+        ctx.set_fill_style_str("#000");
+        ctx.fill();
+        if !marker.label.is_empty() {
+            let _ = ctx.fill_text(&marker.label, px + 6.0 * dpr, py - 5.0 * dpr);
+        }
+    }
+}
+
+fn render(
+    root: &DrawingArea<CanvasBackend, Shift>,
+    ctx: &CanvasRenderingContext2d,
     plot: &Plot,
     title: &str,
     dpr: f64,
-) -> Result<Frame, DrawingAreaErrorKind<DB::ErrorType>> {
+) -> Result<Frame, DrawingAreaErrorKind<<CanvasBackend as DrawingBackend>::ErrorType>> {
     let px = |v: f64| (v * dpr).round() as i32;
     let font = |size: f64| ("sans-serif", size * dpr).into_font();
     root.fill(&WHITE)?;
@@ -136,78 +236,53 @@ fn render<DB: DrawingBackend>(
         .y_label_area_size(px(62.0))
         .build_cartesian_2d(x0..x1, y0..y1)?;
 
-    let x_title = axis_title(plot.x.symbol, x_unit);
-    let y_title = axis_title(plot.y.symbol, y_unit);
     chart
         .configure_mesh()
-        .x_desc(x_title)
-        .y_desc(y_title)
+        .x_desc(axis_title(plot.x.symbol, x_unit))
+        .y_desc(axis_title(plot.y.symbol, y_unit))
         .label_style(font(11.0))
         .axis_desc_style(font(12.0))
-        .light_line_style(RGBColor(0xee, 0xee, 0xee))
+        .max_light_lines(1)
+        .light_line_style(RGBColor(0xf0, 0xf0, 0xf0))
         .bold_line_style(RGBColor(0xd8, 0xd8, 0xd8))
         .x_labels(6)
         .y_labels(6)
         .draw()?;
 
+    let (pixels_x, pixels_y) = chart.plotting_area().get_pixel_range();
+    let map = Mapping {
+        x0,
+        x1,
+        y0,
+        y1,
+        left: f64::from(pixels_x.start),
+        right: f64::from(pixels_x.end),
+        top: f64::from(pixels_y.start),
+        bottom: f64::from(pixels_y.end),
+        x_factor,
+        y_factor,
+    };
+    draw_data(ctx, &map, plot, dpr);
+
+    // Legend entries: nothing is drawn for the curves here, only their keys.
     let stroke = px(2.0).max(1) as u32;
-    let has_labels = plot.series.iter().any(|s| !s.label.is_empty());
-    for series in &plot.series {
-        let color = PALETTE[series.color % PALETTE.len()];
-        let style = ShapeStyle { color: color.to_rgba(), filled: false, stroke_width: stroke };
-        let points = series
-            .points
-            .iter()
-            .filter(|(x, y)| x.is_finite() && y.is_finite())
-            .map(|(x, y)| (x / x_factor, y / y_factor));
-        let drawn = match series.style {
-            Style::Solid => chart.draw_series(LineSeries::new(points, style))?,
-            Style::Dashed => chart.draw_series(DashedLineSeries::new(
-                points,
-                px(6.0).max(2) as u32,
-                px(4.0).max(2) as u32,
-                style,
-            ))?,
-        };
-        if !series.label.is_empty() {
-            let dash = series.style == Style::Dashed;
-            drawn.label(t(&series.label)).legend(move |(x, y)| {
-                let len = px(20.0);
-                if dash {
-                    PathElement::new(vec![(x, y), (x + len / 3, y)], style)
-                } else {
-                    PathElement::new(vec![(x, y), (x + len, y)], style)
-                }
+    let mut labelled = false;
+    for series in plot.series.iter().filter(|s| !s.label.is_empty()) {
+        labelled = true;
+        let style = ShapeStyle { color: PALETTE[series.color % PALETTE.len()].to_rgba(), filled: false, stroke_width: stroke };
+        // Two strokes with a gap read as dashed; without a gap, as solid.
+        let len = px(20.0);
+        let gap = if series.style == Style::Dashed { px(5.0) } else { 0 };
+        chart
+            .draw_series(std::iter::empty::<PathElement<(f64, f64)>>())?
+            .label(t(&series.label))
+            .legend(move |(x, y)| {
+                EmptyElement::at((x, y))
+                    + PathElement::new(vec![(0, 0), (len / 2 - gap / 2, 0)], style)
+                    + PathElement::new(vec![(len / 2 + gap / 2, 0), (len, 0)], style)
             });
-        }
     }
-
-    if let Some(cursor) = &plot.cursor {
-        let c = RGBColor(0x24, 0x29, 0x2f);
-        let x = cursor.x / x_factor;
-        chart.draw_series(DashedLineSeries::new(
-            vec![(x, y0), (x, y1)],
-            px(3.0).max(1) as u32,
-            px(3.0).max(1) as u32,
-            ShapeStyle { color: c.mix(0.7), filled: false, stroke_width: px(1.5).max(1) as u32 },
-        ))?;
-    }
-
-    for marker in &plot.markers {
-        let point = (marker.x / x_factor, marker.y / y_factor);
-        if !(point.0.is_finite() && point.1.is_finite()) {
-            continue;
-        }
-        let r = px(4.0);
-        let label = marker.label.clone();
-        chart.draw_series(std::iter::once(
-            EmptyElement::at(point)
-                + Circle::new((0, 0), r, ShapeStyle { color: BLACK.to_rgba(), filled: true, stroke_width: 1 })
-                + Text::new(label, (r + px(3.0), -r - px(12.0)), font(11.0)),
-        ))?;
-    }
-
-    if has_labels {
+    if labelled {
         chart
             .configure_series_labels()
             .label_font(font(11.0))
@@ -219,10 +294,9 @@ fn render<DB: DrawingBackend>(
     }
     root.present()?;
 
-    let (pixels_x, _) = chart.plotting_area().get_pixel_range();
     Ok(Frame {
-        left: f64::from(pixels_x.start) / dpr,
-        right: f64::from(pixels_x.end) / dpr,
+        left: map.left / dpr,
+        right: map.right / dpr,
         x_min: x0 * x_factor,
         x_max: x1 * x_factor,
     })
