@@ -1,0 +1,152 @@
+// The app's DOM/URL contract: index, search, notices for bad URLs, no errors, no foreign requests,
+// served from a sub-path. Every test also fails on console errors, page errors, HTTP errors and
+// requests outside the origin (see harness.mjs).
+import { describe, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { harness, BASE_PATH, waitUntil } from './harness.mjs';
+
+const h = harness();
+
+// Calculators that must be on the index (chapter 2 plus the stopping-course one used by the benchmark).
+const REQUIRED = ['collision', 'restitution', 'oblique', 'hammer', 'ballistic-pendulum', 'spring-impact'];
+
+const visibleCalcs = () =>
+  h.page.evaluate(() =>
+    [...document.querySelectorAll('a[data-calc]')].filter((a) => !a.hidden && !a.closest('[hidden]')).map((a) => a.dataset.calc),
+  );
+
+describe('index page', () => {
+  test('lists every calculator with a link', async () => {
+    await h.open('');
+    assert.equal(await h.page.locator('[data-index]').count(), 1, 'one [data-index] root');
+    assert.equal(await h.page.locator('[data-calculator]').count(), 0, 'no calculator on the index');
+    const ids = await h.page.evaluate(() => [...document.querySelectorAll('a[data-calc]')].map((a) => a.dataset.calc));
+    for (const id of REQUIRED) assert.ok(ids.includes(id), `index links to ${id} (found ${ids.join(', ')})`);
+    assert.equal(new Set(ids).size, ids.length, 'each calculator listed once');
+    assert.deepEqual((await visibleCalcs()).sort(), [...ids].sort(), 'all visible before searching');
+    assert.deepEqual(await h.findNaN(), []);
+  });
+
+  test('search box filters the calculators', async () => {
+    await h.open('');
+    const search = h.page.locator('input[data-search]');
+    assert.equal(await search.count(), 1, 'one input[data-search]');
+    const all = await visibleCalcs();
+
+    await search.click();
+    await h.page.keyboard.type('pendulum');
+    await h.settle();
+    let vis = await waitUntil(visibleCalcs, (v) => v.length < all.length, { message: 'search hides some links' });
+    assert.ok(vis.includes('ballistic-pendulum'), `'pendulum' keeps ballistic-pendulum visible: ${vis}`);
+    assert.ok(!vis.includes('spring-impact'), `'pendulum' hides spring-impact: ${vis}`);
+    const link = h.page.locator('a[data-calc="spring-impact"]');
+    assert.ok(await link.evaluate((a) => a.closest('[hidden]') !== null), 'hidden attribute on the link (or its list item)');
+    assert.ok(await link.isHidden(), 'the non-matching link is not visible');
+
+    await search.press('ControlOrMeta+a');
+    await h.page.keyboard.type('zzqxq-no-such-thing');
+    vis = await waitUntil(visibleCalcs, (v) => v.length === 0, { message: 'nonsense search hides everything' });
+
+    await search.press('ControlOrMeta+a');
+    await search.press('Backspace');
+    vis = await waitUntil(visibleCalcs, (v) => v.length === all.length, { message: 'clearing the search shows everything' });
+  });
+
+  test('a link opens its calculator under the same sub-path, Back returns to the index', async () => {
+    await h.open('');
+    const href = await h.page.locator('a[data-calc="spring-impact"]').getAttribute('href');
+    assert.ok(href && !/^(\/|[a-z]+:)/i.test(href), `link is relative so it works from any path: ${href}`);
+    const before = await h.historyLength();
+    await h.page.locator('a[data-calc="spring-impact"]').click();
+    await h.page.waitForSelector('section[data-calculator="spring-impact"]');
+    const u = new URL(h.page.url());
+    assert.equal(u.pathname, BASE_PATH, 'stays under the sub-path');
+    assert.equal(u.searchParams.get('c'), 'spring-impact');
+    assert.ok((await h.historyLength()) > before, 'choosing a calculator pushes a history entry');
+    await h.page.goBack();
+    await h.page.waitForSelector('[data-index]');
+  });
+});
+
+describe('bad URLs', () => {
+  test('unknown calculator id: page loads, says so in [data-notice], no crash', async () => {
+    await h.open('c=no-such-calculator');
+    const notices = await waitUntil(h.notices, (n) => n.length > 0, { message: '[data-notice] with text' });
+    assert.ok(notices.join(' ').length > 5, `a readable notice: ${notices}`);
+    assert.equal(await h.page.locator('section[data-calculator="no-such-calculator"]').count(), 0);
+    assert.deepEqual(await h.findNaN(), []);
+  });
+
+  test('garbage value (?c=spring-impact&m=abc): notice, default used, results shown', async () => {
+    await h.openCalc('spring-impact');
+    const defM = await h.value('m');
+    const defF = await h.waitSi('F_max');
+
+    await h.openCalc('spring-impact', 'm=abc');
+    const notices = await waitUntil(h.notices, (n) => n.length > 0, { message: '[data-notice] with text' });
+    assert.ok(notices.join(' ').length > 5, `a readable notice: ${notices}`);
+    assert.equal(await h.value('m'), defM, 'm falls back to its default');
+    assert.ok(Number.isFinite(await h.waitSi('F_max')), 'results computed from the defaults');
+    assert.equal(await h.readSi('F_max'), defF, 'same result as with the default m');
+    assert.deepEqual(await h.findNaN(), []);
+  });
+
+  test('all garbage values and unknown parameters: still loads', async () => {
+    await h.openCalc('collision', 'm1=%%%&m2=-&v10=1e999&e=x&zzz=1&c2=oops');
+    assert.ok((await h.notices()).length > 0, 'a notice about the unreadable parts');
+    assert.deepEqual(await h.findNaN(), []);
+  });
+});
+
+describe('calculator page furniture', () => {
+  test('fields carry data-in, numeric results data-si, copy-link button exists', async () => {
+    await h.openCalc('spring-impact');
+    const ins = await h.page.locator('[data-in]').count();
+    assert.ok(ins >= 3, `at least m, v0, k: ${ins}`);
+    for (const id of ['m', 'v0', 'k']) {
+      assert.equal(await h.page.locator(`[data-in="${id}"]`).count(), 1, `one [data-in="${id}"]`);
+      assert.equal(await h.page.locator(`select[data-unit="${id}"]`).count(), 1, `unit select for ${id}`);
+    }
+    const outs = await h.outputs();
+    assert.ok(Object.keys(outs).length >= 4, `outputs: ${JSON.stringify(outs)}`);
+    for (const id of ['F_max', 'a_max', 'x_b', 't_b']) assert.ok(Number.isFinite(parseFloat(outs[id])), `${id} has a finite data-si: ${outs[id]}`);
+    assert.equal(await h.page.locator('button[data-copy-link]').count(), 1, 'a copy-link button');
+    assert.equal(await h.page.locator('[role="alert"][data-err]').filter({ hasText: /\S/ }).count(), 0, 'no error shown for the defaults');
+  });
+
+  test('copy-link puts the current URL on the clipboard', async () => {
+    await h.open('c=spring-impact&m=1000&v0=10km/h&k=500N/mm', { permissions: ['clipboard-read', 'clipboard-write'] });
+    await h.page.locator('button[data-copy-link]').click();
+    const text = await waitUntil(() => h.page.evaluate(() => navigator.clipboard.readText()), (t) => t.length > 0, { message: 'clipboard text' });
+    const u = new URL(text, h.page.url());
+    assert.equal(u.origin + u.pathname, h.server.url, `copied link points to this site: ${text}`);
+    assert.equal(u.searchParams.get('c'), 'spring-impact');
+    assert.equal(parseFloat(u.searchParams.get('m')), 1000);
+  });
+});
+
+describe('served from a sub-path, nothing leaves the origin', () => {
+  test('all assets load from under the sub-path, wasm as application/wasm', async () => {
+    await h.openCalc('spring-impact');
+    const own = h.requests.filter((u) => !/^(data|blob|about):/.test(u));
+    assert.ok(own.length >= 3, `html + js + wasm at least: ${own}`);
+    for (const u of own) assert.ok(u.startsWith(h.server.url), `request under ${BASE_PATH}: ${u}`);
+    const wasm = h.responses.filter((r) => r.url.endsWith('.wasm'));
+    assert.ok(wasm.length >= 1, 'the .wasm was fetched');
+    for (const r of wasm) {
+      assert.equal(r.status, 200);
+      assert.match(r.type, /^application\/wasm/);
+    }
+    assert.ok(!h.console.some((m) => /instantiateStreaming|MIME/i.test(m.text)), 'no MIME warning from the wasm loader');
+  });
+
+  test('no console errors on the index and on every calculator', async () => {
+    await h.open('');
+    const ids = await h.page.evaluate(() => [...document.querySelectorAll('a[data-calc]')].map((a) => a.dataset.calc));
+    for (const id of ids) {
+      await h.openCalc(id);
+      assert.deepEqual(h.unexpectedProblems(), [], `problems on ${id}`);
+      assert.deepEqual(await h.findNaN(), [], `NaN/undefined/Infinity on ${id}`);
+    }
+  });
+});
