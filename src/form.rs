@@ -3,7 +3,9 @@
 
 use crate::i18n::{t, t_fmt};
 use crate::model::{Bound, CalcError, Calculator, Computed, Input, InputKind, Value, Values};
-use crate::units::{format_plain, has_explicit_unit, parse_quantity, split_number_text, Quantity, Unit};
+use crate::units::{
+    format_plain, has_explicit_unit, parse_quantity, split_number_text, Quantity, Unit,
+};
 
 /// What a person has entered in one field.
 #[derive(Debug, Clone, PartialEq)]
@@ -24,9 +26,11 @@ impl FieldState {
                 unit: input.default_unit().map_or("", |u| u.symbol),
                 massive: false,
             },
-            InputKind::Choice { default, .. } => {
-                FieldState { text: default.to_string(), unit: "", massive: false }
-            }
+            InputKind::Choice { default, .. } => FieldState {
+                text: default.to_string(),
+                unit: "",
+                massive: false,
+            },
         }
     }
 }
@@ -36,7 +40,9 @@ pub const MASSIVE: &str = "inf";
 
 fn unit_of(input: &Input, symbol: &str) -> Unit {
     let quantity = input.quantity().unwrap_or(Quantity::Dimensionless);
-    quantity.find_unit(symbol).unwrap_or_else(|| quantity.si_unit())
+    quantity
+        .find_unit(symbol)
+        .unwrap_or_else(|| quantity.si_unit())
 }
 
 /// Reads a field state from a URL value (`10km/h`, `0.5`, `inf`, `series`,
@@ -45,10 +51,15 @@ pub fn from_query_value(input: &Input, raw: &str) -> Result<FieldState, String> 
     let raw = raw.trim();
     let fallback = || t_fmt("notice.bad_value", &[input.id, raw]);
     match &input.kind {
-        InputKind::Number { quantity, massive, .. } => {
+        InputKind::Number {
+            quantity, massive, ..
+        } => {
             if raw.eq_ignore_ascii_case(MASSIVE) || raw == "∞" {
                 return if *massive {
-                    Ok(FieldState { massive: true, ..FieldState::default_for(input) })
+                    Ok(FieldState {
+                        massive: true,
+                        ..FieldState::default_for(input)
+                    })
                 } else {
                     Err(fallback())
                 };
@@ -63,12 +74,18 @@ pub fn from_query_value(input: &Input, raw: &str) -> Result<FieldState, String> 
                 unit: quantity.si_unit().symbol,
                 massive: false,
             };
-            validate(input, &state).map(|_| state).map_err(|_| fallback())
+            validate(input, &state)
+                .map(|_| state)
+                .map_err(|_| fallback())
         }
         InputKind::Choice { options, .. } => options
             .iter()
             .find(|o| **o == raw)
-            .map(|o| FieldState { text: o.to_string(), unit: "", massive: false })
+            .map(|o| FieldState {
+                text: o.to_string(),
+                unit: "",
+                massive: false,
+            })
             .ok_or_else(fallback),
     }
 }
@@ -76,25 +93,44 @@ pub fn from_query_value(input: &Input, raw: &str) -> Result<FieldState, String> 
 /// `10km/h` → text `10`, unit `km/h`; a bare number keeps `default_unit`.
 fn split_text_and_unit(raw: &str, quantity: Quantity, default_unit: Unit) -> FieldState {
     if let Some((number, unit_text)) = split_number_text(raw) {
-        if let Some(unit) = quantity.find_unit(unit_text).filter(|_| !unit_text.trim().is_empty()) {
-            return FieldState { text: number.to_string(), unit: unit.symbol, massive: false };
+        if let Some(unit) = quantity
+            .find_unit(unit_text)
+            .filter(|_| !unit_text.trim().is_empty())
+        {
+            return FieldState {
+                text: number.to_string(),
+                unit: unit.symbol,
+                massive: false,
+            };
         }
     }
-    FieldState { text: raw.to_string(), unit: default_unit.symbol, massive: false }
+    FieldState {
+        text: raw.to_string(),
+        unit: default_unit.symbol,
+        massive: false,
+    }
 }
 
 /// Reads a preset's text (a number in the field's default unit unless it
 /// carries its own, or an option id) into a field state.
 pub fn from_preset_value(input: &Input, raw: &str) -> FieldState {
     match &input.kind {
-        InputKind::Number { quantity, massive, .. } => {
+        InputKind::Number {
+            quantity, massive, ..
+        } => {
             if *massive && raw == MASSIVE {
-                return FieldState { massive: true, ..FieldState::default_for(input) };
+                return FieldState {
+                    massive: true,
+                    ..FieldState::default_for(input)
+                };
             }
             let unit = input.default_unit().unwrap_or_else(|| quantity.si_unit());
             split_text_and_unit(raw, *quantity, unit)
         }
-        _ => FieldState { text: raw.to_string(), ..FieldState::default_for(input) },
+        _ => FieldState {
+            text: raw.to_string(),
+            ..FieldState::default_for(input)
+        },
     }
 }
 
@@ -106,7 +142,12 @@ pub fn to_query_value(input: &Input, state: &FieldState) -> String {
             if state.massive {
                 MASSIVE.to_string()
             } else {
-                let text: String = state.text.trim().chars().filter(|c| !c.is_whitespace()).collect();
+                let text: String = state
+                    .text
+                    .trim()
+                    .chars()
+                    .filter(|c| !c.is_whitespace())
+                    .collect();
                 if has_explicit_unit(&text) || state.unit == quantity.si_unit().symbol {
                     text
                 } else {
@@ -115,9 +156,11 @@ pub fn to_query_value(input: &Input, state: &FieldState) -> String {
             }
         }
         InputKind::List { .. } => match validate(input, state) {
-            Ok(Value::List(values)) => {
-                values.iter().map(|v| format_plain(*v)).collect::<Vec<_>>().join(",")
-            }
+            Ok(Value::List(values)) => values
+                .iter()
+                .map(|v| format_plain(*v))
+                .collect::<Vec<_>>()
+                .join(","),
             _ => state.text.trim().to_string(),
         },
         InputKind::Choice { .. } => state.text.clone(),
@@ -159,7 +202,13 @@ fn check_bounds(value: f64, min: Bound, max: Bound) -> Result<f64, String> {
 /// Bounds are in SI (the message shows them in SI units).
 pub fn validate(input: &Input, state: &FieldState) -> Result<Value, String> {
     match &input.kind {
-        InputKind::Number { quantity, min, max, massive, .. } => {
+        InputKind::Number {
+            quantity,
+            min,
+            max,
+            massive,
+            ..
+        } => {
             if state.massive && *massive {
                 return Ok(Value::Massive);
             }
@@ -171,8 +220,12 @@ pub fn validate(input: &Input, state: &FieldState) -> Result<Value, String> {
         }
         InputKind::List { quantity, min, .. } => {
             let unit = unit_of(input, state.unit);
-            let items: Vec<&str> =
-                state.text.split([',', ';']).map(str::trim).filter(|s| !s.is_empty()).collect();
+            let items: Vec<&str> = state
+                .text
+                .split([',', ';'])
+                .map(str::trim)
+                .filter(|s| !s.is_empty())
+                .collect();
             if items.is_empty() {
                 return Err(t("error.empty_list").to_string());
             }
@@ -182,7 +235,10 @@ pub fn validate(input: &Input, state: &FieldState) -> Result<Value, String> {
                 .map(|(n, item)| {
                     parse_quantity(item, *quantity, unit)
                         .map_err(|e| e.to_string())
-                        .and_then(|v| check_bounds(v, *min, Bound::None).map_err(|m| with_si_unit(m, *quantity)))
+                        .and_then(|v| {
+                            check_bounds(v, *min, Bound::None)
+                                .map_err(|m| with_si_unit(m, *quantity))
+                        })
                         .map_err(|m| t_fmt("error.list_item", &[&(n + 1).to_string(), &m]))
                 })
                 .collect::<Result<Vec<_>, _>>()
@@ -201,7 +257,9 @@ fn with_si_unit(message: String, quantity: Quantity) -> String {
     if symbol.is_empty() || !message.contains(char::is_numeric) {
         message
     } else {
-        message.replacen('.', &format!(" {symbol}."), 1).replace(" .", ".")
+        message
+            .replacen('.', &format!(" {symbol}."), 1)
+            .replace(" .", ".")
     }
 }
 
@@ -219,7 +277,10 @@ pub fn is_active(calc: &Calculator, input: &Input, states: &[FieldState]) -> boo
 
 /// Validates every active field. `Err` lists (input id, message) for each
 /// invalid one.
-pub fn collect_values(calc: &Calculator, states: &[FieldState]) -> Result<Values, Vec<(&'static str, String)>> {
+pub fn collect_values(
+    calc: &Calculator,
+    states: &[FieldState],
+) -> Result<Values, Vec<(&'static str, String)>> {
     let mut values = Values::default();
     let mut errors = Vec::new();
     for (input, state) in calc.inputs.iter().zip(states) {
@@ -260,15 +321,13 @@ fn percent_decode(text: &str) -> String {
     while i < bytes.len() {
         match bytes[i] {
             b'+' => out.push(b' '),
-            b'%' if i + 2 < bytes.len() => {
-                match u8::from_str_radix(&text[i + 1..i + 3], 16) {
-                    Ok(b) => {
-                        out.push(b);
-                        i += 2;
-                    }
-                    Err(_) => out.push(b'%'),
+            b'%' if i + 2 < bytes.len() => match u8::from_str_radix(&text[i + 1..i + 3], 16) {
+                Ok(b) => {
+                    out.push(b);
+                    i += 2;
                 }
-            }
+                Err(_) => out.push(b'%'),
+            },
             b => out.push(b),
         }
         i += 1;
@@ -281,9 +340,16 @@ pub fn percent_encode(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
     for b in text.bytes() {
         match b {
-            b'A'..=b'Z' | b'a'..=b'z' | b'0'..=b'9' | b'-' | b'.' | b'_' | b'~' | b'/' | b':' | b',' => {
-                out.push(b as char)
-            }
+            b'A'..=b'Z'
+            | b'a'..=b'z'
+            | b'0'..=b'9'
+            | b'-'
+            | b'.'
+            | b'_'
+            | b'~'
+            | b'/'
+            | b':'
+            | b',' => out.push(b as char),
             _ => out.push_str(&format!("%{b:02X}")),
         }
     }
@@ -298,7 +364,11 @@ pub fn build_query(calc: &Calculator, states: &[FieldState], extra: &[(&str, &st
     }
     for (input, state) in calc.inputs.iter().zip(states) {
         if !is_default(input, state) {
-            parts.push(format!("{}={}", percent_encode(input.id), percent_encode(&to_query_value(input, state))));
+            parts.push(format!(
+                "{}={}",
+                percent_encode(input.id),
+                percent_encode(&to_query_value(input, state))
+            ));
         }
     }
     format!("?{}", parts.join("&"))
@@ -318,8 +388,14 @@ impl Outcome {
     /// The message to show next to input `id`, if any.
     pub fn error_for(&self, id: &str) -> Option<String> {
         match self {
-            Outcome::Invalid(errors) => errors.iter().find(|(k, _)| *k == id).map(|(_, m)| m.clone()),
-            Outcome::Failed(CalcError { input: Some(k), message }) if *k == id => Some(message.clone()),
+            Outcome::Invalid(errors) => errors
+                .iter()
+                .find(|(k, _)| *k == id)
+                .map(|(_, m)| m.clone()),
+            Outcome::Failed(CalcError {
+                input: Some(k),
+                message,
+            }) if *k == id => Some(message.clone()),
             _ => None,
         }
     }

@@ -67,9 +67,17 @@ pub enum InputKind {
         massive: bool,
     },
     /// One of a fixed set of option ids.
-    Choice { options: &'static [&'static str], default: &'static str },
+    Choice {
+        options: &'static [&'static str],
+        default: &'static str,
+    },
     /// Comma-separated numbers of one quantity, each > `min`.
-    List { quantity: Quantity, default: &'static str, unit: &'static str, min: Bound },
+    List {
+        quantity: Quantity,
+        default: &'static str,
+        unit: &'static str,
+        min: Bound,
+    },
 }
 
 /// An input is needed only while another (choice) input has one of some values.
@@ -93,9 +101,15 @@ pub struct Input {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum OutputKind {
     /// A number of a quantity, shown in `unit` (default display unit symbol).
-    Number { quantity: Quantity, unit: &'static str },
+    Number {
+        quantity: Quantity,
+        unit: &'static str,
+    },
     /// A list of numbers of one quantity.
-    List { quantity: Quantity, unit: &'static str },
+    List {
+        quantity: Quantity,
+        unit: &'static str,
+    },
     /// A word (an option-like id such as `under`) or true/false.
     Text,
 }
@@ -110,16 +124,38 @@ pub struct Output {
 }
 
 impl Output {
-    pub const fn number(id: &'static str, symbol: &'static str, quantity: Quantity, unit: &'static str) -> Self {
-        Output { id, symbol, kind: OutputKind::Number { quantity, unit } }
+    pub const fn number(
+        id: &'static str,
+        symbol: &'static str,
+        quantity: Quantity,
+        unit: &'static str,
+    ) -> Self {
+        Output {
+            id,
+            symbol,
+            kind: OutputKind::Number { quantity, unit },
+        }
     }
 
-    pub const fn list(id: &'static str, symbol: &'static str, quantity: Quantity, unit: &'static str) -> Self {
-        Output { id, symbol, kind: OutputKind::List { quantity, unit } }
+    pub const fn list(
+        id: &'static str,
+        symbol: &'static str,
+        quantity: Quantity,
+        unit: &'static str,
+    ) -> Self {
+        Output {
+            id,
+            symbol,
+            kind: OutputKind::List { quantity, unit },
+        }
     }
 
     pub const fn text(id: &'static str, symbol: &'static str) -> Self {
-        Output { id, symbol, kind: OutputKind::Text }
+        Output {
+            id,
+            symbol,
+            kind: OutputKind::Text,
+        }
     }
 }
 
@@ -248,13 +284,19 @@ pub struct CalcError {
 
 impl CalcError {
     fn missing(id: &'static str) -> Self {
-        CalcError { input: Some(id), message: format!("{id} is missing.") }
+        CalcError {
+            input: Some(id),
+            message: format!("{id} is missing."),
+        }
     }
 }
 
 impl<E: Fault> From<E> for CalcError {
     fn from(error: E) -> Self {
-        CalcError { input: error.input(), message: sentence(error.to_string()) }
+        CalcError {
+            input: error.input(),
+            message: sentence(error.to_string()),
+        }
     }
 }
 
@@ -268,30 +310,81 @@ fn sentence(mut text: String) -> String {
 
 impl Input {
     /// A numeric input with no bounds; chain the bound methods below.
-    pub const fn number(id: &'static str, symbol: &'static str, quantity: Quantity, default: &'static str, unit: &'static str) -> Self {
+    pub const fn number(
+        id: &'static str,
+        symbol: &'static str,
+        quantity: Quantity,
+        default: &'static str,
+        unit: &'static str,
+    ) -> Self {
         Input {
             id,
             symbol,
-            kind: InputKind::Number { quantity, default, unit, min: Bound::None, max: Bound::None, massive: false },
+            kind: InputKind::Number {
+                quantity,
+                default,
+                unit,
+                min: Bound::None,
+                max: Bound::None,
+                massive: false,
+            },
             when: None,
         }
     }
 
     /// A choice among option ids; the options' labels are `<calc>.opt.<id>.<option>`.
-    pub const fn choice(id: &'static str, options: &'static [&'static str], default: &'static str) -> Self {
-        Input { id, symbol: "", kind: InputKind::Choice { options, default }, when: None }
+    pub const fn choice(
+        id: &'static str,
+        options: &'static [&'static str],
+        default: &'static str,
+    ) -> Self {
+        Input {
+            id,
+            symbol: "",
+            kind: InputKind::Choice { options, default },
+            when: None,
+        }
     }
 
     /// A comma-separated list of values each greater than zero.
-    pub const fn positive_list(id: &'static str, symbol: &'static str, quantity: Quantity, default: &'static str, unit: &'static str) -> Self {
-        Input { id, symbol, kind: InputKind::List { quantity, default, unit, min: Bound::Exclusive(0.0) }, when: None }
+    pub const fn positive_list(
+        id: &'static str,
+        symbol: &'static str,
+        quantity: Quantity,
+        default: &'static str,
+        unit: &'static str,
+    ) -> Self {
+        Input {
+            id,
+            symbol,
+            kind: InputKind::List {
+                quantity,
+                default,
+                unit,
+                min: Bound::Exclusive(0.0),
+            },
+            when: None,
+        }
     }
 
     /// Sets the bounds of a numeric input.
     pub const fn bounds(self, min: Bound, max: Bound) -> Self {
         match self.kind {
-            InputKind::Number { quantity, default, unit, massive, .. } => Input {
-                kind: InputKind::Number { quantity, default, unit, min, max, massive },
+            InputKind::Number {
+                quantity,
+                default,
+                unit,
+                massive,
+                ..
+            } => Input {
+                kind: InputKind::Number {
+                    quantity,
+                    default,
+                    unit,
+                    min,
+                    max,
+                    massive,
+                },
                 ..self
             },
             kind => Input { kind, ..self },
@@ -311,8 +404,22 @@ impl Input {
     /// Offers the "massive (∞)" toggle.
     pub const fn or_massive(self) -> Self {
         match self.kind {
-            InputKind::Number { quantity, default, unit, min, max, .. } => Input {
-                kind: InputKind::Number { quantity, default, unit, min, max, massive: true },
+            InputKind::Number {
+                quantity,
+                default,
+                unit,
+                min,
+                max,
+                ..
+            } => Input {
+                kind: InputKind::Number {
+                    quantity,
+                    default,
+                    unit,
+                    min,
+                    max,
+                    massive: true,
+                },
                 ..self
             },
             kind => Input { kind, ..self },
@@ -321,7 +428,10 @@ impl Input {
 
     /// Needed only while choice `input` has one of the values `any_of`.
     pub const fn when(self, input: &'static str, any_of: &'static [&'static str]) -> Self {
-        Input { when: Some(Condition { input, any_of }), ..self }
+        Input {
+            when: Some(Condition { input, any_of }),
+            ..self
+        }
     }
 
     /// The default display unit of a numeric or list input.
@@ -336,7 +446,9 @@ impl Input {
 
     pub fn quantity(&self) -> Option<Quantity> {
         match &self.kind {
-            InputKind::Number { quantity, .. } | InputKind::List { quantity, .. } => Some(*quantity),
+            InputKind::Number { quantity, .. } | InputKind::List { quantity, .. } => {
+                Some(*quantity)
+            }
             InputKind::Choice { .. } => None,
         }
     }

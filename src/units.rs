@@ -48,11 +48,19 @@ impl Unit {
 }
 
 const fn unit(symbol: &'static str, factor: f64) -> Unit {
-    Unit { symbol, aliases: &[], factor }
+    Unit {
+        symbol,
+        aliases: &[],
+        factor,
+    }
 }
 
 const fn unit_aka(symbol: &'static str, aliases: &'static [&'static str], factor: f64) -> Unit {
-    Unit { symbol, aliases, factor }
+    Unit {
+        symbol,
+        aliases,
+        factor,
+    }
 }
 
 /// The kinds of value a calculator field or result can hold.
@@ -85,64 +93,106 @@ impl Quantity {
         match self {
             Dimensionless => const { &[unit_aka("", &["-"], 1.0), unit("%", 0.01)] },
             Mass => const { &[unit("kg", 1.0), unit("g", 1e-3), unit("t", 1e3)] },
-            Length => const { &[
-                unit("m", 1.0),
-                unit_aka("µm", &["um", "μm"], 1e-6),
-                unit("mm", 1e-3),
-                unit("cm", 1e-2),
-                unit("km", 1e3),
-            ] },
-            Time => const { &[
-                unit("s", 1.0),
-                unit_aka("µs", &["us", "μs"], 1e-6),
-                unit("ms", 1e-3),
-                unit("min", 60.0),
-                unit("h", 3600.0),
-            ] },
-            Velocity => const { &[
-                unit("m/s", 1.0),
-                unit("mm/s", 1e-3),
-                unit_aka("km/h", &["kmh", "kph", "km/hr"], 1.0 / 3.6),
-            ] },
-            Acceleration => const { &[
-                unit_aka("m/s²", &["m/s^2", "m/s2"], 1.0),
-                unit("g", G_UNIT),
-            ] },
+            Length => {
+                const {
+                    &[
+                        unit("m", 1.0),
+                        unit_aka("µm", &["um", "μm"], 1e-6),
+                        unit("mm", 1e-3),
+                        unit("cm", 1e-2),
+                        unit("km", 1e3),
+                    ]
+                }
+            }
+            Time => {
+                const {
+                    &[
+                        unit("s", 1.0),
+                        unit_aka("µs", &["us", "μs"], 1e-6),
+                        unit("ms", 1e-3),
+                        unit("min", 60.0),
+                        unit("h", 3600.0),
+                    ]
+                }
+            }
+            Velocity => {
+                const {
+                    &[
+                        unit("m/s", 1.0),
+                        unit("mm/s", 1e-3),
+                        unit_aka("km/h", &["kmh", "kph", "km/hr"], 1.0 / 3.6),
+                    ]
+                }
+            }
+            Acceleration => {
+                const { &[unit_aka("m/s²", &["m/s^2", "m/s2"], 1.0), unit("g", G_UNIT)] }
+            }
             Force => const { &[unit("N", 1.0), unit("kN", 1e3), unit("MN", 1e6)] },
-            Stiffness => const { &[
-                unit("N/m", 1.0),
-                unit("N/mm", 1e3),
-                unit("kN/m", 1e3),
-                unit("kN/mm", 1e6),
-                unit("MN/m", 1e6),
-            ] },
+            Stiffness => {
+                const {
+                    &[
+                        unit("N/m", 1.0),
+                        unit("N/mm", 1e3),
+                        unit("kN/m", 1e3),
+                        unit("kN/mm", 1e6),
+                        unit("MN/m", 1e6),
+                    ]
+                }
+            }
             Compliance => const { &[unit("m/N", 1.0), unit("mm/N", 1e-3), unit("mm/kN", 1e-6)] },
-            Damping => const { &[
-                unit_aka("N·s/m", &["Ns/m", "N*s/m", "N s/m", "kg/s"], 1.0),
-                unit_aka("kN·s/m", &["kNs/m", "kN*s/m", "kN s/m"], 1e3),
-            ] },
-            InverseLength => const { &[unit_aka("1/m", &["/m", "m^-1", "m⁻¹"], 1.0), unit("1/mm", 1e3)] },
-            Pressure => const { &[
-                unit("Pa", 1.0),
-                unit("kPa", 1e3),
-                unit("MPa", 1e6),
-                unit("GPa", 1e9),
-                unit("bar", 1e5),
-            ] },
+            Damping => {
+                const {
+                    &[
+                        unit_aka("N·s/m", &["Ns/m", "N*s/m", "N s/m", "kg/s"], 1.0),
+                        unit_aka("kN·s/m", &["kNs/m", "kN*s/m", "kN s/m"], 1e3),
+                    ]
+                }
+            }
+            InverseLength => {
+                const {
+                    &[
+                        unit_aka("1/m", &["/m", "m^-1", "m⁻¹"], 1.0),
+                        unit("1/mm", 1e3),
+                    ]
+                }
+            }
+            Pressure => {
+                const {
+                    &[
+                        unit("Pa", 1.0),
+                        unit("kPa", 1e3),
+                        unit("MPa", 1e6),
+                        unit("GPa", 1e9),
+                        unit("bar", 1e5),
+                    ]
+                }
+            }
             Energy => const { &[unit("J", 1.0), unit("mJ", 1e-3), unit("kJ", 1e3)] },
-            Angle => const { &[
-                unit_aka("deg", &["°", "degrees"], PI / 180.0),
-                unit("rad", 1.0),
-            ] },
-            AngularFrequency => const { &[
-                unit_aka("rad/s", &["1/s", "/s", "s^-1"], 1.0),
-                unit("Hz", 2.0 * PI),
-                unit_aka("rpm", &["1/min"], 2.0 * PI / 60.0),
-            ] },
-            Frequency => const { &[
-                unit_aka("Hz", &["1/s", "/s"], 1.0),
-                unit_aka("rpm", &["1/min"], 1.0 / 60.0),
-            ] },
+            Angle => {
+                const {
+                    &[
+                        unit_aka("deg", &["°", "degrees"], PI / 180.0),
+                        unit("rad", 1.0),
+                    ]
+                }
+            }
+            AngularFrequency => {
+                const {
+                    &[
+                        unit_aka("rad/s", &["1/s", "/s", "s^-1"], 1.0),
+                        unit("Hz", 2.0 * PI),
+                        unit_aka("rpm", &["1/min"], 2.0 * PI / 60.0),
+                    ]
+                }
+            }
+            Frequency => {
+                const {
+                    &[
+                        unit_aka("Hz", &["1/s", "/s"], 1.0),
+                        unit_aka("rpm", &["1/min"], 1.0 / 60.0),
+                    ]
+                }
+            }
         }
     }
 
@@ -181,7 +231,11 @@ pub enum ParseError {
     #[error("“{0}” is not a number.")]
     NotANumber(String),
     #[error("“{unit}” is not a unit of {quantity}; use one of {accepted}.")]
-    UnknownUnit { unit: String, quantity: &'static str, accepted: String },
+    UnknownUnit {
+        unit: String,
+        quantity: &'static str,
+        accepted: String,
+    },
     #[error("The number is too large.")]
     Overflow,
 }
@@ -268,7 +322,13 @@ pub fn parse_quantity(text: &str, q: Quantity, default_unit: Unit) -> Result<f64
             accepted: q
                 .units()
                 .iter()
-                .map(|u| if u.symbol.is_empty() { "no unit" } else { u.symbol })
+                .map(|u| {
+                    if u.symbol.is_empty() {
+                        "no unit"
+                    } else {
+                        u.symbol
+                    }
+                })
                 .collect::<Vec<_>>()
                 .join(", "),
         })?
@@ -311,7 +371,11 @@ pub fn format_sig(value: f64, sig: usize) -> String {
     // Round first: 9.9996 at 4 digits becomes 10.00, one decade up.
     let scale = 10f64.powi(sig as i32 - 1 - exponent);
     let rounded = (value * scale).round() / scale;
-    let exponent = if rounded == 0.0 { exponent } else { rounded.abs().log10().floor() as i32 };
+    let exponent = if rounded == 0.0 {
+        exponent
+    } else {
+        rounded.abs().log10().floor() as i32
+    };
     if (-3..6).contains(&exponent) {
         let decimals = (sig as i32 - 1 - exponent).max(0) as usize;
         let text = format!("{rounded:.decimals$}");
@@ -403,11 +467,26 @@ mod tests {
     #[test]
     fn rejects_what_is_not_a_value() {
         assert_eq!(si("", Quantity::Mass), Err(ParseError::Empty));
-        assert!(matches!(si("abc", Quantity::Mass), Err(ParseError::NotANumber(_))));
-        assert!(matches!(si("2e", Quantity::Mass), Err(ParseError::NotANumber(_))));
-        assert!(matches!(si("NaN", Quantity::Mass), Err(ParseError::NotANumber(_))));
-        assert!(matches!(si("inf", Quantity::Mass), Err(ParseError::NotANumber(_))));
-        assert!(matches!(si("5 km/h", Quantity::Mass), Err(ParseError::UnknownUnit { .. })));
+        assert!(matches!(
+            si("abc", Quantity::Mass),
+            Err(ParseError::NotANumber(_))
+        ));
+        assert!(matches!(
+            si("2e", Quantity::Mass),
+            Err(ParseError::NotANumber(_))
+        ));
+        assert!(matches!(
+            si("NaN", Quantity::Mass),
+            Err(ParseError::NotANumber(_))
+        ));
+        assert!(matches!(
+            si("inf", Quantity::Mass),
+            Err(ParseError::NotANumber(_))
+        ));
+        assert!(matches!(
+            si("5 km/h", Quantity::Mass),
+            Err(ParseError::UnknownUnit { .. })
+        ));
         assert_eq!(si("1e400", Quantity::Mass), Err(ParseError::Overflow));
     }
 
@@ -424,7 +503,15 @@ mod tests {
 
     #[test]
     fn plain_numbers_round_trip() {
-        for v in [0.1 + 0.2, 10.0 / 3.6, 1e-7, 6.02e23, 313.5224, -2.5, 123456789.0] {
+        for v in [
+            0.1 + 0.2,
+            10.0 / 3.6,
+            1e-7,
+            6.02e23,
+            313.5224,
+            -2.5,
+            123456789.0,
+        ] {
             let back: f64 = format_plain(v).parse().unwrap();
             assert!((back - v).abs() <= 1e-11 * v.abs(), "{v}");
         }

@@ -45,7 +45,13 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         "d" => Swing::Horizontal(values.num("d")?),
         _ => Swing::Height(values.num("h")?),
     };
-    let r = ballistic_pendulum(values.num("m1")?, values.num("m2")?, values.num("R")?, swing, values.num("g")?)?;
+    let r = ballistic_pendulum(
+        values.num("m1")?,
+        values.num("m2")?,
+        values.num("R")?,
+        swing,
+        values.num("g")?,
+    )?;
     let mut out = Computed::default();
     out.num("v10", r.v10)
         .num("vc", r.vc)

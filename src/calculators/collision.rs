@@ -78,7 +78,13 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     }
 
     // Both bodies meet at x = 0, t = 0; straight lines before and after.
-    let line = |v_before: f64, v_after: f64| vec![(-WINDOW, -v_before * WINDOW), (0.0, 0.0), (WINDOW, v_after * WINDOW)];
+    let line = |v_before: f64, v_after: f64| {
+        vec![
+            (-WINDOW, -v_before * WINDOW),
+            (0.0, 0.0),
+            (WINDOW, v_after * WINDOW),
+        ]
+    };
     out.plots.push(Plot {
         id: "positions",
         x: Axis::new("t", Quantity::Time).unit("s"),
@@ -86,9 +92,18 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         series: vec![
             Series::new("legend.body1", line(v10, r.v1f), 0),
             Series::new("legend.body2", line(v20, r.v2f), 1),
-            Series::new("legend.common", vec![(-WINDOW, -r.vc * WINDOW), (WINDOW, r.vc * WINDOW)], 5).dashed(),
+            Series::new(
+                "legend.common",
+                vec![(-WINDOW, -r.vc * WINDOW), (WINDOW, r.vc * WINDOW)],
+                5,
+            )
+            .dashed(),
         ],
-        markers: vec![Marker { x: 0.0, y: 0.0, label: crate::i18n::t("legend.impact") }],
+        markers: vec![Marker {
+            x: 0.0,
+            y: 0.0,
+            label: crate::i18n::t("legend.impact"),
+        }],
         cursor: None,
     });
     Ok(out)

@@ -1,6 +1,8 @@
 //! Sec. 2.6, Problems 1 and 2: efficiency of forging and of pile driving.
 
-use crate::model::{Bound, CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{
+    Bound, CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values,
+};
 use crate::physics::collision::{hammer, hammer_efficiencies, hammer_fall_velocity};
 use crate::plot::{sample, Axis, Marker, Plot, Series};
 use crate::units::Quantity;
@@ -72,10 +74,21 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         id: "efficiency",
         x: Axis::new("m₂/m₁", Quantity::Dimensionless),
         y: Axis::new("η", Quantity::Dimensionless).unit(""),
-        series: vec![Series::new("legend.forging", curve(true), 0), Series::new("legend.pile", curve(false), 2)],
+        series: vec![
+            Series::new("legend.forging", curve(true), 0),
+            Series::new("legend.pile", curve(false), 2),
+        ],
         markers: vec![
-            Marker { x: ratio, y: r.eta_forging, label: crate::i18n::t("legend.current") },
-            Marker { x: ratio, y: r.eta_pile, label: String::new() },
+            Marker {
+                x: ratio,
+                y: r.eta_forging,
+                label: crate::i18n::t("legend.current"),
+            },
+            Marker {
+                x: ratio,
+                y: r.eta_pile,
+                label: String::new(),
+            },
         ],
         cursor: None,
     });

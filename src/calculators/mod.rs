@@ -8,9 +8,9 @@ mod oblique;
 mod restitution;
 mod spring_impact;
 mod springs;
+mod springs_limited;
 mod stopping;
 mod stopping_compare;
-mod springs_limited;
 
 use crate::model::Calculator;
 
@@ -48,6 +48,12 @@ pub fn chapters() -> Vec<(u8, Vec<&'static Calculator>)> {
 
 /// A number formatted with its unit for notes, e.g. `62.16 kN`.
 pub(crate) fn with_unit(si: f64, quantity: crate::units::Quantity, unit: &str) -> String {
-    let u = quantity.find_unit(unit).unwrap_or_else(|| quantity.si_unit());
-    format!("{} {}", crate::units::format_sig(u.from_si(si), 4), u.symbol)
+    let u = quantity
+        .find_unit(unit)
+        .unwrap_or_else(|| quantity.si_unit());
+    format!(
+        "{} {}",
+        crate::units::format_sig(u.from_si(si), 4),
+        u.symbol
+    )
 }

@@ -1,6 +1,8 @@
 //! Sec. 2.6: oblique impact of two smooth bodies.
 
-use crate::model::{Bound, CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{
+    Bound, CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values,
+};
 use crate::physics::collision::{oblique, Partner};
 use crate::plot::{Axis, Plot, Series};
 use crate::units::Quantity;
@@ -59,7 +61,13 @@ fn arrow(vn: f64, vt: f64, head: f64) -> Vec<(f64, f64)> {
     let size = head.min(0.4 * length);
     let back = (vn - un * size, vt - ut * size);
     let side = (-ut * size * 0.5, un * size * 0.5);
-    vec![(0.0, 0.0), (vn, vt), (back.0 + side.0, back.1 + side.1), (vn, vt), (back.0 - side.0, back.1 - side.1)]
+    vec![
+        (0.0, 0.0),
+        (vn, vt),
+        (back.0 + side.0, back.1 + side.1),
+        (vn, vt),
+        (back.0 - side.0, back.1 - side.1),
+    ]
 }
 
 fn compute(values: &Values) -> Result<Computed, CalcError> {
@@ -91,9 +99,11 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         .num("v2n0", r.v2n0)
         .num("v2t0", r.v2t0);
 
-    let largest = [r.v1n0, r.v1t0, r.v2n0, r.v2t0, r.v1n_f, r.v1t_f, r.v2n_f, r.v2t_f]
-        .iter()
-        .fold(0.0_f64, |m, v| m.max(v.abs()));
+    let largest = [
+        r.v1n0, r.v1t0, r.v2n0, r.v2t0, r.v1n_f, r.v1t_f, r.v2n_f, r.v2t_f,
+    ]
+    .iter()
+    .fold(0.0_f64, |m, v| m.max(v.abs()));
     let head = 0.08 * largest;
     out.plots.push(Plot {
         id: "vectors",

@@ -51,8 +51,19 @@ pub static CALCULATOR: Calculator = Calculator {
 
 fn compute(values: &Values) -> Result<Computed, CalcError> {
     let vertical = values.choice("direction")? == "vertical";
-    let (h, g) = if vertical { (values.num("h")?, values.num("g")?) } else { (0.0, G_UNIT) };
-    let r = spring_impact(values.num("m")?, values.num("v0")?, values.num("k")?, h, vertical, g)?;
+    let (h, g) = if vertical {
+        (values.num("h")?, values.num("g")?)
+    } else {
+        (0.0, G_UNIT)
+    };
+    let r = spring_impact(
+        values.num("m")?,
+        values.num("v0")?,
+        values.num("k")?,
+        h,
+        vertical,
+        g,
+    )?;
 
     let mut out = Computed::default();
     out.num("F_max", r.f_max)
@@ -70,7 +81,11 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     if let (Some(x), Some(f)) = (r.book_x_b, r.book_f_max) {
         out.note(
             "spring-impact.note.book_vertical",
-            vec![with_unit(x, Quantity::Length, "mm"), with_unit(f, Quantity::Force, "kN"), with_unit(r.x_b, Quantity::Length, "mm")],
+            vec![
+                with_unit(x, Quantity::Length, "mm"),
+                with_unit(f, Quantity::Force, "kN"),
+                with_unit(r.x_b, Quantity::Length, "mm"),
+            ],
         );
     }
 
@@ -80,14 +95,19 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         (0..=n)
             .map(|i| {
                 let t = t0 + (t1 - t0) * i as f64 / n as f64;
-                r.state_at(t).map(|(x, _, _, f)| (t, x, f)).map_err(CalcError::from)
+                r.state_at(t)
+                    .map(|(x, _, _, f)| (t, x, f))
+                    .map_err(CalcError::from)
             })
             .collect()
     };
     let stroke = course(0.0, r.t_b)?;
     let rebound = course(r.t_b, r.t_contact)?;
     let pick = |points: &[(f64, f64, f64)], force: bool| -> Vec<(f64, f64)> {
-        points.iter().map(|&(t, x, f)| (t, if force { f } else { x })).collect()
+        points
+            .iter()
+            .map(|&(t, x, f)| (t, if force { f } else { x }))
+            .collect()
     };
     let stop_label = crate::i18n::t("legend.stop").to_string();
     out.plots.push(Plot {
@@ -98,7 +118,11 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             Series::new("x(t)", pick(&stroke, false), 0),
             Series::new("legend.rebound", pick(&rebound, false), 0).dashed(),
         ],
-        markers: vec![Marker { x: r.t_b, y: r.x_b, label: stop_label.clone() }],
+        markers: vec![Marker {
+            x: r.t_b,
+            y: r.x_b,
+            label: stop_label.clone(),
+        }],
         cursor: None,
     });
     out.plots.push(Plot {
@@ -109,7 +133,11 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             Series::new("F(t)", pick(&stroke, true), 1),
             Series::new("legend.rebound", pick(&rebound, true), 1).dashed(),
         ],
-        markers: vec![Marker { x: r.t_b, y: r.f_max, label: stop_label }],
+        markers: vec![Marker {
+            x: r.t_b,
+            y: r.f_max,
+            label: stop_label,
+        }],
         cursor: None,
     });
     Ok(out)

@@ -51,7 +51,12 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         "impact" => pair.compression_for_impact(values.num("m")?, values.num("v0")?)?,
         _ => {
             let x = values.num("x")?;
-            crate::physics::springs::Absorbed { e: pair.energy_at(x)?, x, force: pair.force_at(x)?, beyond_knee: x > pair.x_knee }
+            crate::physics::springs::Absorbed {
+                e: pair.energy_at(x)?,
+                x,
+                force: pair.force_at(x)?,
+                beyond_knee: x > pair.x_knee,
+            }
         }
     };
     let mut out = Computed::default();
@@ -65,13 +70,21 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         .flag("beyond_knee", state.beyond_knee);
     out.note(
         "springs-limited.note.book_knee",
-        vec![crate::calculators::with_unit(pair.x_knee, Quantity::Length, "mm"), crate::calculators::with_unit(pair.delta1, Quantity::Length, "mm")],
+        vec![
+            crate::calculators::with_unit(pair.x_knee, Quantity::Length, "mm"),
+            crate::calculators::with_unit(pair.delta1, Quantity::Length, "mm"),
+        ],
     );
 
     let x_end = (1.5 * pair.x_knee).max(1.15 * state.x);
     let curve = |energy: bool| {
         sample(0.0, x_end, 240, |x| {
-            if energy { pair.energy_at(x) } else { pair.force_at(x) }.unwrap_or(f64::NAN)
+            if energy {
+                pair.energy_at(x)
+            } else {
+                pair.force_at(x)
+            }
+            .unwrap_or(f64::NAN)
         })
     };
     let knee = crate::i18n::t("legend.knee");
@@ -82,8 +95,16 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         y: Axis::new("F", Quantity::Force),
         series: vec![Series::new("F(x)", curve(false), 1)],
         markers: vec![
-            Marker { x: pair.x_knee, y: pair.f_knee, label: knee.clone() },
-            Marker { x: state.x, y: state.force, label: current.clone() },
+            Marker {
+                x: pair.x_knee,
+                y: pair.f_knee,
+                label: knee.clone(),
+            },
+            Marker {
+                x: state.x,
+                y: state.force,
+                label: current.clone(),
+            },
         ],
         cursor: None,
     });
@@ -92,7 +113,18 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         x: Axis::new("x", Quantity::Length),
         y: Axis::new("U", Quantity::Energy),
         series: vec![Series::new("U(x)", curve(true), 2)],
-        markers: vec![Marker { x: pair.x_knee, y: pair.e_knee, label: knee }, Marker { x: state.x, y: state.e, label: current }],
+        markers: vec![
+            Marker {
+                x: pair.x_knee,
+                y: pair.e_knee,
+                label: knee,
+            },
+            Marker {
+                x: state.x,
+                y: state.e,
+                label: current,
+            },
+        ],
         cursor: None,
     });
     Ok(out)

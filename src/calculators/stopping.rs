@@ -2,12 +2,19 @@
 
 use crate::calculators::with_unit;
 use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
-use crate::physics::stopping::{design_for_distance, design_for_force, stop, DesignCase, Resistance, State, Stopping};
+use crate::physics::stopping::{
+    design_for_distance, design_for_force, stop, DesignCase, Resistance, State, Stopping,
+};
 use crate::plot::{sample, Axis, Cursor, Marker, Plot, Series};
 use crate::units::Quantity;
 
 const WITH_FORCE: &[&str] = &["constant-force", "spring-friction"];
-const WITH_SPRING: &[&str] = &["spring", "spring-friction", "spring-viscous", "spring-quadratic"];
+const WITH_SPRING: &[&str] = &[
+    "spring",
+    "spring-friction",
+    "spring-viscous",
+    "spring-quadratic",
+];
 
 pub static CALCULATOR: Calculator = Calculator {
     id: "stopping",
@@ -79,27 +86,59 @@ pub static CALCULATOR: Calculator = Calculator {
 
 fn resistance(values: &Values) -> Result<(Resistance, DesignCase), CalcError> {
     Ok(match values.choice("case")? {
-        "constant-force" => (Resistance::ConstantForce { f_t: values.num("F_t")? }, DesignCase::ConstantForce),
+        "constant-force" => (
+            Resistance::ConstantForce {
+                f_t: values.num("F_t")?,
+            },
+            DesignCase::ConstantForce,
+        ),
         "spring-friction" => {
             let f_t = values.num("F_t")?;
-            (Resistance::SpringFriction { k: values.num("k")?, f_t }, DesignCase::SpringFriction { f_t })
+            (
+                Resistance::SpringFriction {
+                    k: values.num("k")?,
+                    f_t,
+                },
+                DesignCase::SpringFriction { f_t },
+            )
         }
         "spring-viscous" => {
             let b = values.num("b")?;
-            (Resistance::SpringViscous { k: values.num("k")?, b }, DesignCase::SpringViscous { b })
+            (
+                Resistance::SpringViscous {
+                    k: values.num("k")?,
+                    b,
+                },
+                DesignCase::SpringViscous { b },
+            )
         }
         "spring-quadratic" => {
             let r = values.num("R")?;
-            (Resistance::SpringQuadratic { k: values.num("k")?, r }, DesignCase::SpringQuadratic { r })
+            (
+                Resistance::SpringQuadratic {
+                    k: values.num("k")?,
+                    r,
+                },
+                DesignCase::SpringQuadratic { r },
+            )
         }
-        _ => (Resistance::Spring { k: values.num("k")? }, DesignCase::Spring),
+        _ => (
+            Resistance::Spring {
+                k: values.num("k")?,
+            },
+            DesignCase::Spring,
+        ),
     })
 }
 
 /// How far the time plots reach: the stop and a little beyond, the whole
 /// return stroke where the body rebounds, and the probe time.
 fn time_window(s: &Stopping, probe: f64) -> f64 {
-    let natural = if s.rebounds { s.t_sep.unwrap_or(3.0 * s.t_b).min(3.0 * s.t_b) * 1.05 } else { 1.3 * s.t_b };
+    let natural = if s.rebounds {
+        s.t_sep.unwrap_or(3.0 * s.t_b).min(3.0 * s.t_b) * 1.05
+    } else {
+        1.3 * s.t_b
+    };
     natural.max((probe * 1.05).min(20.0 * s.t_b))
 }
 
@@ -128,12 +167,20 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     if let Some(regime) = s.regime {
         out.word("regime", regime.id());
     }
-    for (id, value) in [("omega_d", s.omega_d), ("F_damper_initial", s.f_damper_initial), ("x_b_book", s.x_b_book), ("t_b_book", s.t_b_book)] {
+    for (id, value) in [
+        ("omega_d", s.omega_d),
+        ("F_damper_initial", s.f_damper_initial),
+        ("x_b_book", s.x_b_book),
+        ("t_b_book", s.t_b_book),
+    ] {
         if let Some(v) = value {
             out.num(id, v);
         }
     }
-    out.num("x_at", at.x).num("v_at", at.v).num("a_at", at.a).num("F_at", at.force);
+    out.num("x_at", at.x)
+        .num("v_at", at.v)
+        .num("a_at", at.a)
+        .num("F_at", at.force);
     book_notes(&mut out, &s);
     design(&mut out, values, m, v0, design_case)?;
     plots(&mut out, &s, probe, &at)?;
@@ -145,7 +192,10 @@ fn book_notes(out: &mut Computed, s: &Stopping) {
     let time = |t: f64| with_unit(t, Quantity::Time, "ms");
     match (s.resistance, s.x_b_book, s.t_b_book) {
         (Resistance::SpringFriction { .. }, Some(x), Some(t)) => {
-            out.note("stopping.note.book_friction", vec![len(x), time(t), len(s.x_b), time(s.t_b)]);
+            out.note(
+                "stopping.note.book_friction",
+                vec![len(x), time(t), len(s.x_b), time(s.t_b)],
+            );
         }
         (Resistance::SpringQuadratic { .. }, Some(x), _) => {
             out.note("stopping.note.book_quadratic", vec![len(x), len(s.x_b)]);
@@ -154,7 +204,10 @@ fn book_notes(out: &mut Computed, s: &Stopping) {
     }
     match (s.rebounds, s.v_sep, s.t_sep) {
         (true, Some(v), Some(t)) => {
-            out.note("stopping.note.rebound", vec![with_unit(-v, Quantity::Velocity, "m/s"), time(t)]);
+            out.note(
+                "stopping.note.rebound",
+                vec![with_unit(-v, Quantity::Velocity, "m/s"), time(t)],
+            );
         }
         (true, _, _) => {
             out.note("stopping.note.creep", vec![]);
@@ -169,13 +222,26 @@ fn book_notes(out: &mut Computed, s: &Stopping) {
 /// The book's design questions: what element keeps the force, or the
 /// stopping distance, within a limit. A limit that cannot be met is a note,
 /// not an error, so the stopping course stays visible.
-fn design(out: &mut Computed, values: &Values, m: f64, v0: f64, case: DesignCase) -> Result<(), CalcError> {
+fn design(
+    out: &mut Computed,
+    values: &Values,
+    m: f64,
+    v0: f64,
+    case: DesignCase,
+) -> Result<(), CalcError> {
     let f_allow = values.num("F_allow")?;
     let x_allow = values.num("x_allow")?;
     out.num("a_allow", f_allow / m);
     match design_for_force(m, v0, case, f_allow) {
         Ok(d) => {
-            out.num(if d.parameter == "F_t" { "F_t_for_F_allow" } else { "k_for_F_allow" }, d.value);
+            out.num(
+                if d.parameter == "F_t" {
+                    "F_t_for_F_allow"
+                } else {
+                    "k_for_F_allow"
+                },
+                d.value,
+            );
             out.num("x_b_for_F_allow", d.x_b);
         }
         Err(e) => {
@@ -184,11 +250,21 @@ fn design(out: &mut Computed, values: &Values, m: f64, v0: f64, case: DesignCase
     }
     match design_for_distance(m, v0, case, x_allow) {
         Ok(d) => {
-            out.num(if d.parameter == "F_t" { "F_t_for_x_allow" } else { "k_for_x_allow" }, d.value);
+            out.num(
+                if d.parameter == "F_t" {
+                    "F_t_for_x_allow"
+                } else {
+                    "k_for_x_allow"
+                },
+                d.value,
+            );
             out.num("F_max_for_x_allow", d.f_max);
         }
         Err(e) => {
-            out.note("stopping.note.design_distance", vec![sentence(&e.to_string())]);
+            out.note(
+                "stopping.note.design_distance",
+                vec![sentence(&e.to_string())],
+            );
         }
     }
     Ok(())
@@ -196,7 +272,9 @@ fn design(out: &mut Computed, values: &Values, m: f64, v0: f64, case: DesignCase
 
 fn sentence(text: &str) -> String {
     let mut chars = text.chars();
-    chars.next().map_or_else(String::new, |c| c.to_uppercase().chain(chars).collect())
+    chars
+        .next()
+        .map_or_else(String::new, |c| c.to_uppercase().chain(chars).collect())
 }
 
 fn plots(out: &mut Computed, s: &Stopping, probe: f64, at: &State) -> Result<(), CalcError> {
@@ -205,37 +283,79 @@ fn plots(out: &mut Computed, s: &Stopping, probe: f64, at: &State) -> Result<(),
     let course = s.course(t_end, n)?;
     let stop_state = s.stop_state();
     // The braking stroke solid up to the stop, what follows dashed.
-    let (mut before, mut after): (Vec<State>, Vec<State>) = course.iter().partition(|st| st.t <= s.t_b);
+    let (mut before, mut after): (Vec<State>, Vec<State>) =
+        course.iter().partition(|st| st.t <= s.t_b);
     before.push(stop_state);
     after.insert(0, stop_state);
     let stop_label = crate::i18n::t("legend.stop");
-    let after_label = if s.rebounds { "legend.return" } else { "legend.after_stop" };
+    let after_label = if s.rebounds {
+        "legend.return"
+    } else {
+        "legend.after_stop"
+    };
 
-    let time_plot = |id: &'static str, symbol: &'static str, quantity: Quantity, color: usize, pick: fn(&State) -> f64| Plot {
+    let time_plot = |id: &'static str,
+                     symbol: &'static str,
+                     quantity: Quantity,
+                     color: usize,
+                     pick: fn(&State) -> f64| Plot {
         id,
         x: Axis::new("t", Quantity::Time),
         y: Axis::new(symbol, quantity),
         series: vec![
-            Series::new(format!("{symbol}(t)"), before.iter().map(|st| (st.t, pick(st))).collect(), color),
-            Series::new(after_label, after.iter().map(|st| (st.t, pick(st))).collect(), color).dashed(),
+            Series::new(
+                format!("{symbol}(t)"),
+                before.iter().map(|st| (st.t, pick(st))).collect(),
+                color,
+            ),
+            Series::new(
+                after_label,
+                after.iter().map(|st| (st.t, pick(st))).collect(),
+                color,
+            )
+            .dashed(),
         ],
         markers: vec![
-            Marker { x: s.t_b, y: pick(&stop_state), label: stop_label.clone() },
-            Marker { x: probe, y: pick(at), label: String::from("t") },
+            Marker {
+                x: s.t_b,
+                y: pick(&stop_state),
+                label: stop_label.clone(),
+            },
+            Marker {
+                x: probe,
+                y: pick(at),
+                label: String::from("t"),
+            },
         ],
-        cursor: Some(Cursor { x: probe, input: "t" }),
+        cursor: Some(Cursor {
+            x: probe,
+            input: "t",
+        }),
     };
-    out.plots.push(time_plot("x-t", "x", Quantity::Length, 0, |st| st.x));
-    out.plots.push(time_plot("v-t", "v", Quantity::Velocity, 2, |st| st.v));
-    out.plots.push(time_plot("a-t", "a", Quantity::Acceleration, 4, |st| st.a));
-    out.plots.push(time_plot("F-t", "F", Quantity::Force, 1, |st| st.force));
+    out.plots
+        .push(time_plot("x-t", "x", Quantity::Length, 0, |st| st.x));
+    out.plots
+        .push(time_plot("v-t", "v", Quantity::Velocity, 2, |st| st.v));
+    out.plots
+        .push(time_plot("a-t", "a", Quantity::Acceleration, 4, |st| st.a));
+    out.plots
+        .push(time_plot("F-t", "F", Quantity::Force, 1, |st| st.force));
 
     // Over the displacement: the braking stroke from the closed forms, the
     // return stroke (while still in contact) from the course.
-    let contact: Vec<&State> = after.iter().filter(|st| s.t_sep.is_none_or(|t| st.t <= t)).collect();
-    let stroke = |f: &dyn Fn(f64) -> Option<f64>| sample(0.0, s.x_b, 200, |x| f(x).unwrap_or(f64::NAN));
+    let contact: Vec<&State> = after
+        .iter()
+        .filter(|st| s.t_sep.is_none_or(|t| st.t <= t))
+        .collect();
+    let stroke =
+        |f: &dyn Fn(f64) -> Option<f64>| sample(0.0, s.x_b, 200, |x| f(x).unwrap_or(f64::NAN));
     let return_series = |pick: fn(&State) -> f64, color: usize| {
-        Series::new("legend.return", contact.iter().map(|st| (st.x, pick(st))).collect(), color).dashed()
+        Series::new(
+            "legend.return",
+            contact.iter().map(|st| (st.x, pick(st))).collect(),
+            color,
+        )
+        .dashed()
     };
     let mut force_series = vec![Series::new("F(x)", stroke(&|x| s.force_of_x(x)), 1)];
     let mut velocity_series = vec![Series::new("v(x)", stroke(&|x| s.v_of_x(x)), 2)];
@@ -243,14 +363,28 @@ fn plots(out: &mut Computed, s: &Stopping, probe: f64, at: &State) -> Result<(),
         force_series.push(return_series(|st| st.force, 1));
         velocity_series.push(return_series(|st| st.v, 2));
     }
-    let probe_marker = |y: f64| Marker { x: at.x, y, label: String::from("t") };
+    let probe_marker = |y: f64| Marker {
+        x: at.x,
+        y,
+        label: String::from("t"),
+    };
     let on_stroke = probe <= s.t_b;
     out.plots.push(Plot {
         id: "F-x",
         x: Axis::new("x", Quantity::Length),
         y: Axis::new("F", Quantity::Force),
         series: force_series,
-        markers: [Some(Marker { x: s.x_b, y: stop_state.force, label: stop_label.clone() }), on_stroke.then(|| probe_marker(at.force))].into_iter().flatten().collect(),
+        markers: [
+            Some(Marker {
+                x: s.x_b,
+                y: stop_state.force,
+                label: stop_label.clone(),
+            }),
+            on_stroke.then(|| probe_marker(at.force)),
+        ]
+        .into_iter()
+        .flatten()
+        .collect(),
         cursor: None,
     });
     out.plots.push(Plot {
@@ -258,15 +392,32 @@ fn plots(out: &mut Computed, s: &Stopping, probe: f64, at: &State) -> Result<(),
         x: Axis::new("x", Quantity::Length),
         y: Axis::new("v", Quantity::Velocity),
         series: velocity_series,
-        markers: [Some(Marker { x: s.x_b, y: 0.0, label: stop_label }), on_stroke.then(|| probe_marker(at.v))].into_iter().flatten().collect(),
+        markers: [
+            Some(Marker {
+                x: s.x_b,
+                y: 0.0,
+                label: stop_label,
+            }),
+            on_stroke.then(|| probe_marker(at.v)),
+        ]
+        .into_iter()
+        .flatten()
+        .collect(),
         cursor: None,
     });
     out.plots.push(Plot {
         id: "energy",
         x: Axis::new("x", Quantity::Length),
         y: Axis::new("(v/v₀)²", Quantity::Dimensionless).unit(""),
-        series: vec![Series::new("E_kin/E_kin,0", stroke(&|x| s.energy_fraction(x)), 3)],
-        markers: on_stroke.then(|| probe_marker((at.v / s.v0).powi(2))).into_iter().collect(),
+        series: vec![Series::new(
+            "E_kin/E_kin,0",
+            stroke(&|x| s.energy_fraction(x)),
+            3,
+        )],
+        markers: on_stroke
+            .then(|| probe_marker((at.v / s.v0).powi(2)))
+            .into_iter()
+            .collect(),
         cursor: None,
     });
     Ok(())

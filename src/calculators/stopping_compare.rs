@@ -64,7 +64,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     let (m, v0, x_b) = (values.num("m")?, values.num("v0")?, values.num("x_b")?);
     let r = compare(m, v0, x_b)?;
     let mut out = Computed::default();
-    out.num("E_kin", r.e).num("F_opt", r.f_opt).num("a_opt", r.a_opt);
+    out.num("E_kin", r.e)
+        .num("F_opt", r.f_opt)
+        .num("a_opt", r.a_opt);
     for p in &r.profiles {
         let (f_id, cfe_id) = match p.kind {
             ProfileKind::Constant => ("F_max_constant", "CFE_constant"),
@@ -82,10 +84,16 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     let mut velocities = Vec::new();
     for (color, p) in r.profiles.iter().enumerate() {
         let label = format!("legend.profile_{}", id_suffix(p.kind));
-        forces.push(Series::new(label.clone(), sample(0.0, x_b, 200, |x| p.force_at(x).unwrap_or(f64::NAN)), color));
+        forces.push(Series::new(
+            label.clone(),
+            sample(0.0, x_b, 200, |x| p.force_at(x).unwrap_or(f64::NAN)),
+            color,
+        ));
         velocities.push(Series::new(
             label,
-            sample(0.0, x_b, 200, |x| v0 * (1.0 - work_share(p.kind, x / x_b)).max(0.0).sqrt()),
+            sample(0.0, x_b, 200, |x| {
+                v0 * (1.0 - work_share(p.kind, x / x_b)).max(0.0).sqrt()
+            }),
             color,
         ));
     }

@@ -16,7 +16,9 @@ fn table() -> &'static HashMap<&'static str, &'static str> {
 
 /// The text for `key`, or the key itself where the table has none.
 pub fn t(key: &str) -> String {
-    table().get(key).map_or_else(|| key.to_string(), |s| s.to_string())
+    table()
+        .get(key)
+        .map_or_else(|| key.to_string(), |s| s.to_string())
 }
 
 /// The text for `key`, if the table has it.

@@ -22,7 +22,12 @@ pub enum ParamError {
     #[error("{name} must not be negative (got {value})")]
     Negative { name: &'static str, value: f64 },
     #[error("{name} must lie between {min} and {max} (got {value})")]
-    OutOfRange { name: &'static str, value: f64, min: f64, max: f64 },
+    OutOfRange {
+        name: &'static str,
+        value: f64,
+        min: f64,
+        max: f64,
+    },
 }
 
 impl ParamError {
@@ -76,7 +81,12 @@ pub fn in_range(name: &'static str, value: f64, min: f64, max: f64) -> Result<f6
     if (min..=max).contains(&value) {
         Ok(value)
     } else {
-        Err(ParamError::OutOfRange { name, value, min, max })
+        Err(ParamError::OutOfRange {
+            name,
+            value,
+            min,
+            max,
+        })
     }
 }
 

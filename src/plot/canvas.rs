@@ -50,7 +50,9 @@ impl Range {
     fn of(values: impl Iterator<Item = f64>, include_zero: bool) -> Range {
         let (mut min, mut max) = values
             .filter(|v| v.is_finite())
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)));
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+                (lo.min(v), hi.max(v))
+            });
         if !min.is_finite() {
             (min, max) = (0.0, 1.0);
         }
@@ -70,6 +72,17 @@ impl Range {
     }
 }
 
+/// A tick value without trailing zeros (`100`, `2.5`, `0.025`).
+fn tick_label(value: f64) -> String {
+    let text = format!("{value:.6}");
+    let text = text.trim_end_matches('0').trim_end_matches('.');
+    if text == "-0" {
+        "0".to_string()
+    } else {
+        text.replace('-', "−")
+    }
+}
+
 fn axis_title(symbol: &str, unit: &str) -> String {
     if unit.is_empty() {
         symbol.to_string()
@@ -78,13 +91,14 @@ fn axis_title(symbol: &str, unit: &str) -> String {
     }
 }
 
-/// Draws `plot` with `title` on `canvas` at its current CSS size.
+/// Draws `plot` on `canvas` at its current CSS size (the title is the
+/// page's caption, not part of the picture).
 ///
-/// plotters draws the frame: grid, tick labels, axis titles and legend.
-/// The curves, markers and cursor go straight to the 2D context, as one
-/// path per curve with sub-pixel coordinates and native dashes: crisper
-/// than integer pixels and several times faster than segment-wise dashing.
-pub fn draw(canvas: &HtmlCanvasElement, plot: &Plot, title: &str, dpr: f64) -> Result<Frame, String> {
+/// plotters draws the frame: grid, tick labels and axis titles. The curves,
+/// markers, cursor and legend go straight to the 2D context, as one path per
+/// curve with sub-pixel coordinates and native dashes: crisper than integer
+/// pixels, and much faster than plotters' segment-wise dashes and legend.
+pub fn draw(canvas: &HtmlCanvasElement, plot: &Plot, dpr: f64) -> Result<Frame, String> {
     let css_width = f64::from(canvas.client_width().max(200));
     let css_height = f64::from(canvas.client_height().max(150));
     let width = (css_width * dpr).round() as u32;
@@ -101,7 +115,7 @@ pub fn draw(canvas: &HtmlCanvasElement, plot: &Plot, title: &str, dpr: f64) -> R
         .ok_or("no 2d context")?;
     let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("no 2d context")?;
     let root = backend.into_drawing_area();
-    render(&root, &context, plot, title, dpr).map_err(|e| e.to_string())
+    render(&root, &context, plot, dpr).map_err(|e| e.to_string())
 }
 
 /// Maps display-unit data coordinates to device pixels of the plotting area.
@@ -123,7 +137,10 @@ impl Mapping {
     fn px(&self, x: f64, y: f64) -> (f64, f64) {
         let fx = (x / self.x_factor - self.x0) / (self.x1 - self.x0);
         let fy = (y / self.y_factor - self.y0) / (self.y1 - self.y0);
-        (self.left + fx * (self.right - self.left), self.bottom - fy * (self.bottom - self.top))
+        (
+            self.left + fx * (self.right - self.left),
+            self.bottom - fy * (self.bottom - self.top),
+        )
     }
 }
 
@@ -131,15 +148,19 @@ fn css_color(color: RGBColor) -> String {
     format!("rgb({},{},{})", color.0, color.1, color.2)
 }
 
-fn stroke_path(ctx: &CanvasRenderingContext2d, map: &Mapping, points: &[(f64, f64)], color: &str, width: f64, dash: &[f64]) {
-    let mut finite = points.iter().filter(|(x, y)| x.is_finite() && y.is_finite());
-    let Some(&(x, y)) = finite.next() else { return };
+/// Strokes a polyline given in device pixels.
+fn stroke_pixels(
+    ctx: &CanvasRenderingContext2d,
+    mut points: impl Iterator<Item = (f64, f64)>,
+    color: &str,
+    width: f64,
+    dash: &[f64],
+) {
+    let Some((x, y)) = points.next() else { return };
     ctx.begin_path();
-    let (px, py) = map.px(x, y);
-    ctx.move_to(px, py);
-    for &(x, y) in finite {
-        let (px, py) = map.px(x, y);
-        ctx.line_to(px, py);
+    ctx.move_to(x, y);
+    for (x, y) in points {
+        ctx.line_to(x, y);
     }
     let pattern = js_sys::Array::new();
     for d in dash {
@@ -151,30 +172,61 @@ fn stroke_path(ctx: &CanvasRenderingContext2d, map: &Mapping, points: &[(f64, f6
     ctx.stroke();
 }
 
+/// The finite points of a curve, in device pixels.
+fn mapped<'a>(map: &'a Mapping, points: &'a [(f64, f64)]) -> impl Iterator<Item = (f64, f64)> + 'a {
+    points
+        .iter()
+        .filter(|(x, y)| x.is_finite() && y.is_finite())
+        .map(|&(x, y)| map.px(x, y))
+}
+
+fn dash_of(style: Style, dpr: f64) -> [f64; 2] {
+    match style {
+        Style::Solid => [0.0, 0.0],
+        Style::Dashed => [6.0 * dpr, 4.0 * dpr],
+    }
+}
+
 /// Curves, cursor and markers, clipped to the plotting area.
 fn draw_data(ctx: &CanvasRenderingContext2d, map: &Mapping, plot: &Plot, dpr: f64) {
     ctx.save();
     ctx.begin_path();
-    ctx.rect(map.left, map.top, map.right - map.left, map.bottom - map.top);
+    ctx.rect(
+        map.left,
+        map.top,
+        map.right - map.left,
+        map.bottom - map.top,
+    );
     ctx.clip();
     ctx.set_line_join("round");
     ctx.set_line_cap("butt");
     for series in &plot.series {
         let color = css_color(PALETTE[series.color % PALETTE.len()]);
-        let dash: &[f64] = match series.style {
-            Style::Solid => &[],
-            Style::Dashed => &[6.0 * dpr, 4.0 * dpr],
-        };
-        stroke_path(ctx, map, &series.points, &color, 2.0 * dpr, dash);
+        stroke_pixels(
+            ctx,
+            mapped(map, &series.points),
+            &color,
+            2.0 * dpr,
+            &dash_of(series.style, dpr),
+        );
     }
     if let Some(cursor) = &plot.cursor {
         let top = map.y1 * map.y_factor;
         let bottom = map.y0 * map.y_factor;
-        stroke_path(ctx, map, &[(cursor.x, bottom), (cursor.x, top)], "rgba(36,41,47,0.75)", 1.5 * dpr, &[3.0 * dpr, 3.0 * dpr]);
+        let line = [(cursor.x, bottom), (cursor.x, top)];
+        stroke_pixels(
+            ctx,
+            mapped(map, &line),
+            "rgba(36,41,47,0.75)",
+            1.5 * dpr,
+            &[3.0 * dpr, 3.0 * dpr],
+        );
     }
     ctx.restore();
     let _ = ctx.set_line_dash(&js_sys::Array::new());
     ctx.set_font(&format!("{}px sans-serif", 11.0 * dpr));
+    // plotters leaves its own text alignment behind.
+    ctx.set_text_align("left");
     ctx.set_text_baseline("bottom");
     for marker in &plot.markers {
         if !(marker.x.is_finite() && marker.y.is_finite()) {
@@ -191,11 +243,56 @@ fn draw_data(ctx: &CanvasRenderingContext2d, map: &Mapping, plot: &Plot, dpr: f6
     }
 }
 
+/// The legend: a box in the upper right corner of the plotting area.
+fn draw_legend(ctx: &CanvasRenderingContext2d, map: &Mapping, plot: &Plot, dpr: f64) {
+    let entries: Vec<(String, &super::Series)> = plot
+        .series
+        .iter()
+        .filter(|s| !s.label.is_empty())
+        .map(|s| (t(&s.label), s))
+        .collect();
+    if entries.is_empty() {
+        return;
+    }
+    ctx.set_font(&format!("{}px sans-serif", 11.0 * dpr));
+    ctx.set_text_align("left");
+    ctx.set_text_baseline("middle");
+    let widest = entries
+        .iter()
+        .map(|(label, _)| ctx.measure_text(label).map_or(0.0, |m| m.width()))
+        .fold(0.0, f64::max);
+    let (pad, sample, row) = (6.0 * dpr, 20.0 * dpr, 16.0 * dpr);
+    let width = pad + sample + pad + widest + pad;
+    let height = pad + row * entries.len() as f64 + pad / 2.0;
+    let left = map.right - width - 6.0 * dpr;
+    let top = map.top + 6.0 * dpr;
+    ctx.set_fill_style_str("rgba(255,255,255,0.88)");
+    ctx.fill_rect(left, top, width, height);
+    let _ = ctx.set_line_dash(&js_sys::Array::new());
+    ctx.set_stroke_style_str("#ccc");
+    ctx.set_line_width(dpr);
+    ctx.stroke_rect(left, top, width, height);
+    for (n, (label, series)) in entries.iter().enumerate() {
+        let y = top + pad + row * (n as f64 + 0.5);
+        let color = css_color(PALETTE[series.color % PALETTE.len()]);
+        let line = [(left + pad, y), (left + pad + sample, y)];
+        stroke_pixels(
+            ctx,
+            line.into_iter(),
+            &color,
+            2.0 * dpr,
+            &dash_of(series.style, dpr),
+        );
+        ctx.set_fill_style_str("#1f2328");
+        let _ = ctx.fill_text(label, left + pad + sample + pad, y);
+    }
+    let _ = ctx.set_line_dash(&js_sys::Array::new());
+}
+
 fn render(
     root: &DrawingArea<CanvasBackend, Shift>,
     ctx: &CanvasRenderingContext2d,
     plot: &Plot,
-    title: &str,
     dpr: f64,
 ) -> Result<Frame, DrawingAreaErrorKind<<CanvasBackend as DrawingBackend>::ErrorType>> {
     let px = |v: f64| (v * dpr).round() as i32;
@@ -227,10 +324,12 @@ fn render(
     // A little room on the right so end markers and their labels show.
     let x_pad = 0.03 * (x_range.max - x_range.min);
     let (x0, x1) = (x_range.min / x_factor, (x_range.max + x_pad) / x_factor);
-    let (y0, y1) = ((y_range.min - pad) / y_factor, (y_range.max + pad) / y_factor);
+    let (y0, y1) = (
+        (y_range.min - pad) / y_factor,
+        (y_range.max + pad) / y_factor,
+    );
 
     let mut chart = ChartBuilder::on(root)
-        .caption(title, font(14.0))
         .margin(px(10.0))
         .x_label_area_size(px(38.0))
         .y_label_area_size(px(62.0))
@@ -247,6 +346,8 @@ fn render(
         .bold_line_style(RGBColor(0xd8, 0xd8, 0xd8))
         .x_labels(6)
         .y_labels(6)
+        .x_label_formatter(&|v| tick_label(*v))
+        .y_label_formatter(&|v| tick_label(*v))
         .draw()?;
 
     let (pixels_x, pixels_y) = chart.plotting_area().get_pixel_range();
@@ -264,34 +365,7 @@ fn render(
     };
     draw_data(ctx, &map, plot, dpr);
 
-    // Legend entries: nothing is drawn for the curves here, only their keys.
-    let stroke = px(2.0).max(1) as u32;
-    let mut labelled = false;
-    for series in plot.series.iter().filter(|s| !s.label.is_empty()) {
-        labelled = true;
-        let style = ShapeStyle { color: PALETTE[series.color % PALETTE.len()].to_rgba(), filled: false, stroke_width: stroke };
-        // Two strokes with a gap read as dashed; without a gap, as solid.
-        let len = px(20.0);
-        let gap = if series.style == Style::Dashed { px(5.0) } else { 0 };
-        chart
-            .draw_series(std::iter::empty::<PathElement<(f64, f64)>>())?
-            .label(t(&series.label))
-            .legend(move |(x, y)| {
-                EmptyElement::at((x, y))
-                    + PathElement::new(vec![(0, 0), (len / 2 - gap / 2, 0)], style)
-                    + PathElement::new(vec![(len / 2 + gap / 2, 0), (len, 0)], style)
-            });
-    }
-    if labelled {
-        chart
-            .configure_series_labels()
-            .label_font(font(11.0))
-            .legend_area_size(px(26.0))
-            .background_style(WHITE.mix(0.85))
-            .border_style(RGBColor(0xcc, 0xcc, 0xcc))
-            .position(SeriesLabelPosition::UpperRight)
-            .draw()?;
-    }
+    draw_legend(ctx, &map, plot, dpr);
     root.present()?;
 
     Ok(Frame {

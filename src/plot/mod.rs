@@ -33,7 +33,12 @@ pub struct Axis {
 
 impl Axis {
     pub fn new(symbol: &'static str, quantity: Quantity) -> Self {
-        Axis { symbol, quantity, unit: None, include_zero: true }
+        Axis {
+            symbol,
+            quantity,
+            unit: None,
+            include_zero: true,
+        }
     }
 
     pub fn unit(mut self, unit: &'static str) -> Self {
@@ -63,7 +68,12 @@ pub struct Series {
 
 impl Series {
     pub fn new(label: impl Into<String>, points: Vec<(f64, f64)>, color: usize) -> Self {
-        Series { label: label.into(), points, style: Style::Solid, color }
+        Series {
+            label: label.into(),
+            points,
+            style: Style::Solid,
+            color,
+        }
     }
 
     pub fn dashed(mut self) -> Self {

@@ -14,10 +14,16 @@ use crate::units::{format_plain, has_explicit_unit, parse_quantity};
 fn switch_unit(input: &Input, state: &FieldState, new_unit: &'static str) -> FieldState {
     let mut next = state.clone();
     next.unit = new_unit;
-    let Some(quantity) = input.quantity() else { return next };
+    let Some(quantity) = input.quantity() else {
+        return next;
+    };
     if matches!(input.kind, InputKind::Number { .. }) && !has_explicit_unit(&state.text) {
-        let old = quantity.find_unit(state.unit).unwrap_or_else(|| quantity.si_unit());
-        let new = quantity.find_unit(new_unit).unwrap_or_else(|| quantity.si_unit());
+        let old = quantity
+            .find_unit(state.unit)
+            .unwrap_or_else(|| quantity.si_unit());
+        let new = quantity
+            .find_unit(new_unit)
+            .unwrap_or_else(|| quantity.si_unit());
         if let Ok(si) = parse_quantity(&state.text, quantity, old) {
             next.text = format_plain(new.from_si(si));
         }

@@ -18,7 +18,10 @@ use crate::model::Calculator;
 #[derive(Clone)]
 pub enum Route {
     Index,
-    Calculator { calc: &'static Calculator, states: Vec<FieldState> },
+    Calculator {
+        calc: &'static Calculator,
+        states: Vec<FieldState>,
+    },
 }
 
 /// Reads the route from a query string; the notices say what was not understood.
@@ -51,9 +54,15 @@ fn current_search() -> String {
 
 /// Puts `query` in the address bar: a new history entry, or in place.
 pub fn set_url(query: &str, push: bool) {
-    let Ok(history) = window().history() else { return };
+    let Ok(history) = window().history() else {
+        return;
+    };
     let path = window().location().pathname().unwrap_or_default();
-    let url = if query.is_empty() { path } else { format!("{path}{query}") };
+    let url = if query.is_empty() {
+        path
+    } else {
+        format!("{path}{query}")
+    };
     let result = if push {
         history.push_state_with_url(&wasm_bindgen::JsValue::NULL, "", Some(&url))
     } else {
@@ -139,7 +148,9 @@ pub fn symbol(text: &'static str) -> AnyView {
     match text.split_once('_') {
         None => text.into_any(),
         Some((base, rest)) => {
-            let end = rest.find(|c: char| !(c.is_alphanumeric() || c == ',')).unwrap_or(rest.len());
+            let end = rest
+                .find(|c: char| !(c.is_alphanumeric() || c == ','))
+                .unwrap_or(rest.len());
             let (sub, tail) = rest.split_at(end);
             view! { {base}<sub>{sub}</sub>{tail} }.into_any()
         }

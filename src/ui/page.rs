@@ -25,7 +25,8 @@ impl Fields {
     }
 
     pub fn states(&self) -> Vec<FieldState> {
-        self.signals.with_value(|s| s.iter().map(|f| f.get()).collect())
+        self.signals
+            .with_value(|s| s.iter().map(|f| f.get()).collect())
     }
 
     fn set_all(&self, states: Vec<FieldState>) {
@@ -40,7 +41,10 @@ impl Fields {
 #[component]
 pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> impl IntoView {
     let signals: Vec<RwSignal<FieldState>> = initial.into_iter().map(RwSignal::new).collect();
-    let fields = Fields { calc, signals: StoredValue::new(signals) };
+    let fields = Fields {
+        calc,
+        signals: StoredValue::new(signals),
+    };
     let states = Memo::new(move |_| fields.states());
     let outcome = Memo::new(move |_| states.with(|s| evaluate(calc, s)));
 
@@ -68,7 +72,10 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
         let href = window().location().href().unwrap_or_default();
         let _ = window().navigator().clipboard().write_text(&href);
         copied.set(true);
-        set_timeout(move || copied.set(false), std::time::Duration::from_millis(1500));
+        set_timeout(
+            move || copied.set(false),
+            std::time::Duration::from_millis(1500),
+        );
     };
 
     let id = calc.id;

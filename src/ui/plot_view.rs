@@ -5,9 +5,9 @@ use leptos::html::Canvas;
 use leptos::prelude::*;
 use wasm_bindgen::JsValue;
 
+use crate::form::Outcome;
 use crate::i18n::t;
 use crate::plot::canvas::{draw, Frame};
-use crate::form::Outcome;
 use crate::ui::page::Fields;
 use crate::units::format_plain;
 
@@ -18,7 +18,11 @@ fn mark_draw_finished(canvas: &web_sys::HtmlCanvasElement) {
         .unwrap_or(0);
     let _ = canvas.set_attribute("data-drawn", &(count + 1).to_string());
     if let Some(performance) = window().performance() {
-        let _ = js_sys::Reflect::set(&window(), &JsValue::from_str("__impactsLastDraw"), &JsValue::from_f64(performance.now()));
+        let _ = js_sys::Reflect::set(
+            &window(),
+            &JsValue::from_str("__impactsLastDraw"),
+            &JsValue::from_f64(performance.now()),
+        );
     }
 }
 
@@ -26,7 +30,12 @@ fn clear(canvas: &web_sys::HtmlCanvasElement) {
     use wasm_bindgen::JsCast;
     if let Ok(Some(context)) = canvas.get_context("2d") {
         if let Ok(context) = context.dyn_into::<web_sys::CanvasRenderingContext2d>() {
-            context.clear_rect(0.0, 0.0, f64::from(canvas.width()), f64::from(canvas.height()));
+            context.clear_rect(
+                0.0,
+                0.0,
+                f64::from(canvas.width()),
+                f64::from(canvas.height()),
+            );
         }
     }
 }
@@ -44,18 +53,22 @@ pub fn PlotView(
     let on_resize = window_event_listener(leptos::ev::resize, move |_| size.update(|s| *s += 1));
     on_cleanup(move || on_resize.remove());
 
-    let title = t(&format!("{}.plot.{plot_id}", calc.id)).to_string();
-    let title_for_draw = title.clone();
+    let title = t(&format!("{}.plot.{plot_id}", calc.id));
     let plot = Memo::new(move |_| {
-        outcome.with(|o| o.computed().and_then(|c| c.plots.iter().find(|p| p.id == plot_id).cloned()))
+        outcome.with(|o| {
+            o.computed()
+                .and_then(|c| c.plots.iter().find(|p| p.id == plot_id).cloned())
+        })
     });
     let has_plot = move || plot.with(Option::is_some);
 
     Effect::new(move |_| {
         size.track();
-        let Some(canvas) = canvas_ref.get() else { return };
+        let Some(canvas) = canvas_ref.get() else {
+            return;
+        };
         plot.with(|p| match p {
-            Some(p) => match draw(&canvas, p, &title_for_draw, window().device_pixel_ratio()) {
+            Some(p) => match draw(&canvas, p, window().device_pixel_ratio()) {
                 Ok(f) => {
                     frame.set_value(Some(f));
                     mark_draw_finished(&canvas);
@@ -69,15 +82,26 @@ pub fn PlotView(
         });
     });
 
-    let cursor_input = move || plot.with(|p| p.as_ref().and_then(|p| p.cursor.as_ref().map(|c| c.input)));
+    let cursor_input =
+        move || plot.with(|p| p.as_ref().and_then(|p| p.cursor.as_ref().map(|c| c.input)));
     let drag_to = move |css_x: f64| {
-        let (Some(input_id), Some(f)) = (cursor_input(), frame.get_value()) else { return };
-        let Some(signal) = fields.get(input_id) else { return };
-        let Some(input) = calc.inputs.iter().find(|i| i.id == input_id) else { return };
-        let quantity = input.quantity().unwrap_or(crate::units::Quantity::Dimensionless);
+        let (Some(input_id), Some(f)) = (cursor_input(), frame.get_value()) else {
+            return;
+        };
+        let Some(signal) = fields.get(input_id) else {
+            return;
+        };
+        let Some(input) = calc.inputs.iter().find(|i| i.id == input_id) else {
+            return;
+        };
+        let quantity = input
+            .quantity()
+            .unwrap_or(crate::units::Quantity::Dimensionless);
         let si = f.x_at(css_x);
         signal.update(|s| {
-            let unit = quantity.find_unit(s.unit).unwrap_or_else(|| quantity.si_unit());
+            let unit = quantity
+                .find_unit(s.unit)
+                .unwrap_or_else(|| quantity.si_unit());
             s.text = format_plain(unit.from_si(si));
         });
     };
@@ -85,6 +109,7 @@ pub fn PlotView(
 
     view! {
         <figure class="plot" class:draggable=move || cursor_input().is_some()>
+            <figcaption>{title.clone()}</figcaption>
             <canvas
                 node_ref=canvas_ref
                 data-plot=plot_id
@@ -108,7 +133,7 @@ pub fn PlotView(
                 on:pointercancel=move |_| dragging.set_value(false)
             ></canvas>
             <Show when=move || !has_plot()>
-                <div class="plot-empty">{title.clone()}" — "{t("page.fix_inputs")}</div>
+                <div class="plot-empty">{t("page.fix_inputs")}</div>
             </Show>
         </figure>
     }

@@ -3,9 +3,9 @@
 
 use leptos::prelude::*;
 
+use crate::form::Outcome;
 use crate::i18n::{lookup, t};
 use crate::model::{Calculator, OutValue, Output, OutputKind};
-use crate::form::Outcome;
 use crate::ui::unit_label;
 use crate::units::format_sig;
 
@@ -13,16 +13,25 @@ use crate::units::format_sig;
 const DIGITS: usize = 4;
 
 fn display_number(si: f64, quantity: crate::units::Quantity, unit: &str) -> String {
-    let unit = quantity.find_unit(unit).unwrap_or_else(|| quantity.si_unit());
+    let unit = quantity
+        .find_unit(unit)
+        .unwrap_or_else(|| quantity.si_unit());
     format_sig(unit.from_si(si), DIGITS)
 }
 
 #[component]
-fn ResultRow(calc: &'static Calculator, output: &'static Output, outcome: Memo<Outcome>, shown: Memo<bool>) -> impl IntoView {
+fn ResultRow(
+    calc: &'static Calculator,
+    output: &'static Output,
+    outcome: Memo<Outcome>,
+    shown: Memo<bool>,
+) -> impl IntoView {
     let id = output.id;
     let value = move || outcome.with(|o| o.computed().and_then(|c| c.value(id).cloned()));
     let (quantity, default_unit) = match output.kind {
-        OutputKind::Number { quantity, unit } | OutputKind::List { quantity, unit } => (Some(quantity), unit),
+        OutputKind::Number { quantity, unit } | OutputKind::List { quantity, unit } => {
+            (Some(quantity), unit)
+        }
         OutputKind::Text => (None, ""),
     };
     let unit = RwSignal::new(default_unit);
@@ -30,17 +39,26 @@ fn ResultRow(calc: &'static Calculator, output: &'static Output, outcome: Memo<O
         let u = unit.get();
         match (value(), quantity) {
             (Some(OutValue::Number(v)), Some(q)) => display_number(v, q, u),
-            (Some(OutValue::List(vs)), Some(q)) => {
-                vs.iter().map(|v| display_number(*v, q, u)).collect::<Vec<_>>().join(", ")
-            }
-            (Some(OutValue::Word(w)), _) => lookup(&format!("{}.val.{w}", calc.id)).unwrap_or(w).to_string(),
+            (Some(OutValue::List(vs)), Some(q)) => vs
+                .iter()
+                .map(|v| display_number(*v, q, u))
+                .collect::<Vec<_>>()
+                .join(", "),
+            (Some(OutValue::Word(w)), _) => lookup(&format!("{}.val.{w}", calc.id))
+                .unwrap_or(w)
+                .to_string(),
             (Some(OutValue::Bool(b)), _) => t(if b { "page.yes" } else { "page.no" }).to_string(),
             _ => t("page.no_result").to_string(),
         }
     };
     let data_si = move || match value() {
         Some(OutValue::Number(v)) => Some(format!("{v:e}")),
-        Some(OutValue::List(vs)) => Some(vs.iter().map(|v| format!("{v:e}")).collect::<Vec<_>>().join(",")),
+        Some(OutValue::List(vs)) => Some(
+            vs.iter()
+                .map(|v| format!("{v:e}"))
+                .collect::<Vec<_>>()
+                .join(","),
+        ),
         _ => None,
     };
     let data_value = move || match value() {
