@@ -56,6 +56,11 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
         }
     });
 
+    // The tab title names the calculator (bookmarks, history).
+    let page_title = format!("{} — {}", t(&format!("{}.title", calc.id)), t("site.title"));
+    document().set_title(&page_title);
+    on_cleanup(|| document().set_title(&t("site.title")));
+
     let apply_preset = move |values: &'static [(&'static str, &'static str)]| {
         let mut states: Vec<FieldState> = calc.inputs.iter().map(FieldState::default_for).collect();
         for (id, text) in values {
