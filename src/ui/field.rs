@@ -7,28 +7,104 @@ use crate::form::FieldState;
 use crate::i18n::{t, t_fmt};
 use crate::model::{Calculator, Input, InputKind};
 use crate::ui::unit_label;
-use crate::units::{format_plain, has_explicit_unit, parse_quantity};
+use crate::units::{format_plain, has_explicit_unit, parse_quantity, Quantity};
 
 /// Converts the field's value to `new_unit` when the unit picker changes,
-/// so the quantity stays the same; text with its own unit is left alone.
-fn switch_unit(input: &Input, state: &FieldState, new_unit: &'static str) -> FieldState {
-    let mut next = state.clone();
-    next.unit = new_unit;
-    let Some(quantity) = input.quantity() else {
-        return next;
+/// so the quantity stays the same. Each comma-separated item of a list is
+/// converted; an item typed with its own unit is left alone.
+fn switch_unit(quantity: Quantity, state: &FieldState, new_unit: &'static str) -> FieldState {
+    let old = quantity.find_unit(state.unit).unwrap_or_else(|| quantity.si_unit());
+    let new = quantity.find_unit(new_unit).unwrap_or_else(|| quantity.si_unit());
+    let convert = |item: &str| match parse_quantity(item, quantity, old) {
+        Ok(si) if !has_explicit_unit(item) => format_plain(new.from_si(si)),
+        _ => item.trim().to_string(),
     };
-    if matches!(input.kind, InputKind::Number { .. }) && !has_explicit_unit(&state.text) {
-        let old = quantity
-            .find_unit(state.unit)
-            .unwrap_or_else(|| quantity.si_unit());
-        let new = quantity
-            .find_unit(new_unit)
-            .unwrap_or_else(|| quantity.si_unit());
-        if let Ok(si) = parse_quantity(&state.text, quantity, old) {
-            next.text = format_plain(new.from_si(si));
-        }
+    let text = state.text.split(',').map(convert).collect::<Vec<_>>().join(", ");
+    FieldState { text, unit: new.symbol, massive: state.massive }
+}
+
+/// The text box and unit picker of a number or list field.
+#[component]
+fn QuantityControl(
+    input: &'static Input,
+    quantity: Quantity,
+    dom_id: String,
+    state: RwSignal<FieldState>,
+    invalid: Signal<bool>,
+    /// Offers the "massive (∞)" toggle.
+    massive: bool,
+) -> impl IntoView {
+    let id = input.id;
+    let units = quantity.units();
+    let is_massive = move || state.with(|s| s.massive);
+    view! {
+        <span class="control">
+            <input
+                id=dom_id.clone()
+                type="text"
+                inputmode="decimal"
+                autocomplete="off"
+                spellcheck="false"
+                data-in=id
+                aria-invalid=move || if invalid.get() { "true" } else { "false" }
+                aria-describedby=format!("{dom_id}-err")
+                disabled=is_massive
+                prop:value=move || state.with(|s| if s.massive { "∞".to_string() } else { s.text.clone() })
+                on:input=move |ev| {
+                    let text = event_target_value(&ev);
+                    state.update(|s| s.text = text);
+                }
+            />
+            {if units.len() > 1 {
+                view! {
+                    <select
+                        class="unit"
+                        data-unit=id
+                        aria-label=t_fmt("page.unit", &[input.symbol])
+                        disabled=is_massive
+                        on:change=move |ev| {
+                            let symbol = event_target_value(&ev);
+                            if let Some(unit) = quantity.find_unit(&symbol) {
+                                state.update(|s| *s = switch_unit(quantity, s, unit.symbol));
+                            }
+                        }
+                    >
+                        {units
+                            .iter()
+                            .map(|u| {
+                                let symbol = u.symbol;
+                                view! {
+                                    <option value=symbol selected=move || state.with(|s| s.unit == symbol)>
+                                        {unit_label(symbol)}
+                                    </option>
+                                }
+                            })
+                            .collect_view()}
+                    </select>
+                }
+                .into_any()
+            } else {
+                view! { <span class="unit-fixed">{units.first().map_or("", |u| u.symbol)}</span> }.into_any()
+            }}
+            {massive
+                .then(|| {
+                    view! {
+                        <label class="massive">
+                            <input
+                                type="checkbox"
+                                data-massive=id
+                                prop:checked=is_massive
+                                on:change=move |ev| {
+                                    let checked = event_target_checked(&ev);
+                                    state.update(|s| s.massive = checked);
+                                }
+                            />
+                            {t("page.massive")}
+                        </label>
+                    }
+                })}
+        </span>
     }
-    next
 }
 
 #[component]
@@ -40,9 +116,7 @@ pub fn Field(
 ) -> impl IntoView {
     let id = input.id;
     let dom_id = format!("in-{}-{id}", calc.id);
-    let label = t(&format!("{}.in.{id}", calc.id)).to_string();
-    let err_id = format!("{dom_id}-err");
-    let invalid = move || error.with(|e| e.is_some());
+    let invalid = Signal::derive(move || error.with(|e| e.is_some()));
 
     let control = match &input.kind {
         InputKind::Choice { options, .. } => view! {
@@ -68,139 +142,28 @@ pub fn Field(
             </select>
         }
         .into_any(),
-        InputKind::Number { quantity, massive, .. } => {
-            let quantity = *quantity;
-            let massive = *massive;
-            let units = quantity.units();
-            view! {
-                <span class="control">
-                    <input
-                        id=dom_id.clone()
-                        type="text"
-                        inputmode="decimal"
-                        autocomplete="off"
-                        spellcheck="false"
-                        data-in=id
-                        aria-invalid=move || if invalid() { "true" } else { "false" }
-                        aria-describedby=err_id.clone()
-                        disabled=move || state.with(|s| s.massive)
-                        prop:value=move || state.with(|s| if s.massive { "∞".to_string() } else { s.text.clone() })
-                        on:input=move |ev| {
-                            let text = event_target_value(&ev);
-                            state.update(|s| s.text = text);
-                        }
-                    />
-                    {(units.len() > 1)
-                        .then(|| {
-                            view! {
-                                <select
-                                    class="unit"
-                                    data-unit=id
-                                    aria-label=t_fmt("page.unit", &[input.symbol])
-                                    disabled=move || state.with(|s| s.massive)
-                                    on:change=move |ev| {
-                                        let symbol = event_target_value(&ev);
-                                        if let Some(unit) = quantity.find_unit(&symbol) {
-                                            state.update(|s| *s = switch_unit(input, s, unit.symbol));
-                                        }
-                                    }
-                                >
-                                    {units
-                                        .iter()
-                                        .map(|u| {
-                                            let symbol = u.symbol;
-                                            view! {
-                                                <option value=symbol selected=move || state.with(|s| s.unit == symbol)>
-                                                    {unit_label(symbol)}
-                                                </option>
-                                            }
-                                        })
-                                        .collect_view()}
-                                </select>
-                            }
-                        })}
-                    {(units.len() == 1 && !units[0].symbol.is_empty())
-                        .then(|| view! { <span class="unit-fixed">{units[0].symbol}</span> })}
-                    {massive
-                        .then(|| {
-                            view! {
-                                <label class="massive">
-                                    <input
-                                        type="checkbox"
-                                        data-massive=id
-                                        prop:checked=move || state.with(|s| s.massive)
-                                        on:change=move |ev| {
-                                            let checked = event_target_checked(&ev);
-                                            state.update(|s| s.massive = checked);
-                                        }
-                                    />
-                                    {t("page.massive")}
-                                </label>
-                            }
-                        })}
-                </span>
-            }
-            .into_any()
+        InputKind::Number { quantity, massive, .. } => view! {
+            <QuantityControl input=input quantity=*quantity dom_id=dom_id.clone() state=state invalid=invalid massive=*massive/>
         }
-        InputKind::List { quantity, .. } => {
-            let units = quantity.units();
-            let quantity = *quantity;
-            view! {
-                <span class="control">
-                    <input
-                        id=dom_id.clone()
-                        type="text"
-                        inputmode="decimal"
-                        autocomplete="off"
-                        spellcheck="false"
-                        data-in=id
-                        aria-invalid=move || if invalid() { "true" } else { "false" }
-                        aria-describedby=err_id.clone()
-                        prop:value=move || state.with(|s| s.text.clone())
-                        on:input=move |ev| {
-                            let text = event_target_value(&ev);
-                            state.update(|s| s.text = text);
-                        }
-                    />
-                    <select
-                        class="unit"
-                        data-unit=id
-                        aria-label=t_fmt("page.unit", &[input.symbol])
-                        on:change=move |ev| {
-                            let symbol = event_target_value(&ev);
-                            if let Some(unit) = quantity.find_unit(&symbol) {
-                                state.update(|s| s.unit = unit.symbol);
-                            }
-                        }
-                    >
-                        {units
-                            .iter()
-                            .map(|u| {
-                                let symbol = u.symbol;
-                                view! {
-                                    <option value=symbol selected=move || state.with(|s| s.unit == symbol)>{unit_label(symbol)}</option>
-                                }
-                            })
-                            .collect_view()}
-                    </select>
-                </span>
-            }
-            .into_any()
+        .into_any(),
+        InputKind::List { quantity, .. } => view! {
+            <QuantityControl input=input quantity=*quantity dom_id=dom_id.clone() state=state invalid=invalid massive=false/>
         }
+        .into_any(),
     };
 
     view! {
-        <div class="field" class:invalid=invalid>
+        <div class="field" class:invalid=move || invalid.get()>
             <label for=dom_id.clone()>
                 <span class="symbol">{crate::ui::symbol(input.symbol)}</span>
-                <span class="name">{label}</span>
+                <span class="name">{t(&format!("{}.in.{id}", calc.id))}</span>
             </label>
             {control}
             {move || {
                 error
                     .get()
                     .map(|message| {
-                        view! { <p class="error" role="alert" id=format!("in-{}-{id}-err", calc.id) data-err=id>{message}</p> }
+                        view! { <p class="error" role="alert" id=format!("{dom_id}-err") data-err=id>{message}</p> }
                     })
             }}
         </div>
