@@ -15,7 +15,11 @@ fn defaults(calc: &Calculator) -> Vec<FieldState> {
 fn preset_states(calc: &Calculator, values: &[(&str, &str)]) -> Vec<FieldState> {
     let mut states = defaults(calc);
     for (id, text) in values {
-        let n = calc.inputs.iter().position(|i| i.id == *id).unwrap_or_else(|| panic!("{}: preset sets unknown input {id}", calc.id));
+        let n = calc
+            .inputs
+            .iter()
+            .position(|i| i.id == *id)
+            .unwrap_or_else(|| panic!("{}: preset sets unknown input {id}", calc.id));
         states[n] = from_preset_value(&calc.inputs[n], text);
     }
     states
@@ -26,27 +30,62 @@ fn assert_sound(calc: &Calculator, outcome: &Outcome, what: &str) {
         panic!("{} {what}: does not compute: {outcome:?}", calc.id);
     };
     for (id, value) in &computed.values {
-        assert!(calc.outputs.iter().any(|o| o.id == *id), "{}: result {id} is not declared", calc.id);
+        assert!(
+            calc.outputs.iter().any(|o| o.id == *id),
+            "{}: result {id} is not declared",
+            calc.id
+        );
         match value {
             OutValue::Number(v) => assert!(v.is_finite(), "{} {what}: {id} = {v}", calc.id),
-            OutValue::List(vs) => assert!(vs.iter().all(|v| v.is_finite()), "{} {what}: {id}", calc.id),
+            OutValue::List(vs) => {
+                assert!(vs.iter().all(|v| v.is_finite()), "{} {what}: {id}", calc.id)
+            }
             OutValue::Word(w) => assert!(!w.is_empty()),
             OutValue::Bool(_) => {}
         }
     }
     for plot in &computed.plots {
-        assert!(calc.plots.contains(&plot.id), "{}: plot {} is not declared", calc.id, plot.id);
-        assert!(plot.series.iter().any(|s| s.points.len() > 1), "{} {what}: plot {} is empty", calc.id, plot.id);
+        assert!(
+            calc.plots.contains(&plot.id),
+            "{}: plot {} is not declared",
+            calc.id,
+            plot.id
+        );
+        assert!(
+            plot.series.iter().any(|s| s.points.len() > 1),
+            "{} {what}: plot {} is empty",
+            calc.id,
+            plot.id
+        );
         for series in &plot.series {
-            assert!(series.points.iter().all(|(x, y)| x.is_finite() && y.is_finite()), "{} {what}: non-finite point in {}", calc.id, plot.id);
+            assert!(
+                series
+                    .points
+                    .iter()
+                    .all(|(x, y)| x.is_finite() && y.is_finite()),
+                "{} {what}: non-finite point in {}",
+                calc.id,
+                plot.id
+            );
             if series.label.contains('.') {
-                assert!(lookup(&series.label).is_some(), "missing text {}", series.label);
+                assert!(
+                    lookup(&series.label).is_some(),
+                    "missing text {}",
+                    series.label
+                );
             }
         }
-        assert!(plot.markers.iter().all(|m| m.x.is_finite() && m.y.is_finite()));
+        assert!(plot
+            .markers
+            .iter()
+            .all(|m| m.x.is_finite() && m.y.is_finite()));
     }
     for id in calc.plots {
-        assert!(computed.plots.iter().any(|p| p.id == *id), "{} {what}: plot {id} not drawn", calc.id);
+        assert!(
+            computed.plots.iter().any(|p| p.id == *id),
+            "{} {what}: plot {id} not drawn",
+            calc.id
+        );
     }
     for note in &computed.notes {
         assert!(lookup(note.key).is_some(), "missing text {}", note.key);
@@ -56,13 +95,27 @@ fn assert_sound(calc: &Calculator, outcome: &Outcome, what: &str) {
 #[test]
 fn ids_are_unique() {
     for (n, calc) in ALL.iter().enumerate() {
-        assert!(ALL[..n].iter().all(|c| c.id != calc.id), "duplicate calculator {}", calc.id);
+        assert!(
+            ALL[..n].iter().all(|c| c.id != calc.id),
+            "duplicate calculator {}",
+            calc.id
+        );
         for (m, input) in calc.inputs.iter().enumerate() {
-            assert!(calc.inputs[..m].iter().all(|i| i.id != input.id), "{}: duplicate input {}", calc.id, input.id);
+            assert!(
+                calc.inputs[..m].iter().all(|i| i.id != input.id),
+                "{}: duplicate input {}",
+                calc.id,
+                input.id
+            );
             assert_ne!(input.id, "c", "`c` is the calculator parameter");
         }
         for (m, output) in calc.outputs.iter().enumerate() {
-            assert!(calc.outputs[..m].iter().all(|o| o.id != output.id), "{}: duplicate output {}", calc.id, output.id);
+            assert!(
+                calc.outputs[..m].iter().all(|o| o.id != output.id),
+                "{}: duplicate output {}",
+                calc.id,
+                output.id
+            );
         }
     }
 }
@@ -72,7 +125,11 @@ fn defaults_and_presets_compute() {
     for calc in ALL {
         assert_sound(calc, &evaluate(calc, &defaults(calc)), "defaults");
         for preset in calc.presets {
-            assert_sound(calc, &evaluate(calc, &preset_states(calc, preset.values)), preset.id);
+            assert_sound(
+                calc,
+                &evaluate(calc, &preset_states(calc, preset.values)),
+                preset.id,
+            );
         }
     }
 }
@@ -81,14 +138,22 @@ fn defaults_and_presets_compute() {
 fn every_text_exists() {
     for calc in ALL {
         let id = calc.id;
-        let mut keys = vec![format!("{id}.title"), format!("{id}.summary"), format!("{id}.about")];
+        let mut keys = vec![
+            format!("{id}.title"),
+            format!("{id}.summary"),
+            format!("{id}.about"),
+        ];
         keys.extend(calc.inputs.iter().map(|i| format!("{id}.in.{}", i.id)));
         keys.extend(calc.outputs.iter().map(|o| format!("{id}.out.{}", o.id)));
         keys.extend(calc.plots.iter().map(|p| format!("{id}.plot.{p}")));
         keys.extend(calc.presets.iter().map(|p| format!("{id}.preset.{}", p.id)));
         for input in calc.inputs {
             if let InputKind::Choice { options, default } = &input.kind {
-                assert!(options.contains(default), "{id}.{}: default is not an option", input.id);
+                assert!(
+                    options.contains(default),
+                    "{id}.{}: default is not an option",
+                    input.id
+                );
                 keys.extend(options.iter().map(|o| format!("{id}.opt.{}.{o}", input.id)));
             }
         }
@@ -103,7 +168,12 @@ fn every_text_exists() {
 fn defaults_are_valid_and_preset_values_parse() {
     for calc in ALL {
         for (input, state) in calc.inputs.iter().zip(defaults(calc)) {
-            assert!(validate(input, &state).is_ok(), "{}.{}: default does not validate", calc.id, input.id);
+            assert!(
+                validate(input, &state).is_ok(),
+                "{}.{}: default does not validate",
+                calc.id,
+                input.id
+            );
         }
     }
 }
@@ -117,7 +187,11 @@ fn urls_round_trip() {
             let query = build_query(calc, &states, &[]);
             let (route, notices) = route_from_query(&query);
             assert!(notices.is_empty(), "{query}: {notices:?}");
-            let impacts::ui::Route::Calculator { calc: back, states: read } = route else {
+            let impacts::ui::Route::Calculator {
+                calc: back,
+                states: read,
+            } = route
+            else {
                 panic!("{query} did not open the calculator");
             };
             assert_eq!(back.id, calc.id);
@@ -130,15 +204,25 @@ fn urls_round_trip() {
 fn urls_accept_units_and_report_garbage() {
     let (route, notices) = route_from_query("?c=spring-impact&m=1000&v0=10km/h&k=500N/mm");
     assert!(notices.is_empty());
-    let impacts::ui::Route::Calculator { calc, states } = route else { panic!() };
-    let Outcome::Computed(c) = evaluate(calc, &states) else { panic!() };
-    let Some(OutValue::Number(f)) = c.value("F_max") else { panic!() };
+    let impacts::ui::Route::Calculator { calc, states } = route else {
+        panic!()
+    };
+    let Outcome::Computed(c) = evaluate(calc, &states) else {
+        panic!()
+    };
+    let Some(OutValue::Number(f)) = c.value("F_max") else {
+        panic!()
+    };
     assert!((f - 62113.3).abs() < 1.0, "{f}");
 
     let (route, notices) = route_from_query("?c=collision&m2=inf&v20=-1");
     assert!(notices.is_empty());
-    let impacts::ui::Route::Calculator { calc, states } = route else { panic!() };
-    let Outcome::Computed(c) = evaluate(calc, &states) else { panic!() };
+    let impacts::ui::Route::Calculator { calc, states } = route else {
+        panic!()
+    };
+    let Outcome::Computed(c) = evaluate(calc, &states) else {
+        panic!()
+    };
     assert_eq!(c.value("v1f"), Some(&OutValue::Number(-3.0)));
 
     let (_, notices) = route_from_query("?c=spring-impact&m=abc&zzz=1");
@@ -150,18 +234,60 @@ fn urls_accept_units_and_report_garbage() {
 
 #[test]
 fn bad_input_gives_a_message_never_a_panic() {
-    let bad = ["", "abc", "-5", "0", "1e400", "2e", "1 parsec", "inf", "NaN", "-0", "1e-300", "1e300"];
+    let bad = [
+        "", "abc", "-5", "0", "1e400", "2e", "1 parsec", "inf", "NaN", "-0", "1e-300", "1e300",
+    ];
     for calc in ALL {
         for (n, input) in calc.inputs.iter().enumerate() {
             for text in bad {
                 let mut states = defaults(calc);
                 states[n].text = text.to_string();
                 match evaluate(calc, &states) {
-                    Outcome::Computed(_) => assert_sound(calc, &evaluate(calc, &states), &format!("{}={text}", input.id)),
+                    Outcome::Computed(_) => assert_sound(
+                        calc,
+                        &evaluate(calc, &states),
+                        &format!("{}={text}", input.id),
+                    ),
                     Outcome::Invalid(errors) => assert!(errors.iter().all(|(_, m)| !m.is_empty())),
                     Outcome::Failed(error) => assert!(!error.message.is_empty()),
                 }
             }
         }
+    }
+}
+
+/// The presets that reproduce the book's worked examples give its numbers
+/// (so a preset value read in the wrong unit cannot slip through).
+#[test]
+fn book_presets_give_the_book_numbers() {
+    let cases: &[(&str, &str, &str, f64)] = &[
+        ("spring-impact", "bumper-10kmh", "F_max", 62112.9994),
+        ("spring-impact", "bumper-soft", "F_max", 19641.86),
+        ("spring-impact", "bumper-50kmh", "F_max", 5.0 * 62112.9994),
+        ("collision", "case-a", "v1f", -1.0),
+        ("collision", "case-b", "v2f", 1.0),
+        ("collision", "case-c", "v1f", -1.0),
+        ("collision", "case-d", "v1f", -3.0),
+        ("ballistic-pendulum", "problem-3", "v10", 313.5224),
+        ("ballistic-pendulum", "problem-3", "Ekin_bullet", 491.4815),
+        ("stopping", "bumper", "x_b", 0.124226),
+        ("stopping", "friction", "x_b", 0.0905070832),
+        ("stopping", "friction", "t_b", 0.0563169749),
+        ("stopping", "quadratic", "x_b", 0.1981802848),
+        ("springs-limited", "a8", "x_knee", 0.0466667),
+    ];
+    for (calc_id, preset_id, output, expected) in cases {
+        let calc = ALL.iter().find(|c| c.id == *calc_id).unwrap();
+        let preset = calc.presets.iter().find(|p| p.id == *preset_id).unwrap();
+        let Outcome::Computed(c) = evaluate(calc, &preset_states(calc, preset.values)) else {
+            panic!("{calc_id}/{preset_id} does not compute");
+        };
+        let Some(OutValue::Number(got)) = c.value(output) else {
+            panic!("{calc_id}/{preset_id}: no {output}");
+        };
+        assert!(
+            ((got - expected) / expected).abs() < 2e-6,
+            "{calc_id}/{preset_id}: {output} = {got}, expected {expected}"
+        );
     }
 }

@@ -79,7 +79,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "bumper", values: &[("case", "spring"), ("m", "1000"), ("v0", "10 km/h"), ("k", "500 N/mm"), ("t", "30 ms")] },
         Preset { id: "friction", values: &[("case", "spring-friction"), ("m", "1000"), ("v0", "10 km/h"), ("k", "500 N/mm"), ("F_t", "20 kN"), ("t", "30 ms")] },
         Preset { id: "viscous", values: &[("case", "spring-viscous"), ("m", "1000"), ("v0", "10 km/h"), ("k", "500 N/mm"), ("b", "30 kN·s/m"), ("t", "30 ms")] },
-        Preset { id: "quadratic", values: &[("case", "spring-quadratic"), ("m", "900"), ("v0", "4"), ("k", "300 N/mm"), ("R", "1.5"), ("t", "20 ms")] },
+        Preset { id: "quadratic", values: &[("case", "spring-quadratic"), ("m", "900"), ("v0", "4 m/s"), ("k", "300 N/mm"), ("R", "1.5"), ("t", "20 ms")] },
     ],
     compute,
 };
