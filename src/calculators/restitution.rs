@@ -2,7 +2,11 @@
 
 use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
 use crate::physics::collision::{restitution_from_drop, RESTITUTION_TABLE};
+use crate::plot::{Axis, Marker, Plot, Series};
 use crate::units::Quantity;
+
+/// Bounces drawn at most; later ones are too low to see.
+const MAX_BOUNCES: usize = 8;
 
 const MEASURED: &[&str] = &["measured"];
 
@@ -32,7 +36,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Output::number("v_rebound", "v_1f", Quantity::Velocity, "m/s"),
         Output::number("hf", "h_f", Quantity::Length, "m"),
     ],
-    plots: &[],
+    plots: &["bounces"],
     presets: &[
         Preset { id: "half-height", values: &[("h0", "1"), ("hf", "0.25")] },
         Preset { id: "ivory", values: &[("material", "ivory"), ("h0", "1")] },
@@ -56,5 +60,43 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         .num("v_impact", r.v_impact)
         .num("v_rebound", r.v_rebound)
         .num("hf", hf);
+    out.plots.push(bounces(h0, r.e, values.num("g")?));
     Ok(out)
+}
+
+/// Height of the ball over time: the drop, then parabolic flights whose
+/// take-off speed shrinks by e at every impact (drag neglected).
+fn bounces(h0: f64, e: f64, g: f64) -> Plot {
+    let mut points = Vec::new();
+    let mut markers = Vec::new();
+    let t_drop = (2.0 * h0 / g).sqrt();
+    for i in 0..=40 {
+        let t = t_drop * f64::from(i) / 40.0;
+        points.push((t, h0 - 0.5 * g * t * t));
+    }
+    let mut t0 = t_drop;
+    let mut speed = e * g * t_drop;
+    for bounce in 1..=MAX_BOUNCES {
+        let flight = 2.0 * speed / g;
+        if speed <= 0.0 || speed * speed / (2.0 * g) < 1e-3 * h0 {
+            break;
+        }
+        for i in 1..=40 {
+            let s = flight * f64::from(i) / 40.0;
+            points.push((t0 + s, speed * s - 0.5 * g * s * s));
+        }
+        if bounce == 1 {
+            markers.push(Marker { x: t0 + flight / 2.0, y: speed * speed / (2.0 * g), label: String::from("h_f") });
+        }
+        t0 += flight;
+        speed *= e;
+    }
+    Plot {
+        id: "bounces",
+        x: Axis::new("t", Quantity::Time),
+        y: Axis::new("y", Quantity::Length),
+        series: vec![Series::new("", points, 0)],
+        markers,
+        cursor: None,
+    }
 }

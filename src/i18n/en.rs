@@ -254,6 +254,7 @@ pub static EN: &[(&str, &str)] = &[
     ("restitution.out.v_impact", "impact speed √(2gh₀)"),
     ("restitution.out.v_rebound", "rebound speed √(2gh_f)"),
     ("restitution.out.hf", "rebound height"),
+    ("restitution.plot.bounces", "Height of the bouncing ball y(t)"),
     ("restitution.preset.half-height", "Rebound to a quarter of the height"),
     ("restitution.preset.ivory", "Ivory billiard ball (Table 2.1)"),
     ("restitution.preset.clay", "Clay ball (Table 2.1)"),
