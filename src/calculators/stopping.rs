@@ -40,7 +40,13 @@ pub static CALCULATOR: Calculator = Calculator {
         Input::number("b", "b", Quantity::Damping, "20", "kN·s/m").non_negative().when("case", &["spring-viscous"]),
         Input::number("R", "R", Quantity::InverseLength, "1.5", "1/m").non_negative().when("case", &["spring-quadratic"]),
         Input::number("t", "t", Quantity::Time, "30", "ms").non_negative(),
-        Input::number("F_allow", "F_allow", Quantity::Force, "50", "kN").positive(),
+        Input::choice("limit", &["force", "deceleration"], "force"),
+        Input::number("F_allow", "F_allow", Quantity::Force, "50", "kN")
+            .positive()
+            .when("limit", &["force"]),
+        Input::number("a_allow", "a_allow", Quantity::Acceleration, "5", "g")
+            .positive()
+            .when("limit", &["deceleration"]),
         Input::number("x_allow", "x_allow", Quantity::Length, "150", "mm").positive(),
     ],
     outputs: &[
@@ -65,6 +71,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Output::number("v_at", "v(t)", Quantity::Velocity, "m/s"),
         Output::number("a_at", "a(t)", Quantity::Acceleration, "m/s²"),
         Output::number("F_at", "F(t)", Quantity::Force, "kN"),
+        Output::number("F_limit", "F_allow", Quantity::Force, "kN"),
         Output::number("a_allow", "a_allow", Quantity::Acceleration, "m/s²"),
         Output::number("F_t_for_F_allow", "F_t", Quantity::Force, "kN"),
         Output::number("k_for_F_allow", "k", Quantity::Stiffness, "N/mm"),
@@ -229,9 +236,13 @@ fn design(
     v0: f64,
     case: DesignCase,
 ) -> Result<(), CalcError> {
-    let f_allow = values.num("F_allow")?;
+    // A deceleration limit is a force limit m·a on the body.
+    let f_allow = match values.choice("limit")? {
+        "deceleration" => m * values.num("a_allow")?,
+        _ => values.num("F_allow")?,
+    };
     let x_allow = values.num("x_allow")?;
-    out.num("a_allow", f_allow / m);
+    out.num("F_limit", f_allow).num("a_allow", f_allow / m);
     match design_for_force(m, v0, case, f_allow) {
         Ok(d) => {
             out.num(
