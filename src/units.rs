@@ -406,6 +406,15 @@ fn superscript(n: i32) -> String {
         .collect()
 }
 
+/// `value` rounded to `sig` significant digits (for values set by dragging).
+pub fn round_sig(value: f64, sig: i32) -> f64 {
+    if value == 0.0 || !value.is_finite() {
+        return value;
+    }
+    let scale = 10f64.powi(sig - 1 - value.abs().log10().floor() as i32);
+    (value * scale).round() / scale
+}
+
 /// A number for an input field or URL: 12 significant digits with trailing
 /// zeros trimmed, so unit switches show `10`, not `10.000000000000002`.
 pub fn format_plain(value: f64) -> String {
@@ -499,6 +508,13 @@ mod tests {
         assert_eq!(format_sig(1.5e-6, 4), "1.500 × 10⁻⁶");
         assert_eq!(format_sig(2.5e9, 3), "2.50 × 10⁹");
         assert_eq!(format_sig(f64::NAN, 4), "—");
+    }
+
+    #[test]
+    fn rounds_to_significant_digits() {
+        assert_eq!(round_sig(34.56789, 3), 34.6);
+        assert_eq!(round_sig(0.0012345, 2), 0.0012);
+        assert_eq!(round_sig(0.0, 3), 0.0);
     }
 
     #[test]

@@ -9,7 +9,7 @@ use crate::form::Outcome;
 use crate::i18n::t;
 use crate::plot::canvas::{draw, Frame};
 use crate::ui::page::Fields;
-use crate::units::format_plain;
+use crate::units::{format_plain, round_sig};
 
 fn mark_draw_finished(canvas: &web_sys::HtmlCanvasElement) {
     let count = canvas
@@ -102,7 +102,8 @@ pub fn PlotView(
             let unit = quantity
                 .find_unit(s.unit)
                 .unwrap_or_else(|| quantity.si_unit());
-            s.text = format_plain(unit.from_si(si));
+            // Three significant digits: a drag is not more precise than that.
+            s.text = format_plain(round_sig(unit.from_si(si), 3));
         });
     };
     let dragging = StoredValue::new(false);
