@@ -238,12 +238,43 @@ fn draw_data(ctx: &CanvasRenderingContext2d, map: &Mapping, plot: &Plot, dpr: f6
         ctx.set_fill_style_str("#000");
         ctx.fill();
         if !marker.label.is_empty() {
-            let _ = ctx.fill_text(&marker.label, px + 6.0 * dpr, py - 5.0 * dpr);
+            // Near the right edge the label goes to the left of its point.
+            let width = ctx.measure_text(&marker.label).map_or(0.0, |m| m.width());
+            if px + 6.0 * dpr + width > map.right {
+                ctx.set_text_align("right");
+                let _ = ctx.fill_text(&marker.label, px - 6.0 * dpr, py - 5.0 * dpr);
+                ctx.set_text_align("left");
+            } else {
+                let _ = ctx.fill_text(&marker.label, px + 6.0 * dpr, py - 5.0 * dpr);
+            }
         }
     }
 }
 
-/// The legend: a box in the upper right corner of the plotting area.
+/// The corner of the plotting area (upper right first) where a legend box
+/// of this size hides the fewest curve points and markers.
+fn legend_corner(map: &Mapping, plot: &Plot, width: f64, height: f64, inset: f64) -> (f64, f64) {
+    let right = map.right - width - inset;
+    let left = map.left + inset;
+    let top = map.top + inset;
+    let bottom = map.bottom - height - inset;
+    let corners = [(right, top), (left, top), (right, bottom), (left, bottom)];
+    let points: Vec<(f64, f64)> = plot
+        .series
+        .iter()
+        .flat_map(|s| mapped(map, &s.points))
+        .chain(plot.markers.iter().map(|m| map.px(m.x, m.y)))
+        .collect();
+    let hidden = |&(x0, y0): &(f64, f64)| {
+        points
+            .iter()
+            .filter(|(x, y)| (x0..=x0 + width).contains(x) && (y0..=y0 + height).contains(y))
+            .count()
+    };
+    corners.iter().copied().min_by_key(hidden).unwrap_or((right, top))
+}
+
+/// The legend: a box in the corner of the plotting area where it hides least.
 fn draw_legend(ctx: &CanvasRenderingContext2d, map: &Mapping, plot: &Plot, dpr: f64) {
     let entries: Vec<(String, &super::Series)> = plot
         .series
@@ -264,8 +295,7 @@ fn draw_legend(ctx: &CanvasRenderingContext2d, map: &Mapping, plot: &Plot, dpr: 
     let (pad, sample, row) = (6.0 * dpr, 20.0 * dpr, 16.0 * dpr);
     let width = pad + sample + pad + widest + pad;
     let height = pad + row * entries.len() as f64 + pad / 2.0;
-    let left = map.right - width - 6.0 * dpr;
-    let top = map.top + 6.0 * dpr;
+    let (left, top) = legend_corner(map, plot, width, height, 6.0 * dpr);
     ctx.set_fill_style_str("rgba(255,255,255,0.88)");
     ctx.fill_rect(left, top, width, height);
     let _ = ctx.set_line_dash(&js_sys::Array::new());
