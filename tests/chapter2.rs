@@ -510,6 +510,17 @@ fn oblique_separating_is_an_error() {
 // ------------------------------------------------ Problems 1 and 2: hammer
 
 #[test]
+fn a_rebounding_hammer_takes_its_energy_away() {
+    let h = hammer(1.0, 10.0, 3.0, 1.0).unwrap();
+    assert!(h.v1f < 0.0);
+    assert_relative_eq!(h.e_pile, 0.5 * 10.0 * h.v2f * h.v2f, max_relative = 1e-12);
+    assert_relative_eq!(h.eta_pile, 40.0 / 121.0, max_relative = 1e-12);
+    assert!(h.eta_forging + h.eta_pile < 1.0);
+    let (_, p) = hammer_efficiencies(10.0, 1.0).unwrap();
+    assert_relative_eq!(p, h.eta_pile, max_relative = 1e-12);
+}
+
+#[test]
 fn hammer_forging_is_eq_2_22() {
     let h = hammer(10.0, 190.0, 5.0, 0.0).unwrap();
     assert_relative_eq!(h.e_kin, 125.0, max_relative = 1e-15);
@@ -533,6 +544,9 @@ fn hammer_pile_driving_partly_elastic() {
         100.0 / 600.0 * (1.0 - 0.16),
         max_relative = 1e-14
     );
+    // The hammer still moves forward, so all energy left drives the pile.
+    assert!(h.v1f > 0.0);
+    assert_relative_eq!(h.e_pile, h.e_after, max_relative = 1e-12);
     let (f, p) = hammer_efficiencies(100.0 / 500.0, 0.4).unwrap();
     assert_relative_eq!(f, h.eta_forging, max_relative = 1e-14);
     assert_relative_eq!(p, h.eta_pile, max_relative = 1e-14);
@@ -937,7 +951,7 @@ proptest! {
                 r.w_dissipated, r.dissipated_fraction, r.h_if_no_dissipation, r.t_b]));
         }
         if let Ok(r) = hammer(a, b, c, d) {
-            prop_assert!(all_finite(&[r.e_kin, r.vc, r.v1f, r.v2f, r.w_deformation, r.e_after,
+            prop_assert!(all_finite(&[r.e_kin, r.vc, r.v1f, r.v2f, r.w_deformation, r.e_after, r.e_pile,
                 r.eta_forging, r.eta_pile]));
         }
         if let Ok((x, y)) = hammer_efficiencies(a, b) {

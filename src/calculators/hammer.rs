@@ -15,7 +15,8 @@ pub static CALCULATOR: Calculator = Calculator {
     section: "2.6",
     equations: &[
         Equation { number: "2.22", mathml: "<mi>Δ</mi><msub><mi>E</mi><mtext>kin</mtext></msub><mo>=</mo><mfrac><mn>1</mn><mn>2</mn></mfrac><msub><mi>m</mi><mn>1</mn></msub><msubsup><mi>v</mi><mn>10</mn><mn>2</mn></msubsup><mfrac><msub><mi>m</mi><mn>2</mn></msub><mrow><msub><mi>m</mi><mn>1</mn></msub><mo>+</mo><msub><mi>m</mi><mn>2</mn></msub></mrow></mfrac>" },
-        Equation { number: "2.18", mathml: "<msub><mi>η</mi><mtext>forging</mtext></msub><mo>=</mo><mfrac><mi>W</mi><msub><mi>E</mi><mtext>kin</mtext></msub></mfrac><mo>=</mo><mfrac><msub><mi>m</mi><mn>2</mn></msub><mrow><msub><mi>m</mi><mn>1</mn></msub><mo>+</mo><msub><mi>m</mi><mn>2</mn></msub></mrow></mfrac><mo>(</mo><mn>1</mn><mo>−</mo><msup><mi>e</mi><mn>2</mn></msup><mo>)</mo><mo>,</mo><mspace width=\"1em\"/><msub><mi>η</mi><mtext>pile</mtext></msub><mo>=</mo><mn>1</mn><mo>−</mo><msub><mi>η</mi><mtext>forging</mtext></msub>" },
+        Equation { number: "2.18", mathml: "<msub><mi>η</mi><mtext>forging</mtext></msub><mo>=</mo><mfrac><mi>W</mi><msub><mi>E</mi><mtext>kin</mtext></msub></mfrac><mo>=</mo><mfrac><msub><mi>m</mi><mn>2</mn></msub><mrow><msub><mi>m</mi><mn>1</mn></msub><mo>+</mo><msub><mi>m</mi><mn>2</mn></msub></mrow></mfrac><mo>(</mo><mn>1</mn><mo>−</mo><msup><mi>e</mi><mn>2</mn></msup><mo>)</mo>" },
+        Equation { number: "", mathml: "<msub><mi>η</mi><mtext>pile</mtext></msub><mo>=</mo><mfrac><mrow><msub><mi>m</mi><mn>2</mn></msub><msubsup><mi>v</mi><mrow><mn>2</mn><mi>f</mi></mrow><mn>2</mn></msubsup><mo>+</mo><msub><mi>m</mi><mn>1</mn></msub><mo>max</mo><msup><mrow><mo>(</mo><msub><mi>v</mi><mrow><mn>1</mn><mi>f</mi></mrow></msub><mo>,</mo><mn>0</mn><mo>)</mo></mrow><mn>2</mn></msup></mrow><mrow><msub><mi>m</mi><mn>1</mn></msub><msubsup><mi>v</mi><mn>10</mn><mn>2</mn></msubsup></mrow></mfrac><mo>,</mo><mspace width=\"1em\"/><mi>e</mi><mo>=</mo><mn>0</mn><mo>:</mo><mspace width=\"0.5em\"/><msub><mi>η</mi><mtext>pile</mtext></msub><mo>=</mo><mfrac><msub><mi>m</mi><mn>1</mn></msub><mrow><msub><mi>m</mi><mn>1</mn></msub><mo>+</mo><msub><mi>m</mi><mn>2</mn></msub></mrow></mfrac>" },
     ],
     inputs: &[
         Input::number("m1", "m₁", Quantity::Mass, "500", "kg").positive(),
@@ -32,6 +33,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Output::number("E_kin", "E_kin", Quantity::Energy, "kJ"),
         Output::number("W_deformation", "W", Quantity::Energy, "kJ"),
         Output::number("E_after", "E_after", Quantity::Energy, "kJ"),
+        Output::number("E_pile", "E_pile", Quantity::Energy, "kJ"),
         Output::number("v10", "v_10", Quantity::Velocity, "m/s"),
         Output::number("vc", "v_c", Quantity::Velocity, "m/s"),
         Output::number("v1f", "v_1f", Quantity::Velocity, "m/s"),
@@ -58,6 +60,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         .num("E_kin", r.e_kin)
         .num("W_deformation", r.w_deformation)
         .num("E_after", r.e_after)
+        .num("E_pile", r.e_pile)
         .num("v10", v10)
         .num("vc", r.vc)
         .num("v1f", r.v1f)

@@ -349,7 +349,7 @@ fn direction(n: f64, t: f64) -> f64 {
 
 /// A blow of a hammer on a work piece or pile at rest. Public ids: `E_kin` =
 /// `e_kin`, `vc`, `v1f`, `v2f`, `W_deformation` = `w_deformation`, `E_after` =
-/// `e_after`, `eta_forging`, `eta_pile`.
+/// `e_after`, `E_pile` = `e_pile`, `eta_forging`, `eta_pile`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Hammer {
     /// Kinetic energy of the hammer before the blow, ½ m1 v10², J.
@@ -363,12 +363,17 @@ pub struct Hammer {
     /// Energy dissipated at the blow, ½ μ v10² (1 − e²), J: the useful work
     /// of forging, Eq. (2.22) for e = 0.
     pub w_deformation: f64,
-    /// Kinetic energy of hammer and work piece (pile) after the blow, J: what
-    /// drives a pile into the soil.
+    /// Kinetic energy of hammer and work piece (pile) after the blow, J.
     pub e_after: f64,
+    /// Energy that drives the pile, J: the pile's own ½ m2 v2f², plus the
+    /// hammer's ½ m1 v1f² while it still moves forward (it follows the pile
+    /// and hands that energy on in further contacts); a hammer that bounces
+    /// back takes its energy away. For e = 0 this is all of `e_after`.
+    pub e_pile: f64,
     /// Forging efficiency W/E_kin = m2/(m1 + m2)·(1 − e²).
     pub eta_forging: f64,
-    /// Pile-driving efficiency E_after/E_kin = 1 − eta_forging.
+    /// Pile-driving efficiency E_pile/E_kin; m1/(m1 + m2) for e = 0, the
+    /// book's 1 − (2.22)/E_kin.
     pub eta_pile: f64,
 }
 
@@ -393,11 +398,12 @@ pub fn hammer(m1: f64, m2: f64, v10: f64, e: f64) -> Result<Hammer, CollisionErr
         v1f: c.v1f,
         v2f: c.v2f,
         w_deformation: c.w,
-        e_after: e_kin * eta_pile,
+        e_after: e_kin - c.w,
+        e_pile: e_kin * eta_pile,
         eta_forging,
         eta_pile,
     };
-    representable(&[h.e_after])?;
+    representable(&[h.e_after, h.e_pile])?;
     Ok(h)
 }
 
@@ -412,8 +418,9 @@ pub fn hammer_fall_velocity(h: f64, g: f64) -> Result<f64, CollisionError> {
 }
 
 /// Efficiencies of a blow as functions of the mass ratio r = m2/m1 (input
-/// "mass_ratio", ≥ 0) and restitution e, for plotting:
-/// (eta_forging, eta_pile) = (r/(1 + r)·(1 − e²), 1 − eta_forging), Eq. (2.22).
+/// "mass_ratio", ≥ 0) and restitution e, for plotting, Eq. (2.22):
+/// eta_forging = r/(1 + r)·(1 − e²) and, with v1f/v10 = (1 − e r)/(1 + r),
+/// v2f/v10 = (1 + e)/(1 + r), eta_pile = r(1 + e)²/(1 + r)² + max(0, 1 − e r)²/(1 + r)².
 pub fn hammer_efficiencies(mass_ratio: f64, e: f64) -> Result<(f64, f64), CollisionError> {
     let r = non_negative("mass_ratio", mass_ratio)?;
     let e = in_range("e", e, 0.0, 1.0)?;
@@ -421,10 +428,13 @@ pub fn hammer_efficiencies(mass_ratio: f64, e: f64) -> Result<(f64, f64), Collis
 }
 
 fn efficiencies(r: f64, e: f64) -> (f64, f64) {
-    // r/(1 + r) written to stay in [0, 1] for r → ∞ and r = 0.
+    // r/(1 + r) and 1/(1 + r), written to stay in [0, 1] for r → ∞ and r = 0.
     let share = 1.0 / (1.0 + 1.0 / r);
+    let rest = 1.0 / (1.0 + r);
     let eta_forging = share * (1.0 - e * e);
-    (eta_forging, 1.0 - eta_forging)
+    let hammer_forward = (rest - e * share).max(0.0);
+    let eta_pile = share * rest * (1.0 + e) * (1.0 + e) + hammer_forward * hammer_forward;
+    (eta_forging, eta_pile)
 }
 
 /// How the swing of a ballistic pendulum was measured.
