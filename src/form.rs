@@ -3,9 +3,7 @@
 
 use crate::i18n::{t, t_fmt};
 use crate::model::{Bound, CalcError, Calculator, Computed, Input, InputKind, Value, Values};
-use crate::units::{
-    format_plain, has_explicit_unit, parse_quantity, split_number_text, Quantity, Unit,
-};
+use crate::units::{format_plain, format_sig, parse_quantity, split_number_text, Quantity, Unit};
 
 /// What a person has entered in one field.
 #[derive(Debug, Clone, PartialEq)]
@@ -93,12 +91,9 @@ pub fn from_query_value(input: &Input, raw: &str) -> Result<FieldState, String> 
 /// `10km/h` → text `10`, unit `km/h`; a bare number keeps `default_unit`.
 fn split_text_and_unit(raw: &str, quantity: Quantity, default_unit: Unit) -> FieldState {
     if let Some((number, unit_text)) = split_number_text(raw) {
-        if let Some(unit) = quantity
-            .find_unit(unit_text)
-            .filter(|_| !unit_text.trim().is_empty())
-        {
+        if let Some(unit) = quantity.find_unit(&unit_text).filter(|_| !unit_text.is_empty()) {
             return FieldState {
-                text: number.to_string(),
+                text: number,
                 unit: unit.symbol,
                 massive: false,
             };
@@ -142,16 +137,14 @@ pub fn to_query_value(input: &Input, state: &FieldState) -> String {
             if state.massive {
                 MASSIVE.to_string()
             } else {
-                let text: String = state
-                    .text
-                    .trim()
-                    .chars()
-                    .filter(|c| !c.is_whitespace())
-                    .collect();
-                if has_explicit_unit(&text) || state.unit == quantity.si_unit().symbol {
-                    text
-                } else {
+                // A bare number is written with its display unit; any other
+                // text (with its own unit, or not a number) as typed.
+                let text = state.text.trim();
+                let bare_number = split_number_text(text).is_some_and(|(_, rest)| rest.is_empty());
+                if bare_number && state.unit != quantity.si_unit().symbol {
                     format!("{text}{}", state.unit)
+                } else {
+                    text.to_string()
                 }
             }
         }
@@ -172,19 +165,33 @@ pub fn is_default(input: &Input, state: &FieldState) -> bool {
     *state == FieldState::default_for(input)
 }
 
-fn check_bounds(value: f64, min: Bound, max: Bound) -> Result<f64, String> {
-    let text = |v: f64| format_plain(v);
+/// The items of a list field: comma- or semicolon-separated.
+pub fn list_items(text: &str) -> impl Iterator<Item = &str> {
+    text.split([',', ';']).map(str::trim).filter(|s| !s.is_empty())
+}
+
+/// Checks an SI value against the bounds; the message states the bound in
+/// the field's display unit.
+fn check_bounds(value: f64, min: Bound, max: Bound, unit: Unit) -> Result<f64, String> {
+    let text = |bound: f64| {
+        let number = format_sig(unit.from_si(bound), 4);
+        if unit.symbol.is_empty() {
+            number
+        } else {
+            format!("{number} {}", unit.symbol)
+        }
+    };
     match min {
         Bound::Inclusive(m) if value < m => {
             return Err(if m == 0.0 {
-                t("error.negative").to_string()
+                t("error.negative")
             } else {
                 t_fmt("error.min_inclusive", &[&text(m)])
             })
         }
         Bound::Exclusive(m) if value <= m => {
             return Err(if m == 0.0 {
-                t("error.not_positive").to_string()
+                t("error.not_positive")
             } else {
                 t_fmt("error.min_exclusive", &[&text(m)])
             })
@@ -199,7 +206,6 @@ fn check_bounds(value: f64, min: Bound, max: Bound) -> Result<f64, String> {
 }
 
 /// Validates one field: the value, or a sentence for the field's alert.
-/// Bounds are in SI (the message shows them in SI units).
 pub fn validate(input: &Input, state: &FieldState) -> Result<Value, String> {
     match &input.kind {
         InputKind::Number {
@@ -214,20 +220,13 @@ pub fn validate(input: &Input, state: &FieldState) -> Result<Value, String> {
             }
             let unit = unit_of(input, state.unit);
             let si = parse_quantity(&state.text, *quantity, unit).map_err(|e| e.to_string())?;
-            check_bounds(si, *min, *max)
-                .map(Value::Number)
-                .map_err(|m| with_si_unit(m, *quantity))
+            check_bounds(si, *min, *max, unit).map(Value::Number)
         }
         InputKind::List { quantity, min, .. } => {
             let unit = unit_of(input, state.unit);
-            let items: Vec<&str> = state
-                .text
-                .split([',', ';'])
-                .map(str::trim)
-                .filter(|s| !s.is_empty())
-                .collect();
+            let items: Vec<&str> = list_items(&state.text).collect();
             if items.is_empty() {
-                return Err(t("error.empty_list").to_string());
+                return Err(t("error.empty_list"));
             }
             items
                 .iter()
@@ -235,10 +234,7 @@ pub fn validate(input: &Input, state: &FieldState) -> Result<Value, String> {
                 .map(|(n, item)| {
                     parse_quantity(item, *quantity, unit)
                         .map_err(|e| e.to_string())
-                        .and_then(|v| {
-                            check_bounds(v, *min, Bound::None)
-                                .map_err(|m| with_si_unit(m, *quantity))
-                        })
+                        .and_then(|v| check_bounds(v, *min, Bound::None, unit))
                         .map_err(|m| t_fmt("error.list_item", &[&(n + 1).to_string(), &m]))
                 })
                 .collect::<Result<Vec<_>, _>>()
@@ -248,18 +244,7 @@ pub fn validate(input: &Input, state: &FieldState) -> Result<Value, String> {
             .iter()
             .find(|o| **o == state.text)
             .map(|o| Value::Choice(o))
-            .ok_or_else(|| t("error.choice").to_string()),
-    }
-}
-
-fn with_si_unit(message: String, quantity: Quantity) -> String {
-    let symbol = quantity.si_unit().symbol;
-    if symbol.is_empty() || !message.contains(char::is_numeric) {
-        message
-    } else {
-        message
-            .replacen('.', &format!(" {symbol}."), 1)
-            .replace(" .", ".")
+            .ok_or_else(|| t("error.choice")),
     }
 }
 
@@ -321,13 +306,16 @@ fn percent_decode(text: &str) -> String {
     while i < bytes.len() {
         match bytes[i] {
             b'+' => out.push(b' '),
-            b'%' if i + 2 < bytes.len() => match u8::from_str_radix(&text[i + 1..i + 3], 16) {
-                Ok(b) => {
-                    out.push(b);
-                    i += 2;
+            b'%' if i + 2 < bytes.len() => {
+                let hex = std::str::from_utf8(&bytes[i + 1..i + 3]).ok();
+                match hex.and_then(|h| u8::from_str_radix(h, 16).ok()) {
+                    Some(b) => {
+                        out.push(b);
+                        i += 2;
+                    }
+                    None => out.push(b'%'),
                 }
-                Err(_) => out.push(b'%'),
-            },
+            }
             b => out.push(b),
         }
         i += 1;

@@ -238,6 +238,8 @@ pub enum ParseError {
     },
     #[error("The number is too large.")]
     Overflow,
+    #[error("“{0}”: use a decimal point and no thousands separators, e.g. 1500.5.")]
+    Separator(String),
 }
 
 /// Human name of a quantity, used in messages.
@@ -306,13 +308,17 @@ fn split_number(text: &str) -> Option<(f64, &str)> {
 /// Reads a typed value of quantity `q`. A bare number is in `default_unit`;
 /// a number followed by a unit symbol is in that unit. Returns SI.
 pub fn parse_quantity(text: &str, q: Quantity, default_unit: Unit) -> Result<f64, ParseError> {
-    let normalised = text.trim().replace('−', "-");
+    let normalised = normalise_minus(text);
     if normalised.is_empty() {
         return Err(ParseError::Empty);
     }
     let (value, rest) =
         split_number(&normalised).ok_or_else(|| ParseError::NotANumber(text.trim().to_string()))?;
     let rest = rest.trim();
+    // "1,5" or "1 000": a decimal comma or a thousands separator, not a unit.
+    if rest.starts_with(|c: char| c == ',' || c.is_ascii_digit()) {
+        return Err(ParseError::Separator(text.trim().to_string()));
+    }
     let unit = if rest.is_empty() {
         default_unit
     } else {
@@ -341,20 +347,24 @@ pub fn parse_quantity(text: &str, q: Quantity, default_unit: Unit) -> Result<f64
     }
 }
 
-/// Splits text into its leading number (as written) and the rest.
-pub fn split_number_text(text: &str) -> Option<(&str, &str)> {
-    let trimmed = text.trim();
-    split_number(trimmed).map(|(_, rest)| (&trimmed[..trimmed.len() - rest.len()], rest))
+/// Typed minus signs (Unicode minus, en dash) as ASCII `-`.
+fn normalise_minus(text: &str) -> String {
+    text.trim().replace(['−', '–'], "-")
+}
+
+/// Splits text into its leading number and the rest (the unit), both
+/// trimmed; a Unicode minus is returned as `-`.
+pub fn split_number_text(text: &str) -> Option<(String, String)> {
+    let normalised = normalise_minus(text);
+    let (_, rest) = split_number(&normalised)?;
+    let number = normalised[..normalised.len() - rest.len()].to_string();
+    Some((number, rest.trim().to_string()))
 }
 
 /// Does the typed text carry its own unit (so the field's unit picker does
 /// not apply)?
 pub fn has_explicit_unit(text: &str) -> bool {
-    let normalised = text.trim().replace('−', "-");
-    match split_number(&normalised) {
-        Some((_, rest)) => !rest.trim().is_empty(),
-        None => false,
-    }
+    split_number_text(text).is_some_and(|(_, rest)| !rest.is_empty())
 }
 
 /// Formats `value` with `sig` significant digits: plain decimals for
@@ -367,23 +377,17 @@ pub fn format_sig(value: f64, sig: usize) -> String {
         return "0".to_string();
     }
     let sig = sig.max(1);
-    let exponent = value.abs().log10().floor() as i32;
-    // Round first: 9.9996 at 4 digits becomes 10.00, one decade up.
-    let scale = 10f64.powi(sig as i32 - 1 - exponent);
-    let rounded = (value * scale).round() / scale;
-    let exponent = if rounded == 0.0 {
-        exponent
-    } else {
-        rounded.abs().log10().floor() as i32
-    };
+    // The exponent after rounding to `sig` digits, from Rust's own
+    // scientific formatting (no scaling, so no overflow for tiny values).
+    let scientific = format!("{:.*e}", sig - 1, value);
+    let (mantissa, exponent) = scientific.split_once('e').unwrap_or((&scientific, "0"));
+    let exponent: i32 = exponent.parse().unwrap_or(0);
     if (-3..6).contains(&exponent) {
         let decimals = (sig as i32 - 1 - exponent).max(0) as usize;
-        let text = format!("{rounded:.decimals$}");
-        text.replace('-', "−")
+        let rounded: f64 = scientific.parse().unwrap_or(value);
+        format!("{rounded:.decimals$}").replace('-', "−")
     } else {
-        let mantissa = rounded / 10f64.powi(exponent);
-        let decimals = sig - 1;
-        format!("{mantissa:.decimals$} × 10{}", superscript(exponent)).replace('-', "−")
+        format!("{mantissa} × 10{}", superscript(exponent)).replace('-', "−")
     }
 }
 
@@ -497,6 +501,10 @@ mod tests {
             Err(ParseError::UnknownUnit { .. })
         ));
         assert_eq!(si("1e400", Quantity::Mass), Err(ParseError::Overflow));
+        assert!(matches!(si("1,5", Quantity::Mass), Err(ParseError::Separator(_))));
+        assert!(matches!(si("1 000", Quantity::Mass), Err(ParseError::Separator(_))));
+        assert_eq!(si("–5", Quantity::Velocity).unwrap(), -5.0);
+        assert_eq!(si("1e3km/h", Quantity::Velocity).unwrap(), 1e3 / 3.6);
     }
 
     #[test]
@@ -508,6 +516,8 @@ mod tests {
         assert_eq!(format_sig(1.5e-6, 4), "1.500 × 10⁻⁶");
         assert_eq!(format_sig(2.5e9, 3), "2.50 × 10⁹");
         assert_eq!(format_sig(f64::NAN, 4), "—");
+        assert_eq!(format_sig(1e-320, 4), "1.000 × 10⁻³²⁰");
+        assert_eq!(format_sig(-0.00099996, 4), "−0.001000");
     }
 
     #[test]

@@ -3,23 +3,26 @@
 
 use leptos::prelude::*;
 
-use crate::form::FieldState;
+use crate::form::{list_items, FieldState};
 use crate::i18n::{t, t_fmt};
 use crate::model::{Calculator, Input, InputKind};
 use crate::ui::unit_label;
 use crate::units::{format_plain, has_explicit_unit, parse_quantity, Quantity};
 
 /// Converts the field's value to `new_unit` when the unit picker changes,
-/// so the quantity stays the same. Each comma-separated item of a list is
-/// converted; an item typed with its own unit is left alone.
-fn switch_unit(quantity: Quantity, state: &FieldState, new_unit: &'static str) -> FieldState {
+/// so the quantity stays the same. Each item of a list is converted; text
+/// typed with its own unit, or that is not a number, is left alone.
+fn switch_unit(input: &Input, quantity: Quantity, state: &FieldState, new_unit: &'static str) -> FieldState {
     let old = quantity.find_unit(state.unit).unwrap_or_else(|| quantity.si_unit());
     let new = quantity.find_unit(new_unit).unwrap_or_else(|| quantity.si_unit());
     let convert = |item: &str| match parse_quantity(item, quantity, old) {
         Ok(si) if !has_explicit_unit(item) => format_plain(new.from_si(si)),
         _ => item.trim().to_string(),
     };
-    let text = state.text.split(',').map(convert).collect::<Vec<_>>().join(", ");
+    let text = match input.kind {
+        InputKind::List { .. } => list_items(&state.text).map(convert).collect::<Vec<_>>().join(", "),
+        _ => convert(&state.text),
+    };
     FieldState { text, unit: new.symbol, massive: state.massive }
 }
 
@@ -65,7 +68,7 @@ fn QuantityControl(
                         on:change=move |ev| {
                             let symbol = event_target_value(&ev);
                             if let Some(unit) = quantity.find_unit(&symbol) {
-                                state.update(|s| *s = switch_unit(quantity, s, unit.symbol));
+                                state.update(|s| *s = switch_unit(input, quantity, s, unit.symbol));
                             }
                         }
                     >
