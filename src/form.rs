@@ -91,7 +91,10 @@ pub fn from_query_value(input: &Input, raw: &str) -> Result<FieldState, String> 
 /// `10km/h` → text `10`, unit `km/h`; a bare number keeps `default_unit`.
 fn split_text_and_unit(raw: &str, quantity: Quantity, default_unit: Unit) -> FieldState {
     if let Some((number, unit_text)) = split_number_text(raw) {
-        if let Some(unit) = quantity.find_unit(&unit_text).filter(|_| !unit_text.is_empty()) {
+        if let Some(unit) = quantity
+            .find_unit(&unit_text)
+            .filter(|_| !unit_text.is_empty())
+        {
             return FieldState {
                 text: number,
                 unit: unit.symbol,
@@ -167,7 +170,9 @@ pub fn is_default(input: &Input, state: &FieldState) -> bool {
 
 /// The items of a list field: comma- or semicolon-separated.
 pub fn list_items(text: &str) -> impl Iterator<Item = &str> {
-    text.split([',', ';']).map(str::trim).filter(|s| !s.is_empty())
+    text.split([',', ';'])
+        .map(str::trim)
+        .filter(|s| !s.is_empty())
 }
 
 /// Checks an SI value against the bounds; the message states the bound in

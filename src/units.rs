@@ -5,8 +5,8 @@
 
 use thiserror::Error;
 
-/// Acceleration of gravity used for the display unit `g`, as in the book (m/s²).
-pub const G_UNIT: f64 = 9.81;
+/// Acceleration of gravity used for the display unit `g`: the book's 9.81 m/s².
+pub const G_UNIT: f64 = crate::physics::G_STANDARD;
 
 /// A unit of a quantity: `si = value × factor`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -81,7 +81,8 @@ pub enum Quantity {
     Energy,
     Angle,
     AngularFrequency,
-    Frequency,
+    /// A rate of decay, 1/s (e.g. the damping “frequency” N = b/2m).
+    Rate,
 }
 
 const PI: f64 = std::f64::consts::PI;
@@ -185,14 +186,7 @@ impl Quantity {
                     ]
                 }
             }
-            Frequency => {
-                const {
-                    &[
-                        unit_aka("Hz", &["1/s", "/s"], 1.0),
-                        unit_aka("rpm", &["1/min"], 1.0 / 60.0),
-                    ]
-                }
-            }
+            Rate => const { &[unit_aka("1/s", &["/s", "s^-1", "s⁻¹"], 1.0)] },
         }
     }
 
@@ -261,7 +255,7 @@ pub fn quantity_name(q: Quantity) -> &'static str {
         Energy => "energy",
         Angle => "angle",
         AngularFrequency => "angular frequency",
-        Frequency => "frequency",
+        Rate => "rate",
     }
 }
 
@@ -501,8 +495,14 @@ mod tests {
             Err(ParseError::UnknownUnit { .. })
         ));
         assert_eq!(si("1e400", Quantity::Mass), Err(ParseError::Overflow));
-        assert!(matches!(si("1,5", Quantity::Mass), Err(ParseError::Separator(_))));
-        assert!(matches!(si("1 000", Quantity::Mass), Err(ParseError::Separator(_))));
+        assert!(matches!(
+            si("1,5", Quantity::Mass),
+            Err(ParseError::Separator(_))
+        ));
+        assert!(matches!(
+            si("1 000", Quantity::Mass),
+            Err(ParseError::Separator(_))
+        ));
         assert_eq!(si("–5", Quantity::Velocity).unwrap(), -5.0);
         assert_eq!(si("1e3km/h", Quantity::Velocity).unwrap(), 1e3 / 3.6);
     }

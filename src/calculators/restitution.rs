@@ -38,7 +38,7 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["bounces"],
     presets: &[
-        Preset { id: "half-height", values: &[("h0", "1"), ("hf", "0.25")] },
+        Preset { id: "quarter-height", values: &[("h0", "1"), ("hf", "0.25")] },
         Preset { id: "ivory", values: &[("material", "ivory"), ("h0", "1")] },
         Preset { id: "clay", values: &[("material", "clay"), ("h0", "1")] },
     ],
@@ -86,7 +86,11 @@ fn bounces(h0: f64, e: f64, g: f64) -> Plot {
             points.push((t0 + s, speed * s - 0.5 * g * s * s));
         }
         if bounce == 1 {
-            markers.push(Marker { x: t0 + flight / 2.0, y: speed * speed / (2.0 * g), label: String::from("h_f") });
+            markers.push(Marker {
+                x: t0 + flight / 2.0,
+                y: speed * speed / (2.0 * g),
+                label: String::from("h_f"),
+            });
         }
         t0 += flight;
         speed *= e;

@@ -68,7 +68,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     let mut out = Computed::default();
     out.num("F_max", r.f_max)
         .num("a_max", r.a_max)
-        .num("a_max_g", r.a_max / G_UNIT)
+        .num("a_max_g", r.a_max / g)
         .num("x_b", r.x_b)
         .num("t_b", r.t_b)
         .num("omega", r.omega)
@@ -109,7 +109,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             .map(|&(t, x, f)| (t, if force { f } else { x }))
             .collect()
     };
-    let stop_label = crate::i18n::t("legend.stop").to_string();
+    let stop_label = crate::i18n::t("legend.stop");
     out.plots.push(Plot {
         id: "displacement",
         x: Axis::new("t", Quantity::Time),

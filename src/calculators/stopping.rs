@@ -1,7 +1,9 @@
 //! Secs. 4.1–4.6: courses of stopping for every kind of resistance.
 
 use crate::calculators::with_unit;
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{
+    sentence, CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values,
+};
 use crate::physics::stopping::{
     design_for_distance, design_for_force, stop, DesignCase, Resistance, State, Stopping,
 };
@@ -26,7 +28,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "4.35*", mathml: "<mtext>spring + friction:</mtext><mspace width=\"0.5em\"/><mi>x</mi><mo>(</mo><mi>t</mi><mo>)</mo><mo>=</mo><mfrac><msub><mi>v</mi><mn>0</mn></msub><mi>ω</mi></mfrac><mi>sin</mi><mi>ω</mi><mi>t</mi><mo>−</mo><mfrac><msub><mi>F</mi><mi>t</mi></msub><mi>k</mi></mfrac><mo>(</mo><mn>1</mn><mo>−</mo><mi>cos</mi><mi>ω</mi><mi>t</mi><mo>)</mo>" },
         Equation { number: "4.37*–4.38*", mathml: "<msub><mi>t</mi><mi>b</mi></msub><mo>=</mo><mfrac><mn>1</mn><mi>ω</mi></mfrac><mi>arctan</mi><mfrac><mrow><mi>m</mi><mi>ω</mi><msub><mi>v</mi><mn>0</mn></msub></mrow><msub><mi>F</mi><mi>t</mi></msub></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>x</mi><mi>b</mi></msub><mo>=</mo><mfrac><mrow><msqrt><msubsup><mi>F</mi><mi>t</mi><mn>2</mn></msubsup><mo>+</mo><mi>k</mi><mi>m</mi><msubsup><mi>v</mi><mn>0</mn><mn>2</mn></msubsup></msqrt><mo>−</mo><msub><mi>F</mi><mi>t</mi></msub></mrow><mi>k</mi></mfrac>" },
         Equation { number: "4.42", mathml: "<mtext>viscous:</mtext><mspace width=\"0.5em\"/><mover><mi>x</mi><mo>¨</mo></mover><mo>+</mo><mn>2</mn><mi>N</mi><mover><mi>x</mi><mo>˙</mo></mover><mo>+</mo><msup><mi>ω</mi><mn>2</mn></msup><mi>x</mi><mo>=</mo><mn>0</mn><mo>,</mo><mspace width=\"1em\"/><mi>N</mi><mo>=</mo><mfrac><mi>b</mi><mrow><mn>2</mn><mi>m</mi></mrow></mfrac><mo>,</mo><mspace width=\"1em\"/><mi>δ</mi><mo>=</mo><mfrac><mi>N</mi><mi>ω</mi></mfrac>" },
-        Equation { number: "4.45", mathml: "<mi>x</mi><mo>(</mo><mi>t</mi><mo>)</mo><mo>=</mo><mfrac><msub><mi>v</mi><mn>0</mn></msub><msub><mi>ω</mi><mn>1</mn></msub></mfrac><msup><mi>e</mi><mrow><mo>−</mo><mi>N</mi><mi>t</mi></mrow></msup><mi>sin</mi><msub><mi>ω</mi><mn>1</mn></msub><mi>t</mi><mo>,</mo><mspace width=\"1em\"/><msub><mi>t</mi><mi>b</mi></msub><mo>=</mo><mfrac><mrow><mi>arctan</mi><mo>(</mo><msub><mi>ω</mi><mn>1</mn></msub><mo>/</mo><mi>N</mi><mo>)</mo></mrow><msub><mi>ω</mi><mn>1</mn></msub></mfrac>" },
+        Equation { number: "4.45, t_b*", mathml: "<mi>x</mi><mo>(</mo><mi>t</mi><mo>)</mo><mo>=</mo><mfrac><msub><mi>v</mi><mn>0</mn></msub><msub><mi>ω</mi><mn>1</mn></msub></mfrac><msup><mi>e</mi><mrow><mo>−</mo><mi>N</mi><mi>t</mi></mrow></msup><mi>sin</mi><msub><mi>ω</mi><mn>1</mn></msub><mi>t</mi><mo>,</mo><mspace width=\"1em\"/><msub><mi>t</mi><mi>b</mi></msub><mo>=</mo><mfrac><mrow><mi>arctan</mi><mo>(</mo><msub><mi>ω</mi><mn>1</mn></msub><mo>/</mo><mi>N</mi><mo>)</mo></mrow><msub><mi>ω</mi><mn>1</mn></msub></mfrac>" },
         Equation { number: "4.54*", mathml: "<mtext>quadratic:</mtext><mspace width=\"0.5em\"/><mover><mi>x</mi><mo>¨</mo></mover><mo>+</mo><mfrac><mn>1</mn><mn>2</mn></mfrac><mi>R</mi><mover><mi>x</mi><mo>˙</mo></mover><mo>|</mo><mover><mi>x</mi><mo>˙</mo></mover><mo>|</mo><mo>+</mo><msup><mi>ω</mi><mn>2</mn></msup><mi>x</mi><mo>=</mo><mn>0</mn>" },
         Equation { number: "4.57*–4.60*", mathml: "<msup><mover><mi>x</mi><mo>˙</mo></mover><mn>2</mn></msup><mo>=</mo><mrow><mo>(</mo><msubsup><mi>v</mi><mn>0</mn><mn>2</mn></msubsup><mo>−</mo><mfrac><mrow><mn>2</mn><msup><mi>ω</mi><mn>2</mn></msup></mrow><msup><mi>R</mi><mn>2</mn></msup></mfrac><mo>)</mo></mrow><msup><mi>e</mi><mrow><mo>−</mo><mi>R</mi><mi>x</mi></mrow></msup><mo>+</mo><mfrac><mrow><mn>2</mn><msup><mi>ω</mi><mn>2</mn></msup></mrow><msup><mi>R</mi><mn>2</mn></msup></mfrac><mo>(</mo><mn>1</mn><mo>−</mo><mi>R</mi><mi>x</mi><mo>)</mo><mo>,</mo><mspace width=\"1em\"/><msub><mi>x</mi><mi>b</mi></msub><mo>=</mo><mfrac><mrow><mn>1</mn><mo>+</mo><msub><mi>W</mi><mn>0</mn></msub><mo>(</mo><mo>(</mo><mi>β</mi><mo>−</mo><mn>1</mn><mo>)</mo><mo>/</mo><mi>e</mi><mo>)</mo></mrow><mi>R</mi></mfrac><mo>,</mo><mspace width=\"0.5em\"/><mi>β</mi><mo>=</mo><mfrac><mrow><msup><mi>R</mi><mn>2</mn></msup><msubsup><mi>v</mi><mn>0</mn><mn>2</mn></msubsup></mrow><mrow><mn>2</mn><msup><mi>ω</mi><mn>2</mn></msup></mrow></mfrac>" },
         Equation { number: "4.11", mathml: "<mtext>CFE</mtext><mo>=</mo><mfrac><mrow><msub><mi>E</mi><mtext>kin</mtext></msub><mo>/</mo><msub><mi>x</mi><mi>b</mi></msub></mrow><msub><mi>F</mi><mtext>max</mtext></msub></mfrac><mo>,</mo><mspace width=\"1em\"/><mfrac><msub><mi>E</mi><mrow><mtext>kin</mtext><mo>,</mo><mi>v</mi></mrow></msub><msub><mi>E</mi><mrow><mtext>kin</mtext><mo>,</mo><mn>0</mn></mrow></msub></mfrac><mo>=</mo><msup><mrow><mo>(</mo><mfrac><mi>v</mi><msub><mi>v</mi><mn>0</mn></msub></mfrac><mo>)</mo></mrow><mn>2</mn></msup><mspace width=\"0.5em\"/><mtext>(4.62)</mtext>" },
@@ -60,7 +62,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Output::number("CFE", "CFE", Quantity::Dimensionless, ""),
         Output::text("rebounds", "rebound"),
         Output::number("omega", "ω", Quantity::AngularFrequency, "rad/s"),
-        Output::number("N", "N", Quantity::AngularFrequency, "1/s"),
+        Output::number("N", "N", Quantity::Rate, "1/s"),
         Output::number("zeta", "δ", Quantity::Dimensionless, ""),
         Output::text("regime", "regime"),
         Output::number("omega_d", "ω_1", Quantity::AngularFrequency, "rad/s"),
@@ -216,9 +218,6 @@ fn book_notes(out: &mut Computed, s: &Stopping) {
                 vec![with_unit(-v, Quantity::Velocity, "m/s"), time(t)],
             );
         }
-        (true, _, _) => {
-            out.note("stopping.note.creep", vec![]);
-        }
         (false, _, _) if matches!(s.resistance, Resistance::SpringFriction { .. }) => {
             out.note("stopping.note.sticks", vec![]);
         }
@@ -241,6 +240,7 @@ fn design(
         "deceleration" => m * values.num("a_allow")?,
         _ => values.num("F_allow")?,
     };
+    crate::physics::finite("a_allow", f_allow)?;
     let x_allow = values.num("x_allow")?;
     out.num("F_limit", f_allow).num("a_allow", f_allow / m);
     match design_for_force(m, v0, case, f_allow) {
@@ -279,13 +279,6 @@ fn design(
         }
     }
     Ok(())
-}
-
-fn sentence(text: &str) -> String {
-    let mut chars = text.chars();
-    chars
-        .next()
-        .map_or_else(String::new, |c| c.to_uppercase().chain(chars).collect())
 }
 
 fn plots(out: &mut Computed, s: &Stopping, probe: f64, at: &State) -> Result<(), CalcError> {

@@ -47,7 +47,8 @@ struct Range {
 }
 
 impl Range {
-    fn of(values: impl Iterator<Item = f64>, include_zero: bool) -> Range {
+    /// The range of the finite values, widened to include zero.
+    fn of(values: impl Iterator<Item = f64>) -> Range {
         let (mut min, mut max) = values
             .filter(|v| v.is_finite())
             .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
@@ -56,10 +57,8 @@ impl Range {
         if !min.is_finite() {
             (min, max) = (0.0, 1.0);
         }
-        if include_zero {
-            min = min.min(0.0);
-            max = max.max(0.0);
-        }
+        min = min.min(0.0);
+        max = max.max(0.0);
         if max - min <= 1e-12 * max.abs().max(min.abs()).max(1e-300) {
             let half = if max == 0.0 { 1.0 } else { 0.1 * max.abs() };
             (min, max) = (min - half, max + half);
@@ -271,7 +270,11 @@ fn legend_corner(map: &Mapping, plot: &Plot, width: f64, height: f64, inset: f64
             .filter(|(x, y)| (x0..=x0 + width).contains(x) && (y0..=y0 + height).contains(y))
             .count()
     };
-    corners.iter().copied().min_by_key(hidden).unwrap_or((right, top))
+    corners
+        .iter()
+        .copied()
+        .min_by_key(hidden)
+        .unwrap_or((right, top))
 }
 
 /// The legend: a box in the corner of the plotting area where it hides least.
@@ -340,8 +343,8 @@ fn render(
         .iter()
         .flat_map(|s| s.points.iter().map(|p| p.1))
         .chain(plot.markers.iter().map(|m| m.y));
-    let x_range = Range::of(xs, plot.x.include_zero);
-    let y_range = Range::of(ys, plot.y.include_zero);
+    let x_range = Range::of(xs);
+    let y_range = Range::of(ys);
     let (x_unit, x_factor) = match plot.x.unit {
         Some(u) => (u, plot.x.quantity.find_unit(u).map_or(1.0, |u| u.factor)),
         None => auto_unit(plot.x.quantity, x_range.max_abs()),

@@ -20,6 +20,7 @@ pub struct Plot {
 }
 
 /// An axis: the symbol of the plotted quantity and how to show its unit.
+/// Its range always includes zero.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Axis {
     /// Symbol, e.g. `"t"`, `"F"`, `"(v/v₀)²"`.
@@ -27,8 +28,6 @@ pub struct Axis {
     pub quantity: Quantity,
     /// Display unit symbol; `None` picks a decimal prefix that fits the data.
     pub unit: Option<&'static str>,
-    /// Include zero in the range.
-    pub include_zero: bool,
 }
 
 impl Axis {
@@ -37,7 +36,6 @@ impl Axis {
             symbol,
             quantity,
             unit: None,
-            include_zero: true,
         }
     }
 

@@ -12,18 +12,34 @@ use crate::units::{format_plain, has_explicit_unit, parse_quantity, Quantity};
 /// Converts the field's value to `new_unit` when the unit picker changes,
 /// so the quantity stays the same. Each item of a list is converted; text
 /// typed with its own unit, or that is not a number, is left alone.
-fn switch_unit(input: &Input, quantity: Quantity, state: &FieldState, new_unit: &'static str) -> FieldState {
-    let old = quantity.find_unit(state.unit).unwrap_or_else(|| quantity.si_unit());
-    let new = quantity.find_unit(new_unit).unwrap_or_else(|| quantity.si_unit());
+fn switch_unit(
+    input: &Input,
+    quantity: Quantity,
+    state: &FieldState,
+    new_unit: &'static str,
+) -> FieldState {
+    let old = quantity
+        .find_unit(state.unit)
+        .unwrap_or_else(|| quantity.si_unit());
+    let new = quantity
+        .find_unit(new_unit)
+        .unwrap_or_else(|| quantity.si_unit());
     let convert = |item: &str| match parse_quantity(item, quantity, old) {
         Ok(si) if !has_explicit_unit(item) => format_plain(new.from_si(si)),
         _ => item.trim().to_string(),
     };
     let text = match input.kind {
-        InputKind::List { .. } => list_items(&state.text).map(convert).collect::<Vec<_>>().join(", "),
+        InputKind::List { .. } => list_items(&state.text)
+            .map(convert)
+            .collect::<Vec<_>>()
+            .join(", "),
         _ => convert(&state.text),
     };
-    FieldState { text, unit: new.symbol, massive: state.massive }
+    FieldState {
+        text,
+        unit: new.symbol,
+        massive: state.massive,
+    }
 }
 
 /// The text box and unit picker of a number or list field.

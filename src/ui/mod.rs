@@ -91,6 +91,7 @@ pub fn App() -> impl IntoView {
         window().scroll_to_with_x_and_y(0.0, 0.0);
     };
     provide_context(Navigator(Callback::new(navigate)));
+    provide_context(Notices(notices));
 
     let on_popstate = window_event_listener(leptos::ev::popstate, move |_| {
         let (r, n) = route_from_query(&current_search());
@@ -131,6 +132,10 @@ pub fn App() -> impl IntoView {
         </div>
     }
 }
+
+/// The page's notices about what the URL did not say clearly.
+#[derive(Clone, Copy)]
+pub struct Notices(pub RwSignal<Vec<String>>);
 
 /// Navigation to another query (a calculator, a preset, the index).
 #[derive(Clone, Copy)]

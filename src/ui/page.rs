@@ -9,7 +9,7 @@ use crate::model::Calculator;
 use crate::ui::field::Field;
 use crate::ui::plot_view::PlotView;
 use crate::ui::results::Results;
-use crate::ui::{navigate, set_url};
+use crate::ui::{navigate, set_url, Notices};
 
 /// The field signals of a page, shared with its parts.
 #[derive(Clone, Copy)]
@@ -48,11 +48,16 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
     let states = Memo::new(move |_| fields.states());
     let outcome = Memo::new(move |_| states.with(|s| evaluate(calc, s)));
 
-    // Editing keeps the address bar in step, in place.
+    // Editing keeps the address bar in step, in place; the notices about
+    // the link that opened the page no longer apply.
+    let notices = use_context::<Notices>();
     Effect::new(move |previous: Option<()>| {
         let query = states.with(|s| build_query(calc, s, &[]));
         if previous.is_some() {
             set_url(&query, false);
+            if let Some(Notices(n)) = notices {
+                n.update(|list| list.clear());
+            }
         }
     });
 
@@ -75,12 +80,31 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
     let copied = RwSignal::new(false);
     let copy_link = move |_| {
         let href = window().location().href().unwrap_or_default();
-        let _ = window().navigator().clipboard().write_text(&href);
-        copied.set(true);
-        set_timeout(
-            move || copied.set(false),
-            std::time::Duration::from_millis(1500),
-        );
+        // The clipboard exists only on secure pages (https, localhost); elsewhere
+        // the link is offered in a prompt to copy by hand.
+        let navigator = window().navigator();
+        let has_clipboard =
+            js_sys::Reflect::get(&navigator, &"clipboard".into()).is_ok_and(|c| !c.is_undefined());
+        let offer_by_hand = move |href: &str| {
+            let _ = window().prompt_with_message_and_default(&t("page.copy_prompt"), href);
+        };
+        if !has_clipboard {
+            offer_by_hand(&href);
+            return;
+        }
+        let promise = navigator.clipboard().write_text(&href);
+        leptos::task::spawn_local(async move {
+            match wasm_bindgen_futures::JsFuture::from(promise).await {
+                Ok(_) => {
+                    copied.set(true);
+                    set_timeout(
+                        move || copied.set(false),
+                        std::time::Duration::from_millis(1500),
+                    );
+                }
+                Err(_) => offer_by_hand(&href),
+            }
+        });
     };
 
     let id = calc.id;

@@ -3,7 +3,8 @@
 
 use leptos::html::Canvas;
 use leptos::prelude::*;
-use wasm_bindgen::JsValue;
+use wasm_bindgen::closure::Closure;
+use wasm_bindgen::{JsCast, JsValue};
 
 use crate::form::Outcome;
 use crate::i18n::t;
@@ -27,7 +28,6 @@ fn mark_draw_finished(canvas: &web_sys::HtmlCanvasElement) {
 }
 
 fn clear(canvas: &web_sys::HtmlCanvasElement) {
-    use wasm_bindgen::JsCast;
     if let Ok(Some(context)) = canvas.get_context("2d") {
         if let Ok(context) = context.dyn_into::<web_sys::CanvasRenderingContext2d>() {
             context.clear_rect(
@@ -49,9 +49,21 @@ pub fn PlotView(
 ) -> impl IntoView {
     let canvas_ref = NodeRef::<Canvas>::new();
     let frame = StoredValue::new(None::<Frame>);
+    // Redraw when the canvas changes size (layout, window, zoom).
     let size = RwSignal::new(0u32);
-    let on_resize = window_event_listener(leptos::ev::resize, move |_| size.update(|s| *s += 1));
-    on_cleanup(move || on_resize.remove());
+    let observer = StoredValue::new_local(None::<(web_sys::ResizeObserver, Closure<dyn FnMut()>)>);
+    canvas_ref.on_load(move |canvas| {
+        let callback = Closure::<dyn FnMut()>::new(move || size.update(|s| *s += 1));
+        if let Ok(watch) = web_sys::ResizeObserver::new(callback.as_ref().unchecked_ref()) {
+            watch.observe(&canvas);
+            observer.set_value(Some((watch, callback)));
+        }
+    });
+    on_cleanup(move || {
+        if let Some((watch, _)) = observer.try_update_value(Option::take).flatten() {
+            watch.disconnect();
+        }
+    });
 
     let title = t(&format!("{}.plot.{plot_id}", calc.id));
     let plot = Memo::new(move |_| {
@@ -84,8 +96,11 @@ pub fn PlotView(
 
     let cursor_input =
         move || plot.with(|p| p.as_ref().and_then(|p| p.cursor.as_ref().map(|c| c.input)));
+    // While dragging, the axes of the moment the drag began map the pointer,
+    // so a window that follows the cursor cannot run away under it.
+    let drag_frame = StoredValue::new(None::<Frame>);
     let drag_to = move |css_x: f64| {
-        let (Some(input_id), Some(f)) = (cursor_input(), frame.get_value()) else {
+        let (Some(input_id), Some(f)) = (cursor_input(), drag_frame.get_value()) else {
             return;
         };
         let Some(signal) = fields.get(input_id) else {
@@ -106,7 +121,6 @@ pub fn PlotView(
             s.text = format_plain(round_sig(unit.from_si(si), 3));
         });
     };
-    let dragging = StoredValue::new(false);
 
     view! {
         <figure class="plot" class:draggable=move || cursor_input().is_some()>
@@ -118,7 +132,7 @@ pub fn PlotView(
                 aria-label=title.clone()
                 on:pointerdown=move |ev| {
                     if cursor_input().is_some() {
-                        dragging.set_value(true);
+                        drag_frame.set_value(frame.get_value());
                         if let Some(canvas) = canvas_ref.get() {
                             let _ = canvas.set_pointer_capture(ev.pointer_id());
                         }
@@ -126,12 +140,12 @@ pub fn PlotView(
                     }
                 }
                 on:pointermove=move |ev| {
-                    if dragging.get_value() {
+                    if drag_frame.with_value(Option::is_some) {
                         drag_to(f64::from(ev.offset_x()));
                     }
                 }
-                on:pointerup=move |_| dragging.set_value(false)
-                on:pointercancel=move |_| dragging.set_value(false)
+                on:pointerup=move |_| drag_frame.set_value(None)
+                on:pointercancel=move |_| drag_frame.set_value(None)
             ></canvas>
             <Show when=move || !has_plot()>
                 <div class="plot-empty">{t("page.fix_inputs")}</div>

@@ -47,8 +47,8 @@ fn ResultRow(
             (Some(OutValue::Word(w)), _) => lookup(&format!("{}.val.{w}", calc.id))
                 .unwrap_or(w)
                 .to_string(),
-            (Some(OutValue::Bool(b)), _) => t(if b { "page.yes" } else { "page.no" }).to_string(),
-            _ => t("page.no_result").to_string(),
+            (Some(OutValue::Bool(b)), _) => t(if b { "page.yes" } else { "page.no" }),
+            _ => t("page.no_result"),
         }
     };
     let data_si = move || match value() {
@@ -123,7 +123,7 @@ pub fn Results(calc: &'static Calculator, outcome: Memo<Outcome>) -> impl IntoVi
     let failure = move || {
         outcome.with(|o| match o {
             Outcome::Failed(e) => Some(e.message.clone()),
-            Outcome::Invalid(_) => Some(t("page.fix_inputs").to_string()),
+            Outcome::Invalid(_) => Some(t("page.fix_inputs")),
             Outcome::Computed(_) => None,
         })
     };
