@@ -38,9 +38,7 @@ pub const MASSIVE: &str = "inf";
 
 fn unit_of(input: &Input, symbol: &str) -> Unit {
     let quantity = input.quantity().unwrap_or(Quantity::Dimensionless);
-    quantity
-        .find_unit(symbol)
-        .unwrap_or_else(|| quantity.si_unit())
+    quantity.unit_or_si(symbol)
 }
 
 /// Reads a field state from a URL value (`10km/h`, `0.5`, `inf`, `series`,

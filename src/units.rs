@@ -199,6 +199,12 @@ impl Quantity {
         self.units()[0]
     }
 
+    /// The unit with this symbol, or SI if there is none (a display unit
+    /// always exists).
+    pub fn unit_or_si(self, symbol: &str) -> Unit {
+        self.find_unit(symbol).unwrap_or_else(|| self.si_unit())
+    }
+
     /// Finds a unit by its symbol or an alias.
     pub fn find_unit(self, symbol: &str) -> Option<Unit> {
         let s = symbol.trim();

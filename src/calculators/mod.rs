@@ -48,9 +48,7 @@ pub fn chapters() -> Vec<(u8, Vec<&'static Calculator>)> {
 
 /// A number formatted with its unit for notes, e.g. `62.16 kN`.
 pub(crate) fn with_unit(si: f64, quantity: crate::units::Quantity, unit: &str) -> String {
-    let u = quantity
-        .find_unit(unit)
-        .unwrap_or_else(|| quantity.si_unit());
+    let u = quantity.unit_or_si(unit);
     format!(
         "{} {}",
         crate::units::format_sig(u.from_si(si), 4),

@@ -18,12 +18,8 @@ fn switch_unit(
     state: &FieldState,
     new_unit: &'static str,
 ) -> FieldState {
-    let old = quantity
-        .find_unit(state.unit)
-        .unwrap_or_else(|| quantity.si_unit());
-    let new = quantity
-        .find_unit(new_unit)
-        .unwrap_or_else(|| quantity.si_unit());
+    let old = quantity.unit_or_si(state.unit);
+    let new = quantity.unit_or_si(new_unit);
     let convert = |item: &str| match parse_quantity(item, quantity, old) {
         Ok(si) if !has_explicit_unit(item) => format_plain(new.from_si(si)),
         _ => item.trim().to_string(),

@@ -114,9 +114,7 @@ pub fn PlotView(
             .unwrap_or(crate::units::Quantity::Dimensionless);
         let si = f.x_at(css_x);
         signal.update(|s| {
-            let unit = quantity
-                .find_unit(s.unit)
-                .unwrap_or_else(|| quantity.si_unit());
+            let unit = quantity.unit_or_si(s.unit);
             // Three significant digits: a drag is not more precise than that.
             s.text = format_plain(round_sig(unit.from_si(si), 3));
         });

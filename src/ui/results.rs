@@ -13,9 +13,7 @@ use crate::units::format_sig;
 const DIGITS: usize = 4;
 
 fn display_number(si: f64, quantity: crate::units::Quantity, unit: &str) -> String {
-    let unit = quantity
-        .find_unit(unit)
-        .unwrap_or_else(|| quantity.si_unit());
+    let unit = quantity.unit_or_si(unit);
     format_sig(unit.from_si(si), DIGITS)
 }
 
