@@ -348,11 +348,8 @@ pub fn percent_encode(text: &str) -> String {
 }
 
 /// Builds the query for a calculator state: `c=<id>` and every non-default field.
-pub fn build_query(calc: &Calculator, states: &[FieldState], extra: &[(&str, &str)]) -> String {
+pub fn build_query(calc: &Calculator, states: &[FieldState]) -> String {
     let mut parts = vec![format!("c={}", percent_encode(calc.id))];
-    for (key, value) in extra {
-        parts.push(format!("{}={}", percent_encode(key), percent_encode(value)));
-    }
     for (input, state) in calc.inputs.iter().zip(states) {
         if !is_default(input, state) {
             parts.push(format!(

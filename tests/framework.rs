@@ -184,7 +184,7 @@ fn urls_round_trip() {
         let mut states_list = vec![defaults(calc)];
         states_list.extend(calc.presets.iter().map(|p| preset_states(calc, p.values)));
         for states in states_list {
-            let query = build_query(calc, &states, &[]);
+            let query = build_query(calc, &states);
             let (route, notices) = route_from_query(&query);
             assert!(notices.is_empty(), "{query}: {notices:?}");
             let impacts::ui::Route::Calculator {

@@ -25,6 +25,7 @@ pub static EN: &[(&str, &str)] = &[
     ("page.presets", "Book examples"),
     ("page.formulas", "Formulas"),
     ("page.notes", "Notes"),
+    ("page.formulas_key", "Numbers in brackets are the book's equations; * marks a form corrected or derived here; unnumbered formulas are not printed in the book."),
     ("page.copy_link", "Copy link"),
     ("page.copied", "Link copied"),
     ("page.copy_prompt", "Copy this link:"),

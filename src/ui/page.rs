@@ -52,7 +52,7 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
     // the link that opened the page no longer apply.
     let notices = use_context::<Notices>();
     Effect::new(move |previous: Option<()>| {
-        let query = states.with(|s| build_query(calc, s, &[]));
+        let query = states.with(|s| build_query(calc, s));
         if previous.is_some() {
             set_url(&query, false);
             if let Some(Notices(n)) = notices {
@@ -73,7 +73,7 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
                 states[n] = from_preset_value(&calc.inputs[n], text);
             }
         }
-        set_url(&build_query(calc, &states, &[]), true);
+        set_url(&build_query(calc, &states), true);
         fields.set_all(states);
     };
 
@@ -165,7 +165,7 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
                         <div class="form-actions">
                             <button type="button" class="secondary" on:click=move |_| {
                                 let defaults = calc.inputs.iter().map(FieldState::default_for).collect::<Vec<_>>();
-                                set_url(&build_query(calc, &defaults, &[]), true);
+                                set_url(&build_query(calc, &defaults), true);
                                 fields.set_all(defaults);
                             }>{t("page.reset")}</button>
                             <button type="button" class="secondary" data-copy-link="" on:click=copy_link>
@@ -205,6 +205,7 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
                                 }
                             })
                             .collect_view()}
+                        <p class="hint">{t("page.formulas_key")}</p>
                     </section>
                 </Show>
                 <section class="notes">
