@@ -46,7 +46,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     let mut series: Vec<Series> = ks
         .iter()
         .enumerate()
-        .map(|(j, k)| Series::new(format!("k{}", subscript(j + 1)), line(*k), 5).dashed())
+        .map(|(j, k)| Series::new(format!("k{}", subscript(j + 1)), line(*k), 1 + j % 5).dashed())
         .collect();
     series.push(Series::new("legend.resultant", line(r.k), 0));
     out.plots.push(Plot {
