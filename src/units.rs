@@ -226,27 +226,27 @@ impl Quantity {
 /// Why a typed value could not be read.
 #[derive(Debug, Clone, PartialEq, Eq, Error)]
 pub enum ParseError {
-    #[error("Enter a value.")]
+    #[error("{}", crate::i18n::t("error.parse.empty"))]
     Empty,
-    #[error("“{0}” is not a number.")]
+    #[error("{}", crate::i18n::t_fmt("error.parse.not_a_number", &[crate::i18n::arg(.0)]))]
     NotANumber(String),
-    #[error("“{unit}” is not a unit of {quantity}; use one of {accepted}.")]
+    #[error("{}", crate::i18n::t_fmt("error.parse.unknown_unit", &[crate::i18n::arg(.unit), crate::i18n::arg(.quantity), crate::i18n::arg(.accepted)]))]
     UnknownUnit {
         unit: String,
-        quantity: &'static str,
+        quantity: String,
         accepted: String,
     },
-    #[error("The number is too large.")]
+    #[error("{}", crate::i18n::t("error.parse.overflow"))]
     Overflow,
-    #[error("“{0}”: use a decimal point and no thousands separators, e.g. 1500.5.")]
+    #[error("{}", crate::i18n::t_fmt("error.parse.separator", &[crate::i18n::arg(.0)]))]
     Separator(String),
 }
 
 /// Human name of a quantity, used in messages.
-pub fn quantity_name(q: Quantity) -> &'static str {
+pub fn quantity_name(q: Quantity) -> String {
     use Quantity::*;
-    match q {
-        Dimensionless => "a ratio",
+    let id = match q {
+        Dimensionless => "dimensionless",
         Mass => "mass",
         Length => "length",
         Time => "time",
@@ -256,13 +256,14 @@ pub fn quantity_name(q: Quantity) -> &'static str {
         Stiffness => "stiffness",
         Compliance => "compliance",
         Damping => "damping",
-        InverseLength => "inverse length",
+        InverseLength => "inverse_length",
         Pressure => "pressure",
         Energy => "energy",
         Angle => "angle",
-        AngularFrequency => "angular frequency",
+        AngularFrequency => "angular_frequency",
         Rate => "rate",
-    }
+    };
+    crate::i18n::t(&format!("quantity.{id}"))
 }
 
 /// Splits typed text into its leading number and the rest (the unit).

@@ -291,3 +291,43 @@ fn book_presets_give_the_book_numbers() {
         );
     }
 }
+
+/// Every text key the code names literally (`t("…")`, `t_fmt("…", …)`,
+/// notes, legends) exists in the English table.
+#[test]
+fn every_literal_key_exists() {
+    fn rust_files(dir: &std::path::Path, out: &mut Vec<std::path::PathBuf>) {
+        for entry in std::fs::read_dir(dir).unwrap().flatten() {
+            let path = entry.path();
+            if path.is_dir() {
+                rust_files(&path, out);
+            } else if path.extension().is_some_and(|e| e == "rs") {
+                out.push(path);
+            }
+        }
+    }
+    let mut files = Vec::new();
+    rust_files(
+        std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/src")),
+        &mut files,
+    );
+    let mut checked = 0;
+    for file in files {
+        let text = std::fs::read_to_string(&file).unwrap();
+        for call in ["t(\"", "t_fmt(\"", "note(\n            \"", "note(\""] {
+            for (at, _) in text.match_indices(call) {
+                let rest = &text[at + call.len()..];
+                let key = &rest[..rest.find('"').unwrap()];
+                if key.contains('.') && !key.contains('{') {
+                    assert!(
+                        lookup(key).is_some(),
+                        "{}: missing text {key}",
+                        file.display()
+                    );
+                    checked += 1;
+                }
+            }
+        }
+    }
+    assert!(checked > 50, "only {checked} keys found");
+}

@@ -27,12 +27,54 @@ pub fn lookup(key: &str) -> Option<&'static str> {
 }
 
 /// The text for `key` with `{0}`, `{1}` … replaced by `args`.
-pub fn t_fmt(key: &str, args: &[&str]) -> String {
+pub fn t_fmt<S: AsRef<str>>(key: &str, args: &[S]) -> String {
     let mut text = t(key);
     for (n, arg) in args.iter().enumerate() {
-        text = text.replace(&format!("{{{n}}}"), arg);
+        text = text.replace(&format!("{{{n}}}"), arg.as_ref());
     }
     text
+}
+
+/// A value as it appears inside a message.
+pub trait Arg {
+    fn arg(&self) -> String;
+}
+
+/// Numbers in messages: four significant digits, no float noise
+/// (0.09645061728395061 → 0.09645, 2 → 2).
+impl Arg for f64 {
+    fn arg(&self) -> String {
+        crate::units::format_plain(crate::units::round_sig(*self, 4))
+    }
+}
+
+impl Arg for usize {
+    fn arg(&self) -> String {
+        self.to_string()
+    }
+}
+
+impl Arg for &str {
+    fn arg(&self) -> String {
+        self.to_string()
+    }
+}
+
+impl Arg for String {
+    fn arg(&self) -> String {
+        self.clone()
+    }
+}
+
+impl Arg for crate::numerics::ode::OdeError {
+    fn arg(&self) -> String {
+        self.to_string()
+    }
+}
+
+/// A message argument (used by the error types' messages).
+pub fn arg<T: Arg + ?Sized>(value: &T) -> String {
+    value.arg()
 }
 
 /// Every key of the English table (for completeness tests).

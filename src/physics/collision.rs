@@ -14,31 +14,19 @@ use thiserror::Error;
 pub enum CollisionError {
     #[error(transparent)]
     Param(#[from] ParamError),
-    #[error("The bodies do not approach each other: v10 ({v10} m/s) must exceed v20 ({v20} m/s).")]
+    #[error("{}", crate::i18n::t_fmt("error.collision.not_approaching", &[crate::i18n::arg(.v10), crate::i18n::arg(.v20)]))]
     NotApproaching { v10: f64, v20: f64 },
-    #[error(
-        "The dissipated energy W ({w} J) exceeds the kinetic energy available for \
-         dissipation, ½·μ·(v10 − v20)² = {available} J."
-    )]
+    #[error("{}", crate::i18n::t_fmt("error.collision.too_much_dissipation", &[crate::i18n::arg(.w), crate::i18n::arg(.available)]))]
     TooMuchDissipation { w: f64, available: f64 },
-    #[error(
-        "The rebound height hf ({hf} m) cannot exceed the drop height h0 ({h0} m): \
-         the ball cannot gain energy at the impact."
-    )]
+    #[error("{}", crate::i18n::t_fmt("error.collision.rebound_above_drop", &[crate::i18n::arg(.hf), crate::i18n::arg(.h0)]))]
     ReboundAboveDrop { h0: f64, hf: f64 },
-    #[error("The swing height h ({h} m) cannot exceed the pendulum arm R ({r} m).")]
+    #[error("{}", crate::i18n::t_fmt("error.collision.swing_too_high", &[crate::i18n::arg(.h), crate::i18n::arg(.r)]))]
     SwingTooHigh { h: f64, r: f64 },
-    #[error("The horizontal displacement d ({d} m) cannot exceed the pendulum arm R ({r} m).")]
+    #[error("{}", crate::i18n::t_fmt("error.collision.swing_too_wide", &[crate::i18n::arg(.d), crate::i18n::arg(.r)]))]
     SwingTooWide { d: f64, r: f64 },
-    #[error(
-        "The bodies separate along the normal; no impact: the normal velocity of body 1 \
-         ({v1n} m/s) must exceed that of body 2 ({v2n} m/s)."
-    )]
+    #[error("{}", crate::i18n::t_fmt("error.collision.separating", &[crate::i18n::arg(.v1n), crate::i18n::arg(.v2n)]))]
     Separating { v1n: f64, v2n: f64 },
-    #[error(
-        "The result is too large or too small to be represented; use inputs of a more \
-         moderate magnitude."
-    )]
+    #[error("{}", crate::i18n::t("error.not_representable"))]
     NotRepresentable,
 }
 

@@ -1,6 +1,7 @@
 //! Pure physics of the book, one module per topic. No web or UI types here:
 //! every function takes and returns plain SI `f64` values and reports bad
-//! parameters as typed errors that carry a human sentence.
+//! parameters as typed errors that carry their values; their messages are
+//! sentences from the language table ([`crate::i18n`], keys `error.*`).
 
 pub mod collision;
 pub mod spring_impact;
@@ -15,13 +16,13 @@ use thiserror::Error;
 /// UI can show the message next to the right field.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum ParamError {
-    #[error("{name} must be a finite number")]
+    #[error("{}", crate::i18n::t_fmt("error.param.not_finite", &[crate::i18n::arg(.name)]))]
     NotFinite { name: &'static str },
-    #[error("{name} must be greater than zero (got {value})")]
+    #[error("{}", crate::i18n::t_fmt("error.param.not_positive", &[crate::i18n::arg(.name), crate::i18n::arg(.value)]))]
     NotPositive { name: &'static str, value: f64 },
-    #[error("{name} must not be negative (got {value})")]
+    #[error("{}", crate::i18n::t_fmt("error.param.negative", &[crate::i18n::arg(.name), crate::i18n::arg(.value)]))]
     Negative { name: &'static str, value: f64 },
-    #[error("{name} must lie between {min} and {max} (got {value})")]
+    #[error("{}", crate::i18n::t_fmt("error.param.out_of_range", &[crate::i18n::arg(.name), crate::i18n::arg(.min), crate::i18n::arg(.max), crate::i18n::arg(.value)]))]
     OutOfRange {
         name: &'static str,
         value: f64,

@@ -15,10 +15,7 @@ use thiserror::Error;
 pub enum SpringImpactError {
     #[error(transparent)]
     Param(#[from] ParamError),
-    #[error(
-        "The result is too large or too small to be represented; use inputs of a more \
-         moderate magnitude."
-    )]
+    #[error("{}", crate::i18n::t("error.not_representable"))]
     NotRepresentable,
 }
 

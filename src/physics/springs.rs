@@ -14,11 +14,11 @@ use super::{non_negative, positive, Fault, ParamError};
 pub enum SpringsError {
     #[error(transparent)]
     Param(#[from] ParamError),
-    #[error("the list of stiffnesses is empty")]
+    #[error("{}", crate::i18n::t("error.springs.empty"))]
     Empty,
-    #[error("stiffness no. {index} must be a finite number greater than zero (got {value})")]
+    #[error("{}", crate::i18n::t_fmt("error.springs.bad_stiffness", &[crate::i18n::arg(.index), crate::i18n::arg(.value)]))]
     BadStiffness { index: usize, value: f64 },
-    #[error("these inputs give results outside the floating-point range")]
+    #[error("{}", crate::i18n::t("error.out_of_range"))]
     OutOfRange { input: Option<&'static str> },
 }
 

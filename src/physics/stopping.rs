@@ -39,40 +39,25 @@ use crate::numerics::roots::brent;
 pub enum StoppingError {
     #[error(transparent)]
     Param(#[from] ParamError),
-    #[error(
-        "the allowed force F_allow = {f_allow} N must exceed the friction force F_t = {f_t} N, \
-         which acts from the first instant"
-    )]
+    #[error("{}", crate::i18n::t_fmt("error.stopping.force_not_above_friction", &[crate::i18n::arg(.f_allow), crate::i18n::arg(.f_t)]))]
     ForceNotAboveFriction { f_allow: f64, f_t: f64 },
-    #[error(
-        "the allowed force F_allow = {f_allow} N must exceed the damper force at impact, \
-         {f_start} N, which no spring can lower"
-    )]
+    #[error("{}", crate::i18n::t_fmt("error.stopping.force_not_above_damper_start", &[crate::i18n::arg(.f_allow), crate::i18n::arg(.f_start)]))]
     ForceNotAboveDamperStart { f_allow: f64, f_start: f64 },
-    #[error(
-        "friction alone stops the body within {x_friction} m, inside x_allow = {x_allow} m, \
-         so no spring is needed"
-    )]
+    #[error("{}", crate::i18n::t_fmt("error.stopping.friction_stops_sooner", &[crate::i18n::arg(.x_friction), crate::i18n::arg(.x_allow)]))]
     FrictionStopsSooner { x_allow: f64, x_friction: f64 },
-    #[error(
-        "the damper alone brings the body to rest within m·v0/b = {x_damper} m, inside \
-         x_allow = {x_allow} m, so no spring is needed"
-    )]
+    #[error("{}", crate::i18n::t_fmt("error.stopping.damper_stops_sooner", &[crate::i18n::arg(.x_damper), crate::i18n::arg(.x_allow)]))]
     DamperStopsSooner { x_allow: f64, x_damper: f64 },
-    #[error("no spring stiffness between 1e-300 and 1e300 N/m meets the requirement")]
+    #[error("{}", crate::i18n::t("error.stopping.no_design"))]
     NoDesign { input: &'static str },
-    #[error("these inputs give results outside the floating-point range")]
+    #[error("{}", crate::i18n::t("error.out_of_range"))]
     OutOfRange,
-    #[error("the numerical integration failed: {0}")]
+    #[error("{}", crate::i18n::t_fmt("error.stopping.integration", &[crate::i18n::arg(.0)]))]
     Integration(#[from] OdeError),
-    #[error("the numerical integration found no stop before ω·t = {tau_max}")]
+    #[error("{}", crate::i18n::t_fmt("error.stopping.no_stop", &[crate::i18n::arg(.tau_max)]))]
     NoStop { tau_max: f64 },
-    #[error(
-        "the damping parameter R·v0/ω = {rho} exceeds {max}: the damper alone stops the body \
-         almost at once, beyond the range of this calculation"
-    )]
+    #[error("{}", crate::i18n::t_fmt("error.stopping.damping_too_strong", &[crate::i18n::arg(.rho), crate::i18n::arg(.max)]))]
     DampingTooStrong { rho: f64, max: f64 },
-    #[error("{n} samples were asked for; at most {max} are provided")]
+    #[error("{}", crate::i18n::t_fmt("error.stopping.too_many_samples", &[crate::i18n::arg(.n), crate::i18n::arg(.max)]))]
     TooManySamples { n: usize, max: usize },
 }
 
