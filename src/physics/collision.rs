@@ -351,7 +351,8 @@ pub struct Hammer {
     /// Energy dissipated at the blow, ½ μ v10² (1 − e²), J: the useful work
     /// of forging, Eq. (2.22) for e = 0.
     pub w_deformation: f64,
-    /// Kinetic energy of hammer and work piece (pile) after the blow, J.
+    /// Kinetic energy of hammer and work piece (pile) after the blow,
+    /// E_kin − W, J, Eq. (2.9).
     pub e_after: f64,
     /// Energy that drives the pile, J: the pile's own ½ m2 v2f², plus the
     /// hammer's ½ m1 v1f² while it still moves forward (it follows the pile

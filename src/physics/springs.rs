@@ -105,7 +105,7 @@ pub struct LimitedSeries {
     pub f_knee: f64,
     /// Total compression at the knee δ₁(1 + k₁/k₂) [m], (4.27) corrected.
     pub x_knee: f64,
-    /// Energy stored at the knee ½ F_δ1 x_knee [J].
+    /// Energy stored at the knee ½ F_δ1 x_knee [J], the first term of Eq. (4.29).
     pub e_knee: f64,
 }
 

@@ -159,15 +159,16 @@ pub struct Stopping {
     pub t_b: f64,
     /// Stopping distance [m] = largest compression.
     pub x_b: f64,
-    /// Largest total resisting force on [0, t_b] [N].
+    /// Largest total resisting force on [0, t_b] [N]: Eqs. (4.22) spring,
+    /// k x_b + F_t with friction (corrected 4.38), closed forms for the dampers.
     pub f_max: f64,
     /// Largest deceleration f_max/m [m/s²].
     pub a_max: f64,
     /// Kinetic energy ½ m v0² [J].
     pub e_kin: f64,
-    /// Energy dissipated in the element up to the stop [J].
+    /// Energy dissipated in the element up to the stop [J], W_dis of Eq. (4.39).
     pub w_dis: f64,
-    /// Elastic energy in the spring at the stop ½ k x_b² [J].
+    /// Elastic energy in the spring at the stop ½ k x_b² [J], E_el of Eq. (4.39).
     pub e_el: f64,
     /// Crash force efficiency (E_kin/x_b)/F_max, Eq. (4.11): mean over peak force.
     pub cfe: f64,
