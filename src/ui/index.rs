@@ -6,16 +6,25 @@ use crate::calculators;
 use crate::i18n::{t, t_fmt};
 use crate::ui::Navigator;
 
+/// Does every word of the query occur in the calculator's id, title,
+/// summary, chapter title, section or equation numbers (so "4.38" finds
+/// the calculator that implements that equation)?
 fn matches(id: &str, query: &str) -> bool {
     let query = query.trim().to_lowercase();
     if query.is_empty() {
         return true;
     }
+    let Some(calc) = calculators::find(id) else {
+        return false;
+    };
+    let equations: Vec<&str> = calc.equations.iter().map(|e| e.number).collect();
     let haystack = format!(
-        "{} {} {}",
-        id,
+        "{id} {} {} {} {} {}",
         t(&format!("{id}.title")),
-        t(&format!("{id}.summary"))
+        t(&format!("{id}.summary")),
+        t(&format!("chapter.{}", calc.chapter)),
+        calc.section,
+        equations.join(" ")
     )
     .to_lowercase();
     query.split_whitespace().all(|word| haystack.contains(word))
