@@ -96,28 +96,38 @@ pub fn PlotView(
 
     let cursor_input =
         move || plot.with(|p| p.as_ref().and_then(|p| p.cursor.as_ref().map(|c| c.input)));
+    // Writes a cursor position (SI) into the cursor's input, in its display
+    // unit, to three significant digits: a drag is not more precise.
+    let set_cursor = move |si: f64| {
+        let Some(input_id) = cursor_input() else {
+            return;
+        };
+        let (Some(signal), Some(input)) = (fields.get(input_id), calc.inputs.iter().find(|i| i.id == input_id)) else {
+            return;
+        };
+        let quantity = input.quantity().unwrap_or(crate::units::Quantity::Dimensionless);
+        signal.update(|s| s.text = format_plain(round_sig(quantity.unit_or_si(s.unit).from_si(si), 3)));
+    };
     // While dragging, the axes of the moment the drag began map the pointer,
     // so a window that follows the cursor cannot run away under it.
     let drag_frame = StoredValue::new(None::<Frame>);
     let drag_to = move |css_x: f64| {
-        let (Some(input_id), Some(f)) = (cursor_input(), drag_frame.get_value()) else {
+        if let Some(f) = drag_frame.get_value() {
+            set_cursor(f.x_at(css_x));
+        }
+    };
+    // The arrow keys move the cursor by a hundredth of the axis.
+    let on_key = move |ev: leptos::ev::KeyboardEvent| {
+        let step = match ev.key().as_str() {
+            "ArrowLeft" => -0.01,
+            "ArrowRight" => 0.01,
+            _ => return,
+        };
+        let (Some(f), Some(x)) = (frame.get_value(), plot.with(|p| p.as_ref().and_then(|p| p.cursor.as_ref().map(|c| c.x)))) else {
             return;
         };
-        let Some(signal) = fields.get(input_id) else {
-            return;
-        };
-        let Some(input) = calc.inputs.iter().find(|i| i.id == input_id) else {
-            return;
-        };
-        let quantity = input
-            .quantity()
-            .unwrap_or(crate::units::Quantity::Dimensionless);
-        let si = f.x_at(css_x);
-        signal.update(|s| {
-            let unit = quantity.unit_or_si(s.unit);
-            // Three significant digits: a drag is not more precise than that.
-            s.text = format_plain(round_sig(unit.from_si(si), 3));
-        });
+        ev.prevent_default();
+        set_cursor((x + step * (f.x_max - f.x_min)).clamp(f.x_min, f.x_max));
     };
 
     view! {
@@ -128,6 +138,8 @@ pub fn PlotView(
                 data-plot=plot_id
                 role="img"
                 aria-label=title.clone()
+                tabindex=move || cursor_input().map(|_| "0")
+                on:keydown=on_key
                 on:pointerdown=move |ev| {
                     if cursor_input().is_some() {
                         drag_frame.set_value(frame.get_value());

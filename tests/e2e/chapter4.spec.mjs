@@ -266,6 +266,21 @@ describe('stopping: plots and the probe time', () => {
     assert.equal(h.query().get('t')?.replace(/ms$/, ''), text, 'the dragged t is in the URL');
     await noNaN();
   });
+
+  test('the arrow keys move the cursor of a focused time plot', async () => {
+    await h.openCalc('stopping', `case=spring&${BASE}`);
+    const s = spring(1000, V10, 5e5);
+    assert.equal(await h.page.getAttribute('canvas[data-plot="F-x"]', 'tabindex'), null, 'no cursor, no focus stop');
+    await h.page.focus('canvas[data-plot="x-t"]');
+    await h.page.keyboard.press('ArrowRight');
+    await h.page.keyboard.press('ArrowRight');
+    const text = await waitUntil(() => h.value('t'), (v) => v !== '30', { message: 't changed by the keys' });
+    const t = parseFloat(text) * 1e-3;
+    assert.ok(t > 0.03, `ArrowRight moves t later: ${text}`);
+    await waitUntil(() => h.readSi('x_at'), (v) => Math.abs(v - s.x(t)) <= 1e-6 * s.x_b, { message: `x_at = x(${t})` });
+    await h.page.keyboard.press('ArrowLeft');
+    await waitUntil(() => h.value('t'), (v) => parseFloat(v) < parseFloat(text), { message: 'ArrowLeft moves t back' });
+  });
 });
 
 describe('stopping: invalid inputs', () => {
