@@ -105,6 +105,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             label: crate::i18n::t("legend.impact"),
         }],
         cursor: None,
+        equal_aspect: false,
     });
     Ok(out)
 }

@@ -94,6 +94,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             },
         ],
         cursor: None,
+        equal_aspect: false,
     });
     Ok(out)
 }

@@ -117,6 +117,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         ],
         markers: vec![],
         cursor: None,
+        equal_aspect: true,
     });
     Ok(out)
 }

@@ -102,5 +102,6 @@ fn bounces(h0: f64, e: f64, g: f64) -> Plot {
         series: vec![Series::new("", points, 0)],
         markers,
         cursor: None,
+        equal_aspect: false,
     }
 }

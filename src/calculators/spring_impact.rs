@@ -124,6 +124,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             label: stop_label.clone(),
         }],
         cursor: None,
+        equal_aspect: false,
     });
     out.plots.push(Plot {
         id: "force",
@@ -139,6 +140,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             label: stop_label,
         }],
         cursor: None,
+        equal_aspect: false,
     });
     Ok(out)
 }

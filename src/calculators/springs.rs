@@ -56,6 +56,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         series,
         markers: vec![],
         cursor: None,
+        equal_aspect: false,
     });
     Ok(out)
 }

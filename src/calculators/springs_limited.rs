@@ -107,6 +107,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             },
         ],
         cursor: None,
+        equal_aspect: false,
     });
     out.plots.push(Plot {
         id: "energy",
@@ -126,6 +127,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             },
         ],
         cursor: None,
+        equal_aspect: false,
     });
     Ok(out)
 }

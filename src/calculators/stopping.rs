@@ -335,6 +335,7 @@ fn plots(out: &mut Computed, s: &Stopping, probe: f64, at: &State) -> Result<(),
             x: probe,
             input: "t",
         }),
+        equal_aspect: false,
     };
     out.plots
         .push(time_plot("x-t", "x", Quantity::Length, 0, |st| st.x));
@@ -390,6 +391,7 @@ fn plots(out: &mut Computed, s: &Stopping, probe: f64, at: &State) -> Result<(),
         .flatten()
         .collect(),
         cursor: None,
+        equal_aspect: false,
     });
     out.plots.push(Plot {
         id: "v-x",
@@ -408,6 +410,7 @@ fn plots(out: &mut Computed, s: &Stopping, probe: f64, at: &State) -> Result<(),
         .flatten()
         .collect(),
         cursor: None,
+        equal_aspect: false,
     });
     out.plots.push(Plot {
         id: "energy",
@@ -423,6 +426,7 @@ fn plots(out: &mut Computed, s: &Stopping, probe: f64, at: &State) -> Result<(),
             .into_iter()
             .collect(),
         cursor: None,
+        equal_aspect: false,
     });
     Ok(())
 }

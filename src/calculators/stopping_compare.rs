@@ -104,6 +104,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         series: forces,
         markers: vec![],
         cursor: None,
+        equal_aspect: false,
     });
     out.plots.push(Plot {
         id: "velocities",
@@ -112,6 +113,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         series: velocities,
         markers: vec![],
         cursor: None,
+        equal_aspect: false,
     });
     Ok(out)
 }

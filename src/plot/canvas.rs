@@ -345,27 +345,45 @@ fn render(
         .chain(plot.markers.iter().map(|m| m.y));
     let x_range = Range::of(xs);
     let y_range = Range::of(ys);
+    let largest = x_range.max_abs().max(y_range.max_abs());
     let (x_unit, x_factor) = match plot.x.unit {
         Some(u) => (u, plot.x.quantity.find_unit(u).map_or(1.0, |u| u.factor)),
+        None if plot.equal_aspect => auto_unit(plot.x.quantity, largest),
         None => auto_unit(plot.x.quantity, x_range.max_abs()),
     };
     let (y_unit, y_factor) = match plot.y.unit {
         Some(u) => (u, plot.y.quantity.find_unit(u).map_or(1.0, |u| u.factor)),
+        None if plot.equal_aspect => auto_unit(plot.y.quantity, largest),
         None => auto_unit(plot.y.quantity, y_range.max_abs()),
     };
     let pad = 0.05 * (y_range.max - y_range.min);
     // A little room on the right so end markers and their labels show.
     let x_pad = 0.03 * (x_range.max - x_range.min);
-    let (x0, x1) = (x_range.min / x_factor, (x_range.max + x_pad) / x_factor);
-    let (y0, y1) = (
+    let (mut x0, mut x1) = (x_range.min / x_factor, (x_range.max + x_pad) / x_factor);
+    let (mut y0, mut y1) = (
         (y_range.min - pad) / y_factor,
         (y_range.max + pad) / y_factor,
     );
 
+    let (margin, x_labels, y_labels) = (px(10.0), px(38.0), px(62.0));
+    if plot.equal_aspect {
+        // Widen the range that is short for its side, about its middle.
+        let (width, height) = root.dim_in_pixel();
+        let area_x = f64::from(width as i32 - 2 * margin - y_labels).max(1.0);
+        let area_y = f64::from(height as i32 - 2 * margin - x_labels).max(1.0);
+        let per_pixel = ((x1 - x0) / area_x).max((y1 - y0) / area_y);
+        let widen = |lo: &mut f64, hi: &mut f64, span: f64| {
+            let middle = 0.5 * (*lo + *hi);
+            (*lo, *hi) = (middle - 0.5 * span, middle + 0.5 * span);
+        };
+        widen(&mut x0, &mut x1, per_pixel * area_x);
+        widen(&mut y0, &mut y1, per_pixel * area_y);
+    }
+
     let mut chart = ChartBuilder::on(root)
-        .margin(px(10.0))
-        .x_label_area_size(px(38.0))
-        .y_label_area_size(px(62.0))
+        .margin(margin)
+        .x_label_area_size(x_labels)
+        .y_label_area_size(y_labels)
         .build_cartesian_2d(x0..x1, y0..y1)?;
 
     chart

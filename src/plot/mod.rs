@@ -17,6 +17,9 @@ pub struct Plot {
     pub markers: Vec<Marker>,
     /// A vertical line that the user may drag to set an input.
     pub cursor: Option<Cursor>,
+    /// Same scale on both axes (for vectors, whose angles must look right);
+    /// both axes then show the same unit.
+    pub equal_aspect: bool,
 }
 
 /// An axis: the symbol of the plotted quantity and how to show its unit.

@@ -102,11 +102,18 @@ pub fn PlotView(
         let Some(input_id) = cursor_input() else {
             return;
         };
-        let (Some(signal), Some(input)) = (fields.get(input_id), calc.inputs.iter().find(|i| i.id == input_id)) else {
+        let (Some(signal), Some(input)) = (
+            fields.get(input_id),
+            calc.inputs.iter().find(|i| i.id == input_id),
+        ) else {
             return;
         };
-        let quantity = input.quantity().unwrap_or(crate::units::Quantity::Dimensionless);
-        signal.update(|s| s.text = format_plain(round_sig(quantity.unit_or_si(s.unit).from_si(si), 3)));
+        let quantity = input
+            .quantity()
+            .unwrap_or(crate::units::Quantity::Dimensionless);
+        signal.update(|s| {
+            s.text = format_plain(round_sig(quantity.unit_or_si(s.unit).from_si(si), 3))
+        });
     };
     // While dragging, the axes of the moment the drag began map the pointer,
     // so a window that follows the cursor cannot run away under it.
@@ -123,7 +130,10 @@ pub fn PlotView(
             "ArrowRight" => 0.01,
             _ => return,
         };
-        let (Some(f), Some(x)) = (frame.get_value(), plot.with(|p| p.as_ref().and_then(|p| p.cursor.as_ref().map(|c| c.x)))) else {
+        let (Some(f), Some(x)) = (
+            frame.get_value(),
+            plot.with(|p| p.as_ref().and_then(|p| p.cursor.as_ref().map(|c| c.x))),
+        ) else {
             return;
         };
         ev.prevent_default();
