@@ -5,7 +5,7 @@ use crate::model::{
     sentence, CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values,
 };
 use crate::physics::stopping::{
-    design_for_distance, design_for_force, stop, DesignCase, Resistance, State, Stopping,
+    design_for_distance, design_for_force, stop, Design, DesignCase, Resistance, State, Stopping,
 };
 use crate::plot::{sample, Axis, Cursor, Marker, Plot, Series};
 use crate::units::Quantity;
@@ -243,39 +243,38 @@ fn design(
     crate::physics::finite("a_allow", f_allow)?;
     let x_allow = values.num("x_allow")?;
     out.num("F_limit", f_allow).num("a_allow", f_allow / m);
-    match design_for_force(m, v0, case, f_allow) {
-        Ok(d) => {
-            out.num(
-                if d.parameter == "F_t" {
-                    "F_t_for_F_allow"
-                } else {
-                    "k_for_F_allow"
-                },
-                d.value,
-            );
-            out.num("x_b_for_F_allow", d.x_b);
-        }
-        Err(e) => {
-            out.note("stopping.note.design_force", vec![sentence(&e.to_string())]);
-        }
-    }
-    match design_for_distance(m, v0, case, x_allow) {
-        Ok(d) => {
-            out.num(
-                if d.parameter == "F_t" {
-                    "F_t_for_x_allow"
-                } else {
-                    "k_for_x_allow"
-                },
-                d.value,
-            );
-            out.num("F_max_for_x_allow", d.f_max);
-        }
-        Err(e) => {
-            out.note(
-                "stopping.note.design_distance",
-                vec![sentence(&e.to_string())],
-            );
+    // Each question: its answer, the ids of the designed F_t or k and of the
+    // consequence, and the note that says why it cannot be met.
+    let questions = [
+        (
+            design_for_force(m, v0, case, f_allow),
+            ["F_t_for_F_allow", "k_for_F_allow", "x_b_for_F_allow"],
+            (|d: &Design| d.x_b) as fn(&Design) -> f64,
+            "stopping.note.design_force",
+        ),
+        (
+            design_for_distance(m, v0, case, x_allow),
+            ["F_t_for_x_allow", "k_for_x_allow", "F_max_for_x_allow"],
+            |d: &Design| d.f_max,
+            "stopping.note.design_distance",
+        ),
+    ];
+    for (answer, [force_id, stiffness_id, consequence_id], consequence, note) in questions {
+        match answer {
+            Ok(d) => {
+                out.num(
+                    if d.parameter == "F_t" {
+                        force_id
+                    } else {
+                        stiffness_id
+                    },
+                    d.value,
+                );
+                out.num(consequence_id, consequence(&d));
+            }
+            Err(e) => {
+                out.note(note, vec![sentence(&e.to_string())]);
+            }
         }
     }
     Ok(())
