@@ -106,6 +106,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         }],
         cursor: None,
         equal_aspect: false,
+        ..Plot::default()
     });
     Ok(out)
 }

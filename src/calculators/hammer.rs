@@ -95,6 +95,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         ],
         cursor: None,
         equal_aspect: false,
+        ..Plot::default()
     });
     Ok(out)
 }

@@ -11,6 +11,16 @@ mod springs;
 mod springs_limited;
 mod stopping;
 mod stopping_compare;
+// Chapter 3 modules
+
+// Chapter 5 modules
+
+// Chapter 6 modules
+
+// Chapter 7 modules
+
+// Chapter 8 modules
+
 
 use crate::model::Calculator;
 
@@ -26,6 +36,16 @@ pub static ALL: &[&Calculator] = &[
     &stopping_compare::CALCULATOR,
     &springs::CALCULATOR,
     &springs_limited::CALCULATOR,
+    // Chapter 3
+
+    // Chapter 5
+
+    // Chapter 6
+
+    // Chapter 7
+
+    // Chapter 8
+
 ];
 
 /// The calculator with this public id.

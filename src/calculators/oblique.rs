@@ -118,6 +118,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         markers: vec![],
         cursor: None,
         equal_aspect: true,
+        ..Plot::default()
     });
     Ok(out)
 }

@@ -103,5 +103,6 @@ fn bounces(h0: f64, e: f64, g: f64) -> Plot {
         markers,
         cursor: None,
         equal_aspect: false,
+        ..Plot::default()
     }
 }

@@ -125,6 +125,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         }],
         cursor: None,
         equal_aspect: false,
+        ..Plot::default()
     });
     out.plots.push(Plot {
         id: "force",
@@ -141,6 +142,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         }],
         cursor: None,
         equal_aspect: false,
+        ..Plot::default()
     });
     Ok(out)
 }

@@ -57,6 +57,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         markers: vec![],
         cursor: None,
         equal_aspect: false,
+        ..Plot::default()
     });
     Ok(out)
 }

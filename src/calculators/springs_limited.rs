@@ -108,6 +108,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         ],
         cursor: None,
         equal_aspect: false,
+        ..Plot::default()
     });
     out.plots.push(Plot {
         id: "energy",
@@ -128,6 +129,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         ],
         cursor: None,
         equal_aspect: false,
+        ..Plot::default()
     });
     Ok(out)
 }

@@ -335,6 +335,7 @@ fn plots(out: &mut Computed, s: &Stopping, probe: f64, at: &State) -> Result<(),
             input: "t",
         }),
         equal_aspect: false,
+        ..Plot::default()
     };
     out.plots
         .push(time_plot("x-t", "x", Quantity::Length, 0, |st| st.x));
@@ -391,6 +392,7 @@ fn plots(out: &mut Computed, s: &Stopping, probe: f64, at: &State) -> Result<(),
         .collect(),
         cursor: None,
         equal_aspect: false,
+        ..Plot::default()
     });
     out.plots.push(Plot {
         id: "v-x",
@@ -410,6 +412,7 @@ fn plots(out: &mut Computed, s: &Stopping, probe: f64, at: &State) -> Result<(),
         .collect(),
         cursor: None,
         equal_aspect: false,
+        ..Plot::default()
     });
     out.plots.push(Plot {
         id: "energy",
@@ -426,6 +429,7 @@ fn plots(out: &mut Computed, s: &Stopping, probe: f64, at: &State) -> Result<(),
             .collect(),
         cursor: None,
         equal_aspect: false,
+        ..Plot::default()
     });
     Ok(())
 }

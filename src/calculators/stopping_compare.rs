@@ -105,6 +105,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         markers: vec![],
         cursor: None,
         equal_aspect: false,
+        ..Plot::default()
     });
     out.plots.push(Plot {
         id: "velocities",
@@ -114,6 +115,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         markers: vec![],
         cursor: None,
         equal_aspect: false,
+        ..Plot::default()
     });
     Ok(out)
 }

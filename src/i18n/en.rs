@@ -419,4 +419,20 @@ pub static EN: &[(&str, &str)] = &[
     ("spring-impact.preset.drop", "Body dropped onto a spring"),
     ("spring-impact.about", "<p>A rigid body hits a massless linear spring on a rigid base (F = k x); no energy is lost, so the spring throws the body back with its impact speed. The peak force grows with √(mk) and the deceleration with √(k/m): a ten times softer bumper gives about three times lower force and deceleration, and a three times longer stopping distance and time.</p><p><b>Book example (2.7):</b> the book rounds 10 km/h to 2.78 m/s and so prints E_kin = 3865 J, F_max = 62 163 N, x_b = 0.1243 m, a_max = 62.16 m/s²; with the exact 10/3.6 m/s the values are 3858 J, 62 113 N, 0.1242 m and 62.11 m/s² (shown here). The time to stop is Eq. (4.19), not (4.18) as the text cites.</p><p><b>Falling body:</b> the book only adds m g h to the kinetic energy. Gravity keeps pushing while the spring is compressed, so this calculator solves m ẍ = m g − k x exactly: the stop is deeper by the static deflection and a body set on the spring at rest compresses it by 2 m g/k.</p>"),
     ("spring-impact.note.book_vertical", "The book's energy estimate (gravity during the compression neglected) gives x_b = {0} and F_max = {1}; with gravity acting throughout, the compression is {2}."),
+
+    // ===== Chapter 3 calculators: add this chapter's texts below this line =====
+    // (end of chapter 3 block)
+
+    // ===== Chapter 5 calculators: add this chapter's texts below this line =====
+    // (end of chapter 5 block)
+
+    // ===== Chapter 6 calculators: add this chapter's texts below this line =====
+    // (end of chapter 6 block)
+
+    // ===== Chapter 7 calculators: add this chapter's texts below this line =====
+    // (end of chapter 7 block)
+
+    // ===== Chapter 8 calculators: add this chapter's texts below this line =====
+    // (end of chapter 8 block)
+
 ];

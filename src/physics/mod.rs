@@ -7,6 +7,16 @@ pub mod collision;
 pub mod spring_impact;
 pub mod springs;
 pub mod stopping;
+// Chapter 3
+
+// Chapter 5
+
+// Chapter 6
+
+// Chapter 7
+
+// Chapter 8
+
 
 use thiserror::Error;
 

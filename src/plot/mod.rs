@@ -20,6 +20,52 @@ pub struct Plot {
     /// Same scale on both axes (for vectors, whose angles must look right);
     /// both axes then show the same unit.
     pub equal_aspect: bool,
+    /// Logarithmic x axis (only positive values are drawn; the range then need not include zero).
+    pub x_log: bool,
+    /// Logarithmic y axis (as `x_log`).
+    pub y_log: bool,
+    /// Shaded areas (e.g. an energy under a curve), drawn below the curves.
+    pub fills: Vec<Fill>,
+}
+
+impl Default for Plot {
+    fn default() -> Self {
+        Plot {
+            id: "",
+            x: Axis::new("", Quantity::Dimensionless),
+            y: Axis::new("", Quantity::Dimensionless),
+            series: Vec::new(),
+            markers: Vec::new(),
+            cursor: None,
+            equal_aspect: false,
+            x_log: false,
+            y_log: false,
+            fills: Vec::new(),
+        }
+    }
+}
+
+impl Plot {
+    /// A plot with these axes and nothing in it yet; fill in the public fields
+    /// (`Plot { series, markers, ..Plot::new(id, x, y) }`).
+    pub fn new(id: &'static str, x: Axis, y: Axis) -> Self {
+        Plot {
+            id,
+            x,
+            y,
+            ..Plot::default()
+        }
+    }
+}
+
+/// A closed polygon in SI units, shaded in a light tint of a palette colour.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Fill {
+    /// Legend text (a language-table key or a literal); empty for none.
+    pub label: String,
+    pub points: Vec<(f64, f64)>,
+    /// Index into the palette.
+    pub color: usize,
 }
 
 /// An axis: the symbol of the plotted quantity and how to show its unit.
@@ -48,6 +94,17 @@ impl Axis {
     }
 }
 
+/// How strongly a curve is drawn: the current case stands out of a family.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Emphasis {
+    #[default]
+    Normal,
+    /// Thicker: the curve of the current inputs.
+    Strong,
+    /// Thinner and lighter: a family member or a comparison.
+    Faint,
+}
+
 /// How a curve is drawn.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Style {
@@ -65,6 +122,7 @@ pub struct Series {
     pub style: Style,
     /// Index into the palette, so related curves share a colour.
     pub color: usize,
+    pub emphasis: Emphasis,
 }
 
 impl Series {
@@ -74,11 +132,22 @@ impl Series {
             points,
             style: Style::Solid,
             color,
+            emphasis: Emphasis::Normal,
         }
     }
 
     pub fn dashed(mut self) -> Self {
         self.style = Style::Dashed;
+        self
+    }
+
+    pub fn strong(mut self) -> Self {
+        self.emphasis = Emphasis::Strong;
+        self
+    }
+
+    pub fn faint(mut self) -> Self {
+        self.emphasis = Emphasis::Faint;
         self
     }
 }
