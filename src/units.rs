@@ -5,6 +5,10 @@
 
 use thiserror::Error;
 
+mod expression;
+
+pub use expression::{parse_unit_expression, UnitExpr, UnitExprError, STANDARD_GRAVITY};
+
 /// Acceleration of gravity used for the display unit `g`: the book's 9.81 m/s².
 pub const G_UNIT: f64 = crate::physics::G_STANDARD;
 
