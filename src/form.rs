@@ -3,7 +3,10 @@
 
 use crate::i18n::{t, t_fmt};
 use crate::model::{Bound, CalcError, Calculator, Computed, Input, InputKind, Value, Values};
-use crate::units::{format_plain, format_sig, parse_quantity, split_number_text, Quantity, Unit};
+use crate::units::{
+    format_plain, format_sig, parse_quantity, parse_quantity_with, split_number_text, DecimalMark,
+    Quantity, Unit,
+};
 
 /// What a person has entered in one field.
 #[derive(Debug, Clone, PartialEq)]
@@ -133,6 +136,12 @@ pub fn from_preset_value(input: &Input, raw: &str) -> FieldState {
 /// The URL form of a field: what [`from_query_value`] reads back to the
 /// same value.
 pub fn to_query_value(input: &Input, state: &FieldState) -> String {
+    to_query_value_with(input, state, DecimalMark::Point)
+}
+
+/// [`to_query_value`] of text typed with `mark`: the link is always
+/// written with a decimal point and comma-separated lists.
+pub fn to_query_value_with(input: &Input, state: &FieldState, mark: DecimalMark) -> String {
     match &input.kind {
         InputKind::Number { quantity, .. } => {
             if state.massive {
@@ -141,15 +150,22 @@ pub fn to_query_value(input: &Input, state: &FieldState) -> String {
                 // A bare number is written with its display unit; any other
                 // text (with its own unit, or not a number) as typed.
                 let text = state.text.trim();
-                let bare_number = split_number_text(text).is_some_and(|(_, rest)| rest.is_empty());
+                let text = match mark {
+                    DecimalMark::Point => text.to_string(),
+                    DecimalMark::Comma => text.replacen(',', ".", 1),
+                };
+                let bare_number = split_number_text(&text).is_some_and(|(_, rest)| rest.is_empty());
                 if bare_number && state.unit != quantity.si_unit().symbol {
-                    format!("{text}{}", state.unit)
+                    // `3.7` in `1/mm` is written `3.7/mm`: `3.71/mm` would
+                    // read as 3.71 per millimetre.
+                    let unit = state.unit.strip_prefix('1').unwrap_or(state.unit);
+                    format!("{text}{unit}")
                 } else {
-                    text.to_string()
+                    text
                 }
             }
         }
-        InputKind::List { .. } => match validate(input, state) {
+        InputKind::List { .. } => match validate_with(input, state, mark) {
             Ok(Value::List(values)) => values
                 .iter()
                 .map(|v| format_plain(*v))
@@ -166,9 +182,10 @@ pub fn is_default(input: &Input, state: &FieldState) -> bool {
     *state == FieldState::default_for(input)
 }
 
-/// The items of a list field: comma- or semicolon-separated.
-pub fn list_items(text: &str) -> impl Iterator<Item = &str> {
-    text.split([',', ';'])
+/// The items of a typed list: separated by `;`, and also by `,` where the
+/// decimal mark is a point.
+pub fn list_items(text: &str, mark: DecimalMark) -> impl Iterator<Item = &str> {
+    text.split(mark.list_separators())
         .map(str::trim)
         .filter(|s| !s.is_empty())
 }
@@ -210,6 +227,11 @@ fn check_bounds(value: f64, min: Bound, max: Bound, unit: Unit) -> Result<f64, S
 
 /// Validates one field: the value, or a sentence for the field's alert.
 pub fn validate(input: &Input, state: &FieldState) -> Result<Value, String> {
+    validate_with(input, state, DecimalMark::Point)
+}
+
+/// [`validate`] of text typed with the decimal mark `mark`.
+pub fn validate_with(input: &Input, state: &FieldState, mark: DecimalMark) -> Result<Value, String> {
     match &input.kind {
         InputKind::Number {
             quantity,
@@ -222,12 +244,12 @@ pub fn validate(input: &Input, state: &FieldState) -> Result<Value, String> {
                 return Ok(Value::Massive);
             }
             let unit = unit_of(input, state.unit);
-            let si = parse_quantity(&state.text, *quantity, unit).map_err(|e| e.to_string())?;
+            let si = parse_quantity_with(&state.text, *quantity, unit, mark).map_err(|e| e.to_string())?;
             check_bounds(si, *min, *max, unit).map(Value::Number)
         }
         InputKind::List { quantity, min, .. } => {
             let unit = unit_of(input, state.unit);
-            let items: Vec<&str> = list_items(&state.text).collect();
+            let items: Vec<&str> = list_items(&state.text, mark).collect();
             if items.is_empty() {
                 return Err(t("error.empty_list"));
             }
@@ -235,7 +257,7 @@ pub fn validate(input: &Input, state: &FieldState) -> Result<Value, String> {
                 .iter()
                 .enumerate()
                 .map(|(n, item)| {
-                    parse_quantity(item, *quantity, unit)
+                    parse_quantity_with(item, *quantity, unit, mark)
                         .map_err(|e| e.to_string())
                         .and_then(|v| check_bounds(v, *min, Bound::None, unit))
                         .map_err(|m| t_fmt("error.list_item", &[&(n + 1).to_string(), &m]))
@@ -269,13 +291,22 @@ pub fn collect_values(
     calc: &Calculator,
     states: &[FieldState],
 ) -> Result<Values, Vec<(&'static str, String)>> {
+    collect_values_with(calc, states, DecimalMark::Point)
+}
+
+/// [`collect_values`] of text typed with the decimal mark `mark`.
+pub fn collect_values_with(
+    calc: &Calculator,
+    states: &[FieldState],
+    mark: DecimalMark,
+) -> Result<Values, Vec<(&'static str, String)>> {
     let mut values = Values::default();
     let mut errors = Vec::new();
     for (input, state) in calc.inputs.iter().zip(states) {
         if !is_active(calc, input, states) {
             continue;
         }
-        match validate(input, state) {
+        match validate_with(input, state, mark) {
             Ok(v) => {
                 values.0.insert(input.id, v);
             }
@@ -349,13 +380,19 @@ pub fn percent_encode(text: &str) -> String {
 
 /// Builds the query for a calculator state: `c=<id>` and every non-default field.
 pub fn build_query(calc: &Calculator, states: &[FieldState]) -> String {
+    build_query_with(calc, states, DecimalMark::Point)
+}
+
+/// [`build_query`] of text typed with the decimal mark `mark` (the link
+/// itself is locale-independent).
+pub fn build_query_with(calc: &Calculator, states: &[FieldState], mark: DecimalMark) -> String {
     let mut parts = vec![format!("c={}", percent_encode(calc.id))];
     for (input, state) in calc.inputs.iter().zip(states) {
         if !is_default(input, state) {
             parts.push(format!(
                 "{}={}",
                 percent_encode(input.id),
-                percent_encode(&to_query_value(input, state))
+                percent_encode(&to_query_value_with(input, state, mark))
             ));
         }
     }
@@ -397,7 +434,12 @@ impl Outcome {
 }
 
 pub fn evaluate(calc: &Calculator, states: &[FieldState]) -> Outcome {
-    match collect_values(calc, states) {
+    evaluate_with(calc, states, DecimalMark::Point)
+}
+
+/// [`evaluate`] of text typed with the decimal mark `mark`.
+pub fn evaluate_with(calc: &Calculator, states: &[FieldState], mark: DecimalMark) -> Outcome {
+    match collect_values_with(calc, states, mark) {
         Err(errors) => Outcome::Invalid(errors),
         Ok(values) => match (calc.compute)(&values) {
             Ok(computed) => Outcome::Computed(computed),

@@ -9,9 +9,6 @@ mod expression;
 
 pub use expression::{parse_unit_expression, UnitExpr, UnitExprError, STANDARD_GRAVITY};
 
-/// Acceleration of gravity used for the display unit `g`: the book's 9.81 m/s².
-pub const G_UNIT: f64 = crate::physics::G_STANDARD;
-
 /// A unit of a quantity: `si = value × factor`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Unit {
@@ -21,34 +18,58 @@ pub struct Unit {
     pub aliases: &'static [&'static str],
     /// Multiply a value in this unit by `factor` to get SI.
     pub factor: f64,
+    /// How the unit is shown in pickers and results (the symbol, except
+    /// where a symbol alone could be misread: `g₀` for standard gravity).
+    pub label: &'static str,
 }
 
 impl Unit {
     /// A value in this unit, in SI. Units below SI divide by their exact
     /// inverse (`20 µm` → `20 / 1e6`), so decimal prefixes round-trip exactly.
     pub fn to_si(&self, value: f64) -> f64 {
-        match self.exact_inverse() {
-            Some(inverse) => value / inverse,
-            None => value * self.factor,
-        }
+        to_si_by(self.factor, value)
     }
 
     /// An SI value in this unit.
     pub fn from_si(&self, si: f64) -> f64 {
-        match self.exact_inverse() {
+        match exact_inverse(self.factor) {
             Some(inverse) => si * inverse,
             None => si / self.factor,
         }
     }
 
-    fn exact_inverse(&self) -> Option<f64> {
-        if self.factor >= 1.0 {
-            return None;
-        }
-        let inverse = 1.0 / self.factor;
-        let rounded = (inverse * 1e6).round() / 1e6;
-        ((inverse - rounded).abs() < 1e-9 * inverse).then_some(rounded)
+    /// The unit as a unit expression, if one of its spellings reads as
+    /// exactly this unit of quantity `q` (not so for `Hz` as an angular
+    /// frequency, which stands for 2π rad/s by convention).
+    pub fn expression(&self, q: Quantity) -> Option<UnitExpr> {
+        let reading = UnitExpr {
+            factor: self.factor,
+            dims: q.dims(),
+        };
+        std::iter::once(&self.symbol)
+            .chain(self.aliases)
+            .filter_map(|spelling| parse_unit_expression(spelling).ok())
+            .find(|e| e.same_unit(&reading))
     }
+}
+
+/// `value × factor`, dividing by the exact inverse where the factor is a
+/// reciprocal of a whole number (`20 µm` → `20 / 1e6`), so that decimal
+/// prefixes round-trip exactly.
+fn to_si_by(factor: f64, value: f64) -> f64 {
+    match exact_inverse(factor) {
+        Some(inverse) => value / inverse,
+        None => value * factor,
+    }
+}
+
+fn exact_inverse(factor: f64) -> Option<f64> {
+    if factor >= 1.0 {
+        return None;
+    }
+    let inverse = 1.0 / factor;
+    let rounded = (inverse * 1e6).round() / 1e6;
+    ((inverse - rounded).abs() < 1e-9 * inverse).then_some(rounded)
 }
 
 const fn unit(symbol: &'static str, factor: f64) -> Unit {
@@ -56,6 +77,7 @@ const fn unit(symbol: &'static str, factor: f64) -> Unit {
         symbol,
         aliases: &[],
         factor,
+        label: symbol,
     }
 }
 
@@ -64,6 +86,7 @@ const fn unit_aka(symbol: &'static str, aliases: &'static [&'static str], factor
         symbol,
         aliases,
         factor,
+        label: symbol,
     }
 }
 
@@ -91,13 +114,30 @@ pub enum Quantity {
 
 const PI: f64 = std::f64::consts::PI;
 
+/// Customary units, exact by definition (NIST SP 811, 2008 ed., appendix
+/// B.8/B.9; the international yard and pound of 1959).
+const INCH: f64 = 0.0254;
+const FOOT: f64 = 0.3048;
+const POUND: f64 = 0.453_592_37;
+/// Pound-force = pound × g_n.
+const POUND_FORCE: f64 = POUND * STANDARD_GRAVITY;
+
 impl Quantity {
     /// The units this quantity accepts; the first is SI.
+    ///
+    /// Checked against the SI Brochure, 9th ed. (BIPM 2019: prefixes table 7,
+    /// non-SI units accepted for use with the SI table 8: min, h, t, °),
+    /// NIST SP 811 (2008), appendix B.8/B.9 (bar, km/h, rpm, inch, foot,
+    /// pound, pound-force, psi, mile per hour, foot pound-force) and
+    /// ISO 80000-3:2019 (g_n = 9.806 65 m/s² exactly). Every factor is the
+    /// definition itself, or a product or quotient of definitions, so it is
+    /// exact to the rounding of one `f64` operation; `tests/units.rs` checks
+    /// each against its defining value and against the unit-expression parser.
     pub fn units(self) -> &'static [Unit] {
         use Quantity::*;
         match self {
             Dimensionless => const { &[unit_aka("", &["-"], 1.0), unit("%", 0.01)] },
-            Mass => const { &[unit("kg", 1.0), unit("g", 1e-3), unit("t", 1e3)] },
+            Mass => const { &[unit("kg", 1.0), unit("g", 1e-3), unit("t", 1e3), unit("lb", POUND)] },
             Length => {
                 const {
                     &[
@@ -106,6 +146,8 @@ impl Quantity {
                         unit("mm", 1e-3),
                         unit("cm", 1e-2),
                         unit("km", 1e3),
+                        unit("in", INCH),
+                        unit("ft", FOOT),
                     ]
                 }
             }
@@ -126,13 +168,36 @@ impl Quantity {
                         unit("m/s", 1.0),
                         unit("mm/s", 1e-3),
                         unit_aka("km/h", &["kmh", "kph", "km/hr"], 1.0 / 3.6),
+                        unit("mph", 0.44704),
+                        unit("ft/s", FOOT),
                     ]
                 }
             }
             Acceleration => {
-                const { &[unit_aka("m/s²", &["m/s^2", "m/s2"], 1.0), unit("g", G_UNIT)] }
+                const {
+                    &[
+                        unit_aka("m/s²", &["m/s^2", "m/s2"], 1.0),
+                        // The unit g is standard gravity g_n, not the gravity
+                        // input's default 9.81 m/s² (physics::G_STANDARD).
+                        Unit {
+                            symbol: "g",
+                            aliases: &["g₀", "gn", "g_n", "g0"],
+                            factor: STANDARD_GRAVITY,
+                            label: "g₀",
+                        },
+                    ]
+                }
             }
-            Force => const { &[unit("N", 1.0), unit("kN", 1e3), unit("MN", 1e6)] },
+            Force => {
+                const {
+                    &[
+                        unit("N", 1.0),
+                        unit("kN", 1e3),
+                        unit("MN", 1e6),
+                        unit("lbf", POUND_FORCE),
+                    ]
+                }
+            }
             Stiffness => {
                 const {
                     &[
@@ -141,6 +206,7 @@ impl Quantity {
                         unit("kN/m", 1e3),
                         unit("kN/mm", 1e6),
                         unit("MN/m", 1e6),
+                        unit("lbf/in", POUND_FORCE / INCH),
                     ]
                 }
             }
@@ -157,7 +223,7 @@ impl Quantity {
                 const {
                     &[
                         unit_aka("1/m", &["/m", "m^-1", "m⁻¹"], 1.0),
-                        unit("1/mm", 1e3),
+                        unit_aka("1/mm", &["/mm", "mm^-1", "mm⁻¹"], 1e3),
                     ]
                 }
             }
@@ -169,10 +235,20 @@ impl Quantity {
                         unit("MPa", 1e6),
                         unit("GPa", 1e9),
                         unit("bar", 1e5),
+                        unit("psi", POUND_FORCE / (INCH * INCH)),
                     ]
                 }
             }
-            Energy => const { &[unit("J", 1.0), unit("mJ", 1e-3), unit("kJ", 1e3)] },
+            Energy => {
+                const {
+                    &[
+                        unit("J", 1.0),
+                        unit("mJ", 1e-3),
+                        unit("kJ", 1e3),
+                        unit_aka("ft·lbf", &["ft*lbf", "ft lbf", "ftlbf"], FOOT * POUND_FORCE),
+                    ]
+                }
+            }
             Angle => {
                 const {
                     &[
@@ -194,6 +270,39 @@ impl Quantity {
         }
     }
 
+    /// Exponents of kg, m, s, A, K, mol, cd (the order of [`UnitExpr::dims`]).
+    pub fn dims(self) -> [i32; 7] {
+        use Quantity::*;
+        match self {
+            Dimensionless | Angle => [0; 7],
+            Mass => [1, 0, 0, 0, 0, 0, 0],
+            Length => [0, 1, 0, 0, 0, 0, 0],
+            Time => [0, 0, 1, 0, 0, 0, 0],
+            Velocity => [0, 1, -1, 0, 0, 0, 0],
+            Acceleration => [0, 1, -2, 0, 0, 0, 0],
+            Force => [1, 1, -2, 0, 0, 0, 0],
+            Stiffness => [1, 0, -2, 0, 0, 0, 0],
+            Compliance => [-1, 0, 2, 0, 0, 0, 0],
+            Damping => [1, 0, -1, 0, 0, 0, 0],
+            InverseLength => [0, -1, 0, 0, 0, 0, 0],
+            Pressure => [1, -1, -2, 0, 0, 0, 0],
+            Energy => [1, 2, -2, 0, 0, 0, 0],
+            AngularFrequency | Rate => [0, 0, -1, 0, 0, 0, 0],
+        }
+    }
+
+    /// Does any unit of this quantity's dimension mean the same quantity
+    /// here, so that units the picker does not offer (`3 yd`, `2 kWh`) can
+    /// be typed? Not for ratios and angles, which share the dimension one
+    /// (`5 %` is no angle), and not for angular frequency, where `Hz`
+    /// counts cycles (1 Hz = 2π rad/s) while the SI's Hz is 1/s.
+    fn accepts_any_unit_of_its_dimension(self) -> bool {
+        !matches!(
+            self,
+            Quantity::Dimensionless | Quantity::Angle | Quantity::AngularFrequency
+        )
+    }
+
     /// The SI unit of this quantity (angles: the first listed, degrees, are
     /// the display default; radians are SI).
     pub fn si_unit(self) -> Unit {
@@ -209,21 +318,85 @@ impl Quantity {
         self.find_unit(symbol).unwrap_or_else(|| self.si_unit())
     }
 
-    /// Finds a unit by its symbol or an alias.
+    /// Finds one of this quantity's units by its symbol, an alias, or any
+    /// spelling that reads as the same unit expression (`/mm`, `mm⁻¹`,
+    /// `N·mm^-1`, `km / h`).
     pub fn find_unit(self, symbol: &str) -> Option<Unit> {
         let s = symbol.trim();
+        let spelled = |text: &str| {
+            self.units()
+                .iter()
+                .find(|u| u.symbol == text || u.aliases.contains(&text))
+                .copied()
+        };
+        if let Some(unit) = spelled(s) {
+            return Some(unit);
+        }
+        let squeezed: String = s.chars().filter(|c| !c.is_whitespace()).collect();
+        if let Some(unit) = spelled(&squeezed) {
+            return Some(unit);
+        }
+        let typed = parse_unit_expression(s).ok()?;
         self.units()
             .iter()
-            .find(|u| u.symbol == s || u.aliases.contains(&s))
+            .find(|u| u.expression(self).is_some_and(|e| e.same_unit(&typed)))
             .copied()
-            .or_else(|| {
-                // Typed spaces inside compound units ("km / h") are harmless.
-                let squeezed: String = s.chars().filter(|c| !c.is_whitespace()).collect();
-                self.units()
-                    .iter()
-                    .find(|u| u.symbol == squeezed || u.aliases.contains(&squeezed.as_str()))
-                    .copied()
+    }
+
+    /// The factor to SI of a typed unit: one of [`Quantity::units`], or any
+    /// unit expression of this quantity's dimension where that is
+    /// unambiguous (see `accepts_any_unit_of_its_dimension`).
+    fn factor_of(self, symbol: &str) -> Option<f64> {
+        if let Some(unit) = self.find_unit(symbol) {
+            return Some(unit.factor);
+        }
+        let typed = parse_unit_expression(symbol).ok()?;
+        (self.accepts_any_unit_of_its_dimension() && typed.dims == self.dims())
+            .then_some(typed.factor)
+    }
+
+    /// The units a field of this quantity offers, for messages: `m, mm, km`.
+    pub fn accepted_units(self) -> String {
+        self.units()
+            .iter()
+            .map(|u| {
+                if u.symbol.is_empty() {
+                    crate::i18n::t("quantity.no_unit")
+                } else {
+                    u.label.to_string()
+                }
             })
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+}
+
+/// How typed numbers mark decimals. Links always use [`DecimalMark::Point`]
+/// with comma-separated lists; typed input follows the language: with a
+/// decimal comma (Czech), `,` is the decimal mark and lists are separated
+/// by `;` only.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum DecimalMark {
+    #[default]
+    Point,
+    Comma,
+}
+
+impl DecimalMark {
+    /// The characters that separate the items of a typed list.
+    pub fn list_separators(self) -> &'static [char] {
+        match self {
+            DecimalMark::Point => &[',', ';'],
+            DecimalMark::Comma => &[';'],
+        }
+    }
+
+    /// The separator written between the items of a list.
+    pub fn list_separator(self) -> &'static str {
+        match self {
+            DecimalMark::Point => ", ",
+            DecimalMark::Comma => "; ",
+        }
     }
 }
 
@@ -313,38 +486,51 @@ fn split_number(text: &str) -> Option<(f64, &str)> {
 /// Reads a typed value of quantity `q`. A bare number is in `default_unit`;
 /// a number followed by a unit symbol is in that unit. Returns SI.
 pub fn parse_quantity(text: &str, q: Quantity, default_unit: Unit) -> Result<f64, ParseError> {
+    parse_quantity_with(text, q, default_unit, DecimalMark::Point)
+}
+
+/// [`parse_quantity`] with the given decimal mark (`1,5 mm` with
+/// [`DecimalMark::Comma`]; a decimal point is understood there too).
+pub fn parse_quantity_with(
+    text: &str,
+    q: Quantity,
+    default_unit: Unit,
+    mark: DecimalMark,
+) -> Result<f64, ParseError> {
+    let separator = || ParseError::Separator(text.trim().to_string());
     let normalised = normalise_minus(text);
     if normalised.is_empty() {
         return Err(ParseError::Empty);
     }
+    let normalised = match mark {
+        DecimalMark::Point => normalised,
+        DecimalMark::Comma if normalised.contains('.') && normalised.contains(',') => {
+            return Err(separator())
+        }
+        DecimalMark::Comma => normalised.replacen(',', ".", 1),
+    };
     let (value, rest) =
         split_number(&normalised).ok_or_else(|| ParseError::NotANumber(text.trim().to_string()))?;
     let rest = rest.trim();
-    // "1,5" or "1 000": a decimal comma or a thousands separator, not a unit.
-    if rest.starts_with(|c: char| c == ',' || c.is_ascii_digit()) {
-        return Err(ParseError::Separator(text.trim().to_string()));
+    if rest.is_empty() {
+        return finite(default_unit.to_si(value));
     }
-    let unit = if rest.is_empty() {
-        default_unit
-    } else {
-        q.find_unit(rest).ok_or_else(|| ParseError::UnknownUnit {
+    match q.factor_of(rest) {
+        Some(factor) => finite(to_si_by(factor, value)),
+        // "1,5", "1.5.3" or "1 000": a decimal comma or a thousands
+        // separator, not a unit ("3.7 1/mm" is a unit).
+        None if rest.starts_with(|c: char| c == ',' || c == '.' || c.is_ascii_digit()) => {
+            Err(separator())
+        }
+        None => Err(ParseError::UnknownUnit {
             unit: rest.to_string(),
             quantity: quantity_name(q),
-            accepted: q
-                .units()
-                .iter()
-                .map(|u| {
-                    if u.symbol.is_empty() {
-                        "no unit"
-                    } else {
-                        u.symbol
-                    }
-                })
-                .collect::<Vec<_>>()
-                .join(", "),
-        })?
-    };
-    let si = unit.to_si(value);
+            accepted: q.accepted_units(),
+        }),
+    }
+}
+
+fn finite(si: f64) -> Result<f64, ParseError> {
     if si.is_finite() {
         Ok(si)
     } else {
@@ -473,7 +659,7 @@ mod tests {
         assert_eq!(si("3 km / h", Quantity::Velocity).unwrap(), 3.0 / 3.6);
         assert!((si("90 deg", Quantity::Angle).unwrap() - PI / 2.0).abs() < 1e-15);
         assert!((si("60 rpm", Quantity::AngularFrequency).unwrap() - 2.0 * PI).abs() < 1e-12);
-        assert_eq!(si("2 g", Quantity::Acceleration).unwrap(), 2.0 * G_UNIT);
+        assert_eq!(si("2 g", Quantity::Acceleration).unwrap(), 2.0 * STANDARD_GRAVITY);
     }
 
     #[test]

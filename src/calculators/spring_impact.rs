@@ -4,7 +4,7 @@ use crate::calculators::with_unit;
 use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
 use crate::physics::spring_impact::spring_impact;
 use crate::plot::{Axis, Marker, Plot, Series};
-use crate::units::{Quantity, G_UNIT};
+use crate::units::{Quantity, STANDARD_GRAVITY};
 
 const VERTICAL: &[&str] = &["vertical"];
 
@@ -54,7 +54,8 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     let (h, g) = if vertical {
         (values.num("h")?, values.num("g")?)
     } else {
-        (0.0, G_UNIT)
+        // No gravity acts on a horizontal impact.
+        (0.0, 0.0)
     };
     let r = spring_impact(
         values.num("m")?,
@@ -68,7 +69,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     let mut out = Computed::default();
     out.num("F_max", r.f_max)
         .num("a_max", r.a_max)
-        .num("a_max_g", r.a_max / g)
+        // "Multiples of g" is a_max in the unit g, standard gravity g_n, on
+        // any planet: the gravity input only drives the fall.
+        .num("a_max_g", r.a_max / STANDARD_GRAVITY)
         .num("x_b", r.x_b)
         .num("t_b", r.t_b)
         .num("omega", r.omega)

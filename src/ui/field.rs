@@ -3,11 +3,11 @@
 
 use leptos::prelude::*;
 
-use crate::form::{list_items, FieldState};
+use crate::form::{list_items, validate, FieldState};
 use crate::i18n::{t, t_fmt};
-use crate::model::{Calculator, Input, InputKind};
+use crate::model::{Calculator, Input, InputKind, Value};
 use crate::ui::unit_label;
-use crate::units::{format_plain, has_explicit_unit, parse_quantity, Quantity};
+use crate::units::{format_plain, has_explicit_unit, parse_quantity, DecimalMark, Quantity};
 
 /// Converts the field's value to `new_unit` when the unit picker changes,
 /// so the quantity stays the same. Each item of a list is converted; text
@@ -25,10 +25,11 @@ fn switch_unit(
         _ => item.trim().to_string(),
     };
     let text = match input.kind {
-        InputKind::List { .. } => list_items(&state.text)
+        // The converted list keeps `;` if that is how it was typed.
+        InputKind::List { .. } => list_items(&state.text, DecimalMark::Point)
             .map(convert)
             .collect::<Vec<_>>()
-            .join(", "),
+            .join(if state.text.contains(';') { "; " } else { ", " }),
         _ => convert(&state.text),
     };
     FieldState {
@@ -90,7 +91,7 @@ fn QuantityControl(
                                 let symbol = u.symbol;
                                 view! {
                                     <option value=symbol selected=move || state.with(|s| s.unit == symbol)>
-                                        {unit_label(symbol)}
+                                        {unit_label(u)}
                                     </option>
                                 }
                             })
@@ -99,7 +100,7 @@ fn QuantityControl(
                 }
                 .into_any()
             } else {
-                view! { <span class="unit-fixed">{units.first().map_or("", |u| u.symbol)}</span> }.into_any()
+                view! { <span class="unit-fixed">{units.first().map_or("", |u| u.label)}</span> }.into_any()
             }}
             {massive
                 .then(|| {
@@ -119,6 +120,16 @@ fn QuantityControl(
                     }
                 })}
         </span>
+    }
+}
+
+/// How many values a list field read ("2 values"), so that `1,5` typed as
+/// two values cannot pass unnoticed; empty while the list is invalid.
+fn values_read(input: &Input, state: &FieldState) -> String {
+    match validate(input, state) {
+        Ok(Value::List(values)) if values.len() == 1 => t("page.values_one"),
+        Ok(Value::List(values)) => t_fmt("page.values_many", &[values.len().to_string()]),
+        _ => String::new(),
     }
 }
 
@@ -163,6 +174,7 @@ pub fn Field(
         .into_any(),
         InputKind::List { quantity, .. } => view! {
             <QuantityControl input=input quantity=*quantity dom_id=dom_id.clone() state=state invalid=invalid massive=false/>
+            <span class="count" data-count=id>{move || values_read(input, &state.get())}</span>
         }
         .into_any(),
     };

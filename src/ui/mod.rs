@@ -162,11 +162,11 @@ pub fn symbol(text: &'static str) -> AnyView {
     }
 }
 
-/// How a unit symbol is shown in a picker; a plain ratio has none.
-pub fn unit_label(symbol: &'static str) -> &'static str {
-    if symbol.is_empty() {
+/// How a unit is shown in a picker; a plain ratio has none.
+pub fn unit_label(unit: &crate::units::Unit) -> &'static str {
+    if unit.label.is_empty() {
         "–"
     } else {
-        symbol
+        unit.label
     }
 }

@@ -90,7 +90,7 @@ fn ResultRow(
                                 .iter()
                                 .map(|u| {
                                     let symbol = u.symbol;
-                                    view! { <option value=symbol selected=symbol == default_unit>{unit_label(symbol)}</option> }
+                                    view! { <option value=symbol selected=symbol == default_unit>{unit_label(u)}</option> }
                                 })
                                 .collect_view()}
                         </select>
