@@ -83,6 +83,26 @@ pub enum Quantity {
     AngularFrequency,
     /// A rate of decay, 1/s (e.g. the damping “frequency” N = b/2m).
     Rate,
+    /// Cross-section area, m².
+    Area,
+    /// Second moment of area J, m⁴.
+    SecondMoment,
+    /// Section modulus Z, m³.
+    SectionModulus,
+    /// Bending moment, N·m.
+    Moment,
+    /// Stress intensity factor K, Pa·√m.
+    StressIntensity,
+    /// Energy per unit area (fracture energy G, notch toughness KC), J/m².
+    EnergyPerArea,
+    /// Energy per unit volume (strain-energy density), J/m³.
+    EnergyDensity,
+    /// Dynamic viscosity η, Pa·s.
+    Viscosity,
+    /// Creep compliance (strain per stress), 1/Pa.
+    CreepCompliance,
+    /// Hertz contact compliance y/F^(2/3), m/N^(2/3).
+    ContactCompliance,
 }
 
 const PI: f64 = std::f64::consts::PI;
@@ -187,6 +207,94 @@ impl Quantity {
                 }
             }
             Rate => const { &[unit_aka("1/s", &["/s", "s^-1", "s⁻¹"], 1.0)] },
+            Area => {
+                const {
+                    &[
+                        unit_aka("m²", &["m^2", "m2"], 1.0),
+                        unit_aka("mm²", &["mm^2", "mm2"], 1e-6),
+                        unit_aka("cm²", &["cm^2", "cm2"], 1e-4),
+                    ]
+                }
+            }
+            SecondMoment => {
+                const {
+                    &[
+                        unit_aka("m⁴", &["m^4", "m4"], 1.0),
+                        unit_aka("mm⁴", &["mm^4", "mm4"], 1e-12),
+                        unit_aka("cm⁴", &["cm^4", "cm4"], 1e-8),
+                    ]
+                }
+            }
+            SectionModulus => {
+                const {
+                    &[
+                        unit_aka("m³", &["m^3", "m3"], 1.0),
+                        unit_aka("mm³", &["mm^3", "mm3"], 1e-9),
+                        unit_aka("cm³", &["cm^3", "cm3"], 1e-6),
+                    ]
+                }
+            }
+            Moment => {
+                const {
+                    &[
+                        unit_aka("N·m", &["Nm", "N*m", "N m"], 1.0),
+                        unit_aka("N·mm", &["Nmm", "N*mm", "N mm"], 1e-3),
+                        unit_aka("kN·m", &["kNm", "kN*m", "kN m"], 1e3),
+                    ]
+                }
+            }
+            StressIntensity => {
+                const {
+                    &[
+                        unit_aka("Pa·√m", &["Pa*m^0.5", "Pa m^0.5", "Pa√m", "Pa*sqrt(m)"], 1.0),
+                        unit_aka("MPa·√m", &["MPa*m^0.5", "MPa m^0.5", "MPa√m", "MPa*sqrt(m)", "MPa m^1/2"], 1e6),
+                    ]
+                }
+            }
+            EnergyPerArea => {
+                const {
+                    &[
+                        unit_aka("J/m²", &["J/m^2", "J/m2"], 1.0),
+                        unit_aka("J/cm²", &["J/cm^2", "J/cm2"], 1e4),
+                        unit_aka("kJ/m²", &["kJ/m^2", "kJ/m2"], 1e3),
+                    ]
+                }
+            }
+            EnergyDensity => {
+                const {
+                    &[
+                        unit_aka("J/m³", &["J/m^3", "J/m3"], 1.0),
+                        unit_aka("kJ/m³", &["kJ/m^3", "kJ/m3"], 1e3),
+                        unit_aka("MJ/m³", &["MJ/m^3", "MJ/m3"], 1e6),
+                    ]
+                }
+            }
+            Viscosity => {
+                const {
+                    &[
+                        unit_aka("Pa·s", &["Pa*s", "Pas", "Pa s"], 1.0),
+                        unit_aka("MPa·s", &["MPa*s", "MPas", "MPa s"], 1e6),
+                        unit_aka("GPa·s", &["GPa*s", "GPas", "GPa s"], 1e9),
+                    ]
+                }
+            }
+            CreepCompliance => {
+                const {
+                    &[
+                        unit_aka("Pa⁻¹", &["/Pa", "Pa^-1"], 1.0),
+                        unit_aka("MPa⁻¹", &["/MPa", "MPa^-1"], 1e-6),
+                        unit_aka("GPa⁻¹", &["/GPa", "GPa^-1"], 1e-9),
+                    ]
+                }
+            }
+            ContactCompliance => {
+                const {
+                    &[
+                        unit_aka("m/N^(2/3)", &["m/N^2/3", "m·N^-2/3", "m N^-2/3", "m*N^-2/3"], 1.0),
+                        unit_aka("µm/N^(2/3)", &["um/N^(2/3)", "μm/N^(2/3)", "um/N^2/3", "µm/N^2/3"], 1e-6),
+                    ]
+                }
+            }
         }
     }
 
@@ -262,6 +370,16 @@ pub fn quantity_name(q: Quantity) -> String {
         Angle => "angle",
         AngularFrequency => "angular_frequency",
         Rate => "rate",
+        Area => "area",
+        SecondMoment => "second_moment",
+        SectionModulus => "section_modulus",
+        Moment => "moment",
+        StressIntensity => "stress_intensity",
+        EnergyPerArea => "energy_per_area",
+        EnergyDensity => "energy_density",
+        Viscosity => "viscosity",
+        CreepCompliance => "creep_compliance",
+        ContactCompliance => "contact_compliance",
     };
     crate::i18n::t(&format!("quantity.{id}"))
 }

@@ -14,6 +14,10 @@ mod stopping_compare;
 // Chapter 3 modules
 
 // Chapter 5 modules
+mod ball_on_beam;
+mod buckling;
+mod plastic_bending;
+mod section_moduli;
 
 // Chapter 6 modules
 
@@ -39,6 +43,10 @@ pub static ALL: &[&Calculator] = &[
     // Chapter 3
 
     // Chapter 5
+    &plastic_bending::CALCULATOR,
+    &section_moduli::CALCULATOR,
+    &buckling::CALCULATOR,
+    &ball_on_beam::CALCULATOR,
 
     // Chapter 6
 

@@ -10,6 +10,9 @@ pub mod stopping;
 // Chapter 3
 
 // Chapter 5
+pub mod bending;
+pub mod buckling;
+pub mod contact;
 
 // Chapter 6
 

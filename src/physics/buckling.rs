@@ -1,0 +1,109 @@
+//! Sec. 5.6: Euler buckling of a straight bar under an axial force
+//! (Eqs. (5.15)–(5.19)), with the end factors of errata A7.
+
+use super::{finite, non_negative, positive, Fault, ParamError};
+use crate::numerics::roots::brent;
+use std::f64::consts::PI;
+use thiserror::Error;
+
+/// Why a buckling calculation cannot be done.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum BucklingError {
+    #[error(transparent)]
+    Param(#[from] ParamError),
+}
+
+impl Fault for BucklingError {
+    fn input(&self) -> Option<&'static str> {
+        match self {
+            BucklingError::Param(p) => Some(p.input()),
+        }
+    }
+}
+
+/// How the ends of the bar are held.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Ends {
+    PinnedPinned,
+    ClampedClamped,
+    /// A cantilever: one end clamped, the other free.
+    ClampedFree,
+    ClampedPinned,
+}
+
+/// The first positive root of tan x = x (in (π, 3π/2)), the buckling
+/// condition of a clamped–pinned bar, βl = 4.4934…
+pub fn clamped_pinned_root() -> f64 {
+    // sin x − x cos x has the roots of tan x = x and no poles.
+    brent(|x| x.sin() - x * x.cos(), PI + 1e-9, 1.5 * PI, 0.0, 200)
+        .expect("sin x − x cos x changes sign on (π, 3π/2)")
+}
+
+impl Ends {
+    /// The effective-length factor K, l0 = K l: 1, 0.5, 2, and π/4.4934 =
+    /// 0.6992 for clamped–pinned (not the rounded 0.7). The book's (6.13)
+    /// "c = 4 if both ends are clamped" belongs to the cantilever (errata A7).
+    pub fn factor(self) -> f64 {
+        match self {
+            Ends::PinnedPinned => 1.0,
+            Ends::ClampedClamped => 0.5,
+            Ends::ClampedFree => 2.0,
+            Ends::ClampedPinned => PI / clamped_pinned_root(),
+        }
+    }
+}
+
+/// The critical state of a bar.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Buckling {
+    /// Effective-length factor K.
+    pub k: f64,
+    /// Effective length l0 = K l, m.
+    pub l0: f64,
+    /// Critical force π² E J/l0², N (5.18).
+    pub f_cr: f64,
+    /// Critical stress F_cr/S = π² E/λ², Pa (5.19).
+    pub sigma_cr: f64,
+    /// Radius of gyration i = sqrt(J/S), m.
+    pub i: f64,
+    /// Slenderness λ = l0/i.
+    pub slenderness: f64,
+}
+
+/// Euler buckling of a bar of modulus E (Pa), second moment J (m⁴), area S
+/// (m²) and length l (m) with the given ends (5.18)–(5.19).
+pub fn euler(e: f64, j: f64, s: f64, l: f64, ends: Ends) -> Result<Buckling, BucklingError> {
+    let e = positive("E", e)?;
+    let j = positive("J", j)?;
+    let s = positive("S", s)?;
+    let l = positive("l", l)?;
+    let k = ends.factor();
+    let l0 = k * l;
+    let i = (j / s).sqrt();
+    let f_cr = PI * PI * e * j / (l0 * l0);
+    let b = Buckling {
+        k,
+        l0,
+        f_cr: finite("E", f_cr)?,
+        sigma_cr: finite("E", f_cr / s)?,
+        i: finite("J", i)?,
+        slenderness: finite("l", l0 / i)?,
+    };
+    positive("E", b.f_cr)?;
+    Ok(b)
+}
+
+/// The slenderness below which the Euler stress would exceed the yield
+/// stress, λ_lim = π sqrt(E/σ_Y): Euler holds only for λ > λ_lim.
+pub fn limit_slenderness(e: f64, sigma_y: f64) -> f64 {
+    PI * (e / sigma_y).sqrt()
+}
+
+/// Largest stress in a bar deflected by d under the force F: the uniform
+/// compression F/S (5.15) plus the bending F d/Z (5.16), Pa. For a round
+/// bar of diameter D this is σ_tl (1 + 8 d/D) (5.17).
+pub fn deflected_stress(f: f64, s: f64, z: f64, d: f64) -> Result<f64, ParamError> {
+    let d = non_negative("d", d)?;
+    let z = positive("Z", z)?;
+    finite("d", f / s + f * d / z)
+}

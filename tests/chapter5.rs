@@ -1,0 +1,423 @@
+//! Chapter 5 of the book: response and damage of materials and components.
+//! Book values from the chapter-5 rows (53–80) of shared/book/book-examples.md
+//! with the tolerance their printed rounding implies; closed forms against
+//! numerical integration; limiting cases.
+
+use impacts::calculators::find;
+use impacts::form::{evaluate, from_preset_value, FieldState, Outcome};
+use impacts::model::{Computed, OutValue};
+use impacts::physics::contact::{
+    ball_on_beam, bending_compliance, contact_compliance, equivalent_modulus, hertz, peak_force,
+    stored_energy, BallBeam, ContactError,
+};
+use impacts::physics::bending::{BendingState, PlasticBeam, Section};
+use impacts::physics::buckling::{clamped_pinned_root, deflected_stress, euler, Ends};
+use impacts::numerics::roots::brent;
+use impacts::physics::G_STANDARD;
+use std::f64::consts::PI;
+
+// ---------------------------------------------------------------- helpers
+
+/// Whether `value` rounds to the printed decimal `printed` (in the same unit).
+#[track_caller]
+fn assert_rounds(value: f64, printed: &str) {
+    let p: f64 = printed.parse().unwrap();
+    let decimals = printed.split('.').nth(1).map_or(0, str::len) as i32;
+    let half_unit = 0.5 * 10f64.powi(-decimals);
+    assert!(
+        (value - p).abs() <= half_unit * (1.0 + 1e-9),
+        "{value} does not round to {printed}"
+    );
+}
+
+#[track_caller]
+fn assert_rel(value: f64, expected: f64, rel: f64) {
+    assert!(
+        ((value - expected) / expected).abs() <= rel,
+        "{value} differs from {expected} by more than {rel} relative"
+    );
+}
+
+/// Evaluates calculator `id` with its defaults, then `values` (as typed).
+fn run(id: &str, values: &[(&str, &str)]) -> Outcome {
+    let calc = find(id).unwrap();
+    let mut states: Vec<FieldState> = calc.inputs.iter().map(FieldState::default_for).collect();
+    for (input, text) in values {
+        let n = calc.inputs.iter().position(|i| i.id == *input).unwrap();
+        states[n] = from_preset_value(&calc.inputs[n], text);
+    }
+    evaluate(calc, &states)
+}
+
+fn computed(id: &str, values: &[(&str, &str)]) -> Computed {
+    match run(id, values) {
+        Outcome::Computed(c) => c,
+        other => panic!("{id} {values:?}: {other:?}"),
+    }
+}
+
+fn preset(id: &str, preset: &str) -> Computed {
+    let calc = find(id).unwrap();
+    let p = calc.presets.iter().find(|p| p.id == preset).unwrap();
+    computed(id, p.values)
+}
+
+#[track_caller]
+fn num(c: &Computed, id: &str) -> f64 {
+    match c.value(id) {
+        Some(OutValue::Number(v)) => *v,
+        other => panic!("{id}: {other:?}"),
+    }
+}
+
+#[track_caller]
+fn word(c: &Computed, id: &str) -> String {
+    match c.value(id) {
+        Some(OutValue::Word(w)) => w.to_string(),
+        Some(OutValue::Bool(b)) => b.to_string(),
+        other => panic!("{id}: {other:?}"),
+    }
+}
+
+// ------------------------------------------------ 5.9 ball on a brittle beam
+
+/// Example 1: steel ball D = 20 mm (ρ 7820 kg/m³) from h = 5 cm onto a glass
+/// beam 10 × 3 × 100 mm.
+fn example_1() -> BallBeam {
+    BallBeam {
+        m: 7820.0 * PI / 6.0 * 0.02f64.powi(3),
+        v0: (2.0 * G_STANDARD * 0.05).sqrt(),
+        r_ball: 0.01,
+        e_ball: 210e9,
+        mu_ball: 0.3,
+        e_beam: 70e9,
+        mu_beam: 0.25,
+        b: 0.01,
+        t: 0.003,
+        l: 0.1,
+        bending: true,
+    }
+}
+
+#[test]
+fn rows_56_70_example_1_glass_beam() {
+    let b = example_1();
+    assert_rounds(b.m * 1e3, "32.8"); // row 59
+    let r = ball_on_beam(&b).unwrap();
+    assert_rounds(r.c0 * 1e6, "13.2"); // row 56
+    assert_rel(r.c_cont, 2.60486e-7, 1e-5); // row 57 (book 0.261e-6, errata C2)
+    assert_rounds(r.z * 1e8, "1.5"); // row 58
+    assert_rounds(r.e_imp * 1e3, "16.1"); // row 61
+    assert_rounds(r.f, "49.2"); // row 62
+    assert_rel(r.f, 49.18259, 2e-6);
+    assert_rounds(r.f / r.f_static, "153"); // row 63: "about 150 times"
+    assert_rounds(r.sigma_bend_static / 1e6, "0.54"); // row 64
+    assert_rounds(r.sigma_bend / 1e6, "82.0"); // row 65
+    assert_rounds(r.sigma_cont_static / 1e6, "20.9"); // row 66
+    assert_rounds(r.contact.sigma_cont / 1e6, "111.9"); // row 67 (book 111.8, errata C2)
+    assert_rel(r.contact.sigma_cont, 1.11929e8, 1e-5);
+    assert_rounds(b.v0, "1.0"); // row 68
+    assert_rounds(r.u_bend * 1e3, "16.0"); // row 69
+    assert_rounds(r.u_cont * 1e3, "0.1"); // row 70
+    assert_rel(r.u_cont, 6.879075e-5, 1e-5);
+    // The energy balance (5.38) holds at the solution.
+    assert_rel(r.u_bend + r.u_cont, r.e_imp, 1e-12);
+}
+
+#[test]
+fn rows_71_78_example_2_corundum_particle() {
+    let d: f64 = 1e-4;
+    let m = PI * d.powi(3) * 4000.0 / 6.0;
+    assert_rounds(m * 1e9, "2.094"); // row 71
+    let p = BallBeam {
+        m,
+        v0: 1.0,
+        r_ball: 1e-5,
+        e_ball: 370e9,
+        mu_ball: 0.25,
+        bending: false,
+        ..example_1()
+    };
+    let r = ball_on_beam(&p).unwrap();
+    assert_rounds(r.e_imp * 1e9, "1.047"); // row 72
+    assert_eq!(r.r_e, 1e-5); // row 73
+    assert_rel(r.e_e, 6.278788e10, 1e-6); // row 74: book 67.7849 GPa is a misprint (A9)
+    assert_rounds(r.c_cont * 1e6, "2.425"); // row 75
+    assert_rounds(r.f, "0.016592"); // row 76
+    assert_rounds(r.contact.p0 / 1e6, "5021"); // row 77 (book 5015)
+    assert_rounds(r.contact.sigma_cont / 1e6, "836.8"); // row 78 (book 836)
+    // The misprinted E_e would give the C_cont the book does not use.
+    assert_rounds(contact_compliance(1e-5, 67.7849e9) * 1e6, "2.305");
+}
+
+#[test]
+fn example_presets_give_the_book_numbers() {
+    let c = preset("ball-on-beam", "example-1");
+    assert_rounds(num(&c, "F"), "49.2");
+    assert_rounds(num(&c, "sigma_bend") / 1e6, "82.0");
+    assert_rounds(num(&c, "sigma_cont") / 1e6, "111.9");
+    assert_eq!(word(&c, "verdict"), "breaks-both");
+    assert!(c.notes.iter().any(|n| n.key == "ball-on-beam.note.book_example_1"));
+    let c = preset("ball-on-beam", "example-2");
+    assert_rounds(num(&c, "F"), "0.016592");
+    assert_rounds(num(&c, "p0") / 1e6, "5021");
+    assert_rounds(num(&c, "sigma_cont") / 1e6, "836.8");
+    assert_rel(num(&c, "E_e"), 6.278788e10, 1e-6);
+    assert!(c.notes.iter().any(|n| n.key == "ball-on-beam.note.book_e_e"));
+    assert!(c.notes.iter().any(|n| n.key == "ball-on-beam.note.contact_only"));
+    // The book's own rounded compliances give its printed force.
+    let c = preset("ball-on-beam", "example-1-compliances");
+    assert_rounds(num(&c, "F"), "49.2");
+}
+
+#[test]
+fn book_formula_for_a_particle_is_the_contact_only_limit() {
+    // Example 2 rearranges (5.35): F = [5 E/(2 C_cont)]^(3/5).
+    let (e, c) = (1.047e-9, 2.425e-6);
+    let f = peak_force(e, 0.0, c).unwrap();
+    assert_rel(f, (5.0 * e / (2.0 * c)).powf(0.6), 1e-15);
+    assert_rounds(f, "0.016592");
+}
+
+#[test]
+fn extreme_compliance_ratios_tend_to_the_one_term_solutions() {
+    let e: f64 = 0.016;
+    let (c0, cc): (f64, f64) = (1.3e-5, 2.6e-7);
+    let bend_only = (2.0 * e / c0).sqrt();
+    let cont_only = (2.5 * e / cc).powf(0.6);
+    assert_rel(peak_force(e, c0, 0.0).unwrap(), bend_only, 1e-15);
+    assert_rel(peak_force(e, 0.0, cc).unwrap(), cont_only, 1e-15);
+    // C0 → 0 and C_cont → 0 approach the limits continuously.
+    for k in 1..=12 {
+        let s = 10f64.powi(-k);
+        let f = peak_force(e, c0 * s, cc).unwrap();
+        assert!(f < cont_only && f > 0.0);
+        assert_rel(stored_energy(c0 * s, cc, f), e, 1e-12);
+        let g = peak_force(e, c0, cc * s).unwrap();
+        assert!(g < bend_only);
+        assert_rel(stored_energy(c0, cc * s, g), e, 1e-12);
+    }
+    assert_rel(peak_force(e, c0 * 1e-12, cc).unwrap(), cont_only, 1e-6);
+    assert_rel(peak_force(e, c0, cc * 1e-12).unwrap(), bend_only, 1e-6);
+    // Any compliance ratio: the balance is met to machine precision.
+    for k in -20..=20 {
+        let ratio = 10f64.powi(k);
+        let f = peak_force(e, c0, cc * ratio).unwrap();
+        assert_rel(stored_energy(c0, cc * ratio, f), e, 1e-12);
+    }
+    assert_eq!(peak_force(e, 0.0, 0.0), Err(ContactError::NoCompliance));
+}
+
+#[test]
+fn hertz_pressure_is_the_mean_pressure_times_three_halves() {
+    let (r_e, e_e) = (0.01, equivalent_modulus(70e9, 0.25, 210e9, 0.3));
+    for f in [1e-3, 1.0, 49.2, 1e4] {
+        let h = hertz(f, r_e, e_e, 0.25);
+        assert_rel(h.p0, 1.5 * f / (PI * h.a * h.a), 1e-12);
+        // Approach from the contact radius: y = a²/R_e = C_cont F^(2/3).
+        assert_rel(h.a * h.a / r_e, contact_compliance(r_e, e_e) * f.powf(2.0 / 3.0), 1e-12);
+        assert_rel(h.sigma_cont, h.p0 / 6.0, 1e-15);
+    }
+    // Bending: C0 = l³/(48 E J) of the Example 1 beam.
+    assert_rel(bending_compliance(70e9, 0.01 * 0.003f64.powi(3) / 12.0, 0.1), 1.322751e-5, 1e-6);
+}
+
+#[test]
+fn zero_compliances_and_bad_inputs_are_messages() {
+    let Outcome::Failed(e) = run(
+        "ball-on-beam",
+        &[("mode", "compliances"), ("C0", "0"), ("C_cont", "0")],
+    ) else {
+        panic!("both compliances zero must fail")
+    };
+    assert_eq!(e.input, Some("C_cont"));
+    assert!(matches!(run("ball-on-beam", &[("mu_beam", "0.6")]), Outcome::Invalid(_)));
+}
+
+// ------------------------------------------ 5.5 plastic bending, Table 5.1
+
+/// ∫ f(z) dz over [a, b] by composite Simpson with n (even) intervals.
+fn simpson(f: impl Fn(f64) -> f64, a: f64, b: f64, n: usize) -> f64 {
+    let h = (b - a) / n as f64;
+    let inner: f64 = (1..n)
+        .map(|i| f(a + h * i as f64) * if i % 2 == 1 { 4.0 } else { 2.0 })
+        .sum();
+    (f(a) + f(b) + inner) * h / 3.0
+}
+
+/// ∫ g(z) w(z) dz over the depth, split at the section's kinks so that
+/// Simpson converges fast even for the I-profile's steps.
+fn over_section(s: &Section, g: impl Fn(f64) -> f64) -> f64 {
+    let half = s.properties().z_max;
+    let mut cuts = vec![-half, 0.0, half];
+    if let Section::IBeam { h, t_f, .. } = *s {
+        cuts.extend([-(0.5 * h - t_f), 0.5 * h - t_f]);
+    }
+    if let Section::Tube { d_in, .. } = *s {
+        cuts.extend([-0.5 * d_in, 0.5 * d_in]);
+    }
+    cuts.sort_by(f64::total_cmp);
+    cuts.windows(2)
+        .filter(|w| w[1] > w[0])
+        .map(|w| {
+            // The width is read just inside the interval, so that a step
+            // at its end belongs to it.
+            let inside = |z: f64| z.clamp(w[0] + 1e-12 * half, w[1] - 1e-12 * half);
+            simpson(|z| g(z) * s.width_at(inside(z)), w[0], w[1], 20_000)
+        })
+        .sum()
+}
+
+fn shapes() -> Vec<Section> {
+    vec![
+        Section::Rectangle { b: 0.02, h: 0.04 },
+        Section::Circle { d: 0.04 },
+        Section::Tube { d_out: 0.06, d_in: 0.05 },
+        Section::Tube { d_out: 0.06, d_in: 0.0 },
+        Section::IBeam { b: 0.1, h: 0.2, t_f: 0.0085, t_w: 0.0056 },
+    ]
+}
+
+#[test]
+fn rows_53_54_table_5_1_ratios() {
+    let rect = Section::Rectangle { b: 0.01, h: 0.03 }.properties();
+    assert_rel(rect.ratio(), 1.5, 1e-15); // row 53
+    let circle = Section::Circle { d: 0.02 }.properties();
+    assert_rounds(circle.ratio(), "1.698"); // row 54 (Z_pl = D³/6, errata B15)
+    assert_rel(circle.ratio(), 32.0 / (6.0 * PI), 1e-15);
+    let i = Section::IBeam { b: 0.1, h: 0.2, t_f: 0.0085, t_w: 0.0056 }.properties();
+    assert!((1.1..1.2).contains(&i.ratio()), "I-profile ≈ 1.15: {}", i.ratio());
+    let c = preset("section-moduli", "circle");
+    assert_rounds(num(&c, "ratio"), "1.698");
+    let c = preset("section-moduli", "rectangle");
+    assert_rel(num(&c, "ratio"), 1.5, 1e-12);
+}
+
+#[test]
+fn section_properties_match_numerical_integration_over_the_section() {
+    for s in shapes() {
+        let p = s.properties();
+        let area = over_section(&s, |_| 1.0);
+        let j = over_section(&s, |z| z * z);
+        let z_pl = over_section(&s, f64::abs);
+        assert_rel(area, p.area, 1e-6);
+        assert_rel(j, p.j, 1e-6);
+        assert_rel(z_pl, p.z_pl, 1e-6);
+        assert_rel(p.z, p.j / p.z_max, 1e-15);
+        // A fully plastic section always carries more than at first yield.
+        assert!(p.ratio() > 1.0, "{s:?}");
+    }
+}
+
+fn beam() -> PlasticBeam {
+    PlasticBeam::new(0.02, 0.04, 235e6, 1.0).unwrap()
+}
+
+#[test]
+fn elastic_plastic_moment_integrated_over_the_depth_matches_5_11() {
+    let b = beam();
+    assert_rel(b.m_m / b.m_k, 1.5, 1e-15);
+    for k in 0..=20 {
+        let m = b.m_k + (b.m_m - b.m_k) * k as f64 / 20.0 * 0.999;
+        // M = ∫ σ(z) z b dz with the stress of Fig. 5.8-III, whose border
+        // z_e comes from (5.11): the moment must come back.
+        let z_e = b.z_e(m);
+        let half = 0.5 * b.h;
+        let back = 2.0
+            * (simpson(|z| b.stress(m, z) * z * b.b, 0.0, z_e, 2000)
+                + simpson(|z| b.stress(m, z) * z * b.b, z_e, half, 2000));
+        assert_rel(back, m, 1e-9);
+        // Force equilibrium: the stress has no resultant.
+        let n = simpson(|z| b.stress(m, z), -half, half, 4000);
+        assert!(n.abs() < 1e-6 * b.sigma_y * half);
+    }
+    // The residual stress is self-equilibrated and opposite at the surface.
+    let m = 1600.0;
+    let r = b.respond(m).unwrap().unwrap();
+    assert!(r.sigma_res_surface < 0.0 && r.sigma_res_at_ze > 0.0);
+    let res = |z: f64| b.stress(m, z) - b.fictive_stress(m, z);
+    let half = 0.5 * b.h;
+    let z_e = r.z_e;
+    let moment = 2.0
+        * (simpson(|z| res(z) * z * b.b, 0.0, z_e, 2000)
+            + simpson(|z| res(z) * z * b.b, z_e, half, 2000));
+    assert!(moment.abs() < 1e-9 * m, "residual moment {moment}");
+    assert_rel(r.curvature_ratio, half / z_e, 1e-15);
+}
+
+#[test]
+fn plastic_bending_states_and_the_hinge() {
+    let b = beam();
+    assert_eq!(b.state(0.5 * b.m_k), BendingState::Elastic);
+    assert_eq!(b.state(1600.0), BendingState::ElasticPlastic);
+    assert_eq!(b.state(b.m_m), BendingState::PlasticHinge);
+    // Continuity at first yield: z_e = h/2, curvature ratio 1.
+    let r = b.respond(b.m_k).unwrap().unwrap();
+    assert_rel(r.z_e, 0.5 * b.h, 1e-12);
+    assert_rel(r.curvature_ratio, 1.0, 1e-12);
+    assert!(r.sigma_res_surface.abs() < 1e-6);
+    assert_eq!(b.respond(b.m_m).unwrap(), None);
+    // The calculator states the hinge and shows no numbers of a state that does not exist.
+    let c = preset("plastic-bending", "state-4");
+    assert_eq!(word(&c, "state"), "plastic-hinge");
+    for id in ["z_e", "curvature_ratio", "sigma_res_surface", "sigma_res_at_ze"] {
+        assert!(c.value(id).is_none(), "{id} shown at the hinge");
+    }
+    assert!(c.notes.iter().any(|n| n.key == "plastic-bending.note.hinge"));
+    let c = preset("plastic-bending", "state-3");
+    assert_eq!(word(&c, "state"), "elastic-plastic");
+    assert_rel(num(&c, "ratio"), 1.5, 1e-12);
+    assert_rel(num(&c, "F_K"), 4.0 * num(&c, "M_K"), 1e-12);
+}
+
+// --------------------------------------------------------- 5.6 buckling
+
+#[test]
+fn euler_factors_match_the_exact_characteristic_roots() {
+    // First positive roots x = βl of the characteristic equations of the
+    // Euler–Bernoulli bar; K = π/x.
+    let root = |f: &dyn Fn(f64) -> f64, a: f64, b: f64| brent(f, a, b, 0.0, 200).unwrap();
+    let pinned = root(&|x: f64| x.sin(), 3.0, 3.3);
+    let clamped = root(&|x: f64| 2.0 * (1.0 - x.cos()) - x * x.sin(), 6.0, 6.5);
+    let cantilever = root(&|x: f64| x.cos(), 1.0, 2.0);
+    let propped = root(&|x: f64| x.tan() - x, 4.0, 4.6);
+    for (ends, x) in [
+        (Ends::PinnedPinned, pinned),
+        (Ends::ClampedClamped, clamped),
+        (Ends::ClampedFree, cantilever),
+        (Ends::ClampedPinned, propped),
+    ] {
+        assert_rel(ends.factor(), PI / x, 1e-12);
+    }
+    assert_rel(clamped_pinned_root(), 4.493_409_457_909_064, 1e-14);
+    assert_rounds(Ends::ClampedPinned.factor(), "0.6992");
+    // Errata A7: E J = 2100 N·m², l = 1 m, checked by finite elements.
+    let s = 1e-4;
+    let j = 2100.0 / 210e9;
+    for (ends, f) in [
+        (Ends::PinnedPinned, 20726.17),
+        (Ends::ClampedClamped, 82904.68),
+        (Ends::ClampedFree, 5181.54),
+        (Ends::ClampedPinned, 42400.53),
+    ] {
+        assert_rel(euler(210e9, j, s, 1.0, ends).unwrap().f_cr, f, 1e-6);
+    }
+}
+
+#[test]
+fn row_55_deflection_equal_to_the_diameter_gives_nine_times_the_stress() {
+    let d: f64 = 0.02;
+    let (s, z) = (PI * d * d / 4.0, PI * d.powi(3) / 32.0);
+    let f = 1000.0;
+    assert_rel(deflected_stress(f, s, z, d).unwrap() / (f / s), 9.0, 1e-12);
+    let c = preset("buckling", "round-bar");
+    assert_rel(num(&c, "sigma_max_ratio"), 9.0, 1e-5);
+    // σ_cr = π² E/λ² (5.19) and F_cr/S (5.18) agree.
+    let lambda = num(&c, "slenderness");
+    assert_rel(num(&c, "sigma_cr"), PI * PI * 210e9 / (lambda * lambda), 1e-9);
+    // A 1 m bar of 20 mm: λ = 200, far above π√(E/σ_Y) ≈ 94: Euler holds.
+    assert_rel(lambda, 200.0, 1e-5);
+    assert_eq!(word(&c, "euler_valid"), "true");
+    let c = computed("buckling", &[("l", "0.2 m")]);
+    assert_eq!(word(&c, "euler_valid"), "false");
+}
