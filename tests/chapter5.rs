@@ -13,6 +13,8 @@ use impacts::physics::contact::{
 use impacts::physics::bending::{BendingState, PlasticBeam, Section};
 use impacts::physics::buckling::{clamped_pinned_root, deflected_stress, euler, Ends};
 use impacts::numerics::roots::brent;
+use impacts::physics::fracture::{crack, notch};
+use impacts::physics::materials::{material_tests, Law, MaterialError, Viscoelastic};
 use impacts::physics::G_STANDARD;
 use std::f64::consts::PI;
 
@@ -420,4 +422,197 @@ fn row_55_deflection_equal_to_the_diameter_gives_nine_times_the_stress() {
     assert_eq!(word(&c, "euler_valid"), "true");
     let c = computed("buckling", &[("l", "0.2 m")]);
     assert_eq!(word(&c, "euler_valid"), "false");
+}
+
+// --------------------------------------------- 5.2 stress–strain, tests
+
+fn laws() -> Vec<Law> {
+    vec![
+        Law::Bilinear { e: 210e9, sigma_y: 235e6, e_pl: 2e9 },
+        Law::Power { e: 210e9, sigma_y: 235e6, k: 2.4e-14, m: 4.5 },
+        // A power law with a visible yield plateau up to ε = 1.4 %.
+        Law::Power { e: 210e9, sigma_y: 235e6, k: 3e-13, m: 4.5 },
+        Law::Ideal { e: 210e9, sigma_y: 235e6 },
+    ]
+}
+
+#[test]
+fn strain_energy_is_the_area_under_the_curve() {
+    for law in laws() {
+        let law = law.validated().unwrap();
+        for eps in [0.0005, law.eps_y(), 0.003, 0.01, 0.05] {
+            let p = law.at_strain(eps).unwrap();
+            // Split at the kinks (yield, end of a plateau) for Simpson.
+            let mut cuts = vec![0.0, eps];
+            let plateau_end = law.strain(law.sigma_y() * (1.0 + 1e-12)).unwrap_or(law.eps_y());
+            for k in [law.eps_y(), plateau_end] {
+                if k < eps {
+                    cuts.push(k);
+                }
+            }
+            cuts.sort_by(f64::total_cmp);
+            let area: f64 = cuts
+                .windows(2)
+                .filter(|w| w[1] > w[0])
+                .map(|w| simpson(|x| law.stress(x), w[0], w[1], 4000))
+                .sum();
+            assert_rel(p.w, area, 1e-7);
+            assert_rel(p.w_el + p.w_pl, p.w, 1e-12);
+            assert!(p.w_pl >= 0.0);
+            if eps <= law.eps_y() {
+                assert!(p.w_pl < 1e-9 * p.w, "no plastic work while elastic");
+            }
+        }
+    }
+}
+
+#[test]
+fn stress_and_strain_are_inverse_and_ideal_has_no_point_above_yield() {
+    for law in laws() {
+        let law = law.validated().unwrap();
+        for sigma in [100e6, 235e6, 260e6, 300e6] {
+            if let Ok(eps) = law.strain(sigma) {
+                assert_rel(law.stress(eps), sigma, 1e-9);
+            }
+        }
+    }
+    let ideal = Law::Ideal { e: 210e9, sigma_y: 235e6 };
+    assert!(matches!(ideal.strain(300e6), Err(MaterialError::AboveYield { .. })));
+    let c = computed("stress-strain", &[("model", "ideal"), ("given", "strain"), ("eps", "2 %")]);
+    assert_rel(num(&c, "sigma"), 235e6, 1e-12);
+    assert_rel(num(&c, "w"), 235e6 * (0.02 - 0.5 * 235e6 / 210e9), 1e-12);
+    assert!(matches!(
+        run("stress-strain", &[("model", "ideal"), ("given", "stress"), ("sigma", "300 MPa")]),
+        Outcome::Failed(_)
+    ));
+    // A power law falling below the elastic line is refused.
+    assert!(matches!(
+        run("stress-strain", &[("model", "power"), ("K", "1e-15")]),
+        Outcome::Failed(_)
+    ));
+}
+
+#[test]
+fn material_tests_and_the_demands_of_5_2() {
+    let t = material_tests(0.05, 0.063, 78.54e-6, 35e-6, 150.0, 0.8e-4).unwrap();
+    assert_rel(t.a, 0.26, 1e-12);
+    assert_rel(t.z, 1.0 - 35.0 / 78.54, 1e-12);
+    assert_rel(t.kc, 150.0 / 0.8e-4, 1e-12);
+    let c = preset("material-tests", "s235");
+    assert_eq!(word(&c, "ductility_ok"), "true");
+    assert_eq!(word(&c, "strength_ok"), "true");
+    assert_rel(num(&c, "KC") / 1e4, 187.5, 1e-12); // J/cm²
+    let c = preset("material-tests", "brittle");
+    assert_eq!(word(&c, "ductility_ok"), "false");
+    assert_eq!(word(&c, "strength_ok"), "false");
+    assert!(matches!(material_tests(0.05, 0.04, 1.0, 0.5, 1.0, 1.0), Err(MaterialError::Shorter { .. })));
+}
+
+// ------------------------------------------------- 5.3 viscoelastic creep
+
+fn bodies() -> Vec<Viscoelastic> {
+    vec![
+        Viscoelastic::Maxwell { e: 2e9, eta: 5e11 },
+        Viscoelastic::KelvinVoigt { e: 2e9, eta: 5e11 },
+        Viscoelastic::Sls { e: 2e9, e2: 1e9, eta: 5e11 },
+        Viscoelastic::prony(0.5e-9, &[0.3e-9, 0.2e-9], &[10.0, 1000.0]).unwrap(),
+    ]
+}
+
+#[test]
+fn creep_limits_at_t_zero_and_infinity() {
+    let sigma0 = 10e6;
+    for b in bodies() {
+        let hold = 1e12; // never unloaded within the times below
+        // t → 0: the instantaneous (spring) response only.
+        let scale = sigma0 * b.compliance(1000.0);
+        let early = b.creep_recovery(sigma0, hold, 1e-9);
+        assert!((early - sigma0 * b.instantaneous()).abs() <= 1e-9 * scale, "{b:?}: {early}");
+        match b.long_time() {
+            // t → ∞: every retarded element has crept fully.
+            Some(j) => assert_rel(b.creep_recovery(sigma0, hold, 1e7), sigma0 * j, 1e-12),
+            // Maxwell: flows at the constant rate σ0/η.
+            None => {
+                let Viscoelastic::Maxwell { eta, .. } = b else { unreachable!() };
+                let rate = (b.compliance(2e6) - b.compliance(1e6)) / 1e6;
+                assert_rel(rate, 1.0 / eta, 1e-9);
+            }
+        }
+    }
+    let instantaneous: Vec<f64> = bodies().iter().map(Viscoelastic::instantaneous).collect();
+    assert_eq!(instantaneous[1], 0.0, "Kelvin–Voigt starts from zero");
+    assert_rel(instantaneous[0], 0.5e-9, 1e-12);
+    assert_rel(instantaneous[2], 0.5e-9, 1e-12);
+}
+
+#[test]
+fn recovery_after_unloading() {
+    let (sigma0, hold) = (10e6, 1000.0);
+    for b in bodies() {
+        // The instantaneous part springs back at the unloading.
+        let before = sigma0 * b.compliance(hold);
+        let after = b.creep_recovery(sigma0, hold, hold);
+        assert!((before - after - sigma0 * b.instantaneous()).abs() <= 1e-12 * before, "{b:?}");
+        // Long after: only the Maxwell flow σ0 t_h/η remains.
+        let late = b.creep_recovery(sigma0, hold, 1e8);
+        match b {
+            Viscoelastic::Maxwell { eta, .. } => assert_rel(late, sigma0 * hold / eta, 1e-6),
+            _ => assert!(late.abs() < 1e-12),
+        }
+    }
+    // The book's form (5.8) C0' + Σ Cj' e^(−t/τj) with C0' = C0 + ΣCj, Cj' = −Cj.
+    let b = &bodies()[3];
+    for t in [0.0, 5.0, 100.0, 3000.0] {
+        let book = (0.5e-9 + 0.5e-9) - 0.3e-9 * (-t / 10.0f64).exp() - 0.2e-9 * (-t / 1000.0f64).exp();
+        assert_rel(b.compliance(t), book, 1e-12);
+    }
+    assert!(matches!(
+        Viscoelastic::prony(0.0, &[1.0], &[1.0, 2.0]),
+        Err(MaterialError::PronyLengths { c: 1, tau: 2 })
+    ));
+    let c = computed("viscoelastic", &[("model", "maxwell")]);
+    assert!(c.value("eps_inf").is_none());
+    assert!(c.notes.iter().any(|n| n.key == "viscoelastic.note.maxwell_unbounded"));
+}
+
+// ------------------------------------------------ 5.7–5.8 notches, cracks
+
+#[test]
+fn notch_lowers_the_strength_alpha_times() {
+    let n = notch(3.0, 40e6, 100e6).unwrap();
+    assert_rel(n.sigma_max, 120e6, 1e-15);
+    assert_rel(n.sigma_nom_fail, 100e6 / 3.0, 1e-15);
+    assert!(notch(0.5, 40e6, 100e6).is_err());
+    let c = preset("notch", "hole");
+    assert_eq!(word(&c, "fails"), "true");
+}
+
+#[test]
+fn fracture_criteria_are_consistent() {
+    let c = crack(30e6, 1.98, 200e6, 0.005, 210e9, 0.3).unwrap();
+    assert_rel(c.k_i, 200e6 * 1.98 * 0.005f64.sqrt(), 1e-15);
+    // At σ_cr the crack l is critical, and at l_cr the stress σ is.
+    let at_sigma_cr = crack(30e6, 1.98, c.sigma_cr, 0.005, 210e9, 0.3).unwrap();
+    assert_rel(at_sigma_cr.k_i, 30e6, 1e-12);
+    let at_l_cr = crack(30e6, 1.98, 200e6, c.l_cr, 210e9, 0.3).unwrap();
+    assert_rel(at_l_cr.k_i, 30e6, 1e-12);
+    assert_rel(c.safety_factor, 30e6 / c.k_i, 1e-15);
+    assert_eq!(c.fails, c.k_i >= 30e6);
+    // G_I/G_C = (K_I/K_C)²: both approaches agree (5.26)–(5.27).
+    assert_rel(c.g_i / c.g_c, (c.k_i / 30e6).powi(2), 1e-12);
+}
+
+#[test]
+fn rows_79_80_table_5_2_fracture_energies_from_5_27() {
+    let g = |k: f64, e: f64, nu: f64| crack(k, 1.0, 1.0, 1.0, e, nu).unwrap().g_c;
+    // Glass 0.6–1.0 MPa√m, E = 70 GPa, ν = 0.22: 4.894–13.59 J/m².
+    assert_rounds(g(0.6e6, 70e9, 0.22), "4.894");
+    assert_rounds(g(1.0e6, 70e9, 0.22), "13.59");
+    // Steel 30–140 MPa√m, E = 210 GPa, ν = 0.3: 3900–84 930 J/m².
+    assert_rounds(g(30e6, 210e9, 0.3), "3900");
+    assert_rel(g(140e6, 210e9, 0.3), 8.493e4, 1e-4);
+    for id in ["steel", "cast-iron", "ceramics", "glass", "epoxy"] {
+        let c = preset("fracture", id);
+        assert!(num(&c, "K_I") > 0.0 && num(&c, "G_C") > 0.0, "{id}");
+    }
 }

@@ -16,8 +16,13 @@ mod stopping_compare;
 // Chapter 5 modules
 mod ball_on_beam;
 mod buckling;
+mod fracture;
+mod material_tests;
+mod notch;
 mod plastic_bending;
 mod section_moduli;
+mod stress_strain;
+mod viscoelastic;
 
 // Chapter 6 modules
 
@@ -43,9 +48,14 @@ pub static ALL: &[&Calculator] = &[
     // Chapter 3
 
     // Chapter 5
+    &stress_strain::CALCULATOR,
+    &material_tests::CALCULATOR,
+    &viscoelastic::CALCULATOR,
     &plastic_bending::CALCULATOR,
     &section_moduli::CALCULATOR,
     &buckling::CALCULATOR,
+    &notch::CALCULATOR,
+    &fracture::CALCULATOR,
     &ball_on_beam::CALCULATOR,
 
     // Chapter 6

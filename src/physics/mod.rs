@@ -13,6 +13,8 @@ pub mod stopping;
 pub mod bending;
 pub mod buckling;
 pub mod contact;
+pub mod fracture;
+pub mod materials;
 
 // Chapter 6
 
