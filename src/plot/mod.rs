@@ -3,6 +3,7 @@
 //! tests check every plot a calculator produces (no NaN, sensible ranges).
 
 pub mod canvas;
+pub mod scale;
 
 use crate::units::Quantity;
 

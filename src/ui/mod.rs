@@ -2,6 +2,7 @@
 //! description, the index, and the URL ↔ state plumbing.
 
 mod field;
+mod frame;
 mod index;
 mod page;
 mod plot_view;

@@ -8,16 +8,15 @@ use wasm_bindgen::{JsCast, JsValue};
 
 use crate::form::Outcome;
 use crate::i18n::t;
-use crate::plot::canvas::{draw, Frame};
+use crate::plot::canvas::{Frame, PlotCanvas};
+use crate::ui::frame::on_next_frame;
 use crate::ui::page::Fields;
 use crate::units::{format_plain, round_sig};
 
-fn mark_draw_finished(canvas: &web_sys::HtmlCanvasElement) {
-    let count = canvas
-        .get_attribute("data-drawn")
-        .and_then(|c| c.parse::<u64>().ok())
-        .unwrap_or(0);
-    let _ = canvas.set_attribute("data-drawn", &(count + 1).to_string());
+/// Counts a completed draw in `data-drawn` (tests and the benchmark wait
+/// for it) and stamps the time of the latest draw of the page.
+fn mark_draw_finished(canvas: &web_sys::HtmlCanvasElement, count: u64) {
+    let _ = canvas.set_attribute("data-drawn", &count.to_string());
     if let Some(performance) = window().performance() {
         let _ = js_sys::Reflect::set(
             &window(),
@@ -27,17 +26,14 @@ fn mark_draw_finished(canvas: &web_sys::HtmlCanvasElement) {
     }
 }
 
-fn clear(canvas: &web_sys::HtmlCanvasElement) {
-    if let Ok(Some(context)) = canvas.get_context("2d") {
-        if let Ok(context) = context.dyn_into::<web_sys::CanvasRenderingContext2d>() {
-            context.clear_rect(
-                0.0,
-                0.0,
-                f64::from(canvas.width()),
-                f64::from(canvas.height()),
-            );
-        }
-    }
+/// The CSS size of the canvas's content box in the latest observation.
+fn observed_size(entries: &js_sys::Array) -> Option<(f64, f64)> {
+    let entry: web_sys::ResizeObserverEntry = entries
+        .get(entries.length().checked_sub(1)?)
+        .dyn_into()
+        .ok()?;
+    let rect = entry.content_rect();
+    Some((rect.width(), rect.height()))
 }
 
 #[component]
@@ -49,11 +45,25 @@ pub fn PlotView(
 ) -> impl IntoView {
     let canvas_ref = NodeRef::<Canvas>::new();
     let frame = StoredValue::new(None::<Frame>);
-    // Redraw when the canvas changes size (layout, window, zoom).
-    let size = RwSignal::new(0u32);
-    let observer = StoredValue::new_local(None::<(web_sys::ResizeObserver, Closure<dyn FnMut()>)>);
+    let renderer = StoredValue::new_local(None::<PlotCanvas>);
+    let draws = StoredValue::new(0u64);
+    // The canvas's CSS size, as the ResizeObserver reports it (layout,
+    // window, zoom): a redraw never reads layout itself.
+    let size = RwSignal::new(None::<(f64, f64)>);
+    let observer = StoredValue::new_local(
+        None::<(web_sys::ResizeObserver, Closure<dyn FnMut(js_sys::Array)>)>,
+    );
     canvas_ref.on_load(move |canvas| {
-        let callback = Closure::<dyn FnMut()>::new(move || size.update(|s| *s += 1));
+        match PlotCanvas::new(canvas.clone()) {
+            Ok(r) => renderer.set_value(Some(r)),
+            Err(e) => leptos::logging::error!("plot {plot_id}: {e}"),
+        }
+        let callback = Closure::<dyn FnMut(js_sys::Array)>::new(move |entries: js_sys::Array| {
+            let observed = observed_size(&entries);
+            if observed.is_some() && size.get_untracked() != observed {
+                size.set(observed);
+            }
+        });
         if let Ok(watch) = web_sys::ResizeObserver::new(callback.as_ref().unchecked_ref()) {
             watch.observe(&canvas);
             observer.set_value(Some((watch, callback)));
@@ -66,40 +76,63 @@ pub fn PlotView(
     });
 
     let title = t(&format!("{}.plot.{plot_id}", calc.id));
+    // A memo: a plot whose data did not change does not notify, so it is not redrawn.
     let plot = Memo::new(move |_| {
         outcome.with(|o| {
             o.computed()
                 .and_then(|c| c.plots.iter().find(|p| p.id == plot_id).cloned())
         })
     });
-    let has_plot = move || plot.with(Option::is_some);
+    let has_plot = Memo::new(move |_| plot.with(Option::is_some));
 
-    Effect::new(move |_| {
-        size.track();
-        let Some(canvas) = canvas_ref.get() else {
+    // Draws the latest plot at the latest size; run in the animation frame.
+    let redraw = move || {
+        let (Some(Some((width, height))), Some(Some(canvas))) =
+            (size.try_get_untracked(), canvas_ref.try_get_untracked())
+        else {
             return;
         };
-        plot.with(|p| match p {
-            Some(p) => match draw(&canvas, p, window().device_pixel_ratio()) {
-                Ok(f) => {
-                    frame.set_value(Some(f));
-                    mark_draw_finished(&canvas);
+        let dpr = window().device_pixel_ratio();
+        plot.with_untracked(|p| {
+            renderer.update_value(|r| {
+                let Some(r) = r else { return };
+                match p {
+                    Some(p) => {
+                        frame.set_value(Some(r.draw(p, width, height, dpr)));
+                        draws.update_value(|n| *n += 1);
+                        mark_draw_finished(&canvas, draws.get_value());
+                    }
+                    None => {
+                        frame.set_value(None);
+                        r.clear();
+                    }
                 }
-                Err(e) => leptos::logging::error!("plot {plot_id}: {e}"),
-            },
-            None => {
-                frame.set_value(None);
-                clear(&canvas);
-            }
+            })
         });
+    };
+    // All the redraws that one change causes, on every plot, share one frame.
+    let queued = StoredValue::new(false);
+    Effect::new(move |_| {
+        size.track();
+        plot.track();
+        if !queued.get_value() {
+            queued.set_value(true);
+            on_next_frame(move || {
+                // The page may be gone by the time the frame comes.
+                if queued.try_update_value(|q| *q = false).is_some() {
+                    redraw();
+                }
+            });
+        }
     });
 
-    let cursor_input =
-        move || plot.with(|p| p.as_ref().and_then(|p| p.cursor.as_ref().map(|c| c.input)));
+    let cursor_input = Memo::new(move |_| {
+        plot.with(|p| p.as_ref().and_then(|p| p.cursor.as_ref().map(|c| c.input)))
+    });
     // Writes a cursor position (SI) into the cursor's input, in its display
     // unit, to three significant digits: a drag is not more precise.
     let set_cursor = move |si: f64| {
-        let Some(input_id) = cursor_input() else {
+        let Some(input_id) = cursor_input.get_untracked() else {
             return;
         };
         let (Some(signal), Some(input)) = (
@@ -132,26 +165,26 @@ pub fn PlotView(
         };
         let (Some(f), Some(x)) = (
             frame.get_value(),
-            plot.with(|p| p.as_ref().and_then(|p| p.cursor.as_ref().map(|c| c.x))),
+            plot.with_untracked(|p| p.as_ref().and_then(|p| p.cursor.as_ref().map(|c| c.x))),
         ) else {
             return;
         };
         ev.prevent_default();
-        set_cursor((x + step * (f.x_max - f.x_min)).clamp(f.x_min, f.x_max));
+        set_cursor((x + step * (f.x_max() - f.x_min())).clamp(f.x_min(), f.x_max()));
     };
 
     view! {
-        <figure class="plot" class:draggable=move || cursor_input().is_some()>
+        <figure class="plot" class:draggable=move || cursor_input.with(Option::is_some)>
             <figcaption>{title.clone()}</figcaption>
             <canvas
                 node_ref=canvas_ref
                 data-plot=plot_id
                 role="img"
                 aria-label=title.clone()
-                tabindex=move || cursor_input().map(|_| "0")
+                tabindex=move || cursor_input.get().map(|_| "0")
                 on:keydown=on_key
                 on:pointerdown=move |ev| {
-                    if cursor_input().is_some() {
+                    if cursor_input.with_untracked(Option::is_some) {
                         drag_frame.set_value(frame.get_value());
                         if let Some(canvas) = canvas_ref.get() {
                             let _ = canvas.set_pointer_capture(ev.pointer_id());
@@ -167,7 +200,7 @@ pub fn PlotView(
                 on:pointerup=move |_| drag_frame.set_value(None)
                 on:pointercancel=move |_| drag_frame.set_value(None)
             ></canvas>
-            <Show when=move || !has_plot()>
+            <Show when=move || !has_plot.get()>
                 <div class="plot-empty">{t("page.fix_inputs")}</div>
             </Show>
         </figure>

@@ -1,0 +1,34 @@
+//! One animation frame for all the drawing and URL writing that a change
+//! causes: work queued here runs together, once, before the next paint,
+//! however many reactive updates asked for it in between.
+
+use std::cell::RefCell;
+
+use leptos::prelude::request_animation_frame;
+
+type Job = Box<dyn FnOnce()>;
+
+thread_local! {
+    static JOBS: RefCell<Vec<Job>> = const { RefCell::new(Vec::new()) };
+}
+
+/// Runs `job` in the next animation frame, after the jobs queued before it.
+/// Callers keep their own "already queued" flag so a job is queued once.
+pub fn on_next_frame(job: impl FnOnce() + 'static) {
+    let first = JOBS.with(|jobs| {
+        let mut jobs = jobs.borrow_mut();
+        jobs.push(Box::new(job));
+        jobs.len() == 1
+    });
+    if first {
+        request_animation_frame(run_jobs);
+    }
+}
+
+fn run_jobs() {
+    // Taken first, so that a job queueing another one gets the next frame.
+    let jobs = JOBS.with(|jobs| std::mem::take(&mut *jobs.borrow_mut()));
+    for job in jobs {
+        job();
+    }
+}
