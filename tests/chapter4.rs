@@ -1368,3 +1368,38 @@ proptest! {
         let _ = lambert_w0_branch_ratio(p);
     }
 }
+
+// ---------------------------------------------------------------------------
+// The calculator's bounds are those of the physics
+// ---------------------------------------------------------------------------
+
+fn stopping_outcome(query: &str) -> impacts::form::Outcome {
+    let (route, notices) = impacts::ui::route_from_query(query);
+    assert!(notices.is_empty(), "{query}: {notices:?}");
+    let impacts::ui::Route::Calculator { calc, states } = route else {
+        panic!("{query}: not a calculator")
+    };
+    impacts::form::evaluate(calc, &states)
+}
+
+#[test]
+fn friction_free_spring_friction_case_is_the_spring_case() {
+    use impacts::model::OutValue;
+    let common = "m=1000&v0=10km/h&k=500N/mm&t=30ms";
+    let friction = stopping_outcome(&format!("?c=stopping&case=spring-friction&F_t=0&{common}"));
+    let spring = stopping_outcome(&format!("?c=stopping&case=spring&{common}"));
+    let (Some(f), Some(s)) = (friction.computed(), spring.computed()) else {
+        panic!("F_t = 0 must compute: {friction:?}")
+    };
+    for id in ["t_b", "x_b", "F_max", "a_max", "E_kin", "x_at", "v_at", "F_at"] {
+        let (Some(OutValue::Number(a)), Some(OutValue::Number(b))) = (f.value(id), s.value(id))
+        else {
+            panic!("{id} missing")
+        };
+        assert!(rel(*a, *b) < 1e-12, "{id}: {a} with F_t = 0, {b} for the spring");
+    }
+    assert_eq!(f.value("W_dis"), Some(&OutValue::Number(0.0)));
+    // A constant force of zero never stops the body: the field says so.
+    let constant = stopping_outcome(&format!("?c=stopping&case=constant-force&F_t=0&{common}"));
+    assert!(constant.error_for("F_t").is_some(), "{constant:?}");
+}

@@ -37,7 +37,9 @@ pub static CALCULATOR: Calculator = Calculator {
         Input::choice("case", &["constant-force", "spring", "spring-friction", "spring-viscous", "spring-quadratic"], "spring"),
         Input::number("m", "m", Quantity::Mass, "1000", "kg").positive(),
         Input::number("v0", "v₀", Quantity::Velocity, "10", "km/h").positive(),
-        Input::number("F_t", "F_t", Quantity::Force, "20", "kN").positive().when("case", WITH_FORCE),
+        // F_t = 0 is the spring alone in the spring-friction case; the constant-force
+        // case's physics rejects it at this field.
+        Input::number("F_t", "F_t", Quantity::Force, "20", "kN").non_negative().when("case", WITH_FORCE),
         Input::number("k", "k", Quantity::Stiffness, "500", "N/mm").positive().when("case", WITH_SPRING),
         Input::number("b", "b", Quantity::Damping, "20", "kN·s/m").non_negative().when("case", &["spring-viscous"]),
         Input::number("R", "R", Quantity::InverseLength, "1.5", "1/m").non_negative().when("case", &["spring-quadratic"]),

@@ -114,6 +114,17 @@ describe('stopping: every case by deep link', () => {
     await noNaN();
   });
 
+  test('spring-friction without friction (F_t = 0) is the spring case', async () => {
+    await h.openCalc('stopping', `case=spring-friction&F_t=0&${BASE}`);
+    assert.equal(await h.errorText('F_t'), null, 'F_t = 0 is accepted');
+    const s = spring(1000, V10, 5e5);
+    await expectSi({ t_b: s.t_b, x_b: s.x_b, F_max: s.F_max, x_at: s.x(0.03) });
+    await expectAllPlotsDrawn(PLOTS, 'spring-friction (F_t = 0)');
+    await noNaN();
+    await h.setInput('F_t', '-1');
+    assert.ok(await h.errorText('F_t'), 'a negative friction force is refused');
+  });
+
   test('spring-friction that sticks (k x_b ≤ F_t): no rebound', async () => {
     await h.openCalc('stopping', 'case=spring-friction&m=1000&v0=10km/h&k=50N/mm&F_t=20kN');
     const k = 5e4, F = 2e4;
