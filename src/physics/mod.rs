@@ -10,6 +10,11 @@ pub mod stopping;
 // Chapter 3
 
 // Chapter 5
+pub mod bending;
+pub mod buckling;
+pub mod contact;
+pub mod fracture;
+pub mod materials;
 
 // Chapter 6
 
