@@ -83,6 +83,10 @@ pub enum Quantity {
     AngularFrequency,
     /// A rate of decay, 1/s (e.g. the damping “frequency” N = b/2m).
     Rate,
+    /// A cross-section area, m².
+    Area,
+    /// Mass per volume, kg/m³.
+    Density,
 }
 
 const PI: f64 = std::f64::consts::PI;
@@ -187,6 +191,24 @@ impl Quantity {
                 }
             }
             Rate => const { &[unit_aka("1/s", &["/s", "s^-1", "s⁻¹"], 1.0)] },
+            Area => {
+                const {
+                    &[
+                        unit_aka("m²", &["m^2", "m2"], 1.0),
+                        unit_aka("cm²", &["cm^2", "cm2"], 1e-4),
+                        unit_aka("mm²", &["mm^2", "mm2"], 1e-6),
+                    ]
+                }
+            }
+            Density => {
+                const {
+                    &[
+                        unit_aka("kg/m³", &["kg/m^3", "kg/m3"], 1.0),
+                        unit_aka("g/cm³", &["g/cm^3", "g/cm3"], 1e3),
+                        unit_aka("t/m³", &["t/m^3", "t/m3"], 1e3),
+                    ]
+                }
+            }
         }
     }
 
@@ -262,6 +284,8 @@ pub fn quantity_name(q: Quantity) -> String {
         Angle => "angle",
         AngularFrequency => "angular_frequency",
         Rate => "rate",
+        Area => "area",
+        Density => "density",
     };
     crate::i18n::t(&format!("quantity.{id}"))
 }

@@ -12,6 +12,9 @@ mod springs_limited;
 mod stopping;
 mod stopping_compare;
 // Chapter 3 modules
+mod bar_impact;
+mod hydraulic_shock;
+mod wave_speeds;
 
 // Chapter 5 modules
 
@@ -37,6 +40,9 @@ pub static ALL: &[&Calculator] = &[
     &springs::CALCULATOR,
     &springs_limited::CALCULATOR,
     // Chapter 3
+    &wave_speeds::CALCULATOR,
+    &bar_impact::CALCULATOR,
+    &hydraulic_shock::CALCULATOR,
 
     // Chapter 5
 

@@ -8,6 +8,7 @@ pub mod spring_impact;
 pub mod springs;
 pub mod stopping;
 // Chapter 3
+pub mod waves;
 
 // Chapter 5
 

@@ -26,6 +26,9 @@ pub struct Plot {
     pub y_log: bool,
     /// Shaded areas (e.g. an energy under a curve), drawn below the curves.
     pub fills: Vec<Fill>,
+    /// A play/pause control that runs a time input forward (this plot shows
+    /// the state at that time).
+    pub animation: Option<Animation>,
 }
 
 impl Default for Plot {
@@ -41,6 +44,7 @@ impl Default for Plot {
             x_log: false,
             y_log: false,
             fills: Vec::new(),
+            animation: None,
         }
     }
 }
@@ -158,6 +162,17 @@ pub struct Marker {
     pub x: f64,
     pub y: f64,
     pub label: String,
+}
+
+/// Plays input `input` (a time, SI) from its value `at` to `to` in
+/// `duration` seconds of real time (restarting at `from` once at the end).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Animation {
+    pub input: &'static str,
+    pub from: f64,
+    pub to: f64,
+    pub at: f64,
+    pub duration: f64,
 }
 
 /// A draggable vertical cursor at `x` that writes its position to `input`.

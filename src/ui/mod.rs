@@ -1,6 +1,7 @@
 //! The web interface: a generic page that renders any [`Calculator`]
 //! description, the index, and the URL ↔ state plumbing.
 
+mod animation;
 mod field;
 mod index;
 mod page;

@@ -167,6 +167,7 @@ pub fn PlotView(
                 on:pointerup=move |_| drag_frame.set_value(None)
                 on:pointercancel=move |_| drag_frame.set_value(None)
             ></canvas>
+            <crate::ui::animation::Player calc=calc plot_id=plot_id plot=plot fields=fields/>
             <Show when=move || !has_plot()>
                 <div class="plot-empty">{t("page.fix_inputs")}</div>
             </Show>

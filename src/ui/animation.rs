@@ -1,0 +1,96 @@
+//! A play/pause control for a plot that carries an [`Animation`]: it runs the
+//! plot's time input forward once per display frame (requestAnimationFrame)
+//! and stops at the end of the window. A plain button, so Space and Enter work.
+
+use leptos::prelude::*;
+
+use crate::i18n::t;
+use crate::model::Calculator;
+use crate::plot::{Animation, Plot};
+use crate::ui::page::Fields;
+use crate::units::{format_plain, round_sig};
+
+/// Writes an SI time into the field of `input`, in the field's unit.
+fn write_time(calc: &'static Calculator, fields: Fields, input_id: &str, si: f64) {
+    let (Some(signal), Some(input)) = (
+        fields.get(input_id),
+        calc.inputs.iter().find(|i| i.id == input_id),
+    ) else {
+        return;
+    };
+    let quantity = input
+        .quantity()
+        .unwrap_or(crate::units::Quantity::Dimensionless);
+    signal.update(|s| s.text = format_plain(round_sig(quantity.unit_or_si(s.unit).from_si(si), 4)));
+}
+
+fn now_seconds() -> f64 {
+    window()
+        .performance()
+        .map_or(0.0, |p| p.now() / 1000.0)
+}
+
+/// One frame: moves the time on from where the run started and asks for the
+/// next frame until the end is reached or the user pauses.
+fn frame(
+    calc: &'static Calculator,
+    fields: Fields,
+    playing: RwSignal<bool>,
+    animation: Animation,
+    started: (f64, f64),
+) {
+    if !playing.try_get_untracked().unwrap_or(false) {
+        return;
+    }
+    let (wall0, t0) = started;
+    let rate = (animation.to - animation.from) / animation.duration.max(1e-3);
+    let t = t0 + (now_seconds() - wall0) * rate;
+    if t >= animation.to {
+        write_time(calc, fields, animation.input, animation.to);
+        playing.set(false);
+        return;
+    }
+    write_time(calc, fields, animation.input, t);
+    request_animation_frame(move || frame(calc, fields, playing, animation, started));
+}
+
+#[component]
+pub fn Player(
+    calc: &'static Calculator,
+    plot_id: &'static str,
+    plot: Memo<Option<Plot>>,
+    fields: Fields,
+) -> impl IntoView {
+    let animation = move || plot.with(|p| p.as_ref().and_then(|p| p.animation.clone()));
+    let playing = RwSignal::new(false);
+    on_cleanup(move || playing.set(false));
+    let toggle = move |_| {
+        if playing.get_untracked() {
+            playing.set(false);
+            return;
+        }
+        let Some(a) = plot.with_untracked(|p| p.as_ref().and_then(|p| p.animation.clone())) else {
+            return;
+        };
+        // At (or past) the end, play again from the start.
+        let start = if a.at >= a.to || a.at < a.from { a.from } else { a.at };
+        playing.set(true);
+        let started = (now_seconds(), start);
+        request_animation_frame(move || frame(calc, fields, playing, a, started));
+    };
+    view! {
+        <Show when=move || animation().is_some()>
+            <div class="player">
+                <button
+                    type="button"
+                    class="secondary"
+                    data-play=plot_id
+                    aria-pressed=move || playing.get().to_string()
+                    on:click=toggle
+                >
+                    {move || if playing.get() { t("page.pause") } else { t("page.play") }}
+                </button>
+            </div>
+        </Show>
+    }
+}
