@@ -130,6 +130,8 @@ pub enum Quantity {
     CreepCompliance,
     /// Hertz contact compliance y/F^(2/3), m/N^(2/3).
     ContactCompliance,
+    /// Mass per volume, kg/m³.
+    Density,
 }
 
 const PI: f64 = std::f64::consts::PI;
@@ -375,6 +377,15 @@ impl Quantity {
                     ]
                 }
             }
+            Density => {
+                const {
+                    &[
+                        unit_aka("kg/m³", &["kg/m^3", "kg/m3"], 1.0),
+                        unit_aka("g/cm³", &["g/cm^3", "g/cm3"], 1e3),
+                        unit_aka("t/m³", &["t/m^3", "t/m3"], 1e3),
+                    ]
+                }
+            }
         }
     }
 
@@ -557,6 +568,7 @@ pub fn quantity_name(q: Quantity) -> String {
         Viscosity => "viscosity",
         CreepCompliance => "creep_compliance",
         ContactCompliance => "contact_compliance",
+        Density => "density",
     };
     crate::i18n::t(&format!("quantity.{id}"))
 }
