@@ -83,6 +83,16 @@ pub enum Quantity {
     AngularFrequency,
     /// A rate of decay, 1/s (e.g. the damping “frequency” N = b/2m).
     Rate,
+    Area,
+    /// Volume; also the section moduli Z, Z_pl of bending.
+    Volume,
+    Power,
+    /// Moment of a force (bending moment, torque).
+    Moment,
+    Density,
+    MomentOfInertia,
+    /// Energy per unit mass (specific energy absorption), J/kg.
+    SpecificEnergy,
 }
 
 const PI: f64 = std::f64::consts::PI;
@@ -186,7 +196,53 @@ impl Quantity {
                     ]
                 }
             }
-            Rate => const { &[unit_aka("1/s", &["/s", "s^-1", "s⁻¹"], 1.0)] },
+            Rate => {
+                const {
+                    &[
+                        unit_aka("1/s", &["/s", "s^-1", "s⁻¹"], 1.0),
+                        unit_aka("/h", &["1/h", "h^-1", "h⁻¹"], 1.0 / 3600.0),
+                    ]
+                }
+            }
+            Area => {
+                const {
+                    &[
+                        unit_aka("m²", &["m^2", "m2"], 1.0),
+                        unit_aka("mm²", &["mm^2", "mm2"], 1e-6),
+                        unit_aka("cm²", &["cm^2", "cm2"], 1e-4),
+                    ]
+                }
+            }
+            Volume => {
+                const {
+                    &[
+                        unit_aka("m³", &["m^3", "m3"], 1.0),
+                        unit_aka("mm³", &["mm^3", "mm3"], 1e-9),
+                        unit_aka("cm³", &["cm^3", "cm3"], 1e-6),
+                        unit_aka("L", &["l", "dm³", "dm^3", "dm3"], 1e-3),
+                    ]
+                }
+            }
+            Power => const { &[unit("W", 1.0), unit("kW", 1e3)] },
+            Moment => {
+                const {
+                    &[
+                        unit_aka("N·m", &["Nm", "N*m", "N m"], 1.0),
+                        unit_aka("N·mm", &["Nmm", "N*mm", "N mm"], 1e-3),
+                        unit_aka("kN·m", &["kNm", "kN*m", "kN m"], 1e3),
+                    ]
+                }
+            }
+            Density => {
+                const {
+                    &[
+                        unit_aka("kg/m³", &["kg/m^3", "kg/m3"], 1.0),
+                        unit_aka("g/cm³", &["g/cm^3", "g/cm3"], 1e3),
+                    ]
+                }
+            }
+            MomentOfInertia => const { &[unit_aka("kg·m²", &["kgm^2", "kg*m^2", "kg m^2", "kgm2"], 1.0)] },
+            SpecificEnergy => const { &[unit("J/kg", 1.0), unit("kJ/kg", 1e3)] },
         }
     }
 
@@ -262,6 +318,13 @@ pub fn quantity_name(q: Quantity) -> String {
         Angle => "angle",
         AngularFrequency => "angular_frequency",
         Rate => "rate",
+        Area => "area",
+        Volume => "volume",
+        Power => "power",
+        Moment => "moment",
+        Density => "density",
+        MomentOfInertia => "moment_of_inertia",
+        SpecificEnergy => "specific_energy",
     };
     crate::i18n::t(&format!("quantity.{id}"))
 }

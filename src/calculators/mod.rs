@@ -16,6 +16,14 @@ mod stopping_compare;
 // Chapter 5 modules
 
 // Chapter 6 modules
+mod representable;
+mod ring;
+mod zigzag;
+mod cellular;
+mod tube;
+mod gas_cushion;
+mod hydraulic_damper;
+mod shock_absorber_sizing;
 
 // Chapter 7 modules
 
@@ -41,6 +49,13 @@ pub static ALL: &[&Calculator] = &[
     // Chapter 5
 
     // Chapter 6
+    &ring::CALCULATOR,
+    &zigzag::CALCULATOR,
+    &cellular::CALCULATOR,
+    &tube::CALCULATOR,
+    &gas_cushion::CALCULATOR,
+    &hydraulic_damper::CALCULATOR,
+    &shock_absorber_sizing::CALCULATOR,
 
     // Chapter 7
 

@@ -12,6 +12,10 @@ pub mod stopping;
 // Chapter 5
 
 // Chapter 6
+pub mod absorbers;
+pub mod gas_cushion;
+pub mod hydraulic_damper;
+pub mod rings;
 
 // Chapter 7
 
