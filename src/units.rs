@@ -132,6 +132,12 @@ pub enum Quantity {
     ContactCompliance,
     /// Mass per volume, kg/m³.
     Density,
+    /// Volume; also the section moduli Z, Z_pl of bending.
+    Volume,
+    Power,
+    MomentOfInertia,
+    /// Energy per unit mass (specific energy absorption), J/kg.
+    SpecificEnergy,
 }
 
 const PI: f64 = std::f64::consts::PI;
@@ -288,7 +294,14 @@ impl Quantity {
                     ]
                 }
             }
-            Rate => const { &[unit_aka("1/s", &["/s", "s^-1", "s⁻¹"], 1.0)] },
+            Rate => {
+                const {
+                    &[
+                        unit_aka("1/s", &["/s", "s^-1", "s⁻¹"], 1.0),
+                        unit_aka("1/h", &["/h", "h^-1", "h⁻¹"], 1.0 / 3600.0),
+                    ]
+                }
+            }
             Area => {
                 const {
                     &[
@@ -386,6 +399,19 @@ impl Quantity {
                     ]
                 }
             }
+            Volume => {
+                const {
+                    &[
+                        unit_aka("m³", &["m^3", "m3"], 1.0),
+                        unit_aka("mm³", &["mm^3", "mm3"], 1e-9),
+                        unit_aka("cm³", &["cm^3", "cm3"], 1e-6),
+                        unit_aka("L", &["l", "dm³", "dm^3", "dm3"], 1e-3),
+                    ]
+                }
+            }
+            Power => const { &[unit("W", 1.0), unit("kW", 1e3)] },
+            MomentOfInertia => const { &[unit_aka("kg·m²", &["kgm^2", "kg*m^2", "kg m^2", "kgm2"], 1.0)] },
+            SpecificEnergy => const { &[unit("J/kg", 1.0), unit("kJ/kg", 1e3)] },
         }
     }
 
@@ -569,6 +595,10 @@ pub fn quantity_name(q: Quantity) -> String {
         CreepCompliance => "creep_compliance",
         ContactCompliance => "contact_compliance",
         Density => "density",
+        Volume => "volume",
+        Power => "power",
+        MomentOfInertia => "moment_of_inertia",
+        SpecificEnergy => "specific_energy",
     };
     crate::i18n::t(&format!("quantity.{id}"))
 }

@@ -28,6 +28,14 @@ mod stress_strain;
 mod viscoelastic;
 
 // Chapter 6 modules
+mod representable;
+mod ring;
+mod zigzag;
+mod cellular;
+mod tube;
+mod gas_cushion;
+mod hydraulic_damper;
+mod shock_absorber_sizing;
 
 // Chapter 7 modules
 
@@ -65,6 +73,13 @@ pub static ALL: &[&Calculator] = &[
     &ball_on_beam::CALCULATOR,
 
     // Chapter 6
+    &ring::CALCULATOR,
+    &zigzag::CALCULATOR,
+    &cellular::CALCULATOR,
+    &tube::CALCULATOR,
+    &gas_cushion::CALCULATOR,
+    &hydraulic_damper::CALCULATOR,
+    &shock_absorber_sizing::CALCULATOR,
 
     // Chapter 7
 

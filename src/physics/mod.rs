@@ -18,6 +18,10 @@ pub mod fracture;
 pub mod materials;
 
 // Chapter 6
+pub mod absorbers;
+pub mod gas_cushion;
+pub mod hydraulic_damper;
+pub mod rings;
 
 // Chapter 7
 
