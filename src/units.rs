@@ -83,6 +83,10 @@ pub enum Quantity {
     AngularFrequency,
     /// A rate of decay, 1/s (e.g. the damping “frequency” N = b/2m).
     Rate,
+    /// Cycles per second, Hz (f = ω/2π).
+    Frequency,
+    /// Second moment of area of a cross-section, m⁴.
+    AreaMoment,
 }
 
 const PI: f64 = std::f64::consts::PI;
@@ -187,6 +191,16 @@ impl Quantity {
                 }
             }
             Rate => const { &[unit_aka("1/s", &["/s", "s^-1", "s⁻¹"], 1.0)] },
+            Frequency => const { &[unit("Hz", 1.0), unit("kHz", 1e3)] },
+            AreaMoment => {
+                const {
+                    &[
+                        unit_aka("m⁴", &["m^4", "m4"], 1.0),
+                        unit_aka("cm⁴", &["cm^4", "cm4"], 1e-8),
+                        unit_aka("mm⁴", &["mm^4", "mm4"], 1e-12),
+                    ]
+                }
+            }
         }
     }
 
@@ -262,6 +276,8 @@ pub fn quantity_name(q: Quantity) -> String {
         Angle => "angle",
         AngularFrequency => "angular_frequency",
         Rate => "rate",
+        Frequency => "frequency",
+        AreaMoment => "area_moment",
     };
     crate::i18n::t(&format!("quantity.{id}"))
 }

@@ -67,7 +67,8 @@ fn assert_sound(calc: &Calculator, outcome: &Outcome, what: &str) {
                 calc.id,
                 plot.id
             );
-            if series.label.contains('.') {
+            // A label with a dot is a text key, unless it is a sentence with a number (keys have no spaces).
+            if series.label.contains('.') && !series.label.contains(' ') {
                 assert!(
                     lookup(&series.label).is_some(),
                     "missing text {}",

@@ -18,6 +18,15 @@ mod stopping_compare;
 // Chapter 6 modules
 
 // Chapter 7 modules
+mod absorber;
+mod beam_vibration;
+mod damped_vibration;
+mod forced_vibration;
+mod free_vibration;
+mod hysteresis;
+mod modes;
+mod road_excitation;
+mod shaft;
 
 // Chapter 8 modules
 
@@ -43,6 +52,15 @@ pub static ALL: &[&Calculator] = &[
     // Chapter 6
 
     // Chapter 7
+    &free_vibration::CALCULATOR,
+    &damped_vibration::CALCULATOR,
+    &forced_vibration::CALCULATOR,
+    &road_excitation::CALCULATOR,
+    &beam_vibration::CALCULATOR,
+    &shaft::CALCULATOR,
+    &hysteresis::CALCULATOR,
+    &absorber::CALCULATOR,
+    &modes::CALCULATOR,
 
     // Chapter 8
 

@@ -14,6 +14,8 @@ pub mod stopping;
 // Chapter 6
 
 // Chapter 7
+pub mod modes;
+pub mod vibration;
 
 // Chapter 8
 

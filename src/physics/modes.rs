@@ -1,0 +1,152 @@
+//! Sec. 7.12: natural frequencies and mode shapes of a chain of masses and
+//! springs, M ÿ + K y = 0 (7.80 without force), solved as the generalised
+//! eigenproblem K φ = ω² M φ.
+//!
+//! The mass matrix of a lumped chain is diagonal, M = L Lᵀ with L = diag(√mᵢ)
+//! (its Cholesky factor), so A = L⁻¹ K L⁻ᵀ is symmetric with the same
+//! eigenvalues ω², and φ = L⁻ᵀ u are the mass-normalised modes (φᵀ M φ = 1).
+
+use nalgebra::{DMatrix, SymmetricEigen};
+use thiserror::Error;
+
+use super::{Fault, ParamError};
+
+/// Largest chain this calculator solves.
+pub const MAX_DOF: usize = 500;
+
+/// Errors of this module.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ModesError {
+    #[error(transparent)]
+    Param(#[from] ParamError),
+    #[error("{}", crate::i18n::t_fmt("error.modes.spring_count", &[crate::i18n::arg(.masses), crate::i18n::arg(.springs), crate::i18n::arg(&(.masses + 1))]))]
+    SpringCount { masses: usize, springs: usize },
+    #[error("{}", crate::i18n::t_fmt("error.modes.too_many", &[crate::i18n::arg(.masses), crate::i18n::arg(&MAX_DOF)]))]
+    TooMany { masses: usize },
+    #[error("{}", crate::i18n::t_fmt("error.modes.bad_item", &[crate::i18n::arg(.list), crate::i18n::arg(.index)]))]
+    BadItem { list: &'static str, index: usize },
+    #[error("{}", crate::i18n::t("error.modes.empty"))]
+    Empty,
+    #[error("{}", crate::i18n::t("error.out_of_range"))]
+    OutOfRange,
+}
+
+impl Fault for ModesError {
+    fn input(&self) -> Option<&'static str> {
+        match self {
+            ModesError::Param(e) => Some(e.input()),
+            ModesError::SpringCount { .. } => Some("springs"),
+            ModesError::TooMany { .. } | ModesError::Empty => Some("masses"),
+            ModesError::BadItem { list, .. } => Some(list),
+            ModesError::OutOfRange => None,
+        }
+    }
+}
+
+/// How the chain's far end is held.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Ends {
+    /// Last mass free (as many springs as masses).
+    FixedFree,
+    /// Last mass joined to a second wall (one spring more).
+    FixedFixed,
+}
+
+/// Natural frequencies (ascending) and mass-normalised mode shapes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Modes {
+    pub ends: Ends,
+    /// ωⱼ, rad/s, ascending.
+    pub omegas: Vec<f64>,
+    /// φⱼ with φⱼᵀ M φⱼ = 1 (kg^−½), largest component positive; `shapes[j][i]` is mass i in mode j.
+    pub shapes: Vec<Vec<f64>>,
+}
+
+impl Modes {
+    /// Mode j scaled to max |component| = 1 (decision D10).
+    pub fn unit_shape(&self, j: usize) -> Vec<f64> {
+        let s = &self.shapes[j];
+        let max = s.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        s.iter().map(|v| v / max).collect()
+    }
+}
+
+/// The stiffness matrix of the chain: spring 1 joins mass 1 to the wall,
+/// spring i + 1 joins mass i to mass i + 1, an (n + 1)-th spring joins mass n
+/// to a second wall.
+pub fn stiffness_matrix(n: usize, springs: &[f64]) -> DMatrix<f64> {
+    DMatrix::from_fn(n, n, |i, j| {
+        if i == j {
+            springs[i] + springs.get(i + 1).copied().unwrap_or(0.0)
+        } else if j == i + 1 || i == j + 1 {
+            -springs[i.max(j)]
+        } else {
+            0.0
+        }
+    })
+}
+
+/// Solves the chain, Sec. 7.12.
+pub fn chain_modes(masses: &[f64], springs: &[f64]) -> Result<Modes, ModesError> {
+    let n = masses.len();
+    if n == 0 {
+        return Err(ModesError::Empty);
+    }
+    if n > MAX_DOF {
+        return Err(ModesError::TooMany { masses: n });
+    }
+    let ends = match springs.len() {
+        s if s == n => Ends::FixedFree,
+        s if s == n + 1 => Ends::FixedFixed,
+        s => return Err(ModesError::SpringCount { masses: n, springs: s }),
+    };
+    for (list, values) in [("masses", masses), ("springs", springs)] {
+        if let Some(i) = values.iter().position(|v| !(v.is_finite() && *v > 0.0)) {
+            return Err(ModesError::BadItem { list, index: i + 1 });
+        }
+    }
+    let k = stiffness_matrix(n, springs);
+    let inv_sqrt_m: Vec<f64> = masses.iter().map(|m| 1.0 / m.sqrt()).collect();
+    let a = DMatrix::from_fn(n, n, |i, j| k[(i, j)] * inv_sqrt_m[i] * inv_sqrt_m[j]);
+    if a.iter().any(|v| !v.is_finite()) {
+        return Err(ModesError::OutOfRange);
+    }
+    let eig = SymmetricEigen::new(a);
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by(|&p, &q| eig.eigenvalues[p].total_cmp(&eig.eigenvalues[q]));
+    let mut omegas = Vec::with_capacity(n);
+    let mut shapes = Vec::with_capacity(n);
+    for &j in &order {
+        // K is positive definite (one end is always held), so λ > 0 up to rounding.
+        omegas.push(eig.eigenvalues[j].max(0.0).sqrt());
+        let mut phi: Vec<f64> = (0..n).map(|i| eig.eigenvectors[(i, j)] * inv_sqrt_m[i]).collect();
+        let big = phi.iter().copied().fold(0.0f64, |a, v| if v.abs() > a.abs() { v } else { a });
+        if big < 0.0 {
+            phi.iter_mut().for_each(|v| *v = -*v);
+        }
+        shapes.push(phi);
+    }
+    if omegas.iter().chain(shapes.iter().flatten()).any(|v| !v.is_finite()) {
+        return Err(ModesError::OutOfRange);
+    }
+    Ok(Modes { ends, omegas, shapes })
+}
+
+/// Natural frequencies (ω1 ≤ ω2) of a two-mass chain in closed form,
+/// Eqs. (7.71)–(7.79): a = (k1 + k2)/m1, b = k2/m1, c = k2/m2; a third
+/// spring k3 from mass 2 to a wall (fixed–fixed) adds k3/m2 to c's place on
+/// the diagonal, d = (k2 + k3)/m2, so ω⁴ − (a + d)ω² + (ad − bc) = 0
+/// ((7.78) when k3 = 0).
+pub fn two_mass_closed_form(masses: [f64; 2], springs: &[f64]) -> (f64, f64) {
+    let (m1, m2) = (masses[0], masses[1]);
+    let (k1, k2) = (springs[0], springs[1]);
+    let k3 = springs.get(2).copied().unwrap_or(0.0);
+    let a = (k1 + k2) / m1;
+    let b = k2 / m1;
+    let c = k2 / m2;
+    let d = (k2 + k3) / m2;
+    let half = (a + d) / 2.0;
+    let product = a * d - b * c;
+    let hi = half + (half * half - product).max(0.0).sqrt();
+    ((product / hi).sqrt(), hi.sqrt())
+}
