@@ -273,3 +273,233 @@ proptest! {
         prop_assert!((0.0..=PI).contains(&p));
     }
 }
+
+// ---------------------------------------------------------------------------
+// 7.5: the book's road example (book-examples #89–#98)
+// ---------------------------------------------------------------------------
+
+#[test]
+fn road_example_of_the_book() {
+    let at5 = results("road-excitation", &[("m", "100"), ("k", "19620 N/m"), ("b", "0"), ("a", "20 mm"), ("L", "1 m"), ("v", "5 m/s")]);
+    // ω = 14.01 s⁻¹, f = 2.229 Hz, Ω = 15.708 s⁻¹, f_v = 2.5 Hz, |y0| = 78 mm.
+    assert!((num(&at5, "omega") - 14.00714).abs() < 5e-5);
+    assert!((num(&at5, "f_n") - 2.229306).abs() < 5e-6);
+    assert!((num(&at5, "Omega") - 15.70796).abs() < 5e-6);
+    assert!((num(&at5, "f_exc") - 2.5).abs() < 1e-12);
+    assert!((num(&at5, "y0") - 0.0776413).abs() < 5e-7);
+    assert!((num(&at5, "y0") - 0.078).abs() < 0.0005, "book 78 mm");
+    // The book's signed value is negative above resonance (opposite phase).
+    assert!((num(&at5, "y0_signed") + 0.0776413).abs() < 5e-7);
+    assert!((num(&at5, "y0") / 0.02 - 3.882065).abs() < 5e-6, "'nearly four times'");
+    let at20 = results("road-excitation", &[("m", "100"), ("k", "19620 N/m"), ("b", "0"), ("a", "20 mm"), ("L", "1 m"), ("v", "20 m/s")]);
+    assert!((num(&at20, "Omega") - 62.83185).abs() < 5e-5);
+    assert!((num(&at20, "y0") - 0.001045942).abs() < 5e-9);
+    assert!((num(&at20, "y0") - 0.001).abs() < 0.00005, "book 1 mm");
+    assert!((num(&at20, "eta") - 4.485701).abs() < 5e-6, "'four-and-half'");
+    // With a damper: absolute transmissibility, equal to one at η = √2.
+    let v_sqrt2 = SQRT_2 * 19620f64.sqrt() / 10.0 / PI;
+    let damped = results("road-excitation", &[("b", "800"), ("v", &format!("{v_sqrt2} m/s"))]);
+    assert!((num(&damped, "T_abs") - 1.0).abs() < 1e-12);
+    assert!(!has(&damped, "y0_signed"));
+}
+
+// ---------------------------------------------------------------------------
+// 7.6–7.10: beam, shaft, hysteresis
+// ---------------------------------------------------------------------------
+
+#[test]
+fn beam_amplitude_is_xi_times_the_static_deflection() {
+    let v = results("beam-vibration", &[("E", "210 GPa"), ("J", "1000 cm⁴"), ("l", "4 m"), ("m", "500 kg"), ("F0", "1 kN"), ("Omega", "500 rpm"), ("b", "0")]);
+    let k = 48.0 * 210e9 * 1e-5 / 64.0;
+    assert!(rel(num(&v, "k"), k) < 1e-12);
+    assert!(rel(num(&v, "y_st"), 1000.0 / k) < 1e-12);
+    let eta = 500.0 * 2.0 * PI / 60.0 / (k / 500.0).sqrt();
+    assert!(rel(num(&v, "y0"), 1000.0 / k / (1.0 - eta * eta).abs()) < 1e-12);
+}
+
+#[test]
+fn shaft_self_centres_above_the_critical_speed() {
+    let shaft = impacts::physics::vibration::Shaft::new(20.0, 2e6, 1e-4, 0.0).unwrap();
+    let wc = shaft.critical();
+    assert!(rel(wc, 1e5f64.sqrt()) < 1e-15);
+    for eta in [0.3, 0.9, 1.1, 3.0, 100.0] {
+        let s = impacts::physics::vibration::Shaft::new(20.0, 2e6, 1e-4, eta * wc).unwrap();
+        // Force balance (7.55): m e Ω² = δ (k − m Ω²).
+        let lhs = s.m * s.e * s.big_omega.powi(2);
+        assert!(rel(lhs, s.delta() * (s.k - s.m * s.big_omega.powi(2))) < 1e-12);
+        assert!(rel(s.shaft_force(), s.m * s.centroid() * s.big_omega.powi(2)) < 1e-12);
+        if eta > 1.0 {
+            assert!(s.delta() < 0.0);
+        }
+        // The centroid lies nearer the bearing axis than at rest above √2 Ω_c.
+        assert_eq!(s.centroid().abs() < s.e, eta > SQRT_2);
+    }
+    let fast = impacts::physics::vibration::Shaft::new(20.0, 2e6, 1e-4, 1000.0 * wc).unwrap();
+    assert!((fast.delta() + 1e-4).abs() < 1e-9, "δ → −e");
+}
+
+#[test]
+fn hysteresis_work_equals_the_area_of_the_loop() {
+    for phi_deg in [0.0f64, 10.0, 30.0, 90.0, 150.0] {
+        let phi = phi_deg.to_radians();
+        let w = impacts::physics::vibration::hysteresis_work(1000.0, 0.002, phi).unwrap();
+        // ∮ F dx by the trapezoidal rule over one period of the ellipse.
+        let n = 20_000;
+        let pt = |i: usize| {
+            let p = 2.0 * PI * i as f64 / n as f64;
+            (0.002 * (p - phi).sin(), 1000.0 * p.sin())
+        };
+        let area: f64 = (0..n).map(|i| {
+            let ((x0, f0), (x1, f1)) = (pt(i), pt(i + 1));
+            0.5 * (f0 + f1) * (x1 - x0)
+        }).sum();
+        assert!((area - w).abs() < 1e-6 * PI * 2.0, "φ = {phi_deg}°: {area} vs {w}");
+    }
+    let v = results("hysteresis", &[("F0", "1 kN"), ("x0", "2 mm"), ("phi", "90 deg")]);
+    assert!(rel(num(&v, "W"), PI * 2.0) < 1e-12);
+}
+
+// ---------------------------------------------------------------------------
+// 7.11: the dynamic absorber
+// ---------------------------------------------------------------------------
+
+#[test]
+fn tuned_absorber_stops_body_one() {
+    use impacts::physics::vibration::Absorber;
+    // Errata B10: F0 = 300 N, k2 = 1e5 N/m tuned: A1 = 0, A2 = −0.003 m.
+    let a = Absorber::new(1000.0, 1e6, 100.0, 1e5, 0.0, 300.0).unwrap();
+    let (a1, a2) = a.undamped(a.tuned());
+    assert!(a1.abs() < 1e-18);
+    assert!((a2 + 0.003).abs() < 1e-15);
+    let v = results("absorber", &[]);
+    assert!(num(&v, "A1").abs() < 1e-12);
+    assert!((num(&v, "A2") + 0.003).abs() < 1e-9);
+    // The amplitudes solve (7.64)–(7.65) at any Ω.
+    for w in [5.0, 20.0, 27.0, 40.0, 80.0] {
+        let (a1, a2) = a.undamped(w);
+        assert!((-a1 * w * w * a.m1 + a.k1 * a1 + a.k2 * (a1 - a2) - a.f0).abs() < 1e-9 * a.f0);
+        assert!((-a2 * w * w * a.m2 + a.k2 * (a2 - a1)).abs() < 1e-9 * a.f0);
+        // With b2 → 0 the damped amplitudes tend to the undamped magnitudes.
+        let d = Absorber { b2: 1e-9, ..a };
+        let (d1, d2) = d.damped(w);
+        assert!(rel(d1, a1.abs()) < 1e-6 && rel(d2, a2.abs()) < 1e-6);
+    }
+    // The new resonances are the pair's natural frequencies (7.79): A1 infinite there.
+    let (w1, w2) = a.natural();
+    assert!(w1 < a.tuned() && a.tuned() < w2);
+    for w in [w1, w2] {
+        assert!(a.undamped(w).0.abs() > 1e6);
+    }
+}
+
+#[test]
+fn den_hartog_optimum_levels_the_fixed_points() {
+    use impacts::physics::vibration::Absorber;
+    let base = Absorber::new(1000.0, 1e6, 100.0, 1e5, 0.0, 300.0).unwrap();
+    let opt = Absorber { k2: base.den_hartog_k2(), b2: base.den_hartog_b2(), ..base };
+    let (p, q) = opt.fixed_points();
+    // |A1| at the fixed points does not depend on b2, and with the optimum tuning both are equal.
+    for b2 in [10.0, 500.0, 5000.0] {
+        let o = Absorber { b2, ..opt };
+        assert!(rel(o.damped(p).0, opt.damped(p).0) < 1e-9);
+        assert!(rel(o.damped(q).0, opt.damped(q).0) < 1e-9);
+    }
+    assert!(rel(opt.damped(p).0, opt.damped(q).0) < 1e-9);
+    // Their height is Den Hartog's peak, and the optimum curve barely exceeds it.
+    assert!(rel(opt.damped(p).0, opt.den_hartog_peak()) < 1e-9);
+    let top = (1..4000).map(|i| opt.damped(i as f64 * 0.015).0).fold(0.0, f64::max);
+    assert!(top < 1.02 * opt.den_hartog_peak() && top >= opt.den_hartog_peak() * 0.999);
+}
+
+// ---------------------------------------------------------------------------
+// 7.12: chains of masses and springs
+// ---------------------------------------------------------------------------
+
+use impacts::physics::modes::{chain_modes, stiffness_matrix, two_mass_closed_form, Ends, ModesError};
+
+#[test]
+fn two_masses_agree_with_the_closed_form() {
+    for (masses, springs) in [
+        ([1000.0, 100.0], vec![1e6, 1e5]),
+        ([1.0, 3.0], vec![10.0, 1000.0]),
+        ([2.0, 2.0], vec![5.0, 7.0, 11.0]),
+    ] {
+        let modes = chain_modes(&masses, &springs).unwrap();
+        let (w1, w2) = two_mass_closed_form(masses, &springs);
+        assert!(rel(modes.omegas[0], w1) < 1e-12 && rel(modes.omegas[1], w2) < 1e-12);
+        if springs.len() == 2 {
+            let (a, b) = impacts::physics::vibration::two_dof_frequencies(masses[0], springs[0], masses[1], springs[1]);
+            assert!(rel(a, w1) < 1e-14 && rel(b, w2) < 1e-14);
+        }
+    }
+    let v = results("modes", &[("masses", "1000, 100"), ("springs", "1e6, 1e5")]);
+    let Some((_, OutValue::List(closed))) = v.iter().find(|(k, _)| *k == "omegas_closed") else { panic!() };
+    let Some((_, OutValue::List(eig))) = v.iter().find(|(k, _)| *k == "omegas") else { panic!() };
+    assert!(rel(closed[0], eig[0]) < 1e-12 && rel(closed[1], eig[1]) < 1e-12);
+}
+
+/// ω_j = 2√(k/m) sin(jπ/(2(n + 1))) for n equal masses between two walls.
+fn uniform_fixed_fixed(n: usize, m: f64, k: f64) -> Vec<f64> {
+    (1..=n).map(|j| 2.0 * (k / m).sqrt() * (j as f64 * PI / (2.0 * (n + 1) as f64)).sin()).collect()
+}
+
+#[test]
+fn uniform_chain_has_the_analytic_frequencies_up_to_200_masses() {
+    for n in [1, 3, 10, 50, 200] {
+        let (m, k) = (2.5, 4000.0);
+        let modes = chain_modes(&vec![m; n], &vec![k; n + 1]).unwrap();
+        assert_eq!(modes.ends, Ends::FixedFixed);
+        for (got, want) in modes.omegas.iter().zip(uniform_fixed_fixed(n, m, k)) {
+            assert!(rel(*got, want) < 1e-10, "n = {n}: {got} vs {want}");
+        }
+        // Fixed–free uniform chain: ω_j = 2√(k/m) sin((2j − 1)π/(2(2n + 1))).
+        let free = chain_modes(&vec![m; n], &vec![k; n]).unwrap();
+        for (j, got) in free.omegas.iter().enumerate() {
+            let want = 2.0 * (k / m).sqrt() * ((2 * j + 1) as f64 * PI / (2.0 * (2 * n + 1) as f64)).sin();
+            assert!(rel(*got, want) < 1e-10, "fixed–free n = {n}, j = {j}");
+        }
+    }
+}
+
+#[test]
+fn modes_are_mass_orthonormal_and_solve_the_eigenproblem() {
+    let masses: Vec<f64> = (0..40).map(|i| 1.0 + (i as f64 * 0.37).sin().abs() * 9.0).collect();
+    let springs: Vec<f64> = (0..41).map(|i| 1e3 * (1.0 + (i as f64 * 0.71).cos().abs() * 50.0)).collect();
+    let modes = chain_modes(&masses, &springs).unwrap();
+    let k = stiffness_matrix(masses.len(), &springs);
+    let n = masses.len();
+    for a in 0..n {
+        for b in 0..n {
+            let mo: f64 = (0..n).map(|i| modes.shapes[a][i] * masses[i] * modes.shapes[b][i]).sum();
+            let want = if a == b { 1.0 } else { 0.0 };
+            assert!((mo - want).abs() < 1e-10, "φ{a}ᵀMφ{b} = {mo}");
+        }
+        // K φ = ω² M φ.
+        let w2 = modes.omegas[a].powi(2);
+        for i in 0..n {
+            let kphi: f64 = (0..n).map(|j| k[(i, j)] * modes.shapes[a][j]).sum();
+            assert!((kphi - w2 * masses[i] * modes.shapes[a][i]).abs() < 1e-8 * w2 * masses[i]);
+        }
+        let unit = modes.unit_shape(a);
+        assert!((unit.iter().fold(0.0f64, |m, v| m.max(v.abs())) - 1.0).abs() < 1e-15);
+    }
+    assert!(modes.omegas.windows(2).all(|w| w[0] <= w[1]), "ascending");
+}
+
+#[test]
+fn chain_input_errors_name_the_list() {
+    let e = chain_modes(&[1.0, 1.0], &[1.0]).unwrap_err();
+    assert!(matches!(e, ModesError::SpringCount { masses: 2, springs: 1 }));
+    assert_eq!(impacts::physics::Fault::input(&e), Some("springs"));
+    assert!(chain_modes(&[1.0, 1.0], &[1.0, 1.0, 1.0, 1.0]).is_err());
+    let calc = find("modes").unwrap();
+    let states: Vec<FieldState> = calc
+        .inputs
+        .iter()
+        .map(|i| impacts::form::from_preset_value(i, if i.id == "masses" { "1, 2" } else { "5" }))
+        .collect();
+    match evaluate(calc, &states) {
+        Outcome::Failed(err) => assert_eq!(err.input, Some("springs")),
+        other => panic!("{other:?}"),
+    }
+}

@@ -644,7 +644,7 @@ pub static EN: &[(&str, &str)] = &[
     ("shaft.preset.below", "Below the critical speed"),
     ("shaft.preset.above", "Well above the critical speed"),
     ("shaft.note.critical", "At the critical speed the deflection grows without bound (7.53)."),
-    ("shaft.note.self_centring", "Above the critical speed the shaft bends away from the eccentricity and the centroid moves towards the bearing axis (self-centring)."),
+    ("shaft.note.self_centring", "Above the critical speed the shaft bends away from the eccentricity; the centroid approaches the bearing axis and lies nearer to it than at rest once Ω > √2 Ω_c (self-centring)."),
     ("shaft.about", "<p>A disc of mass m on a shaft of bending stiffness k whirls at the critical speed Ω_c = √(k/m) (7.53), which equals the natural frequency of its transverse vibration. With the centroid at the eccentricity e the centrifugal force bends the shaft by δ = e/(ω²/Ω² − 1) (7.56): δ grows towards the critical speed, changes sign above it and approaches −e at high speeds, where the centroid lies nearly on the bearing axis.</p>"),
     // hysteresis (7.10)
     ("hysteresis.title", "Hysteresis loop: energy per cycle"),
