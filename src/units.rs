@@ -138,6 +138,8 @@ pub enum Quantity {
     MomentOfInertia,
     /// Energy per unit mass (specific energy absorption), J/kg.
     SpecificEnergy,
+    /// Cycles per second, Hz (f = ω/2π).
+    Frequency,
 }
 
 const PI: f64 = std::f64::consts::PI;
@@ -412,6 +414,7 @@ impl Quantity {
             Power => const { &[unit("W", 1.0), unit("kW", 1e3)] },
             MomentOfInertia => const { &[unit_aka("kg·m²", &["kgm^2", "kg*m^2", "kg m^2", "kgm2"], 1.0)] },
             SpecificEnergy => const { &[unit("J/kg", 1.0), unit("kJ/kg", 1e3)] },
+            Frequency => const { &[unit("Hz", 1.0), unit("kHz", 1e3)] },
         }
     }
 
@@ -599,6 +602,7 @@ pub fn quantity_name(q: Quantity) -> String {
         Power => "power",
         MomentOfInertia => "moment_of_inertia",
         SpecificEnergy => "specific_energy",
+        Frequency => "frequency",
     };
     crate::i18n::t(&format!("quantity.{id}"))
 }

@@ -38,6 +38,15 @@ mod hydraulic_damper;
 mod shock_absorber_sizing;
 
 // Chapter 7 modules
+mod absorber;
+mod beam_vibration;
+mod damped_vibration;
+mod forced_vibration;
+mod free_vibration;
+mod hysteresis;
+mod modes;
+mod road_excitation;
+mod shaft;
 
 // Chapter 8 modules
 
@@ -82,6 +91,15 @@ pub static ALL: &[&Calculator] = &[
     &shock_absorber_sizing::CALCULATOR,
 
     // Chapter 7
+    &free_vibration::CALCULATOR,
+    &damped_vibration::CALCULATOR,
+    &forced_vibration::CALCULATOR,
+    &road_excitation::CALCULATOR,
+    &beam_vibration::CALCULATOR,
+    &shaft::CALCULATOR,
+    &hysteresis::CALCULATOR,
+    &absorber::CALCULATOR,
+    &modes::CALCULATOR,
 
     // Chapter 8
 

@@ -24,6 +24,8 @@ pub mod hydraulic_damper;
 pub mod rings;
 
 // Chapter 7
+pub mod modes;
+pub mod vibration;
 
 // Chapter 8
 
