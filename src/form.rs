@@ -24,7 +24,7 @@ impl FieldState {
                 unit: input.default_unit().map_or("", |u| u.symbol),
                 massive: false,
             },
-            InputKind::Choice { default, .. } => FieldState {
+            InputKind::Choice { default, .. } | InputKind::Text { default, .. } => FieldState {
                 text: default.to_string(),
                 unit: "",
                 massive: false,
@@ -83,6 +83,16 @@ pub fn from_query_value(input: &Input, raw: &str) -> Result<FieldState, String> 
                 massive: false,
             })
             .ok_or_else(fallback),
+        InputKind::Text { .. } => {
+            let state = FieldState {
+                text: raw.to_string(),
+                unit: "",
+                massive: false,
+            };
+            validate(input, &state)
+                .map(|_| state)
+                .map_err(|_| fallback())
+        }
     }
 }
 
@@ -158,6 +168,7 @@ pub fn to_query_value(input: &Input, state: &FieldState) -> String {
             _ => state.text.trim().to_string(),
         },
         InputKind::Choice { .. } => state.text.clone(),
+        InputKind::Text { .. } => state.text.trim().to_string(),
     }
 }
 
@@ -248,6 +259,14 @@ pub fn validate(input: &Input, state: &FieldState) -> Result<Value, String> {
             .find(|o| **o == state.text)
             .map(|o| Value::Choice(o))
             .ok_or_else(|| t("error.choice")),
+        InputKind::Text { optional, .. } => {
+            let text = state.text.trim();
+            if text.is_empty() && !optional {
+                Err(t("error.empty_text"))
+            } else {
+                Ok(Value::Text(text.to_string()))
+            }
+        }
     }
 }
 

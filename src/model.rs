@@ -78,6 +78,17 @@ pub enum InputKind {
         unit: &'static str,
         min: Bound,
     },
+    /// Free text passed to `compute` as typed (trimmed), e.g. a formula or a
+    /// list of `name:unit` entries.
+    Text {
+        default: &'static str,
+        /// Edited as rows of these columns (entries separated by `,`,
+        /// cells by `:`); the columns' labels are `<calc>.col.<input>.<column>`.
+        /// Empty: one text box.
+        rows: &'static [&'static str],
+        /// May be left empty.
+        optional: bool,
+    },
 }
 
 /// An input is needed only while another (choice) input has one of some values.
@@ -177,6 +188,8 @@ pub enum Value {
     Choice(&'static str),
     /// SI values.
     List(Vec<f64>),
+    /// Text as typed, trimmed.
+    Text(String),
 }
 
 /// The validated inputs a compute function reads.
@@ -213,6 +226,14 @@ impl Values {
         }
     }
 
+    /// The trimmed text of a text input.
+    pub fn text(&self, id: &'static str) -> Result<&str, CalcError> {
+        match self.get(id)? {
+            Value::Text(t) => Ok(t),
+            _ => Err(CalcError::missing(id)),
+        }
+    }
+
     /// A list of numbers (SI).
     pub fn list(&self, id: &'static str) -> Result<&[f64], CalcError> {
         match self.get(id)? {
@@ -230,6 +251,11 @@ pub enum OutValue {
     /// An id-like word; displayed through `<calc>.val.<word>` if present.
     Word(&'static str),
     Bool(bool),
+    /// Computed text, shown as is (`data-value` holds it).
+    Text(String),
+    /// A small table of text cells; the first row is the header, the first
+    /// cell of each row its label.
+    Table(Vec<Vec<String>>),
 }
 
 /// A note computed with the results, e.g. where the book prints another value.
@@ -263,6 +289,11 @@ impl Computed {
 
     pub fn flag(&mut self, id: &'static str, value: bool) -> &mut Self {
         self.values.push((id, OutValue::Bool(value)));
+        self
+    }
+
+    pub fn text(&mut self, id: &'static str, value: String) -> &mut Self {
+        self.values.push((id, OutValue::Text(value)));
         self
     }
 
@@ -406,6 +437,53 @@ impl Input {
         }
     }
 
+    /// A free-text input (one text box); chain [`Input::as_rows`] or
+    /// [`Input::optional`].
+    pub const fn text(id: &'static str, symbol: &'static str, default: &'static str) -> Self {
+        Input {
+            id,
+            symbol,
+            kind: InputKind::Text {
+                default,
+                rows: &[],
+                optional: false,
+            },
+            when: None,
+        }
+    }
+
+    /// A text input edited as rows of `columns`.
+    pub const fn as_rows(self, columns: &'static [&'static str]) -> Self {
+        match self.kind {
+            InputKind::Text {
+                default, optional, ..
+            } => Input {
+                kind: InputKind::Text {
+                    default,
+                    rows: columns,
+                    optional,
+                },
+                ..self
+            },
+            kind => Input { kind, ..self },
+        }
+    }
+
+    /// A text input that may be left empty.
+    pub const fn optional(self) -> Self {
+        match self.kind {
+            InputKind::Text { default, rows, .. } => Input {
+                kind: InputKind::Text {
+                    default,
+                    rows,
+                    optional: true,
+                },
+                ..self
+            },
+            kind => Input { kind, ..self },
+        }
+    }
+
     /// Sets the bounds of a numeric input.
     pub const fn bounds(self, min: Bound, max: Bound) -> Self {
         match self.kind {
@@ -479,7 +557,7 @@ impl Input {
             InputKind::Number { quantity, unit, .. } | InputKind::List { quantity, unit, .. } => {
                 quantity.find_unit(unit).or(Some(quantity.si_unit()))
             }
-            InputKind::Choice { .. } => None,
+            InputKind::Choice { .. } | InputKind::Text { .. } => None,
         }
     }
 
@@ -488,7 +566,7 @@ impl Input {
             InputKind::Number { quantity, .. } | InputKind::List { quantity, .. } => {
                 Some(*quantity)
             }
-            InputKind::Choice { .. } => None,
+            InputKind::Choice { .. } | InputKind::Text { .. } => None,
         }
     }
 }

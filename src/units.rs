@@ -83,6 +83,16 @@ pub enum Quantity {
     AngularFrequency,
     /// A rate of decay, 1/s (e.g. the damping “frequency” N = b/2m).
     Rate,
+    /// Mass per volume, kg/m³.
+    Density,
+    /// Dynamic viscosity, Pa·s.
+    Viscosity,
+    /// Kinematic viscosity or thermal diffusivity, m²/s.
+    Diffusivity,
+    /// Heat-transfer coefficient, W/(m²·K).
+    HeatTransfer,
+    /// Thermal conductivity, W/(m·K).
+    Conductivity,
 }
 
 const PI: f64 = std::f64::consts::PI;
@@ -187,6 +197,32 @@ impl Quantity {
                 }
             }
             Rate => const { &[unit_aka("1/s", &["/s", "s^-1", "s⁻¹"], 1.0)] },
+            Density => {
+                const {
+                    &[
+                        unit_aka("kg/m³", &["kg/m^3", "kg/m3"], 1.0),
+                        unit_aka("g/cm³", &["g/cm^3", "g/cm3"], 1e3),
+                    ]
+                }
+            }
+            Viscosity => {
+                const {
+                    &[
+                        unit_aka("Pa·s", &["Pa*s", "Pas", "Pa s"], 1.0),
+                        unit_aka("mPa·s", &["mPa*s", "mPas", "mPa s", "cP"], 1e-3),
+                    ]
+                }
+            }
+            Diffusivity => {
+                const {
+                    &[
+                        unit_aka("m²/s", &["m^2/s", "m2/s"], 1.0),
+                        unit_aka("mm²/s", &["mm^2/s", "mm2/s", "cSt"], 1e-6),
+                    ]
+                }
+            }
+            HeatTransfer => const { &[unit_aka("W/(m²·K)", &["W/(m^2*K)", "W/m^2K", "W/m2K"], 1.0)] },
+            Conductivity => const { &[unit_aka("W/(m·K)", &["W/(m*K)", "W/mK"], 1.0)] },
         }
     }
 
@@ -262,6 +298,11 @@ pub fn quantity_name(q: Quantity) -> String {
         Angle => "angle",
         AngularFrequency => "angular_frequency",
         Rate => "rate",
+        Density => "density",
+        Viscosity => "viscosity",
+        Diffusivity => "diffusivity",
+        HeatTransfer => "heat_transfer",
+        Conductivity => "conductivity",
     };
     crate::i18n::t(&format!("quantity.{id}"))
 }

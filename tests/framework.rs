@@ -42,6 +42,12 @@ fn assert_sound(calc: &Calculator, outcome: &Outcome, what: &str) {
             }
             OutValue::Word(w) => assert!(!w.is_empty()),
             OutValue::Bool(_) => {}
+            OutValue::Text(text) => assert!(!text.contains("NaN"), "{} {what}: {id}", calc.id),
+            OutValue::Table(rows) => assert!(
+                rows.iter().all(|r| r.len() == rows[0].len()),
+                "{} {what}: ragged table {id}",
+                calc.id
+            ),
         }
     }
     for plot in &computed.plots {

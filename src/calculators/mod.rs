@@ -20,6 +20,8 @@ mod stopping_compare;
 // Chapter 7 modules
 
 // Chapter 8 modules
+mod scaling;
+mod similarity;
 
 
 use crate::model::Calculator;
@@ -45,6 +47,8 @@ pub static ALL: &[&Calculator] = &[
     // Chapter 7
 
     // Chapter 8
+    &similarity::CALCULATOR,
+    &scaling::CALCULATOR,
 
 ];
 

@@ -16,6 +16,8 @@ pub mod stopping;
 // Chapter 7
 
 // Chapter 8
+pub mod dimensional;
+pub mod similarity;
 
 
 use thiserror::Error;

@@ -6,6 +6,7 @@ use leptos::prelude::*;
 use crate::form::{list_items, FieldState};
 use crate::i18n::{t, t_fmt};
 use crate::model::{Calculator, Input, InputKind};
+use crate::ui::rows::RowEditor;
 use crate::ui::unit_label;
 use crate::units::{format_plain, has_explicit_unit, parse_quantity, Quantity};
 
@@ -165,6 +166,33 @@ pub fn Field(
             <QuantityControl input=input quantity=*quantity dom_id=dom_id.clone() state=state invalid=invalid massive=false/>
         }
         .into_any(),
+        InputKind::Text { rows, .. } => {
+            let labels: Vec<String> = rows
+                .iter()
+                .map(|column| t(&format!("{}.col.{id}.{column}", calc.id)))
+                .collect();
+            view! {
+                {(!rows.is_empty()).then(|| view! { <RowEditor id=id labels=labels state=state/> })}
+                <span class="control">
+                    <input
+                        id=dom_id.clone()
+                        type="text"
+                        class="text-input"
+                        autocomplete="off"
+                        spellcheck="false"
+                        data-in=id
+                        aria-invalid=move || if invalid.get() { "true" } else { "false" }
+                        aria-describedby=format!("{dom_id}-err")
+                        prop:value=move || state.with(|s| s.text.clone())
+                        on:input=move |ev| {
+                            let text = event_target_value(&ev);
+                            state.update(|s| s.text = text);
+                        }
+                    />
+                </span>
+            }
+            .into_any()
+        }
     };
 
     view! {

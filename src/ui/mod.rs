@@ -6,6 +6,7 @@ mod index;
 mod page;
 mod plot_view;
 mod results;
+mod rows;
 
 use leptos::prelude::*;
 

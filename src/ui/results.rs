@@ -46,8 +46,39 @@ fn ResultRow(
                 .unwrap_or(w)
                 .to_string(),
             (Some(OutValue::Bool(b)), _) => t(if b { "page.yes" } else { "page.no" }),
+            (Some(OutValue::Text(text)), _) => text,
+            (Some(OutValue::Table(_)), _) => String::new(),
             _ => t("page.no_result"),
         }
+    };
+    // A table result is drawn as a small table inside its cell.
+    let table = move || match value() {
+        Some(OutValue::Table(rows)) => Some(view! {
+            <table class="out-table">
+                {rows
+                    .into_iter()
+                    .enumerate()
+                    .map(|(r, cells)| {
+                        view! {
+                            <tr>
+                                {cells
+                                    .into_iter()
+                                    .enumerate()
+                                    .map(|(c, cell)| {
+                                        if r == 0 || c == 0 {
+                                            view! { <th scope=if r == 0 { "col" } else { "row" }>{cell}</th> }.into_any()
+                                        } else {
+                                            view! { <td>{cell}</td> }.into_any()
+                                        }
+                                    })
+                                    .collect_view()}
+                            </tr>
+                        }
+                    })
+                    .collect_view()}
+            </table>
+        }),
+        _ => None,
     };
     let data_si = move || match value() {
         Some(OutValue::Number(v)) => Some(format!("{v:e}")),
@@ -62,6 +93,13 @@ fn ResultRow(
     let data_value = move || match value() {
         Some(OutValue::Word(w)) => Some(w.to_string()),
         Some(OutValue::Bool(b)) => Some(b.to_string()),
+        Some(OutValue::Text(text)) => Some(text),
+        Some(OutValue::Table(rows)) => Some(
+            rows.iter()
+                .map(|r| r.join(","))
+                .collect::<Vec<_>>()
+                .join(";"),
+        ),
         _ => None,
     };
     let units = quantity.map(|q| q.units()).unwrap_or(&[]);
@@ -70,7 +108,7 @@ fn ResultRow(
             <th scope="row" class="symbol">{crate::ui::symbol(output.symbol)}</th>
             <td class="name">{t(&format!("{}.out.{id}", calc.id))}</td>
             <td class="value">
-                <output data-out=id data-si=data_si data-value=data_value>{text}</output>
+                <output data-out=id data-si=data_si data-value=data_value>{text}{table}</output>
             </td>
             <td class="unit">
                 {if units.len() > 1 {

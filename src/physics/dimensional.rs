@@ -1,0 +1,900 @@
+//! Dimensional analysis (Sec. 8.1–8.3): the dimension matrix of a set of
+//! variables, its rank, the Buckingham π groups as an exact integer basis of
+//! its null space, and the homogeneity check of a formula with at most one
+//! unknown exponent.
+//!
+//! A dimension is the vector of exponents of the seven SI base units
+//! kg, m, s, A, K, mol, cd. All algebra is exact (rational elimination), so
+//! the number of groups is N − rank of the matrix (errata B11), not N − D.
+
+use thiserror::Error;
+
+use super::Fault;
+use crate::i18n::{arg, t, t_fmt};
+
+/// Symbols of the SI base units, in the order of a [`Dimension`].
+pub const BASE_SYMBOLS: [&str; 7] = ["kg", "m", "s", "A", "K", "mol", "cd"];
+
+/// Exponents of kg, m, s, A, K, mol, cd.
+pub type Dimension = [i32; 7];
+
+/// Why an analysis or a check cannot be done.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum DimError {
+    #[error("{}", t("error.dim.no_variables"))]
+    NoVariables,
+    #[error("{}", t_fmt("error.dim.bad_entry", &[arg(.entry)]))]
+    BadEntry { entry: String },
+    #[error("{}", t_fmt("error.dim.bad_name", &[arg(.name)]))]
+    BadName { name: String },
+    #[error("{}", t_fmt("error.dim.duplicate", &[arg(.name)]))]
+    DuplicateName { name: String },
+    #[error("{}", t_fmt("error.dim.unit", &[arg(.name), arg(.message)]))]
+    Unit { name: String, message: String },
+    #[error("{}", t_fmt("error.dim.unknown_repeating", &[arg(.name)]))]
+    UnknownRepeating { name: String },
+    #[error("{}", t_fmt("error.dim.too_few_repeating", &[arg(.given), arg(.rank)]))]
+    TooFewRepeating { given: usize, rank: usize },
+    #[error("{}", t_fmt("error.dim.too_many_repeating", &[arg(.given), arg(.rank)]))]
+    TooManyRepeating { given: usize, rank: usize },
+    #[error("{}", t_fmt("error.dim.dependent_repeating", &[arg(.names)]))]
+    DependentRepeating { names: String },
+    #[error("{}", t_fmt("error.dim.formula", &[arg(.message)]))]
+    Formula { message: String },
+    #[error("{}", t_fmt("error.dim.unknown_variable", &[arg(.name)]))]
+    UnknownVariable { name: String },
+    #[error("{}", t_fmt("error.dim.two_unknowns", &[arg(.first), arg(.second)]))]
+    TwoUnknowns { first: String, second: String },
+    #[error("{}", t_fmt("error.dim.nonlinear", &[arg(.name)]))]
+    Nonlinear { name: String },
+    #[error("{}", t("error.dim.too_large"))]
+    TooLarge,
+}
+
+impl Fault for DimError {
+    fn input(&self) -> Option<&'static str> {
+        match self {
+            DimError::NoVariables
+            | DimError::BadEntry { .. }
+            | DimError::BadName { .. }
+            | DimError::DuplicateName { .. }
+            | DimError::Unit { .. }
+            | DimError::TooLarge => Some("vars"),
+            DimError::UnknownRepeating { .. }
+            | DimError::TooFewRepeating { .. }
+            | DimError::TooManyRepeating { .. }
+            | DimError::DependentRepeating { .. } => Some("repeat"),
+            DimError::Formula { .. }
+            | DimError::UnknownVariable { .. }
+            | DimError::TwoUnknowns { .. }
+            | DimError::Nonlinear { .. } => Some("formula"),
+        }
+    }
+}
+
+/// An exact fraction `num/den` in lowest terms, `den > 0`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Ratio {
+    num: i128,
+    den: i128,
+}
+
+fn gcd(a: i128, b: i128) -> i128 {
+    let (mut a, mut b) = (a.abs(), b.abs());
+    while b != 0 {
+        (a, b) = (b, a % b);
+    }
+    a
+}
+
+impl Ratio {
+    pub const ZERO: Ratio = Ratio { num: 0, den: 1 };
+    pub const ONE: Ratio = Ratio { num: 1, den: 1 };
+
+    pub fn new(num: i128, den: i128) -> Ratio {
+        let g = gcd(num, den).max(1);
+        let sign = if den < 0 { -1 } else { 1 };
+        Ratio {
+            num: sign * num / g,
+            den: sign * den / g,
+        }
+    }
+
+    pub fn int(value: i64) -> Ratio {
+        Ratio::new(value.into(), 1)
+    }
+
+    pub fn is_zero(self) -> bool {
+        self.num == 0
+    }
+
+    pub fn num(self) -> i128 {
+        self.num
+    }
+
+    pub fn den(self) -> i128 {
+        self.den
+    }
+
+    pub fn to_f64(self) -> f64 {
+        self.num as f64 / self.den as f64
+    }
+
+    fn add(self, o: Ratio) -> Ratio {
+        Ratio::new(self.num * o.den + o.num * self.den, self.den * o.den)
+    }
+
+    fn sub(self, o: Ratio) -> Ratio {
+        self.add(o.neg())
+    }
+
+    fn neg(self) -> Ratio {
+        Ratio {
+            num: -self.num,
+            den: self.den,
+        }
+    }
+
+    fn mul(self, o: Ratio) -> Ratio {
+        Ratio::new(self.num * o.num, self.den * o.den)
+    }
+
+    /// `self / o`; `o` must not be zero.
+    fn div(self, o: Ratio) -> Ratio {
+        Ratio::new(self.num * o.den, self.den * o.num)
+    }
+}
+
+impl std::fmt::Display for Ratio {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        if self.den == 1 {
+            write!(f, "{}", self.num)
+        } else {
+            write!(f, "{}/{}", self.num, self.den)
+        }
+    }
+}
+
+/// Reduces `rows` (all of equal length) to reduced row echelon form, taking
+/// pivots from the columns in the order `columns`; returns the pivot columns.
+fn reduce(rows: &mut [Vec<Ratio>], columns: &[usize]) -> Vec<usize> {
+    let mut pivots = Vec::new();
+    let mut row = 0;
+    for &col in columns {
+        if row == rows.len() {
+            break;
+        }
+        let Some(found) = (row..rows.len()).find(|&r| !rows[r][col].is_zero()) else {
+            continue;
+        };
+        rows.swap(row, found);
+        let pivot = rows[row][col];
+        for x in rows[row].iter_mut() {
+            *x = x.div(pivot);
+        }
+        for r in 0..rows.len() {
+            if r != row && !rows[r][col].is_zero() {
+                let factor = rows[r][col];
+                for c in 0..rows[r].len() {
+                    rows[r][c] = rows[r][c].sub(factor.mul(rows[row][c]));
+                }
+            }
+        }
+        pivots.push(col);
+        row += 1;
+    }
+    pivots
+}
+
+fn to_ratios(matrix: &[Vec<i32>]) -> Vec<Vec<Ratio>> {
+    matrix
+        .iter()
+        .map(|r| r.iter().map(|&x| Ratio::int(x.into())).collect())
+        .collect()
+}
+
+/// The rank of an integer matrix (rows of equal length), exactly.
+pub fn rank(matrix: &[Vec<i32>]) -> usize {
+    let width = matrix.first().map_or(0, Vec::len);
+    let order: Vec<usize> = (0..width).collect();
+    reduce(&mut to_ratios(matrix), &order).len()
+}
+
+/// The dimension matrix: one row per base unit that occurs (`bases`, indices
+/// into [`BASE_SYMBOLS`]), one column per variable.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DimensionMatrix {
+    pub bases: Vec<usize>,
+    pub rows: Vec<Vec<i32>>,
+}
+
+impl DimensionMatrix {
+    pub fn new(dimensions: &[Dimension]) -> DimensionMatrix {
+        let bases: Vec<usize> = (0..7)
+            .filter(|&b| dimensions.iter().any(|d| d[b] != 0))
+            .collect();
+        let rows = bases
+            .iter()
+            .map(|&b| dimensions.iter().map(|d| d[b]).collect())
+            .collect();
+        DimensionMatrix { bases, rows }
+    }
+}
+
+/// Scales a rational vector to the smallest integers with the same
+/// direction (the first non-zero entry's sign kept).
+fn smallest_integers(vector: &[Ratio]) -> Result<Vec<i64>, DimError> {
+    let lcm = vector
+        .iter()
+        .fold(1i128, |l, x| l / gcd(l, x.den()) * x.den());
+    let ints: Vec<i128> = vector.iter().map(|x| x.num() * (lcm / x.den())).collect();
+    let g = ints.iter().fold(0, |g, &x| gcd(g, x)).max(1);
+    ints.iter()
+        .map(|&x| i64::try_from(x / g).map_err(|_| DimError::TooLarge))
+        .collect()
+}
+
+/// A π-group basis of the null space of the dimension matrix (Sec. 8.1, 8.3).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Groups {
+    pub matrix: DimensionMatrix,
+    pub rank: usize,
+    /// Indices of the repeating variables (as many as the rank).
+    pub repeating: Vec<usize>,
+    /// One row per group: the exponent of every variable, smallest integers.
+    /// Each group holds exactly one non-repeating variable, with a positive
+    /// exponent.
+    pub groups: Vec<Vec<i64>>,
+}
+
+/// The π groups of variables with `dimensions`. `repeating` (indices) is the
+/// user's choice of repeating variables: it must hold exactly `rank`
+/// dimensionally independent variables. Without a choice the first
+/// independent variables in list order repeat. Eq. (8.4) with errata B11:
+/// the number of groups is N − rank.
+pub fn pi_groups(
+    dimensions: &[Dimension],
+    repeating: Option<&[usize]>,
+    names: &[&str],
+) -> Result<Groups, DimError> {
+    let n = dimensions.len();
+    if n == 0 {
+        return Err(DimError::NoVariables);
+    }
+    let matrix = DimensionMatrix::new(dimensions);
+    let full_rank = rank(&matrix.rows);
+    let mut order: Vec<usize> = Vec::with_capacity(n);
+    if let Some(chosen) = repeating {
+        if chosen.len() < full_rank {
+            return Err(DimError::TooFewRepeating {
+                given: chosen.len(),
+                rank: full_rank,
+            });
+        }
+        if chosen.len() > full_rank {
+            return Err(DimError::TooManyRepeating {
+                given: chosen.len(),
+                rank: full_rank,
+            });
+        }
+        order.extend_from_slice(chosen);
+    }
+    let rest: Vec<usize> = (0..n).filter(|i| !order.contains(i)).collect();
+    order.extend(rest);
+    let mut rows = to_ratios(&matrix.rows);
+    let pivots = reduce(&mut rows, &order);
+    if let Some(chosen) = repeating {
+        if pivots.len() != chosen.len() || pivots.iter().any(|p| !chosen.contains(p)) {
+            let list: Vec<&str> = chosen.iter().map(|&i| names[i]).collect();
+            return Err(DimError::DependentRepeating {
+                names: list.join(", "),
+            });
+        }
+    }
+    let groups = order
+        .iter()
+        .filter(|c| !pivots.contains(c))
+        .map(|&free| {
+            let mut vector = vec![Ratio::ZERO; n];
+            vector[free] = Ratio::ONE;
+            for (row, &pivot) in pivots.iter().enumerate() {
+                vector[pivot] = rows[row][free].neg();
+            }
+            smallest_integers(&vector)
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(Groups {
+        matrix,
+        rank: full_rank,
+        repeating: pivots,
+        groups,
+    })
+}
+
+/// The dimension of a product of powers of variables.
+pub fn product_dimension(dimensions: &[Dimension], exponents: &[i64]) -> [i64; 7] {
+    let mut out = [0i64; 7];
+    for (d, &e) in dimensions.iter().zip(exponents) {
+        for b in 0..7 {
+            out[b] += i64::from(d[b]) * e;
+        }
+    }
+    out
+}
+
+/// A group as text: factors in list order joined by `*`, powers as `^k`
+/// (`y^-1*y0`).
+pub fn group_text(names: &[&str], exponents: &[i64]) -> String {
+    names
+        .iter()
+        .zip(exponents)
+        .filter(|(_, &e)| e != 0)
+        .map(|(name, &e)| {
+            if e == 1 {
+                name.to_string()
+            } else {
+                format!("{name}^{e}")
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("*")
+}
+
+fn superscript(n: i64) -> String {
+    n.to_string()
+        .chars()
+        .map(|c| match c {
+            '-' => '⁻',
+            '1' => '¹',
+            '2' => '²',
+            '3' => '³',
+            d => d
+                .to_digit(10)
+                .and_then(|d| char::from_u32(0x2070 + d))
+                .unwrap_or(d),
+        })
+        .collect()
+}
+
+/// A variable name as printed: trailing digits become subscripts (`v0` → v₀).
+fn pretty_name(name: &str) -> String {
+    let stem = name.trim_end_matches(|c: char| c.is_ascii_digit());
+    let digits: String = name[stem.len()..]
+        .chars()
+        .filter_map(|c| c.to_digit(10).and_then(|d| char::from_u32(0x2080 + d)))
+        .collect();
+    if stem.is_empty() {
+        name.to_string()
+    } else {
+        format!("{stem}{digits}")
+    }
+}
+
+/// A group as a readable formula: `g·y/v₀²`, `F/(E·h²)`.
+pub fn group_formula(names: &[&str], exponents: &[i64]) -> String {
+    let side = |positive: bool| {
+        names
+            .iter()
+            .zip(exponents)
+            .filter(|(_, &e)| if positive { e > 0 } else { e < 0 })
+            .map(|(name, &e)| {
+                let power = e.abs();
+                let name = pretty_name(name);
+                if power == 1 {
+                    name
+                } else {
+                    format!("{name}{}", superscript(power))
+                }
+            })
+            .collect::<Vec<_>>()
+    };
+    let top = side(true);
+    let bottom = side(false);
+    let numerator = if top.is_empty() {
+        "1".to_string()
+    } else {
+        top.join("·")
+    };
+    match bottom.len() {
+        0 => numerator,
+        1 => format!("{numerator}/{}", bottom[0]),
+        _ => format!("{numerator}/({})", bottom.join("·")),
+    }
+}
+
+/// A variable of an analysis: its name and dimension.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Variable {
+    pub name: String,
+    pub dimension: Dimension,
+}
+
+fn is_name(text: &str) -> bool {
+    let mut chars = text.chars();
+    chars
+        .next()
+        .is_some_and(|c| c.is_alphabetic() || c == '_')
+        && chars.all(|c| c.is_alphanumeric() || c == '_')
+}
+
+/// Reads `name:unit, name:unit, …` (blank entries skipped); `unit` gives the
+/// dimension of a unit expression or a message.
+pub fn parse_variables(
+    text: &str,
+    unit: impl Fn(&str) -> Result<Dimension, String>,
+) -> Result<Vec<Variable>, DimError> {
+    let mut variables: Vec<Variable> = Vec::new();
+    for entry in text.split(',').map(str::trim).filter(|e| !e.is_empty()) {
+        let (name, unit_text) = entry.split_once(':').ok_or_else(|| DimError::BadEntry {
+            entry: entry.to_string(),
+        })?;
+        let name = name.trim();
+        if !is_name(name) {
+            return Err(DimError::BadName {
+                name: name.to_string(),
+            });
+        }
+        if variables.iter().any(|v| v.name == name) {
+            return Err(DimError::DuplicateName {
+                name: name.to_string(),
+            });
+        }
+        let dimension = unit(unit_text.trim()).map_err(|message| DimError::Unit {
+            name: name.to_string(),
+            message,
+        })?;
+        variables.push(Variable {
+            name: name.to_string(),
+            dimension,
+        });
+    }
+    if variables.is_empty() {
+        return Err(DimError::NoVariables);
+    }
+    Ok(variables)
+}
+
+/// The indices of the comma-separated names in `text` (none if blank).
+pub fn parse_repeating(text: &str, variables: &[Variable]) -> Result<Option<Vec<usize>>, DimError> {
+    let names: Vec<&str> = text
+        .split(',')
+        .map(str::trim)
+        .filter(|n| !n.is_empty())
+        .collect();
+    if names.is_empty() {
+        return Ok(None);
+    }
+    let mut indices: Vec<usize> = Vec::new();
+    for name in names {
+        let index = variables
+            .iter()
+            .position(|v| v.name == name)
+            .ok_or_else(|| DimError::UnknownRepeating {
+                name: name.to_string(),
+            })?;
+        if !indices.contains(&index) {
+            indices.push(index);
+        }
+    }
+    Ok(Some(indices))
+}
+
+/// A dimension whose exponents may depend linearly on one unknown exponent
+/// symbol: `fixed + unknown·S`, over the seven base units.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LinearDimension {
+    pub fixed: [Ratio; 7],
+    pub unknown: [Ratio; 7],
+}
+
+impl LinearDimension {
+    const NONE: LinearDimension = LinearDimension {
+        fixed: [Ratio::ZERO; 7],
+        unknown: [Ratio::ZERO; 7],
+    };
+
+    fn of(d: &Dimension) -> LinearDimension {
+        let mut out = LinearDimension::NONE;
+        for b in 0..7 {
+            out.fixed[b] = Ratio::int(d[b].into());
+        }
+        out
+    }
+
+    fn combine(self, o: LinearDimension, sign: Ratio) -> LinearDimension {
+        let mut out = self;
+        for b in 0..7 {
+            out.fixed[b] = out.fixed[b].add(o.fixed[b].mul(sign));
+            out.unknown[b] = out.unknown[b].add(o.unknown[b].mul(sign));
+        }
+        out
+    }
+
+    fn scale(self, k: Ratio) -> LinearDimension {
+        let mut out = self;
+        for b in 0..7 {
+            out.fixed[b] = out.fixed[b].mul(k);
+            out.unknown[b] = out.unknown[b].mul(k);
+        }
+        out
+    }
+
+    fn has_unknown(&self) -> bool {
+        self.unknown.iter().any(|x| !x.is_zero())
+    }
+
+    /// As text over the base units, `kg*m^-1*s^-2`, `m^(S-2)`, `1`.
+    pub fn text(&self, symbol: &str) -> String {
+        let factors: Vec<String> = (0..7)
+            .filter(|&b| !self.fixed[b].is_zero() || !self.unknown[b].is_zero())
+            .map(|b| {
+                let base = BASE_SYMBOLS[b];
+                let (c, u) = (self.fixed[b], self.unknown[b]);
+                if u.is_zero() {
+                    if c == Ratio::ONE {
+                        base.to_string()
+                    } else if c.den() == 1 {
+                        format!("{base}^{c}")
+                    } else {
+                        format!("{base}^({c})")
+                    }
+                } else {
+                    let unknown = if u == Ratio::ONE {
+                        symbol.to_string()
+                    } else if u == Ratio::ONE.neg() {
+                        format!("-{symbol}")
+                    } else {
+                        format!("{u}*{symbol}")
+                    };
+                    let constant = if c.is_zero() {
+                        String::new()
+                    } else if c.num() < 0 {
+                        format!("-{}", c.neg())
+                    } else {
+                        format!("+{c}")
+                    };
+                    format!("{base}^({unknown}{constant})")
+                }
+            })
+            .collect();
+        if factors.is_empty() {
+            "1".to_string()
+        } else {
+            factors.join("*")
+        }
+    }
+}
+
+/// The verdict of a homogeneity check (Sec. 8.1).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Homogeneity {
+    pub left: LinearDimension,
+    pub right: LinearDimension,
+    /// The unknown exponent symbol, if the formula has one.
+    pub symbol: Option<String>,
+    pub verdict: Verdict,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum Verdict {
+    /// Both sides, and all terms of every sum, have one dimension (for the
+    /// unknown exponent's value, if there is one).
+    Homogeneous { exponent: Option<Ratio> },
+    /// The unknown exponent drops out: any value of it works.
+    AnyExponent,
+    /// Not homogeneous, and no value of the unknown exponent makes it so;
+    /// the first pair of dimensions that differ.
+    Not {
+        first: LinearDimension,
+        second: LinearDimension,
+    },
+}
+
+#[derive(Debug, Clone, PartialEq)]
+enum Token {
+    Name(String),
+    Number(f64),
+    Op(char),
+}
+
+fn tokens(text: &str) -> Result<Vec<Token>, DimError> {
+    let mut out = Vec::new();
+    let chars: Vec<char> = text.chars().collect();
+    let mut i = 0;
+    while i < chars.len() {
+        let c = chars[i];
+        if c.is_whitespace() {
+            i += 1;
+        } else if c.is_alphabetic() || c == '_' {
+            let start = i;
+            while i < chars.len() && (chars[i].is_alphanumeric() || chars[i] == '_') {
+                i += 1;
+            }
+            out.push(Token::Name(chars[start..i].iter().collect()));
+        } else if c.is_ascii_digit() || c == '.' {
+            let start = i;
+            while i < chars.len() && (chars[i].is_ascii_digit() || chars[i] == '.') {
+                i += 1;
+            }
+            let number: String = chars[start..i].iter().collect();
+            let value = number.parse().map_err(|_| DimError::Formula {
+                message: t_fmt("error.dim.formula.number", &[&number]),
+            })?;
+            out.push(Token::Number(value));
+        } else if "=+-*/^()·×−".contains(c) {
+            out.push(Token::Op(match c {
+                '·' | '×' => '*',
+                '−' => '-',
+                other => other,
+            }));
+            i += 1;
+        } else {
+            return Err(DimError::Formula {
+                message: t_fmt("error.dim.formula.character", &[&c.to_string()]),
+            });
+        }
+    }
+    Ok(out)
+}
+
+/// Recursive-descent reader of a formula's dimensions.
+struct Reader<'a> {
+    tokens: Vec<Token>,
+    at: usize,
+    variables: &'a [Variable],
+    symbol: Option<String>,
+    /// Pairs of dimensions that must be equal (terms of sums).
+    equal: Vec<(LinearDimension, LinearDimension)>,
+}
+
+impl Reader<'_> {
+    fn peek(&self) -> Option<&Token> {
+        self.tokens.get(self.at)
+    }
+
+    fn eat(&mut self, op: char) -> bool {
+        if self.peek() == Some(&Token::Op(op)) {
+            self.at += 1;
+            true
+        } else {
+            false
+        }
+    }
+
+    fn expected(&self, what: &str) -> DimError {
+        let found = match self.peek() {
+            None => t("error.dim.formula.end"),
+            Some(Token::Name(n)) => n.clone(),
+            Some(Token::Number(x)) => x.to_string(),
+            Some(Token::Op(c)) => c.to_string(),
+        };
+        DimError::Formula {
+            message: t_fmt("error.dim.formula.expected", &[&t(what), &found]),
+        }
+    }
+
+    /// sum := ['-'] product (('+' | '-') product)*
+    fn sum(&mut self) -> Result<LinearDimension, DimError> {
+        self.eat('-');
+        let first = self.product()?;
+        while self.eat('+') || self.eat('-') {
+            let next = self.product()?;
+            self.equal.push((first, next));
+        }
+        Ok(first)
+    }
+
+    /// product := power (('*' | '/') power)*
+    fn product(&mut self) -> Result<LinearDimension, DimError> {
+        let mut value = self.power()?;
+        loop {
+            if self.eat('*') {
+                value = value.combine(self.power()?, Ratio::ONE);
+            } else if self.eat('/') {
+                value = value.combine(self.power()?, Ratio::ONE.neg());
+            } else {
+                return Ok(value);
+            }
+        }
+    }
+
+    /// power := primary ['^' exponent]
+    fn power(&mut self) -> Result<LinearDimension, DimError> {
+        let base = self.primary()?;
+        if !self.eat('^') {
+            return Ok(base);
+        }
+        match self.exponent()? {
+            Exponent::Known(k) => Ok(base.scale(k)),
+            Exponent::Unknown(name) => {
+                if base.has_unknown() {
+                    return Err(DimError::Nonlinear { name });
+                }
+                self.note_symbol(&name)?;
+                Ok(LinearDimension {
+                    fixed: [Ratio::ZERO; 7],
+                    unknown: base.fixed,
+                })
+            }
+        }
+    }
+
+    fn note_symbol(&mut self, name: &str) -> Result<(), DimError> {
+        match &self.symbol {
+            Some(s) if s != name => Err(DimError::TwoUnknowns {
+                first: s.clone(),
+                second: name.to_string(),
+            }),
+            _ => {
+                self.symbol = Some(name.to_string());
+                Ok(())
+            }
+        }
+    }
+
+    /// exponent := ['-'] integer | name | '(' ['-'] integer ['/' integer] ')'
+    fn exponent(&mut self) -> Result<Exponent, DimError> {
+        let parenthesised = self.eat('(');
+        let negative = self.eat('-');
+        let value = match self.peek().cloned() {
+            Some(Token::Number(x)) if x.fract() == 0.0 && x.abs() < 1e6 => {
+                self.at += 1;
+                let mut k = Ratio::int(x as i64);
+                if parenthesised && self.eat('/') {
+                    match self.peek().cloned() {
+                        Some(Token::Number(y)) if y.fract() == 0.0 && y > 0.0 && y < 1e6 => {
+                            self.at += 1;
+                            k = k.div(Ratio::int(y as i64));
+                        }
+                        _ => return Err(self.expected("error.dim.formula.integer")),
+                    }
+                }
+                Exponent::Known(if negative { k.neg() } else { k })
+            }
+            Some(Token::Name(name))
+                if !negative && !self.variables.iter().any(|v| v.name == name) =>
+            {
+                self.at += 1;
+                Exponent::Unknown(name)
+            }
+            _ => return Err(self.expected("error.dim.formula.exponent")),
+        };
+        if parenthesised && !self.eat(')') {
+            return Err(self.expected("error.dim.formula.close"));
+        }
+        Ok(value)
+    }
+
+    /// primary := name | number | '(' sum ')'
+    fn primary(&mut self) -> Result<LinearDimension, DimError> {
+        match self.peek().cloned() {
+            Some(Token::Number(_)) => {
+                self.at += 1;
+                Ok(LinearDimension::NONE)
+            }
+            Some(Token::Name(name)) => {
+                self.at += 1;
+                self.variables
+                    .iter()
+                    .find(|v| v.name == name)
+                    .map(|v| LinearDimension::of(&v.dimension))
+                    .ok_or(DimError::UnknownVariable { name })
+            }
+            Some(Token::Op('(')) => {
+                self.at += 1;
+                let inner = self.sum()?;
+                if self.eat(')') {
+                    Ok(inner)
+                } else {
+                    Err(self.expected("error.dim.formula.close"))
+                }
+            }
+            _ => Err(self.expected("error.dim.formula.operand")),
+        }
+    }
+}
+
+enum Exponent {
+    Known(Ratio),
+    Unknown(String),
+}
+
+/// Checks that `formula` (`left = right`, products, quotients, integer or
+/// fractional powers, sums, at most one unknown exponent symbol) is
+/// dimensionally homogeneous over `variables`, and solves for the unknown
+/// exponent (8.1: `y = C*F*L^S/(E*J)` gives S = 3).
+pub fn check_homogeneity(formula: &str, variables: &[Variable]) -> Result<Homogeneity, DimError> {
+    let mut reader = Reader {
+        tokens: tokens(formula)?,
+        at: 0,
+        variables,
+        symbol: None,
+        equal: Vec::new(),
+    };
+    let left = reader.sum()?;
+    if !reader.eat('=') {
+        return Err(reader.expected("error.dim.formula.equals"));
+    }
+    let right = reader.sum()?;
+    if reader.peek().is_some() {
+        return Err(reader.expected("error.dim.formula.end"));
+    }
+    let mut equal = reader.equal;
+    equal.insert(0, (left, right));
+    let verdict = solve(&equal);
+    Ok(Homogeneity {
+        left,
+        right,
+        symbol: reader.symbol,
+        verdict,
+    })
+}
+
+/// Finds the one exponent value that makes every pair equal, if there is one.
+fn solve(pairs: &[(LinearDimension, LinearDimension)]) -> Verdict {
+    let mut exponent: Option<Ratio> = None;
+    let mut uses_unknown = false;
+    for (a, b) in pairs {
+        let difference = a.combine(*b, Ratio::ONE.neg());
+        for base in 0..7 {
+            let (c, u) = (difference.fixed[base], difference.unknown[base]);
+            if u.is_zero() {
+                if !c.is_zero() {
+                    return Verdict::Not {
+                        first: *a,
+                        second: *b,
+                    };
+                }
+                continue;
+            }
+            uses_unknown = true;
+            let value = c.neg().div(u);
+            match exponent {
+                Some(e) if e != value => {
+                    return Verdict::Not {
+                        first: *a,
+                        second: *b,
+                    }
+                }
+                _ => exponent = Some(value),
+            }
+        }
+    }
+    let has_symbol = pairs
+        .iter()
+        .any(|(a, b)| a.has_unknown() || b.has_unknown());
+    match (has_symbol, uses_unknown) {
+        (true, false) => Verdict::AnyExponent,
+        _ => Verdict::Homogeneous { exponent },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const M: Dimension = [0, 1, 0, 0, 0, 0, 0];
+    const V: Dimension = [0, 1, -1, 0, 0, 0, 0];
+    const A: Dimension = [0, 1, -2, 0, 0, 0, 0];
+    const S: Dimension = [0, 0, 1, 0, 0, 0, 0];
+
+    #[test]
+    fn falling_body_has_three_groups() {
+        let names = ["y", "y0", "v0", "g", "t"];
+        let g = pi_groups(&[M, M, V, A, S], None, &names).unwrap();
+        assert_eq!(g.rank, 2);
+        let texts: Vec<String> = g.groups.iter().map(|e| group_text(&names, e)).collect();
+        assert_eq!(texts, ["y^-1*y0", "y*v0^-2*g", "y^-1*v0*t"]);
+        assert_eq!(group_formula(&names, &g.groups[1]), "y·g/v₀²");
+    }
+
+    #[test]
+    fn exponents_read_as_text() {
+        let d = LinearDimension {
+            fixed: [0, -1, 0, 0, 0, 0, 0].map(|x| Ratio::int(x)),
+            unknown: [0, 1, 0, 0, 0, 0, 0].map(|x| Ratio::int(x)),
+        };
+        assert_eq!(d.text("S"), "m^(S-1)");
+        assert_eq!(LinearDimension::of(&[1, -1, -2, 0, 0, 0, 0]).text("S"), "kg*m^-1*s^-2");
+    }
+}
