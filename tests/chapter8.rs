@@ -127,3 +127,194 @@ fn scaling_laws() {
     assert!((num(&c, "v_m") - 2.0).abs() < 1e-12);
     assert!(matches!(run("scaling", &[("L_m", "0")]), Outcome::Invalid(_)));
 }
+
+fn text(c: &Computed, id: &str) -> String {
+    match c.value(id) {
+        Some(OutValue::Text(t)) => t.clone(),
+        other => panic!("{id}: {other:?}"),
+    }
+}
+
+fn failure(id: &str, inputs: &[(&str, &str)]) -> (Option<&'static str>, String) {
+    match run(id, inputs) {
+        Outcome::Failed(e) => (e.input, e.message),
+        other => panic!("{id} {inputs:?} should fail: {other:?}"),
+    }
+}
+
+fn has_note(c: &Computed, key: &str) -> bool {
+    c.notes.iter().any(|n| n.key == key)
+}
+
+#[test]
+fn book_examples_of_buckingham() {
+    // 8.1: y, y0, v0, g, t: N = 5, D = 2, three groups y/y0, v0·t/y0, g·t²/y0.
+    let c = preset("buckingham", "falling-body");
+    assert_eq!((num(&c, "N"), num(&c, "D"), num(&c, "rank"), num(&c, "n_groups")), (5.0, 2.0, 2.0, 3.0));
+    assert_eq!(text(&c, "groups"), "y*y0^-1; y0^-1*v0*t; y0^-1*g*t^2");
+    assert!(has_note(&c, "buckingham.note.not_unique"));
+    // 8.3: y/h, w/h, L/h, F/(E·h²) with h and E repeating.
+    let c = preset("buckingham", "beam-deflection");
+    assert_eq!(num(&c, "n_groups"), 4.0);
+    assert_eq!(text(&c, "groups"), "y*h^-1; w*h^-1; h^-1*L; h^-2*F*E^-1");
+    // 8.3 (8.7)-(8.8): w, v, p: D = 3 but rank 2 (errata B11), one group w/v, p drops out.
+    let c = preset("buckingham", "brake-wear");
+    assert_eq!((num(&c, "D"), num(&c, "rank"), num(&c, "n_groups")), (3.0, 2.0, 1.0));
+    assert_eq!(text(&c, "groups"), "w*v^-1");
+    assert!(has_note(&c, "buckingham.note.falls_out"));
+    assert!(has_note(&c, "buckingham.note.rank_below_d"));
+    // (8.9): with hardness H, w/v = f(p/H).
+    let c = preset("buckingham", "brake-wear-hardness");
+    assert_eq!(text(&c, "groups"), "w*v^-1; p*H^-1");
+    assert!(!has_note(&c, "buckingham.note.falls_out"));
+    // The matrix as a table: header of names, one row per base unit that occurs.
+    let Some(OutValue::Table(rows)) = c.value("matrix") else { panic!() };
+    assert_eq!(rows[0], ["", "w", "v", "p", "H"]);
+    assert_eq!(rows[1], ["kg", "0", "0", "1", "1"]);
+    assert_eq!(rows.len(), 4);
+    // The default choice: the first independent variables repeat.
+    let c = computed("buckingham", &[]);
+    assert_eq!(text(&c, "groups"), "y^-1*y0; y*v0^-2*g; y^-1*v0*t");
+    // Compound and derived units.
+    let c = computed("buckingham", &[("vars", "P:W,F:N,v:m/s,f:Hz,k:kg*m^-1*s^-2,x:1")]);
+    assert_eq!((num(&c, "D"), num(&c, "rank"), num(&c, "n_groups")), (3.0, 3.0, 3.0));
+    assert_eq!(text(&c, "groups"), "P^-1*F*v; P^2*F^-3*f^-2*k; x");
+}
+
+#[test]
+fn repeating_choice_is_honoured_or_explained() {
+    let vars = ("vars", "y:m,y0:m,v0:m/s,g:m/s^2,t:s");
+    let c = computed("buckingham", &[vars, ("repeat", "g, t")]);
+    assert_eq!(text(&c, "groups"), "y*g^-1*t^-2; y0*g^-1*t^-2; v0*g^-1*t^-1");
+    for bad in ["t", "y,v0,t", "y,y0", "z", "g,g"] {
+        let (input, message) = failure("buckingham", &[vars, ("repeat", bad)]);
+        assert_eq!(input, Some("repeat"), "{bad}: {message}");
+        assert!(message.len() > 20, "{bad}: {message}");
+    }
+    let (_, message) = failure("buckingham", &[vars, ("repeat", "y,y0")]);
+    assert!(message.contains("y, y0") && message.contains("dependent"), "{message}");
+    let (_, message) = failure("buckingham", &[vars, ("repeat", "t")]);
+    assert!(message.contains("rank 2"), "{message}");
+}
+
+#[test]
+fn bad_units_and_entries_give_messages() {
+    for (vars, names) in [
+        ("y:kg^", "kg^"),
+        ("y:m//s", "/"),
+        ("y:foo", "foo"),
+        ("y:m,y:s", "y"),
+        ("y m", "y m"),
+        ("2y:m", "2y"),
+        ("x:", "x"),
+    ] {
+        let (input, message) = failure("buckingham", &[("vars", vars)]);
+        assert_eq!(input, Some("vars"), "{vars}: {message}");
+        assert!(message.contains(names), "{vars}: {message}");
+    }
+    let (_, message) = failure("homogeneity", &[("vars", "y:m,F:furlong")]);
+    assert!(message.contains("furlong"), "{message}");
+}
+
+#[test]
+fn homogeneity_of_the_book_and_of_wrong_formulas() {
+    // 8.1: 1 = S - 2 gives S = 3.
+    let c = preset("homogeneity", "beam-deflection");
+    assert_eq!(c.value("homogeneous"), Some(&OutValue::Bool(true)));
+    assert_eq!(num(&c, "exponent"), 3.0);
+    assert_eq!(text(&c, "lhs"), "m");
+    assert_eq!(text(&c, "rhs"), "m^(S-2)");
+    let c = preset("homogeneity", "falling-body");
+    assert_eq!(c.value("homogeneous"), Some(&OutValue::Bool(true)));
+    assert!(c.value("exponent").is_none());
+    let c = preset("homogeneity", "wrong-formula");
+    assert_eq!(c.value("homogeneous"), Some(&OutValue::Bool(false)));
+    assert!(has_note(&c, "homogeneity.note.differ"));
+    let vars = ("vars", "y:m,C:1,F:N,L:m,E:Pa,J:m^4,t:s,v:m/s");
+    let check = |formula: &str| computed("homogeneity", &[vars, ("formula", formula)]);
+    // Without J: m = N·m^S/Pa = m^(S+2), so S = -1.
+    assert_eq!(num(&check("y = C*F*L^S/E"), "exponent"), -1.0);
+    // A fractional result: y = L^S·J^(1/2)... m = m^(S+2) gives S = -1; t^(1/2) breaks it.
+    assert_eq!(num(&check("y^2 = L^S*J"), "exponent"), -2.0);
+    assert_eq!(num(&check("y = (L^3)^(1/2)*L^S"), "exponent"), -0.5);
+    // No exponent can fix a wrong time dimension.
+    let c = check("y = v*L^S");
+    assert_eq!(c.value("homogeneous"), Some(&OutValue::Bool(false)));
+    assert!(has_note(&c, "homogeneity.note.none"));
+    // Exponents that cannot agree between two base units.
+    assert_eq!(check("E = F^S/L^2").value("homogeneous"), Some(&OutValue::Bool(true)));
+    assert_eq!(check("E = F^S/L^3").value("homogeneous"), Some(&OutValue::Bool(false)));
+    // A sum with one term of another dimension.
+    assert_eq!(check("y = L + v").value("homogeneous"), Some(&OutValue::Bool(false)));
+    assert_eq!(check("y = L + v*t - 2*(L - y)").value("homogeneous"), Some(&OutValue::Bool(true)));
+    // An exponent on a pure number drops out.
+    assert!(has_note(&check("y = C^S*L"), "homogeneity.note.any"));
+}
+
+#[test]
+fn bad_formulas_give_messages() {
+    let vars = ("vars", "y:m,L:m,t:s");
+    for (formula, part) in [
+        ("y = L^", "exponent"),
+        ("y = (L", "bracket"),
+        ("y L", "="),
+        ("y = L + ", "variable"),
+        ("y = z", "z"),
+        ("y = L^S*t^R", "R"),
+        ("y = (L^S)^S", "S"),
+        ("y = L $ t", "$"),
+        ("= y", "variable"),
+        ("y = L = t", "end"),
+    ] {
+        let (input, message) = failure("homogeneity", &[vars, ("formula", formula)]);
+        assert_eq!(input, Some("formula"), "{formula}: {message}");
+        assert!(message.contains(part), "{formula}: {message}");
+    }
+}
+
+mod algebra {
+    use impacts::physics::dimensional::{pi_groups, product_dimension, rank, Dimension};
+    use proptest::prelude::*;
+
+    fn as_matrix(groups: &[Vec<i64>]) -> Vec<Vec<i32>> {
+        groups.iter().map(|g| g.iter().map(|&x| x as i32).collect()).collect()
+    }
+
+    fn gcd(a: i64, b: i64) -> i64 {
+        if b == 0 { a.abs() } else { gcd(b, a % b) }
+    }
+
+    proptest! {
+        /// Every group is dimensionless, the groups are independent, their
+        /// count is N − rank, and their exponents are the smallest integers.
+        #[test]
+        fn groups_are_a_dimensionless_basis(
+            dims in prop::collection::vec(prop::array::uniform7(-3i32..=3), 1..9),
+            sparse in prop::collection::vec(0usize..7, 0..5),
+        ) {
+            // Zeroing some base units makes rank deficiencies common.
+            let dims: Vec<Dimension> = dims.into_iter().map(|mut d| { for &b in &sparse { d[b] = 0; } d }).collect();
+            let names: Vec<String> = (0..dims.len()).map(|i| format!("x{i}")).collect();
+            let names: Vec<&str> = names.iter().map(String::as_str).collect();
+            let g = pi_groups(&dims, None, &names).unwrap();
+            let columns: Vec<Vec<i32>> = (0..7).map(|b| dims.iter().map(|d| d[b]).collect()).collect();
+            prop_assert_eq!(g.rank, rank(&columns));
+            prop_assert_eq!(g.groups.len(), dims.len() - g.rank);
+            for group in &g.groups {
+                prop_assert_eq!(product_dimension(&dims, group), [0i64; 7]);
+                prop_assert_eq!(group.iter().fold(0, |a, &b| gcd(a, b)), 1);
+            }
+            if !g.groups.is_empty() {
+                prop_assert_eq!(rank(&as_matrix(&g.groups)), g.groups.len());
+            }
+            // The same repeating variables, given explicitly, give the same groups,
+            // and each group holds exactly one other variable.
+            let again = pi_groups(&dims, Some(&g.repeating), &names).unwrap();
+            prop_assert_eq!(&again.groups, &g.groups);
+            for group in &g.groups {
+                let others = (0..dims.len()).filter(|i| !g.repeating.contains(i) && group[*i] != 0).count();
+                prop_assert_eq!(others, 1);
+            }
+        }
+    }
+}

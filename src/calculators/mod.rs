@@ -20,6 +20,8 @@ mod stopping_compare;
 // Chapter 7 modules
 
 // Chapter 8 modules
+mod buckingham;
+mod homogeneity;
 mod scaling;
 mod similarity;
 
@@ -47,6 +49,8 @@ pub static ALL: &[&Calculator] = &[
     // Chapter 7
 
     // Chapter 8
+    &buckingham::CALCULATOR,
+    &homogeneity::CALCULATOR,
     &similarity::CALCULATOR,
     &scaling::CALCULATOR,
 

@@ -402,6 +402,14 @@ pub fn group_formula(names: &[&str], exponents: &[i64]) -> String {
     }
 }
 
+/// The dimension of a unit expression (`N/m^2`, `kg*m^-1*s^-2`, `1`), or the
+/// unit parser's message, which names the part it cannot read.
+pub fn unit_dimension(text: &str) -> Result<Dimension, String> {
+    crate::units::parse_unit_expression(text)
+        .map(|unit| unit.dims)
+        .map_err(|e| e.to_string())
+}
+
 /// A variable of an analysis: its name and dimension.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Variable {
@@ -821,7 +829,7 @@ pub fn check_homogeneity(formula: &str, variables: &[Variable]) -> Result<Homoge
     }
     let mut equal = reader.equal;
     equal.insert(0, (left, right));
-    let verdict = solve(&equal);
+    let verdict = solve(&equal, reader.symbol.is_some());
     Ok(Homogeneity {
         left,
         right,
@@ -830,8 +838,9 @@ pub fn check_homogeneity(formula: &str, variables: &[Variable]) -> Result<Homoge
     })
 }
 
-/// Finds the one exponent value that makes every pair equal, if there is one.
-fn solve(pairs: &[(LinearDimension, LinearDimension)]) -> Verdict {
+/// Finds the one exponent value that makes every pair equal, if there is one;
+/// `has_symbol`: the formula has an unknown exponent.
+fn solve(pairs: &[(LinearDimension, LinearDimension)], has_symbol: bool) -> Verdict {
     let mut exponent: Option<Ratio> = None;
     let mut uses_unknown = false;
     for (a, b) in pairs {
@@ -860,9 +869,6 @@ fn solve(pairs: &[(LinearDimension, LinearDimension)]) -> Verdict {
             }
         }
     }
-    let has_symbol = pairs
-        .iter()
-        .any(|(a, b)| a.has_unknown() || b.has_unknown());
     match (has_symbol, uses_unknown) {
         (true, false) => Verdict::AnyExponent,
         _ => Verdict::Homogeneous { exponent },
