@@ -27,7 +27,7 @@ impl FieldState {
                 unit: input.default_unit().map_or("", |u| u.symbol),
                 massive: false,
             },
-            InputKind::Choice { default, .. } => FieldState {
+            InputKind::Choice { default, .. } | InputKind::Text { default, .. } => FieldState {
                 text: default.to_string(),
                 unit: "",
                 massive: false,
@@ -86,6 +86,16 @@ pub fn from_query_value(input: &Input, raw: &str) -> Result<FieldState, String> 
                 massive: false,
             })
             .ok_or_else(fallback),
+        InputKind::Text { .. } => {
+            let state = FieldState {
+                text: raw.to_string(),
+                unit: "",
+                massive: false,
+            };
+            validate(input, &state)
+                .map(|_| state)
+                .map_err(|_| fallback())
+        }
     }
 }
 
@@ -174,6 +184,7 @@ pub fn to_query_value_with(input: &Input, state: &FieldState, mark: DecimalMark)
             _ => state.text.trim().to_string(),
         },
         InputKind::Choice { .. } => state.text.clone(),
+        InputKind::Text { .. } => state.text.trim().to_string(),
     }
 }
 
@@ -270,6 +281,14 @@ pub fn validate_with(input: &Input, state: &FieldState, mark: DecimalMark) -> Re
             .find(|o| **o == state.text)
             .map(|o| Value::Choice(o))
             .ok_or_else(|| t("error.choice")),
+        InputKind::Text { optional, .. } => {
+            let text = state.text.trim();
+            if text.is_empty() && !optional {
+                Err(t("error.empty_text"))
+            } else {
+                Ok(Value::Text(text.to_string()))
+            }
+        }
     }
 }
 

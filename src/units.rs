@@ -140,6 +140,12 @@ pub enum Quantity {
     SpecificEnergy,
     /// Cycles per second, Hz (f = ω/2π).
     Frequency,
+    /// Kinematic viscosity or thermal diffusivity, m²/s.
+    Diffusivity,
+    /// Heat-transfer coefficient, W/(m²·K).
+    HeatTransfer,
+    /// Thermal conductivity, W/(m·K).
+    Conductivity,
 }
 
 const PI: f64 = std::f64::consts::PI;
@@ -370,6 +376,7 @@ impl Quantity {
                 const {
                     &[
                         unit_aka("Pa·s", &["Pa*s", "Pas", "Pa s"], 1.0),
+                        unit_aka("mPa·s", &["mPa*s", "mPas", "mPa s", "cP"], 1e-3),
                         unit_aka("MPa·s", &["MPa*s", "MPas", "MPa s"], 1e6),
                         unit_aka("GPa·s", &["GPa*s", "GPas", "GPa s"], 1e9),
                     ]
@@ -415,6 +422,16 @@ impl Quantity {
             MomentOfInertia => const { &[unit_aka("kg·m²", &["kgm^2", "kg*m^2", "kg m^2", "kgm2"], 1.0)] },
             SpecificEnergy => const { &[unit("J/kg", 1.0), unit("kJ/kg", 1e3)] },
             Frequency => const { &[unit("Hz", 1.0), unit("kHz", 1e3)] },
+            Diffusivity => {
+                const {
+                    &[
+                        unit_aka("m²/s", &["m^2/s", "m2/s"], 1.0),
+                        unit_aka("mm²/s", &["mm^2/s", "mm2/s", "cSt"], 1e-6),
+                    ]
+                }
+            }
+            HeatTransfer => const { &[unit_aka("W/(m²·K)", &["W/(m^2*K)", "W/m^2K", "W/m2K"], 1.0)] },
+            Conductivity => const { &[unit_aka("W/(m·K)", &["W/(m*K)", "W/mK"], 1.0)] },
         }
     }
 
@@ -603,6 +620,9 @@ pub fn quantity_name(q: Quantity) -> String {
         MomentOfInertia => "moment_of_inertia",
         SpecificEnergy => "specific_energy",
         Frequency => "frequency",
+        Diffusivity => "diffusivity",
+        HeatTransfer => "heat_transfer",
+        Conductivity => "conductivity",
     };
     crate::i18n::t(&format!("quantity.{id}"))
 }

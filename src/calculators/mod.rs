@@ -49,6 +49,10 @@ mod road_excitation;
 mod shaft;
 
 // Chapter 8 modules
+mod buckingham;
+mod homogeneity;
+mod scaling;
+mod similarity;
 
 
 use crate::model::Calculator;
@@ -102,6 +106,10 @@ pub static ALL: &[&Calculator] = &[
     &modes::CALCULATOR,
 
     // Chapter 8
+    &buckingham::CALCULATOR,
+    &homogeneity::CALCULATOR,
+    &similarity::CALCULATOR,
+    &scaling::CALCULATOR,
 
 ];
 

@@ -28,6 +28,8 @@ pub mod modes;
 pub mod vibration;
 
 // Chapter 8
+pub mod dimensional;
+pub mod similarity;
 
 
 use thiserror::Error;
