@@ -44,7 +44,7 @@ impl Unit {
     pub fn expression(&self, q: Quantity) -> Option<UnitExpr> {
         let reading = UnitExpr {
             factor: self.factor,
-            dims: q.dims(),
+            dims: q.dims()?,
         };
         std::iter::once(&self.symbol)
             .chain(self.aliases)
@@ -435,10 +435,11 @@ impl Quantity {
         }
     }
 
-    /// Exponents of kg, m, s, A, K, mol, cd (the order of [`UnitExpr::dims`]).
-    pub fn dims(self) -> [i32; 7] {
+    /// Exponents of kg, m, s, A, K, mol, cd (the order of [`UnitExpr::dims`]);
+    /// `None` where they are not whole numbers (Pa·√m, m/N^(2/3)).
+    pub fn dims(self) -> Option<[i32; 7]> {
         use Quantity::*;
-        match self {
+        Some(match self {
             Dimensionless | Angle => [0; 7],
             Mass => [1, 0, 0, 0, 0, 0, 0],
             Length => [0, 1, 0, 0, 0, 0, 0],
@@ -452,8 +453,24 @@ impl Quantity {
             InverseLength => [0, -1, 0, 0, 0, 0, 0],
             Pressure => [1, -1, -2, 0, 0, 0, 0],
             Energy => [1, 2, -2, 0, 0, 0, 0],
-            AngularFrequency | Rate => [0, 0, -1, 0, 0, 0, 0],
-        }
+            AngularFrequency | Rate | Frequency => [0, 0, -1, 0, 0, 0, 0],
+            Area => [0, 2, 0, 0, 0, 0, 0],
+            Volume | SectionModulus => [0, 3, 0, 0, 0, 0, 0],
+            SecondMoment => [0, 4, 0, 0, 0, 0, 0],
+            Moment => [1, 2, -2, 0, 0, 0, 0],
+            EnergyPerArea => [1, 0, -2, 0, 0, 0, 0],
+            EnergyDensity => [1, -1, -2, 0, 0, 0, 0],
+            Viscosity => [1, -1, -1, 0, 0, 0, 0],
+            CreepCompliance => [-1, 1, 2, 0, 0, 0, 0],
+            Density => [1, -3, 0, 0, 0, 0, 0],
+            Power => [1, 2, -3, 0, 0, 0, 0],
+            MomentOfInertia => [1, 2, 0, 0, 0, 0, 0],
+            SpecificEnergy => [0, 2, -2, 0, 0, 0, 0],
+            Diffusivity => [0, 2, -1, 0, 0, 0, 0],
+            HeatTransfer => [1, 0, -3, 0, -1, 0, 0],
+            Conductivity => [1, 1, -3, 0, -1, 0, 0],
+            StressIntensity | ContactCompliance => return None,
+        })
     }
 
     /// Does any unit of this quantity's dimension mean the same quantity
@@ -516,7 +533,7 @@ impl Quantity {
             return Some(unit.factor);
         }
         let typed = parse_unit_expression(symbol).ok()?;
-        (self.accepts_any_unit_of_its_dimension() && typed.dims == self.dims())
+        (self.accepts_any_unit_of_its_dimension() && Some(typed.dims) == self.dims())
             .then_some(typed.factor)
     }
 

@@ -277,13 +277,17 @@ fn every_unit_reads_as_its_unit_expression() {
     for (q, u) in all_units() {
         // Hz as an angular frequency means 2π rad/s, not the SI's 1/s; the
         // ratio's empty symbol is no expression.
-        if (q, u.symbol) == (Quantity::AngularFrequency, "Hz") || u.symbol.is_empty() {
+        // Pa·√m and m/N^(2/3) have no whole-number exponents to read.
+        if (q, u.symbol) == (Quantity::AngularFrequency, "Hz")
+            || u.symbol.is_empty()
+            || q.dims().is_none()
+        {
             continue;
         }
         let e = u
             .expression(q)
             .unwrap_or_else(|| panic!("{q:?} {}: no spelling reads as this unit", u.symbol));
-        assert_eq!(e.dims, q.dims(), "{q:?} {}", u.symbol);
+        assert_eq!(Some(e.dims), q.dims(), "{q:?} {}", u.symbol);
     }
 }
 

@@ -4,7 +4,7 @@
 use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
 use crate::physics::absorbers::{absorber_count, size, Motion, Sizing};
 use crate::plot::{Axis, Fill, Plot, Series};
-use crate::units::{Quantity, G_UNIT};
+use crate::units::{Quantity, STANDARD_GRAVITY};
 
 const LINEAR: &[&str] = &["horizontal", "free-fall", "inclined"];
 const FALLING: &[&str] = &["free-fall", "inclined"];
@@ -113,7 +113,7 @@ fn results(values: &Values) -> Result<Computed, CalcError> {
         .num("m_eff", sizing.m_eff)
         .num("F_peak", sizing.f_peak)
         .num("a_max", sizing.a_max)
-        .num("a_max_g", sizing.a_max / G_UNIT)
+        .num("a_max_g", sizing.a_max / STANDARD_GRAVITY)
         .num("t_stop", sizing.t_stop);
     if count > 1.0 {
         out.num("E_total_each", sizing.e_total / count)
