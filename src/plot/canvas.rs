@@ -1,4 +1,5 @@
-//! Draws a [`Plot`] on a `<canvas>` with its 2D context.
+//! Draws a [`Plot`] on a `<canvas>`: plotters draws the chart frame, the
+//! 2D context the data.
 //!
 //! The backing store is sized to the CSS size × devicePixelRatio and every
 //! coordinate, font, margin and stroke is in device pixels: crisp on HiDPI
@@ -13,6 +14,11 @@
 
 use std::collections::HashMap;
 
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+use plotters::style::FontTransform;
+use plotters_canvas::CanvasBackend;
 use wasm_bindgen::{JsCast, JsValue};
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
@@ -165,7 +171,7 @@ impl PlotCanvas {
                 && k.fills == plot.fills
         });
         if !base_current {
-            draw_base(&self.base.ctx, &layout, plot);
+            draw_base(&self.base, &layout, plot);
             self.base_key = Some(BaseKey {
                 layout: layout.clone(),
                 x: plot.x.clone(),
@@ -292,47 +298,21 @@ fn clip_to_area(ctx: &CanvasRenderingContext2d, layout: &Layout) {
     ctx.clip();
 }
 
-/// A coordinate on the middle of a device pixel, so 1-pixel lines are sharp.
-fn crisp(v: f64) -> f64 {
-    v.floor() + 0.5
-}
 
 /// The frame, grid, tick labels, axis titles, shaded areas and curves.
-fn draw_base(ctx: &CanvasRenderingContext2d, layout: &Layout, plot: &Plot) {
-    let dpr = layout.dpr;
-    let (width, height) = (
-        f64::from(ctx.canvas().map_or(0, |c| c.width())),
-        f64::from(ctx.canvas().map_or(0, |c| c.height())),
-    );
-    ctx.set_fill_style_str("#fff");
-    ctx.fill_rect(0.0, 0.0, width, height);
+///
+/// plotters (on the layer's canvas) draws the chart frame: background, grid,
+/// axis lines, tick marks and labels, and the axis titles; the shaded areas
+/// and curves go straight to the 2D context as one path each, with sub-pixel
+/// coordinates and native dashes.
+fn draw_base(layer: &Layer, layout: &Layout, plot: &Plot) {
+    let ctx = &layer.ctx;
+    let area = CanvasBackend::with_canvas_object(layer.canvas.clone())
+        .map(|backend| backend.into_drawing_area());
     let (x_ticks, x_minor) = layout.x.ticks();
     let (y_ticks, y_minor) = layout.y.ticks();
-    let x_px = |v: f64| crisp(layout.left + layout.x.display_fraction(v) * (layout.right - layout.left));
-    let y_px = |v: f64| crisp(layout.bottom - layout.y.display_fraction(v) * (layout.bottom - layout.top));
-
-    // Grid: the light lines, then the ones at the labelled ticks, one path each.
-    let _ = ctx.set_line_dash(&js_sys::Array::new());
-    ctx.set_line_width(1.0);
-    for (color, xs, ys) in [
-        ("#f0f0f0", x_minor.clone(), y_minor.clone()),
-        (
-            "#d8d8d8",
-            x_ticks.iter().map(|t| t.0).collect::<Vec<_>>(),
-            y_ticks.iter().map(|t| t.0).collect::<Vec<_>>(),
-        ),
-    ] {
-        ctx.begin_path();
-        for x in xs {
-            ctx.move_to(x_px(x), layout.top);
-            ctx.line_to(x_px(x), layout.bottom);
-        }
-        for y in ys {
-            ctx.move_to(layout.left, y_px(y));
-            ctx.line_to(layout.right, y_px(y));
-        }
-        ctx.set_stroke_style_str(color);
-        ctx.stroke();
+    if let Some(area) = &area {
+        let _ = draw_grid(area, layout, &x_ticks, &x_minor, &y_ticks, &y_minor);
     }
 
     ctx.save();
@@ -356,61 +336,110 @@ fn draw_base(ctx: &CanvasRenderingContext2d, layout: &Layout, plot: &Plot) {
     for s in series {
         let (line, alpha) = stroke_of(s.emphasis);
         trace(ctx, layout, &s.points);
-        set_dash(ctx, &dash_of(s.style, dpr));
+        set_dash(ctx, &dash_of(s.style, layout.dpr));
         ctx.set_stroke_style_str(&rgba(s.color, alpha));
-        ctx.set_line_width(line * dpr);
+        ctx.set_line_width(line * layout.dpr);
         ctx.stroke();
     }
     ctx.restore();
-
-    // Axis lines and tick marks.
     let _ = ctx.set_line_dash(&js_sys::Array::new());
-    let tick = 5.0 * dpr;
-    let (left, bottom) = (crisp(layout.left), crisp(layout.bottom));
-    ctx.begin_path();
-    ctx.move_to(left, layout.top);
-    ctx.line_to(left, bottom);
-    ctx.line_to(layout.right, bottom);
-    for (x, _) in &x_ticks {
-        ctx.move_to(x_px(*x), bottom);
-        ctx.line_to(x_px(*x), bottom + tick);
-    }
-    for (y, _) in &y_ticks {
-        ctx.move_to(left, y_px(*y));
-        ctx.line_to(left - tick, y_px(*y));
-    }
-    ctx.set_line_width(1.0);
-    ctx.set_stroke_style_str("#000");
-    ctx.stroke();
 
-    // Tick labels: one font for all of them.
-    ctx.set_fill_style_str(TEXT);
-    ctx.set_font(&format!("{}px sans-serif", 11.0 * dpr));
-    ctx.set_text_align("center");
-    ctx.set_text_baseline("top");
-    for (x, label) in &x_ticks {
-        let _ = ctx.fill_text(label, x_px(*x), bottom + tick + 3.0 * dpr);
+    if let Some(area) = &area {
+        let _ = draw_axes(area, layout, plot, &x_ticks, &y_ticks);
+        let _ = area.present();
     }
-    ctx.set_text_align("right");
-    ctx.set_text_baseline("middle");
-    for (y, label) in &y_ticks {
-        let _ = ctx.fill_text(label, left - tick - 3.0 * dpr, y_px(*y));
-    }
+}
 
-    ctx.set_font(&format!("{}px sans-serif", 12.0 * dpr));
-    ctx.set_text_align("center");
-    ctx.set_text_baseline("bottom");
-    let _ = ctx.fill_text(
-        &axis_title(plot.x.symbol, layout.x.unit),
-        0.5 * (layout.left + layout.right),
-        height - MARGIN * dpr,
-    );
-    ctx.save();
-    let _ = ctx.translate(MARGIN * dpr, 0.5 * (layout.top + layout.bottom));
-    let _ = ctx.rotate(-std::f64::consts::FRAC_PI_2);
-    ctx.set_text_baseline("top");
-    let _ = ctx.fill_text(&axis_title(plot.y.symbol, layout.y.unit), 0.0, 0.0);
-    ctx.restore();
+type Area = DrawingArea<CanvasBackend, Shift>;
+type AreaResult = Result<(), DrawingAreaErrorKind<<CanvasBackend as DrawingBackend>::ErrorType>>;
+
+/// Device pixel of a display value on each axis (whole pixels: plotters
+/// puts 1-pixel lines on pixel centres).
+fn axis_pixels(layout: &Layout) -> (impl Fn(f64) -> i32 + '_, impl Fn(f64) -> i32 + '_) {
+    let x_px = move |v: f64| {
+        (layout.left + layout.x.display_fraction(v) * (layout.right - layout.left)).round() as i32
+    };
+    let y_px = move |v: f64| {
+        (layout.bottom - layout.y.display_fraction(v) * (layout.bottom - layout.top)).round() as i32
+    };
+    (x_px, y_px)
+}
+
+/// Background and grid: light lines between the ticks, darker ones at them.
+fn draw_grid(
+    area: &Area,
+    layout: &Layout,
+    x_ticks: &[(f64, String)],
+    x_minor: &[f64],
+    y_ticks: &[(f64, String)],
+    y_minor: &[f64],
+) -> AreaResult {
+    area.fill(&WHITE)?;
+    let (x_px, y_px) = axis_pixels(layout);
+    let (left, right) = (layout.left.round() as i32, layout.right.round() as i32);
+    let (top, bottom) = (layout.top.round() as i32, layout.bottom.round() as i32);
+    let light = RGBColor(0xf0, 0xf0, 0xf0);
+    let bold = RGBColor(0xd8, 0xd8, 0xd8);
+    let major_x: Vec<f64> = x_ticks.iter().map(|t| t.0).collect();
+    let major_y: Vec<f64> = y_ticks.iter().map(|t| t.0).collect();
+    for (color, xs, ys) in [(light, x_minor, y_minor), (bold, &major_x[..], &major_y[..])] {
+        for &x in xs {
+            area.draw(&PathElement::new(vec![(x_px(x), top), (x_px(x), bottom)], color))?;
+        }
+        for &y in ys {
+            area.draw(&PathElement::new(vec![(left, y_px(y)), (right, y_px(y))], color))?;
+        }
+    }
+    Ok(())
+}
+
+/// Axis lines, tick marks, tick labels and axis titles.
+fn draw_axes(
+    area: &Area,
+    layout: &Layout,
+    plot: &Plot,
+    x_ticks: &[(f64, String)],
+    y_ticks: &[(f64, String)],
+) -> AreaResult {
+    let dpr = layout.dpr;
+    let (x_px, y_px) = axis_pixels(layout);
+    let (left, right) = (layout.left.round() as i32, layout.right.round() as i32);
+    let (top, bottom) = (layout.top.round() as i32, layout.bottom.round() as i32);
+    let tick = (5.0 * dpr).round() as i32;
+    let gap = (3.0 * dpr).round() as i32;
+    area.draw(&PathElement::new(vec![(left, top), (left, bottom), (right, bottom)], BLACK))?;
+    let text = RGBColor(0x1f, 0x23, 0x28);
+    let labels = TextStyle::from(("sans-serif", 11.0 * dpr).into_font()).color(&text);
+    for (x, label) in x_ticks {
+        let x = x_px(*x);
+        area.draw(&PathElement::new(vec![(x, bottom), (x, bottom + tick)], BLACK))?;
+        let style = labels.pos(Pos::new(HPos::Center, VPos::Top));
+        area.draw(&Text::new(label.as_str(), (x, bottom + tick + gap), style))?;
+    }
+    for (y, label) in y_ticks {
+        let y = y_px(*y);
+        area.draw(&PathElement::new(vec![(left - tick, y), (left, y)], BLACK))?;
+        let style = labels.pos(Pos::new(HPos::Right, VPos::Center));
+        area.draw(&Text::new(label.as_str(), (left - tick - gap, y), style))?;
+    }
+    let titles = TextStyle::from(("sans-serif", 12.0 * dpr).into_font()).color(&text);
+    let (_, height) = area.dim_in_pixel();
+    let margin = (MARGIN * dpr).round() as i32;
+    let x_title = axis_title(plot.x.symbol, layout.x.unit);
+    area.draw(&Text::new(
+        x_title.as_str(),
+        ((left + right) / 2, height as i32 - margin),
+        titles.pos(Pos::new(HPos::Center, VPos::Bottom)),
+    ))?;
+    let y_title = axis_title(plot.y.symbol, layout.y.unit);
+    area.draw(&Text::new(
+        y_title.as_str(),
+        (margin, (top + bottom) / 2),
+        titles
+            .transform(FontTransform::Rotate270)
+            .pos(Pos::new(HPos::Center, VPos::Top)),
+    ))?;
+    Ok(())
 }
 
 fn axis_title(symbol: &str, unit: &str) -> String {
