@@ -123,6 +123,8 @@ pub enum OutputKind {
     },
     /// A word (an option-like id such as `under`) or true/false.
     Text,
+    /// A whole number without a unit (a count), shown without decimals.
+    Count,
 }
 
 /// One result row.
@@ -167,6 +169,15 @@ impl Output {
             id,
             symbol,
             kind: OutputKind::Text,
+        }
+    }
+
+    /// A count (`data-si` holds the number).
+    pub const fn count(id: &'static str, symbol: &'static str) -> Self {
+        Output {
+            id,
+            symbol,
+            kind: OutputKind::Count,
         }
     }
 }

@@ -6,7 +6,6 @@ use crate::physics::dimensional::{
     group_formula, group_text, parse_repeating, parse_variables, pi_groups, unit_dimension,
     BASE_SYMBOLS,
 };
-use crate::units::Quantity;
 
 pub static CALCULATOR: Calculator = Calculator {
     id: "buckingham",
@@ -22,10 +21,10 @@ pub static CALCULATOR: Calculator = Calculator {
         Input::text("repeat", "", "").optional(),
     ],
     outputs: &[
-        Output::number("N", "N", Quantity::Dimensionless, ""),
-        Output::number("D", "D", Quantity::Dimensionless, ""),
-        Output::number("rank", "r", Quantity::Dimensionless, ""),
-        Output::number("n_groups", "P", Quantity::Dimensionless, ""),
+        Output::count("N", "N"),
+        Output::count("D", "D"),
+        Output::count("rank", "r"),
+        Output::count("n_groups", "P"),
         Output::text("groups", "Π"),
         Output::text("matrix", "A"),
     ],

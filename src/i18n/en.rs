@@ -496,7 +496,7 @@ pub static EN: &[(&str, &str)] = &[
     ("buckingham.note.not_unique", "The basis is not unique: products, quotients and powers of these groups are dimensionless too (Sec. 8.3, point 1), and other repeating variables give other groups."),
     ("buckingham.note.formulas", "As formulas: {0}"),
     ("buckingham.note.repeating", "Repeating variables: {0}."),
-    ("buckingham.note.rank_below_d", "Here the rank ({0}) is less than D ({1}): the book's P = N − D (8.4) would give {2} groups, but there are {3} (errata B11)."),
+    ("buckingham.note.rank_below_d", "Here the rank ({0}) is less than D ({1}): the book's P = N − D (8.4) would give P = {2}, but the number of groups is N − rank = {3} (errata B11)."),
     ("buckingham.note.falls_out", "{0} appears in no group: no other variable shares its dimension, so it drops out (Sec. 8.3, point 5). If it matters, add a variable of the same dimension (for the brake pad, hardness H in Pa)."),
     ("buckingham.note.no_groups", "The variables are dimensionally independent: no dimensionless group can be formed."),
     ("buckingham.val.base", "unit"),

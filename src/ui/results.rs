@@ -30,13 +30,14 @@ fn ResultRow(
         OutputKind::Number { quantity, unit } | OutputKind::List { quantity, unit } => {
             (Some(quantity), unit)
         }
-        OutputKind::Text => (None, ""),
+        OutputKind::Text | OutputKind::Count => (None, ""),
     };
     let unit = RwSignal::new(default_unit);
     let text = move || {
         let u = unit.get();
         match (value(), quantity) {
             (Some(OutValue::Number(v)), Some(q)) => display_number(v, q, u),
+            (Some(OutValue::Number(v)), None) => crate::units::format_plain(v),
             (Some(OutValue::List(vs)), Some(q)) => vs
                 .iter()
                 .map(|v| display_number(*v, q, u))
