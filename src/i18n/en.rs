@@ -578,7 +578,7 @@ pub static EN: &[(&str, &str)] = &[
     ("scaling.opt.law.reynolds", "Reynolds number (same fluid)"),
     ("scaling.opt.law.geometric", "geometric only, same velocity"),
     ("scaling.in.v_p", "Prototype velocity"),
-    ("scaling.out.k_L", "Length scale L_m/L_p"),
+    ("scaling.out.k_L", "Length scale (model/prototype)"),
     ("scaling.out.k_v", "Velocity scale"),
     ("scaling.out.k_t", "Time scale"),
     ("scaling.out.k_F", "Force scale"),
