@@ -89,8 +89,6 @@ pub enum Quantity {
     Rate,
     /// Mass per volume, kg/m³.
     Density,
-    /// Dynamic viscosity, Pa·s.
-    Viscosity,
     /// Kinematic viscosity or thermal diffusivity, m²/s.
     Diffusivity,
     /// Heat-transfer coefficient, W/(m²·K).
@@ -209,14 +207,6 @@ impl Quantity {
                     ]
                 }
             }
-            Viscosity => {
-                const {
-                    &[
-                        unit_aka("Pa·s", &["Pa*s", "Pas", "Pa s"], 1.0),
-                        unit_aka("mPa·s", &["mPa*s", "mPas", "mPa s", "cP"], 1e-3),
-                    ]
-                }
-            }
             Diffusivity => {
                 const {
                     &[
@@ -303,7 +293,6 @@ pub fn quantity_name(q: Quantity) -> String {
         AngularFrequency => "angular_frequency",
         Rate => "rate",
         Density => "density",
-        Viscosity => "viscosity",
         Diffusivity => "diffusivity",
         HeatTransfer => "heat_transfer",
         Conductivity => "conductivity",

@@ -447,7 +447,6 @@ pub static EN: &[(&str, &str)] = &[
     ("page.add_row", "+ Add row"),
     ("page.remove_row", "Remove row {0}"),
     ("quantity.density", "density"),
-    ("quantity.viscosity", "dynamic viscosity"),
     ("quantity.diffusivity", "diffusivity"),
     ("quantity.heat_transfer", "heat-transfer coefficient"),
     ("quantity.conductivity", "thermal conductivity"),
