@@ -390,14 +390,6 @@ impl DecimalMark {
             DecimalMark::Comma => &[';'],
         }
     }
-
-    /// The separator written between the items of a list.
-    pub fn list_separator(self) -> &'static str {
-        match self {
-            DecimalMark::Point => ", ",
-            DecimalMark::Comma => "; ",
-        }
-    }
 }
 
 /// Why a typed value could not be read.

@@ -218,7 +218,7 @@ pub static EN: &[(&str, &str)] = &[
     // springs (4.2)
     ("springs.title", "Springs in series and in parallel"),
     ("springs.summary", "Resultant stiffness and compliance of several springs, e.g. a car and a compliant barrier."),
-    ("springs.in.k_list", "stiffnesses, separated by commas"),
+    ("springs.in.k_list", "stiffnesses, separated by “;” or “,”"),
     ("springs.in.arrangement", "arrangement"),
     ("springs.opt.arrangement.series", "in series (same force, compressions add)"),
     ("springs.opt.arrangement.parallel", "in parallel (same compression, forces add)"),
