@@ -63,6 +63,7 @@ fn QuantityControl(
                 data-in=id
                 aria-invalid=move || if invalid.get() { "true" } else { "false" }
                 aria-describedby=format!("{dom_id}-err")
+                aria-labelledby=format!("{dom_id}-label {dom_id}-unit")
                 disabled=is_massive
                 prop:value=move || state.with(|s| if s.massive { "∞".to_string() } else { s.text.clone() })
                 on:input=move |ev| {
@@ -73,6 +74,7 @@ fn QuantityControl(
             {if units.len() > 1 {
                 view! {
                     <select
+                        id=format!("{dom_id}-unit")
                         class="unit"
                         data-unit=id
                         aria-label=t_fmt("page.unit", &[input.symbol])
@@ -99,7 +101,7 @@ fn QuantityControl(
                 }
                 .into_any()
             } else {
-                view! { <span class="unit-fixed">{units.first().map_or("", |u| u.symbol)}</span> }.into_any()
+                view! { <span class="unit-fixed" id=format!("{dom_id}-unit")>{units.first().map_or("", |u| u.symbol)}</span> }.into_any()
             }}
             {massive
                 .then(|| {
@@ -169,7 +171,7 @@ pub fn Field(
 
     view! {
         <div class="field" class:invalid=move || invalid.get()>
-            <label for=dom_id.clone()>
+            <label for=dom_id.clone() id=format!("{dom_id}-label")>
                 <span class="symbol">{crate::ui::symbol(input.symbol)}</span>
                 <span class="name">{t(&format!("{}.in.{id}", calc.id))}</span>
             </label>

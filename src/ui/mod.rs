@@ -1,11 +1,15 @@
 //! The web interface: a generic page that renders any [`Calculator`]
 //! description, the index, and the URL ↔ state plumbing.
 
+mod embed;
+mod export;
 mod field;
 mod index;
+mod offline;
 mod page;
 mod plot_view;
 mod results;
+mod share;
 
 use leptos::prelude::*;
 
@@ -36,7 +40,7 @@ pub fn route_from_query(search: &str) -> (Route, Vec<String>) {
         return (Route::Index, notices);
     };
     let mut states: Vec<FieldState> = calc.inputs.iter().map(FieldState::default_for).collect();
-    for (key, value) in pairs.iter().filter(|(k, _)| k != "c") {
+    for (key, value) in pairs.iter().filter(|(k, _)| k != "c" && !embed::is_view_param(k)) {
         match calc.inputs.iter().position(|i| i.id == key) {
             Some(n) => match from_query_value(&calc.inputs[n], value) {
                 Ok(state) => states[n] = state,
@@ -58,6 +62,7 @@ pub fn set_url(query: &str, push: bool) {
         return;
     };
     let path = window().location().pathname().unwrap_or_default();
+    let query = embed::keep_view_params(query, &current_search());
     let url = if query.is_empty() {
         path
     } else {
@@ -76,7 +81,13 @@ pub fn set_url(query: &str, push: bool) {
 /// The application: index or one calculator, chosen by `?c=`.
 #[component]
 pub fn App() -> impl IntoView {
-    let (initial_route, initial_notices) = route_from_query(&current_search());
+    let (initial_route, mut initial_notices) = route_from_query(&current_search());
+    let (embed_view, embed_notices) = embed::EmbedView::from_query(&current_search());
+    initial_notices.extend(embed_notices);
+    let embedded_calc = match &initial_route {
+        Route::Calculator { calc, .. } if embed_view.embedded => Some(calc.id),
+        _ => None,
+    };
     let route = RwSignal::new(initial_route);
     let notices = RwSignal::new(initial_notices);
     // Bumped on every navigation so the page is rebuilt from the new state.
@@ -102,7 +113,7 @@ pub fn App() -> impl IntoView {
     on_cleanup(move || on_popstate.remove());
 
     view! {
-        <div class="app">
+        <div class="app" data-embed=embed_view.embedded.then_some("") data-show=embed_view.show_attr()>
             <header class="site-header">
                 <a class="brand" href="./" on:click=move |ev| {
                     ev.prevent_default();
@@ -111,6 +122,7 @@ pub fn App() -> impl IntoView {
                     <span class="brand-mark" aria-hidden="true">"⟂"</span>
                     {t("site.title")}
                 </a>
+                <offline::OfflineStatus/>
             </header>
             <Show when=move || !notices.get().is_empty()>
                 <div class="notices" role="status" data-notice="">
@@ -128,6 +140,7 @@ pub fn App() -> impl IntoView {
                     }
                 }}
             </main>
+            {embed_view.embedded.then(|| view! { <embed::EmbedChrome calculator=embedded_calc/> })}
             <footer class="site-footer">{t("site.footer")}</footer>
         </div>
     }

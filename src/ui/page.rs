@@ -171,11 +171,13 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
                             <button type="button" class="secondary" data-copy-link="" on:click=copy_link>
                                 {move || if copied.get() { t("page.copied") } else { t("page.copy_link") }}
                             </button>
+                            <crate::ui::share::ShareButton calc=calc/>
                         </div>
                     </form>
                 </div>
                 <div class="column results-column">
                     <Results calc=calc outcome=outcome/>
+                    <crate::ui::export::ResultsCopy calc=calc outcome=outcome fields=fields/>
                     <Show when=move || !calc.plots.is_empty()>
                         <div class="plots">
                             {calc

@@ -170,6 +170,7 @@ pub fn PlotView(
             <Show when=move || !has_plot()>
                 <div class="plot-empty">{t("page.fix_inputs")}</div>
             </Show>
+            <crate::ui::export::PlotExport calc=calc plot_id=plot_id canvas=canvas_ref plot=plot/>
         </figure>
     }
 }
