@@ -202,7 +202,7 @@ pub fn PlotExport(
     let table_shown = RwSignal::new(false);
     let table_id = format!("table-{name}");
     view! {
-        <div class="plot-export" role="group" aria-label=t("export.plot_group")>
+        <div class="plot-export" role="group" aria-label=format!("{}: {}", t("export.plot_group"), t(&format!("{}.plot.{plot_id}", calc.id)))>
             <button
                 type="button"
                 class="secondary plot-table-toggle"
