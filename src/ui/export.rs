@@ -61,6 +61,7 @@ fn input_text(calc: &Calculator, input: &crate::model::Input, state: &FieldState
     match &input.kind {
         InputKind::Choice { .. } => lookup(&format!("{}.opt.{}.{}", calc.id, input.id, state.text))
             .map_or_else(|| state.text.clone(), str::to_string),
+        InputKind::Text { .. } => state.text.trim().to_string(),
         InputKind::Number { .. } if state.massive => "∞".to_string(),
         InputKind::Number { .. } | InputKind::List { .. } => {
             let text = state.text.trim();
@@ -87,6 +88,8 @@ fn output_text(calc: &Calculator, kind: OutputKind, value: &OutValue) -> String 
         (_, OutValue::Bool(b)) => t(if *b { "page.yes" } else { "page.no" }),
         (_, OutValue::Number(v)) => format_sig(*v, DIGITS),
         (_, OutValue::List(vs)) => vs.iter().map(|v| format_sig(*v, DIGITS)).collect::<Vec<_>>().join(", "),
+        (_, OutValue::Text(text)) => text.clone(),
+        (_, OutValue::Table(rows)) => rows.iter().map(|row| row.join(" ")).collect::<Vec<_>>().join("; "),
     }
 }
 
