@@ -3,7 +3,7 @@
 
 use crate::model::{Bound, CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
 use crate::physics::fracture::crack;
-use crate::plot::{sample, Axis, Marker, Plot, Series};
+use crate::plot::{Axis, Marker, Plot, Series};
 use crate::units::Quantity;
 
 pub static CALCULATOR: Calculator = Calculator {
@@ -56,20 +56,25 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         .num("G_I", c.g_i)
         .num("G_C", c.g_c);
 
-    // σ_cr(l) = K_C/(Y √l), cut at three times the larger stress shown.
-    let l_hi = 2.0 * l.max(c.l_cr);
-    let cap = 3.0 * sigma.max(c.sigma_cr);
-    let l_lo = (k_c / (y * cap)).powi(2);
-    let curve = sample(l_lo, l_hi, 200, |x| k_c / (y * x.sqrt()));
+    // σ_cr(l) = K_C/(Y √l) is a straight line of slope −1/2 on log–log
+    // axes; a decade either side of the crack and of the critical crack.
+    let l_lo = 0.1 * l.min(c.l_cr);
+    let l_hi = 10.0 * l.max(c.l_cr);
+    let curve: Vec<(f64, f64)> = (0..=100)
+        .map(|i| l_lo * (l_hi / l_lo).powf(f64::from(i) / 100.0))
+        .map(|x| (x, k_c / (y * x.sqrt())))
+        .collect();
     out.plots.push(Plot {
         series: vec![
             Series::new("fracture.legend.critical", curve, 0).strong(),
-            Series::new("fracture.legend.stress", vec![(0.0, sigma), (l_hi, sigma)], 1).dashed(),
+            Series::new("fracture.legend.stress", vec![(l_lo, sigma), (l_hi, sigma)], 1).dashed(),
         ],
         markers: vec![
             Marker { x: l, y: sigma, label: crate::i18n::t("legend.current") },
             Marker { x: c.l_cr, y: sigma, label: "l_cr".into() },
         ],
+        x_log: true,
+        y_log: true,
         ..Plot::new("critical", Axis::new("l", Quantity::Length), Axis::new("σ", Quantity::Pressure).unit("MPa"))
     });
     Ok(out)

@@ -167,7 +167,7 @@ describe('stress-strain, material-tests, viscoelastic (5.2–5.3)', () => {
     await noNaN();
   });
 
-  test('stress-strain: bilinear from stress typed in N/mm²-free units', async () => {
+  test('stress-strain: bilinear from a stress given in GPa', async () => {
     await h.openCalc('stress-strain', 'model=bilinear&given=stress&sigma=0.3GPa&E_pl=2GPa');
     await expectSi({ eps: 235e6 / 210e9 + (300e6 - 235e6) / 2e9 });
   });
