@@ -104,7 +104,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     if let Some(lim) = lambda_lim {
         series.push(Series::new("buckling.legend.yield", vec![(0.0, sigma_y), (lim, sigma_y)], 3).strong());
         if lim < lambda_hi {
-            series.push(Series::new("buckling.legend.limit", sample(lim, lambda_hi, 120, euler_curve), 3).strong());
+            series.push(Series::new("", sample(lim, lambda_hi, 120, euler_curve), 3).strong());
         }
     }
     out.plots.push(Plot {

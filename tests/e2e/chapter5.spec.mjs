@@ -187,7 +187,7 @@ describe('stress-strain, material-tests, viscoelastic (5.2–5.3)', () => {
     await h.openCalc('viscoelastic', 'model=sls&E=2GPa&E2=1GPa&eta=500GPa·s&sigma0=10MPa&t_hold=1000&t_end=3000&t=500');
     const tau = 500;
     await expectSi({ eps_0: 10e6 / 2e9, eps_inf: 10e6 / 2e9 + 10e6 / 1e9, eps_at: 10e6 / 2e9 + (10e6 / 1e9) * (1 - Math.exp(-500 / tau)) });
-    assert.equal(await h.siAttr('tau'), '500');
+    assert.deepEqual((await h.siAttr('tau')).split(',').map(Number), [500]);
     await expectPlots(['creep']);
     await h.setInput('model', 'prony');
     await h.setInput('tau_list', '10');
