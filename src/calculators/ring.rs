@@ -21,7 +21,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "6.9*", mathml: "<msub><mi>W</mi><mtext>mechanism</mtext></msub><mo>=</mo><mn>2</mn><mi>π</mi><msub><mi>M</mi><mrow><mi>p</mi><mi>l</mi></mrow></msub><mo>,</mo><mspace width=\"1em\"/><msub><mi>F</mi><mtext>collapse</mtext></msub><mo>·</mo><mn>2</mn><mi>R</mi><mo>=</mo><mn>8</mn><msub><mi>M</mi><mrow><mi>p</mi><mi>l</mi></mrow></msub><mspace width=\"1em\"/><mtext>(book: 4</mtext><msub><mi>M</mi><mrow><mi>p</mi><mi>l</mi></mrow></msub><mtext>)</mtext>" },
     ],
     inputs: &[
-        Input::number("F", "F", Quantity::Force, "1", "kN").non_negative(),
+        Input::number("F", "F", Quantity::Force, "0.3", "kN").non_negative(),
         Input::number("R", "R", Quantity::Length, "50", "mm").positive(),
         Input::number("n", "n", Quantity::Dimensionless, "2", "").bounds(crate::model::Bound::Inclusive(2.0), crate::model::Bound::Inclusive(12.0)),
         Input::number("sigma_Y", "σ_Y", Quantity::Pressure, "250", "MPa").positive(),

@@ -552,7 +552,7 @@ pub static EN: &[(&str, &str)] = &[
     ("ring.out.W_flatten_book", "the book's flattening work 4·M_pl (6.9)"),
     ("ring.out.W_const_force_2R", "collapse load held over the closing 2R"),
     ("ring.plot.moment", "Elastic bending moment around the ring (Fig. 6.1); A under the forces, B midway"),
-    ("ring.plot.flattening", "Force–flattening curve of the rigid-plastic hinge mechanism"),
+    ("ring.plot.flattening", "Force–flattening curve of the rigid-plastic hinge mechanism; δ is the inward travel of each force point"),
     ("ring.legend.mechanism", "hinge mechanism"),
     ("ring.legend.collapse", "collapse load held constant"),
     ("ring.legend.work", "work absorbed"),
