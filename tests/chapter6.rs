@@ -3,6 +3,9 @@
 //! (quadrature, ODE integration, virtual work), the book's numbers of 6.1 and
 //! 6.7, and the errata tables A5 and A6.
 
+// The book's four printed digits (0.3183 = 1/π in (6.2)) are checked as printed.
+#![allow(clippy::approx_constant)]
+
 use approx::assert_relative_eq;
 use impacts::calculators::find;
 use impacts::form::{evaluate, from_preset_value, FieldState, Outcome};

@@ -152,7 +152,7 @@ impl Cushion {
         };
         let near_end = self.h0 * (1.0 - 1e-12);
         let out_of_reach = GasCushionError::EnergyOutOfReach { energy };
-        if !(self.w_body(near_end) > energy) {
+        if self.w_body(near_end) <= energy {
             return Err(out_of_reach);
         }
         let delta = brent(
