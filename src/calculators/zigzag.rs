@@ -15,7 +15,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "6.4, 6.7", mathml: "<msub><mi>M</mi><mi>Y</mi></msub><mo>=</mo><msub><mi>σ</mi><mi>Y</mi></msub><mi>Z</mi><mo>,</mo><mspace width=\"1em\"/><msub><mi>M</mi><mrow><mi>p</mi><mi>l</mi></mrow></msub><mo>=</mo><msub><mi>σ</mi><mi>Y</mi></msub><msub><mi>Z</mi><mrow><mi>p</mi><mi>l</mi></mrow></msub><mo>,</mo><mspace width=\"1em\"/><msub><mi>M</mi><mtext>final</mtext></msub><mo>=</mo><msub><mi>M</mi><mrow><mi>p</mi><mi>l</mi></mrow></msub><msqrt><mn>2</mn></msqrt>" },
     ],
     inputs: &[
-        Input::number("F", "F", Quantity::Force, "200", "N").non_negative(),
+        Input::number("F", "F", Quantity::Force, "50", "N").non_negative(),
         Input::number("a", "a", Quantity::Length, "20", "mm").positive(),
         Input::number("sigma_Y", "σ_Y", Quantity::Pressure, "250", "MPa").positive(),
         Input::choice("section", SECTIONS, "rectangle"),
@@ -37,7 +37,7 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["moment"],
     presets: &[
-        Preset { id: "strip", values: &[("section", "rectangle"), ("b", "10 mm"), ("h", "2 mm"), ("a", "20 mm"), ("sigma_Y", "250 MPa"), ("F", "200 N")] },
+        Preset { id: "strip", values: &[("section", "rectangle"), ("b", "10 mm"), ("h", "2 mm"), ("a", "20 mm"), ("sigma_Y", "250 MPa"), ("F", "50 N")] },
         Preset { id: "wire", values: &[("section", "round"), ("d", "3 mm"), ("a", "15 mm"), ("sigma_Y", "400 MPa"), ("F", "50 N")] },
     ],
     compute,
