@@ -230,8 +230,10 @@ fn staircase(bar: &BarImpact, probe: f64) -> Plot {
         }
     };
     if bar.mass.is_some() {
+        // Up to a step above this striker's peak: higher steps would only squash the exact course.
+        let ceiling = bar.peak.map_or(f64::INFINITY, |(p, _)| 1.5 * p / s0).max(3.0);
         let mut points = Vec::with_capacity(2 * intervals);
-        for n in 0..intervals {
+        for n in (0..intervals).take_while(|&n| stair(n) <= ceiling) {
             let t0 = n as f64 * t_round;
             let t1 = ((n + 1) as f64 * t_round).min(window);
             points.push((t0, stair(n)));
@@ -353,18 +355,16 @@ fn profile(bar: &BarImpact, probe: f64) -> Plot {
     let width = 0.12 * length;
     let gap = if bar.t_contact.is_some_and(|t| probe >= t) { 0.04 * length } else { 0.0 };
     let (x1, x0) = (-gap, -gap - width);
-    let (y1, y0) = (0.8 * top, 0.8 * bottom);
+    let half = 0.2 * top;
     series.push(Series::new(
         "bar-impact.legend.striker",
-        vec![(x0, y0), (x1, y0), (x1, y1), (x0, y1), (x0, y0)],
+        vec![(x0, -half), (x1, -half), (x1, half), (x0, half), (x0, -half)],
         5,
     ));
-    series.push(Series::new(
-        "",
-        vec![(0.0, bottom), (0.0, top), (length, top), (length, bottom)],
-        5,
-    )
-    .faint());
+    // Faint lines at the extremes of the window hold the scale still.
+    for y in [top, bottom] {
+        series.push(Series::new("", vec![(0.0, y), (length, y)], 5).faint().dashed());
+    }
     if bar.end == FarEnd::Fixed {
         // The wall at the fixed end, hatched.
         let h = 0.04 * length;

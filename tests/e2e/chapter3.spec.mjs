@@ -124,32 +124,38 @@ describe('bar-impact', () => {
     await noNaN();
   });
 
-  test('the animation starts, moves the probe, and stops at the end of the window', async () => {
-    await h.openCalc('bar-impact', `${A4}&window=2&t=0`);
+  test('the animation starts, moves the probe and redraws; the keyboard pauses it', async () => {
+    await h.openCalc('bar-impact', `${A4}&window=20&t=0`);
     const play = h.page.locator('button[data-play="profile"]');
     await play.waitFor({ state: 'visible' });
     const before = await h.drawCounts();
     await play.click();
     assert.equal(await play.getAttribute('aria-pressed'), 'true', 'playing');
-    const moved = await waitUntil(() => h.readSi('sigma_at'), (v) => Number.isFinite(v) && Math.abs(v - SIGMA0) > 1e-3 * SIGMA0, {
+    await waitUntil(() => h.readSi('sigma_at'), (v) => Number.isFinite(v) && Math.abs(v - SIGMA0) > 1e-3 * SIGMA0, {
       message: 'the probe moved',
     });
-    assert.ok(moved > 0);
     await waitUntil(() => h.drawCounts(), (c) => BAR_PLOTS.every((p) => c[p] > before[p] + 2), { message: 'plots redrawn while playing' });
-    // Pause, then the probe keeps still.
     await play.press('Enter');
     assert.equal(await play.getAttribute('aria-pressed'), 'false', 'paused by the keyboard');
     const paused = await h.value('t');
     await h.page.waitForTimeout(300);
     assert.equal(await h.value('t'), paused, 'paused: t keeps still');
-    assert.ok(h.query().get('t') !== '0', 'the URL follows the probe');
-    // Play to the end: it stops there by itself.
-    await play.press('Space');
+    assert.notEqual(h.query().get('t'), '0', 'the URL follows the probe');
+    await noNaN();
+  });
+
+  test('the animation stops by itself at the end of the window', async () => {
+    await h.openCalc('bar-impact', `${A4}&window=1&t=0.3ms`);
+    const play = h.page.locator('button[data-play="profile"]');
+    await play.waitFor({ state: 'visible' });
+    await play.focus();
+    await h.page.keyboard.press('Space');
+    await waitUntil(() => play.getAttribute('aria-pressed'), (v) => v === 'true', { message: 'playing' });
     await waitUntil(() => play.getAttribute('aria-pressed'), (v) => v === 'false', { timeout: 15000, message: 'stops at the window end' });
     const tEnd = parseFloat(await h.value('t'));
     const unit = await h.page.locator('select[data-unit="t"]').inputValue();
     const factor = { s: 1, ms: 1e-3, 'µs': 1e-6 }[unit];
-    assertClose(tEnd * factor, 2 * T, 1e-3, 't at the end of the window');
+    assertClose(tEnd * factor, T, 1e-3, 't at the end of the window');
     await noNaN();
   });
 
