@@ -145,12 +145,11 @@ describe('bar-impact', () => {
   });
 
   test('the animation stops by itself at the end of the window', async () => {
-    await h.openCalc('bar-impact', `${A4}&window=1&t=0.3ms`);
+    await h.openCalc('bar-impact', 'E=210GPa&rho=7850&S=1cm²&L=1&M=3.925&v0=1&end=fixed&window=1&t=0');
     const play = h.page.locator('button[data-play="profile"]');
     await play.waitFor({ state: 'visible' });
-    await play.focus();
-    await h.page.keyboard.press('Space');
-    await waitUntil(() => play.getAttribute('aria-pressed'), (v) => v === 'true', { message: 'playing' });
+    await play.click();
+    assert.equal(await play.getAttribute('aria-pressed'), 'true', 'playing');
     await waitUntil(() => play.getAttribute('aria-pressed'), (v) => v === 'false', { timeout: 15000, message: 'stops at the window end' });
     const tEnd = parseFloat(await h.value('t'));
     const unit = await h.page.locator('select[data-unit="t"]').inputValue();
