@@ -28,7 +28,7 @@ const CASES = [
   { name: 'spring-impact', query: 'c=spring-impact', input: 'v0', values: ['11.5', '13.5'] },
   { name: 'stopping/spring-quadratic', query: 'c=stopping&case=spring-quadratic', input: 'v0', values: ['11.5', '13.5'] },
   // chapter 3 (developer ch3): the three bar-impact plots over a window of 40 reflections
-  { name: 'bar-impact/40 round trips', query: 'c=bar-impact&window=40&t=5ms', input: 'v0', values: ['1.5', '2'] },
+  { name: 'bar-impact/40 round trips', query: 'c=bar-impact&window=40&t=5ms', input: 'M', values: ['3.5', '4.5'] },
 ];
 
 const kb = (n) => (n / 1024).toFixed(1);
