@@ -1,10 +1,23 @@
-// Size and latency benchmark of the release build in dist/ (run after `trunk build --release`).
-//   node tools/bench.mjs [--iterations 100] [--dpr 1] [--dist dist]
+// Size and speed benchmark of the release build in dist/ (run after `trunk build --release --offline`).
+//   node tools/bench.mjs [--repeat 3] [--iterations 100] [--dist dist] [--only spring-impact]
+//
 // 1. gzip size (zlib level 9) of the shipped .wasm, .js and .css, each and in total.
-// 2. In headless chromium: time from dispatching an `input` event on [data-in="v0"] to
-//    window.__impactsLastDraw after every canvas[data-plot] has redrawn (data-drawn increased),
-//    measured inside the page with performance.now(), alternating two values.
+// 2. For every case in CASES, in headless chromium at 1280x900, at devicePixelRatio 1 and 2:
+//    - compute + draw: time from dispatching an `input` event on the case's input to
+//      window.__impactsLastDraw after every canvas[data-plot] has redrawn (data-drawn increased),
+//      measured inside the page with performance.now(), alternating two values (median, p90).
+//    - busy per input: the main-thread time an input event costs as the user feels it (reactive
+//      updates, URL, style, layout, paint): Chrome DevTools Protocol `Performance.getMetrics`
+//      TaskDuration summed over 60 input events 40 ms apart, minus the TaskDuration of the same
+//      time idle, divided by 60; beside it the same for ThreadTime (CPU time of the main thread,
+//      robust when other programs share the cores).
+//    - busy per drag frame (cases with `drag`): the same for 60 pointer moves 20 ms apart while
+//      dragging the probe cursor of that plot (each move a frame of its own).
+//    Each figure is the median over --repeat runs (the machine may be shared: the load average
+//    is printed before and after).
+// Adding a case (another chapter's calculator) is one entry in CASES.
 import fs from 'node:fs';
+import os from 'node:os';
 import path from 'node:path';
 import zlib from 'node:zlib';
 import { fileURLToPath } from 'node:url';
@@ -19,19 +32,44 @@ const opt = (name, dflt) => {
 };
 const DIST = path.resolve(opt('dist', path.join(here, '..', 'dist')));
 const ITER = Number(opt('iterations', 100));
+const REPEAT = Number(opt('repeat', 3));
+const ONLY = opt('only', null);
 const WARMUP = 10;
-const DPR = Number(opt('dpr', 1));
+const DPRS = [1, 2];
+const EVENTS = 60;
+const INPUT_GAP_MS = 40;
+const DRAG_GAP_MS = 20;
 const SIZE_TARGET_KB = 400;
-const LATENCY_TARGET_MS = 8;
 
+// One entry per benchmarked page: the query, the input typed into (two values alternated, in the
+// field's display unit), targets at dpr 2, and optionally the plot whose probe cursor is dragged.
 const CASES = [
-  { name: 'spring-impact', query: 'c=spring-impact', input: 'v0', values: ['11.5', '13.5'] },
-  { name: 'stopping/spring-quadratic', query: 'c=stopping&case=spring-quadratic', input: 'v0', values: ['11.5', '13.5'] },
+  {
+    name: 'spring-impact',
+    query: 'c=spring-impact',
+    input: 'k',
+    values: ['480', '520'],
+    target: { latency: 8, busy: 4 },
+  },
+  {
+    name: 'stopping/spring-quadratic',
+    query: 'c=stopping&case=spring-quadratic',
+    input: 'k',
+    values: ['480', '520'],
+    drag: 'x-t',
+    target: { latency: 8, busy: 8, drag: 6 },
+  },
 ];
 
 const kb = (n) => (n / 1024).toFixed(1);
 const pad = (s, n) => String(s).padEnd(n);
 const lpad = (s, n) => String(s).padStart(n);
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+const median = (xs) => {
+  const t = [...xs].sort((a, b) => a - b);
+  return t.length % 2 ? t[(t.length - 1) / 2] : (t[t.length / 2 - 1] + t[t.length / 2]) / 2;
+};
+const loadavg = () => os.loadavg().map((l) => l.toFixed(2)).join(' ');
 let failed = false;
 
 // ---------- 1. sizes ----------
@@ -55,92 +93,211 @@ for (const f of shipped) {
 const sizeOk = totalGz <= SIZE_TARGET_KB * 1024;
 console.log(`  ${pad('total', 44)} ${lpad(kb(totalRaw), 9)} ${lpad(kb(totalGz), 9)}   target <= ${SIZE_TARGET_KB} KB gzip: ${sizeOk ? 'OK' : 'MISSED'}`);
 
-// ---------- 2. latency ----------
+// ---------- 2. speed ----------
 const server = await startServer({ root: DIST, base: '/course/impacts/' });
 const browser = await launchBrowser();
-console.log(`\nInput -> all plots redrawn (${ITER} iterations after ${WARMUP} warm-up, devicePixelRatio ${DPR}, viewport 1280x900)`);
+console.log(`\nSpeed (headless chromium, viewport 1280x900, median of ${REPEAT} runs; load average ${loadavg()}; ${os.cpus().length} cores)`);
 
-async function measure(c) {
-  const context = await browser.newContext({ viewport: { width: 1280, height: 900 }, deviceScaleFactor: DPR });
+async function openCase(c, dpr) {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 900 }, deviceScaleFactor: dpr });
   const page = await context.newPage();
   const errors = [];
   page.on('pageerror', (e) => errors.push(String(e)));
   page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
-  try {
-    await page.goto(`${server.url}?${c.query}`);
-    await page.waitForSelector(`[data-in="${c.input}"]`, { timeout: 15000 });
-    await page.waitForFunction(
-      () => {
-        const cs = [...document.querySelectorAll('canvas[data-plot]')];
-        return cs.length > 0 && cs.every((x) => Number(x.dataset.drawn ?? 0) >= 1);
-      },
-      null,
-      { timeout: 15000 },
-    );
-    const r = await page.evaluate(
-      async ({ input, values, iter, warmup }) => {
-        const el = document.querySelector(`[data-in="${input}"]`);
-        const canvases = [...document.querySelectorAll('canvas[data-plot]')];
-        const counts = () => canvases.map((x) => Number(x.dataset.drawn ?? 0));
-        const idle = () => new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
-        const once = (value) =>
-          new Promise((resolve, reject) => {
-            const before = counts();
-            const done = () => {
-              const now = counts();
-              return now.every((n, i) => n > before[i]) && typeof window.__impactsLastDraw === 'number' && window.__impactsLastDraw >= t0;
-            };
-            let timer;
-            const obs = new MutationObserver(() => {
-              if (done()) finish();
-            });
-            const finish = () => {
-              obs.disconnect();
-              clearTimeout(timer);
-              resolve(window.__impactsLastDraw - t0);
-            };
-            for (const c of canvases) obs.observe(c, { attributes: true, attributeFilter: ['data-drawn'] });
-            timer = setTimeout(() => {
-              obs.disconnect();
-              reject(new Error(`plots did not all redraw within 5 s (data-drawn ${JSON.stringify(before)} -> ${JSON.stringify(counts())})`));
-            }, 5000);
-            el.value = value;
-            const t0 = performance.now();
-            el.dispatchEvent(new Event('input', { bubbles: true }));
-            if (done()) finish(); // drew synchronously
-          });
-        const times = [];
-        // Start with the value that differs from the field's current text (an unchanged value may not redraw).
-        const off = el.value.trim() === values[0] ? 1 : 0;
-        for (let i = 0; i < warmup + iter; i++) {
-          const dt = await once(values[(i + off) % 2]);
-          if (i >= warmup) times.push(dt);
-          await idle();
-        }
-        return { times, plots: canvases.length, sizes: canvases.map((c) => `${c.width}x${c.height}`) };
-      },
-      { input: c.input, values: c.values, iter: ITER, warmup: WARMUP },
-    );
-    const t = [...r.times].sort((a, b) => a - b);
-    const q = (p) => t[Math.min(t.length - 1, Math.ceil(p * t.length) - 1)];
-    const median = t.length % 2 ? t[(t.length - 1) / 2] : (t[t.length / 2 - 1] + t[t.length / 2]) / 2;
-    const ok = median <= LATENCY_TARGET_MS;
-    console.log(
-      `  ${pad(c.name, 28)} median ${lpad(median.toFixed(2), 7)} ms   p90 ${lpad(q(0.9).toFixed(2), 7)} ms   max ${lpad(t[t.length - 1].toFixed(2), 7)} ms` +
-        `   (${r.plots} plots ${r.sizes.join(' ')})   target median <= ${LATENCY_TARGET_MS} ms: ${ok ? 'OK' : 'MISSED'}`,
-    );
-    if (errors.length) console.log(`    page errors: ${errors.slice(0, 3).join(' | ')}`);
-  } catch (err) {
-    failed = true;
-    console.log(`  ${pad(c.name, 28)} FAILED: ${String(err.message ?? err).split('\n')[0]}`);
-    if (errors.length) console.log(`    page errors: ${errors.slice(0, 3).join(' | ')}`);
-  } finally {
-    await context.close();
-  }
+  await page.goto(`${server.url}?${c.query}`);
+  await page.waitForSelector(`[data-in="${c.input}"]`, { timeout: 15000 });
+  await page.waitForFunction(
+    () => {
+      const cs = [...document.querySelectorAll('canvas[data-plot]')];
+      return cs.length > 0 && cs.every((x) => Number(x.dataset.drawn ?? 0) >= 1);
+    },
+    null,
+    { timeout: 15000 },
+  );
+  return { context, page, errors };
 }
 
+// Time from an input event to the end of the redraw of every plot (inside the page).
+async function computeAndDraw(page, c) {
+  return page.evaluate(
+    async ({ input, values, iter, warmup }) => {
+      const el = document.querySelector(`[data-in="${input}"]`);
+      const canvases = [...document.querySelectorAll('canvas[data-plot]')];
+      const counts = () => canvases.map((x) => Number(x.dataset.drawn ?? 0));
+      const idle = () => new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
+      const once = (value) =>
+        new Promise((resolve, reject) => {
+          const before = counts();
+          const done = () => {
+            const now = counts();
+            return now.every((n, i) => n > before[i]) && typeof window.__impactsLastDraw === 'number' && window.__impactsLastDraw >= t0;
+          };
+          let timer;
+          const obs = new MutationObserver(() => {
+            if (done()) finish();
+          });
+          const finish = () => {
+            obs.disconnect();
+            clearTimeout(timer);
+            resolve(window.__impactsLastDraw - t0);
+          };
+          for (const c of canvases) obs.observe(c, { attributes: true, attributeFilter: ['data-drawn'] });
+          timer = setTimeout(() => {
+            obs.disconnect();
+            reject(new Error(`plots did not all redraw within 5 s (data-drawn ${JSON.stringify(before)} -> ${JSON.stringify(counts())})`));
+          }, 5000);
+          el.value = value;
+          const t0 = performance.now();
+          el.dispatchEvent(new Event('input', { bubbles: true }));
+          if (done()) finish(); // drew synchronously
+        });
+      const times = [];
+      // Start with the value that differs from the field's current text (an unchanged value may not redraw).
+      const off = el.value.trim() === values[0] ? 1 : 0;
+      for (let i = 0; i < warmup + iter; i++) {
+        const dt = await once(values[(i + off) % 2]);
+        if (i >= warmup) times.push(dt);
+        await idle();
+      }
+      return { times, plots: canvases.length, sizes: canvases.map((c) => `${c.width}x${c.height}`) };
+    },
+    { input: c.input, values: c.values, iter: ITER, warmup: WARMUP },
+  );
+}
+
+// Main-thread busy time (ms) during `work()` minus that of as long an idle spell: TaskDuration
+// (wall time of the main thread's tasks, as the issue measures it) and ThreadTime (the main
+// thread's CPU time, which a loaded machine inflates far less).
+async function busyTime(cdp, work) {
+  const sample = async () => {
+    const { metrics } = await cdp.send('Performance.getMetrics');
+    const get = (name) => metrics.find((m) => m.name === name).value;
+    return { task: get('TaskDuration'), cpu: get('ThreadTime') };
+  };
+  const settleMs = 300;
+  const t0 = await sample();
+  const start = Date.now();
+  await work();
+  await sleep(settleMs);
+  const t1 = await sample();
+  const elapsed = Date.now() - start;
+  await sleep(elapsed);
+  const t2 = await sample();
+  const net = (k) => 1000 * (t1[k] - t0[k] - (t2[k] - t1[k]));
+  return { task: net('task'), cpu: net('cpu') };
+}
+
+// EVENTS input events INPUT_GAP_MS apart, dispatched by the page's own timers.
+async function busyPerInput(page, cdp, c) {
+  const ms = await busyTime(cdp, () =>
+    page.evaluate(
+      ({ input, values, events, gap }) =>
+        new Promise((resolve) => {
+          const el = document.querySelector(`[data-in="${input}"]`);
+          const off = el.value.trim() === values[0] ? 1 : 0;
+          let i = 0;
+          const step = () => {
+            el.value = values[(i + off) % 2];
+            el.dispatchEvent(new Event('input', { bubbles: true }));
+            i += 1;
+            if (i < events) setTimeout(step, gap);
+            else resolve();
+          };
+          setTimeout(step, gap);
+        }),
+      { input: c.input, values: c.values, events: EVENTS, gap: INPUT_GAP_MS },
+    ),
+  );
+  return { task: ms.task / EVENTS, cpu: ms.cpu / EVENTS };
+}
+
+// EVENTS pointer moves DRAG_GAP_MS apart while the left button holds the probe cursor of c.drag.
+async function busyPerDragFrame(page, cdp, c) {
+  const canvas = page.locator(`canvas[data-plot="${c.drag}"]`);
+  await canvas.scrollIntoViewIfNeeded();
+  const box = await canvas.boundingBox();
+  const y = box.y + box.height / 2;
+  const xAt = (i) => box.x + box.width * (0.25 + 0.35 * Math.abs(((i / 20) % 2) - 1));
+  await page.mouse.move(xAt(0), y);
+  await page.mouse.down();
+  await sleep(200);
+  const ms = await busyTime(cdp, async () => {
+    const start = Date.now();
+    for (let i = 1; i <= EVENTS; i++) {
+      await page.mouse.move(xAt(i), y);
+      const wait = start + i * DRAG_GAP_MS - Date.now();
+      if (wait > 0) await sleep(wait);
+    }
+  });
+  await page.mouse.up();
+  return { task: ms.task / EVENTS, cpu: ms.cpu / EVENTS };
+}
+
+async function measure(c, dpr) {
+  const runs = { latency: [], p90: [], busy: [], busyCpu: [], drag: [], dragCpu: [] };
+  let shape = '';
+  for (let run = 0; run < REPEAT; run++) {
+    const { context, page, errors } = await openCase(c, dpr);
+    try {
+      const r = await computeAndDraw(page, c);
+      const t = [...r.times].sort((a, b) => a - b);
+      runs.latency.push(median(t));
+      runs.p90.push(t[Math.min(t.length - 1, Math.ceil(0.9 * t.length) - 1)]);
+      shape = `${r.plots} plots ${r.sizes[0]}`;
+      const cdp = await context.newCDPSession(page);
+      await cdp.send('Performance.enable');
+      const busy = await busyPerInput(page, cdp, c);
+      runs.busy.push(busy.task);
+      runs.busyCpu.push(busy.cpu);
+      if (c.drag) {
+        const drag = await busyPerDragFrame(page, cdp, c);
+        runs.drag.push(drag.task);
+        runs.dragCpu.push(drag.cpu);
+      }
+      if (errors.length) console.log(`    page errors: ${errors.slice(0, 3).join(' | ')}`);
+    } finally {
+      await context.close();
+    }
+  }
+  return {
+    latency: median(runs.latency),
+    p90: median(runs.p90),
+    busy: median(runs.busy),
+    busyCpu: median(runs.busyCpu),
+    drag: c.drag ? median(runs.drag) : null,
+    dragCpu: c.drag ? median(runs.dragCpu) : null,
+    shape,
+    runs,
+  };
+}
+
+const verdict = (value, target) => (target === undefined ? '' : value <= target ? ' OK' : ' MISSED');
+const fmt = (v) => lpad(v.toFixed(2), 6);
+
 try {
-  for (const c of CASES) await measure(c);
+  console.log(
+    `  ${pad('case', 28)} dpr  ${lpad('compute+draw', 13)} ${lpad('p90', 7)}  ${lpad('busy/input', 12)} ${lpad('cpu', 6)}  ${lpad('busy/drag frame', 16)} ${lpad('cpu', 6)}` +
+      '   (ms; busy = TaskDuration, cpu = ThreadTime; targets on busy at dpr 2)',
+  );
+  for (const c of CASES.filter((c) => !ONLY || c.name === ONLY)) {
+    for (const dpr of DPRS) {
+      try {
+        const r = await measure(c, dpr);
+        const check = dpr === 2 ? c.target : {};
+        const drag = r.drag === null ? `${lpad('-', 16)} ${lpad('-', 6)}` : `${lpad(fmt(r.drag), 10)}${pad(verdict(r.drag, check.drag), 7)}${fmt(r.dragCpu)}`;
+        const runs = (xs) => xs.map((b) => b.toFixed(1)).join(' ');
+        console.log(
+          `  ${pad(c.name, 28)} ${lpad(dpr, 3)}  ${lpad(fmt(r.latency), 7)}${pad(verdict(r.latency, check.latency), 6)} ${fmt(r.p90)}   ` +
+            `${fmt(r.busy)}${pad(verdict(r.busy, check.busy), 7)}${fmt(r.busyCpu)}  ${drag}   (${r.shape}; busy runs ${runs(r.runs.busy)}` +
+            `${c.drag ? `; drag runs ${runs(r.runs.drag)}` : ''})`,
+        );
+      } catch (err) {
+        failed = true;
+        console.log(`  ${pad(c.name, 28)} ${lpad(dpr, 3)}  FAILED: ${String(err.message ?? err).split('\n')[0]}`);
+      }
+    }
+  }
+  console.log(`  load average after: ${loadavg()}`);
 } finally {
   await browser.close();
   await server.close();

@@ -7,6 +7,7 @@ use crate::form::{build_query, evaluate, from_preset_value, is_active, FieldStat
 use crate::i18n::{lookup, t, t_fmt};
 use crate::model::Calculator;
 use crate::ui::field::Field;
+use crate::ui::frame::on_next_frame;
 use crate::ui::plot_view::PlotView;
 use crate::ui::results::Results;
 use crate::ui::{navigate, set_url, Notices};
@@ -48,16 +49,31 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
     let states = Memo::new(move |_| fields.states());
     let outcome = Memo::new(move |_| states.with(|s| evaluate(calc, s)));
 
-    // Editing keeps the address bar in step, in place; the notices about
-    // the link that opened the page no longer apply.
+    // Editing keeps the address bar in step, in place, written at most once
+    // per frame however many fields changed; the notices about the link that
+    // opened the page no longer apply.
     let notices = use_context::<Notices>();
+    let url_queued = StoredValue::new(false);
     Effect::new(move |previous: Option<()>| {
-        let query = states.with(|s| build_query(calc, s));
-        if previous.is_some() {
-            set_url(&query, false);
-            if let Some(Notices(n)) = notices {
+        states.track();
+        if previous.is_none() {
+            return;
+        }
+        if let Some(Notices(n)) = notices {
+            if n.with_untracked(|list| !list.is_empty()) {
                 n.update(|list| list.clear());
             }
+        }
+        if !url_queued.get_value() {
+            url_queued.set_value(true);
+            on_next_frame(move || {
+                // A page left before the frame came writes nothing.
+                if url_queued.try_update_value(|q| *q = false).is_some() {
+                    if let Some(query) = states.try_with_untracked(|s| build_query(calc, s)) {
+                        set_url(&query, false);
+                    }
+                }
+            });
         }
     });
 
@@ -79,6 +95,8 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
 
     let copied = RwSignal::new(false);
     let copy_link = move |_| {
+        // The link of this very moment, even if this frame's URL update is still queued.
+        set_url(&states.with_untracked(|s| build_query(calc, s)), false);
         let href = window().location().href().unwrap_or_default();
         // The clipboard exists only on secure pages (https, localhost); elsewhere
         // the link is offered in a prompt to copy by hand.
@@ -106,6 +124,9 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
             }
         });
     };
+
+    // The notes are rebuilt only when they change, not on every result.
+    let notes = Memo::new(move |_| outcome.with(|o| o.computed().map(|c| c.notes.clone())));
 
     let id = calc.id;
     let about = lookup(&format!("{id}.about"));
@@ -154,10 +175,10 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
                             .map(|(n, input)| {
                                 let signal = fields.signals.with_value(|s| s[n]);
                                 let active = move || states.with(|s| is_active(calc, input, s));
-                                let error = move || outcome.with(|o| o.error_for(input.id));
+                                let error = Memo::new(move |_| outcome.with(|o| o.error_for(input.id)));
                                 view! {
                                     <Show when=active>
-                                        <Field calc=calc input=input state=signal error=Signal::derive(error)/>
+                                        <Field calc=calc input=input state=signal error=Signal::from(error)/>
                                     </Show>
                                 }
                             })
@@ -212,17 +233,14 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
                     <h2>{t("page.notes")}</h2>
                     {about.map(|text| view! { <div class="about" inner_html=text></div> })}
                     {move || {
-                        outcome.with(|o| {
-                            o.computed()
-                                .map(|c| {
-                                    c.notes
-                                        .iter()
-                                        .map(|note| {
-                                            let args: Vec<&str> = note.args.iter().map(String::as_str).collect();
-                                            view! { <p class="note" data-note=note.key>{t_fmt(note.key, &args)}</p> }
-                                        })
-                                        .collect_view()
+                        notes.get().map(|notes| {
+                            notes
+                                .into_iter()
+                                .map(|note| {
+                                    let args: Vec<&str> = note.args.iter().map(String::as_str).collect();
+                                    view! { <p class="note" data-note=note.key>{t_fmt(note.key, &args)}</p> }
                                 })
+                                .collect_view()
                         })
                     }}
                 </section>

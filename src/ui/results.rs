@@ -25,7 +25,9 @@ fn ResultRow(
     shown: Memo<bool>,
 ) -> impl IntoView {
     let id = output.id;
-    let value = move || outcome.with(|o| o.computed().and_then(|c| c.value(id).cloned()));
+    // Memos all the way down: a row whose value did not change is not touched,
+    // and a changed value rewrites only its text node and attributes.
+    let value = Memo::new(move |_| outcome.with(|o| o.computed().and_then(|c| c.value(id).cloned())));
     let (quantity, default_unit) = match output.kind {
         OutputKind::Number { quantity, unit } | OutputKind::List { quantity, unit } => {
             (Some(quantity), unit)
@@ -33,10 +35,10 @@ fn ResultRow(
         OutputKind::Text => (None, ""),
     };
     let unit = RwSignal::new(default_unit);
-    let text = move || {
+    let text = Memo::new(move |_| {
         let u = unit.get();
-        match (value(), quantity) {
-            (Some(OutValue::Number(v)), Some(q)) => display_number(v, q, u),
+        value.with(|v| match (v, quantity) {
+            (Some(OutValue::Number(v)), Some(q)) => display_number(*v, q, u),
             (Some(OutValue::List(vs)), Some(q)) => vs
                 .iter()
                 .map(|v| display_number(*v, q, u))
@@ -45,32 +47,36 @@ fn ResultRow(
             (Some(OutValue::Word(w)), _) => lookup(&format!("{}.val.{w}", calc.id))
                 .unwrap_or(w)
                 .to_string(),
-            (Some(OutValue::Bool(b)), _) => t(if b { "page.yes" } else { "page.no" }),
+            (Some(OutValue::Bool(b)), _) => t(if *b { "page.yes" } else { "page.no" }),
             _ => t("page.no_result"),
-        }
-    };
-    let data_si = move || match value() {
-        Some(OutValue::Number(v)) => Some(format!("{v:e}")),
-        Some(OutValue::List(vs)) => Some(
-            vs.iter()
-                .map(|v| format!("{v:e}"))
-                .collect::<Vec<_>>()
-                .join(","),
-        ),
-        _ => None,
-    };
-    let data_value = move || match value() {
-        Some(OutValue::Word(w)) => Some(w.to_string()),
-        Some(OutValue::Bool(b)) => Some(b.to_string()),
-        _ => None,
-    };
+        })
+    });
+    let data_si = Memo::new(move |_| {
+        value.with(|v| match v {
+            Some(OutValue::Number(v)) => Some(format!("{v:e}")),
+            Some(OutValue::List(vs)) => Some(
+                vs.iter()
+                    .map(|v| format!("{v:e}"))
+                    .collect::<Vec<_>>()
+                    .join(","),
+            ),
+            _ => None,
+        })
+    });
+    let data_value = Memo::new(move |_| {
+        value.with(|v| match v {
+            Some(OutValue::Word(w)) => Some(w.to_string()),
+            Some(OutValue::Bool(b)) => Some(b.to_string()),
+            _ => None,
+        })
+    });
     let units = quantity.map(|q| q.units()).unwrap_or(&[]);
     view! {
         <tr hidden=move || !shown.get()>
             <th scope="row" class="symbol">{crate::ui::symbol(output.symbol)}</th>
             <td class="name">{t(&format!("{}.out.{id}", calc.id))}</td>
             <td class="value">
-                <output data-out=id data-si=data_si data-value=data_value>{text}</output>
+                <output data-out=id data-si=move || data_si.get() data-value=move || data_value.get()>{move || text.get()}</output>
             </td>
             <td class="unit">
                 {if units.len() > 1 {
@@ -118,20 +124,22 @@ pub fn Results(calc: &'static Calculator, outcome: Memo<Outcome>) -> impl IntoVi
             None => last_ids.get_value(),
         })
     });
-    let failure = move || {
+    // The message above the table, and whether the physics rejected the inputs;
+    // a memo, so the paragraph is rebuilt only when the message changes.
+    let failure = Memo::new(move |_| {
         outcome.with(|o| match o {
-            Outcome::Failed(e) => Some(e.message.clone()),
-            Outcome::Invalid(_) => Some(t("page.fix_inputs")),
+            Outcome::Failed(e) => Some((e.message.clone(), e.input.is_none())),
+            Outcome::Invalid(_) => Some((t("page.fix_inputs"), false)),
             Outcome::Computed(_) => None,
         })
-    };
+    });
     view! {
         <section class="results" aria-live="polite">
             <h2>{t("page.results")}</h2>
             {move || {
-                failure()
-                    .map(|message| {
-                        let is_physics = outcome.with(|o| matches!(o, Outcome::Failed(e) if e.input.is_none()));
+                failure
+                    .get()
+                    .map(|(message, is_physics)| {
                         if is_physics {
                             view! { <p class="error" role="alert" data-err="">{message}</p> }.into_any()
                         } else {
