@@ -235,9 +235,12 @@ impl PlotCanvas {
             f64::from(self.legend.canvas.height()),
         );
         let (left, top) = legend_corner(layout, plot, width, height, 6.0 * dpr);
-        let _ = self
-            .ctx
-            .draw_image_with_html_canvas_element(&self.legend.canvas, left, top);
+        // On whole pixels, so the copy stays sharp.
+        let _ = self.ctx.draw_image_with_html_canvas_element(
+            &self.legend.canvas,
+            left.round(),
+            top.round(),
+        );
     }
 }
 
@@ -388,8 +391,15 @@ fn draw_base(ctx: &CanvasRenderingContext2d, layout: &Layout, plot: &Plot) {
     ctx.set_font(&format!("{}px sans-serif", 11.0 * dpr));
     ctx.set_text_align("center");
     ctx.set_text_baseline("top");
-    for (x, label) in &x_ticks {
-        let _ = ctx.fill_text(label, x_px(*x), bottom + tick + 3.0 * dpr);
+    // The last label may reach past the canvas (a log axis ends on a decade): it
+    // then ends at the edge. Only this one label is measured.
+    let last_end = x_ticks.last().map(|(x, label)| {
+        let half = 0.5 * ctx.measure_text(label).map_or(0.0, |m| m.width());
+        (x_px(*x) + half).min(width - 2.0 * dpr) - half
+    });
+    for (n, (x, label)) in x_ticks.iter().enumerate() {
+        let at = if n + 1 == x_ticks.len() { last_end.unwrap_or(x_px(*x)) } else { x_px(*x) };
+        let _ = ctx.fill_text(label, at, bottom + tick + 3.0 * dpr);
     }
     ctx.set_text_align("right");
     ctx.set_text_baseline("middle");

@@ -96,7 +96,10 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
     let copied = RwSignal::new(false);
     let copy_link = move |_| {
         // The link of this very moment, even if this frame's URL update is still queued.
-        set_url(&states.with_untracked(|s| build_query(calc, s)), false);
+        if url_queued.get_value() {
+            url_queued.set_value(false);
+            set_url(&states.with_untracked(|s| build_query(calc, s)), false);
+        }
         let href = window().location().href().unwrap_or_default();
         // The clipboard exists only on secure pages (https, localhost); elsewhere
         // the link is offered in a prompt to copy by hand.
