@@ -241,9 +241,12 @@ impl PlotCanvas {
             f64::from(self.legend.canvas.height()),
         );
         let (left, top) = legend_corner(layout, plot, width, height, 6.0 * dpr);
-        let _ = self
-            .ctx
-            .draw_image_with_html_canvas_element(&self.legend.canvas, left, top);
+        // On whole pixels, so the copy stays sharp.
+        let _ = self.ctx.draw_image_with_html_canvas_element(
+            &self.legend.canvas,
+            left.round(),
+            top.round(),
+        );
     }
 }
 
@@ -345,7 +348,7 @@ fn draw_base(layer: &Layer, layout: &Layout, plot: &Plot) {
     let _ = ctx.set_line_dash(&js_sys::Array::new());
 
     if let Some(area) = &area {
-        let _ = draw_axes(area, layout, plot, &x_ticks, &y_ticks);
+        let _ = draw_axes(area, ctx, layout, plot, &x_ticks, &y_ticks);
         let _ = area.present();
     }
 }
@@ -396,6 +399,7 @@ fn draw_grid(
 /// Axis lines, tick marks, tick labels and axis titles.
 fn draw_axes(
     area: &Area,
+    ctx: &CanvasRenderingContext2d,
     layout: &Layout,
     plot: &Plot,
     x_ticks: &[(f64, String)],
@@ -410,11 +414,21 @@ fn draw_axes(
     area.draw(&PathElement::new(vec![(left, top), (left, bottom), (right, bottom)], BLACK))?;
     let text = RGBColor(0x1f, 0x23, 0x28);
     let labels = TextStyle::from(("sans-serif", 11.0 * dpr).into_font()).color(&text);
-    for (x, label) in x_ticks {
+    let (width, height) = area.dim_in_pixel();
+    // The last label may reach past the canvas (a log axis ends on a decade):
+    // it then ends at the edge. Only this one label is measured.
+    let last_centre = x_ticks.last().map(|(x, label)| {
+        ctx.set_font(&format!("{}px sans-serif", 11.0 * dpr));
+        let half = 0.5 * ctx.measure_text(label).map_or(0.0, |m| m.width());
+        let edge = f64::from(width) - 2.0 * dpr;
+        ((f64::from(x_px(*x)) + half).min(edge) - half).round() as i32
+    });
+    for (n, (x, label)) in x_ticks.iter().enumerate() {
         let x = x_px(*x);
         area.draw(&PathElement::new(vec![(x, bottom), (x, bottom + tick)], BLACK))?;
+        let at = if n + 1 == x_ticks.len() { last_centre.unwrap_or(x) } else { x };
         let style = labels.pos(Pos::new(HPos::Center, VPos::Top));
-        area.draw(&Text::new(label.as_str(), (x, bottom + tick + gap), style))?;
+        area.draw(&Text::new(label.as_str(), (at, bottom + tick + gap), style))?;
     }
     for (y, label) in y_ticks {
         let y = y_px(*y);
@@ -423,7 +437,6 @@ fn draw_axes(
         area.draw(&Text::new(label.as_str(), (left - tick - gap, y), style))?;
     }
     let titles = TextStyle::from(("sans-serif", 12.0 * dpr).into_font()).color(&text);
-    let (_, height) = area.dim_in_pixel();
     let margin = (MARGIN * dpr).round() as i32;
     let x_title = axis_title(plot.x.symbol, layout.x.unit);
     area.draw(&Text::new(
