@@ -267,6 +267,9 @@ pub enum OutValue {
     /// A small table of text cells; the first row is the header, the first
     /// cell of each row its label.
     Table(Vec<Vec<String>>),
+    /// The result applies but has no finite value (e.g. an unbounded peak):
+    /// its row shows "—" and carries no `data-si`.
+    Absent,
 }
 
 /// A note computed with the results, e.g. where the book prints another value.
@@ -290,6 +293,12 @@ pub struct Computed {
 impl Computed {
     pub fn num(&mut self, id: &'static str, value: f64) -> &mut Self {
         self.values.push((id, OutValue::Number(value)));
+        self
+    }
+
+    /// A result that applies here but has no value (shown as "—").
+    pub fn absent(&mut self, id: &'static str) -> &mut Self {
+        self.values.push((id, OutValue::Absent));
         self
     }
 

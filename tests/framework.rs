@@ -41,7 +41,7 @@ fn assert_sound(calc: &Calculator, outcome: &Outcome, what: &str) {
                 assert!(vs.iter().all(|v| v.is_finite()), "{} {what}: {id}", calc.id)
             }
             OutValue::Word(w) => assert!(!w.is_empty()),
-            OutValue::Bool(_) => {}
+            OutValue::Bool(_) | OutValue::Absent => {}
             OutValue::Text(text) => assert!(!text.contains("NaN"), "{} {what}: {id}", calc.id),
             OutValue::Table(rows) => assert!(
                 rows.iter().all(|r| r.len() == rows[0].len()),

@@ -109,13 +109,25 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         .num("T", bar.t_round)
         .num("alpha", bar.alpha)
         .num("mass_ratio", bar.mass_ratio);
-    if let Some((sigma, t)) = bar.peak {
-        out.num("sigma_max", sigma)
-            .num("sigma_max_ratio", sigma / bar.sigma0)
-            .num("t_max", t);
+    // Where the stress grows without bound (M = ∞ on a fixed end) or the
+    // contact outlasts the followed round trips, these results have no value.
+    match bar.peak {
+        Some((sigma, t)) => {
+            out.num("sigma_max", sigma)
+                .num("sigma_max_ratio", sigma / bar.sigma0)
+                .num("t_max", t);
+        }
+        None => {
+            out.absent("sigma_max").absent("sigma_max_ratio").absent("t_max");
+        }
     }
-    if let (Some(t_c), Some(v)) = (bar.t_contact, bar.v_mass_end) {
-        out.num("t_contact", t_c).num("v_mass_end", v);
+    match (bar.t_contact, bar.v_mass_end) {
+        (Some(t_c), Some(v)) => {
+            out.num("t_contact", t_c).num("v_mass_end", v);
+        }
+        _ => {
+            out.absent("t_contact").absent("v_mass_end");
+        }
     }
     if end == FarEnd::Fixed {
         if let (Some(s), Some(t)) = (bar.sigma_quasistatic, bar.t_quasistatic) {

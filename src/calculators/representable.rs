@@ -9,7 +9,11 @@ pub(crate) fn representable(computed: Computed) -> Result<Computed, CalcError> {
     let finite_values = computed.values.iter().all(|(_, value)| match value {
         OutValue::Number(v) => v.is_finite(),
         OutValue::List(vs) => vs.iter().all(|v| v.is_finite()),
-        OutValue::Word(_) | OutValue::Bool(_) | OutValue::Text(_) | OutValue::Table(_) => true,
+        OutValue::Word(_)
+        | OutValue::Bool(_)
+        | OutValue::Text(_)
+        | OutValue::Table(_)
+        | OutValue::Absent => true,
     });
     let finite_point = |(x, y): &(f64, f64)| x.is_finite() && y.is_finite();
     let finite_plots = computed.plots.iter().all(|plot| {

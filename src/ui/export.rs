@@ -90,6 +90,7 @@ fn output_text(calc: &Calculator, kind: OutputKind, value: &OutValue) -> String 
         (_, OutValue::List(vs)) => vs.iter().map(|v| format_sig(*v, DIGITS)).collect::<Vec<_>>().join(", "),
         (_, OutValue::Text(text)) => text.clone(),
         (_, OutValue::Table(rows)) => rows.iter().map(|row| row.join(" ")).collect::<Vec<_>>().join("; "),
+        (_, OutValue::Absent) => t("page.no_result"),
     }
 }
 

@@ -106,6 +106,9 @@ describe('bar-impact', () => {
     assert.ok(await h.page.locator('input[type=checkbox][data-massive="M"]').isChecked(), 'massive ticked');
     for (const id of ['sigma_max', 't_max', 't_contact', 'v_mass_end']) {
       assert.equal(await h.siAttr(id), null, `${id} has no data-si for M = ∞`);
+      const row = h.page.locator(`[data-out="${id}"]`);
+      assert.ok(await row.isVisible(), `${id} row shown`);
+      assert.equal((await row.textContent()).trim(), '—', `${id} shows "—" for M = ∞`);
     }
     await expectPlotsDrawn(BAR_PLOTS);
     await noNaN();
