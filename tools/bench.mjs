@@ -27,6 +27,17 @@ const LATENCY_TARGET_MS = 8;
 const CASES = [
   { name: 'spring-impact', query: 'c=spring-impact', input: 'v0', values: ['11.5', '13.5'] },
   { name: 'stopping/spring-quadratic', query: 'c=stopping&case=spring-quadratic', input: 'v0', values: ['11.5', '13.5'] },
+  // ---- chapter 7 (developer ch7): 7 resonance curves x 1000 points x 3 plots + time response; 200-DOF chain ----
+  { name: 'forced-vibration', query: 'c=forced-vibration', input: 'Omega', values: ['29', '31'] },
+  { name: 'forced-vibration/log', query: 'c=forced-vibration&axes=log', input: 'Omega', values: ['29', '31'] },
+  {
+    name: 'modes/200-dof',
+    query: `c=modes&masses=${Array(200).fill(1).join(',')}&springs=${Array(201).fill(1000).join(',')}`,
+    input: 'springs',
+    values: [Array(201).fill(1000).join(','), Array(201).fill(1200).join(',')],
+    target: 50,
+  },
+  // ---- end of chapter 7 cases ----
 ];
 
 const kb = (n) => (n / 1024).toFixed(1);
@@ -124,10 +135,11 @@ async function measure(c) {
     const t = [...r.times].sort((a, b) => a - b);
     const q = (p) => t[Math.min(t.length - 1, Math.ceil(p * t.length) - 1)];
     const median = t.length % 2 ? t[(t.length - 1) / 2] : (t[t.length / 2 - 1] + t[t.length / 2]) / 2;
-    const ok = median <= LATENCY_TARGET_MS;
+    const target = c.target ?? LATENCY_TARGET_MS;
+    const ok = median <= target;
     console.log(
       `  ${pad(c.name, 28)} median ${lpad(median.toFixed(2), 7)} ms   p90 ${lpad(q(0.9).toFixed(2), 7)} ms   max ${lpad(t[t.length - 1].toFixed(2), 7)} ms` +
-        `   (${r.plots} plots ${r.sizes.join(' ')})   target median <= ${LATENCY_TARGET_MS} ms: ${ok ? 'OK' : 'MISSED'}`,
+        `   (${r.plots} plots ${r.sizes.join(' ')})   target median <= ${target} ms: ${ok ? 'OK' : 'MISSED'}`,
     );
     if (errors.length) console.log(`    page errors: ${errors.slice(0, 3).join(' | ')}`);
   } catch (err) {
