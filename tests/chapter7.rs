@@ -192,6 +192,9 @@ fn forced_calculator_reports_the_closed_forms() {
     let v = results("forced-vibration", &[("b", "0"), ("Omega", "31.622776601683793 rad/s")]);
     assert!(!has(&v, "xi") && !has(&v, "r") && !has(&v, "xi_max"));
     assert_eq!(num(&v, "eta_peak"), 1.0);
+    // Ω typed to 7 digits at undamped resonance is resonance too, not ξ ≈ 10⁹.
+    let v = results("forced-vibration", &[("b", "0"), ("Omega", "31.6227766 rad/s")]);
+    assert!(!has(&v, "xi") && !has(&v, "r"));
     // No peak for δ ≥ 1/√2.
     let v = results("forced-vibration", &[("b", "4472.2")]);
     assert!(!has(&v, "eta_peak") && !has(&v, "xi_max"));

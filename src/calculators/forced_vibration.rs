@@ -205,8 +205,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     }
 
     let grid = eta_grid(log, eta);
+    let unbounded = forced.unbounded();
     let operating = |y: f64, label: &str| -> Vec<Marker> {
-        (y.is_finite() && (!log || eta > 0.0))
+        (y.is_finite() && !unbounded)
             .then(|| Marker { x: eta, y, label: crate::i18n::t(label) })
             .into_iter()
             .collect()

@@ -304,9 +304,12 @@ impl Forced {
         self.f0 / self.osc.k
     }
 
-    /// Undamped exact resonance: the amplitude grows without bound (7.28).
+    /// Undamped resonance: the amplitude grows without bound (7.28). Within
+    /// |η − 1| < 1e-6 (e.g. Ω typed to 7 digits) the steady amplitude
+    /// r_st/|1 − η²| would exceed 10⁵ r_st and only be reached after 10⁶
+    /// periods, so the motion is the resonant growth of (7.28).
     pub fn unbounded(&self) -> bool {
-        self.osc.b == 0.0 && self.eta() == 1.0
+        self.osc.b == 0.0 && (self.eta() - 1.0).abs() < 1e-6
     }
 
     /// ξ, Eq. (7.24).
