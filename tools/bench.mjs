@@ -67,6 +67,29 @@ const CASES = [
     values: ['3.5', '4.5'],
     target: { latency: 8 },
   },
+  // Chapter 7: 7 resonance curves × 1000 points × 3 plots + the time response, linear and log axes.
+  {
+    name: 'forced-vibration',
+    query: 'c=forced-vibration',
+    input: 'Omega',
+    values: ['29', '31'],
+    target: { latency: 8 },
+  },
+  {
+    name: 'forced-vibration/log',
+    query: 'c=forced-vibration&axes=log',
+    input: 'Omega',
+    values: ['29', '31'],
+    target: { latency: 8 },
+  },
+  // A 200-DOF chain: edit → eigen-solve → redraw.
+  {
+    name: 'modes/200-dof',
+    query: `c=modes&masses=${Array(200).fill(1).join(',')}&springs=${Array(201).fill(1000).join(',')}`,
+    input: 'springs',
+    values: [Array(201).fill(1000).join(','), Array(201).fill(1200).join(',')],
+    target: { latency: 50 },
+  },
 ];
 
 const kb = (n) => (n / 1024).toFixed(1);
