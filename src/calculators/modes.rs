@@ -33,6 +33,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Output::list("omegas", "ω", Quantity::AngularFrequency, "rad/s"),
         Output::list("f", "f", Quantity::Frequency, "Hz"),
         Output::list("omegas_closed", "ω (7.79)", Quantity::AngularFrequency, "rad/s"),
+        Output::text("shapes", "φ"),
     ],
     plots: &["shapes", "frequencies"],
     presets: &[
@@ -61,13 +62,17 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         out.values.push(("omegas_closed", OutValue::List(vec![w1, w2])));
     }
     if n <= TABLE_MASSES {
-        for (j, shape) in modes.shapes.iter().enumerate().take(TABLE_MODES) {
-            let parts: Vec<String> = shape.iter().map(|v| format_sig(*v, 4)).collect();
-            out.note(
-                "modes.note.shape",
-                vec![(j + 1).to_string(), crate::calculators::with_unit(modes.omegas[j], Quantity::AngularFrequency, "rad/s"), parts.join(", ")],
-            );
+        // Rows: the masses; columns: the lowest modes, mass-normalised (φᵀMφ = 1).
+        let shown = &modes.shapes[..modes.shapes.len().min(TABLE_MODES)];
+        let header = std::iter::once(String::from("i"))
+            .chain((1..=shown.len()).map(|j| format!("φ{}", subscript(j))));
+        let mut table = vec![header.collect::<Vec<_>>()];
+        for i in 0..n {
+            let row = std::iter::once((i + 1).to_string())
+                .chain(shown.iter().map(|shape| format_sig(shape[i], 4)));
+            table.push(row.collect());
         }
+        out.values.push(("shapes", OutValue::Table(table)));
     } else {
         out.note("modes.note.no_table", vec![TABLE_MASSES.to_string()]);
     }
@@ -95,4 +100,12 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         ..Plot::new("frequencies", Axis::new("j", Quantity::Dimensionless), Axis::new("ω", Quantity::AngularFrequency).unit("rad/s"))
     });
     crate::calculators::forced_vibration::finite_results(out)
+}
+
+/// `12` → `₁₂`, for the column headers φ₁, φ₂, …
+fn subscript(n: usize) -> String {
+    n.to_string()
+        .chars()
+        .map(|c| char::from_u32(0x2080 + c.to_digit(10).unwrap_or(0)).unwrap_or(c))
+        .collect()
 }
