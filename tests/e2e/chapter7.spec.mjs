@@ -166,6 +166,11 @@ describe('modes', () => {
     const got = await listSi('omegas');
     uniform(3, 1, 1000).forEach((w, j) => assertClose(got[j], w, 1e-9, `ω${j + 1}`));
     assert.equal(await h.readValue('ends'), 'fixed-fixed');
+    // The mass-normalised shapes table: a header row and one row per mass; mode 1 of a
+    // uniform fixed–fixed chain of unit masses is sin(iπ/4)/√2 (φᵀMφ = 1), up to its sign.
+    const rows = (await h.readValue('shapes')).split(';').map((r) => r.split(','));
+    assert.equal(rows.length, 4, 'header + 3 masses');
+    [1, 2, 3].forEach((i) => assertClose(Math.abs(Number(rows[i][1].replace('−', '-'))), Math.sin((i * Math.PI) / 4) / Math.SQRT2, 1e-3, `φ1 of mass ${i}`));
     await expectPlotsDrawn(['shapes', 'frequencies']);
   });
 
