@@ -775,7 +775,8 @@ pub fn format_sig(value: f64, sig: usize) -> String {
     }
 }
 
-fn superscript(n: i32) -> String {
+/// An integer in superscript digits (`-3` → `⁻³`).
+pub fn superscript(n: i32) -> String {
     n.to_string()
         .chars()
         .map(|c| match c {

@@ -108,14 +108,14 @@ impl Resistance {
     }
 }
 
-/// Damping regime of the viscous case (Sec. 4.4).
+/// Damping regime of a viscously damped oscillator (Secs. 4.4 and 7.2).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Regime {
-    /// N < ω, subcritical: Eq. (4.45).
+    /// N < ω, subcritical: Eq. (4.45); oscillation with a decaying amplitude (7.9).
     Under,
     /// N = ω: Eq. (4.49).
     Critical,
-    /// N > ω, supercritical: Eq. (4.51).
+    /// N > ω, supercritical: Eq. (4.51); creeping return, no oscillation.
     Over,
 }
 

@@ -10,6 +10,7 @@ use std::f64::consts::{FRAC_1_SQRT_2, PI};
 
 use thiserror::Error;
 
+pub use super::stopping::Regime;
 use super::{non_negative, positive, Fault, ParamError};
 
 /// Errors of this module.
@@ -38,27 +39,6 @@ fn checked(values: &[f64]) -> Result<(), VibrationError> {
     }
 }
 
-/// Kind of free motion of a damped oscillator (Sec. 7.2).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Regime {
-    /// δ < 1: oscillation with a decaying amplitude (7.9).
-    Under,
-    /// δ = 1: the fastest return without overshooting more than once.
-    Critical,
-    /// δ > 1: creeping return, no oscillation.
-    Over,
-}
-
-impl Regime {
-    /// Public result word.
-    pub fn id(self) -> &'static str {
-        match self {
-            Regime::Under => "under",
-            Regime::Critical => "critical",
-            Regime::Over => "over",
-        }
-    }
-}
 
 /// A mass m on a spring k with a viscous damper b: m ẍ + b ẋ + k x = 0 (7.6).
 #[derive(Debug, Clone, Copy, PartialEq)]

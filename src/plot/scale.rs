@@ -3,6 +3,7 @@
 //! from SI values to device pixels. [`super::canvas`] draws what this decides.
 
 use super::{auto_unit, Axis, Plot};
+use crate::units::superscript;
 
 /// Margins of the chart in CSS pixels: around it, and for the tick labels
 /// and titles below and left of the plotting area.
@@ -90,24 +91,6 @@ fn decade(n: i32) -> f64 {
     }
 }
 
-fn superscript(n: i32) -> String {
-    n.to_string()
-        .chars()
-        .map(|c| match c {
-            '-' => '⁻',
-            '0' => '⁰',
-            '1' => '¹',
-            '2' => '²',
-            '3' => '³',
-            '4' => '⁴',
-            '5' => '⁵',
-            '6' => '⁶',
-            '7' => '⁷',
-            '8' => '⁸',
-            _ => '⁹',
-        })
-        .collect()
-}
 
 /// The labelled decades of a logarithmic axis from 10^lo to 10^hi: every
 /// decade, or every second, third … so that at most [`MAX_TICKS`] + 2 are

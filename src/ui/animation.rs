@@ -5,24 +5,9 @@
 use leptos::prelude::*;
 
 use crate::i18n::t;
-use crate::model::Calculator;
 use crate::plot::{Animation, Plot};
 use crate::ui::page::Fields;
-use crate::units::{format_plain, round_sig};
 
-/// Writes an SI time into the field of `input`, in the field's unit.
-fn write_time(calc: &'static Calculator, fields: Fields, input_id: &str, si: f64) {
-    let (Some(signal), Some(input)) = (
-        fields.get(input_id),
-        calc.inputs.iter().find(|i| i.id == input_id),
-    ) else {
-        return;
-    };
-    let quantity = input
-        .quantity()
-        .unwrap_or(crate::units::Quantity::Dimensionless);
-    signal.update(|s| s.text = format_plain(round_sig(quantity.unit_or_si(s.unit).from_si(si), 4)));
-}
 
 fn now_seconds() -> f64 {
     window()
@@ -33,7 +18,6 @@ fn now_seconds() -> f64 {
 /// One frame: moves the time on from where the run started and asks for the
 /// next frame until the end is reached or the user pauses.
 fn frame(
-    calc: &'static Calculator,
     fields: Fields,
     playing: RwSignal<bool>,
     animation: Animation,
@@ -46,17 +30,16 @@ fn frame(
     let rate = (animation.to - animation.from) / animation.duration.max(1e-3);
     let t = t0 + (now_seconds() - wall0) * rate;
     if t >= animation.to {
-        write_time(calc, fields, animation.input, animation.to);
+        fields.write_si(animation.input, animation.to, 4);
         playing.set(false);
         return;
     }
-    write_time(calc, fields, animation.input, t);
-    request_animation_frame(move || frame(calc, fields, playing, animation, started));
+    fields.write_si(animation.input, t, 4);
+    request_animation_frame(move || frame(fields, playing, animation, started));
 }
 
 #[component]
 pub fn Player(
-    calc: &'static Calculator,
     plot_id: &'static str,
     plot: Memo<Option<Plot>>,
     fields: Fields,
@@ -76,7 +59,7 @@ pub fn Player(
         let start = if a.at >= a.to || a.at < a.from { a.from } else { a.at };
         playing.set(true);
         let started = (now_seconds(), start);
-        request_animation_frame(move || frame(calc, fields, playing, a, started));
+        request_animation_frame(move || frame(fields, playing, a, started));
     };
     view! {
         <Show when=move || animation().is_some()>

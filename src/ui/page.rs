@@ -30,6 +30,24 @@ impl Fields {
             .with_value(|s| s.iter().map(|f| f.get()).collect())
     }
 
+    /// Writes an SI value into input `id`, in the field's display unit, to
+    /// `digits` significant digits (a drag or an animation is no more precise).
+    pub fn write_si(&self, id: &str, si: f64, digits: i32) {
+        let (Some(signal), Some(input)) = (self.get(id), self.calc.inputs.iter().find(|i| i.id == id))
+        else {
+            return;
+        };
+        let quantity = input
+            .quantity()
+            .unwrap_or(crate::units::Quantity::Dimensionless);
+        signal.update(|s| {
+            s.text = crate::units::format_plain(crate::units::round_sig(
+                quantity.unit_or_si(s.unit).from_si(si),
+                digits,
+            ))
+        });
+    }
+
     fn set_all(&self, states: Vec<FieldState>) {
         self.signals.with_value(|s| {
             for (signal, state) in s.iter().zip(states) {

@@ -11,7 +11,6 @@ use crate::i18n::t;
 use crate::plot::canvas::{Frame, PlotCanvas};
 use crate::ui::frame::on_next_frame;
 use crate::ui::page::Fields;
-use crate::units::{format_plain, round_sig};
 
 /// Counts a completed draw in `data-drawn` (tests and the benchmark wait
 /// for it) and stamps the time of the latest draw of the page.
@@ -135,18 +134,7 @@ pub fn PlotView(
         let Some(input_id) = cursor_input.get_untracked() else {
             return;
         };
-        let (Some(signal), Some(input)) = (
-            fields.get(input_id),
-            calc.inputs.iter().find(|i| i.id == input_id),
-        ) else {
-            return;
-        };
-        let quantity = input
-            .quantity()
-            .unwrap_or(crate::units::Quantity::Dimensionless);
-        signal.update(|s| {
-            s.text = format_plain(round_sig(quantity.unit_or_si(s.unit).from_si(si), 3))
-        });
+        fields.write_si(input_id, si, 3);
     };
     // While dragging, the axes of the moment the drag began map the pointer,
     // so a window that follows the cursor cannot run away under it.
@@ -200,7 +188,7 @@ pub fn PlotView(
                 on:pointerup=move |_| drag_frame.set_value(None)
                 on:pointercancel=move |_| drag_frame.set_value(None)
             ></canvas>
-            <crate::ui::animation::Player calc=calc plot_id=plot_id plot=plot fields=fields/>
+            <crate::ui::animation::Player plot_id=plot_id plot=plot fields=fields/>
             <Show when=move || !has_plot.get()>
                 <div class="plot-empty">{t("page.fix_inputs")}</div>
             </Show>
