@@ -5,6 +5,7 @@
 //! and plots ([`plot`]).
 
 pub mod calculators;
+pub mod explore;
 pub mod form;
 pub mod i18n;
 pub mod model;
