@@ -178,6 +178,12 @@ fn download(href: &str, name: &str) {
     }
 }
 
+/// Saves `csv` as a file named `name`, readable by spreadsheets.
+pub fn save_csv(csv: &str, name: &str) {
+    let data = js_sys::encode_uri_component(&format!("\u{feff}{csv}"));
+    download(&format!("data:text/csv;charset=utf-8,{data}"), name);
+}
+
 /// PNG and CSV buttons under a plot.
 #[component]
 pub fn PlotExport(

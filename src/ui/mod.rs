@@ -12,7 +12,9 @@ mod page;
 mod plot_view;
 mod results;
 mod rows;
+mod scrub;
 mod share;
+mod sweep;
 
 use leptos::prelude::*;
 
@@ -43,7 +45,7 @@ pub fn route_from_query(search: &str) -> (Route, Vec<String>) {
         return (Route::Index, notices);
     };
     let mut states: Vec<FieldState> = calc.inputs.iter().map(FieldState::default_for).collect();
-    for (key, value) in pairs.iter().filter(|(k, _)| k != "c" && !embed::is_view_param(k)) {
+    for (key, value) in pairs.iter().filter(|(k, _)| k != "c" && !embed::is_view_param(k) && !sweep::is_param(k)) {
         match calc.inputs.iter().position(|i| i.id == key) {
             Some(n) => match from_query_value(&calc.inputs[n], value) {
                 Ok(state) => states[n] = state,
@@ -66,6 +68,7 @@ pub fn set_url(query: &str, push: bool) {
     };
     let path = window().location().pathname().unwrap_or_default();
     let query = embed::keep_view_params(query, &current_search());
+    let query = sweep::keep_params(&query, &current_search());
     let url = if query.is_empty() {
         path
     } else {

@@ -187,6 +187,7 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
                                 .collect_view()}
                         </div>
                     </Show>
+                    <crate::ui::sweep::SweepPanel calc=calc outcome=outcome fields=fields/>
                 </div>
             </div>
             <div class="explain">

@@ -1,0 +1,446 @@
+//! The "Sweep" panel of every calculator page: one numeric input runs over
+//! a range and the chosen numeric results are plotted against it
+//! (`canvas[data-plot="sweep"]`), with the current value marked and the
+//! data downloadable as CSV. The sweep lives in the URL:
+//! `sweep=<input>&sweep_from=<value>&sweep_to=<value>&sweep_scale=lin|log&sweep_out=<id>,<id>`.
+
+use leptos::html::Canvas;
+use leptos::prelude::*;
+use wasm_bindgen::closure::Closure;
+use wasm_bindgen::JsCast;
+
+use crate::calculators::with_unit;
+use crate::explore::{plottable_outputs, spacing, sweep, sweepable_inputs, Limit, Scale, POINTS};
+use crate::form::{
+    collect_values, from_query_value, is_active, parse_query, percent_encode, to_query_value,
+    FieldState, Outcome,
+};
+use crate::i18n::{t, t_fmt};
+use crate::model::{Calculator, Input, OutValue, OutputKind};
+use crate::plot::canvas::PlotCanvas;
+use crate::plot::{Axis, Marker, Plot, Series};
+use crate::ui::frame::on_next_frame;
+use crate::ui::page::Fields;
+use crate::units::{has_explicit_unit, parse_quantity, Quantity};
+
+/// The URL parameters of the sweep.
+pub const URL_PARAMS: [&str; 5] = ["sweep", "sweep_from", "sweep_to", "sweep_scale", "sweep_out"];
+
+pub fn is_param(key: &str) -> bool {
+    URL_PARAMS.contains(&key)
+}
+
+/// `query` (a calculator state) with the sweep parameters of `current`
+/// kept while it stays on the same calculator, so editing keeps the sweep.
+pub fn keep_params(query: &str, current: &str) -> String {
+    let calc_of = |q: &str| {
+        parse_query(q)
+            .into_iter()
+            .find(|(k, _)| k == "c")
+            .map(|(_, v)| v)
+    };
+    if query.is_empty() || calc_of(query) != calc_of(current) {
+        return query.to_string();
+    }
+    let kept: Vec<String> = parse_query(current)
+        .into_iter()
+        .filter(|(k, _)| is_param(k))
+        .map(|(k, v)| format!("{}={}", percent_encode(&k), percent_encode(&v)))
+        .collect();
+    if kept.is_empty() {
+        query.to_string()
+    } else {
+        format!("{query}&{}", kept.join("&"))
+    }
+}
+
+/// What the panel asks for: ends as typed in the panel (a bare number is in
+/// the swept field's display unit).
+#[derive(Debug, Clone, PartialEq)]
+struct Spec {
+    input: String,
+    from: String,
+    to: String,
+    scale: Scale,
+    outputs: Vec<String>,
+}
+
+fn input_of(calc: &'static Calculator, id: &str) -> Option<&'static Input> {
+    sweepable_inputs(calc).find(|i| i.id == id)
+}
+
+/// A URL value as panel text: a bare (SI) number gets its SI unit written out.
+fn panel_text(input: &Input, raw: &str) -> String {
+    let quantity = input.quantity().unwrap_or(Quantity::Dimensionless);
+    let si = quantity.si_unit().symbol;
+    if has_explicit_unit(raw) || si.is_empty() || from_query_value(input, raw).is_err() {
+        raw.to_string()
+    } else {
+        format!("{raw} {si}")
+    }
+}
+
+fn spec_from_query(calc: &'static Calculator, search: &str) -> Spec {
+    let pairs = parse_query(search);
+    let get = |key: &str| {
+        pairs
+            .iter()
+            .find(|(k, _)| k == key)
+            .map(|(_, v)| v.clone())
+            .unwrap_or_default()
+    };
+    let input = get("sweep");
+    let (from, to) = match input_of(calc, &input) {
+        Some(field) => (panel_text(field, &get("sweep_from")), panel_text(field, &get("sweep_to"))),
+        None => (get("sweep_from"), get("sweep_to")),
+    };
+    Spec {
+        input,
+        from,
+        to,
+        scale: Scale::from_word(&get("sweep_scale")).unwrap_or(Scale::Linear),
+        outputs: get("sweep_out")
+            .split(',')
+            .map(str::trim)
+            .filter(|s| !s.is_empty())
+            .map(String::from)
+            .collect(),
+    }
+}
+
+/// The sweep parameters of `spec` as a query tail (empty without a sweep).
+fn spec_query(calc: &'static Calculator, spec: &Spec, unit: &'static str) -> Vec<String> {
+    let Some(field) = input_of(calc, &spec.input) else {
+        return Vec::new();
+    };
+    let end = |text: &str| {
+        percent_encode(&to_query_value(
+            field,
+            &FieldState {
+                text: text.to_string(),
+                unit,
+                massive: false,
+            },
+        ))
+    };
+    vec![
+        format!("sweep={}", percent_encode(field.id)),
+        format!("sweep_from={}", end(&spec.from)),
+        format!("sweep_to={}", end(&spec.to)),
+        format!("sweep_scale={}", spec.scale.word()),
+        format!("sweep_out={}", percent_encode(&spec.outputs.join(","))),
+    ]
+}
+
+/// Writes the sweep parameters into the address bar, in place.
+fn write_url(calc: &'static Calculator, spec: &Spec, unit: &'static str) {
+    let location = window().location();
+    let current = location.search().unwrap_or_default();
+    let mut parts: Vec<String> = parse_query(&current)
+        .into_iter()
+        .filter(|(k, _)| !is_param(k))
+        .map(|(k, v)| format!("{}={}", percent_encode(&k), percent_encode(&v)))
+        .collect();
+    parts.extend(spec_query(calc, spec, unit));
+    let url = format!("{}?{}", location.pathname().unwrap_or_default(), parts.join("&"));
+    if let Ok(history) = window().history() {
+        let _ = history.replace_state_with_url(&wasm_bindgen::JsValue::NULL, "", Some(&url));
+    }
+}
+
+/// The sweep plot, or the sentence saying why there is none; and the
+/// sentences saying where the valid range ends.
+fn sweep_plot(
+    calc: &'static Calculator,
+    spec: &Spec,
+    states: &[FieldState],
+    outcome: &Outcome,
+) -> Result<(Plot, Vec<String>), String> {
+    let field = input_of(calc, &spec.input).ok_or_else(|| t_fmt("sweep.error.input", &[&spec.input]))?;
+    if !is_active(calc, field, states) {
+        return Err(t("sweep.error.inactive"));
+    }
+    let n = calc.inputs.iter().position(|i| i.id == field.id).unwrap_or(0);
+    let quantity = field.quantity().unwrap_or(Quantity::Dimensionless);
+    let unit = quantity.unit_or_si(states[n].unit);
+    let end = |text: &str, key: &str| {
+        parse_quantity(text, quantity, unit)
+            .map_err(|e| t_fmt("sweep.error.end", &[&t(key), &crate::model::sentence(&e.to_string())]))
+    };
+    let from = end(&spec.from, "sweep.from")?;
+    let to = end(&spec.to, "sweep.to")?;
+    let xs = spacing(from, to, POINTS, spec.scale).map_err(|e| t(e.key()))?;
+    let outputs: Vec<&'static crate::model::Output> = spec
+        .outputs
+        .iter()
+        .filter_map(|id| plottable_outputs(calc).find(|o| o.id == id))
+        .collect();
+    let first = outputs.first().ok_or_else(|| t("sweep.error.no_output"))?;
+    let (y_quantity, y_unit) = match first.kind {
+        OutputKind::Number { quantity, unit } => (quantity, unit),
+        _ => (Quantity::Dimensionless, ""),
+    };
+    let same: Vec<&'static str> = outputs
+        .iter()
+        .filter(|o| match o.kind {
+            OutputKind::Number { quantity, .. } => quantity == y_quantity,
+            _ => y_quantity == Quantity::Dimensionless,
+        })
+        .map(|o| o.id)
+        .collect();
+    let mut notes = Vec::new();
+    if same.len() < outputs.len() {
+        notes.push(t("sweep.other_quantity"));
+    }
+    let values = collect_values(calc, states).map_err(|_| t("page.fix_inputs"))?;
+    let result = sweep(calc, &values, field.id, &xs, &same).ok_or_else(|| t_fmt("sweep.error.input", &[&spec.input]))?;
+    let at = |x: f64| with_unit(x, quantity, unit.symbol);
+    let symbol = field.symbol;
+    notes.extend(result.limits.iter().map(|limit| match limit {
+        Limit::Below { x, message } => t_fmt("sweep.limit.below", &[symbol, &at(*x), message]),
+        Limit::Above { x, message } => t_fmt("sweep.limit.above", &[symbol, &at(*x), message]),
+        Limit::Between { from, to, message } => {
+            t_fmt("sweep.limit.between", &[symbol, &at(*from), &at(*to), message])
+        }
+        Limit::Everywhere { message } => t_fmt("sweep.limit.everywhere", &[message.as_str()]),
+    }));
+    if result.curves.iter().all(|c| c.points.is_empty()) {
+        return Err(notes.join(" "));
+    }
+    let current_x = values.num(field.id).ok();
+    let computed = outcome.computed();
+    let markers = result
+        .curves
+        .iter()
+        .filter_map(|curve| {
+            let x = current_x?;
+            match computed?.value(curve.output)? {
+                OutValue::Number(y) if y.is_finite() => Some(Marker {
+                    x,
+                    y: *y,
+                    label: t("sweep.current"),
+                }),
+                _ => None,
+            }
+        })
+        .collect();
+    let series = result
+        .curves
+        .into_iter()
+        .enumerate()
+        .map(|(color, curve)| {
+            let symbol = outputs.iter().find(|o| o.id == curve.output).map_or(curve.output, |o| o.symbol);
+            Series::new(symbol, curve.points, color)
+        })
+        .collect();
+    let mut y_axis = Axis::new(first.symbol, y_quantity);
+    if !y_unit.is_empty() {
+        y_axis = y_axis.unit(y_unit);
+    }
+    let plot = Plot {
+        series,
+        markers,
+        x_log: spec.scale == Scale::Log,
+        ..Plot::new("sweep", Axis::new(field.symbol, quantity).unit(unit.symbol), y_axis)
+    };
+    Ok((plot, notes))
+}
+
+#[component]
+pub fn SweepPanel(calc: &'static Calculator, outcome: Memo<Outcome>, fields: Fields) -> impl IntoView {
+    let initial = spec_from_query(calc, &window().location().search().unwrap_or_default());
+    let spec = RwSignal::new(initial);
+    let states = Memo::new(move |_| fields.states());
+    let field_unit = move || {
+        spec.with(|s| input_of(calc, &s.input))
+            .and_then(|field| fields.get(field.id))
+            .map_or("", |signal| signal.with(|s| s.unit))
+    };
+    Effect::new(move |previous: Option<()>| {
+        let unit = field_unit();
+        let current = spec.get();
+        if previous.is_some() || !current.input.is_empty() {
+            write_url(calc, &current, unit);
+        }
+    });
+    let result = Memo::new(move |_| {
+        spec.with(|s| {
+            if s.input.is_empty() {
+                None
+            } else {
+                Some(states.with(|st| outcome.with(|o| sweep_plot(calc, s, st, o))))
+            }
+        })
+    });
+    let plot = Memo::new(move |_| result.with(|r| r.as_ref().and_then(|r| r.as_ref().ok()).map(|(p, _)| p.clone())));
+    let messages = move || {
+        result.with(|r| match r {
+            Some(Ok((_, notes))) => notes.clone(),
+            Some(Err(message)) => vec![message.clone()],
+            None => Vec::new(),
+        })
+    };
+    let choose_input = move |id: String| {
+        spec.update(|s| {
+            s.input = id.clone();
+            let Some(field) = input_of(calc, &id) else { return };
+            // A range around the current value: ×½ to ×2.
+            let (text, unit) = fields.get(field.id).map_or((String::new(), ""), |sig| sig.with(|st| (st.text.clone(), st.unit)));
+            let quantity = field.quantity().unwrap_or(Quantity::Dimensionless);
+            let value = parse_quantity(&text, quantity, quantity.unit_or_si(unit)).ok().filter(|v| *v != 0.0).unwrap_or(1.0);
+            let shown = quantity.unit_or_si(unit);
+            let (a, b) = (shown.from_si(value * 0.5), shown.from_si(value * 2.0));
+            s.from = crate::units::format_plain(crate::units::round_sig(a.min(b), 3));
+            s.to = crate::units::format_plain(crate::units::round_sig(a.max(b), 3));
+            if s.outputs.is_empty() {
+                s.outputs = plottable_outputs(calc).take(1).map(|o| o.id.to_string()).collect();
+            }
+        })
+    };
+    let has_sweep = move || spec.with(|s| !s.input.is_empty());
+    let csv = move |_| {
+        if let Some(text) = plot.with(|p| p.as_ref().map(crate::ui::export::plot_csv)) {
+            crate::ui::export::save_csv(&text, &format!("{}-sweep.csv", calc.id));
+        }
+    };
+    // A calculator without a plain numeric input (only lists, choices) has nothing to sweep.
+    let offered = sweepable_inputs(calc).next().is_some();
+    view! {
+        <Show when=move || offered>
+        <section class="sweep" data-sweep="">
+            <h2>{t("sweep.title")}</h2>
+            <div class="sweep-controls">
+                <label>
+                    {t("sweep.input")} " "
+                    <select data-sweep-input="" prop:value=move || spec.with(|s| s.input.clone())
+                        on:change=move |ev| choose_input(event_target_value(&ev))>
+                        <option value="">{t("sweep.none")}</option>
+                        {sweepable_inputs(calc)
+                            .map(|i| view! { <option value=i.id>{i.symbol} " — " {t(&format!("{}.in.{}", calc.id, i.id))}</option> })
+                            .collect_view()}
+                    </select>
+                </label>
+                <Show when=has_sweep>
+                    <label>
+                        {t("sweep.from")} " "
+                        <input type="text" data-sweep-from="" size="10" prop:value=move || spec.with(|s| s.from.clone())
+                            on:input=move |ev| spec.update(|s| s.from = event_target_value(&ev))/>
+                    </label>
+                    <label>
+                        {t("sweep.to")} " "
+                        <input type="text" data-sweep-to="" size="10" prop:value=move || spec.with(|s| s.to.clone())
+                            on:input=move |ev| spec.update(|s| s.to = event_target_value(&ev))/>
+                        " " {move || crate::ui::unit_label(&spec.with(|s| input_of(calc, &s.input)).and_then(Input::quantity).unwrap_or(Quantity::Dimensionless).unit_or_si(field_unit()))}
+                    </label>
+                    <label>
+                        {t("sweep.scale")} " "
+                        <select data-sweep-scale="" prop:value=move || spec.with(|s| s.scale.word())
+                            on:change=move |ev| spec.update(|s| s.scale = Scale::from_word(&event_target_value(&ev)).unwrap_or(Scale::Linear))>
+                            <option value="lin">{t("sweep.lin")}</option>
+                            <option value="log">{t("sweep.log")}</option>
+                        </select>
+                    </label>
+                    <fieldset class="sweep-outputs">
+                        <legend>{t("sweep.outputs")}</legend>
+                        {plottable_outputs(calc)
+                            .map(|o| {
+                                let id = o.id;
+                                view! {
+                                    <label>
+                                        <input type="checkbox" data-sweep-out=id
+                                            prop:checked=move || spec.with(|s| s.outputs.iter().any(|x| x == id))
+                                            on:change=move |ev| {
+                                                let on = event_target_checked(&ev);
+                                                spec.update(|s| {
+                                                    s.outputs.retain(|x| x != id);
+                                                    if on {
+                                                        s.outputs.push(id.to_string());
+                                                    }
+                                                });
+                                            }/>
+                                        " " {crate::ui::symbol(o.symbol)}
+                                    </label>
+                                }
+                            })
+                            .collect_view()}
+                    </fieldset>
+                </Show>
+            </div>
+            {move || messages().into_iter().map(|m| view! { <p class="sweep-message" data-sweep-message="">{m}</p> }).collect_view()}
+            <Show when=move || plot.with(Option::is_some)>
+                <figure class="plot">
+                    <figcaption>{t("sweep.title")}</figcaption>
+                    <SweepCanvas plot=plot/>
+                    <div class="plot-export">
+                        <button type="button" class="secondary" data-export-csv="sweep" on:click=csv>{t("export.csv")}</button>
+                    </div>
+                </figure>
+            </Show>
+        </section>
+        </Show>
+    }
+}
+
+/// The sweep's canvas, redrawn in the next frame whenever the plot or the
+/// canvas size changes.
+#[component]
+fn SweepCanvas(plot: Memo<Option<Plot>>) -> impl IntoView {
+    let canvas_ref = NodeRef::<Canvas>::new();
+    let renderer = StoredValue::new_local(None::<PlotCanvas>);
+    let size = RwSignal::new(None::<(f64, f64)>);
+    let draws = StoredValue::new(0u64);
+    let observer = StoredValue::new_local(None::<(web_sys::ResizeObserver, Closure<dyn FnMut(js_sys::Array)>)>);
+    canvas_ref.on_load(move |canvas| {
+        match PlotCanvas::new(canvas.clone()) {
+            Ok(r) => renderer.set_value(Some(r)),
+            Err(e) => leptos::logging::error!("sweep plot: {e}"),
+        }
+        let callback = Closure::<dyn FnMut(js_sys::Array)>::new(move |entries: js_sys::Array| {
+            let last = entries.length().checked_sub(1).map(|n| entries.get(n));
+            if let Some(Ok(entry)) = last.map(|e| e.dyn_into::<web_sys::ResizeObserverEntry>()) {
+                let rect = entry.content_rect();
+                let observed = Some((rect.width(), rect.height()));
+                if size.get_untracked() != observed {
+                    size.set(observed);
+                }
+            }
+        });
+        if let Ok(watch) = web_sys::ResizeObserver::new(callback.as_ref().unchecked_ref()) {
+            watch.observe(&canvas);
+            observer.set_value(Some((watch, callback)));
+        }
+    });
+    on_cleanup(move || {
+        if let Some((watch, _)) = observer.try_update_value(Option::take).flatten() {
+            watch.disconnect();
+        }
+    });
+    let queued = StoredValue::new(false);
+    Effect::new(move |_| {
+        size.track();
+        plot.track();
+        if queued.get_value() {
+            return;
+        }
+        queued.set_value(true);
+        on_next_frame(move || {
+            if queued.try_update_value(|q| *q = false).is_none() {
+                return;
+            }
+            let (Some(Some((width, height))), Some(Some(canvas))) = (size.try_get_untracked(), canvas_ref.try_get_untracked()) else {
+                return;
+            };
+            let dpr = window().device_pixel_ratio();
+            plot.with_untracked(|p| {
+                renderer.update_value(|r| {
+                    if let (Some(r), Some(p)) = (r, p) {
+                        r.draw(p, width, height, dpr);
+                        draws.update_value(|n| *n += 1);
+                        let _ = canvas.set_attribute("data-drawn", &draws.get_value().to_string());
+                    }
+                })
+            });
+        });
+    });
+    view! { <canvas node_ref=canvas_ref data-plot="sweep" role="img" aria-label=t("sweep.title")></canvas> }
+}
