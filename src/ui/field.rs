@@ -72,6 +72,7 @@ fn QuantityControl(
                     let text = event_target_value(&ev);
                     state.update(|s| s.text = text);
                 }
+                on:keydown=move |ev| crate::ui::scrub::on_key(input, quantity, state, &ev)
             />
             {if units.len() > 1 {
                 view! {
@@ -173,6 +174,7 @@ pub fn Field(
         .into_any(),
         InputKind::Number { quantity, massive, .. } => view! {
             <QuantityControl input=input quantity=*quantity dom_id=dom_id.clone() state=state invalid=invalid massive=*massive/>
+            <crate::ui::scrub::Slider input=input quantity=*quantity state=state/>
         }
         .into_any(),
         InputKind::List { quantity, .. } => view! {
