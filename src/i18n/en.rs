@@ -72,6 +72,10 @@ pub static EN: &[(&str, &str)] = &[
     ("export.copy_text", "Copy results as text"),
     ("export.copy_markdown", "Copy as Markdown"),
     ("scrub.label", "Scrub {0}"),
+    ("pin.pin", "Pin curves"),
+    ("pin.group", "Pinned curves for comparison"),
+    ("pin.same", "same inputs"),
+    ("pin.remove", "Remove the pin {0}"),
     // Sweep (parametric study)
     ("sweep.title", "Sweep"),
     ("sweep.input", "Vary"),

@@ -9,6 +9,7 @@ mod frame;
 mod index;
 mod offline;
 mod page;
+mod pins;
 mod plot_view;
 mod results;
 mod rows;
@@ -45,7 +46,7 @@ pub fn route_from_query(search: &str) -> (Route, Vec<String>) {
         return (Route::Index, notices);
     };
     let mut states: Vec<FieldState> = calc.inputs.iter().map(FieldState::default_for).collect();
-    for (key, value) in pairs.iter().filter(|(k, _)| k != "c" && !embed::is_view_param(k) && !sweep::is_param(k)) {
+    for (key, value) in pairs.iter().filter(|(k, _)| k != "c" && !embed::is_view_param(k) && !sweep::is_param(k) && !pins::is_param(k)) {
         match calc.inputs.iter().position(|i| i.id == key) {
             Some(n) => match from_query_value(&calc.inputs[n], value) {
                 Ok(state) => states[n] = state,

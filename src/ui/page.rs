@@ -45,6 +45,7 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
         calc,
         signals: StoredValue::new(signals),
     };
+    crate::ui::pins::provide(calc);
     let states = Memo::new(move |_| fields.states());
     let outcome = Memo::new(move |_| states.with(|s| evaluate(calc, s)));
 

@@ -76,11 +76,16 @@ pub fn PlotView(
     });
 
     let title = t(&format!("{}.plot.{plot_id}", calc.id));
+    let pins = crate::ui::pins::use_pins();
     // A memo: a plot whose data did not change does not notify, so it is not redrawn.
     let plot = Memo::new(move |_| {
         outcome.with(|o| {
             o.computed()
                 .and_then(|c| c.plots.iter().find(|p| p.id == plot_id).cloned())
+        })
+        .map(|p| match pins {
+            Some(pins) => pins.overlay(calc, fields, p),
+            None => p,
         })
     });
     let has_plot = Memo::new(move |_| plot.with(Option::is_some));
@@ -205,6 +210,7 @@ pub fn PlotView(
                 <div class="plot-empty">{t("page.fix_inputs")}</div>
             </Show>
             <crate::ui::export::PlotExport calc=calc plot_id=plot_id canvas=canvas_ref plot=plot/>
+            <crate::ui::pins::PinControls calc=calc plot_id=plot_id fields=fields/>
         </figure>
     }
 }

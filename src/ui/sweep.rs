@@ -30,8 +30,13 @@ pub fn is_param(key: &str) -> bool {
     URL_PARAMS.contains(&key)
 }
 
-/// `query` (a calculator state) with the sweep parameters of `current`
-/// kept while it stays on the same calculator, so editing keeps the sweep.
+/// The parameters kept with a calculator's state while editing: the sweep and the pins.
+fn is_kept(key: &str) -> bool {
+    is_param(key) || crate::ui::pins::is_param(key)
+}
+
+/// `query` (a calculator state) with the sweep and pin parameters of
+/// `current` kept while it stays on the same calculator, so editing keeps them.
 pub fn keep_params(query: &str, current: &str) -> String {
     let calc_of = |q: &str| {
         parse_query(q)
@@ -44,7 +49,7 @@ pub fn keep_params(query: &str, current: &str) -> String {
     }
     let kept: Vec<String> = parse_query(current)
         .into_iter()
-        .filter(|(k, _)| is_param(k))
+        .filter(|(k, _)| is_kept(k))
         .map(|(k, v)| format!("{}={}", percent_encode(&k), percent_encode(&v)))
         .collect();
     if kept.is_empty() {
@@ -132,16 +137,17 @@ fn spec_query(calc: &'static Calculator, spec: &Spec, unit: &'static str) -> Vec
     ]
 }
 
-/// Writes the sweep parameters into the address bar, in place.
-fn write_url(calc: &'static Calculator, spec: &Spec, unit: &'static str) {
+/// Replaces the URL parameters for which `is_mine` holds by `params`
+/// (`key=value`, encoded), in place.
+pub fn replace_params(is_mine: fn(&str) -> bool, params: Vec<String>) {
     let location = window().location();
     let current = location.search().unwrap_or_default();
     let mut parts: Vec<String> = parse_query(&current)
         .into_iter()
-        .filter(|(k, _)| !is_param(k))
+        .filter(|(k, _)| !is_mine(k))
         .map(|(k, v)| format!("{}={}", percent_encode(&k), percent_encode(&v)))
         .collect();
-    parts.extend(spec_query(calc, spec, unit));
+    parts.extend(params);
     let url = format!("{}?{}", location.pathname().unwrap_or_default(), parts.join("&"));
     if let Ok(history) = window().history() {
         let _ = history.replace_state_with_url(&wasm_bindgen::JsValue::NULL, "", Some(&url));
@@ -260,7 +266,7 @@ pub fn SweepPanel(calc: &'static Calculator, outcome: Memo<Outcome>, fields: Fie
         let unit = field_unit();
         let current = spec.get();
         if previous.is_some() || !current.input.is_empty() {
-            write_url(calc, &current, unit);
+            replace_params(is_param, spec_query(calc, &current, unit));
         }
     });
     let result = Memo::new(move |_| {

@@ -91,3 +91,60 @@ describe('sweep', () => {
     for (const line of lines.slice(1)) assert.ok(line.split(',').slice(1).every((v) => Number.isFinite(Number(v))), line);
   });
 });
+
+describe('scrub', () => {
+  test('arrow keys step a field by its magnitude and the results follow', async () => {
+    await h.openCalc('spring-impact', 'm=1000&v0=10km/h&k=500N/mm');
+    const before = Number(await h.$out('F_max').getAttribute('data-si'));
+    await h.$in('k').focus();
+    await h.page.keyboard.press('ArrowUp');
+    await h.settle();
+    assert.equal(await h.value('k'), '510');
+    await h.page.keyboard.press('Shift+ArrowDown');
+    await h.settle();
+    assert.equal(await h.value('k'), '410');
+    const after = Number(await waitUntil(() => h.$out('F_max').getAttribute('data-si'), (v) => Number(v) !== before));
+    // F_max = v0 √(k m).
+    assert.ok(Math.abs(after / before - Math.sqrt(410 / 500)) < 1e-3, `${after} / ${before}`);
+    assert.equal(new URL(h.page.url()).searchParams.get('k'), '410N/mm');
+  });
+
+  test('the slider moves a positive field over a logarithmic range', async () => {
+    await h.openCalc('spring-impact', 'k=500N/mm');
+    await h.page.locator('[data-scrub="k"]').evaluate((e) => {
+      e.value = '1000';
+      e.dispatchEvent(new Event('input', { bubbles: true }));
+      e.dispatchEvent(new Event('change', { bubbles: true }));
+    });
+    await h.settle();
+    assert.equal(await h.value('k'), '5000');
+    assert.deepEqual(await h.findNaN(), []);
+  });
+});
+
+describe('pins', () => {
+  test('a pin keeps the curves, labelled by the inputs that differ, and survives reload', async () => {
+    await h.openCalc('spring-impact', 'm=1000&v0=10km/h&k=500N/mm');
+    await h.canvasStats('force');
+    await h.page.locator('[data-pin="force"]').click();
+    await h.setInput('k', '300');
+    await h.settle();
+    const labels = () => h.page.locator('figure:has(canvas[data-plot="force"]) [data-pinned]').allInnerTexts();
+    assert.match((await labels()).join(' '), /k = 500 N\/mm/);
+    await h.page.locator('[data-pin="force"]').click();
+    await h.setInput('k', '800');
+    await h.settle();
+    assert.equal((await labels()).length, 2, 'two pins');
+    const pins = new URL(h.page.url()).searchParams.getAll('pin');
+    assert.equal(pins.length, 2, `pins in the URL: ${pins}`);
+    await h.reload();
+    await h.canvasStats('force');
+    const after = (await labels()).join(' | ');
+    assert.match(after, /k = 500 N\/mm/);
+    assert.match(after, /k = 300 N\/mm/);
+    assert.deepEqual(await h.notices(), []);
+    await h.page.locator('figure:has(canvas[data-plot="force"]) [data-unpin="0"]').click();
+    await h.settle();
+    assert.equal(new URL(h.page.url()).searchParams.getAll('pin').length, 1, 'one pin left');
+  });
+});
