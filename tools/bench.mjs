@@ -27,6 +27,8 @@ const LATENCY_TARGET_MS = 8;
 const CASES = [
   { name: 'spring-impact', query: 'c=spring-impact', input: 'v0', values: ['11.5', '13.5'] },
   { name: 'stopping/spring-quadratic', query: 'c=stopping&case=spring-quadratic', input: 'v0', values: ['11.5', '13.5'] },
+  // The issue's sweep target: 200 points, one ODE each, within 50 ms of an input change.
+  { name: 'stopping/quadratic + sweep', query: 'c=stopping&case=spring-quadratic&sweep=R&sweep_from=0.1&sweep_to=10&sweep_scale=log&sweep_out=F_max', input: 'v0', values: ['11.5', '13.5'], target: 50 },
 ];
 
 const kb = (n) => (n / 1024).toFixed(1);
@@ -124,10 +126,11 @@ async function measure(c) {
     const t = [...r.times].sort((a, b) => a - b);
     const q = (p) => t[Math.min(t.length - 1, Math.ceil(p * t.length) - 1)];
     const median = t.length % 2 ? t[(t.length - 1) / 2] : (t[t.length / 2 - 1] + t[t.length / 2]) / 2;
-    const ok = median <= LATENCY_TARGET_MS;
+    const target = c.target ?? LATENCY_TARGET_MS;
+    const ok = median <= target;
     console.log(
       `  ${pad(c.name, 28)} median ${lpad(median.toFixed(2), 7)} ms   p90 ${lpad(q(0.9).toFixed(2), 7)} ms   max ${lpad(t[t.length - 1].toFixed(2), 7)} ms` +
-        `   (${r.plots} plots ${r.sizes.join(' ')})   target median <= ${LATENCY_TARGET_MS} ms: ${ok ? 'OK' : 'MISSED'}`,
+        `   (${r.plots} plots ${r.sizes.join(' ')})   target median <= ${target} ms: ${ok ? 'OK' : 'MISSED'}`,
     );
     if (errors.length) console.log(`    page errors: ${errors.slice(0, 3).join(' | ')}`);
   } catch (err) {

@@ -443,6 +443,14 @@ fn SweepCanvas(plot: Memo<Option<Plot>>) -> impl IntoView {
                         r.draw(p, width, height, dpr);
                         draws.update_value(|n| *n += 1);
                         let _ = canvas.set_attribute("data-drawn", &draws.get_value().to_string());
+                        // The benchmark's and tests' stamp of the page's latest draw.
+                        if let Some(performance) = window().performance() {
+                            let _ = js_sys::Reflect::set(
+                                &window(),
+                                &wasm_bindgen::JsValue::from_str("__impactsLastDraw"),
+                                &wasm_bindgen::JsValue::from_f64(performance.now()),
+                            );
+                        }
                     }
                 })
             });
