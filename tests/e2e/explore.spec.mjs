@@ -102,11 +102,11 @@ describe('scrub', () => {
     assert.equal(await h.value('k'), '510');
     await h.page.keyboard.press('Shift+ArrowDown');
     await h.settle();
-    assert.equal(await h.value('k'), '410');
+    assert.equal(await h.value('k'), '400', 'rounded to the coarse step');
     const after = Number(await waitUntil(() => h.$out('F_max').getAttribute('data-si'), (v) => Number(v) !== before));
     // F_max = v0 √(k m).
-    assert.ok(Math.abs(after / before - Math.sqrt(410 / 500)) < 1e-3, `${after} / ${before}`);
-    assert.equal(new URL(h.page.url()).searchParams.get('k'), '410N/mm');
+    assert.ok(Math.abs(after / before - Math.sqrt(400 / 500)) < 1e-3, `${after} / ${before}`);
+    assert.equal(new URL(h.page.url()).searchParams.get('k'), '400N/mm');
   });
 
   test('the slider moves a positive field over a logarithmic range', async () => {
