@@ -90,6 +90,14 @@ const CASES = [
     values: [Array(201).fill(1000).join(','), Array(201).fill(1200).join(',')],
     target: { latency: 50 },
   },
+  // A 200-point sweep of the quadratic stopping case (one ODE per point) after an input change.
+  {
+    name: 'stopping/quadratic + sweep',
+    query: 'c=stopping&case=spring-quadratic&sweep=R&sweep_from=0.1&sweep_to=10&sweep_scale=log&sweep_out=F_max',
+    input: 'k',
+    values: ['480', '520'],
+    target: { latency: 50 },
+  },
 ];
 
 const kb = (n) => (n / 1024).toFixed(1);

@@ -64,6 +64,7 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
         calc,
         signals: StoredValue::new(signals),
     };
+    crate::ui::pins::provide(calc);
     let states = Memo::new(move |_| fields.states());
     let outcome = Memo::new(move |_| states.with(|s| evaluate(calc, s)));
 
@@ -229,6 +230,7 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
                                 .collect_view()}
                         </div>
                     </Show>
+                    <crate::ui::sweep::SweepPanel calc=calc outcome=outcome fields=fields/>
                 </div>
             </div>
             <div class="explain">
