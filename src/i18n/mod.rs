@@ -1,17 +1,160 @@
 //! User-visible text: one table per language, looked up by key.
 //!
-//! Only English exists yet; a language is a table of the same keys.
-//! A key that is missing falls back to itself, so symbols such as `F(x)`
-//! can be used directly as plot legends.
+//! The current language is chosen once per page load (from the URL or the
+//! browser) and read by every lookup; switching language reloads the page,
+//! which rebuilds every view in the new language. A key that is missing
+//! falls back to itself, so symbols such as `F(x)` can be used directly as
+//! plot legends.
 
+mod cs;
 mod en;
 
+use std::cell::Cell;
 use std::collections::HashMap;
 use std::sync::OnceLock;
 
+use crate::units::DecimalMark;
+
+/// A language of the interface.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Lang {
+    #[default]
+    En,
+    Cs,
+}
+
+impl Lang {
+    pub const ALL: [Lang; 2] = [Lang::En, Lang::Cs];
+
+    /// The code used in `lang=` and `<html lang>`.
+    pub fn code(self) -> &'static str {
+        match self {
+            Lang::En => "en",
+            Lang::Cs => "cs",
+        }
+    }
+
+    /// The language of a `lang=` code.
+    pub fn from_code(code: &str) -> Option<Lang> {
+        Lang::ALL.into_iter().find(|l| l.code() == code.trim().to_ascii_lowercase())
+    }
+
+    /// The language for the browser's preferred languages (BCP 47 tags,
+    /// most preferred first): Czech for the first Czech or Slovak tag before
+    /// any English one, else English.
+    pub fn from_preferences<S: AsRef<str>>(tags: &[S]) -> Lang {
+        for tag in tags {
+            let primary = tag.as_ref().split(['-', '_']).next().unwrap_or("").to_ascii_lowercase();
+            match primary.as_str() {
+                "cs" | "sk" => return Lang::Cs,
+                "en" => return Lang::En,
+                _ => {}
+            }
+        }
+        Lang::En
+    }
+
+    /// How numbers are written in this language.
+    pub fn decimal_mark(self) -> DecimalMark {
+        match self {
+            Lang::En => DecimalMark::Point,
+            Lang::Cs => DecimalMark::Comma,
+        }
+    }
+
+    /// This language's table as written in its source file.
+    pub fn entries(self) -> &'static [(&'static str, &'static str)] {
+        match self {
+            Lang::En => en::EN,
+            Lang::Cs => cs::CS,
+        }
+    }
+
+    fn table(self) -> &'static HashMap<&'static str, &'static str> {
+        static EN_TABLE: OnceLock<HashMap<&'static str, &'static str>> = OnceLock::new();
+        static CS_TABLE: OnceLock<HashMap<&'static str, &'static str>> = OnceLock::new();
+        let cell = match self {
+            Lang::En => &EN_TABLE,
+            Lang::Cs => &CS_TABLE,
+        };
+        cell.get_or_init(|| self.entries().iter().copied().collect())
+    }
+}
+
+thread_local! {
+    static CURRENT: Cell<Lang> = const { Cell::new(Lang::En) };
+}
+
+/// Makes `lang` the language of every following lookup.
+pub fn set_language(lang: Lang) {
+    CURRENT.with(|c| c.set(lang));
+}
+
+/// The current language.
+pub fn language() -> Lang {
+    CURRENT.with(Cell::get)
+}
+
+/// How typed numbers mark decimals in the current language.
+pub fn decimal_mark() -> DecimalMark {
+    language().decimal_mark()
+}
+
 fn table() -> &'static HashMap<&'static str, &'static str> {
-    static TABLE: OnceLock<HashMap<&'static str, &'static str>> = OnceLock::new();
-    TABLE.get_or_init(|| en::EN.iter().copied().collect())
+    language().table()
+}
+
+/// A formatted number (`1.25`, `2.5 × 10⁻³`) written with the current
+/// language's decimal mark.
+pub fn number(formatted: &str) -> String {
+    match decimal_mark() {
+        DecimalMark::Point => formatted.to_string(),
+        DecimalMark::Comma => formatted.replace('.', ","),
+    }
+}
+
+/// `text` with the decimal point of every number in it (a `.` between two
+/// digits) written with the current language's decimal mark; other dots
+/// (sentences, section numbers after a word) stay.
+pub fn numbers_in(text: &str) -> String {
+    if decimal_mark() == DecimalMark::Point {
+        return text.to_string();
+    }
+    let chars: Vec<char> = text.chars().collect();
+    chars
+        .iter()
+        .enumerate()
+        .map(|(n, &c)| {
+            let between_digits = c == '.'
+                && n > 0
+                && chars[n - 1].is_ascii_digit()
+                && chars.get(n + 1).is_some_and(char::is_ascii_digit);
+            if between_digits {
+                ','
+            } else {
+                c
+            }
+        })
+        .collect()
+}
+
+/// The placeholders (`{0}`, `{1}` …) that `text` uses, sorted.
+pub fn placeholders(text: &str) -> Vec<String> {
+    let mut found: Vec<String> = Vec::new();
+    let mut rest = text;
+    while let Some(start) = rest.find('{') {
+        let after = &rest[start + 1..];
+        match after.find('}') {
+            Some(end) if !after[..end].is_empty() && after[..end].chars().all(|c| c.is_ascii_digit()) => {
+                found.push(after[..end].to_string());
+                rest = &after[end + 1..];
+            }
+            _ => rest = after,
+        }
+    }
+    found.sort();
+    found.dedup();
+    found
 }
 
 /// The text for `key`, or the key itself where the table has none.
@@ -44,7 +187,7 @@ pub trait Arg {
 /// (0.09645061728395061 → 0.09645, 2 → 2).
 impl Arg for f64 {
     fn arg(&self) -> String {
-        crate::units::format_plain(crate::units::round_sig(*self, 4))
+        number(&crate::units::format_plain(crate::units::round_sig(*self, 4)))
     }
 }
 

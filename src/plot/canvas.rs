@@ -389,12 +389,12 @@ fn draw_base(ctx: &CanvasRenderingContext2d, layout: &Layout, plot: &Plot) {
     ctx.set_text_align("center");
     ctx.set_text_baseline("top");
     for (x, label) in &x_ticks {
-        let _ = ctx.fill_text(label, x_px(*x), bottom + tick + 3.0 * dpr);
+        let _ = ctx.fill_text(&crate::i18n::number(label), x_px(*x), bottom + tick + 3.0 * dpr);
     }
     ctx.set_text_align("right");
     ctx.set_text_baseline("middle");
     for (y, label) in &y_ticks {
-        let _ = ctx.fill_text(label, left - tick - 3.0 * dpr, y_px(*y));
+        let _ = ctx.fill_text(&crate::i18n::number(label), left - tick - 3.0 * dpr, y_px(*y));
     }
 
     ctx.set_font(&format!("{}px sans-serif", 12.0 * dpr));

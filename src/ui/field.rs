@@ -3,12 +3,12 @@
 
 use leptos::prelude::*;
 
-use crate::form::{list_items, validate, FieldState};
-use crate::i18n::{t, t_fmt};
+use crate::form::{list_items, validate_with, FieldState};
+use crate::i18n::{decimal_mark, number, numbers_in, t, t_fmt};
 use crate::model::{Calculator, Input, InputKind, Value};
 use crate::ui::rows::RowEditor;
 use crate::ui::unit_label;
-use crate::units::{format_plain, has_explicit_unit, parse_quantity, DecimalMark, Quantity};
+use crate::units::{format_plain, has_explicit_unit, parse_quantity_with, DecimalMark, Quantity};
 
 /// Converts the field's value to `new_unit` when the unit picker changes,
 /// so the quantity stays the same. Each item of a list is converted; text
@@ -21,16 +21,18 @@ fn switch_unit(
 ) -> FieldState {
     let old = quantity.unit_or_si(state.unit);
     let new = quantity.unit_or_si(new_unit);
-    let convert = |item: &str| match parse_quantity(item, quantity, old) {
-        Ok(si) if !has_explicit_unit(item) => format_plain(new.from_si(si)),
+    let mark = decimal_mark();
+    let convert = |item: &str| match parse_quantity_with(item, quantity, old, mark) {
+        Ok(si) if !has_explicit_unit(item) => number(&format_plain(new.from_si(si))),
         _ => item.trim().to_string(),
     };
     let text = match input.kind {
-        // The converted list keeps `;` if that is how it was typed.
-        InputKind::List { .. } => list_items(&state.text, DecimalMark::Point)
+        // The converted list keeps `;` if that is how it was typed (and
+        // always with a decimal comma, where `,` is not a separator).
+        InputKind::List { .. } => list_items(&state.text, mark)
             .map(convert)
             .collect::<Vec<_>>()
-            .join(if state.text.contains(';') { "; " } else { ", " }),
+            .join(if mark == DecimalMark::Comma || state.text.contains(';') { "; " } else { ", " }),
         _ => convert(&state.text),
     };
     FieldState {
@@ -127,7 +129,7 @@ fn QuantityControl(
 /// How many values a list field read ("2 values"), so that `1,5` typed as
 /// two values cannot pass unnoticed; empty while the list is invalid.
 fn values_read(input: &Input, state: &FieldState) -> String {
-    match validate(input, state) {
+    match validate_with(input, state, decimal_mark()) {
         Ok(Value::List(values)) if values.len() == 1 => t("page.values_one"),
         Ok(Value::List(values)) => t_fmt("page.values_many", &[values.len().to_string()]),
         _ => String::new(),
@@ -218,7 +220,7 @@ pub fn Field(
                 error
                     .get()
                     .map(|message| {
-                        view! { <p class="error" role="alert" id=format!("{dom_id}-err") data-err=id>{message}</p> }
+                        view! { <p class="error" role="alert" id=format!("{dom_id}-err") data-err=id>{numbers_in(&message)}</p> }
                     })
             }}
         </div>

@@ -5,6 +5,7 @@ mod animation;
 mod field;
 mod frame;
 mod index;
+mod language;
 mod page;
 mod plot_view;
 mod results;
@@ -39,7 +40,7 @@ pub fn route_from_query(search: &str) -> (Route, Vec<String>) {
         return (Route::Index, notices);
     };
     let mut states: Vec<FieldState> = calc.inputs.iter().map(FieldState::default_for).collect();
-    for (key, value) in pairs.iter().filter(|(k, _)| k != "c") {
+    for (key, value) in pairs.iter().filter(|(k, _)| k != "c" && !language::is_language_param(k)) {
         match calc.inputs.iter().position(|i| i.id == key) {
             Some(n) => match from_query_value(&calc.inputs[n], value) {
                 Ok(state) => states[n] = state,
@@ -61,6 +62,7 @@ pub fn set_url(query: &str, push: bool) {
         return;
     };
     let path = window().location().pathname().unwrap_or_default();
+    let query = language::keep_language_param(query, &current_search());
     let url = if query.is_empty() {
         path
     } else {
@@ -79,6 +81,7 @@ pub fn set_url(query: &str, push: bool) {
 /// The application: index or one calculator, chosen by `?c=`.
 #[component]
 pub fn App() -> impl IntoView {
+    language::init_language();
     let (initial_route, initial_notices) = route_from_query(&current_search());
     let route = RwSignal::new(initial_route);
     let notices = RwSignal::new(initial_notices);
@@ -114,6 +117,7 @@ pub fn App() -> impl IntoView {
                     <span class="brand-mark" aria-hidden="true">"⟂"</span>
                     {t("site.title")}
                 </a>
+                <language::LanguageSwitch/>
             </header>
             <Show when=move || !notices.get().is_empty()>
                 <div class="notices" role="status" data-notice="">

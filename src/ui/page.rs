@@ -3,8 +3,8 @@
 
 use leptos::prelude::*;
 
-use crate::form::{build_query, evaluate, from_preset_value, is_active, FieldState};
-use crate::i18n::{lookup, t, t_fmt};
+use crate::form::{build_query_with, evaluate_with, from_preset_value, is_active, FieldState};
+use crate::i18n::{decimal_mark, lookup, numbers_in, t, t_fmt};
 use crate::model::Calculator;
 use crate::ui::field::Field;
 use crate::ui::plot_view::PlotView;
@@ -46,13 +46,13 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
         signals: StoredValue::new(signals),
     };
     let states = Memo::new(move |_| fields.states());
-    let outcome = Memo::new(move |_| states.with(|s| evaluate(calc, s)));
+    let outcome = Memo::new(move |_| states.with(|s| evaluate_with(calc, s, decimal_mark())));
 
     // Editing keeps the address bar in step, in place; the notices about
     // the link that opened the page no longer apply.
     let notices = use_context::<Notices>();
     Effect::new(move |previous: Option<()>| {
-        let query = states.with(|s| build_query(calc, s));
+        let query = states.with(|s| build_query_with(calc, s, decimal_mark()));
         if previous.is_some() {
             set_url(&query, false);
             if let Some(Notices(n)) = notices {
@@ -73,7 +73,7 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
                 states[n] = from_preset_value(&calc.inputs[n], text);
             }
         }
-        set_url(&build_query(calc, &states), true);
+        set_url(&build_query_with(calc, &states, decimal_mark()), true);
         fields.set_all(states);
     };
 
@@ -165,7 +165,7 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
                         <div class="form-actions">
                             <button type="button" class="secondary" on:click=move |_| {
                                 let defaults = calc.inputs.iter().map(FieldState::default_for).collect::<Vec<_>>();
-                                set_url(&build_query(calc, &defaults), true);
+                                set_url(&build_query_with(calc, &defaults, decimal_mark()), true);
                                 fields.set_all(defaults);
                             }>{t("page.reset")}</button>
                             <button type="button" class="secondary" data-copy-link="" on:click=copy_link>
@@ -218,7 +218,7 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
                                     c.notes
                                         .iter()
                                         .map(|note| {
-                                            let args: Vec<&str> = note.args.iter().map(String::as_str).collect();
+                                            let args: Vec<String> = note.args.iter().map(|a| numbers_in(a)).collect();
                                             view! { <p class="note" data-note=note.key>{t_fmt(note.key, &args)}</p> }
                                         })
                                         .collect_view()

@@ -4,7 +4,7 @@
 use leptos::prelude::*;
 
 use crate::form::Outcome;
-use crate::i18n::{lookup, t};
+use crate::i18n::{lookup, number, t};
 use crate::model::{Calculator, OutValue, Output, OutputKind};
 use crate::ui::unit_label;
 use crate::units::format_sig;
@@ -14,7 +14,7 @@ const DIGITS: usize = 4;
 
 fn display_number(si: f64, quantity: crate::units::Quantity, unit: &str) -> String {
     let unit = quantity.unit_or_si(unit);
-    format_sig(unit.from_si(si), DIGITS)
+    number(&format_sig(unit.from_si(si), DIGITS))
 }
 
 #[component]
@@ -41,7 +41,7 @@ fn ResultRow(
                 .iter()
                 .map(|v| display_number(*v, q, u))
                 .collect::<Vec<_>>()
-                .join(", "),
+                .join(crate::i18n::decimal_mark().list_separator()),
             (Some(OutValue::Word(w)), _) => lookup(&format!("{}.val.{w}", calc.id))
                 .unwrap_or(w)
                 .to_string(),
