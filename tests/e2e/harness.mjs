@@ -100,7 +100,7 @@ export function harness({ rootTimeout = 15000 } = {}) {
   h.allow = (re) => h.allowed.push(re);
 
   /** Open a fresh context + page (closing the previous one) without navigating. */
-  h.newPage = async ({ viewport = { width: 1280, height: 900 }, deviceScaleFactor = 1, permissions = [] } = {}) => {
+  h.newPage = async ({ viewport = { width: 1280, height: 900 }, deviceScaleFactor = 1, permissions = [], locale } = {}) => {
     await h.context?.close().catch(() => {});
     h.problems = [];
     h.requests = [];
@@ -108,7 +108,7 @@ export function harness({ rootTimeout = 15000 } = {}) {
     h.console = [];
     h.allowed = [];
     const origin = h.server.origin;
-    const context = await h.browser.newContext({ viewport, deviceScaleFactor });
+    const context = await h.browser.newContext({ viewport, deviceScaleFactor, ...(locale ? { locale } : {}) });
     if (permissions.length) await context.grantPermissions(permissions, { origin });
     // Block (and report) anything that leaves the page's own origin.
     const foreign = (u) => {
