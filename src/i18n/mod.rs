@@ -104,6 +104,15 @@ fn table() -> &'static HashMap<&'static str, &'static str> {
     language().table()
 }
 
+/// The separator written between the numbers of a list: `;` where the
+/// comma is the decimal mark.
+pub fn list_separator() -> &'static str {
+    match decimal_mark() {
+        DecimalMark::Point => ", ",
+        DecimalMark::Comma => "; ",
+    }
+}
+
 /// A formatted number (`1.25`, `2.5 × 10⁻³`) written with the current
 /// language's decimal mark.
 pub fn number(formatted: &str) -> String {

@@ -41,7 +41,7 @@ fn ResultRow(
                 .iter()
                 .map(|v| display_number(*v, q, u))
                 .collect::<Vec<_>>()
-                .join(crate::i18n::decimal_mark().list_separator()),
+                .join(crate::i18n::list_separator()),
             (Some(OutValue::Word(w)), _) => lookup(&format!("{}.val.{w}", calc.id))
                 .unwrap_or(w)
                 .to_string(),
