@@ -4,8 +4,10 @@
 
 use leptos::prelude::*;
 
-use crate::form::{parse_query, percent_encode};
-use crate::i18n::{language, set_language, t, Lang};
+use crate::form::{list_items, parse_query, percent_encode, FieldState};
+use crate::i18n::{decimal_mark, language, number, set_language, t, Lang};
+use crate::model::{Input, InputKind};
+use crate::units::DecimalMark;
 
 /// The query parameter that names the language.
 pub const LANGUAGE_PARAM: &str = "lang";
@@ -40,6 +42,24 @@ pub fn with_language(query: &str, lang: Lang) -> String {
         .collect();
     parts.push(format!("{LANGUAGE_PARAM}={}", lang.code()));
     format!("?{}", parts.join("&"))
+}
+
+/// A field state read from a link, a preset or a default (decimal points,
+/// comma-separated lists) as it is typed in the current language: with a
+/// decimal comma, `0.5` becomes `0,5` and `1.5,2` becomes `1,5; 2`.
+pub fn typed_in_language(input: &Input, state: FieldState) -> FieldState {
+    if decimal_mark() == DecimalMark::Point {
+        return state;
+    }
+    let text = match input.kind {
+        InputKind::Number { .. } => number(&state.text),
+        InputKind::List { .. } => list_items(&state.text, DecimalMark::Point)
+            .map(number)
+            .collect::<Vec<_>>()
+            .join("; "),
+        _ => return state,
+    };
+    FieldState { text, ..state }
 }
 
 /// The browser's preferred languages, most preferred first.

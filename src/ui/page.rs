@@ -7,6 +7,7 @@ use crate::form::{build_query_with, evaluate_with, from_preset_value, is_active,
 use crate::i18n::{decimal_mark, lookup, numbers_in, t, t_fmt};
 use crate::model::Calculator;
 use crate::ui::field::Field;
+use crate::ui::language::typed_in_language;
 use crate::ui::plot_view::PlotView;
 use crate::ui::results::Results;
 use crate::ui::{navigate, set_url, Notices};
@@ -31,8 +32,8 @@ impl Fields {
 
     fn set_all(&self, states: Vec<FieldState>) {
         self.signals.with_value(|s| {
-            for (signal, state) in s.iter().zip(states) {
-                signal.set(state);
+            for ((signal, state), input) in s.iter().zip(states).zip(self.calc.inputs) {
+                signal.set(typed_in_language(input, state));
             }
         });
     }
@@ -40,7 +41,11 @@ impl Fields {
 
 #[component]
 pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> impl IntoView {
-    let signals: Vec<RwSignal<FieldState>> = initial.into_iter().map(RwSignal::new).collect();
+    let signals: Vec<RwSignal<FieldState>> = initial
+        .into_iter()
+        .zip(calc.inputs)
+        .map(|(state, input)| RwSignal::new(typed_in_language(input, state)))
+        .collect();
     let fields = Fields {
         calc,
         signals: StoredValue::new(signals),

@@ -26,8 +26,8 @@ describe('Czech deep link', () => {
     await h.openCalc('spring-impact', `${SPRING}&lang=cs`);
     assertClose(await h.waitSi('x_b'), 0.124226, 1e-3, 'x_b');
     const text = await outText('x_b');
-    assert.match(text, /0,1242/, `x_b shown as ${JSON.stringify(text)}`);
-    assert.doesNotMatch(text, /0\.1242/);
+    assert.match(text, /124,2/, `x_b shown as ${JSON.stringify(text)}`);
+    assert.doesNotMatch(text, /124\.2/);
   });
 
   test('typing 0,5 in a Czech field is read as one half; the link keeps 0.5', async () => {
@@ -42,11 +42,13 @@ describe('Czech deep link', () => {
   test('a Czech list is separated by ; and a comma is a decimal mark', async () => {
     await h.openCalc('springs', 'k_list=500N/mm,200N/mm&arrangement=series&lang=cs');
     assertClose(await h.waitSi('k'), 1 / (1 / 5e5 + 1 / 2e5), 1e-6, 'series k from the link');
+    assert.match(await h.value('k_list'), /;/, 'a list from the link is shown with ; in Czech');
     await h.setInput('k_list', '0,5 N/mm; 0,2 N/mm');
     await waitUntil(async () => close(await h.readSi('k'), 1 / (1 / 500 + 1 / 200)), Boolean, { message: 'k from 0,5; 0,2 N/mm' });
-    await waitUntil(() => h.query().get('k_list'), (v) => v && !v.includes(';') && v.includes('0.5'), {
-      message: 'the link writes the list with points and commas',
+    await waitUntil(() => h.query().get('k_list'), (v) => v === '500,200', {
+      message: 'the link writes the list in SI, comma-separated',
     });
+    assert.equal(await h.value('k_list'), '0,5 N/mm; 0,2 N/mm', 'the typed text is kept');
   });
 });
 
