@@ -312,8 +312,16 @@ fn draw_base(layer: &Layer, layout: &Layout, plot: &Plot) {
     let ctx = &layer.ctx;
     let area = CanvasBackend::with_canvas_object(layer.canvas.clone())
         .map(|backend| backend.into_drawing_area());
-    let (x_ticks, x_minor) = layout.x.ticks();
-    let (y_ticks, y_minor) = layout.y.ticks();
+    // Tick labels in the page language's decimal mark.
+    let localised = |(ticks, minor): (Vec<(f64, String)>, Vec<f64>)| {
+        let ticks: Vec<(f64, String)> = ticks
+            .into_iter()
+            .map(|(v, label)| (v, crate::i18n::number(&label)))
+            .collect();
+        (ticks, minor)
+    };
+    let (x_ticks, x_minor) = localised(layout.x.ticks());
+    let (y_ticks, y_minor) = localised(layout.y.ticks());
     if let Some(area) = &area {
         let _ = draw_grid(area, layout, &x_ticks, &x_minor, &y_ticks, &y_minor);
     }

@@ -7,6 +7,7 @@ mod export;
 mod field;
 mod frame;
 mod index;
+mod language;
 mod offline;
 mod page;
 mod pins;
@@ -46,7 +47,14 @@ pub fn route_from_query(search: &str) -> (Route, Vec<String>) {
         return (Route::Index, notices);
     };
     let mut states: Vec<FieldState> = calc.inputs.iter().map(FieldState::default_for).collect();
-    for (key, value) in pairs.iter().filter(|(k, _)| k != "c" && !embed::is_view_param(k) && !sweep::is_param(k) && !pins::is_param(k)) {
+    let known = |k: &str| {
+        k == "c"
+            || embed::is_view_param(k)
+            || sweep::is_param(k)
+            || pins::is_param(k)
+            || language::is_language_param(k)
+    };
+    for (key, value) in pairs.iter().filter(|(k, _)| !known(k)) {
         match calc.inputs.iter().position(|i| i.id == key) {
             Some(n) => match from_query_value(&calc.inputs[n], value) {
                 Ok(state) => states[n] = state,
@@ -70,6 +78,7 @@ pub fn set_url(query: &str, push: bool) {
     let path = window().location().pathname().unwrap_or_default();
     let query = embed::keep_view_params(query, &current_search());
     let query = sweep::keep_params(&query, &current_search());
+    let query = language::keep_language_param(&query, &current_search());
     let url = if query.is_empty() {
         path
     } else {
@@ -88,6 +97,7 @@ pub fn set_url(query: &str, push: bool) {
 /// The application: index or one calculator, chosen by `?c=`.
 #[component]
 pub fn App() -> impl IntoView {
+    language::init_language();
     let (initial_route, mut initial_notices) = route_from_query(&current_search());
     let (embed_view, embed_notices) = embed::EmbedView::from_query(&current_search());
     initial_notices.extend(embed_notices);
@@ -130,6 +140,7 @@ pub fn App() -> impl IntoView {
                     {t("site.title")}
                 </a>
                 <offline::OfflineStatus/>
+                <language::LanguageSwitch/>
             </header>
             <Show when=move || !notices.get().is_empty()>
                 <div class="notices" role="status" data-notice="">

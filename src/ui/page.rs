@@ -3,11 +3,12 @@
 
 use leptos::prelude::*;
 
-use crate::form::{build_query, evaluate, from_preset_value, is_active, FieldState};
-use crate::i18n::{lookup, t, t_fmt};
+use crate::form::{build_query_with, evaluate_with, from_preset_value, is_active, FieldState};
+use crate::i18n::{decimal_mark, lookup, numbers_in, t, t_fmt};
 use crate::model::Calculator;
 use crate::ui::field::Field;
 use crate::ui::frame::on_next_frame;
+use crate::ui::language::typed_in_language;
 use crate::ui::plot_view::PlotView;
 use crate::ui::results::Results;
 use crate::ui::{navigate, set_url, Notices};
@@ -50,8 +51,8 @@ impl Fields {
 
     fn set_all(&self, states: Vec<FieldState>) {
         self.signals.with_value(|s| {
-            for (signal, state) in s.iter().zip(states) {
-                signal.set(state);
+            for ((signal, state), input) in s.iter().zip(states).zip(self.calc.inputs) {
+                signal.set(typed_in_language(input, state));
             }
         });
     }
@@ -59,14 +60,18 @@ impl Fields {
 
 #[component]
 pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> impl IntoView {
-    let signals: Vec<RwSignal<FieldState>> = initial.into_iter().map(RwSignal::new).collect();
+    let signals: Vec<RwSignal<FieldState>> = initial
+        .into_iter()
+        .zip(calc.inputs)
+        .map(|(state, input)| RwSignal::new(typed_in_language(input, state)))
+        .collect();
     let fields = Fields {
         calc,
         signals: StoredValue::new(signals),
     };
     crate::ui::pins::provide(calc);
     let states = Memo::new(move |_| fields.states());
-    let outcome = Memo::new(move |_| states.with(|s| evaluate(calc, s)));
+    let outcome = Memo::new(move |_| states.with(|s| evaluate_with(calc, s, decimal_mark())));
 
     // Editing keeps the address bar in step, in place, written at most once
     // per frame however many fields changed; the notices about the link that
@@ -88,7 +93,7 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
             on_next_frame(move || {
                 // A page left before the frame came writes nothing.
                 if url_queued.try_update_value(|q| *q = false).is_some() {
-                    if let Some(query) = states.try_with_untracked(|s| build_query(calc, s)) {
+                    if let Some(query) = states.try_with_untracked(|s| build_query_with(calc, s, decimal_mark())) {
                         set_url(&query, false);
                     }
                 }
@@ -108,7 +113,7 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
                 states[n] = from_preset_value(&calc.inputs[n], text);
             }
         }
-        set_url(&build_query(calc, &states), true);
+        set_url(&build_query_with(calc, &states, decimal_mark()), true);
         fields.set_all(states);
     };
 
@@ -117,7 +122,7 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
         // The link of this very moment, even if this frame's URL update is still queued.
         if url_queued.get_value() {
             url_queued.set_value(false);
-            set_url(&states.with_untracked(|s| build_query(calc, s)), false);
+            set_url(&states.with_untracked(|s| build_query_with(calc, s, decimal_mark())), false);
         }
         let href = window().location().href().unwrap_or_default();
         // The clipboard exists only on secure pages (https, localhost); elsewhere
@@ -208,7 +213,7 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
                         <div class="form-actions">
                             <button type="button" class="secondary" on:click=move |_| {
                                 let defaults = calc.inputs.iter().map(FieldState::default_for).collect::<Vec<_>>();
-                                set_url(&build_query(calc, &defaults), true);
+                                set_url(&build_query_with(calc, &defaults, decimal_mark()), true);
                                 fields.set_all(defaults);
                             }>{t("page.reset")}</button>
                             <button type="button" class="secondary" data-copy-link="" on:click=copy_link>
@@ -262,7 +267,7 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
                             notes
                                 .into_iter()
                                 .map(|note| {
-                                    let args: Vec<&str> = note.args.iter().map(String::as_str).collect();
+                                    let args: Vec<String> = note.args.iter().map(|a| numbers_in(a)).collect();
                                     view! { <p class="note" data-note=note.key>{t_fmt(note.key, &args)}</p> }
                                 })
                                 .collect_view()
