@@ -168,7 +168,9 @@ async function checkField(field, calc) {
   const typeIn = (unit) => si.map((v) => `${num(v / factor(unit, field.units))} ${unit}`.trim()).join(sep);
   const bareIn = (unit) => si.map((v) => num(v / factor(unit, field.units))).join(sep);
 
-  const baseline = await act(field.id, typeIn(siUnit(field.units)));
+  // A pure number has no unit symbol to type: its baseline picks the SI entry ("–") instead.
+  const si0 = siUnit(field.units);
+  const baseline = await act(field.id, typeIn(si0), si0 === '' && field.unit !== '' ? '' : null);
   const want = baseline.outputs;
   if (baseline.error !== null || !Object.values(want).some((v) => v !== null)) return false; // no result in this state
   for (const unit of field.units) {
