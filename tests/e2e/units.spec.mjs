@@ -81,7 +81,8 @@ async function calculatorsOnIndex() {
 function fieldsOnPage() {
   return h.page.evaluate(() =>
     [...document.querySelectorAll('input[type=text][data-in]')]
-      .filter((e) => !e.disabled)
+      // Text inputs (variables, formulas) carry no unit.
+      .filter((e) => !e.disabled && !e.classList.contains('text-input'))
       .map((e) => {
         const id = e.dataset.in;
         const picker = document.querySelector(`select[data-unit="${CSS.escape(id)}"]`);
@@ -210,8 +211,11 @@ describe('every offered unit gives the SI results, on every calculator', () => {
       const opened = Date.now();
       await h.openCalc(calc);
       const checked = new Set();
+      let numeric = 0;
       const checkVisible = async () => {
-        for (const field of await fieldsOnPage()) {
+        const fields = await fieldsOnPage();
+        numeric += fields.length;
+        for (const field of fields) {
           if (checked.has(field.id)) continue;
           if (await checkField(field, calc)) checked.add(field.id);
         }
@@ -223,13 +227,16 @@ describe('every offered unit gives the SI results, on every calculator', () => {
         for (const choice of await choicesOnPage()) {
           for (const option of choice.options) {
             if (seen.has(`${choice.id}=${option}`)) continue;
+            // A choice hidden by another one's current option waits for a later round.
+            if (!(await h.page.locator(`select[data-in="${choice.id}"]`).first().isVisible())) break;
             seen.add(`${choice.id}=${option}`);
             await h.setInput(choice.id, option);
             await checkVisible();
           }
         }
       }
-      assert.ok(checked.size > 0, `${calc}: some input was checked`);
+      // Calculators of text inputs only (dimensional analysis) have no unit to check.
+      assert.ok(checked.size > 0 || numeric === 0, `${calc}: some input was checked`);
       report.push(`${calc} (${((Date.now() - opened) / 1000).toFixed(1)} s): ${[...checked].join(' ')}`);
     }
     console.log(`checked in ${((Date.now() - started) / 1000).toFixed(1)} s:\n  ${report.join('\n  ')}`);
