@@ -187,7 +187,11 @@ fn limits(xs: &[f64], failures: &[Option<String>]) -> Vec<Limit> {
             .iter()
             .flatten()
             .next()
-            .map(|message| vec![Limit::Everywhere { message: message.clone() }])
+            .map(|message| {
+                vec![Limit::Everywhere {
+                    message: message.clone(),
+                }]
+            })
             .unwrap_or_default();
     };
     let increasing = xs.len() < 2 || xs[xs.len() - 1] > xs[0];
@@ -195,16 +199,28 @@ fn limits(xs: &[f64], failures: &[Option<String>]) -> Vec<Limit> {
     let (start, end) = (failures[..first].last(), failures.get(last + 1));
     let before = |x: f64, message: &String| {
         if increasing {
-            Limit::Below { x, message: message.clone() }
+            Limit::Below {
+                x,
+                message: message.clone(),
+            }
         } else {
-            Limit::Above { x, message: message.clone() }
+            Limit::Above {
+                x,
+                message: message.clone(),
+            }
         }
     };
     let after = |x: f64, message: &String| {
         if increasing {
-            Limit::Above { x, message: message.clone() }
+            Limit::Above {
+                x,
+                message: message.clone(),
+            }
         } else {
-            Limit::Below { x, message: message.clone() }
+            Limit::Below {
+                x,
+                message: message.clone(),
+            }
         }
     };
     if let Some(Some(message)) = start {
@@ -214,8 +230,16 @@ fn limits(xs: &[f64], failures: &[Option<String>]) -> Vec<Limit> {
         let (a, b) = (pair[0], pair[1]);
         if b > a + 1 {
             if let Some(message) = &failures[a + 1] {
-                let (from, to) = if increasing { (xs[a], xs[b]) } else { (xs[b], xs[a]) };
-                out.push(Limit::Between { from, to, message: message.clone() });
+                let (from, to) = if increasing {
+                    (xs[a], xs[b])
+                } else {
+                    (xs[b], xs[a])
+                };
+                out.push(Limit::Between {
+                    from,
+                    to,
+                    message: message.clone(),
+                });
             }
         }
     }

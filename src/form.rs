@@ -242,7 +242,11 @@ pub fn validate(input: &Input, state: &FieldState) -> Result<Value, String> {
 }
 
 /// [`validate`] of text typed with the decimal mark `mark`.
-pub fn validate_with(input: &Input, state: &FieldState, mark: DecimalMark) -> Result<Value, String> {
+pub fn validate_with(
+    input: &Input,
+    state: &FieldState,
+    mark: DecimalMark,
+) -> Result<Value, String> {
     match &input.kind {
         InputKind::Number {
             quantity,
@@ -255,7 +259,8 @@ pub fn validate_with(input: &Input, state: &FieldState, mark: DecimalMark) -> Re
                 return Ok(Value::Massive);
             }
             let unit = unit_of(input, state.unit);
-            let si = parse_quantity_with(&state.text, *quantity, unit, mark).map_err(|e| e.to_string())?;
+            let si = parse_quantity_with(&state.text, *quantity, unit, mark)
+                .map_err(|e| e.to_string())?;
             check_bounds(si, *min, *max, unit).map(Value::Number)
         }
         InputKind::List { quantity, min, .. } => {

@@ -173,7 +173,16 @@ impl Quantity {
         use Quantity::*;
         match self {
             Dimensionless => const { &[unit_aka("", &["-"], 1.0), unit("%", 0.01)] },
-            Mass => const { &[unit("kg", 1.0), unit("g", 1e-3), unit("t", 1e3), unit("lb", POUND)] },
+            Mass => {
+                const {
+                    &[
+                        unit("kg", 1.0),
+                        unit("g", 1e-3),
+                        unit("t", 1e3),
+                        unit("lb", POUND),
+                    ]
+                }
+            }
             Length => {
                 const {
                     &[
@@ -349,8 +358,22 @@ impl Quantity {
             StressIntensity => {
                 const {
                     &[
-                        unit_aka("Pa·√m", &["Pa*m^0.5", "Pa m^0.5", "Pa√m", "Pa*sqrt(m)"], 1.0),
-                        unit_aka("MPa·√m", &["MPa*m^0.5", "MPa m^0.5", "MPa√m", "MPa*sqrt(m)", "MPa m^1/2"], 1e6),
+                        unit_aka(
+                            "Pa·√m",
+                            &["Pa*m^0.5", "Pa m^0.5", "Pa√m", "Pa*sqrt(m)"],
+                            1.0,
+                        ),
+                        unit_aka(
+                            "MPa·√m",
+                            &[
+                                "MPa*m^0.5",
+                                "MPa m^0.5",
+                                "MPa√m",
+                                "MPa*sqrt(m)",
+                                "MPa m^1/2",
+                            ],
+                            1e6,
+                        ),
                     ]
                 }
             }
@@ -394,8 +417,16 @@ impl Quantity {
             ContactCompliance => {
                 const {
                     &[
-                        unit_aka("m/N^(2/3)", &["m/N^2/3", "m·N^-2/3", "m N^-2/3", "m*N^-2/3"], 1.0),
-                        unit_aka("µm/N^(2/3)", &["um/N^(2/3)", "μm/N^(2/3)", "um/N^2/3", "µm/N^2/3"], 1e-6),
+                        unit_aka(
+                            "m/N^(2/3)",
+                            &["m/N^2/3", "m·N^-2/3", "m N^-2/3", "m*N^-2/3"],
+                            1.0,
+                        ),
+                        unit_aka(
+                            "µm/N^(2/3)",
+                            &["um/N^(2/3)", "μm/N^(2/3)", "um/N^2/3", "µm/N^2/3"],
+                            1e-6,
+                        ),
                     ]
                 }
             }
@@ -419,7 +450,15 @@ impl Quantity {
                 }
             }
             Power => const { &[unit("W", 1.0), unit("kW", 1e3)] },
-            MomentOfInertia => const { &[unit_aka("kg·m²", &["kgm^2", "kg*m^2", "kg m^2", "kgm2"], 1.0)] },
+            MomentOfInertia => {
+                const {
+                    &[unit_aka(
+                        "kg·m²",
+                        &["kgm^2", "kg*m^2", "kg m^2", "kgm2"],
+                        1.0,
+                    )]
+                }
+            }
             SpecificEnergy => const { &[unit("J/kg", 1.0), unit("kJ/kg", 1e3)] },
             Frequency => const { &[unit("Hz", 1.0), unit("kHz", 1e3)] },
             Diffusivity => {
@@ -430,7 +469,9 @@ impl Quantity {
                     ]
                 }
             }
-            HeatTransfer => const { &[unit_aka("W/(m²·K)", &["W/(m^2*K)", "W/m^2K", "W/m2K"], 1.0)] },
+            HeatTransfer => {
+                const { &[unit_aka("W/(m²·K)", &["W/(m^2*K)", "W/m^2K", "W/m2K"], 1.0)] }
+            }
             Conductivity => const { &[unit_aka("W/(m·K)", &["W/(m*K)", "W/mK"], 1.0)] },
         }
     }
@@ -853,7 +894,10 @@ mod tests {
         assert_eq!(si("3 km / h", Quantity::Velocity).unwrap(), 3.0 / 3.6);
         assert!((si("90 deg", Quantity::Angle).unwrap() - PI / 2.0).abs() < 1e-15);
         assert!((si("60 rpm", Quantity::AngularFrequency).unwrap() - 2.0 * PI).abs() < 1e-12);
-        assert_eq!(si("2 g", Quantity::Acceleration).unwrap(), 2.0 * STANDARD_GRAVITY);
+        assert_eq!(
+            si("2 g", Quantity::Acceleration).unwrap(),
+            2.0 * STANDARD_GRAVITY
+        );
     }
 
     #[test]

@@ -35,7 +35,17 @@ fn bar_mass() -> f64 {
 /// The steel bar of errata A4 (S = 1 cm², L = 1 m) struck at 1 m/s.
 fn steel(mass: Option<f64>, end: FarEnd, round_trips: f64) -> BarImpact {
     let t_round = 2.0 * L_A4 / bar_wave_speed(E_STEEL, RHO_STEEL).unwrap();
-    bar_impact(E_STEEL, RHO_STEEL, S_A4, L_A4, mass, 1.0, end, round_trips * t_round).unwrap()
+    bar_impact(
+        E_STEEL,
+        RHO_STEEL,
+        S_A4,
+        L_A4,
+        mass,
+        1.0,
+        end,
+        round_trips * t_round,
+    )
+    .unwrap()
 }
 
 // ------------------------------------------------ book values (rows 37–46)
@@ -51,7 +61,11 @@ fn row_39_40_transit_times_of_a_1m_steel_bar() {
     let w = wave_speeds(210e9, 7850.0, 0.3, None, 2.1e9, 1.0, 1.0).unwrap();
     assert_rounds(w.transit_time, "0.000193");
     assert_rounds(w.round_trip_time, "0.000387");
-    assert_relative_eq!(w.round_trip_time, 2.0 * w.transit_time, max_relative = 1e-15);
+    assert_relative_eq!(
+        w.round_trip_time,
+        2.0 * w.transit_time,
+        max_relative = 1e-15
+    );
 }
 
 #[test]
@@ -60,7 +74,10 @@ fn rows_41_43_c1_over_c() {
     assert_rounds(c1_over_c(0.3).unwrap(), "1.160");
     assert_rounds(c1_over_c(0.45).unwrap(), "1.948");
     assert_relative_eq!(c1_over_c(0.0).unwrap(), 1.0);
-    assert!(c1_over_c(0.4999).unwrap() > 30.0, "grows without bound at μ → 0.5");
+    assert!(
+        c1_over_c(0.4999).unwrap() > 30.0,
+        "grows without bound at μ → 0.5"
+    );
     assert_eq!(c1_over_c(0.5).unwrap_err().input(), "mu");
     assert!(c1_over_c(-0.1).is_err());
 }
@@ -81,7 +98,9 @@ fn shear_wave_and_stress_of_the_first_instant() {
     let given = wave_speeds(210e9, 7850.0, 0.3, Some(80e9), 0.0, 2.0, 1.0).unwrap();
     assert_relative_eq!(given.c2, (80e9f64 / 7850.0).sqrt(), max_relative = 1e-15);
     assert_eq!(
-        wave_speeds(210e9, 7850.0, 0.3, Some(-1.0), 0.0, 2.0, 1.0).unwrap_err().input(),
+        wave_speeds(210e9, 7850.0, 0.3, Some(-1.0), 0.0, 2.0, 1.0)
+            .unwrap_err()
+            .input(),
         Some("G")
     );
 }
@@ -92,15 +111,31 @@ fn rows_45_46_staircase_of_a_massive_striker() {
     let t = bar.t_round;
     for n in 0..40 {
         let expected = (2 * n + 1) as f64 * bar.sigma0;
-        assert_relative_eq!(bar.struck_end_stress((n as f64 + 0.5) * t), expected, max_relative = 1e-12);
+        assert_relative_eq!(
+            bar.struck_end_stress((n as f64 + 0.5) * t),
+            expected,
+            max_relative = 1e-12
+        );
         // Right-hand limit at the arrival.
-        assert_relative_eq!(bar.struck_end_stress(n as f64 * t), expected, max_relative = 1e-12);
+        assert_relative_eq!(
+            bar.struck_end_stress(n as f64 * t),
+            expected,
+            max_relative = 1e-12
+        );
         assert_relative_eq!(bar.striker_velocity((n as f64 + 0.3) * t), 1.0);
     }
     // Row 45: 3σ0 on (2L/c, 4L/c); row 46: steps of 2σ0.
-    assert_relative_eq!(bar.struck_end_stress(1.5 * t) / bar.sigma0, 3.0, max_relative = 1e-12);
+    assert_relative_eq!(
+        bar.struck_end_stress(1.5 * t) / bar.sigma0,
+        3.0,
+        max_relative = 1e-12
+    );
     // The fixed end carries 2(n+1)σ0 while the n-th front is reflected.
-    assert_relative_eq!(bar.stress(L_A4, 0.75 * t), 2.0 * bar.sigma0, max_relative = 1e-12);
+    assert_relative_eq!(
+        bar.stress(L_A4, 0.75 * t),
+        2.0 * bar.sigma0,
+        max_relative = 1e-12
+    );
     // Unbounded: no largest stress, no end of contact.
     assert!(bar.peak.is_none() && bar.t_contact.is_none() && bar.v_mass_end.is_none());
     assert_eq!(bar.alpha, 0.0);
@@ -124,14 +159,25 @@ fn a4_corrected_exponent_and_the_decay_before_the_first_reflection() {
             bar.sigma0 * (-bar.alpha * t).exp(),
             max_relative = 1e-12
         );
-        assert_relative_eq!(bar.striker_velocity(t), (-bar.alpha * t).exp(), max_relative = 1e-12);
+        assert_relative_eq!(
+            bar.striker_velocity(t),
+            (-bar.alpha * t).exp(),
+            max_relative = 1e-12
+        );
     }
     // The first reflection adds 2σ0 at the struck end (D7: right-hand limit).
     let before = bar.sigma0 * (-bar.alpha * bar.t_round).exp();
-    assert_relative_eq!(bar.struck_end_stress(bar.t_round), before + 2.0 * bar.sigma0, max_relative = 1e-12);
+    assert_relative_eq!(
+        bar.struck_end_stress(bar.t_round),
+        before + 2.0 * bar.sigma0,
+        max_relative = 1e-12
+    );
     let (peak, t_max) = bar.peak.unwrap();
     let n = t_max / bar.t_round;
-    assert!((n - n.round()).abs() < 1e-9 && n >= 1.0, "peak just after a reflection, t_max = {n} T");
+    assert!(
+        (n - n.round()).abs() < 1e-9 && n >= 1.0,
+        "peak just after a reflection, t_max = {n} T"
+    );
     assert!(peak > 2.0 * bar.sigma0);
     // This contact (≈ 3.5 T quasistatically) is too short for the quasistatic solution.
     assert_eq!(bar.quasistatic_acceptable(), Some(false));
@@ -143,13 +189,20 @@ fn a4_heavy_strikers_tend_to_the_classical_limit() {
     let at_50 = steel(Some(50.0 * bar_mass()), FarEnd::Fixed, 4.0);
     let (peak50, _) = at_50.peak.unwrap();
     // Errata A4: 8.03 σ0 against the limit 8.07 σ0.
-    assert!((peak50 / at_50.sigma0 - 8.03).abs() < 0.01, "{}", peak50 / at_50.sigma0);
+    assert!(
+        (peak50 / at_50.sigma0 - 8.03).abs() < 0.01,
+        "{}",
+        peak50 / at_50.sigma0
+    );
     let mut previous = f64::INFINITY;
     for ratio in [50.0, 500.0, 5000.0, 50_000.0] {
         let bar = steel(Some(ratio * bar_mass()), FarEnd::Fixed, 4.0);
         let (peak, _) = bar.peak.unwrap();
         let gap = (peak / bar.sigma0 / limit(ratio) - 1.0).abs();
-        assert!(gap < previous, "closer to the limit as M grows: {ratio} {gap}");
+        assert!(
+            gap < previous,
+            "closer to the limit as M grows: {ratio} {gap}"
+        );
         assert!(gap < 0.01);
         previous = gap;
         // and the quasistatic estimate is the same to leading order
@@ -252,7 +305,9 @@ fn compare_with_characteristics(bar: &BarImpact, until: f64) {
     }
     assert!(checked > 1000);
     match (bar.t_contact, numeric.t_contact) {
-        (Some(a), Some(b)) if a <= until => assert!((a - b).abs() < 3.0 * dt, "t_contact {a} vs {b}"),
+        (Some(a), Some(b)) if a <= until => {
+            assert!((a - b).abs() < 3.0 * dt, "t_contact {a} vs {b}")
+        }
         (Some(a), None) => assert!(a > until - dt),
         (None, None) => {}
         (a, b) => panic!("contact end exact {a:?} vs characteristics {b:?}"),
@@ -278,7 +333,10 @@ fn contact_end_matches_the_characteristics_solver_for_the_a4_bar() {
     let peak = numeric.sigma.iter().copied().fold(0.0, f64::max);
     let (exact_peak, _) = bar.peak.unwrap();
     // Errata A4: agreement to 3e-4 in the peak and 1.4e-5 in the duration.
-    assert!((peak / exact_peak - 1.0).abs() < 3e-4, "{peak} vs {exact_peak}");
+    assert!(
+        (peak / exact_peak - 1.0).abs() < 3e-4,
+        "{peak} vs {exact_peak}"
+    );
     let t_c = bar.t_contact.unwrap();
     assert!((numeric.t_contact.unwrap() / t_c - 1.0).abs() < 1e-4);
 }
@@ -293,7 +351,9 @@ fn bar_energy_and_momentum(bar: &BarImpact, t: f64) -> (f64, f64) {
         let x = (i as f64 + 0.5) * dx;
         let sigma = bar.stress(x, t);
         let v = bar.velocity(x, t);
-        energy += bar.area * (sigma * sigma / (2.0 * bar.modulus) + 0.5 * bar.impedance / bar.c * v * v) * dx;
+        energy += bar.area
+            * (sigma * sigma / (2.0 * bar.modulus) + 0.5 * bar.impedance / bar.c * v * v)
+            * dx;
         momentum += bar.impedance / bar.c * bar.area * v * dx;
     }
     (energy, momentum)
@@ -301,7 +361,12 @@ fn bar_energy_and_momentum(bar: &BarImpact, t: f64) -> (f64, f64) {
 
 #[test]
 fn energy_of_striker_and_bar_is_conserved() {
-    for (ratio, end) in [(0.2, FarEnd::Fixed), (1.0, FarEnd::Fixed), (0.05, FarEnd::Free), (3.0, FarEnd::Free)] {
+    for (ratio, end) in [
+        (0.2, FarEnd::Fixed),
+        (1.0, FarEnd::Fixed),
+        (0.05, FarEnd::Free),
+        (3.0, FarEnd::Free),
+    ] {
         let mass = ratio * bar_mass();
         let bar = steel(Some(mass), end, 8.0);
         let initial = 0.5 * mass * bar.v0 * bar.v0;
@@ -310,7 +375,10 @@ fn energy_of_striker_and_bar_is_conserved() {
             let (bar_energy, _) = bar_energy_and_momentum(&bar, t);
             let v = bar.striker_velocity(t);
             let total = 0.5 * mass * v * v + bar_energy;
-            assert!((total / initial - 1.0).abs() < 2e-3, "ratio {ratio} {end:?} t = {t}: {total} vs {initial}");
+            assert!(
+                (total / initial - 1.0).abs() < 2e-3,
+                "ratio {ratio} {end:?} t = {t}: {total} vs {initial}"
+            );
         }
     }
 }
@@ -323,7 +391,10 @@ fn momentum_is_conserved_with_a_free_far_end() {
         let t = bar.t_round * (0.11 + 0.2 * f64::from(k));
         let (_, momentum) = bar_energy_and_momentum(&bar, t);
         let total = mass * bar.striker_velocity(t) + momentum;
-        assert!((total / (mass * bar.v0) - 1.0).abs() < 2e-3, "t = {t}: {total}");
+        assert!(
+            (total / (mass * bar.v0) - 1.0).abs() < 2e-3,
+            "t = {t}: {total}"
+        );
     }
 }
 
@@ -349,7 +420,11 @@ fn fixed_end_momentum_balance_includes_the_wall_impulse() {
 fn free_end_reflects_tension_and_contact_ends_at_2l_over_c() {
     let bar = steel(Some(bar_mass()), FarEnd::Free, 6.0);
     assert_relative_eq!(bar.t_contact.unwrap(), bar.t_round, max_relative = 1e-12);
-    assert_relative_eq!(bar.v_mass_end.unwrap(), (-bar.alpha * bar.t_round).exp(), max_relative = 1e-12);
+    assert_relative_eq!(
+        bar.v_mass_end.unwrap(),
+        (-bar.alpha * bar.t_round).exp(),
+        max_relative = 1e-12
+    );
     assert_eq!(bar.peak.unwrap(), (bar.sigma0, 0.0));
     // The reflected head is tension; the largest tension anywhere, by a grid search.
     let mut least = f64::INFINITY;
@@ -362,9 +437,16 @@ fn free_end_reflects_tension_and_contact_ends_at_2l_over_c() {
     }
     let tension = bar.tension_max().unwrap();
     assert!(least < 0.0);
-    assert!((-least / tension - 1.0).abs() < 1e-2, "{least} vs {tension}");
+    assert!(
+        (-least / tension - 1.0).abs() < 1e-2,
+        "{least} vs {tension}"
+    );
     assert!(-least <= tension * (1.0 + 1e-12));
-    assert_relative_eq!(tension, bar.sigma0 * (1.0 - (-2.0f64).exp()), max_relative = 1e-12);
+    assert_relative_eq!(
+        tension,
+        bar.sigma0 * (1.0 - (-2.0f64).exp()),
+        max_relative = 1e-12
+    );
 }
 
 #[test]
@@ -384,9 +466,15 @@ fn spalling_when_the_tension_exceeds_the_strength() {
     // A massive striker sends a rectangular pulse: no tension at all.
     let massive = steel(None, FarEnd::Free, 4.0);
     assert_eq!(massive.tension_max(), Some(0.0));
-    assert_relative_eq!(massive.t_contact.unwrap(), massive.t_round, max_relative = 1e-12);
+    assert_relative_eq!(
+        massive.t_contact.unwrap(),
+        massive.t_round,
+        max_relative = 1e-12
+    );
     assert_eq!(massive.v_mass_end, Some(1.0));
-    assert!(steel(Some(bar_mass()), FarEnd::Fixed, 4.0).tension_max().is_none());
+    assert!(steel(Some(bar_mass()), FarEnd::Fixed, 4.0)
+        .tension_max()
+        .is_none());
 }
 
 // ------------------------------------------------------ robustness
@@ -408,7 +496,10 @@ fn no_nan_for_extreme_mass_ratios_and_long_windows() {
                 assert!(peak.is_finite() && t.is_finite() && peak >= bar.sigma0);
             }
             if ratio >= 1e-3 || end == FarEnd::Free {
-                assert!(bar.t_contact.is_some(), "contact ends: ratio {ratio}, {end:?}");
+                assert!(
+                    bar.t_contact.is_some(),
+                    "contact ends: ratio {ratio}, {end:?}"
+                );
             }
             assert!(bar.stress_bound().is_finite());
         }
@@ -431,11 +522,50 @@ fn light_striker_bounces_back() {
 #[test]
 fn invalid_parameters_are_reported_on_their_input() {
     let input = |e: WaveError| e.input();
-    assert_eq!(input(bar_impact(-1.0, 7850.0, 1e-4, 1.0, None, 1.0, FarEnd::Fixed, 1e-3).unwrap_err()), Some("E"));
-    assert_eq!(input(bar_impact(210e9, 7850.0, 0.0, 1.0, None, 1.0, FarEnd::Fixed, 1e-3).unwrap_err()), Some("S"));
-    assert_eq!(input(bar_impact(210e9, 7850.0, 1e-4, 1.0, Some(0.0), 1.0, FarEnd::Fixed, 1e-3).unwrap_err()), Some("M"));
-    assert_eq!(input(bar_impact(210e9, 7850.0, 1e-4, 1.0, None, f64::NAN, FarEnd::Fixed, 1e-3).unwrap_err()), Some("v0"));
-    assert_eq!(input(bar_impact(210e9, 7850.0, 1e-4, 1.0, None, 1.0, FarEnd::Fixed, 1.0).unwrap_err()), Some("window"));
+    assert_eq!(
+        input(bar_impact(-1.0, 7850.0, 1e-4, 1.0, None, 1.0, FarEnd::Fixed, 1e-3).unwrap_err()),
+        Some("E")
+    );
+    assert_eq!(
+        input(bar_impact(210e9, 7850.0, 0.0, 1.0, None, 1.0, FarEnd::Fixed, 1e-3).unwrap_err()),
+        Some("S")
+    );
+    assert_eq!(
+        input(
+            bar_impact(
+                210e9,
+                7850.0,
+                1e-4,
+                1.0,
+                Some(0.0),
+                1.0,
+                FarEnd::Fixed,
+                1e-3
+            )
+            .unwrap_err()
+        ),
+        Some("M")
+    );
+    assert_eq!(
+        input(
+            bar_impact(
+                210e9,
+                7850.0,
+                1e-4,
+                1.0,
+                None,
+                f64::NAN,
+                FarEnd::Fixed,
+                1e-3
+            )
+            .unwrap_err()
+        ),
+        Some("v0")
+    );
+    assert_eq!(
+        input(bar_impact(210e9, 7850.0, 1e-4, 1.0, None, 1.0, FarEnd::Fixed, 1.0).unwrap_err()),
+        Some("window")
+    );
 }
 
 // ------------------------------------------------------ hydraulic shock
@@ -452,7 +582,11 @@ fn hydraulic_shock_sudden_closure() {
     // +p_h and −p_h in turns, each for 2L/c.
     for k in 0..6 {
         let expected = if k % 2 == 0 { h.p_h } else { -h.p_h };
-        assert_relative_eq!(h.valve_pressure((k as f64 + 0.5) * t), expected, max_relative = 1e-12);
+        assert_relative_eq!(
+            h.valve_pressure((k as f64 + 0.5) * t),
+            expected,
+            max_relative = 1e-12
+        );
     }
 }
 
@@ -467,10 +601,23 @@ fn hydraulic_shock_gradual_closure_follows_the_2l_over_c_rule() {
     assert!((peak / h.p_max - 1.0).abs() < 1e-3, "{peak} vs {}", h.p_max);
     // Until the first reflection, Joukowsky applied to the velocity lost so far.
     let t = 0.5 * h.t_reflect;
-    assert_relative_eq!(h.valve_pressure(t), 1000.0 * h.c_h * 2.0 * t / 3.0, max_relative = 1e-12);
+    assert_relative_eq!(
+        h.valve_pressure(t),
+        1000.0 * h.c_h * 2.0 * t / 3.0,
+        max_relative = 1e-12
+    );
     // A closure just within 2L/c is still sudden and reaches p_h.
     let just = hydraulic_shock(2.1e9, 1000.0, 2.0, 500.0, 0.99 * h.t_reflect).unwrap();
     assert!(just.sudden);
-    assert_relative_eq!(just.valve_pressure(0.995 * h.t_reflect), just.p_h, max_relative = 1e-12);
-    assert_eq!(hydraulic_shock(2.1e9, 1000.0, 2.0, 500.0, -1.0).unwrap_err().input(), Some("t_close"));
+    assert_relative_eq!(
+        just.valve_pressure(0.995 * h.t_reflect),
+        just.p_h,
+        max_relative = 1e-12
+    );
+    assert_eq!(
+        hydraulic_shock(2.1e9, 1000.0, 2.0, 500.0, -1.0)
+            .unwrap_err()
+            .input(),
+        Some("t_close")
+    );
 }

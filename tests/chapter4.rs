@@ -1391,12 +1391,17 @@ fn friction_free_spring_friction_case_is_the_spring_case() {
     let (Some(f), Some(s)) = (friction.computed(), spring.computed()) else {
         panic!("F_t = 0 must compute: {friction:?}")
     };
-    for id in ["t_b", "x_b", "F_max", "a_max", "E_kin", "x_at", "v_at", "F_at"] {
+    for id in [
+        "t_b", "x_b", "F_max", "a_max", "E_kin", "x_at", "v_at", "F_at",
+    ] {
         let (Some(OutValue::Number(a)), Some(OutValue::Number(b))) = (f.value(id), s.value(id))
         else {
             panic!("{id} missing")
         };
-        assert!(rel(*a, *b) < 1e-12, "{id}: {a} with F_t = 0, {b} for the spring");
+        assert!(
+            rel(*a, *b) < 1e-12,
+            "{id}: {a} with F_t = 0, {b} for the spring"
+        );
     }
     assert_eq!(f.value("W_dis"), Some(&OutValue::Number(0.0)));
     // A constant force of zero never stops the body: the field says so.

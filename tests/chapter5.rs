@@ -6,13 +6,13 @@
 use impacts::calculators::find;
 use impacts::form::{evaluate, from_preset_value, FieldState, Outcome};
 use impacts::model::{Computed, OutValue};
+use impacts::numerics::roots::brent;
+use impacts::physics::bending::{BendingState, PlasticBeam, Section};
+use impacts::physics::buckling::{clamped_pinned_root, deflected_stress, euler, Ends};
 use impacts::physics::contact::{
     ball_on_beam, bending_compliance, contact_compliance, equivalent_modulus, hertz, peak_force,
     stored_energy, BallBeam, ContactError,
 };
-use impacts::physics::bending::{BendingState, PlasticBeam, Section};
-use impacts::physics::buckling::{clamped_pinned_root, deflected_stress, euler, Ends};
-use impacts::numerics::roots::brent;
 use impacts::physics::fracture::{crack, notch};
 use impacts::physics::materials::{material_tests, Law, MaterialError, Viscoelastic};
 use impacts::physics::G_STANDARD;
@@ -148,7 +148,7 @@ fn rows_71_78_example_2_corundum_particle() {
     assert_rounds(r.f, "0.016592"); // row 76
     assert_rounds(r.contact.p0 / 1e6, "5021"); // row 77 (book 5015)
     assert_rounds(r.contact.sigma_cont / 1e6, "836.8"); // row 78 (book 836)
-    // The misprinted E_e would give the C_cont the book does not use.
+                                                        // The misprinted E_e would give the C_cont the book does not use.
     assert_rounds(contact_compliance(1e-5, 67.7849e9) * 1e6, "2.305");
 }
 
@@ -159,14 +159,23 @@ fn example_presets_give_the_book_numbers() {
     assert_rounds(num(&c, "sigma_bend") / 1e6, "82.0");
     assert_rounds(num(&c, "sigma_cont") / 1e6, "111.9");
     assert_eq!(word(&c, "verdict"), "breaks-both");
-    assert!(c.notes.iter().any(|n| n.key == "ball-on-beam.note.book_example_1"));
+    assert!(c
+        .notes
+        .iter()
+        .any(|n| n.key == "ball-on-beam.note.book_example_1"));
     let c = preset("ball-on-beam", "example-2");
     assert_rounds(num(&c, "F"), "0.016592");
     assert_rounds(num(&c, "p0") / 1e6, "5021");
     assert_rounds(num(&c, "sigma_cont") / 1e6, "836.8");
     assert_rel(num(&c, "E_e"), 6.278788e10, 1e-6);
-    assert!(c.notes.iter().any(|n| n.key == "ball-on-beam.note.book_e_e"));
-    assert!(c.notes.iter().any(|n| n.key == "ball-on-beam.note.contact_only"));
+    assert!(c
+        .notes
+        .iter()
+        .any(|n| n.key == "ball-on-beam.note.book_e_e"));
+    assert!(c
+        .notes
+        .iter()
+        .any(|n| n.key == "ball-on-beam.note.contact_only"));
     // The book's own rounded compliances give its printed force.
     let c = preset("ball-on-beam", "example-1-compliances");
     assert_rounds(num(&c, "F"), "49.2");
@@ -217,11 +226,19 @@ fn hertz_pressure_is_the_mean_pressure_times_three_halves() {
         let h = hertz(f, r_e, e_e, 0.25);
         assert_rel(h.p0, 1.5 * f / (PI * h.a * h.a), 1e-12);
         // Approach from the contact radius: y = a²/R_e = C_cont F^(2/3).
-        assert_rel(h.a * h.a / r_e, contact_compliance(r_e, e_e) * f.powf(2.0 / 3.0), 1e-12);
+        assert_rel(
+            h.a * h.a / r_e,
+            contact_compliance(r_e, e_e) * f.powf(2.0 / 3.0),
+            1e-12,
+        );
         assert_rel(h.sigma_cont, h.p0 / 6.0, 1e-15);
     }
     // Bending: C0 = l³/(48 E J) of the Example 1 beam.
-    assert_rel(bending_compliance(70e9, 0.01 * 0.003f64.powi(3) / 12.0, 0.1), 1.322751e-5, 1e-6);
+    assert_rel(
+        bending_compliance(70e9, 0.01 * 0.003f64.powi(3) / 12.0, 0.1),
+        1.322751e-5,
+        1e-6,
+    );
 }
 
 #[test]
@@ -233,7 +250,10 @@ fn zero_compliances_and_bad_inputs_are_messages() {
         panic!("both compliances zero must fail")
     };
     assert_eq!(e.input, Some("C_cont"));
-    assert!(matches!(run("ball-on-beam", &[("mu_beam", "0.6")]), Outcome::Invalid(_)));
+    assert!(matches!(
+        run("ball-on-beam", &[("mu_beam", "0.6")]),
+        Outcome::Invalid(_)
+    ));
 }
 
 // ------------------------------------------ 5.5 plastic bending, Table 5.1
@@ -274,9 +294,20 @@ fn shapes() -> Vec<Section> {
     vec![
         Section::Rectangle { b: 0.02, h: 0.04 },
         Section::Circle { d: 0.04 },
-        Section::Tube { d_out: 0.06, d_in: 0.05 },
-        Section::Tube { d_out: 0.06, d_in: 0.0 },
-        Section::IBeam { b: 0.1, h: 0.2, t_f: 0.0085, t_w: 0.0056 },
+        Section::Tube {
+            d_out: 0.06,
+            d_in: 0.05,
+        },
+        Section::Tube {
+            d_out: 0.06,
+            d_in: 0.0,
+        },
+        Section::IBeam {
+            b: 0.1,
+            h: 0.2,
+            t_f: 0.0085,
+            t_w: 0.0056,
+        },
     ]
 }
 
@@ -287,8 +318,18 @@ fn rows_53_54_table_5_1_ratios() {
     let circle = Section::Circle { d: 0.02 }.properties();
     assert_rounds(circle.ratio(), "1.698"); // row 54 (Z_pl = D³/6, errata B15)
     assert_rel(circle.ratio(), 32.0 / (6.0 * PI), 1e-15);
-    let i = Section::IBeam { b: 0.1, h: 0.2, t_f: 0.0085, t_w: 0.0056 }.properties();
-    assert!((1.1..1.2).contains(&i.ratio()), "I-profile ≈ 1.15: {}", i.ratio());
+    let i = Section::IBeam {
+        b: 0.1,
+        h: 0.2,
+        t_f: 0.0085,
+        t_w: 0.0056,
+    }
+    .properties();
+    assert!(
+        (1.1..1.2).contains(&i.ratio()),
+        "I-profile ≈ 1.15: {}",
+        i.ratio()
+    );
     let c = preset("section-moduli", "circle");
     assert_rounds(num(&c, "ratio"), "1.698");
     let c = preset("section-moduli", "rectangle");
@@ -362,10 +403,18 @@ fn plastic_bending_states_and_the_hinge() {
     // The calculator states the hinge and shows no numbers of a state that does not exist.
     let c = preset("plastic-bending", "state-4");
     assert_eq!(word(&c, "state"), "plastic-hinge");
-    for id in ["z_e", "curvature_ratio", "sigma_res_surface", "sigma_res_at_ze"] {
+    for id in [
+        "z_e",
+        "curvature_ratio",
+        "sigma_res_surface",
+        "sigma_res_at_ze",
+    ] {
         assert!(c.value(id).is_none(), "{id} shown at the hinge");
     }
-    assert!(c.notes.iter().any(|n| n.key == "plastic-bending.note.hinge"));
+    assert!(c
+        .notes
+        .iter()
+        .any(|n| n.key == "plastic-bending.note.hinge"));
     let c = preset("plastic-bending", "state-3");
     assert_eq!(word(&c, "state"), "elastic-plastic");
     assert_rel(num(&c, "ratio"), 1.5, 1e-12);
@@ -416,7 +465,11 @@ fn row_55_deflection_equal_to_the_diameter_gives_nine_times_the_stress() {
     assert_rel(num(&c, "sigma_max_ratio"), 9.0, 1e-5);
     // σ_cr = π² E/λ² (5.19) and F_cr/S (5.18) agree.
     let lambda = num(&c, "slenderness");
-    assert_rel(num(&c, "sigma_cr"), PI * PI * 210e9 / (lambda * lambda), 1e-9);
+    assert_rel(
+        num(&c, "sigma_cr"),
+        PI * PI * 210e9 / (lambda * lambda),
+        1e-9,
+    );
     // A 1 m bar of 20 mm: λ = 200, far above π√(E/σ_Y) ≈ 94: Euler holds.
     assert_rel(lambda, 200.0, 1e-5);
     assert_eq!(word(&c, "euler_valid"), "true");
@@ -428,11 +481,28 @@ fn row_55_deflection_equal_to_the_diameter_gives_nine_times_the_stress() {
 
 fn laws() -> Vec<Law> {
     vec![
-        Law::Bilinear { e: 210e9, sigma_y: 235e6, e_pl: 2e9 },
-        Law::Power { e: 210e9, sigma_y: 235e6, k: 2.4e-14, m: 4.5 },
+        Law::Bilinear {
+            e: 210e9,
+            sigma_y: 235e6,
+            e_pl: 2e9,
+        },
+        Law::Power {
+            e: 210e9,
+            sigma_y: 235e6,
+            k: 2.4e-14,
+            m: 4.5,
+        },
         // A power law with a visible yield plateau up to ε = 1.4 %.
-        Law::Power { e: 210e9, sigma_y: 235e6, k: 3e-13, m: 4.5 },
-        Law::Ideal { e: 210e9, sigma_y: 235e6 },
+        Law::Power {
+            e: 210e9,
+            sigma_y: 235e6,
+            k: 3e-13,
+            m: 4.5,
+        },
+        Law::Ideal {
+            e: 210e9,
+            sigma_y: 235e6,
+        },
     ]
 }
 
@@ -444,7 +514,9 @@ fn strain_energy_is_the_area_under_the_curve() {
             let p = law.at_strain(eps).unwrap();
             // Split at the kinks (yield, end of a plateau) for Simpson.
             let mut cuts = vec![0.0, eps];
-            let plateau_end = law.strain(law.sigma_y() * (1.0 + 1e-12)).unwrap_or(law.eps_y());
+            let plateau_end = law
+                .strain(law.sigma_y() * (1.0 + 1e-12))
+                .unwrap_or(law.eps_y());
             for k in [law.eps_y(), plateau_end] {
                 if k < eps {
                     cuts.push(k);
@@ -476,13 +548,29 @@ fn stress_and_strain_are_inverse_and_ideal_has_no_point_above_yield() {
             }
         }
     }
-    let ideal = Law::Ideal { e: 210e9, sigma_y: 235e6 };
-    assert!(matches!(ideal.strain(300e6), Err(MaterialError::AboveYield { .. })));
-    let c = computed("stress-strain", &[("model", "ideal"), ("given", "strain"), ("eps", "2 %")]);
+    let ideal = Law::Ideal {
+        e: 210e9,
+        sigma_y: 235e6,
+    };
+    assert!(matches!(
+        ideal.strain(300e6),
+        Err(MaterialError::AboveYield { .. })
+    ));
+    let c = computed(
+        "stress-strain",
+        &[("model", "ideal"), ("given", "strain"), ("eps", "2 %")],
+    );
     assert_rel(num(&c, "sigma"), 235e6, 1e-12);
     assert_rel(num(&c, "w"), 235e6 * (0.02 - 0.5 * 235e6 / 210e9), 1e-12);
     assert!(matches!(
-        run("stress-strain", &[("model", "ideal"), ("given", "stress"), ("sigma", "300 MPa")]),
+        run(
+            "stress-strain",
+            &[
+                ("model", "ideal"),
+                ("given", "stress"),
+                ("sigma", "300 MPa")
+            ]
+        ),
         Outcome::Failed(_)
     ));
     // A power law falling below the elastic line is refused.
@@ -505,7 +593,10 @@ fn material_tests_and_the_demands_of_5_2() {
     let c = preset("material-tests", "brittle");
     assert_eq!(word(&c, "ductility_ok"), "false");
     assert_eq!(word(&c, "strength_ok"), "false");
-    assert!(matches!(material_tests(0.05, 0.04, 1.0, 0.5, 1.0, 1.0), Err(MaterialError::Shorter { .. })));
+    assert!(matches!(
+        material_tests(0.05, 0.04, 1.0, 0.5, 1.0, 1.0),
+        Err(MaterialError::Shorter { .. })
+    ));
 }
 
 // ------------------------------------------------- 5.3 viscoelastic creep
@@ -514,7 +605,11 @@ fn bodies() -> Vec<Viscoelastic> {
     vec![
         Viscoelastic::Maxwell { e: 2e9, eta: 5e11 },
         Viscoelastic::KelvinVoigt { e: 2e9, eta: 5e11 },
-        Viscoelastic::Sls { e: 2e9, e2: 1e9, eta: 5e11 },
+        Viscoelastic::Sls {
+            e: 2e9,
+            e2: 1e9,
+            eta: 5e11,
+        },
         Viscoelastic::prony(0.5e-9, &[0.3e-9, 0.2e-9], &[10.0, 1000.0]).unwrap(),
     ]
 }
@@ -524,16 +619,21 @@ fn creep_limits_at_t_zero_and_infinity() {
     let sigma0 = 10e6;
     for b in bodies() {
         let hold = 1e12; // never unloaded within the times below
-        // t → 0: the instantaneous (spring) response only.
+                         // t → 0: the instantaneous (spring) response only.
         let scale = sigma0 * b.compliance(1000.0);
         let early = b.creep_recovery(sigma0, hold, 1e-9);
-        assert!((early - sigma0 * b.instantaneous()).abs() <= 1e-9 * scale, "{b:?}: {early}");
+        assert!(
+            (early - sigma0 * b.instantaneous()).abs() <= 1e-9 * scale,
+            "{b:?}: {early}"
+        );
         match b.long_time() {
             // t → ∞: every retarded element has crept fully.
             Some(j) => assert_rel(b.creep_recovery(sigma0, hold, 1e7), sigma0 * j, 1e-12),
             // Maxwell: flows at the constant rate σ0/η.
             None => {
-                let Viscoelastic::Maxwell { eta, .. } = b else { unreachable!() };
+                let Viscoelastic::Maxwell { eta, .. } = b else {
+                    unreachable!()
+                };
                 let rate = (b.compliance(2e6) - b.compliance(1e6)) / 1e6;
                 assert_rel(rate, 1.0 / eta, 1e-9);
             }
@@ -552,7 +652,10 @@ fn recovery_after_unloading() {
         // The instantaneous part springs back at the unloading.
         let before = sigma0 * b.compliance(hold);
         let after = b.creep_recovery(sigma0, hold, hold);
-        assert!((before - after - sigma0 * b.instantaneous()).abs() <= 1e-12 * before, "{b:?}");
+        assert!(
+            (before - after - sigma0 * b.instantaneous()).abs() <= 1e-12 * before,
+            "{b:?}"
+        );
         // Long after: only the Maxwell flow σ0 t_h/η remains.
         let late = b.creep_recovery(sigma0, hold, 1e8);
         match b {
@@ -563,7 +666,8 @@ fn recovery_after_unloading() {
     // The book's form (5.8) C0' + Σ Cj' e^(−t/τj) with C0' = C0 + ΣCj, Cj' = −Cj.
     let b = &bodies()[3];
     for t in [0.0, 5.0, 100.0, 3000.0] {
-        let book = (0.5e-9 + 0.5e-9) - 0.3e-9 * (-t / 10.0f64).exp() - 0.2e-9 * (-t / 1000.0f64).exp();
+        let book =
+            (0.5e-9 + 0.5e-9) - 0.3e-9 * (-t / 10.0f64).exp() - 0.2e-9 * (-t / 1000.0f64).exp();
         assert_rel(b.compliance(t), book, 1e-12);
     }
     assert!(matches!(
@@ -572,7 +676,10 @@ fn recovery_after_unloading() {
     ));
     let c = computed("viscoelastic", &[("model", "maxwell")]);
     assert!(c.value("eps_inf").is_none());
-    assert!(c.notes.iter().any(|n| n.key == "viscoelastic.note.maxwell_unbounded"));
+    assert!(c
+        .notes
+        .iter()
+        .any(|n| n.key == "viscoelastic.note.maxwell_unbounded"));
 }
 
 // ------------------------------------------------ 5.7–5.8 notches, cracks

@@ -27,7 +27,11 @@ fn run(calc_id: &str, set: &[(&str, &str)]) -> Outcome {
     let calc = find(calc_id).expect("calculator exists");
     let mut states: Vec<FieldState> = calc.inputs.iter().map(FieldState::default_for).collect();
     for (id, text) in set {
-        let n = calc.inputs.iter().position(|i| i.id == *id).expect("input exists");
+        let n = calc
+            .inputs
+            .iter()
+            .position(|i| i.id == *id)
+            .expect("input exists");
         states[n] = from_preset_value(&calc.inputs[n], text);
     }
     evaluate(calc, &states)
@@ -84,15 +88,24 @@ fn gas_energy_equals_the_integral_of_p_dv() {
 #[test]
 fn gas_errata_a5_table() {
     // p0 = 1 bar, V0 = 1 L, compressed to half the volume.
-    let iso = Cushion::new(1e5, 0.1, 0.01, 1.0, 1e5).unwrap().at(0.05).unwrap();
+    let iso = Cushion::new(1e5, 0.1, 0.01, 1.0, 1e5)
+        .unwrap()
+        .at(0.05)
+        .unwrap();
     assert_relative_eq!(iso.e_gas, 69.3147, max_relative = 2e-6);
     assert_relative_eq!(iso.w_body, 19.3147, max_relative = 5e-6);
-    let adi = Cushion::new(1e5, 0.1, 0.01, 1.4, 1e5).unwrap().at(0.05).unwrap();
+    let adi = Cushion::new(1e5, 0.1, 0.01, 1.4, 1e5)
+        .unwrap()
+        .at(0.05)
+        .unwrap();
     assert_relative_eq!(adi.e_gas, 79.8770, max_relative = 2e-6);
     assert_relative_eq!(adi.w_body, 29.8770, max_relative = 5e-6);
     assert_relative_eq!(adi.e_book.unwrap(), -79.8770, max_relative = 2e-6);
     // The exponent next to 1 joins the isothermal form continuously.
-    let near = Cushion::new(1e5, 0.1, 0.01, 1.0 + 1e-7, 1e5).unwrap().at(0.05).unwrap();
+    let near = Cushion::new(1e5, 0.1, 0.01, 1.0 + 1e-7, 1e5)
+        .unwrap()
+        .at(0.05)
+        .unwrap();
     assert_relative_eq!(near.e_gas, iso.e_gas, max_relative = 1e-6);
 }
 
@@ -107,7 +120,10 @@ fn gas_book_examples_of_6_7() {
     assert_relative_eq!(twenty.p_ratio - 1.0, 0.3667026, max_relative = 1e-6);
     assert_eq!(((twenty.p_ratio - 1.0) * 100.0).round(), 37.0);
     // Through the calculator, from its presets' inputs.
-    let page = computed("gas-cushion", &[("n", "1.4"), ("H0", "100 mm"), ("delta", "20 mm")]);
+    let page = computed(
+        "gas-cushion",
+        &[("n", "1.4"), ("H0", "100 mm"), ("delta", "20 mm")],
+    );
     assert_relative_eq!(num(&page, "p_ratio"), 1.3667026, max_relative = 1e-6);
     assert_relative_eq!(num(&page, "F"), 0.3667026e5 * 0.01, max_relative = 1e-6);
 }
@@ -132,16 +148,29 @@ fn gas_invalid_inputs_name_the_field() {
     let e = c.at(0.1).unwrap_err();
     assert!(matches!(e, GasCushionError::CompressionTooLarge { .. }));
     assert_eq!(e.input(), Some("delta"));
-    assert_eq!(Cushion::new(1e5, 0.1, 0.01, 0.9, 1e5).unwrap_err().input(), Some("n"));
-    assert_eq!(Cushion::new(-1.0, 0.1, 0.01, 1.4, 1e5).unwrap_err().input(), Some("p0"));
+    assert_eq!(
+        Cushion::new(1e5, 0.1, 0.01, 0.9, 1e5).unwrap_err().input(),
+        Some("n")
+    );
+    assert_eq!(
+        Cushion::new(-1.0, 0.1, 0.01, 1.4, 1e5).unwrap_err().input(),
+        Some("p0")
+    );
     match run("gas-cushion", &[("delta", "150 mm")]) {
         Outcome::Failed(e) => {
             assert_eq!(e.input, Some("delta"));
-            assert!(e.message.contains("less than the cushion height"), "{}", e.message);
+            assert!(
+                e.message.contains("less than the cushion height"),
+                "{}",
+                e.message
+            );
         }
         other => panic!("{other:?}"),
     }
-    assert!(matches!(run("gas-cushion", &[("delta", "-3 mm")]), Outcome::Invalid(_)));
+    assert!(matches!(
+        run("gas-cushion", &[("delta", "-3 mm")]),
+        Outcome::Invalid(_)
+    ));
 }
 
 // ---------------------------------------------------------------------------
@@ -153,7 +182,14 @@ use std::f64::consts::PI;
 
 fn unit_ring(n: usize) -> Ring {
     // Z = Z_pl = 1 m³ and σ_Y = 1 Pa make M_pl = 1 N·m, and R = 1 m.
-    Ring::new(n as f64, 1.0, Section::Moduli { z: 1.0, z_pl: 1.0 }, 1.0, false).unwrap()
+    Ring::new(
+        n as f64,
+        1.0,
+        Section::Moduli { z: 1.0, z_pl: 1.0 },
+        1.0,
+        false,
+    )
+    .unwrap()
 }
 
 #[test]
@@ -168,7 +204,10 @@ fn ring_moments_of_two_forces_6_2_and_6_3() {
     for k in 0..=36 {
         let phi = k as f64 * PI / 18.0;
         let expected = 0.5 * (2.0 / PI - phi.sin().abs());
-        assert!((ring.moment(1.0, phi) - expected).abs() < 1e-14, "φ = {phi}");
+        assert!(
+            (ring.moment(1.0, phi) - expected).abs() < 1e-14,
+            "φ = {phi}"
+        );
     }
     // Row 83: F_Y = π σ_Y Z/R (6.5).
     assert_relative_eq!(ring.f_yield(), PI, max_relative = 1e-15);
@@ -188,7 +227,11 @@ fn ring_moments_satisfy_statics_and_compatibility() {
         let mean = simpson(|psi| ring.moment_from_b(1.0, psi), -phi0, phi0, 400) / (2.0 * phi0);
         assert!(mean.abs() < 1e-10, "n = {n}: mean moment {mean}");
         let jump = ring.c_a - ring.c_b;
-        assert_relative_eq!(jump, ring.hoop_force_b(1.0) * (1.0 - phi0.cos()), max_relative = 1e-12);
+        assert_relative_eq!(
+            jump,
+            ring.hoop_force_b(1.0) * (1.0 - phi0.cos()),
+            max_relative = 1e-12
+        );
     }
 }
 
@@ -236,9 +279,17 @@ fn ring_collapse_load_agrees_with_virtual_work() {
         let by_work = virtual_work_collapse(n, 1.0, 1.0);
         assert_relative_eq!(ring.f_collapse(), by_work, max_relative = 1e-6);
         // The errata A6 table, to its printed digits.
-        assert!((ring.f_collapse() - errata).abs() < 6e-3, "n = {n}: {}", ring.f_collapse());
+        assert!(
+            (ring.f_collapse() - errata).abs() < 6e-3,
+            "n = {n}: {}",
+            ring.f_collapse()
+        );
         // The mechanism curve starts at the same load.
-        assert_relative_eq!(ring.flattening_curve(10)[0].1, ring.f_collapse(), max_relative = 1e-12);
+        assert_relative_eq!(
+            ring.flattening_curve(10)[0].1,
+            ring.f_collapse(),
+            max_relative = 1e-12
+        );
     }
     // The book's (6.11) agrees for n = 2 only.
     assert_relative_eq!(unit_ring(2).f_collapse_book(), 4.0, max_relative = 1e-15);
@@ -253,7 +304,10 @@ fn ring_flattening_work_of_the_mechanism() {
         // The work under the force–flattening curve (n forces) equals the
         // hinge work 2n M_pl (π − φ0): trapezoidal rule on a fine curve.
         let curve = ring.flattening_curve(20000);
-        let work: f64 = curve.windows(2).map(|w| 0.5 * (w[0].1 + w[1].1) * (w[1].0 - w[0].0)).sum();
+        let work: f64 = curve
+            .windows(2)
+            .map(|w| 0.5 * (w[0].1 + w[1].1) * (w[1].0 - w[0].0))
+            .sum();
         assert_relative_eq!(n as f64 * work, ring.w_mechanism(), max_relative = 1e-6);
         // The force points end at the centre.
         assert!((curve.last().unwrap().0 - 1.0).abs() < 1e-12);
@@ -262,12 +316,34 @@ fn ring_flattening_work_of_the_mechanism() {
     let ring = unit_ring(2);
     assert_relative_eq!(ring.w_mechanism(), 2.0 * PI, max_relative = 1e-15);
     assert_relative_eq!(ring.w_flatten_book(), 4.0, max_relative = 1e-15);
-    let page = computed("ring", &[("n", "2"), ("section", "moduli"), ("Z", "1 cm³"), ("Z_pl", "1.5 cm³"), ("sigma_Y", "200 MPa"), ("R", "0.1 m")]);
+    let page = computed(
+        "ring",
+        &[
+            ("n", "2"),
+            ("section", "moduli"),
+            ("Z", "1 cm³"),
+            ("Z_pl", "1.5 cm³"),
+            ("sigma_Y", "200 MPa"),
+            ("R", "0.1 m"),
+        ],
+    );
     let m_pl = 200e6 * 1.5e-6;
     assert_relative_eq!(num(&page, "M_pl"), m_pl, max_relative = 1e-12);
-    assert_relative_eq!(num(&page, "W_flatten_mechanism"), 2.0 * PI * m_pl, max_relative = 1e-12);
-    assert_relative_eq!(num(&page, "W_flatten_book"), 4.0 * m_pl, max_relative = 1e-12);
-    assert_relative_eq!(num(&page, "W_const_force_2R"), 8.0 * m_pl, max_relative = 1e-12);
+    assert_relative_eq!(
+        num(&page, "W_flatten_mechanism"),
+        2.0 * PI * m_pl,
+        max_relative = 1e-12
+    );
+    assert_relative_eq!(
+        num(&page, "W_flatten_book"),
+        4.0 * m_pl,
+        max_relative = 1e-12
+    );
+    assert_relative_eq!(
+        num(&page, "W_const_force_2R"),
+        8.0 * m_pl,
+        max_relative = 1e-12
+    );
     // n > 2: no flattening works (the book's are for two forces).
     let four = computed("ring", &[("n", "4")]);
     assert!(four.value("W_flatten_mechanism").is_none());
@@ -275,21 +351,61 @@ fn ring_flattening_work_of_the_mechanism() {
 
 #[test]
 fn ring_sections_and_plane_strain() {
-    let rect = Ring::new(2.0, 0.05, Section::Rectangle { b: 0.02, h: 0.003 }, 250e6, false).unwrap();
+    let rect = Ring::new(
+        2.0,
+        0.05,
+        Section::Rectangle { b: 0.02, h: 0.003 },
+        250e6,
+        false,
+    )
+    .unwrap();
     assert_relative_eq!(rect.z, 0.02 * 0.003f64.powi(2) / 6.0, max_relative = 1e-15);
-    assert_relative_eq!(rect.z_pl, 0.02 * 0.003f64.powi(2) / 4.0, max_relative = 1e-15);
+    assert_relative_eq!(
+        rect.z_pl,
+        0.02 * 0.003f64.powi(2) / 4.0,
+        max_relative = 1e-15
+    );
     let round = Ring::new(2.0, 0.05, Section::Round { d: 0.005 }, 250e6, false).unwrap();
-    assert_relative_eq!(round.z_pl / round.z, 32.0 / (6.0 * PI), max_relative = 1e-14);
-    let long = Ring::new(2.0, 0.05, Section::Rectangle { b: 0.02, h: 0.003 }, 250e6, true).unwrap();
-    assert_relative_eq!(long.m_pl(), rect.m_pl() * 2.0 / 3f64.sqrt(), max_relative = 1e-15);
+    assert_relative_eq!(
+        round.z_pl / round.z,
+        32.0 / (6.0 * PI),
+        max_relative = 1e-14
+    );
+    let long = Ring::new(
+        2.0,
+        0.05,
+        Section::Rectangle { b: 0.02, h: 0.003 },
+        250e6,
+        true,
+    )
+    .unwrap();
+    assert_relative_eq!(
+        long.m_pl(),
+        rect.m_pl() * 2.0 / 3f64.sqrt(),
+        max_relative = 1e-15
+    );
     assert_relative_eq!(PLANE_STRAIN_FACTOR, 2.0 / 3f64.sqrt(), max_relative = 1e-15);
-    assert_eq!(long.f_yield(), rect.f_yield(), "first yield is elastic, no factor");
+    assert_eq!(
+        long.f_yield(),
+        rect.f_yield(),
+        "first yield is elastic, no factor"
+    );
     // Bad sections name their field.
     let e = Ring::new(2.0, 0.05, Section::Moduli { z: 2.0, z_pl: 1.0 }, 1.0, false).unwrap_err();
     assert!(matches!(e, RingError::ModuliOrder { .. }));
     assert_eq!(e.input(), Some("Z_pl"));
-    assert_eq!(Ring::new(2.5, 0.05, Section::Round { d: 0.005 }, 1.0, false).unwrap_err().input(), Some("n"));
-    assert_eq!(Ring::new(13.0, 0.05, Section::Round { d: 0.005 }, 1.0, false).unwrap_err().input(), Some("n"));
+    assert_eq!(
+        Ring::new(2.5, 0.05, Section::Round { d: 0.005 }, 1.0, false)
+            .unwrap_err()
+            .input(),
+        Some("n")
+    );
+    assert_eq!(
+        Ring::new(13.0, 0.05, Section::Round { d: 0.005 }, 1.0, false)
+            .unwrap_err()
+            .input(),
+        Some("n")
+    );
     assert!(matches!(run("ring", &[("n", "3.5")]), Outcome::Failed(_)));
     assert!(matches!(run("ring", &[("n", "1")]), Outcome::Invalid(_)));
 }
@@ -301,7 +417,11 @@ fn zigzag_stages() {
     let z = 0.01 * 0.002f64.powi(2) / 6.0;
     assert_relative_eq!(bar.f_yield(), 250e6 * z / 0.02, max_relative = 1e-14);
     assert_relative_eq!(bar.f_hinge() / bar.f_yield(), 1.5, max_relative = 1e-14);
-    assert_relative_eq!(bar.m_final(), bar.m_pl() * 2f64.sqrt(), max_relative = 1e-15);
+    assert_relative_eq!(
+        bar.m_final(),
+        bar.m_pl() * 2f64.sqrt(),
+        max_relative = 1e-15
+    );
     let page = computed("zigzag", &[("F", "200 N")]);
     assert_relative_eq!(num(&page, "M"), 4.0, max_relative = 1e-12);
     assert_relative_eq!(num(&page, "sigma"), 4.0 / z, max_relative = 1e-12);
@@ -331,8 +451,16 @@ fn integrate_damper(d: &Damper, m_real: f64, v0_real: f64, u_end: f64) -> (f64, 
         [y[1], -d.force(y[1], s) / m_real]
     };
     let x_end = u_end * d.x_b;
-    let sol = ode::solve_until(rhs, 0.0, [0.0, v0_real], 100.0, &tight(), |_t, y| y[0] - x_end, Direction::Rising)
-        .expect("integrates");
+    let sol = ode::solve_until(
+        rhs,
+        0.0,
+        [0.0, v0_real],
+        100.0,
+        &tight(),
+        |_t, y| y[0] - x_end,
+        Direction::Rising,
+    )
+    .expect("integrates");
     assert!(sol.event, "reaches {u_end} x_b");
     let accelerations = sol
         .steps()
@@ -355,7 +483,11 @@ fn damper_decelerates_the_design_body_at_a_constant_rate() {
     assert_relative_eq!(design.w, 0.5 * 500.0 * 2.25, max_relative = 1e-15);
     let (t, v, accelerations) = integrate_damper(&d, d.m, d.v0, 0.999);
     for a in &accelerations {
-        assert!((a / design.a_b - 1.0).abs() < 1e-6, "a = {a}, a_b = {}", design.a_b);
+        assert!(
+            (a / design.a_b - 1.0).abs() < 1e-6,
+            "a = {a}, a_b = {}",
+            design.a_b
+        );
     }
     // v = v0 √(1 − x/x_b) (6.30) and t = (v0 − v)/a_b.
     assert_relative_eq!(v, 1.5 * 0.001f64.sqrt(), max_relative = 1e-6);
@@ -364,13 +496,23 @@ fn damper_decelerates_the_design_body_at_a_constant_rate() {
     // The pressure from the jet, (6.26)–(6.27), at mid-stroke.
     let (x, v_mid) = (0.025, 1.5 * 0.5f64.sqrt());
     let v_jet = v_mid * d.s_p / d.orifice(x);
-    assert_relative_eq!(0.5 * d.xi * d.rho * v_jet * v_jet, design.p, max_relative = 1e-12);
+    assert_relative_eq!(
+        0.5 * d.xi * d.rho * v_jet * v_jet,
+        design.p,
+        max_relative = 1e-12
+    );
 }
 
 #[test]
 fn damper_off_design_follows_the_exponent() {
     let d = Damper::new(2.0, 870.0, 10e-4, 500.0, 0.05, 1.5).unwrap();
-    for (m_real, v0_real) in [(750.0, 1.5), (300.0, 1.5), (500.0, 2.0), (200.0, 1.2), (250.0, 1.0)] {
+    for (m_real, v0_real) in [
+        (750.0, 1.5),
+        (300.0, 1.5),
+        (500.0, 2.0),
+        (200.0, 1.2),
+        (250.0, 1.0),
+    ] {
         let real = d.off_design(m_real, v0_real).unwrap();
         assert_relative_eq!(real.exponent, 500.0 / (2.0 * m_real), max_relative = 1e-15);
         for u in [0.25, 0.5, 0.75, 0.9] {
@@ -386,14 +528,25 @@ fn damper_off_design_follows_the_exponent() {
     }
     // A faster body: the forces scale with (v0′/v0)² (point 3 of 6.8).
     let faster = d.off_design(500.0, 3.0).unwrap();
-    assert_relative_eq!(faster.force(0.6), 4.0 * d.design().f_b, max_relative = 1e-12);
+    assert_relative_eq!(
+        faster.force(0.6),
+        4.0 * d.design().f_b,
+        max_relative = 1e-12
+    );
     // t_b_real for m′ = m is the design time.
-    assert_relative_eq!(d.off_design(500.0, 1.5).unwrap().t_b.unwrap(), d.design().t_b, max_relative = 1e-15);
+    assert_relative_eq!(
+        d.off_design(500.0, 1.5).unwrap().t_b.unwrap(),
+        d.design().t_b,
+        max_relative = 1e-15
+    );
 }
 
 #[test]
 fn damper_page_lists_and_messages() {
-    let page = computed("hydraulic-damper", &[("m_real", "750 kg"), ("x_rel", "0.25, 0.5, 0.9")]);
+    let page = computed(
+        "hydraulic-damper",
+        &[("m_real", "750 kg"), ("x_rel", "0.25, 0.5, 0.9")],
+    );
     let d = Damper::new(2.0, 870.0, 10e-4, 500.0, 0.05, 1.5).unwrap();
     let real = d.off_design(750.0, 1.5).unwrap();
     let v_at = list(&page, "v_at");
@@ -404,14 +557,30 @@ fn damper_page_lists_and_messages() {
         assert_relative_eq!(f_at[k], real.force(u), max_relative = 1e-12);
         assert_relative_eq!(s_at[k], d.s0() * (1.0 - u).sqrt(), max_relative = 1e-12);
     }
-    assert!(page.notes.iter().any(|n| n.key == "hydraulic-damper.note.unbounded"));
-    assert!(page.notes.iter().any(|n| n.key == "hydraulic-damper.note.sign"));
-    assert_relative_eq!(num(&page, "P_mean"), d.design().w / 10.0, max_relative = 1e-12);
+    assert!(page
+        .notes
+        .iter()
+        .any(|n| n.key == "hydraulic-damper.note.unbounded"));
+    assert!(page
+        .notes
+        .iter()
+        .any(|n| n.key == "hydraulic-damper.note.sign"));
+    assert_relative_eq!(
+        num(&page, "P_mean"),
+        d.design().w / 10.0,
+        max_relative = 1e-12
+    );
     let light = computed("hydraulic-damper", &[("m_real", "200 kg")]);
     assert!(light.value("t_b_real").is_none());
-    assert!(light.notes.iter().any(|n| n.key == "hydraulic-damper.note.never_reaches"));
+    assert!(light
+        .notes
+        .iter()
+        .any(|n| n.key == "hydraulic-damper.note.never_reaches"));
     assert!(check_positions(&[0.5, 1.0]).is_err());
-    assert!(matches!(check_positions(&[0.0]), Err(DamperError::PositionOutsideStroke { .. })));
+    assert!(matches!(
+        check_positions(&[0.0]),
+        Err(DamperError::PositionOutsideStroke { .. })
+    ));
     match run("hydraulic-damper", &[("x_rel", "0.5, 1.2")]) {
         Outcome::Failed(e) => assert_eq!(e.input, Some("x_rel")),
         other => panic!("{other:?}"),
@@ -422,7 +591,9 @@ fn damper_page_lists_and_messages() {
 // Shock-absorber sizing, cellular materials, tubes
 // ---------------------------------------------------------------------------
 
-use impacts::physics::absorbers::{cellular, force_record, relative_density, size, CellularInputs, Motion};
+use impacts::physics::absorbers::{
+    cellular, force_record, relative_density, size, CellularInputs, Motion,
+};
 
 #[test]
 fn sizing_totals_against_a_hand_computation() {
@@ -430,7 +601,17 @@ fn sizing_totals_against_a_hand_computation() {
     // E_kin = ½·100·1.5² = 112.5 J, E_drive = 400·0.05 = 20 J, E_total = 132.5 J,
     // per hour 66 250 J, m_eff = 2·132.5/1.5² = 117.78 kg, at η = 0.85
     // F_peak = 132.5/(0.85·0.05) = 3117.6 N, a = (3117.6 − 400)/100 = 27.18 m/s².
-    let s = size(Motion::Horizontal { m: 100.0, v: 1.5, f: 400.0 }, 0.05, 500.0 / 3600.0, 0.85).unwrap();
+    let s = size(
+        Motion::Horizontal {
+            m: 100.0,
+            v: 1.5,
+            f: 400.0,
+        },
+        0.05,
+        500.0 / 3600.0,
+        0.85,
+    )
+    .unwrap();
     assert_relative_eq!(s.e_kin, 112.5, max_relative = 1e-15);
     assert_relative_eq!(s.e_drive, 20.0, max_relative = 1e-15);
     assert_relative_eq!(s.e_total, 132.5, max_relative = 1e-15);
@@ -439,15 +620,53 @@ fn sizing_totals_against_a_hand_computation() {
     assert_relative_eq!(s.f_peak, 3117.647058823529, max_relative = 1e-14);
     assert_relative_eq!(s.a_max, 27.17647058823529, max_relative = 1e-14);
     // Free fall 50 kg from 0.3 m into 25 mm: E = m g (h + s) = 50·9.81·0.325.
-    let fall = size(Motion::FreeFall { m: 50.0, h: 0.3, f: 0.0, g: 9.81 }, 0.025, 120.0 / 3600.0, 1.0).unwrap();
+    let fall = size(
+        Motion::FreeFall {
+            m: 50.0,
+            h: 0.3,
+            f: 0.0,
+            g: 9.81,
+        },
+        0.025,
+        120.0 / 3600.0,
+        1.0,
+    )
+    .unwrap();
     assert_relative_eq!(fall.e_total, 50.0 * 9.81 * 0.325, max_relative = 1e-15);
     assert_relative_eq!(fall.v, (2.0 * 9.81 * 0.3f64).sqrt(), max_relative = 1e-15);
     // Slope: drive m g sin α.
-    let ramp = size(Motion::Inclined { m: 250.0, h: 0.5, angle: 20f64.to_radians(), f: 0.0, g: 9.81 }, 0.075, 60.0 / 3600.0, 0.85).unwrap();
-    assert_relative_eq!(ramp.e_drive, 250.0 * 9.81 * 20f64.to_radians().sin() * 0.075, max_relative = 1e-15);
+    let ramp = size(
+        Motion::Inclined {
+            m: 250.0,
+            h: 0.5,
+            angle: 20f64.to_radians(),
+            f: 0.0,
+            g: 9.81,
+        },
+        0.075,
+        60.0 / 3600.0,
+        0.85,
+    )
+    .unwrap();
+    assert_relative_eq!(
+        ramp.e_drive,
+        250.0 * 9.81 * 20f64.to_radians().sin() * 0.075,
+        max_relative = 1e-15
+    );
     // Rotation: J = 20 kg·m², ω = 2 rad/s, T = 50 N·m at R = 0.5 m, 25 mm:
     // E_kin = 40 J, E_drive = 50/0.5·0.025 = 2.5 J, v = 1 m/s, m_eff = 85 kg.
-    let arm = size(Motion::Rotating { j: 20.0, omega: 2.0, torque: 50.0, radius: 0.5 }, 0.025, 900.0 / 3600.0, 0.85).unwrap();
+    let arm = size(
+        Motion::Rotating {
+            j: 20.0,
+            omega: 2.0,
+            torque: 50.0,
+            radius: 0.5,
+        },
+        0.025,
+        900.0 / 3600.0,
+        0.85,
+    )
+    .unwrap();
     assert_relative_eq!(arm.e_kin, 40.0, max_relative = 1e-15);
     assert_relative_eq!(arm.e_drive, 2.5, max_relative = 1e-15);
     assert_relative_eq!(arm.m_eff, 85.0, max_relative = 1e-14);
@@ -456,15 +675,29 @@ fn sizing_totals_against_a_hand_computation() {
     let page = computed("shock-absorber-sizing", &[("count", "2")]);
     assert_relative_eq!(num(&page, "E_total"), 132.5, max_relative = 1e-12);
     assert_relative_eq!(num(&page, "E_total_each"), 66.25, max_relative = 1e-12);
-    assert_relative_eq!(num(&page, "F_peak_each"), 3117.647058823529 / 2.0, max_relative = 1e-12);
+    assert_relative_eq!(
+        num(&page, "F_peak_each"),
+        3117.647058823529 / 2.0,
+        max_relative = 1e-12
+    );
     assert_relative_eq!(num(&page, "P_mean"), 66250.0 / 3600.0, max_relative = 1e-12);
-    assert!(matches!(run("shock-absorber-sizing", &[("count", "1.5")]), Outcome::Failed(_)));
+    assert!(matches!(
+        run("shock-absorber-sizing", &[("count", "1.5")]),
+        Outcome::Failed(_)
+    ));
 }
 
 #[test]
 fn cellular_buckling_and_layer() {
-    assert_relative_eq!(relative_density(81.0, 2700.0).unwrap(), 0.03, max_relative = 1e-15);
-    assert_eq!(relative_density(3000.0, 2700.0).unwrap_err().input(), Some("rho_star"));
+    assert_relative_eq!(
+        relative_density(81.0, 2700.0).unwrap(),
+        0.03,
+        max_relative = 1e-15
+    );
+    assert_eq!(
+        relative_density(3000.0, 2700.0).unwrap_err().input(),
+        Some("rho_star")
+    );
     let layer = cellular(CellularInputs {
         r: 0.03,
         t: 25e-6,
@@ -479,7 +712,11 @@ fn cellular_buckling_and_layer() {
     })
     .unwrap();
     // Clamped ends (A7): F_cr = 4π² E J/L², J = b t³/12, S = b t.
-    assert_relative_eq!(layer.sigma_cr, 4.0 * PI * PI * 70e9 * (25e-6f64).powi(2) / 12.0 / 36e-6, max_relative = 1e-14);
+    assert_relative_eq!(
+        layer.sigma_cr,
+        4.0 * PI * PI * 70e9 * (25e-6f64).powi(2) / 12.0 / 36e-6,
+        max_relative = 1e-14
+    );
     assert_relative_eq!(layer.porosity, 0.97, max_relative = 1e-15);
     // The energy under the curve up to ε_d, by quadrature, fills the layer.
     let w = simpson(|e| layer.stress(1.5e6, 0.75, e), 0.0, layer.eps_y, 2)
@@ -496,8 +733,17 @@ fn tube_work_and_record() {
     let record = force_record(&[0.0, 10.0, 10.0, 10.0, 10.0], 0.4).unwrap();
     assert_relative_eq!(record.w, 0.1 * (5.0 + 30.0), max_relative = 1e-15);
     assert_relative_eq!(record.cfe, record.f_mean / 10.0, max_relative = 1e-15);
-    assert_eq!(force_record(&[5.0], 0.1).unwrap_err().input(), Some("F_list"));
-    let measured = computed("tube", &[("record", "list"), ("F_list", "0, 62, 48, 52, 50, 49, 51, 50, 50 kN")]);
+    assert_eq!(
+        force_record(&[5.0], 0.1).unwrap_err().input(),
+        Some("F_list")
+    );
+    let measured = computed(
+        "tube",
+        &[
+            ("record", "list"),
+            ("F_list", "0, 62, 48, 52, 50, 49, 51, 50, 50 kN"),
+        ],
+    );
     assert_relative_eq!(num(&measured, "F_peak_list"), 62e3, max_relative = 1e-12);
     assert!(num(&measured, "CFE") < 1.0);
 }

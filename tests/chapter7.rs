@@ -75,7 +75,10 @@ fn resonance_peak_lies_at_root_of_one_minus_two_zeta_squared() {
             .map(|i| i as f64 * 1.5e-5)
             .map(|e| (e, xi(e, zeta)))
             .fold((0.0, 0.0), |a, b| if b.1 > a.1 { b } else { a });
-        assert!((best - p).abs() < 2e-3, "δ = {zeta}: grid peak {best}, (7.30) {p}");
+        assert!(
+            (best - p).abs() < 2e-3,
+            "δ = {zeta}: grid peak {best}, (7.30) {p}"
+        );
         let xm = xi_max(zeta).unwrap();
         assert!(rel(xi(p, zeta), xm) < 1e-12, "(7.31) is ξ at η_p");
         assert!(height <= xm * (1.0 + 1e-12));
@@ -114,7 +117,12 @@ fn phase_lag_is_in_zero_to_pi_and_passes_half_pi_at_resonance() {
 /// x'' + 2N x' + ω² x = (F0/m) sin Ωt integrated from rest by DOPRI5.
 fn integrate_forced(f: &Forced, t_end: f64) -> impacts::numerics::ode::Solution<2> {
     let (m, k, b, f0, w) = (f.osc.m, f.osc.k, f.osc.b, f.f0, f.big_omega);
-    let options = Options { rtol: 1e-11, atol: 1e-14, max_steps: 2_000_000, ..Options::default() };
+    let options = Options {
+        rtol: 1e-11,
+        atol: 1e-14,
+        max_steps: 2_000_000,
+        ..Options::default()
+    };
     solve(
         |t, y| [y[1], (f0 * (w * t).sin() - b * y[1] - k * y[0]) / m],
         0.0,
@@ -127,7 +135,14 @@ fn integrate_forced(f: &Forced, t_end: f64) -> impacts::numerics::ode::Solution<
 
 #[test]
 fn motion_from_rest_matches_numerical_integration_and_settles_to_the_steady_state() {
-    for (b, w) in [(632.5, 30.0), (632.5, 94.87), (3000.0, 10.0), (20000.0, 50.0), (0.0, 20.0), (0.0, 60.0)] {
+    for (b, w) in [
+        (632.5, 30.0),
+        (632.5, 94.87),
+        (3000.0, 10.0),
+        (20000.0, 50.0),
+        (0.0, 20.0),
+        (0.0, 60.0),
+    ] {
         let osc = Oscillator::new(100.0, 1e5, b).unwrap();
         let f = Forced::new(osc, 1000.0, w).unwrap();
         let x = f.from_rest();
@@ -137,7 +152,11 @@ fn motion_from_rest_matches_numerical_integration_and_settles_to_the_steady_stat
         for i in 1..=300 {
             let t = t_end * i as f64 / 300.0;
             let num = sol.sample(t).unwrap()[0];
-            assert!((x(t) - num).abs() < 1e-7 * scale, "b={b} Ω={w} t={t}: {} vs {num}", x(t));
+            assert!(
+                (x(t) - num).abs() < 1e-7 * scale,
+                "b={b} Ω={w} t={t}: {} vs {num}",
+                x(t)
+            );
         }
         if b > 0.0 {
             // After the transient (e^{−N t} small) only r sin(Ωt − φ) remains.
@@ -146,7 +165,11 @@ fn motion_from_rest_matches_numerical_integration_and_settles_to_the_steady_stat
             for i in 0..50 {
                 let t = late + i as f64 * 0.02;
                 let err = (sol.sample(t).unwrap()[0] - f.steady(t)).abs();
-                assert!(err < 1e-6 * f.r(), "b={b} Ω={w} t={t}: |Δ| = {err}, r = {}", f.r());
+                assert!(
+                    err < 1e-6 * f.r(),
+                    "b={b} Ω={w} t={t}: |Δ| = {err}, r = {}",
+                    f.r()
+                );
             }
         }
     }
@@ -171,7 +194,16 @@ fn undamped_resonance_grows_linearly() {
 
 #[test]
 fn forced_calculator_reports_the_closed_forms() {
-    let v = results("forced-vibration", &[("m", "100 kg"), ("k", "1e5 N/m"), ("b", "632.4555320336759 N·s/m"), ("F0", "1000 N"), ("Omega", "60 rad/s")]);
+    let v = results(
+        "forced-vibration",
+        &[
+            ("m", "100 kg"),
+            ("k", "1e5 N/m"),
+            ("b", "632.4555320336759 N·s/m"),
+            ("F0", "1000 N"),
+            ("Omega", "60 rad/s"),
+        ],
+    );
     let eta = 60.0 / 1000f64.sqrt();
     assert!(rel(num(&v, "zeta"), 0.1) < 1e-12);
     assert!(rel(num(&v, "eta"), eta) < 1e-12);
@@ -184,16 +216,27 @@ fn forced_calculator_reports_the_closed_forms() {
     assert!(rel(num(&v, "xi_max"), 1.0 / (0.2 * 0.99f64.sqrt())) < 1e-12);
     // W = π F0 r sin φ equals the damper's work π b Ω r².
     let r = num(&v, "r");
-    assert!(rel(num(&v, "dissipated_per_cycle"), PI * 632.4555320336759 * 60.0 * r * r) < 1e-10);
+    assert!(
+        rel(
+            num(&v, "dissipated_per_cycle"),
+            PI * 632.4555320336759 * 60.0 * r * r
+        ) < 1e-10
+    );
     // Rpm and Hz are units of Ω.
     let hz = results("forced-vibration", &[("Omega", "5Hz")]);
     assert!(rel(num(&hz, "eta"), 10.0 * PI / 1000f64.sqrt()) < 1e-12);
     // Undamped resonance: no infinite steady results.
-    let v = results("forced-vibration", &[("b", "0"), ("Omega", "31.622776601683793 rad/s")]);
+    let v = results(
+        "forced-vibration",
+        &[("b", "0"), ("Omega", "31.622776601683793 rad/s")],
+    );
     assert!(!has(&v, "xi") && !has(&v, "r") && !has(&v, "xi_max"));
     assert_eq!(num(&v, "eta_peak"), 1.0);
     // Ω typed to 7 digits at undamped resonance is resonance too, not ξ ≈ 10⁹.
-    let v = results("forced-vibration", &[("b", "0"), ("Omega", "31.6227766 rad/s")]);
+    let v = results(
+        "forced-vibration",
+        &[("b", "0"), ("Omega", "31.6227766 rad/s")],
+    );
     assert!(!has(&v, "xi") && !has(&v, "r"));
     // No peak for δ ≥ 1/√2.
     let v = results("forced-vibration", &[("b", "4472.2")]);
@@ -215,11 +258,17 @@ fn forced_plots_hold_the_family_and_switch_to_log_axes() {
                     _ => FieldState::default_for(i),
                 })
                 .collect();
-            let Outcome::Computed(c) = evaluate(calc, &states) else { panic!() };
+            let Outcome::Computed(c) = evaluate(calc, &states) else {
+                panic!()
+            };
             let res = c.plots.iter().find(|p| p.id == "resonance").unwrap();
             assert_eq!(res.x_log, axes == "log");
             assert_eq!(res.y_log, axes == "log");
-            let strong = res.series.iter().filter(|s| s.emphasis == impacts::plot::Emphasis::Strong && !s.label.is_empty()).count();
+            let strong = res
+                .series
+                .iter()
+                .filter(|s| s.emphasis == impacts::plot::Emphasis::Strong && !s.label.is_empty())
+                .count();
             assert_eq!(strong, 1, "one highlighted curve");
             let labelled = res.series.iter().filter(|s| !s.label.is_empty()).count();
             assert!(labelled >= 7);
@@ -232,22 +281,43 @@ fn forced_plots_hold_the_family_and_switch_to_log_axes() {
                 }
             }
             let tr = c.plots.iter().find(|p| p.id == "transmissibility").unwrap();
-            assert!(tr.markers.iter().any(|m| (m.x - SQRT_2).abs() < 1e-15 && m.y == 1.0));
+            assert!(tr
+                .markers
+                .iter()
+                .any(|m| (m.x - SQRT_2).abs() < 1e-15 && m.y == 1.0));
         }
     }
 }
 
 #[test]
 fn free_motion_is_exact_in_every_regime() {
-    for (b, regime) in [(0.0, Regime::Under), (2000.0, Regime::Under), (2.0 * 1e5f64.sqrt() * 10.0, Regime::Critical), (20000.0, Regime::Over), (1e6, Regime::Over)] {
+    for (b, regime) in [
+        (0.0, Regime::Under),
+        (2000.0, Regime::Under),
+        (2.0 * 1e5f64.sqrt() * 10.0, Regime::Critical),
+        (20000.0, Regime::Over),
+        (1e6, Regime::Over),
+    ] {
         let osc = Oscillator::new(100.0, 1e5, b).unwrap();
         assert_eq!(osc.regime(), regime, "b = {b}");
         let motion = osc.free(0.01, -0.3);
         assert!((motion.x(0.0) - 0.01).abs() < 1e-15);
         assert!((motion.v(0.0) + 0.3).abs() < 1e-13);
         let (m, k) = (osc.m, osc.k);
-        let options = Options { rtol: 1e-11, atol: 1e-15, max_steps: 2_000_000, ..Options::default() };
-        let sol = solve(|_, y| [y[1], (-b * y[1] - k * y[0]) / m], 0.0, [0.01, -0.3], 1.0, &options).unwrap();
+        let options = Options {
+            rtol: 1e-11,
+            atol: 1e-15,
+            max_steps: 2_000_000,
+            ..Options::default()
+        };
+        let sol = solve(
+            |_, y| [y[1], (-b * y[1] - k * y[0]) / m],
+            0.0,
+            [0.01, -0.3],
+            1.0,
+            &options,
+        )
+        .unwrap();
         for i in 1..=100 {
             let t = i as f64 * 0.01;
             let y = sol.sample(t).unwrap();
@@ -261,7 +331,12 @@ fn free_motion_is_exact_in_every_regime() {
     let period = 2.0 * PI / osc.omega_d().unwrap();
     let ratio = motion.envelope(0.0).unwrap() / motion.envelope(period).unwrap();
     assert!(rel(ratio.ln(), osc.log_dec().unwrap()) < 1e-12);
-    assert!(rel(motion.envelope(osc.half_life().unwrap()).unwrap(), motion.amplitude().unwrap() / 2.0) < 1e-12);
+    assert!(
+        rel(
+            motion.envelope(osc.half_life().unwrap()).unwrap(),
+            motion.amplitude().unwrap() / 2.0
+        ) < 1e-12
+    );
 }
 
 proptest! {
@@ -283,7 +358,17 @@ proptest! {
 
 #[test]
 fn road_example_of_the_book() {
-    let at5 = results("road-excitation", &[("m", "100"), ("k", "19620 N/m"), ("b", "0"), ("a", "20 mm"), ("L", "1 m"), ("v", "5 m/s")]);
+    let at5 = results(
+        "road-excitation",
+        &[
+            ("m", "100"),
+            ("k", "19620 N/m"),
+            ("b", "0"),
+            ("a", "20 mm"),
+            ("L", "1 m"),
+            ("v", "5 m/s"),
+        ],
+    );
     // ω = 14.01 s⁻¹, f = 2.229 Hz, Ω = 15.708 s⁻¹, f_v = 2.5 Hz, |y0| = 78 mm.
     assert!((num(&at5, "omega") - 14.00714).abs() < 5e-5);
     assert!((num(&at5, "f_n") - 2.229306).abs() < 5e-6);
@@ -293,15 +378,34 @@ fn road_example_of_the_book() {
     assert!((num(&at5, "y0") - 0.078).abs() < 0.0005, "book 78 mm");
     // The book's signed value is negative above resonance (opposite phase).
     assert!((num(&at5, "y0_signed") + 0.0776413).abs() < 5e-7);
-    assert!((num(&at5, "y0") / 0.02 - 3.882065).abs() < 5e-6, "'nearly four times'");
-    let at20 = results("road-excitation", &[("m", "100"), ("k", "19620 N/m"), ("b", "0"), ("a", "20 mm"), ("L", "1 m"), ("v", "20 m/s")]);
+    assert!(
+        (num(&at5, "y0") / 0.02 - 3.882065).abs() < 5e-6,
+        "'nearly four times'"
+    );
+    let at20 = results(
+        "road-excitation",
+        &[
+            ("m", "100"),
+            ("k", "19620 N/m"),
+            ("b", "0"),
+            ("a", "20 mm"),
+            ("L", "1 m"),
+            ("v", "20 m/s"),
+        ],
+    );
     assert!((num(&at20, "Omega") - 62.83185).abs() < 5e-5);
     assert!((num(&at20, "y0") - 0.001045942).abs() < 5e-9);
     assert!((num(&at20, "y0") - 0.001).abs() < 0.00005, "book 1 mm");
-    assert!((num(&at20, "eta") - 4.485701).abs() < 5e-6, "'four-and-half'");
+    assert!(
+        (num(&at20, "eta") - 4.485701).abs() < 5e-6,
+        "'four-and-half'"
+    );
     // With a damper: absolute transmissibility, equal to one at η = √2.
     let v_sqrt2 = SQRT_2 * 19620f64.sqrt() / 10.0 / PI;
-    let damped = results("road-excitation", &[("b", "800"), ("v", &format!("{v_sqrt2} m/s"))]);
+    let damped = results(
+        "road-excitation",
+        &[("b", "800"), ("v", &format!("{v_sqrt2} m/s"))],
+    );
     assert!((num(&damped, "T_abs") - 1.0).abs() < 1e-12);
     assert!(!has(&damped, "y0_signed"));
 }
@@ -312,7 +416,18 @@ fn road_example_of_the_book() {
 
 #[test]
 fn beam_amplitude_is_xi_times_the_static_deflection() {
-    let v = results("beam-vibration", &[("E", "210 GPa"), ("J", "1000 cm⁴"), ("l", "4 m"), ("m", "500 kg"), ("F0", "1 kN"), ("Omega", "500 rpm"), ("b", "0")]);
+    let v = results(
+        "beam-vibration",
+        &[
+            ("E", "210 GPa"),
+            ("J", "1000 cm⁴"),
+            ("l", "4 m"),
+            ("m", "500 kg"),
+            ("F0", "1 kN"),
+            ("Omega", "500 rpm"),
+            ("b", "0"),
+        ],
+    );
     let k = 48.0 * 210e9 * 1e-5 / 64.0;
     assert!(rel(num(&v, "k"), k) < 1e-12);
     assert!(rel(num(&v, "y_st"), 1000.0 / k) < 1e-12);
@@ -352,13 +467,21 @@ fn hysteresis_work_equals_the_area_of_the_loop() {
             let p = 2.0 * PI * i as f64 / n as f64;
             (0.002 * (p - phi).sin(), 1000.0 * p.sin())
         };
-        let area: f64 = (0..n).map(|i| {
-            let ((x0, f0), (x1, f1)) = (pt(i), pt(i + 1));
-            0.5 * (f0 + f1) * (x1 - x0)
-        }).sum();
-        assert!((area - w).abs() < 1e-6 * PI * 2.0, "φ = {phi_deg}°: {area} vs {w}");
+        let area: f64 = (0..n)
+            .map(|i| {
+                let ((x0, f0), (x1, f1)) = (pt(i), pt(i + 1));
+                0.5 * (f0 + f1) * (x1 - x0)
+            })
+            .sum();
+        assert!(
+            (area - w).abs() < 1e-6 * PI * 2.0,
+            "φ = {phi_deg}°: {area} vs {w}"
+        );
     }
-    let v = results("hysteresis", &[("F0", "1 kN"), ("x0", "2 mm"), ("phi", "90 deg")]);
+    let v = results(
+        "hysteresis",
+        &[("F0", "1 kN"), ("x0", "2 mm"), ("phi", "90 deg")],
+    );
     assert!(rel(num(&v, "W"), PI * 2.0) < 1e-12);
 }
 
@@ -399,7 +522,11 @@ fn tuned_absorber_stops_body_one() {
 fn den_hartog_optimum_levels_the_fixed_points() {
     use impacts::physics::vibration::Absorber;
     let base = Absorber::new(1000.0, 1e6, 100.0, 1e5, 0.0, 300.0).unwrap();
-    let opt = Absorber { k2: base.den_hartog_k2(), b2: base.den_hartog_b2(), ..base };
+    let opt = Absorber {
+        k2: base.den_hartog_k2(),
+        b2: base.den_hartog_b2(),
+        ..base
+    };
     let (p, q) = opt.fixed_points();
     // |A1| at the fixed points does not depend on b2, and with the optimum tuning both are equal.
     for b2 in [10.0, 500.0, 5000.0] {
@@ -410,7 +537,9 @@ fn den_hartog_optimum_levels_the_fixed_points() {
     assert!(rel(opt.damped(p).0, opt.damped(q).0) < 1e-9);
     // Their height is Den Hartog's peak, and the optimum curve barely exceeds it.
     assert!(rel(opt.damped(p).0, opt.den_hartog_peak()) < 1e-9);
-    let top = (1..4000).map(|i| opt.damped(i as f64 * 0.015).0).fold(0.0, f64::max);
+    let top = (1..4000)
+        .map(|i| opt.damped(i as f64 * 0.015).0)
+        .fold(0.0, f64::max);
     assert!(top < 1.02 * opt.den_hartog_peak() && top >= opt.den_hartog_peak() * 0.999);
 }
 
@@ -418,7 +547,9 @@ fn den_hartog_optimum_levels_the_fixed_points() {
 // 7.12: chains of masses and springs
 // ---------------------------------------------------------------------------
 
-use impacts::physics::modes::{chain_modes, stiffness_matrix, two_mass_closed_form, Ends, ModesError};
+use impacts::physics::modes::{
+    chain_modes, stiffness_matrix, two_mass_closed_form, Ends, ModesError,
+};
 
 #[test]
 fn two_masses_agree_with_the_closed_form() {
@@ -431,19 +562,27 @@ fn two_masses_agree_with_the_closed_form() {
         let (w1, w2) = two_mass_closed_form(masses, &springs);
         assert!(rel(modes.omegas[0], w1) < 1e-12 && rel(modes.omegas[1], w2) < 1e-12);
         if springs.len() == 2 {
-            let (a, b) = impacts::physics::vibration::two_dof_frequencies(masses[0], springs[0], masses[1], springs[1]);
+            let (a, b) = impacts::physics::vibration::two_dof_frequencies(
+                masses[0], springs[0], masses[1], springs[1],
+            );
             assert!(rel(a, w1) < 1e-14 && rel(b, w2) < 1e-14);
         }
     }
     let v = results("modes", &[("masses", "1000, 100"), ("springs", "1e6, 1e5")]);
-    let Some((_, OutValue::List(closed))) = v.iter().find(|(k, _)| *k == "omegas_closed") else { panic!() };
-    let Some((_, OutValue::List(eig))) = v.iter().find(|(k, _)| *k == "omegas") else { panic!() };
+    let Some((_, OutValue::List(closed))) = v.iter().find(|(k, _)| *k == "omegas_closed") else {
+        panic!()
+    };
+    let Some((_, OutValue::List(eig))) = v.iter().find(|(k, _)| *k == "omegas") else {
+        panic!()
+    };
     assert!(rel(closed[0], eig[0]) < 1e-12 && rel(closed[1], eig[1]) < 1e-12);
 }
 
 /// ω_j = 2√(k/m) sin(jπ/(2(n + 1))) for n equal masses between two walls.
 fn uniform_fixed_fixed(n: usize, m: f64, k: f64) -> Vec<f64> {
-    (1..=n).map(|j| 2.0 * (k / m).sqrt() * (j as f64 * PI / (2.0 * (n + 1) as f64)).sin()).collect()
+    (1..=n)
+        .map(|j| 2.0 * (k / m).sqrt() * (j as f64 * PI / (2.0 * (n + 1) as f64)).sin())
+        .collect()
 }
 
 #[test]
@@ -458,7 +597,8 @@ fn uniform_chain_has_the_analytic_frequencies_up_to_200_masses() {
         // Fixed–free uniform chain: ω_j = 2√(k/m) sin((2j − 1)π/(2(2n + 1))).
         let free = chain_modes(&vec![m; n], &vec![k; n]).unwrap();
         for (j, got) in free.omegas.iter().enumerate() {
-            let want = 2.0 * (k / m).sqrt() * ((2 * j + 1) as f64 * PI / (2.0 * (2 * n + 1) as f64)).sin();
+            let want =
+                2.0 * (k / m).sqrt() * ((2 * j + 1) as f64 * PI / (2.0 * (2 * n + 1) as f64)).sin();
             assert!(rel(*got, want) < 1e-10, "fixed–free n = {n}, j = {j}");
         }
     }
@@ -466,14 +606,20 @@ fn uniform_chain_has_the_analytic_frequencies_up_to_200_masses() {
 
 #[test]
 fn modes_are_mass_orthonormal_and_solve_the_eigenproblem() {
-    let masses: Vec<f64> = (0..40).map(|i| 1.0 + (i as f64 * 0.37).sin().abs() * 9.0).collect();
-    let springs: Vec<f64> = (0..41).map(|i| 1e3 * (1.0 + (i as f64 * 0.71).cos().abs() * 50.0)).collect();
+    let masses: Vec<f64> = (0..40)
+        .map(|i| 1.0 + (i as f64 * 0.37).sin().abs() * 9.0)
+        .collect();
+    let springs: Vec<f64> = (0..41)
+        .map(|i| 1e3 * (1.0 + (i as f64 * 0.71).cos().abs() * 50.0))
+        .collect();
     let modes = chain_modes(&masses, &springs).unwrap();
     let k = stiffness_matrix(masses.len(), &springs);
     let n = masses.len();
     for a in 0..n {
         for b in 0..n {
-            let mo: f64 = (0..n).map(|i| modes.shapes[a][i] * masses[i] * modes.shapes[b][i]).sum();
+            let mo: f64 = (0..n)
+                .map(|i| modes.shapes[a][i] * masses[i] * modes.shapes[b][i])
+                .sum();
             let want = if a == b { 1.0 } else { 0.0 };
             assert!((mo - want).abs() < 1e-10, "φ{a}ᵀMφ{b} = {mo}");
         }
@@ -492,7 +638,13 @@ fn modes_are_mass_orthonormal_and_solve_the_eigenproblem() {
 #[test]
 fn chain_input_errors_name_the_list() {
     let e = chain_modes(&[1.0, 1.0], &[1.0]).unwrap_err();
-    assert!(matches!(e, ModesError::SpringCount { masses: 2, springs: 1 }));
+    assert!(matches!(
+        e,
+        ModesError::SpringCount {
+            masses: 2,
+            springs: 1
+        }
+    ));
     assert_eq!(impacts::physics::Fault::input(&e), Some("springs"));
     assert!(chain_modes(&[1.0, 1.0], &[1.0, 1.0, 1.0, 1.0]).is_err());
     let calc = find("modes").unwrap();

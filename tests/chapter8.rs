@@ -30,7 +30,12 @@ fn computed(id: &str, inputs: &[(&str, &str)]) -> Computed {
 }
 
 fn preset(id: &str, preset: &str) -> Computed {
-    let values = calc(id).presets.iter().find(|p| p.id == preset).unwrap().values;
+    let values = calc(id)
+        .presets
+        .iter()
+        .find(|p| p.id == preset)
+        .unwrap()
+        .values;
     computed(id, values)
 }
 
@@ -76,7 +81,10 @@ fn similarity_numbers_by_hand() {
     ];
     for (number, expected) in cases {
         let got = value(number, &q).unwrap();
-        assert!(((got - expected) / expected).abs() < 1e-12, "{number:?}: {got} vs {expected}");
+        assert!(
+            ((got - expected) / expected).abs() < 1e-12,
+            "{number:?}: {got} vs {expected}"
+        );
     }
     assert_eq!(regime(Number::Reynolds, 1000.0), Some("laminar"));
     assert_eq!(regime(Number::Reynolds, 3000.0), Some("transitional"));
@@ -97,9 +105,21 @@ fn similarity_calculator_presets() {
     assert!((num(&water, "value") - 1.0 / 0.143).abs() < 1e-9);
     assert_eq!(word(&water, "regime"), "water_like");
     // A quantity of another number does not matter.
-    let euler = computed("similarity", &[("number", "Eu"), ("u", "2"), ("dp", "8"), ("rho", "1000"), ("nu", "-1")]);
+    let euler = computed(
+        "similarity",
+        &[
+            ("number", "Eu"),
+            ("u", "2"),
+            ("dp", "8"),
+            ("rho", "1000"),
+            ("nu", "-1"),
+        ],
+    );
     assert!((num(&euler, "value") - 2.0).abs() < 1e-12);
-    assert!(matches!(run("similarity", &[("number", "Re"), ("nu", "0")]), Outcome::Invalid(_)));
+    assert!(matches!(
+        run("similarity", &[("number", "Re"), ("nu", "0")]),
+        Outcome::Invalid(_)
+    ));
 }
 
 #[test]
@@ -125,7 +145,10 @@ fn scaling_laws() {
     assert!((num(&c, "v_m") - 0.5).abs() < 1e-12);
     let c = preset("scaling", "ship-froude");
     assert!((num(&c, "v_m") - 2.0).abs() < 1e-12);
-    assert!(matches!(run("scaling", &[("L_m", "0")]), Outcome::Invalid(_)));
+    assert!(matches!(
+        run("scaling", &[("L_m", "0")]),
+        Outcome::Invalid(_)
+    ));
 }
 
 fn text(c: &Computed, id: &str) -> String {
@@ -150,7 +173,15 @@ fn has_note(c: &Computed, key: &str) -> bool {
 fn book_examples_of_buckingham() {
     // 8.1: y, y0, v0, g, t: N = 5, D = 2, three groups y/y0, v0·t/y0, g·t²/y0.
     let c = preset("buckingham", "falling-body");
-    assert_eq!((num(&c, "N"), num(&c, "D"), num(&c, "rank"), num(&c, "n_groups")), (5.0, 2.0, 2.0, 3.0));
+    assert_eq!(
+        (
+            num(&c, "N"),
+            num(&c, "D"),
+            num(&c, "rank"),
+            num(&c, "n_groups")
+        ),
+        (5.0, 2.0, 2.0, 3.0)
+    );
     assert_eq!(text(&c, "groups"), "y*y0^-1; y0^-1*v0*t; y0^-1*g*t^2");
     assert!(has_note(&c, "buckingham.note.not_unique"));
     // 8.3: y/h, w/h, L/h, F/(E·h²) with h and E repeating.
@@ -159,7 +190,10 @@ fn book_examples_of_buckingham() {
     assert_eq!(text(&c, "groups"), "y*h^-1; w*h^-1; h^-1*L; h^-2*F*E^-1");
     // 8.3 (8.7)-(8.8): w, v, p: D = 3 but rank 2 (errata B11), one group w/v, p drops out.
     let c = preset("buckingham", "brake-wear");
-    assert_eq!((num(&c, "D"), num(&c, "rank"), num(&c, "n_groups")), (3.0, 2.0, 1.0));
+    assert_eq!(
+        (num(&c, "D"), num(&c, "rank"), num(&c, "n_groups")),
+        (3.0, 2.0, 1.0)
+    );
     assert_eq!(text(&c, "groups"), "w*v^-1");
     assert!(has_note(&c, "buckingham.note.falls_out"));
     assert!(has_note(&c, "buckingham.note.rank_below_d"));
@@ -168,7 +202,9 @@ fn book_examples_of_buckingham() {
     assert_eq!(text(&c, "groups"), "w*v^-1; p*H^-1");
     assert!(!has_note(&c, "buckingham.note.falls_out"));
     // The matrix as a table: header of names, one row per base unit that occurs.
-    let Some(OutValue::Table(rows)) = c.value("matrix") else { panic!() };
+    let Some(OutValue::Table(rows)) = c.value("matrix") else {
+        panic!()
+    };
     assert_eq!(rows[0], ["", "w", "v", "p", "H"]);
     assert_eq!(rows[1], ["kg", "0", "0", "1", "1"]);
     assert_eq!(rows.len(), 4);
@@ -176,8 +212,14 @@ fn book_examples_of_buckingham() {
     let c = computed("buckingham", &[]);
     assert_eq!(text(&c, "groups"), "y^-1*y0; y*v0^-2*g; y^-1*v0*t");
     // Compound and derived units.
-    let c = computed("buckingham", &[("vars", "P:W,F:N,v:m/s,f:Hz,k:kg*m^-1*s^-2,x:1")]);
-    assert_eq!((num(&c, "D"), num(&c, "rank"), num(&c, "n_groups")), (3.0, 3.0, 3.0));
+    let c = computed(
+        "buckingham",
+        &[("vars", "P:W,F:N,v:m/s,f:Hz,k:kg*m^-1*s^-2,x:1")],
+    );
+    assert_eq!(
+        (num(&c, "D"), num(&c, "rank"), num(&c, "n_groups")),
+        (3.0, 3.0, 3.0)
+    );
     assert_eq!(text(&c, "groups"), "P^-1*F*v; P^2*F^-3*f^-2*k; x");
 }
 
@@ -185,14 +227,20 @@ fn book_examples_of_buckingham() {
 fn repeating_choice_is_honoured_or_explained() {
     let vars = ("vars", "y:m,y0:m,v0:m/s,g:m/s^2,t:s");
     let c = computed("buckingham", &[vars, ("repeat", "g, t")]);
-    assert_eq!(text(&c, "groups"), "y*g^-1*t^-2; y0*g^-1*t^-2; v0*g^-1*t^-1");
+    assert_eq!(
+        text(&c, "groups"),
+        "y*g^-1*t^-2; y0*g^-1*t^-2; v0*g^-1*t^-1"
+    );
     for bad in ["t", "y,v0,t", "y,y0", "z", "g,g"] {
         let (input, message) = failure("buckingham", &[vars, ("repeat", bad)]);
         assert_eq!(input, Some("repeat"), "{bad}: {message}");
         assert!(message.len() > 20, "{bad}: {message}");
     }
     let (_, message) = failure("buckingham", &[vars, ("repeat", "y,y0")]);
-    assert!(message.contains("y, y0") && message.contains("dependent"), "{message}");
+    assert!(
+        message.contains("y, y0") && message.contains("dependent"),
+        "{message}"
+    );
     let (_, message) = failure("buckingham", &[vars, ("repeat", "t")]);
     assert!(message.contains("rank 2"), "{message}");
 }
@@ -242,11 +290,23 @@ fn homogeneity_of_the_book_and_of_wrong_formulas() {
     assert_eq!(c.value("homogeneous"), Some(&OutValue::Bool(false)));
     assert!(has_note(&c, "homogeneity.note.none"));
     // Exponents that cannot agree between two base units.
-    assert_eq!(check("E = F^S/L^2").value("homogeneous"), Some(&OutValue::Bool(true)));
-    assert_eq!(check("E = F^S/L^3").value("homogeneous"), Some(&OutValue::Bool(false)));
+    assert_eq!(
+        check("E = F^S/L^2").value("homogeneous"),
+        Some(&OutValue::Bool(true))
+    );
+    assert_eq!(
+        check("E = F^S/L^3").value("homogeneous"),
+        Some(&OutValue::Bool(false))
+    );
     // A sum with one term of another dimension.
-    assert_eq!(check("y = L + v").value("homogeneous"), Some(&OutValue::Bool(false)));
-    assert_eq!(check("y = L + v*t - 2*(L - y)").value("homogeneous"), Some(&OutValue::Bool(true)));
+    assert_eq!(
+        check("y = L + v").value("homogeneous"),
+        Some(&OutValue::Bool(false))
+    );
+    assert_eq!(
+        check("y = L + v*t - 2*(L - y)").value("homogeneous"),
+        Some(&OutValue::Bool(true))
+    );
     // An exponent on a pure number drops out.
     assert!(has_note(&check("y = C^S*L"), "homogeneity.note.any"));
 }
@@ -277,11 +337,18 @@ mod algebra {
     use proptest::prelude::*;
 
     fn as_matrix(groups: &[Vec<i64>]) -> Vec<Vec<i32>> {
-        groups.iter().map(|g| g.iter().map(|&x| x as i32).collect()).collect()
+        groups
+            .iter()
+            .map(|g| g.iter().map(|&x| x as i32).collect())
+            .collect()
     }
 
     fn gcd(a: i64, b: i64) -> i64 {
-        if b == 0 { a.abs() } else { gcd(b, a % b) }
+        if b == 0 {
+            a.abs()
+        } else {
+            gcd(b, a % b)
+        }
     }
 
     proptest! {

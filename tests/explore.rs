@@ -31,13 +31,25 @@ fn log_spacing_has_a_constant_ratio() {
 #[test]
 fn bad_ranges_are_refused() {
     assert_eq!(spacing(2.0, 2.0, 10, Scale::Linear), Err(RangeError::Empty));
-    assert_eq!(spacing(-1.0, 2.0, 10, Scale::Log), Err(RangeError::NotPositive));
-    assert_eq!(spacing(0.0, 2.0, 10, Scale::Log), Err(RangeError::NotPositive));
-    assert_eq!(spacing(f64::NAN, 2.0, 10, Scale::Linear), Err(RangeError::NotFinite));
+    assert_eq!(
+        spacing(-1.0, 2.0, 10, Scale::Log),
+        Err(RangeError::NotPositive)
+    );
+    assert_eq!(
+        spacing(0.0, 2.0, 10, Scale::Log),
+        Err(RangeError::NotPositive)
+    );
+    assert_eq!(
+        spacing(f64::NAN, 2.0, 10, Scale::Linear),
+        Err(RangeError::NotFinite)
+    );
     assert!(spacing(-1.0, 2.0, 10, Scale::Linear).is_ok());
 }
 
-fn values_of(id: &str, set: &[(&str, &str)]) -> (&'static impacts::model::Calculator, impacts::model::Values) {
+fn values_of(
+    id: &str,
+    set: &[(&str, &str)],
+) -> (&'static impacts::model::Calculator, impacts::model::Values) {
     let calc = calculators::find(id).unwrap();
     let mut states: Vec<FieldState> = calc.inputs.iter().map(FieldState::default_for).collect();
     for (input, text) in set {
@@ -67,7 +79,10 @@ fn points_outside_the_bounds_leave_a_gap_and_say_where_it_ends() {
     let xs = spacing(-400e3, 400e3, 9, Scale::Linear).unwrap();
     let s = sweep(calc, &values, "k", &xs, &["F_max"]).unwrap();
     assert_eq!(s.curves[0].points.len(), 4);
-    assert!(s.curves[0].points.iter().all(|(x, y)| *x > 0.0 && y.is_finite()));
+    assert!(s.curves[0]
+        .points
+        .iter()
+        .all(|(x, y)| *x > 0.0 && y.is_finite()));
     match &s.limits[..] {
         [Limit::Below { x, message }] => {
             assert!(close(*x, 100e3));

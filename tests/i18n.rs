@@ -16,8 +16,16 @@ fn every_key_exists_in_every_language() {
     let czech = keys(Lang::Cs);
     let missing_cs: Vec<_> = english.difference(&czech).collect();
     let missing_en: Vec<_> = czech.difference(&english).collect();
-    assert!(missing_cs.is_empty(), "{} keys missing in cs.rs: {missing_cs:?}", missing_cs.len());
-    assert!(missing_en.is_empty(), "{} keys missing in en.rs: {missing_en:?}", missing_en.len());
+    assert!(
+        missing_cs.is_empty(),
+        "{} keys missing in cs.rs: {missing_cs:?}",
+        missing_cs.len()
+    );
+    assert!(
+        missing_en.is_empty(),
+        "{} keys missing in en.rs: {missing_en:?}",
+        missing_en.len()
+    );
 }
 
 #[test]
@@ -60,13 +68,22 @@ fn czech_writes_a_decimal_comma() {
     assert_eq!(t("page.inputs"), "Vstupy");
     assert_eq!(number("0.1242"), "0,1242");
     assert_eq!(number("2.5 × 10⁻³"), "2,5 × 10⁻³");
-    assert_eq!(numbers_in("x_b = 0.1242 m, 4. díl"), "x_b = 0,1242 m, 4. díl");
-    assert_eq!(t_fmt("error.min_inclusive", &[impacts::i18n::arg(&0.5)]), "Musí být alespoň 0,5.");
+    assert_eq!(
+        numbers_in("x_b = 0.1242 m, 4. díl"),
+        "x_b = 0,1242 m, 4. díl"
+    );
+    assert_eq!(
+        t_fmt("error.min_inclusive", &[impacts::i18n::arg(&0.5)]),
+        "Musí být alespoň 0,5."
+    );
     set_language(Lang::En);
     assert_eq!(t("page.inputs"), "Inputs");
     assert_eq!(number("0.1242"), "0.1242");
     assert_eq!(numbers_in("x_b = 0.1242 m"), "x_b = 0.1242 m");
-    assert_eq!(t_fmt("error.min_inclusive", &[impacts::i18n::arg(&0.5)]), "Must be at least 0.5.");
+    assert_eq!(
+        t_fmt("error.min_inclusive", &[impacts::i18n::arg(&0.5)]),
+        "Must be at least 0.5."
+    );
 }
 
 #[test]
@@ -75,8 +92,14 @@ fn czech_reads_a_decimal_comma() {
     let mark = impacts::i18n::decimal_mark();
     assert_eq!(mark, DecimalMark::Comma);
     let m = Quantity::Length.si_unit();
-    assert_eq!(parse_quantity_with("0,5", Quantity::Length, m, mark), Ok(0.5));
-    assert_eq!(parse_quantity_with("0.5", Quantity::Length, m, mark), Ok(0.5));
+    assert_eq!(
+        parse_quantity_with("0,5", Quantity::Length, m, mark),
+        Ok(0.5)
+    );
+    assert_eq!(
+        parse_quantity_with("0.5", Quantity::Length, m, mark),
+        Ok(0.5)
+    );
     set_language(Lang::En);
     assert_eq!(impacts::i18n::decimal_mark(), DecimalMark::Point);
 }

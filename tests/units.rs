@@ -330,7 +330,10 @@ fn every_factor_is_its_defining_value() {
     }
     // The values that matter most, digit for digit.
     assert_eq!(STANDARD_GRAVITY, 9.80665);
-    assert_eq!(G_STANDARD, 9.81, "the book's default value of g stays 9.81 (D13)");
+    assert_eq!(
+        G_STANDARD, 9.81,
+        "the book's default value of g stays 9.81 (D13)"
+    );
     assert_eq!(Quantity::Length.find_unit("in").unwrap().factor, 0.0254);
     assert_eq!(Quantity::Mass.find_unit("lb").unwrap().factor, 0.45359237);
     assert_eq!(Quantity::Velocity.find_unit("mph").unwrap().factor, 0.44704);
@@ -360,7 +363,11 @@ fn values_round_trip_through_every_unit() {
     for (q, u) in all_units() {
         for v in [1.0, 3.7, 0.001, 12345.678, -2.5, 1e-9] {
             let si = u.to_si(v);
-            assert!(close(u.from_si(si), v, 4.0 * f64::EPSILON), "{q:?} {} {v}", u.symbol);
+            assert!(
+                close(u.from_si(si), v, 4.0 * f64::EPSILON),
+                "{q:?} {} {v}",
+                u.symbol
+            );
             // As a person types it, and as a link writes it.
             let typed = format!("{} {}", format_plain(v), u.symbol);
             let back = parse_quantity(&typed, q, q.si_unit()).unwrap();
@@ -402,7 +409,15 @@ fn usual_alternative_spellings_are_understood() {
         parse_quantity(text, q, q.si_unit()).unwrap_or_else(|e| panic!("“{text}”: {e}"))
     };
     use Quantity::*;
-    for text in ["3.7 1/mm", "3.7/mm", "3.7 /mm", "3.7 mm^-1", "3.7mm⁻¹", "3.7 mm^−1", "3.7 1 / mm"] {
+    for text in [
+        "3.7 1/mm",
+        "3.7/mm",
+        "3.7 /mm",
+        "3.7 mm^-1",
+        "3.7mm⁻¹",
+        "3.7 mm^−1",
+        "3.7 1 / mm",
+    ] {
         assert!(close(read(text, InverseLength), 3700.0, 1e-15), "{text}");
     }
     for text in ["3.7 1/m", "3.7/m", "3.7 m^-1", "3.7 m⁻¹"] {
@@ -421,7 +436,11 @@ fn usual_alternative_spellings_are_understood() {
     assert!(close(read("1 kWh", Energy), 3.6e6, 1e-15));
     assert!(close(read("1 N m", Energy), 1.0, 1e-15));
     assert!(close(read("1 N·m", Energy), 1.0, 1e-15));
-    assert!(close(read("10 ksi", Pressure), 10e3 * LBF / (INCH * INCH), 1e-15));
+    assert!(close(
+        read("10 ksi", Pressure),
+        10e3 * LBF / (INCH * INCH),
+        1e-15
+    ));
     assert!(close(read("2 kgf", Force), 2.0 * G_N, 1e-15));
     assert!(close(read("1 d", Time), 86400.0, 1e-15));
     // Not where it would be a different quantity of the same dimension.
@@ -437,11 +456,16 @@ fn usual_alternative_spellings_are_understood() {
 
 #[test]
 fn the_unit_g_is_standard_gravity_and_the_gram_stays_a_gram() {
-    let acceleration = |t: &str| parse_quantity(t, Quantity::Acceleration, Quantity::Acceleration.si_unit()).unwrap();
+    let acceleration = |t: &str| {
+        parse_quantity(t, Quantity::Acceleration, Quantity::Acceleration.si_unit()).unwrap()
+    };
     for text in ["3.7g", "3.7 g", "3.7 g₀", "3.7 gn", "3.7 g_n"] {
         assert_eq!(acceleration(text), 3.7 * 9.80665, "{text}");
     }
-    assert_eq!(parse_quantity("3.7 g", Quantity::Mass, Quantity::Mass.si_unit()).unwrap(), 0.0037);
+    assert_eq!(
+        parse_quantity("3.7 g", Quantity::Mass, Quantity::Mass.si_unit()).unwrap(),
+        0.0037
+    );
     let g = Quantity::Acceleration.find_unit("g").unwrap();
     assert_eq!(g.label, "g₀", "shown so that nobody takes it for a gram");
     // A link in g: `a_allow=3.7g` is 3.7 g_n.
@@ -472,7 +496,14 @@ fn inverse_lengths_can_be_linked() {
     assert_eq!(link, "3.7/mm");
     let back = from_query_value(r, &link).unwrap();
     assert_eq!(validate(r, &back), Ok(Value::Number(3700.0)));
-    for link in ["3.7/mm", "3.7 1/mm", "3.7mm^-1", "3.7 mm⁻¹", "3700", "3.7 1/m"] {
+    for link in [
+        "3.7/mm",
+        "3.7 1/mm",
+        "3.7mm^-1",
+        "3.7 mm⁻¹",
+        "3700",
+        "3.7 1/m",
+    ] {
         let value = validate(r, &from_query_value(r, link).unwrap()).unwrap();
         let expected = if link.ends_with("1/m") { 3.7 } else { 3700.0 };
         assert_eq!(value, Value::Number(expected), "{link}");
@@ -486,9 +517,13 @@ fn an_unknown_unit_names_the_accepted_ones() {
         .to_string();
     assert!(message.contains("furlong"), "{message}");
     assert!(message.contains("m, µm, mm, cm, km, in, ft"), "{message}");
-    let message = parse_quantity("3 x", Quantity::Acceleration, Quantity::Acceleration.si_unit())
-        .unwrap_err()
-        .to_string();
+    let message = parse_quantity(
+        "3 x",
+        Quantity::Acceleration,
+        Quantity::Acceleration.si_unit(),
+    )
+    .unwrap_err()
+    .to_string();
     assert!(message.contains("m/s², g₀"), "{message}");
 }
 
@@ -496,7 +531,13 @@ fn an_unknown_unit_names_the_accepted_ones() {
 fn lists_take_semicolons_and_commas() {
     let springs = calculators::find("springs").unwrap();
     let k_list = input(springs, "k_list");
-    for text in ["500; 200", "500;200", "500, 200", "500 ; 200 ;", "500 N/mm; 0.2 kN/mm"] {
+    for text in [
+        "500; 200",
+        "500;200",
+        "500, 200",
+        "500 ; 200 ;",
+        "500 N/mm; 0.2 kN/mm",
+    ] {
         assert_eq!(
             validate(k_list, &state(text, "N/mm")),
             Ok(Value::List(vec![5e5, 2e5])),
@@ -505,7 +546,10 @@ fn lists_take_semicolons_and_commas() {
     }
     assert_eq!(list_items("1; 2, 3", DecimalMark::Point).count(), 3);
     // The link of a list is comma-separated SI, whatever was typed.
-    assert_eq!(to_query_value(k_list, &state("500; 200", "N/mm")), "500000,200000");
+    assert_eq!(
+        to_query_value(k_list, &state("500; 200", "N/mm")),
+        "500000,200000"
+    );
 }
 
 #[test]
@@ -513,10 +557,22 @@ fn decimal_comma_mode_reads_commas_as_decimals_and_semicolons_as_separators() {
     let comma = DecimalMark::Comma;
     let length = Quantity::Length;
     let mm = length.find_unit("mm").unwrap();
-    assert_eq!(parse_quantity_with("1,5", length, mm, comma).unwrap(), 0.0015);
-    assert_eq!(parse_quantity_with("1,5 m", length, mm, comma).unwrap(), 1.5);
-    assert_eq!(parse_quantity_with("−1,5", length, mm, comma).unwrap(), -0.0015);
-    assert_eq!(parse_quantity_with("1.5", length, mm, comma).unwrap(), 0.0015);
+    assert_eq!(
+        parse_quantity_with("1,5", length, mm, comma).unwrap(),
+        0.0015
+    );
+    assert_eq!(
+        parse_quantity_with("1,5 m", length, mm, comma).unwrap(),
+        1.5
+    );
+    assert_eq!(
+        parse_quantity_with("−1,5", length, mm, comma).unwrap(),
+        -0.0015
+    );
+    assert_eq!(
+        parse_quantity_with("1.5", length, mm, comma).unwrap(),
+        0.0015
+    );
     assert_eq!(parse_quantity_with("2e3", length, mm, comma).unwrap(), 2.0);
     assert!(matches!(
         parse_quantity_with("1.000,5", length, mm, comma),
@@ -549,7 +605,10 @@ fn decimal_comma_mode_reads_commas_as_decimals_and_semicolons_as_separators() {
         Ok(Value::List(vec![1000.0, 5000.0])),
         "with a decimal point the comma separates (the link contract)"
     );
-    assert_eq!(list_items("1,5; 2,25", comma).collect::<Vec<_>>(), ["1,5", "2,25"]);
+    assert_eq!(
+        list_items("1,5; 2,25", comma).collect::<Vec<_>>(),
+        ["1,5", "2,25"]
+    );
     // Links stay locale-independent: decimal point, commas between items.
     let link = to_query_value_with(k_list, &typed, comma);
     assert_eq!(link, "1500,2000");
@@ -565,8 +624,16 @@ fn decimal_comma_mode_reads_commas_as_decimals_and_semicolons_as_separators() {
         validate(v0, &from_query_value(v0, &link).unwrap()),
         Ok(Value::Number(12.5 / 3.6))
     );
-    let mut states: Vec<FieldState> = spring_impact.inputs.iter().map(FieldState::default_for).collect();
-    let n = spring_impact.inputs.iter().position(|i| i.id == "v0").unwrap();
+    let mut states: Vec<FieldState> = spring_impact
+        .inputs
+        .iter()
+        .map(FieldState::default_for)
+        .collect();
+    let n = spring_impact
+        .inputs
+        .iter()
+        .position(|i| i.id == "v0")
+        .unwrap();
     states[n] = state("12,5", "km/h");
     assert!(build_query_with(spring_impact, &states, comma).contains("v0=12.5km/h"));
 }

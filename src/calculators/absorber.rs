@@ -66,12 +66,18 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     let (w1, w2) = a.natural();
     let damped = a.b2 > 0.0;
     let mut out = Computed::default();
-    out.num("Omega_tuned", a.tuned()).num("w1", w1).num("w2", w2).num("A1_static", a.a1_static());
+    out.num("Omega_tuned", a.tuned())
+        .num("w1", w1)
+        .num("w2", w2)
+        .num("A1_static", a.a1_static());
     let (a1, a2) = if damped { a.damped(w) } else { a.undamped(w) };
     if a1.is_finite() && a2.is_finite() {
         out.num("A1", a1).num("A2", a2);
     } else {
-        out.note("absorber.note.resonance", vec![with_unit(w, Quantity::AngularFrequency, "rad/s")]);
+        out.note(
+            "absorber.note.resonance",
+            vec![with_unit(w, Quantity::AngularFrequency, "rad/s")],
+        );
     }
     out.num("mu", a.mu());
     let k2_opt = a.den_hartog_k2();
@@ -86,27 +92,69 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
 
     // |A1|, |A2| over 0…1.6 ω₂, clipped where the undamped curves run to infinity.
     let top = 1.6 * w2.max(w);
-    let grid: Vec<f64> = (0..=CURVE_POINTS).map(|i| top * i as f64 / CURVE_POINTS as f64).collect();
-    let amp = |om: f64| if damped { a.damped(om) } else { let (x, y) = a.undamped(om); (x.abs(), y.abs()) };
-    let cap = 12.0 * a.a1_static().max(a.den_hartog_peak()).max(if a1.is_finite() { a1.abs() * 1.2 } else { 0.0 });
-    let mut series = clipped_series(crate::i18n::t("absorber.legend.a1"), &grid, |om| amp(om).0, cap, 0, true);
-    series.extend(clipped_series(crate::i18n::t("absorber.legend.a2"), &grid, |om| amp(om).1, cap, 1, false));
+    let grid: Vec<f64> = (0..=CURVE_POINTS)
+        .map(|i| top * i as f64 / CURVE_POINTS as f64)
+        .collect();
+    let amp = |om: f64| {
+        if damped {
+            a.damped(om)
+        } else {
+            let (x, y) = a.undamped(om);
+            (x.abs(), y.abs())
+        }
+    };
+    let cap = 12.0
+        * a.a1_static()
+            .max(a.den_hartog_peak())
+            .max(if a1.is_finite() { a1.abs() * 1.2 } else { 0.0 });
+    let mut series = clipped_series(
+        crate::i18n::t("absorber.legend.a1"),
+        &grid,
+        |om| amp(om).0,
+        cap,
+        0,
+        true,
+    );
+    series.extend(clipped_series(
+        crate::i18n::t("absorber.legend.a2"),
+        &grid,
+        |om| amp(om).1,
+        cap,
+        1,
+        false,
+    ));
     let mut markers = Vec::new();
     if a1.is_finite() {
-        markers.push(Marker { x: w, y: a1.abs(), label: crate::i18n::t("legend.current") });
+        markers.push(Marker {
+            x: w,
+            y: a1.abs(),
+            label: crate::i18n::t("legend.current"),
+        });
     }
     if !damped {
-        markers.push(Marker { x: a.tuned(), y: 0.0, label: "A₁ = 0".to_string() });
+        markers.push(Marker {
+            x: a.tuned(),
+            y: 0.0,
+            label: "A₁ = 0".to_string(),
+        });
     } else {
         let (p, q) = a.fixed_points();
         for om in [p, q] {
-            markers.push(Marker { x: om, y: amp(om).0, label: crate::i18n::t("absorber.legend.fixed") });
+            markers.push(Marker {
+                x: om,
+                y: amp(om).0,
+                label: crate::i18n::t("absorber.legend.fixed"),
+            });
         }
     }
     out.plots.push(Plot {
         series,
         markers,
-        ..Plot::new("amplitudes", Axis::new("Ω", Quantity::AngularFrequency).unit("rad/s"), Axis::new("|A|", Quantity::Length))
+        ..Plot::new(
+            "amplitudes",
+            Axis::new("Ω", Quantity::AngularFrequency).unit("rad/s"),
+            Axis::new("|A|", Quantity::Length),
+        )
     });
     crate::calculators::forced_vibration::finite_results(out)
 }

@@ -2,7 +2,9 @@
 //! impact energy (Eqs. (5.28)–(5.38), Fig. 5.15).
 
 use crate::calculators::with_unit;
-use crate::model::{Bound, CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{
+    Bound, CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values,
+};
 use crate::physics::contact::{
     allowable, ball_on_beam, peak_force, stored_energy, BallBeam, BallBeamImpact,
 };
@@ -84,7 +86,11 @@ pub static CALCULATOR: Calculator = Calculator {
 fn compute(values: &Values) -> Result<Computed, CalcError> {
     let mut out = Computed::default();
     if values.choice("mode")? == "compliances" {
-        let (e_imp, c0, c_cont) = (values.num("E_imp")?, values.num("C0")?, values.num("C_cont")?);
+        let (e_imp, c0, c_cont) = (
+            values.num("E_imp")?,
+            values.num("C0")?,
+            values.num("C_cont")?,
+        );
         let f = peak_force(e_imp, c0, c_cont)?;
         out.num("F", f)
             .num("E_imp", e_imp)
@@ -189,16 +195,46 @@ fn energy_plot(e_imp: f64, c0: f64, c_cont: f64, f: f64) -> Plot {
     let n = 120;
     let mut series = Vec::new();
     if c0 > 0.0 {
-        series.push(Series::new("ball-on-beam.legend.bending", sample(0.0, f_max, n, |x| 0.5 * c0 * x * x), 0));
+        series.push(Series::new(
+            "ball-on-beam.legend.bending",
+            sample(0.0, f_max, n, |x| 0.5 * c0 * x * x),
+            0,
+        ));
     }
     if c_cont > 0.0 {
-        series.push(Series::new("ball-on-beam.legend.contact", sample(0.0, f_max, n, |x| 0.4 * c_cont * x.powf(5.0 / 3.0)), 1));
+        series.push(Series::new(
+            "ball-on-beam.legend.contact",
+            sample(0.0, f_max, n, |x| 0.4 * c_cont * x.powf(5.0 / 3.0)),
+            1,
+        ));
     }
-    series.push(Series::new("ball-on-beam.legend.total", sample(0.0, f_max, n, |x| stored_energy(c0, c_cont, x)), 2).strong());
-    series.push(Series::new("ball-on-beam.legend.impact", vec![(0.0, e_imp), (f_max, e_imp)], 3).dashed());
+    series.push(
+        Series::new(
+            "ball-on-beam.legend.total",
+            sample(0.0, f_max, n, |x| stored_energy(c0, c_cont, x)),
+            2,
+        )
+        .strong(),
+    );
+    series.push(
+        Series::new(
+            "ball-on-beam.legend.impact",
+            vec![(0.0, e_imp), (f_max, e_imp)],
+            3,
+        )
+        .dashed(),
+    );
     Plot {
         series,
-        markers: vec![Marker { x: f, y: e_imp, label: crate::i18n::t("ball-on-beam.legend.solution") }],
-        ..Plot::new("energy", Axis::new("F", Quantity::Force), Axis::new("E", Quantity::Energy))
+        markers: vec![Marker {
+            x: f,
+            y: e_imp,
+            label: crate::i18n::t("ball-on-beam.legend.solution"),
+        }],
+        ..Plot::new(
+            "energy",
+            Axis::new("F", Quantity::Force),
+            Axis::new("E", Quantity::Energy),
+        )
     }
 }

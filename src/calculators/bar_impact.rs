@@ -3,7 +3,9 @@
 //! stress along the bar, the x–t diagram and the book's criterion.
 
 use crate::calculators::with_unit;
-use crate::model::{Bound, CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{
+    Bound, CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values,
+};
 use crate::physics::waves::{bar_impact, BarImpact, FarEnd};
 use crate::plot::{Animation, Axis, Cursor, Marker, Plot, Series};
 use crate::units::Quantity;
@@ -118,7 +120,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
                 .num("t_max", t);
         }
         None => {
-            out.absent("sigma_max").absent("sigma_max_ratio").absent("t_max");
+            out.absent("sigma_max")
+                .absent("sigma_max_ratio")
+                .absent("t_max");
         }
     }
     match (bar.t_contact, bar.v_mass_end) {
@@ -243,7 +247,10 @@ fn staircase(bar: &BarImpact, probe: f64) -> Plot {
     };
     if bar.mass.is_some() {
         // Up to a step above this striker's peak: higher steps would only squash the exact course.
-        let ceiling = bar.peak.map_or(f64::INFINITY, |(p, _)| 1.5 * p / s0).max(3.0);
+        let ceiling = bar
+            .peak
+            .map_or(f64::INFINITY, |(p, _)| 1.5 * p / s0)
+            .max(3.0);
         let mut points = Vec::with_capacity(2 * intervals);
         for n in (0..intervals).take_while(|&n| stair(n) <= ceiling) {
             let t0 = n as f64 * t_round;
@@ -251,7 +258,11 @@ fn staircase(bar: &BarImpact, probe: f64) -> Plot {
             points.push((t0, stair(n)));
             points.push((t1, stair(n)));
         }
-        series.push(Series::new("bar-impact.legend.massive", points, 5).dashed().faint());
+        series.push(
+            Series::new("bar-impact.legend.massive", points, 5)
+                .dashed()
+                .faint(),
+        );
     }
     if bar.end == FarEnd::Fixed {
         let course: Vec<(f64, f64)> = match (bar.sigma_quasistatic, bar.t_quasistatic) {
@@ -277,7 +288,11 @@ fn staircase(bar: &BarImpact, probe: f64) -> Plot {
         .map(|(i, t)| Marker {
             x: t,
             y: bar.struck_end_stress(t) / s0,
-            label: if i < 3 { format!("{}L/c", 2 * (i + 1)) } else { String::new() },
+            label: if i < 3 {
+                format!("{}L/c", 2 * (i + 1))
+            } else {
+                String::new()
+            },
         })
         .collect();
     if let Some(t_c) = bar.t_contact.filter(|&t| t <= window) {
@@ -295,7 +310,10 @@ fn staircase(bar: &BarImpact, probe: f64) -> Plot {
     Plot {
         series,
         markers,
-        cursor: Some(Cursor { x: probe, input: "t" }),
+        cursor: Some(Cursor {
+            x: probe,
+            input: "t",
+        }),
         ..Plot::new(
             "staircase",
             Axis::new("t", Quantity::Time),
@@ -309,7 +327,9 @@ fn staircase(bar: &BarImpact, probe: f64) -> Plot {
 fn profile(bar: &BarImpact, probe: f64) -> Plot {
     let length = bar.length;
     let n = 240;
-    let mut xs: Vec<f64> = (0..=n).map(|i| length * f64::from(i) / f64::from(n)).collect();
+    let mut xs: Vec<f64> = (0..=n)
+        .map(|i| length * f64::from(i) / f64::from(n))
+        .collect();
     // The wave front is a jump: sample both of its sides.
     let phase = probe.rem_euclid(bar.t_round);
     let front = if phase <= 0.5 * bar.t_round {
@@ -318,7 +338,11 @@ fn profile(bar: &BarImpact, probe: f64) -> Plot {
         bar.c * (bar.t_round - phase)
     };
     let eps = 1e-9 * length;
-    xs.extend([front - eps, front + eps].iter().filter(|x| (0.0..=length).contains(*x)));
+    xs.extend(
+        [front - eps, front + eps]
+            .iter()
+            .filter(|x| (0.0..=length).contains(*x)),
+    );
     xs.sort_by(f64::total_cmp);
     let points: Vec<(f64, f64)> = xs.iter().map(|&x| (x, bar.stress(x, probe))).collect();
 
@@ -329,8 +353,14 @@ fn profile(bar: &BarImpact, probe: f64) -> Plot {
         match runs.last_mut() {
             Some((t, run)) if *t == tension => run.push((x, s)),
             _ => {
-                if let (Some((_, run)), Some(&(x0, s0))) = (runs.last_mut(), i.checked_sub(1).map(|k| &points[k])) {
-                    let x_zero = if s != s0 { x0 + (x - x0) * s0 / (s0 - s) } else { x };
+                if let (Some((_, run)), Some(&(x0, s0))) =
+                    (runs.last_mut(), i.checked_sub(1).map(|k| &points[k]))
+                {
+                    let x_zero = if s != s0 {
+                        x0 + (x - x0) * s0 / (s0 - s)
+                    } else {
+                        x
+                    };
                     run.push((x_zero, 0.0));
                     runs.push((tension, vec![(x_zero, 0.0), (x, s)]));
                 } else {
@@ -344,7 +374,11 @@ fn profile(bar: &BarImpact, probe: f64) -> Plot {
         .into_iter()
         .filter(|(_, run)| run.len() > 1)
         .map(|(tension, run)| {
-            let seen = if tension { &mut labelled_t } else { &mut labelled_c };
+            let seen = if tension {
+                &mut labelled_t
+            } else {
+                &mut labelled_c
+            };
             let label = if *seen {
                 ""
             } else if tension {
@@ -365,17 +399,31 @@ fn profile(bar: &BarImpact, probe: f64) -> Plot {
         FarEnd::Free => (bound, -bound),
     };
     let width = 0.12 * length;
-    let gap = if bar.t_contact.is_some_and(|t| probe >= t) { 0.04 * length } else { 0.0 };
+    let gap = if bar.t_contact.is_some_and(|t| probe >= t) {
+        0.04 * length
+    } else {
+        0.0
+    };
     let (x1, x0) = (-gap, -gap - width);
     let half = 0.2 * top;
     series.push(Series::new(
         "bar-impact.legend.striker",
-        vec![(x0, -half), (x1, -half), (x1, half), (x0, half), (x0, -half)],
+        vec![
+            (x0, -half),
+            (x1, -half),
+            (x1, half),
+            (x0, half),
+            (x0, -half),
+        ],
         5,
     ));
     // Faint lines at the extremes of the window hold the scale still.
     for y in [top, bottom] {
-        series.push(Series::new("", vec![(0.0, y), (length, y)], 5).faint().dashed());
+        series.push(
+            Series::new("", vec![(0.0, y), (length, y)], 5)
+                .faint()
+                .dashed(),
+        );
     }
     if bar.end == FarEnd::Fixed {
         // The wall at the fixed end, hatched.

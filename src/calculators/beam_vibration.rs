@@ -49,14 +49,22 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     let forced = Forced::new(osc, values.num("F0")?, values.num("Omega")?)?;
     let w = osc.omega();
     let mut out = Computed::default();
-    out.num("k", k).num("omega", w).num("f_n", w / (2.0 * PI)).num("y_st", forced.r_st());
+    out.num("k", k)
+        .num("omega", w)
+        .num("f_n", w / (2.0 * PI))
+        .num("y_st", forced.r_st());
     if forced.unbounded() {
         out.note("beam-vibration.note.resonance", vec![]);
     } else {
-        out.num("xi", forced.xi()).num("y0", forced.r()).num("xi_R", forced.xi_r());
+        out.num("xi", forced.xi())
+            .num("y0", forced.r())
+            .num("xi_R", forced.xi_r());
         out.note(
             "beam-vibration.note.book_amplitude",
-            vec![with_unit(forced.r_st(), Quantity::Length, "mm"), with_unit(forced.r(), Quantity::Length, "mm")],
+            vec![
+                with_unit(forced.r_st(), Quantity::Length, "mm"),
+                with_unit(forced.r(), Quantity::Length, "mm"),
+            ],
         );
     }
     let (eta, zeta) = (forced.eta(), osc.zeta());
@@ -64,8 +72,20 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     let xi_now = xi(eta, zeta);
     out.plots.push(Plot {
         series: family(&grid, zeta, amplitude_cap(zeta, xi_now), xi),
-        markers: xi_now.is_finite().then(|| Marker { x: eta, y: xi_now, label: crate::i18n::t("legend.current") }).into_iter().collect(),
-        ..Plot::new("resonance", Axis::new("η", Quantity::Dimensionless), Axis::new("ξ", Quantity::Dimensionless))
+        markers: xi_now
+            .is_finite()
+            .then(|| Marker {
+                x: eta,
+                y: xi_now,
+                label: crate::i18n::t("legend.current"),
+            })
+            .into_iter()
+            .collect(),
+        ..Plot::new(
+            "resonance",
+            Axis::new("η", Quantity::Dimensionless),
+            Axis::new("ξ", Quantity::Dimensionless),
+        )
     });
     crate::calculators::forced_vibration::finite_results(out)
 }

@@ -1,7 +1,9 @@
 //! Sec. 8.1–8.3: the Buckingham π groups of a set of variables, from the
 //! null space of their dimension matrix (Eq. 8.4 corrected per errata B11).
 
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, OutValue, Output, Preset, Values};
+use crate::model::{
+    CalcError, Calculator, Computed, Equation, Input, OutValue, Output, Preset, Values,
+};
 use crate::physics::dimensional::{
     group_formula, group_text, parse_repeating, parse_variables, pi_groups, unit_dimension,
     BASE_SYMBOLS,
@@ -51,7 +53,11 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         .num("D", d as f64)
         .num("rank", result.rank as f64)
         .num("n_groups", result.groups.len() as f64);
-    let texts: Vec<String> = result.groups.iter().map(|g| group_text(&names, g)).collect();
+    let texts: Vec<String> = result
+        .groups
+        .iter()
+        .map(|g| group_text(&names, g))
+        .collect();
     out.text("groups", texts.join("; "));
 
     let mut table = vec![std::iter::once(String::new())

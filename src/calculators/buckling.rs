@@ -80,7 +80,10 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         if b.sigma_cr >= sigma_y {
             out.note(
                 "buckling.note.yields_first",
-                vec![with_unit(b.sigma_cr, Quantity::Pressure, "MPa"), with_unit(sigma_y, Quantity::Pressure, "MPa")],
+                vec![
+                    with_unit(b.sigma_cr, Quantity::Pressure, "MPa"),
+                    with_unit(sigma_y, Quantity::Pressure, "MPa"),
+                ],
             );
         }
     }
@@ -90,7 +93,10 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         // (6.13) with c = 4 gives π² E J/(4 l²), 16 times too low (errata A7).
         out.note(
             "buckling.note.book_c",
-            vec![with_unit(b.f_cr / 16.0, Quantity::Force, "kN"), with_unit(b.f_cr, Quantity::Force, "kN")],
+            vec![
+                with_unit(b.f_cr / 16.0, Quantity::Force, "kN"),
+                with_unit(b.f_cr, Quantity::Force, "kN"),
+            ],
         );
     }
 
@@ -100,17 +106,36 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     let cap = 1.5 * b.sigma_cr.max(sigma_y);
     let lambda_lo = PI * (e / cap).sqrt();
     let euler_curve = |lambda: f64| PI * PI * e / (lambda * lambda);
-    let mut series = vec![Series::new("buckling.legend.euler", sample(lambda_lo, lambda_hi, 160, euler_curve), 0)];
+    let mut series = vec![Series::new(
+        "buckling.legend.euler",
+        sample(lambda_lo, lambda_hi, 160, euler_curve),
+        0,
+    )];
     if let Some(lim) = lambda_lim {
-        series.push(Series::new("buckling.legend.yield", vec![(0.0, sigma_y), (lim, sigma_y)], 3).strong());
+        series.push(
+            Series::new(
+                "buckling.legend.yield",
+                vec![(0.0, sigma_y), (lim, sigma_y)],
+                3,
+            )
+            .strong(),
+        );
         if lim < lambda_hi {
             series.push(Series::new("", sample(lim, lambda_hi, 120, euler_curve), 3).strong());
         }
     }
     out.plots.push(Plot {
         series,
-        markers: vec![Marker { x: b.slenderness, y: b.sigma_cr, label: crate::i18n::t("legend.current") }],
-        ..Plot::new("sigma-slenderness", Axis::new("λ", Quantity::Dimensionless), Axis::new("σ_cr", Quantity::Pressure).unit("MPa"))
+        markers: vec![Marker {
+            x: b.slenderness,
+            y: b.sigma_cr,
+            label: crate::i18n::t("legend.current"),
+        }],
+        ..Plot::new(
+            "sigma-slenderness",
+            Axis::new("λ", Quantity::Dimensionless),
+            Axis::new("σ_cr", Quantity::Pressure).unit("MPa"),
+        )
     });
     Ok(out)
 }

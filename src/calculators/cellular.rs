@@ -87,7 +87,11 @@ fn results(values: &Values) -> Result<Computed, CalcError> {
         .num("stroke", layer.stroke);
     out.note(
         "cellular.note.end_factor",
-        vec![crate::calculators::with_unit(sigma_cr_book, Quantity::Pressure, "MPa")],
+        vec![crate::calculators::with_unit(
+            sigma_cr_book,
+            Quantity::Pressure,
+            "MPa",
+        )],
     );
     if sigma_pl > layer.sigma_cr {
         out.note("cellular.note.plateau_above_buckling", vec![]);
@@ -97,13 +101,26 @@ fn results(values: &Values) -> Result<Computed, CalcError> {
     let curve = |e: f64| layer.stress(sigma_pl, eps_d, e);
     let mut points = vec![(0.0, 0.0), (layer.eps_y, sigma_pl)];
     points.extend(sample(eps_d, eps_end, 100, curve));
-    let mut area = vec![(0.0, 0.0), (layer.eps_y, sigma_pl), (eps_d, sigma_pl), (eps_d, 0.0)];
+    let mut area = vec![
+        (0.0, 0.0),
+        (layer.eps_y, sigma_pl),
+        (eps_d, sigma_pl),
+        (eps_d, 0.0),
+    ];
     area.dedup();
     out.plots.push(Plot {
         series: vec![Series::new("σ(ε)", points, 0).strong()],
         markers: vec![
-            Marker { x: layer.eps_y, y: sigma_pl, label: String::from("a|b") },
-            Marker { x: eps_d, y: sigma_pl, label: crate::i18n::t("cellular.legend.design") },
+            Marker {
+                x: layer.eps_y,
+                y: sigma_pl,
+                label: String::from("a|b"),
+            },
+            Marker {
+                x: eps_d,
+                y: sigma_pl,
+                label: crate::i18n::t("cellular.legend.design"),
+            },
         ],
         fills: vec![Fill {
             label: String::from("cellular.legend.energy"),

@@ -46,7 +46,10 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     let motion = osc.free(values.num("x0")?, values.num("v0")?);
     let (w, n, regime) = (osc.omega(), osc.n(), osc.regime());
     let mut out = Computed::default();
-    out.num("omega", w).num("N", n).num("zeta", osc.zeta()).word("regime", regime.id());
+    out.num("omega", w)
+        .num("N", n)
+        .num("zeta", osc.zeta())
+        .word("regime", regime.id());
     if let Some(w1) = osc.omega_d() {
         out.num("omega_d", w1);
     }
@@ -69,15 +72,24 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     if !(t_end.is_finite() && t_end > 0.0) {
         return Err(VibrationError::OutOfRange.into());
     }
-    let mut series = vec![Series::new("x(t)", sample(0.0, t_end, 1000, |t| motion.x(t)), 0).strong()];
+    let mut series =
+        vec![Series::new("x(t)", sample(0.0, t_end, 1000, |t| motion.x(t)), 0).strong()];
     if motion.amplitude().is_some() {
-        let env = |sign: f64| sample(0.0, t_end, 200, move |t| sign * motion.envelope(t).unwrap_or(0.0));
+        let env = |sign: f64| {
+            sample(0.0, t_end, 200, move |t| {
+                sign * motion.envelope(t).unwrap_or(0.0)
+            })
+        };
         series.push(Series::new("damped-vibration.legend.envelope", env(1.0), 1).dashed());
         series.push(Series::new("", env(-1.0), 1).dashed());
     }
     out.plots.push(Plot {
         series,
-        ..Plot::new("displacement", Axis::new("t", Quantity::Time), Axis::new("x", Quantity::Length))
+        ..Plot::new(
+            "displacement",
+            Axis::new("t", Quantity::Time),
+            Axis::new("x", Quantity::Length),
+        )
     });
     crate::calculators::forced_vibration::finite_results(out)
 }

@@ -70,8 +70,13 @@ pub static CALCULATOR: Calculator = Calculator {
 pub(crate) fn eta_grid(log: bool, eta_now: f64) -> Vec<f64> {
     let n = CURVE_POINTS - 1;
     if log {
-        let (lo, hi) = ((0.1f64).min(eta_now / 2.0).ln(), (10.0f64).max(eta_now * 2.0).ln());
-        (0..=n).map(|i| (lo + (hi - lo) * i as f64 / n as f64).exp()).collect()
+        let (lo, hi) = (
+            (0.1f64).min(eta_now / 2.0).ln(),
+            (10.0f64).max(eta_now * 2.0).ln(),
+        );
+        (0..=n)
+            .map(|i| (lo + (hi - lo) * i as f64 / n as f64).exp())
+            .collect()
     } else {
         let hi = (3.0f64).max(eta_now * 1.25);
         (0..=n).map(|i| hi * i as f64 / n as f64).collect()
@@ -103,7 +108,11 @@ pub(crate) fn clipped_series(
     runs.into_iter()
         .enumerate()
         .map(|(n, points)| {
-            let s = Series::new(if n == 0 { label.clone() } else { String::new() }, points, color);
+            let s = Series::new(
+                if n == 0 { label.clone() } else { String::new() },
+                points,
+                color,
+            );
             if strong {
                 s.strong()
             } else {
@@ -125,12 +134,29 @@ pub(crate) fn family(
     let mut series = Vec::new();
     for (n, &z) in FAMILY.iter().enumerate() {
         let strong = is_member && (z - zeta_now).abs() < 5e-4;
-        let label = format!("δ = {}", crate::i18n::arg(&if strong { zeta_now } else { z }));
-        series.extend(clipped_series(label, grid, |e| f(e, if strong { zeta_now } else { z }), cap, n, strong));
+        let label = format!(
+            "δ = {}",
+            crate::i18n::arg(&if strong { zeta_now } else { z })
+        );
+        series.extend(clipped_series(
+            label,
+            grid,
+            |e| f(e, if strong { zeta_now } else { z }),
+            cap,
+            n,
+            strong,
+        ));
     }
     if !is_member {
         let label = format!("δ = {}", crate::i18n::arg(&zeta_now));
-        series.extend(clipped_series(label, grid, |e| f(e, zeta_now), cap, FAMILY.len(), true));
+        series.extend(clipped_series(
+            label,
+            grid,
+            |e| f(e, zeta_now),
+            cap,
+            FAMILY.len(),
+            true,
+        ));
     }
     series
 }
@@ -165,7 +191,11 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     if forced.unbounded() {
         out.note(
             "forced-vibration.note.unbounded",
-            vec![with_unit(forced.resonant_growth(1.0), Quantity::Velocity, "mm/s")],
+            vec![with_unit(
+                forced.resonant_growth(1.0),
+                Quantity::Velocity,
+                "mm/s",
+            )],
         );
     } else {
         out.num("xi", forced.xi())
@@ -208,7 +238,11 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     let unbounded = forced.unbounded();
     let operating = |y: f64, label: &str| -> Vec<Marker> {
         (y.is_finite() && !unbounded)
-            .then(|| Marker { x: eta, y, label: crate::i18n::t(label) })
+            .then(|| Marker {
+                x: eta,
+                y,
+                label: crate::i18n::t(label),
+            })
             .into_iter()
             .collect()
     };
@@ -218,23 +252,39 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         markers: operating(xi_now, "legend.current"),
         x_log: log,
         y_log: log,
-        ..Plot::new("resonance", Axis::new("η", Quantity::Dimensionless), Axis::new("ξ", Quantity::Dimensionless))
+        ..Plot::new(
+            "resonance",
+            Axis::new("η", Quantity::Dimensionless),
+            Axis::new("ξ", Quantity::Dimensionless),
+        )
     });
     out.plots.push(Plot {
         series: family(&grid, zeta, f64::INFINITY, phase_lag),
         markers: operating(phi, "legend.current"),
         x_log: log,
-        ..Plot::new("phase", Axis::new("η", Quantity::Dimensionless), Axis::new("φ", Quantity::Angle))
+        ..Plot::new(
+            "phase",
+            Axis::new("η", Quantity::Dimensionless),
+            Axis::new("φ", Quantity::Angle),
+        )
     });
     let xr_now = xi_r(eta, zeta);
     let mut markers = operating(xr_now, "legend.current");
-    markers.push(Marker { x: SQRT_2, y: 1.0, label: "η = √2".to_string() });
+    markers.push(Marker {
+        x: SQRT_2,
+        y: 1.0,
+        label: "η = √2".to_string(),
+    });
     out.plots.push(Plot {
         series: family(&grid, zeta, amplitude_cap(zeta, xr_now), xi_r),
         markers,
         x_log: log,
         y_log: log,
-        ..Plot::new("transmissibility", Axis::new("η", Quantity::Dimensionless), Axis::new("ξ_R", Quantity::Dimensionless))
+        ..Plot::new(
+            "transmissibility",
+            Axis::new("η", Quantity::Dimensionless),
+            Axis::new("ξ_R", Quantity::Dimensionless),
+        )
     });
     out.plots.push(response_plot(&forced));
     finite_results(out)
@@ -255,20 +305,44 @@ fn response_plot(forced: &Forced) -> Plot {
         20.0 * period
     };
     let x = forced.from_rest();
-    let grid: Vec<f64> = (0..=RESPONSE_POINTS).map(|i| t_end * i as f64 / RESPONSE_POINTS as f64).collect();
+    let grid: Vec<f64> = (0..=RESPONSE_POINTS)
+        .map(|i| t_end * i as f64 / RESPONSE_POINTS as f64)
+        .collect();
     let pts = |f: &dyn Fn(f64) -> f64| -> Vec<(f64, f64)> {
-        grid.iter().map(|&t| (t, f(t))).filter(|(_, y)| y.is_finite()).collect()
+        grid.iter()
+            .map(|&t| (t, f(t)))
+            .filter(|(_, y)| y.is_finite())
+            .collect()
     };
     let mut series = vec![Series::new("x(t)", pts(&x), 0).strong()];
     if forced.unbounded() {
-        series.push(Series::new("forced-vibration.legend.growth", pts(&|t| forced.resonant_growth(t)), 1).dashed());
+        series.push(
+            Series::new(
+                "forced-vibration.legend.growth",
+                pts(&|t| forced.resonant_growth(t)),
+                1,
+            )
+            .dashed(),
+        );
         series.push(Series::new("", pts(&|t| -forced.resonant_growth(t)), 1).dashed());
     } else {
-        series.push(Series::new("forced-vibration.legend.steady", pts(&|t| forced.steady(t)), 1).dashed().faint());
+        series.push(
+            Series::new(
+                "forced-vibration.legend.steady",
+                pts(&|t| forced.steady(t)),
+                1,
+            )
+            .dashed()
+            .faint(),
+        );
     }
     Plot {
         series,
-        ..Plot::new("response", Axis::new("t", Quantity::Time), Axis::new("x", Quantity::Length))
+        ..Plot::new(
+            "response",
+            Axis::new("t", Quantity::Time),
+            Axis::new("x", Quantity::Length),
+        )
     }
 }
 
@@ -291,7 +365,10 @@ pub(crate) fn finite_results(mut out: Computed) -> Result<Computed, CalcError> {
             f.points.retain(|(x, y)| x.is_finite() && y.is_finite());
         }
     }
-    let drawable = out.plots.iter().all(|p| p.series.iter().any(|s| s.points.len() > 1));
+    let drawable = out
+        .plots
+        .iter()
+        .all(|p| p.series.iter().any(|s| s.points.len() > 1));
     if finite && drawable {
         Ok(out)
     } else {

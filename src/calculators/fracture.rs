@@ -1,7 +1,9 @@
 //! Sec. 5.8: a crack in a brittle body; stress intensity, critical stress
 //! and crack length, energy release rate (Eqs. (5.22)–(5.27), Table 5.2).
 
-use crate::model::{Bound, CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{
+    Bound, CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values,
+};
 use crate::physics::fracture::crack;
 use crate::plot::{Axis, Marker, Plot, Series};
 use crate::units::Quantity;
@@ -45,7 +47,12 @@ pub static CALCULATOR: Calculator = Calculator {
 };
 
 fn compute(values: &Values) -> Result<Computed, CalcError> {
-    let (k_c, y, sigma, l) = (values.num("K_C")?, values.num("Y")?, values.num("sigma")?, values.num("l")?);
+    let (k_c, y, sigma, l) = (
+        values.num("K_C")?,
+        values.num("Y")?,
+        values.num("sigma")?,
+        values.num("l")?,
+    );
     let c = crack(k_c, y, sigma, l, values.num("E")?, values.num("nu")?)?;
     let mut out = Computed::default();
     out.num("K_I", c.k_i)
@@ -67,15 +74,32 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     out.plots.push(Plot {
         series: vec![
             Series::new("fracture.legend.critical", curve, 0).strong(),
-            Series::new("fracture.legend.stress", vec![(l_lo, sigma), (l_hi, sigma)], 1).dashed(),
+            Series::new(
+                "fracture.legend.stress",
+                vec![(l_lo, sigma), (l_hi, sigma)],
+                1,
+            )
+            .dashed(),
         ],
         markers: vec![
-            Marker { x: l, y: sigma, label: crate::i18n::t("legend.current") },
-            Marker { x: c.l_cr, y: sigma, label: "l_cr".into() },
+            Marker {
+                x: l,
+                y: sigma,
+                label: crate::i18n::t("legend.current"),
+            },
+            Marker {
+                x: c.l_cr,
+                y: sigma,
+                label: "l_cr".into(),
+            },
         ],
         x_log: true,
         y_log: true,
-        ..Plot::new("critical", Axis::new("l", Quantity::Length), Axis::new("σ", Quantity::Pressure).unit("MPa"))
+        ..Plot::new(
+            "critical",
+            Axis::new("l", Quantity::Length),
+            Axis::new("σ", Quantity::Pressure).unit("MPa"),
+        )
     });
     Ok(out)
 }

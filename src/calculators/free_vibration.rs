@@ -46,7 +46,10 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     let motion = osc.free(x0, v0);
     let amplitude = motion.amplitude().unwrap_or(0.0);
     let mut out = Computed::default();
-    out.num("omega", w).num("f", w / (2.0 * PI)).num("T", 2.0 * PI / w).num("C", amplitude);
+    out.num("omega", w)
+        .num("f", w / (2.0 * PI))
+        .num("T", 2.0 * PI / w)
+        .num("C", amplitude);
     if amplitude > 0.0 {
         out.num("phi0", motion.phase().unwrap_or(0.0));
     }
@@ -54,13 +57,33 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     let points: Vec<(f64, f64)> = crate::plot::sample(0.0, t_end, 800, |t| motion.x(t));
     let mut series = vec![Series::new("x(t)", points, 0).strong()];
     if amplitude > 0.0 {
-        series.push(Series::new("free-vibration.legend.amplitude", vec![(0.0, amplitude), (t_end, amplitude)], 1).dashed().faint());
-        series.push(Series::new("", vec![(0.0, -amplitude), (t_end, -amplitude)], 1).dashed().faint());
+        series.push(
+            Series::new(
+                "free-vibration.legend.amplitude",
+                vec![(0.0, amplitude), (t_end, amplitude)],
+                1,
+            )
+            .dashed()
+            .faint(),
+        );
+        series.push(
+            Series::new("", vec![(0.0, -amplitude), (t_end, -amplitude)], 1)
+                .dashed()
+                .faint(),
+        );
     }
     out.plots.push(Plot {
         series,
-        markers: vec![Marker { x: 2.0 * PI / w, y: motion.x(2.0 * PI / w), label: "T".to_string() }],
-        ..Plot::new("displacement", Axis::new("t", Quantity::Time), Axis::new("x", Quantity::Length))
+        markers: vec![Marker {
+            x: 2.0 * PI / w,
+            y: motion.x(2.0 * PI / w),
+            label: "T".to_string(),
+        }],
+        ..Plot::new(
+            "displacement",
+            Axis::new("t", Quantity::Time),
+            Axis::new("x", Quantity::Length),
+        )
     });
     crate::calculators::forced_vibration::finite_results(out)
 }

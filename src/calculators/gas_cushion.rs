@@ -60,7 +60,13 @@ fn results(values: &Values) -> Result<Computed, CalcError> {
         "given" => values.num("p_amb")?,
         _ => p0,
     };
-    let cushion = Cushion::new(p0, values.num("H0")?, values.num("S")?, values.num("n")?, p_amb)?;
+    let cushion = Cushion::new(
+        p0,
+        values.num("H0")?,
+        values.num("S")?,
+        values.num("n")?,
+        p_amb,
+    )?;
     let state = match values.choice("given")? {
         "energy" => cushion.for_energy(values.num("E")?)?,
         _ => cushion.at(values.num("delta")?)?,
@@ -80,7 +86,10 @@ fn results(values: &Values) -> Result<Computed, CalcError> {
     match state.e_book {
         Some(e_book) => {
             out.num("E_book", e_book);
-            out.note("gas-cushion.note.book_energy", vec![energy(e_book), energy(state.e_gas)]);
+            out.note(
+                "gas-cushion.note.book_energy",
+                vec![energy(e_book), energy(state.e_gas)],
+            );
         }
         None => {
             out.note("gas-cushion.note.isothermal", vec![]);
@@ -115,9 +124,17 @@ fn plots(out: &mut Computed, cushion: &Cushion, state: &CushionState) {
     };
     let axis = || Axis::new("δ", Quantity::Length);
     out.plots.push(Plot {
-        series: vec![Series::new("p(δ)", sample(0.0, end, n, |d| cushion.pressure(d)), 0)],
+        series: vec![Series::new(
+            "p(δ)",
+            sample(0.0, end, n, |d| cushion.pressure(d)),
+            0,
+        )],
         markers: vec![point(state.p)],
-        ..Plot::new("pressure", axis(), Axis::new("p", Quantity::Pressure).unit("bar"))
+        ..Plot::new(
+            "pressure",
+            axis(),
+            Axis::new("p", Quantity::Pressure).unit("bar"),
+        )
     });
     let force = |d: f64| (cushion.pressure(d) - cushion.p_amb) * cushion.s;
     let mut area = sample(0.0, state.delta, n, force);

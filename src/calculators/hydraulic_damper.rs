@@ -2,7 +2,9 @@
 //! profile, and a real body of another mass or speed (B5, D6).
 
 use crate::calculators::with_unit;
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, OutValue, Output, Preset, Values};
+use crate::model::{
+    CalcError, Calculator, Computed, Equation, Input, OutValue, Output, Preset, Values,
+};
 use crate::physics::hydraulic_damper::{check_positions, mean_power, Damper, OffDesign};
 use crate::plot::{sample, Axis, Marker, Plot, Series};
 use crate::units::Quantity;
@@ -86,7 +88,8 @@ fn results(values: &Values) -> Result<Computed, CalcError> {
         .num("W", d.w)
         .num("P_mean", mean_power(d.w, values.num("t_cycle")?)?);
     let at = |f: &dyn Fn(f64) -> f64| OutValue::List(x_rel.iter().map(|u| f(*u)).collect());
-    out.values.push(("S_at", at(&|u| damper.orifice(u * damper.x_b))));
+    out.values
+        .push(("S_at", at(&|u| damper.orifice(u * damper.x_b))));
     out.values.push(("v_at", at(&|u| real.velocity(u))));
     out.values.push(("F_at", at(&|u| real.force(u))));
     out.num("velocity_exponent", real.exponent)
@@ -106,7 +109,10 @@ fn notes(out: &mut Computed, damper: &Damper, real: &OffDesign) {
     let force = |f: f64| with_unit(f, Quantity::Force, "kN");
     out.note("hydraulic-damper.note.sign", vec![]);
     if real.force_unbounded() {
-        out.note("hydraulic-damper.note.unbounded", vec![force(real.force(0.9))]);
+        out.note(
+            "hydraulic-damper.note.unbounded",
+            vec![force(real.force(0.9))],
+        );
     }
     if real.t_b.is_none() {
         out.note("hydraulic-damper.note.never_reaches", vec![]);
@@ -126,7 +132,11 @@ fn plots(out: &mut Computed, damper: &Damper, real: &OffDesign) {
     let d = damper.design();
     let stroke = Axis::new("x", Quantity::Length);
     out.plots.push(Plot {
-        series: vec![Series::new("S/S₀", sample(0.0, 1.0, n, |u| (1.0 - u).sqrt()), 0)],
+        series: vec![Series::new(
+            "S/S₀",
+            sample(0.0, 1.0, n, |u| (1.0 - u).sqrt()),
+            0,
+        )],
         ..Plot::new(
             "profile",
             Axis::new("x/x_b", Quantity::Dimensionless).unit(""),
@@ -136,10 +146,23 @@ fn plots(out: &mut Computed, damper: &Damper, real: &OffDesign) {
     let design_v = |x: f64| damper.v0 * (1.0 - x / x_b).max(0.0).sqrt();
     out.plots.push(Plot {
         series: vec![
-            Series::new("hydraulic-damper.legend.design", sample(0.0, x_b, n, design_v), 0),
-            Series::new("hydraulic-damper.legend.real", sample(0.0, x_b, n, |x| real.velocity(x / x_b)), 1).strong(),
+            Series::new(
+                "hydraulic-damper.legend.design",
+                sample(0.0, x_b, n, design_v),
+                0,
+            ),
+            Series::new(
+                "hydraulic-damper.legend.real",
+                sample(0.0, x_b, n, |x| real.velocity(x / x_b)),
+                1,
+            )
+            .strong(),
         ],
-        ..Plot::new("velocity", stroke.clone(), Axis::new("v", Quantity::Velocity))
+        ..Plot::new(
+            "velocity",
+            stroke.clone(),
+            Axis::new("v", Quantity::Velocity),
+        )
     });
     // A force that grows without bound is drawn up to three times the design
     // force or 99 % of the stroke, whichever comes first.
@@ -160,8 +183,17 @@ fn plots(out: &mut Computed, damper: &Damper, real: &OffDesign) {
     }
     out.plots.push(Plot {
         series: vec![
-            Series::new("hydraulic-damper.legend.design", vec![(0.0, d.f_b), (x_b, d.f_b)], 0),
-            Series::new("hydraulic-damper.legend.real", sample(0.0, end * x_b, n, |x| real.force(x / x_b)), 1).strong(),
+            Series::new(
+                "hydraulic-damper.legend.design",
+                vec![(0.0, d.f_b), (x_b, d.f_b)],
+                0,
+            ),
+            Series::new(
+                "hydraulic-damper.legend.real",
+                sample(0.0, end * x_b, n, |x| real.force(x / x_b)),
+                1,
+            )
+            .strong(),
         ],
         markers,
         ..Plot::new("force", stroke, Axis::new("F", Quantity::Force))

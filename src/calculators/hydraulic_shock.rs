@@ -53,7 +53,10 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         .flag("sudden", h.sudden)
         .num("p_max", h.p_max);
     if !h.sudden {
-        out.note("hydraulic-shock.note.gradual", vec![crate::units::format_sig(h.t_reflect / h.t_close, 3)]);
+        out.note(
+            "hydraulic-shock.note.gradual",
+            vec![crate::units::format_sig(h.t_reflect / h.t_close, 3)],
+        );
     }
 
     // p(t) is piecewise linear with corners at k·2L/c and t_close + k·2L/c:
@@ -77,22 +80,28 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     let mut series = vec![Series::new("hydraulic-shock.legend.valve", course, 0).strong()];
     if !h.sudden {
         series.push(
-            Series::new("hydraulic-shock.legend.joukowsky", vec![(0.0, h.p_h), (window, h.p_h)], 1)
-                .dashed()
-                .faint(),
+            Series::new(
+                "hydraulic-shock.legend.joukowsky",
+                vec![(0.0, h.p_h), (window, h.p_h)],
+                1,
+            )
+            .dashed()
+            .faint(),
         );
     }
-    let markers = vec![
-        Marker {
-            x: t_r,
-            y: h.valve_pressure(t_r - eps),
-            label: String::from("2L/c"),
-        },
-    ];
+    let markers = vec![Marker {
+        x: t_r,
+        y: h.valve_pressure(t_r - eps),
+        label: String::from("2L/c"),
+    }];
     out.plots.push(Plot {
         series,
         markers,
-        ..Plot::new("valve-pressure", Axis::new("t", Quantity::Time), Axis::new("Δp", Quantity::Pressure))
+        ..Plot::new(
+            "valve-pressure",
+            Axis::new("t", Quantity::Time),
+            Axis::new("Δp", Quantity::Pressure),
+        )
     });
     Ok(out)
 }

@@ -54,15 +54,36 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         .collect();
     out.plots.push(Plot {
         series: vec![Series::new("F(x)", points.clone(), 0).strong()],
-        fills: vec![Fill { label: "hysteresis.legend.work".to_string(), points, color: 0 }],
-        ..Plot::new("loop", Axis::new("x", Quantity::Length), Axis::new("F", Quantity::Force))
+        fills: vec![Fill {
+            label: "hysteresis.legend.work".to_string(),
+            points,
+            color: 0,
+        }],
+        ..Plot::new(
+            "loop",
+            Axis::new("x", Quantity::Length),
+            Axis::new("F", Quantity::Force),
+        )
     });
     out.plots.push(Plot {
         series: vec![
-            Series::new("F/F₀", sample(0.0, 2.0 * period, 400, |t| (omega * t).sin()), 0),
-            Series::new("x/x₀", sample(0.0, 2.0 * period, 400, |t| (omega * t - phi).sin()), 1).dashed(),
+            Series::new(
+                "F/F₀",
+                sample(0.0, 2.0 * period, 400, |t| (omega * t).sin()),
+                0,
+            ),
+            Series::new(
+                "x/x₀",
+                sample(0.0, 2.0 * period, 400, |t| (omega * t - phi).sin()),
+                1,
+            )
+            .dashed(),
         ],
-        ..Plot::new("time", Axis::new("t", Quantity::Time), Axis::new("F/F₀, x/x₀", Quantity::Dimensionless))
+        ..Plot::new(
+            "time",
+            Axis::new("t", Quantity::Time),
+            Axis::new("F/F₀, x/x₀", Quantity::Dimensionless),
+        )
     });
     crate::calculators::forced_vibration::finite_results(out)
 }

@@ -28,14 +28,14 @@ mod stress_strain;
 mod viscoelastic;
 
 // Chapter 6 modules
-mod representable;
-mod ring;
-mod zigzag;
 mod cellular;
-mod tube;
 mod gas_cushion;
 mod hydraulic_damper;
+mod representable;
+mod ring;
 mod shock_absorber_sizing;
+mod tube;
+mod zigzag;
 
 // Chapter 7 modules
 mod absorber;
@@ -53,7 +53,6 @@ mod buckingham;
 mod homogeneity;
 mod scaling;
 mod similarity;
-
 
 use crate::model::Calculator;
 
@@ -73,7 +72,6 @@ pub static ALL: &[&Calculator] = &[
     &wave_speeds::CALCULATOR,
     &bar_impact::CALCULATOR,
     &hydraulic_shock::CALCULATOR,
-
     // Chapter 5
     &stress_strain::CALCULATOR,
     &material_tests::CALCULATOR,
@@ -84,7 +82,6 @@ pub static ALL: &[&Calculator] = &[
     &notch::CALCULATOR,
     &fracture::CALCULATOR,
     &ball_on_beam::CALCULATOR,
-
     // Chapter 6
     &ring::CALCULATOR,
     &zigzag::CALCULATOR,
@@ -93,7 +90,6 @@ pub static ALL: &[&Calculator] = &[
     &gas_cushion::CALCULATOR,
     &hydraulic_damper::CALCULATOR,
     &shock_absorber_sizing::CALCULATOR,
-
     // Chapter 7
     &free_vibration::CALCULATOR,
     &damped_vibration::CALCULATOR,
@@ -104,13 +100,11 @@ pub static ALL: &[&Calculator] = &[
     &hysteresis::CALCULATOR,
     &absorber::CALCULATOR,
     &modes::CALCULATOR,
-
     // Chapter 8
     &buckingham::CALCULATOR,
     &homogeneity::CALCULATOR,
     &similarity::CALCULATOR,
     &scaling::CALCULATOR,
-
 ];
 
 /// The calculator with this public id.

@@ -2,7 +2,9 @@
 
 use std::f64::consts::PI;
 
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, OutValue, Output, Preset, Values};
+use crate::model::{
+    CalcError, Calculator, Computed, Equation, Input, OutValue, Output, Preset, Values,
+};
 use crate::physics::modes::{chain_modes, two_mass_closed_form, Ends};
 use crate::plot::{Axis, Plot, Series};
 use crate::units::{format_sig, Quantity};
@@ -51,15 +53,23 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     let n = masses.len();
     let mut out = Computed::default();
     out.num("n", n as f64);
-    out.word("ends", match modes.ends {
-        Ends::FixedFree => "fixed-free",
-        Ends::FixedFixed => "fixed-fixed",
-    });
-    out.values.push(("omegas", OutValue::List(modes.omegas.clone())));
-    out.values.push(("f", OutValue::List(modes.omegas.iter().map(|w| w / (2.0 * PI)).collect())));
+    out.word(
+        "ends",
+        match modes.ends {
+            Ends::FixedFree => "fixed-free",
+            Ends::FixedFixed => "fixed-fixed",
+        },
+    );
+    out.values
+        .push(("omegas", OutValue::List(modes.omegas.clone())));
+    out.values.push((
+        "f",
+        OutValue::List(modes.omegas.iter().map(|w| w / (2.0 * PI)).collect()),
+    ));
     if n == 2 {
         let (w1, w2) = two_mass_closed_form([masses[0], masses[1]], springs);
-        out.values.push(("omegas_closed", OutValue::List(vec![w1, w2])));
+        out.values
+            .push(("omegas_closed", OutValue::List(vec![w1, w2])));
     }
     if n <= TABLE_MASSES {
         // Rows: the masses; columns: the lowest modes, mass-normalised (φᵀMφ = 1).
@@ -86,18 +96,36 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         if modes.ends == Ends::FixedFixed {
             points.push(((n + 1) as f64, 0.0));
         }
-        let label = format!("{} {}: {}", crate::i18n::t("modes.legend.mode"), j + 1, crate::calculators::with_unit(modes.omegas[j], Quantity::AngularFrequency, "rad/s"));
+        let label = format!(
+            "{} {}: {}",
+            crate::i18n::t("modes.legend.mode"),
+            j + 1,
+            crate::calculators::with_unit(modes.omegas[j], Quantity::AngularFrequency, "rad/s")
+        );
         let s = Series::new(label, points, j);
         series.push(if j == 0 { s.strong() } else { s });
     }
     out.plots.push(Plot {
         series,
-        ..Plot::new("shapes", Axis::new("i", Quantity::Dimensionless), Axis::new("φ/φ_max", Quantity::Dimensionless))
+        ..Plot::new(
+            "shapes",
+            Axis::new("i", Quantity::Dimensionless),
+            Axis::new("φ/φ_max", Quantity::Dimensionless),
+        )
     });
-    let points: Vec<(f64, f64)> = modes.omegas.iter().enumerate().map(|(j, w)| ((j + 1) as f64, *w)).collect();
+    let points: Vec<(f64, f64)> = modes
+        .omegas
+        .iter()
+        .enumerate()
+        .map(|(j, w)| ((j + 1) as f64, *w))
+        .collect();
     out.plots.push(Plot {
         series: vec![Series::new("ω_j", points, 0)],
-        ..Plot::new("frequencies", Axis::new("j", Quantity::Dimensionless), Axis::new("ω", Quantity::AngularFrequency).unit("rad/s"))
+        ..Plot::new(
+            "frequencies",
+            Axis::new("j", Quantity::Dimensionless),
+            Axis::new("ω", Quantity::AngularFrequency).unit("rad/s"),
+        )
     });
     crate::calculators::forced_vibration::finite_results(out)
 }

@@ -125,28 +125,49 @@ fn stress_plot(beam: &PlasticBeam, m: f64) -> Plot {
     let states = [
         ("plastic-bending.legend.state_1", 0.5 * beam.m_k, 0),
         ("plastic-bending.legend.state_2", beam.m_k, 1),
-        ("plastic-bending.legend.state_3", 0.5 * (beam.m_k + beam.m_m), 2),
+        (
+            "plastic-bending.legend.state_3",
+            0.5 * (beam.m_k + beam.m_m),
+            2,
+        ),
         ("plastic-bending.legend.state_4", beam.m_m, 3),
     ];
     let mut series: Vec<Series> = states
         .iter()
         .map(|&(label, moment, color)| {
-            Series::new(label, profile(beam, moment, |z| beam.stress(moment, z)), color).faint()
+            Series::new(
+                label,
+                profile(beam, moment, |z| beam.stress(moment, z)),
+                color,
+            )
+            .faint()
         })
         .collect();
     series.push(
-        Series::new("plastic-bending.legend.current", profile(beam, m, |z| beam.stress(m, z)), 4)
-            .strong(),
+        Series::new(
+            "plastic-bending.legend.current",
+            profile(beam, m, |z| beam.stress(m, z)),
+            4,
+        )
+        .strong(),
     );
     let z_e = beam.z_e(m);
     let mut markers = Vec::new();
     if z_e < 0.5 * beam.h {
-        markers.push(Marker { x: beam.stress(m, z_e), y: z_e, label: "z_e".into() });
+        markers.push(Marker {
+            x: beam.stress(m, z_e),
+            y: z_e,
+            label: "z_e".into(),
+        });
     }
     Plot {
         series,
         markers,
-        ..Plot::new("stress", Axis::new("σ", Quantity::Pressure).unit("MPa"), Axis::new("z", Quantity::Length))
+        ..Plot::new(
+            "stress",
+            Axis::new("σ", Quantity::Pressure).unit("MPa"),
+            Axis::new("z", Quantity::Length),
+        )
     }
 }
 
@@ -162,7 +183,11 @@ fn residual_plot(beam: &PlasticBeam, m: f64) -> Plot {
             Series::new("plastic-bending.legend.fictive", fictive, 1).dashed(),
             Series::new("plastic-bending.legend.residual", residual, 3).strong(),
         ],
-        ..Plot::new("residual", Axis::new("σ", Quantity::Pressure).unit("MPa"), Axis::new("z", Quantity::Length))
+        ..Plot::new(
+            "residual",
+            Axis::new("σ", Quantity::Pressure).unit("MPa"),
+            Axis::new("z", Quantity::Length),
+        )
     }
 }
 
@@ -171,12 +196,21 @@ fn residual_plot(beam: &PlasticBeam, m: f64) -> Plot {
 fn moment_plot(beam: &PlasticBeam, m: f64) -> Plot {
     let l = beam.l;
     let mut fills = Vec::new();
-    let mut markers = vec![Marker { x: 0.5 * l, y: m, label: "M".into() }];
+    let mut markers = vec![Marker {
+        x: 0.5 * l,
+        y: m,
+        label: "M".into(),
+    }];
     if m > beam.m_k {
         let x1 = 0.5 * l * beam.m_k / m;
         fills.push(Fill {
             label: "plastic-bending.legend.plastic_zone".into(),
-            points: vec![(x1, beam.m_k), (0.5 * l, m), (l - x1, beam.m_k), (x1, beam.m_k)],
+            points: vec![
+                (x1, beam.m_k),
+                (0.5 * l, m),
+                (l - x1, beam.m_k),
+                (x1, beam.m_k),
+            ],
             color: 3,
         });
     }
@@ -191,7 +225,11 @@ fn moment_plot(beam: &PlasticBeam, m: f64) -> Plot {
         ],
         markers,
         fills,
-        ..Plot::new("moment", Axis::new("x", Quantity::Length), Axis::new("M", Quantity::Moment))
+        ..Plot::new(
+            "moment",
+            Axis::new("x", Quantity::Length),
+            Axis::new("M", Quantity::Moment),
+        )
     }
 }
 
@@ -199,7 +237,13 @@ fn moment_plot(beam: &PlasticBeam, m: f64) -> Plot {
 /// regions, bounded by z_e(x) from (5.11) with the local moment M(x).
 fn zone_plot(beam: &PlasticBeam, m: f64) -> Plot {
     let (l, half) = (beam.l, 0.5 * beam.h);
-    let outline = vec![(0.0, -half), (l, -half), (l, half), (0.0, half), (0.0, -half)];
+    let outline = vec![
+        (0.0, -half),
+        (l, -half),
+        (l, half),
+        (0.0, half),
+        (0.0, -half),
+    ];
     let mut series = vec![Series::new("plastic-bending.legend.beam", outline, 0)];
     let mut fills = Vec::new();
     if m > beam.m_k {
@@ -214,22 +258,28 @@ fn zone_plot(beam: &PlasticBeam, m: f64) -> Plot {
             points.push((x1, sign * half));
             points.push(points[0]);
             fills.push(Fill {
-                label: if sign > 0.0 { "plastic-bending.legend.plastic_zone".into() } else { String::new() },
+                label: if sign > 0.0 {
+                    "plastic-bending.legend.plastic_zone".into()
+                } else {
+                    String::new()
+                },
                 points,
                 color: 3,
             });
-            series.push(
-                Series::new(
-                    if sign > 0.0 { "z_e(x)" } else { "" },
-                    border.iter().map(|&(x, z)| (x, sign * z)).collect(),
-                    3,
-                ),
-            );
+            series.push(Series::new(
+                if sign > 0.0 { "z_e(x)" } else { "" },
+                border.iter().map(|&(x, z)| (x, sign * z)).collect(),
+                3,
+            ));
         }
     }
     Plot {
         series,
         fills,
-        ..Plot::new("zone", Axis::new("x", Quantity::Length), Axis::new("z", Quantity::Length))
+        ..Plot::new(
+            "zone",
+            Axis::new("x", Quantity::Length),
+            Axis::new("z", Quantity::Length),
+        )
     }
 }

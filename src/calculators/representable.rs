@@ -17,9 +17,14 @@ pub(crate) fn representable(computed: Computed) -> Result<Computed, CalcError> {
     });
     let finite_point = |(x, y): &(f64, f64)| x.is_finite() && y.is_finite();
     let finite_plots = computed.plots.iter().all(|plot| {
-        plot.series.iter().all(|s| s.points.iter().all(finite_point))
+        plot.series
+            .iter()
+            .all(|s| s.points.iter().all(finite_point))
             && plot.fills.iter().all(|f| f.points.iter().all(finite_point))
-            && plot.markers.iter().all(|m| m.x.is_finite() && m.y.is_finite())
+            && plot
+                .markers
+                .iter()
+                .all(|m| m.x.is_finite() && m.y.is_finite())
     });
     if finite_values && finite_plots {
         Ok(computed)

@@ -63,7 +63,9 @@ pub static CALCULATOR: Calculator = Calculator {
 /// The section chosen on a page with the `section` input and its fields.
 pub(crate) fn section(values: &Values) -> Result<Section, CalcError> {
     Ok(match values.choice("section")? {
-        "round" => Section::Round { d: values.num("d")? },
+        "round" => Section::Round {
+            d: values.num("d")?,
+        },
         "moduli" => Section::Moduli {
             z: values.num("Z")?,
             z_pl: values.num("Z_pl")?,
@@ -151,7 +153,11 @@ fn plots(out: &mut Computed, ring: &Ring, force: f64) {
         .collect();
     markers.extend((0..ring.n).map(|k| marks(k, "B", ring.c_b * force * ring.r, ring.phi0())));
     out.plots.push(Plot {
-        series: vec![Series::new("M(φ)", sample(0.0, full, 360, |phi| ring.moment(force, phi)), 0)],
+        series: vec![Series::new(
+            "M(φ)",
+            sample(0.0, full, 360, |phi| ring.moment(force, phi)),
+            0,
+        )],
         markers,
         ..Plot::new("moment", angle, Axis::new("M", Quantity::Moment))
     });
@@ -163,7 +169,12 @@ fn plots(out: &mut Computed, ring: &Ring, force: f64) {
     out.plots.push(Plot {
         series: vec![
             Series::new("ring.legend.mechanism", curve, 1).strong(),
-            Series::new("ring.legend.collapse", vec![(0.0, ring.f_collapse()), (end, ring.f_collapse())], 2).dashed(),
+            Series::new(
+                "ring.legend.collapse",
+                vec![(0.0, ring.f_collapse()), (end, ring.f_collapse())],
+                2,
+            )
+            .dashed(),
         ],
         markers: vec![Marker {
             x: 0.0,
@@ -175,6 +186,10 @@ fn plots(out: &mut Computed, ring: &Ring, force: f64) {
             points: area,
             color: 1,
         }],
-        ..Plot::new("flattening", Axis::new("δ", Quantity::Length), Axis::new("F", Quantity::Force))
+        ..Plot::new(
+            "flattening",
+            Axis::new("δ", Quantity::Length),
+            Axis::new("F", Quantity::Force),
+        )
     });
 }

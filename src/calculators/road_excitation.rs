@@ -65,9 +65,16 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         .num("zeta", osc.zeta());
     let y0 = road.y0();
     if y0.is_finite() {
-        out.num("T_abs", road.t_abs()).num("y0", y0).num("z0", road.z0()).num("phi", road.phi()).num("acc0", road.acc0());
+        out.num("T_abs", road.t_abs())
+            .num("y0", y0)
+            .num("z0", road.z0())
+            .num("phi", road.phi())
+            .num("acc0", road.acc0());
     } else {
-        out.note("road-excitation.note.resonance", vec![with_unit(road.resonant_speed(), Quantity::Velocity, "km/h")]);
+        out.note(
+            "road-excitation.note.resonance",
+            vec![with_unit(road.resonant_speed(), Quantity::Velocity, "km/h")],
+        );
     }
     if osc.b == 0.0 && road.y0_signed().is_finite() {
         out.num("y0_signed", road.y0_signed());
@@ -77,18 +84,43 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     let v_res = road.resonant_speed();
     let v_max = 2.5 * v_res.max(road.v);
     let cap = (8.0 * road.a).max(if y0.is_finite() { 1.2 * y0 } else { 0.0 });
-    let grid: Vec<f64> = (0..=CURVE_POINTS).map(|i| v_max * i as f64 / CURVE_POINTS as f64).collect();
-    let series: Vec<Series> = crate::calculators::forced_vibration::clipped_series("y₀(v)".to_string(), &grid, |v| road.y0_at(v), cap, 0, true);
-    let mut markers = vec![Marker { x: v_res, y: cap.min(road.y0_at(v_res)), label: crate::i18n::t("road-excitation.legend.resonance") }];
+    let grid: Vec<f64> = (0..=CURVE_POINTS)
+        .map(|i| v_max * i as f64 / CURVE_POINTS as f64)
+        .collect();
+    let series: Vec<Series> = crate::calculators::forced_vibration::clipped_series(
+        "y₀(v)".to_string(),
+        &grid,
+        |v| road.y0_at(v),
+        cap,
+        0,
+        true,
+    );
+    let mut markers = vec![Marker {
+        x: v_res,
+        y: cap.min(road.y0_at(v_res)),
+        label: crate::i18n::t("road-excitation.legend.resonance"),
+    }];
     if y0.is_finite() {
-        markers.push(Marker { x: road.v, y: y0, label: crate::i18n::t("legend.current") });
+        markers.push(Marker {
+            x: road.v,
+            y: y0,
+            label: crate::i18n::t("legend.current"),
+        });
     }
     let mut series = series;
-    series.push(Series::new("a", vec![(0.0, road.a), (v_max, road.a)], 1).dashed().faint());
+    series.push(
+        Series::new("a", vec![(0.0, road.a), (v_max, road.a)], 1)
+            .dashed()
+            .faint(),
+    );
     out.plots.push(Plot {
         series,
         markers,
-        ..Plot::new("amplitude-speed", Axis::new("v", Quantity::Velocity).unit("m/s"), Axis::new("y₀", Quantity::Length))
+        ..Plot::new(
+            "amplitude-speed",
+            Axis::new("v", Quantity::Velocity).unit("m/s"),
+            Axis::new("y₀", Quantity::Length),
+        )
     });
     crate::calculators::forced_vibration::finite_results(out)
 }

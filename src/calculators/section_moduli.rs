@@ -51,15 +51,23 @@ pub static CALCULATOR: Calculator = Calculator {
 /// The section the inputs describe.
 pub(crate) fn section(values: &Values) -> Result<Section, CalcError> {
     Ok(match values.choice("shape")? {
-        "circle" => Section::Circle { d: values.num("D")? },
-        "tube" => Section::Tube { d_out: values.num("D")?, d_in: values.num("d")? },
+        "circle" => Section::Circle {
+            d: values.num("D")?,
+        },
+        "tube" => Section::Tube {
+            d_out: values.num("D")?,
+            d_in: values.num("d")?,
+        },
         "i-beam" => Section::IBeam {
             b: values.num("B")?,
             h: values.num("H")?,
             t_f: values.num("t_f")?,
             t_w: values.num("t_w")?,
         },
-        _ => Section::Rectangle { b: values.num("b")?, h: values.num("h")? },
+        _ => Section::Rectangle {
+            b: values.num("b")?,
+            h: values.num("h")?,
+        },
     }
     .validated()?)
 }
@@ -91,20 +99,41 @@ fn section_plot(s: &Section, z_max: f64) -> Plot {
     let mut series: Vec<Series> = rings
         .iter()
         .enumerate()
-        .map(|(n, ring)| Series::new(if n == 0 { "section-moduli.legend.outline" } else { "" }, ring.clone(), 0))
+        .map(|(n, ring)| {
+            Series::new(
+                if n == 0 {
+                    "section-moduli.legend.outline"
+                } else {
+                    ""
+                },
+                ring.clone(),
+                0,
+            )
+        })
         .collect();
     series.push(
         Series::new(
             "section-moduli.legend.neutral_axis",
-            vec![(-1.25 * half_width.max(0.5 * z_max), 0.0), (1.25 * half_width.max(0.5 * z_max), 0.0)],
+            vec![
+                (-1.25 * half_width.max(0.5 * z_max), 0.0),
+                (1.25 * half_width.max(0.5 * z_max), 0.0),
+            ],
             3,
         )
         .dashed(),
     );
     Plot {
         series,
-        fills: vec![Fill { label: String::new(), points: shaded, color: 0 }],
+        fills: vec![Fill {
+            label: String::new(),
+            points: shaded,
+            color: 0,
+        }],
         equal_aspect: true,
-        ..Plot::new("section", Axis::new("y", Quantity::Length), Axis::new("z", Quantity::Length))
+        ..Plot::new(
+            "section",
+            Axis::new("y", Quantity::Length),
+            Axis::new("z", Quantity::Length),
+        )
     }
 }

@@ -43,14 +43,21 @@ pub static CALCULATOR: Calculator = Calculator {
 };
 
 fn compute(values: &Values) -> Result<Computed, CalcError> {
-    let shaft = Shaft::new(values.num("m")?, values.num("k")?, values.num("e")?, values.num("Omega")?)?;
+    let shaft = Shaft::new(
+        values.num("m")?,
+        values.num("k")?,
+        values.num("e")?,
+        values.num("Omega")?,
+    )?;
     let wc = shaft.critical();
     let eta = shaft.big_omega / wc;
     let mut out = Computed::default();
     out.num("Omega_c", wc).num("eta", eta);
     let delta = shaft.delta();
     if delta.is_finite() {
-        out.num("delta", delta).num("y", shaft.centroid()).num("F_shaft", shaft.shaft_force());
+        out.num("delta", delta)
+            .num("y", shaft.centroid())
+            .num("F_shaft", shaft.shaft_force());
     } else {
         out.note("shaft.note.critical", vec![]);
     }
@@ -60,18 +67,36 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     }
 
     let top = 4.0f64.max(1.25 * eta);
-    let grid: Vec<f64> = (0..=CURVE_POINTS).map(|i| top * i as f64 / CURVE_POINTS as f64).collect();
+    let grid: Vec<f64> = (0..=CURVE_POINTS)
+        .map(|i| top * i as f64 / CURVE_POINTS as f64)
+        .collect();
     let mut series = clipped_series("δ/e".to_string(), &grid, Shaft::delta_ratio, CAP, 0, true);
-    series.push(Series::new("shaft.legend.centred", vec![(1.0, -1.0), (top, -1.0)], 1).dashed().faint());
+    series.push(
+        Series::new("shaft.legend.centred", vec![(1.0, -1.0), (top, -1.0)], 1)
+            .dashed()
+            .faint(),
+    );
     let now = Shaft::delta_ratio(eta);
-    let mut markers = vec![Marker { x: 1.0, y: 0.0, label: "Ω_c".to_string() }];
+    let mut markers = vec![Marker {
+        x: 1.0,
+        y: 0.0,
+        label: "Ω_c".to_string(),
+    }];
     if now.is_finite() && now.abs() <= CAP {
-        markers.push(Marker { x: eta, y: now, label: crate::i18n::t("legend.current") });
+        markers.push(Marker {
+            x: eta,
+            y: now,
+            label: crate::i18n::t("legend.current"),
+        });
     }
     out.plots.push(Plot {
         series,
         markers,
-        ..Plot::new("deflection", Axis::new("Ω/ω", Quantity::Dimensionless), Axis::new("δ/e", Quantity::Dimensionless))
+        ..Plot::new(
+            "deflection",
+            Axis::new("Ω/ω", Quantity::Dimensionless),
+            Axis::new("δ/e", Quantity::Dimensionless),
+        )
     });
     crate::calculators::forced_vibration::finite_results(out)
 }

@@ -100,7 +100,12 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
 
 fn results(values: &Values) -> Result<Computed, CalcError> {
     let stroke = values.num("s")?;
-    let sizing = size(motion(values)?, stroke, values.num("cycles")?, values.num("eta")?)?;
+    let sizing = size(
+        motion(values)?,
+        stroke,
+        values.num("cycles")?,
+        values.num("eta")?,
+    )?;
     let count = absorber_count(values.num("count")?)?;
     let mut out = Computed::default();
     out.num("v_impact", sizing.v)
@@ -134,7 +139,12 @@ fn energy_plot(sizing: &Sizing, stroke: f64) -> Plot {
     let (e_kin, e_total) = (sizing.e_kin, sizing.e_total);
     Plot {
         series: vec![
-            Series::new("E_kin + F_drive·x", vec![(0.0, e_kin), (stroke, e_total)], 0).strong(),
+            Series::new(
+                "E_kin + F_drive·x",
+                vec![(0.0, e_kin), (stroke, e_total)],
+                0,
+            )
+            .strong(),
             Series::new("E_kin", vec![(0.0, e_kin), (stroke, e_kin)], 2).dashed(),
         ],
         fills: vec![
@@ -149,6 +159,10 @@ fn energy_plot(sizing: &Sizing, stroke: f64) -> Plot {
                 color: 1,
             },
         ],
-        ..Plot::new("energy", Axis::new("x", Quantity::Length), Axis::new("E", Quantity::Energy))
+        ..Plot::new(
+            "energy",
+            Axis::new("x", Quantity::Length),
+            Axis::new("E", Quantity::Energy),
+        )
     }
 }

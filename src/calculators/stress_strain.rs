@@ -47,9 +47,18 @@ pub static CALCULATOR: Calculator = Calculator {
 fn compute(values: &Values) -> Result<Computed, CalcError> {
     let (e, sigma_y) = (values.num("E")?, values.num("sigma_Y")?);
     let law = match values.choice("model")? {
-        "power" => Law::Power { e, sigma_y, k: values.num("K")?, m: values.num("m")? },
+        "power" => Law::Power {
+            e,
+            sigma_y,
+            k: values.num("K")?,
+            m: values.num("m")?,
+        },
         "ideal" => Law::Ideal { e, sigma_y },
-        _ => Law::Bilinear { e, sigma_y, e_pl: values.num("E_pl")? },
+        _ => Law::Bilinear {
+            e,
+            sigma_y,
+            e_pl: values.num("E_pl")?,
+        },
     }
     .validated()?;
     let p = if values.choice("given")? == "stress" {
@@ -77,25 +86,53 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         let mut plastic = under.clone();
         plastic.push((eps_perm, 0.0));
         plastic.push((0.0, 0.0));
-        fills.push(Fill { label: "stress-strain.legend.w_pl".into(), points: plastic, color: 3 });
+        fills.push(Fill {
+            label: "stress-strain.legend.w_pl".into(),
+            points: plastic,
+            color: 3,
+        });
     }
     fills.push(Fill {
         label: "stress-strain.legend.w_el".into(),
-        points: vec![(eps_perm, 0.0), (p.eps, p.sigma), (p.eps, 0.0), (eps_perm, 0.0)],
+        points: vec![
+            (eps_perm, 0.0),
+            (p.eps, p.sigma),
+            (p.eps, 0.0),
+            (eps_perm, 0.0),
+        ],
         color: 1,
     });
     let mut series = vec![Series::new("stress-strain.legend.curve", curve, 0).strong()];
     if eps_perm > 0.0 {
-        series.push(Series::new("stress-strain.legend.unloading", vec![(eps_perm, 0.0), (p.eps, p.sigma)], 1).dashed());
+        series.push(
+            Series::new(
+                "stress-strain.legend.unloading",
+                vec![(eps_perm, 0.0), (p.eps, p.sigma)],
+                1,
+            )
+            .dashed(),
+        );
     }
     out.plots.push(Plot {
         series,
         markers: vec![
-            Marker { x: p.eps, y: p.sigma, label: crate::i18n::t("legend.current") },
-            Marker { x: p.eps_y, y: law.sigma_y(), label: "σ_Y".into() },
+            Marker {
+                x: p.eps,
+                y: p.sigma,
+                label: crate::i18n::t("legend.current"),
+            },
+            Marker {
+                x: p.eps_y,
+                y: law.sigma_y(),
+                label: "σ_Y".into(),
+            },
         ],
         fills,
-        ..Plot::new("diagram", Axis::new("ε", Quantity::Dimensionless).unit("%"), Axis::new("σ", Quantity::Pressure).unit("MPa"))
+        ..Plot::new(
+            "diagram",
+            Axis::new("ε", Quantity::Dimensionless).unit("%"),
+            Axis::new("σ", Quantity::Pressure).unit("MPa"),
+        )
     });
     Ok(out)
 }

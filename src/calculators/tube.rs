@@ -1,7 +1,9 @@
 //! Sec. 6.5: tearing and inversion of metal tubes, absorbers of nearly
 //! constant force.
 
-use crate::model::{Bound, CalcError, InputKind, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{
+    Bound, CalcError, Calculator, Computed, Equation, Input, InputKind, Output, Preset, Values,
+};
 use crate::physics::absorbers::{force_record, tube};
 use crate::plot::{Axis, Fill, Plot, Series};
 use crate::units::Quantity;
@@ -86,7 +88,11 @@ fn results(values: &Values) -> Result<Computed, CalcError> {
     out.plots.push(Plot {
         series,
         fills,
-        ..Plot::new("force-stroke", Axis::new("x", Quantity::Length), Axis::new("F", Quantity::Force))
+        ..Plot::new(
+            "force-stroke",
+            Axis::new("x", Quantity::Length),
+            Axis::new("F", Quantity::Force),
+        )
     });
     Ok(out)
 }

@@ -1,7 +1,9 @@
 //! Sec. 5.3: creep and recovery of viscoelastic bodies under a stress step
 //! that is held and then removed (Fig. 5.5, Eq. (5.8)).
 
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, OutValue, Output, Preset, Values};
+use crate::model::{
+    CalcError, Calculator, Computed, Equation, Input, OutValue, Output, Preset, Values,
+};
 use crate::physics::materials::Viscoelastic;
 use crate::plot::{Axis, Cursor, Marker, Plot, Series};
 use crate::units::Quantity;
@@ -52,10 +54,24 @@ pub static CALCULATOR: Calculator = Calculator {
 
 fn body(values: &Values) -> Result<Viscoelastic, CalcError> {
     Ok(match values.choice("model")? {
-        "maxwell" => Viscoelastic::Maxwell { e: values.num("E")?, eta: values.num("eta")? },
-        "kelvin-voigt" => Viscoelastic::KelvinVoigt { e: values.num("E")?, eta: values.num("eta")? },
-        "prony" => Viscoelastic::prony(values.num("C0")?, values.list("C_list")?, values.list("tau_list")?)?,
-        _ => Viscoelastic::Sls { e: values.num("E")?, e2: values.num("E2")?, eta: values.num("eta")? },
+        "maxwell" => Viscoelastic::Maxwell {
+            e: values.num("E")?,
+            eta: values.num("eta")?,
+        },
+        "kelvin-voigt" => Viscoelastic::KelvinVoigt {
+            e: values.num("E")?,
+            eta: values.num("eta")?,
+        },
+        "prony" => Viscoelastic::prony(
+            values.num("C0")?,
+            values.list("C_list")?,
+            values.list("tau_list")?,
+        )?,
+        _ => Viscoelastic::Sls {
+            e: values.num("E")?,
+            e2: values.num("E2")?,
+            eta: values.num("eta")?,
+        },
     }
     .validated()?)
 }
@@ -63,10 +79,15 @@ fn body(values: &Values) -> Result<Viscoelastic, CalcError> {
 fn compute(values: &Values) -> Result<Computed, CalcError> {
     let b = body(values)?;
     let sigma0 = values.num("sigma0")?;
-    let (t_hold, t_end, probe) = (values.num("t_hold")?, values.num("t_end")?, values.num("t")?);
+    let (t_hold, t_end, probe) = (
+        values.num("t_hold")?,
+        values.num("t_end")?,
+        values.num("t")?,
+    );
     let eps = |t: f64| b.creep_recovery(sigma0, t_hold, t);
     let mut out = Computed::default();
-    out.num("eps_at", eps(probe)).num("eps_0", sigma0 * b.instantaneous());
+    out.num("eps_at", eps(probe))
+        .num("eps_0", sigma0 * b.instantaneous());
     match b.long_time() {
         Some(j) => {
             out.num("eps_inf", sigma0 * j);
@@ -85,7 +106,10 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         _ => true,
     });
     if !representable {
-        return Err(CalcError { input: None, message: crate::i18n::t("error.not_representable") });
+        return Err(CalcError {
+            input: None,
+            message: crate::i18n::t("error.not_representable"),
+        });
     }
 
     // The creep curve, the jump down at unloading and the recovery.
@@ -111,9 +135,20 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     }
     out.plots.push(Plot {
         series,
-        markers: vec![Marker { x: probe, y: eps(probe), label: "ε(t)".into() }],
-        cursor: Some(Cursor { x: probe, input: "t" }),
-        ..Plot::new("creep", Axis::new("t", Quantity::Time), Axis::new("ε", Quantity::Dimensionless).unit("%"))
+        markers: vec![Marker {
+            x: probe,
+            y: eps(probe),
+            label: "ε(t)".into(),
+        }],
+        cursor: Some(Cursor {
+            x: probe,
+            input: "t",
+        }),
+        ..Plot::new(
+            "creep",
+            Axis::new("t", Quantity::Time),
+            Axis::new("ε", Quantity::Dimensionless).unit("%"),
+        )
     });
     Ok(out)
 }

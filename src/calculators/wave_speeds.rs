@@ -1,7 +1,9 @@
 //! Secs. 3.1, 3.3, 3.4: speeds of elastic and plastic waves, the stress of
 //! the first instant of an impact and the transit times of a bar.
 
-use crate::model::{Bound, CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{
+    Bound, CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values,
+};
 use crate::physics::waves::{c1_over_c, wave_speeds};
 use crate::plot::{sample, Axis, Marker, Plot, Series};
 use crate::units::Quantity;
@@ -84,10 +86,22 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             Series::new("c₂/c", sample(0.0, mu_end, 60, shear), 2).faint(),
         ],
         markers: vec![
-            Marker { x: mu, y: w.c1_over_c, label: format!("μ = {mu}") },
-            Marker { x: mu, y: w.c2 / w.c, label: String::new() },
+            Marker {
+                x: mu,
+                y: w.c1_over_c,
+                label: format!("μ = {mu}"),
+            },
+            Marker {
+                x: mu,
+                y: w.c2 / w.c,
+                label: String::new(),
+            },
         ],
-        ..Plot::new("c1-over-c", Axis::new("μ", Quantity::Dimensionless), Axis::new("c₁/c, c₂/c", Quantity::Dimensionless))
+        ..Plot::new(
+            "c1-over-c",
+            Axis::new("μ", Quantity::Dimensionless),
+            Axis::new("c₁/c, c₂/c", Quantity::Dimensionless),
+        )
     });
     Ok(out)
 }

@@ -79,7 +79,11 @@ fn results(values: &Values) -> Result<Computed, CalcError> {
             y: bar.moment(force),
             label: String::from("F"),
         }],
-        ..Plot::new("moment", Axis::new("F", Quantity::Force), Axis::new("M", Quantity::Moment))
+        ..Plot::new(
+            "moment",
+            Axis::new("F", Quantity::Force),
+            Axis::new("M", Quantity::Moment),
+        )
     });
     Ok(out)
 }

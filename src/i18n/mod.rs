@@ -36,7 +36,9 @@ impl Lang {
 
     /// The language of a `lang=` code.
     pub fn from_code(code: &str) -> Option<Lang> {
-        Lang::ALL.into_iter().find(|l| l.code() == code.trim().to_ascii_lowercase())
+        Lang::ALL
+            .into_iter()
+            .find(|l| l.code() == code.trim().to_ascii_lowercase())
     }
 
     /// The language for the browser's preferred languages (BCP 47 tags,
@@ -44,7 +46,12 @@ impl Lang {
     /// any English one, else English.
     pub fn from_preferences<S: AsRef<str>>(tags: &[S]) -> Lang {
         for tag in tags {
-            let primary = tag.as_ref().split(['-', '_']).next().unwrap_or("").to_ascii_lowercase();
+            let primary = tag
+                .as_ref()
+                .split(['-', '_'])
+                .next()
+                .unwrap_or("")
+                .to_ascii_lowercase();
             match primary.as_str() {
                 "cs" | "sk" => return Lang::Cs,
                 "en" => return Lang::En,
@@ -154,7 +161,9 @@ pub fn placeholders(text: &str) -> Vec<String> {
     while let Some(start) = rest.find('{') {
         let after = &rest[start + 1..];
         match after.find('}') {
-            Some(end) if !after[..end].is_empty() && after[..end].chars().all(|c| c.is_ascii_digit()) => {
+            Some(end)
+                if !after[..end].is_empty() && after[..end].chars().all(|c| c.is_ascii_digit()) =>
+            {
                 found.push(after[..end].to_string());
                 rest = &after[end + 1..];
             }
@@ -196,7 +205,9 @@ pub trait Arg {
 /// (0.09645061728395061 → 0.09645, 2 → 2).
 impl Arg for f64 {
     fn arg(&self) -> String {
-        number(&crate::units::format_plain(crate::units::round_sig(*self, 4)))
+        number(&crate::units::format_plain(crate::units::round_sig(
+            *self, 4,
+        )))
     }
 }
 

@@ -214,10 +214,21 @@ pub enum Motion {
     FreeFall { m: f64, h: f64, f: f64, g: f64 },
     /// Mass m sliding without friction down a slope of angle α from a height
     /// h, pushed on by m g sin α and F.
-    Inclined { m: f64, h: f64, angle: f64, f: f64, g: f64 },
+    Inclined {
+        m: f64,
+        h: f64,
+        angle: f64,
+        f: f64,
+        g: f64,
+    },
     /// A body of moment of inertia J turning at ω, driven by a torque T,
     /// striking the absorber at radius R.
-    Rotating { j: f64, omega: f64, torque: f64, radius: f64 },
+    Rotating {
+        j: f64,
+        omega: f64,
+        torque: f64,
+        radius: f64,
+    },
 }
 
 /// The sizing balance. Public ids in brackets; `*_each` per absorber.
@@ -273,7 +284,12 @@ pub fn size(
         }
         Motion::FreeFall { m, h, f, g } => {
             let (m, h, g) = (positive("m", m)?, non_negative("h", h)?, positive("g", g)?);
-            ((2.0 * g * h).sqrt(), m, m * g + non_negative("F", f)?, m * g * h)
+            (
+                (2.0 * g * h).sqrt(),
+                m,
+                m * g + non_negative("F", f)?,
+                m * g * h,
+            )
         }
         Motion::Inclined { m, h, angle, f, g } => {
             let (m, h, g) = (positive("m", m)?, non_negative("h", h)?, positive("g", g)?);
@@ -290,7 +306,12 @@ pub fn size(
             let (j, omega) = (positive("J", j)?, non_negative("omega", omega)?);
             let radius = positive("R", radius)?;
             let torque = non_negative("T", torque)?;
-            (omega * radius, j / (radius * radius), torque / radius, 0.5 * j * omega * omega)
+            (
+                omega * radius,
+                j / (radius * radius),
+                torque / radius,
+                0.5 * j * omega * omega,
+            )
         }
     };
     if v <= 0.0 {

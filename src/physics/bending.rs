@@ -38,13 +38,26 @@ impl Fault for BendingError {
 /// horizontal axis, z measured upwards from it), dimensions in m.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Section {
-    Rectangle { b: f64, h: f64 },
-    Circle { d: f64 },
+    Rectangle {
+        b: f64,
+        h: f64,
+    },
+    Circle {
+        d: f64,
+    },
     /// Outer diameter `d_out`, bore `d_in` (0 ≤ d_in < d_out).
-    Tube { d_out: f64, d_in: f64 },
+    Tube {
+        d_out: f64,
+        d_in: f64,
+    },
     /// Symmetric I-profile: flange width `b`, total height `h`, flange
     /// thickness `t_f`, web thickness `t_w`.
-    IBeam { b: f64, h: f64, t_f: f64, t_w: f64 },
+    IBeam {
+        b: f64,
+        h: f64,
+        t_f: f64,
+        t_w: f64,
+    },
 }
 
 /// Elastic and plastic properties of a section (Table 5.1, extended).
@@ -84,7 +97,10 @@ impl Section {
                 positive("D", d_out)?;
                 super::non_negative("d", d_in)?;
                 if d_in >= d_out {
-                    return Err(BendingError::BoreTooLarge { d: d_in, outer: d_out });
+                    return Err(BendingError::BoreTooLarge {
+                        d: d_in,
+                        outer: d_out,
+                    });
                 }
             }
             Section::IBeam { b, h, t_f, t_w } => {
@@ -147,7 +163,12 @@ impl Section {
         let (area, j, z_pl, z_max) = match *self {
             Section::Rectangle { b, h } => (b * h, b * h.powi(3) / 12.0, b * h * h / 4.0, 0.5 * h),
             // Z_pl = D³/6 (Table 5.1 writes d³/6 with D declared, errata B15).
-            Section::Circle { d } => (PI * d * d / 4.0, PI * d.powi(4) / 64.0, d.powi(3) / 6.0, 0.5 * d),
+            Section::Circle { d } => (
+                PI * d * d / 4.0,
+                PI * d.powi(4) / 64.0,
+                d.powi(3) / 6.0,
+                0.5 * d,
+            ),
             Section::Tube { d_out, d_in } => (
                 PI * (d_out * d_out - d_in * d_in) / 4.0,
                 PI * (d_out.powi(4) - d_in.powi(4)) / 64.0,
@@ -305,7 +326,9 @@ impl PlasticBeam {
         if m <= self.m_k {
             0.5 * self.h
         } else {
-            (3.0 * (0.25 * self.h * self.h - m / (self.sigma_y * self.b))).max(0.0).sqrt()
+            (3.0 * (0.25 * self.h * self.h - m / (self.sigma_y * self.b)))
+                .max(0.0)
+                .sqrt()
         }
     }
 
@@ -340,8 +363,16 @@ impl PlasticBeam {
         let elastic = m <= self.m_k;
         Ok(Some(BendingResponse {
             z_e,
-            curvature_ratio: if elastic { m / self.m_k } else { 0.5 * self.h / z_e },
-            sigma_res_surface: if elastic { 0.0 } else { self.sigma_y - m / self.section.z },
+            curvature_ratio: if elastic {
+                m / self.m_k
+            } else {
+                0.5 * self.h / z_e
+            },
+            sigma_res_surface: if elastic {
+                0.0
+            } else {
+                self.sigma_y - m / self.section.z
+            },
             sigma_res_at_ze: if elastic {
                 0.0
             } else {

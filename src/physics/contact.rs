@@ -210,9 +210,26 @@ pub fn ball_on_beam(p: &BallBeam) -> Result<BallBeamImpact, ContactError> {
         sigma_cont_static: hertz(f_static, r_e, e_e, mu_beam).sigma_cont,
     };
     let all = [
-        r.e_imp, r.c0, r.c0_beam, r.c_cont, r.r_e, r.e_e, r.z, r.f, r.sigma_bend, r.contact.a,
-        r.contact.p0, r.contact.sigma_cont, r.u_bend, r.u_cont, r.y_bend, r.y_cont, r.f_static,
-        r.sigma_bend_static, r.sigma_cont_static, r.f / r.f_static,
+        r.e_imp,
+        r.c0,
+        r.c0_beam,
+        r.c_cont,
+        r.r_e,
+        r.e_e,
+        r.z,
+        r.f,
+        r.sigma_bend,
+        r.contact.a,
+        r.contact.p0,
+        r.contact.sigma_cont,
+        r.u_bend,
+        r.u_cont,
+        r.y_bend,
+        r.y_cont,
+        r.f_static,
+        r.sigma_bend_static,
+        r.sigma_cont_static,
+        r.f / r.f_static,
     ];
     if !all.iter().all(|v| v.is_finite()) || r.f <= 0.0 {
         return Err(ContactError::NotRepresentable);

@@ -419,9 +419,7 @@ pub struct Variable {
 
 fn is_name(text: &str) -> bool {
     let mut chars = text.chars();
-    chars
-        .next()
-        .is_some_and(|c| c.is_alphabetic() || c == '_')
+    chars.next().is_some_and(|c| c.is_alphabetic() || c == '_')
         && chars.all(|c| c.is_alphanumeric() || c == '_')
 }
 
@@ -901,6 +899,9 @@ mod tests {
             unknown: [0, 1, 0, 0, 0, 0, 0].map(|x| Ratio::int(x)),
         };
         assert_eq!(d.text("S"), "m^(S-1)");
-        assert_eq!(LinearDimension::of(&[1, -1, -2, 0, 0, 0, 0]).text("S"), "kg*m^-1*s^-2");
+        assert_eq!(
+            LinearDimension::of(&[1, -1, -2, 0, 0, 0, 0]).text("S"),
+            "kg*m^-1*s^-2"
+        );
     }
 }

@@ -75,7 +75,14 @@ pub struct Crack {
 
 /// (5.22)–(5.27) for fracture toughness K_C (Pa·√m), shape factor Y, nominal
 /// stress σ (Pa), crack length l (m), modulus E (Pa) and Poisson ratio ν.
-pub fn crack(k_c: f64, y: f64, sigma: f64, l: f64, e: f64, nu: f64) -> Result<Crack, FractureError> {
+pub fn crack(
+    k_c: f64,
+    y: f64,
+    sigma: f64,
+    l: f64,
+    e: f64,
+    nu: f64,
+) -> Result<Crack, FractureError> {
     let k_c = positive("K_C", k_c)?;
     let y = positive("Y", y)?;
     let sigma = positive("sigma", sigma)?;

@@ -115,10 +115,7 @@ impl Cushion {
     pub fn at(&self, delta: f64) -> Result<CushionState, GasCushionError> {
         non_negative("delta", delta)?;
         if delta >= self.h0 {
-            return Err(GasCushionError::CompressionTooLarge {
-                delta,
-                h0: self.h0,
-            });
+            return Err(GasCushionError::CompressionTooLarge { delta, h0: self.h0 });
         }
         let p = self.pressure(delta);
         let p_ratio = p / self.p0;
@@ -155,14 +152,8 @@ impl Cushion {
         if self.w_body(near_end) <= energy {
             return Err(out_of_reach);
         }
-        let delta = brent(
-            |d| self.w_body(d) - energy,
-            rising_from,
-            near_end,
-            0.0,
-            200,
-        )
-        .map_err(|_| out_of_reach)?;
+        let delta = brent(|d| self.w_body(d) - energy, rising_from, near_end, 0.0, 200)
+            .map_err(|_| out_of_reach)?;
         self.at(delta)
     }
 }

@@ -78,7 +78,14 @@ pub struct OffDesign {
 }
 
 impl Damper {
-    pub fn new(xi: f64, rho: f64, s_p: f64, m: f64, x_b: f64, v0: f64) -> Result<Self, DamperError> {
+    pub fn new(
+        xi: f64,
+        rho: f64,
+        s_p: f64,
+        m: f64,
+        x_b: f64,
+        v0: f64,
+    ) -> Result<Self, DamperError> {
         Ok(Damper {
             xi: positive("xi", xi)?,
             rho: positive("rho", rho)?,

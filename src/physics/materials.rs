@@ -48,7 +48,12 @@ pub enum Law {
     Bilinear { e: f64, sigma_y: f64, e_pl: f64 },
     /// (5.3): ε = σ/E, then ε = K σ^m (σ in MPa). Where K σ_Y^m exceeds
     /// ε_Y the strain runs along a yield plateau at σ_Y up to K σ_Y^m.
-    Power { e: f64, sigma_y: f64, k: f64, m: f64 },
+    Power {
+        e: f64,
+        sigma_y: f64,
+        k: f64,
+        m: f64,
+    },
     /// (5.4): ε = σ/E, then σ = σ_Y (no hardening).
     Ideal { e: f64, sigma_y: f64 },
 }
@@ -104,9 +109,9 @@ impl Law {
 
     pub fn sigma_y(&self) -> f64 {
         match *self {
-            Law::Bilinear { sigma_y, .. } | Law::Power { sigma_y, .. } | Law::Ideal { sigma_y, .. } => {
-                sigma_y
-            }
+            Law::Bilinear { sigma_y, .. }
+            | Law::Power { sigma_y, .. }
+            | Law::Ideal { sigma_y, .. } => sigma_y,
         }
     }
 
@@ -131,7 +136,10 @@ impl Law {
         }
         match *self {
             Law::Bilinear { e_pl, .. } => Ok(self.eps_y() + (sigma - sigma_y) / e_pl),
-            Law::Power { k, m, .. } => Ok(finite("sigma", k * (sigma / POWER_LAW_STRESS_UNIT).powf(m))?),
+            Law::Power { k, m, .. } => Ok(finite(
+                "sigma",
+                k * (sigma / POWER_LAW_STRESS_UNIT).powf(m),
+            )?),
             Law::Ideal { .. } => Err(MaterialError::AboveYield { sigma, sigma_y }),
         }
     }
@@ -175,7 +183,8 @@ impl Law {
                 let s_y = sigma_y / POWER_LAW_STRESS_UNIT;
                 elastic
                     + sigma_y * (plateau_end - eps_y)
-                    + POWER_LAW_STRESS_UNIT * k * m / (m + 1.0) * (s.powf(m + 1.0) - s_y.powf(m + 1.0))
+                    + POWER_LAW_STRESS_UNIT * k * m / (m + 1.0)
+                        * (s.powf(m + 1.0) - s_y.powf(m + 1.0))
             }
         }
     }
@@ -194,7 +203,10 @@ impl Law {
             w_el,
             w_pl: (w - w_el).max(0.0),
         };
-        if [p.sigma, p.w, p.w_el, p.w_pl, p.eps_y].iter().all(|v| v.is_finite()) {
+        if [p.sigma, p.w, p.w_el, p.w_pl, p.eps_y]
+            .iter()
+            .all(|v| v.is_finite())
+        {
             Ok(p)
         } else {
             Err(MaterialError::NotRepresentable)
@@ -277,7 +289,10 @@ impl Viscoelastic {
     /// A Prony series from the two lists, which must be of equal length.
     pub fn prony(c0: f64, c: &[f64], tau: &[f64]) -> Result<Self, MaterialError> {
         if c.len() != tau.len() {
-            return Err(MaterialError::PronyLengths { c: c.len(), tau: tau.len() });
+            return Err(MaterialError::PronyLengths {
+                c: c.len(),
+                tau: tau.len(),
+            });
         }
         Ok(Viscoelastic::Prony {
             c0,
@@ -349,7 +364,9 @@ impl Viscoelastic {
     /// elements, or the Maxwell body's relaxation time η/E.
     pub fn times(&self) -> Vec<f64> {
         match self {
-            Viscoelastic::Maxwell { e, eta } | Viscoelastic::KelvinVoigt { e, eta } => vec![eta / e],
+            Viscoelastic::Maxwell { e, eta } | Viscoelastic::KelvinVoigt { e, eta } => {
+                vec![eta / e]
+            }
             Viscoelastic::Sls { e2, eta, .. } => vec![eta / e2],
             Viscoelastic::Prony { terms, .. } => terms.iter().map(|t| t.1).collect(),
         }

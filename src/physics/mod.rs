@@ -31,7 +31,6 @@ pub mod vibration;
 pub mod dimensional;
 pub mod similarity;
 
-
 use thiserror::Error;
 
 /// A parameter that a physics function cannot work with.

@@ -98,7 +98,12 @@ pub fn chain_modes(masses: &[f64], springs: &[f64]) -> Result<Modes, ModesError>
     let ends = match springs.len() {
         s if s == n => Ends::FixedFree,
         s if s == n + 1 => Ends::FixedFixed,
-        s => return Err(ModesError::SpringCount { masses: n, springs: s }),
+        s => {
+            return Err(ModesError::SpringCount {
+                masses: n,
+                springs: s,
+            })
+        }
     };
     for (list, values) in [("masses", masses), ("springs", springs)] {
         if let Some(i) = values.iter().position(|v| !(v.is_finite() && *v > 0.0)) {
@@ -119,17 +124,30 @@ pub fn chain_modes(masses: &[f64], springs: &[f64]) -> Result<Modes, ModesError>
     for &j in &order {
         // K is positive definite (one end is always held), so λ > 0 up to rounding.
         omegas.push(eig.eigenvalues[j].max(0.0).sqrt());
-        let mut phi: Vec<f64> = (0..n).map(|i| eig.eigenvectors[(i, j)] * inv_sqrt_m[i]).collect();
-        let big = phi.iter().copied().fold(0.0f64, |a, v| if v.abs() > a.abs() { v } else { a });
+        let mut phi: Vec<f64> = (0..n)
+            .map(|i| eig.eigenvectors[(i, j)] * inv_sqrt_m[i])
+            .collect();
+        let big = phi
+            .iter()
+            .copied()
+            .fold(0.0f64, |a, v| if v.abs() > a.abs() { v } else { a });
         if big < 0.0 {
             phi.iter_mut().for_each(|v| *v = -*v);
         }
         shapes.push(phi);
     }
-    if omegas.iter().chain(shapes.iter().flatten()).any(|v| !v.is_finite()) {
+    if omegas
+        .iter()
+        .chain(shapes.iter().flatten())
+        .any(|v| !v.is_finite())
+    {
         return Err(ModesError::OutOfRange);
     }
-    Ok(Modes { ends, omegas, shapes })
+    Ok(Modes {
+        ends,
+        omegas,
+        shapes,
+    })
 }
 
 /// Natural frequencies (ω1 ≤ ω2) of a two-mass chain in closed form,

@@ -163,7 +163,14 @@ pub fn scale(l_p: f64, l_m: f64, law: Law) -> Result<Scale, SimilarityError> {
         force: length.powi(2) * velocity.powi(2),
         energy: length.powi(3) * velocity.powi(2),
     };
-    let factors = [scale.length, scale.velocity, scale.time, scale.acceleration, scale.force, scale.energy];
+    let factors = [
+        scale.length,
+        scale.velocity,
+        scale.time,
+        scale.acceleration,
+        scale.force,
+        scale.energy,
+    ];
     if factors.iter().all(|k| k.is_finite() && *k > 0.0) {
         Ok(scale)
     } else {

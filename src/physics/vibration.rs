@@ -39,7 +39,6 @@ fn checked(values: &[f64]) -> Result<(), VibrationError> {
     }
 }
 
-
 /// A mass m on a spring k with a viscous damper b: m ẍ + b ẋ + k x = 0 (7.6).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Oscillator {
@@ -169,7 +168,9 @@ impl FreeMotion {
     /// Displacement x(t), m.
     pub fn x(&self, t: f64) -> f64 {
         match self.shape {
-            Shape::Under { w1, a, c } => (-self.n * t).exp() * (a * (w1 * t).cos() + c * (w1 * t).sin()),
+            Shape::Under { w1, a, c } => {
+                (-self.n * t).exp() * (a * (w1 * t).cos() + c * (w1 * t).sin())
+            }
             Shape::Critical { a, c } => (-self.n * t).exp() * (a + c * t),
             Shape::Over { r1, r2, a, c } => a * (r1 * t).exp() + c * (r2 * t).exp(),
         }
@@ -509,7 +510,10 @@ impl Shaft {
 /// Work of a harmonic force F0 sin ωt per cycle on x0 sin(ωt − φ):
 /// W = π F0 x0 sin φ, Eq. (7.60).
 pub fn hysteresis_work(f0: f64, x0: f64, phi: f64) -> Result<f64, VibrationError> {
-    let w = PI * positive("F0", f0)? * positive("x0", x0)? * super::in_range("phi", phi, 0.0, PI)?.sin();
+    let w = PI
+        * positive("F0", f0)?
+        * positive("x0", x0)?
+        * super::in_range("phi", phi, 0.0, PI)?.sin();
     checked(&[w])?;
     Ok(w)
 }
@@ -527,7 +531,14 @@ pub struct Absorber {
 }
 
 impl Absorber {
-    pub fn new(m1: f64, k1: f64, m2: f64, k2: f64, b2: f64, f0: f64) -> Result<Self, VibrationError> {
+    pub fn new(
+        m1: f64,
+        k1: f64,
+        m2: f64,
+        k2: f64,
+        b2: f64,
+        f0: f64,
+    ) -> Result<Self, VibrationError> {
         Ok(Absorber {
             m1: positive("m1", m1)?,
             k1: positive("k1", k1)?,

@@ -123,7 +123,15 @@ pub fn wave_speeds(
         round_trip_time: 2.0 * l / c,
     };
     let w = &speeds;
-    representable(&[w.c, w.c1, w.c2, w.c_pl, w.sigma0, w.transit_time, w.round_trip_time])?;
+    representable(&[
+        w.c,
+        w.c1,
+        w.c2,
+        w.c_pl,
+        w.sigma0,
+        w.transit_time,
+        w.round_trip_time,
+    ])?;
     Ok(speeds)
 }
 
@@ -187,7 +195,10 @@ impl Poly {
         // Terms below the last bits of the sum change no value: dropping them
         // keeps the degree small for heavy strikers (tiny αT) over long contacts.
         let scale: f64 = next.iter().map(|c| c.abs()).sum();
-        while scale.is_finite() && next.len() > 1 && next.last().is_some_and(|c| c.abs() <= 1e-18 * scale) {
+        while scale.is_finite()
+            && next.len() > 1
+            && next.last().is_some_and(|c| c.abs() <= 1e-18 * scale)
+        {
             next.pop();
         }
         Poly(next)
@@ -316,7 +327,10 @@ pub fn bar_impact(
         let local = |u: f64| (-a * u).exp() * stress.at(u);
         let start = stress.at(0.0);
         if start <= 0.0 {
-            separation = Some(Separation { interval: n, u: 0.0 });
+            separation = Some(Separation {
+                interval: n,
+                u: 0.0,
+            });
             v_end = Some(velocity.at(0.0) / impedance);
             break;
         }
@@ -339,7 +353,11 @@ pub fn bar_impact(
         }
     }
     representable(&[peak.0, v_end.unwrap_or(0.0)])?;
-    if polys.iter().flat_map(|p| p.0.iter()).any(|c| !c.is_finite()) {
+    if polys
+        .iter()
+        .flat_map(|p| p.0.iter())
+        .any(|c| !c.is_finite())
+    {
         return Err(WaveError::NotRepresentable);
     }
     let t_contact = separation.map(|s| (s.interval as f64 + s.u) * t_round);
@@ -350,7 +368,10 @@ pub fn bar_impact(
         ),
         None => (None, None),
     };
-    representable(&[sigma_quasistatic.unwrap_or(0.0), t_quasistatic.unwrap_or(0.0)])?;
+    representable(&[
+        sigma_quasistatic.unwrap_or(0.0),
+        t_quasistatic.unwrap_or(0.0),
+    ])?;
     Ok(BarImpact {
         c,
         impedance,
@@ -407,11 +428,20 @@ fn first_root(p: &Poly) -> Option<f64> {
 
 /// Raises `peak` to an interior maximum of `local` on (0, until) of interval
 /// n, if the stress rises inside the interval (it falls for most strikers).
-fn refine_peak(local: &dyn Fn(f64) -> f64, until: f64, n: usize, t_round: f64, peak: &mut (f64, f64)) {
+fn refine_peak(
+    local: &dyn Fn(f64) -> f64,
+    until: f64,
+    n: usize,
+    t_round: f64,
+    peak: &mut (f64, f64),
+) {
     let steps = 24;
     let (best_i, best) = (1..steps)
         .map(|i| (i, local(until * i as f64 / steps as f64)))
-        .fold((0, f64::NEG_INFINITY), |acc, x| if x.1 > acc.1 { x } else { acc });
+        .fold(
+            (0, f64::NEG_INFINITY),
+            |acc, x| if x.1 > acc.1 { x } else { acc },
+        );
     if best <= peak.0 {
         return;
     }
@@ -450,7 +480,10 @@ impl BarImpact {
         }
         let (n, u) = self.split(s);
         if self.in_contact(n, u) {
-            return self.polys.get(n).map_or(0.0, |p| (-self.a * u).exp() * p.at(u));
+            return self
+                .polys
+                .get(n)
+                .map_or(0.0, |p| (-self.a * u).exp() * p.at(u));
         }
         let t_c = self.t_contact.unwrap_or(f64::INFINITY);
         let steps = ((s - t_c) / self.t_round).floor() + 1.0;
@@ -464,7 +497,10 @@ impl BarImpact {
             return 0.0;
         }
         let (n, u) = self.split(earlier);
-        sign * self.polys.get(n).map_or(0.0, |p| (-self.a * u).exp() * p.at(u))
+        sign * self
+            .polys
+            .get(n)
+            .map_or(0.0, |p| (-self.a * u).exp() * p.at(u))
     }
 
     fn split(&self, s: f64) -> (usize, f64) {
@@ -623,7 +659,11 @@ pub fn hydraulic_shock(
     let p_h = v0 * (rho * k).sqrt();
     let t_reflect = 2.0 * l / c_h;
     let sudden = t_close <= t_reflect;
-    let p_max = if sudden { p_h } else { p_h * t_reflect / t_close };
+    let p_max = if sudden {
+        p_h
+    } else {
+        p_h * t_reflect / t_close
+    };
     representable(&[c_h, impedance, p_h, t_reflect, p_max, t_close / t_reflect])?;
     Ok(HydraulicShock {
         c_h,
@@ -666,7 +706,12 @@ impl HydraulicShock {
         } else {
             0.0
         };
-        let mut sum = self.stopped(t) - if k_full % 2.0 == 1.0 { 2.0 * self.v0 } else { 0.0 };
+        let mut sum = self.stopped(t)
+            - if k_full % 2.0 == 1.0 {
+                2.0 * self.v0
+            } else {
+                0.0
+            };
         let mut k = k_full + 1.0;
         while k <= k_last {
             let sign = if k % 2.0 == 1.0 { -1.0 } else { 1.0 };

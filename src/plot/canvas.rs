@@ -118,8 +118,14 @@ struct BaseKey {
 /// One legend line: its text and how its sample is drawn.
 #[derive(Clone, PartialEq)]
 enum LegendSample {
-    Line { color: usize, style: Style, emphasis: Emphasis },
-    Area { color: usize },
+    Line {
+        color: usize,
+        style: Style,
+        emphasis: Emphasis,
+    },
+    Area {
+        color: usize,
+    },
 }
 
 /// A plot's canvas with its cached layers.
@@ -301,7 +307,6 @@ fn clip_to_area(ctx: &CanvasRenderingContext2d, layout: &Layout) {
     ctx.clip();
 }
 
-
 /// The frame, grid, tick labels, axis titles, shaded areas and curves.
 ///
 /// plotters (on the layer's canvas) draws the chart frame: background, grid,
@@ -393,12 +398,21 @@ fn draw_grid(
     let bold = RGBColor(0xd8, 0xd8, 0xd8);
     let major_x: Vec<f64> = x_ticks.iter().map(|t| t.0).collect();
     let major_y: Vec<f64> = y_ticks.iter().map(|t| t.0).collect();
-    for (color, xs, ys) in [(light, x_minor, y_minor), (bold, &major_x[..], &major_y[..])] {
+    for (color, xs, ys) in [
+        (light, x_minor, y_minor),
+        (bold, &major_x[..], &major_y[..]),
+    ] {
         for &x in xs {
-            area.draw(&PathElement::new(vec![(x_px(x), top), (x_px(x), bottom)], color))?;
+            area.draw(&PathElement::new(
+                vec![(x_px(x), top), (x_px(x), bottom)],
+                color,
+            ))?;
         }
         for &y in ys {
-            area.draw(&PathElement::new(vec![(left, y_px(y)), (right, y_px(y))], color))?;
+            area.draw(&PathElement::new(
+                vec![(left, y_px(y)), (right, y_px(y))],
+                color,
+            ))?;
         }
     }
     Ok(())
@@ -419,7 +433,10 @@ fn draw_axes(
     let (top, bottom) = (layout.top.round() as i32, layout.bottom.round() as i32);
     let tick = (5.0 * dpr).round() as i32;
     let gap = (3.0 * dpr).round() as i32;
-    area.draw(&PathElement::new(vec![(left, top), (left, bottom), (right, bottom)], BLACK))?;
+    area.draw(&PathElement::new(
+        vec![(left, top), (left, bottom), (right, bottom)],
+        BLACK,
+    ))?;
     let text = RGBColor(0x1f, 0x23, 0x28);
     let labels = TextStyle::from(("sans-serif", 11.0 * dpr).into_font()).color(&text);
     let (width, height) = area.dim_in_pixel();
@@ -433,8 +450,15 @@ fn draw_axes(
     });
     for (n, (x, label)) in x_ticks.iter().enumerate() {
         let x = x_px(*x);
-        area.draw(&PathElement::new(vec![(x, bottom), (x, bottom + tick)], BLACK))?;
-        let at = if n + 1 == x_ticks.len() { last_centre.unwrap_or(x) } else { x };
+        area.draw(&PathElement::new(
+            vec![(x, bottom), (x, bottom + tick)],
+            BLACK,
+        ))?;
+        let at = if n + 1 == x_ticks.len() {
+            last_centre.unwrap_or(x)
+        } else {
+            x
+        };
         let style = labels.pos(Pos::new(HPos::Center, VPos::Top));
         area.draw(&Text::new(label.as_str(), (at, bottom + tick + gap), style))?;
     }
@@ -549,7 +573,11 @@ fn draw_legend_layer(layer: &Layer, entries: &[(String, LegendSample)], dpr: f64
     for (n, (label, sample_kind)) in entries.iter().enumerate() {
         let y = pad + row * (n as f64 + 0.5);
         match sample_kind {
-            LegendSample::Line { color, style, emphasis } => {
+            LegendSample::Line {
+                color,
+                style,
+                emphasis,
+            } => {
                 let (line, alpha) = stroke_of(*emphasis);
                 ctx.begin_path();
                 ctx.move_to(pad, y);

@@ -75,7 +75,11 @@ pub fn linear_ticks(lo: f64, hi: f64) -> (Vec<f64>, f64) {
 pub fn linear_label(value: f64, step: f64) -> String {
     let decimals = (-(step.log10() + 1e-9).floor()).max(0.0) as usize;
     let text = format!("{value:.decimals$}");
-    if text.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
+    if text
+        .trim_start_matches('-')
+        .chars()
+        .all(|c| c == '0' || c == '.')
+    {
         "0".to_string()
     } else {
         text.replace('-', "−")
@@ -90,7 +94,6 @@ fn decade(n: i32) -> f64 {
         10f64.powi(n)
     }
 }
-
 
 /// The labelled decades of a logarithmic axis from 10^lo to 10^hi: every
 /// decade, or every second, third … so that at most [`MAX_TICKS`] + 2 are
@@ -152,7 +155,10 @@ impl Scale {
     /// between them.
     pub fn ticks(&self) -> (Vec<(f64, String)>, Vec<f64>) {
         if self.log {
-            let (lo, hi) = (self.lo.log10().round() as i32, self.hi.log10().round() as i32);
+            let (lo, hi) = (
+                self.lo.log10().round() as i32,
+                self.hi.log10().round() as i32,
+            );
             let labelled = log_ticks(lo, hi);
             // Light lines at 2…9 × 10ⁿ while the decades are few enough to show them.
             let minor = if hi - lo <= 4 {
@@ -224,37 +230,77 @@ impl Layout {
         let top = MARGIN * dpr;
         let bottom = (height - (MARGIN + X_LABEL_AREA) * dpr).max(top + 1.0);
         let largest_x = if plot.x_log {
-            xs().filter(|v| v.is_finite() && *v > 0.0).fold(0.0, f64::max)
+            xs().filter(|v| v.is_finite() && *v > 0.0)
+                .fold(0.0, f64::max)
         } else {
             let (lo, hi) = linear_span(xs());
             lo.abs().max(hi.abs())
         };
         let largest_y = if plot.y_log {
-            ys().filter(|v| v.is_finite() && *v > 0.0).fold(0.0, f64::max)
+            ys().filter(|v| v.is_finite() && *v > 0.0)
+                .fold(0.0, f64::max)
         } else {
             let (lo, hi) = linear_span(ys());
             lo.abs().max(hi.abs())
         };
         let largest = largest_x.max(largest_y);
-        let (x_unit, x_factor) = display_unit(&plot.x, if plot.equal_aspect { largest } else { largest_x });
-        let (y_unit, y_factor) = display_unit(&plot.y, if plot.equal_aspect { largest } else { largest_y });
+        let (x_unit, x_factor) = display_unit(
+            &plot.x,
+            if plot.equal_aspect {
+                largest
+            } else {
+                largest_x
+            },
+        );
+        let (y_unit, y_factor) = display_unit(
+            &plot.y,
+            if plot.equal_aspect {
+                largest
+            } else {
+                largest_y
+            },
+        );
 
         let x = if plot.x_log {
             let (lo, hi) = log_decades(xs().map(|v| v / x_factor));
-            Scale { lo: decade(lo), hi: decade(hi), log: true, factor: x_factor, unit: x_unit }
+            Scale {
+                lo: decade(lo),
+                hi: decade(hi),
+                log: true,
+                factor: x_factor,
+                unit: x_unit,
+            }
         } else {
             let (lo, hi) = linear_span(xs());
             // A little room on the right so end markers and their labels show.
             let pad = 0.03 * (hi - lo);
-            Scale { lo: lo / x_factor, hi: (hi + pad) / x_factor, log: false, factor: x_factor, unit: x_unit }
+            Scale {
+                lo: lo / x_factor,
+                hi: (hi + pad) / x_factor,
+                log: false,
+                factor: x_factor,
+                unit: x_unit,
+            }
         };
         let mut y = if plot.y_log {
             let (lo, hi) = log_decades(ys().map(|v| v / y_factor));
-            Scale { lo: decade(lo), hi: decade(hi), log: true, factor: y_factor, unit: y_unit }
+            Scale {
+                lo: decade(lo),
+                hi: decade(hi),
+                log: true,
+                factor: y_factor,
+                unit: y_unit,
+            }
         } else {
             let (lo, hi) = linear_span(ys());
             let pad = 0.05 * (hi - lo);
-            Scale { lo: (lo - pad) / y_factor, hi: (hi + pad) / y_factor, log: false, factor: y_factor, unit: y_unit }
+            Scale {
+                lo: (lo - pad) / y_factor,
+                hi: (hi + pad) / y_factor,
+                log: false,
+                factor: y_factor,
+                unit: y_unit,
+            }
         };
         let mut x = x;
         if plot.equal_aspect && !plot.x_log && !plot.y_log {
@@ -263,10 +309,21 @@ impl Layout {
             let per_pixel = ((x.hi - x.lo) / area_x).max((y.hi - y.lo) / area_y);
             for (scale, area) in [(&mut x, area_x), (&mut y, area_y)] {
                 let middle = 0.5 * (scale.lo + scale.hi);
-                (scale.lo, scale.hi) = (middle - 0.5 * per_pixel * area, middle + 0.5 * per_pixel * area);
+                (scale.lo, scale.hi) = (
+                    middle - 0.5 * per_pixel * area,
+                    middle + 0.5 * per_pixel * area,
+                );
             }
         }
-        Layout { x, y, left, right, top, bottom, dpr }
+        Layout {
+            x,
+            y,
+            left,
+            right,
+            top,
+            bottom,
+            dpr,
+        }
     }
 
     /// Device pixels of an SI point; `None` for a point a log axis cannot show.
@@ -299,11 +356,18 @@ mod tests {
 
     #[test]
     fn decade_labels_read_plainly_or_as_powers() {
-        let labels = |lo, hi| log_ticks(lo, hi).into_iter().map(|t| t.1).collect::<Vec<_>>();
+        let labels = |lo, hi| {
+            log_ticks(lo, hi)
+                .into_iter()
+                .map(|t| t.1)
+                .collect::<Vec<_>>()
+        };
         assert_eq!(labels(-1, 2), ["0.1", "1", "10", "100"]);
         assert_eq!(labels(-6, -4), ["10⁻⁶", "10⁻⁵", "10⁻⁴"]);
         assert_eq!(labels(-2, 12).len(), 8, "every second decade of 14");
-        assert!(log_ticks(-3, 3).iter().all(|(v, l)| l.parse::<f64>().unwrap() == *v));
+        assert!(log_ticks(-3, 3)
+            .iter()
+            .all(|(v, l)| l.parse::<f64>().unwrap() == *v));
     }
 
     #[test]
@@ -344,7 +408,11 @@ mod tests {
     fn linear_axes_include_zero() {
         let plot = Plot {
             series: vec![Series::new("", vec![(1.0, 2.0), (3.0, 5.0)], 0)],
-            ..Plot::new("p", Axis::new("t", Quantity::Time), Axis::new("x", Quantity::Length))
+            ..Plot::new(
+                "p",
+                Axis::new("t", Quantity::Time),
+                Axis::new("x", Quantity::Length),
+            )
         };
         let layout = Layout::new(&plot, 400.0, 300.0, 1.0);
         assert_eq!(layout.x.lo, 0.0);

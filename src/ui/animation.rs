@@ -8,21 +8,13 @@ use crate::i18n::t;
 use crate::plot::{Animation, Plot};
 use crate::ui::page::Fields;
 
-
 fn now_seconds() -> f64 {
-    window()
-        .performance()
-        .map_or(0.0, |p| p.now() / 1000.0)
+    window().performance().map_or(0.0, |p| p.now() / 1000.0)
 }
 
 /// One frame: moves the time on from where the run started and asks for the
 /// next frame until the end is reached or the user pauses.
-fn frame(
-    fields: Fields,
-    playing: RwSignal<bool>,
-    animation: Animation,
-    started: (f64, f64),
-) {
+fn frame(fields: Fields, playing: RwSignal<bool>, animation: Animation, started: (f64, f64)) {
     if !playing.try_get_untracked().unwrap_or(false) {
         return;
     }
@@ -39,11 +31,7 @@ fn frame(
 }
 
 #[component]
-pub fn Player(
-    plot_id: &'static str,
-    plot: Memo<Option<Plot>>,
-    fields: Fields,
-) -> impl IntoView {
+pub fn Player(plot_id: &'static str, plot: Memo<Option<Plot>>, fields: Fields) -> impl IntoView {
     let animation = move || plot.with(|p| p.as_ref().and_then(|p| p.animation.clone()));
     let playing = RwSignal::new(false);
     on_cleanup(move || playing.set(false));
@@ -56,7 +44,11 @@ pub fn Player(
             return;
         };
         // At (or past) the end, play again from the start.
-        let start = if a.at >= a.to || a.at < a.from { a.from } else { a.at };
+        let start = if a.at >= a.to || a.at < a.from {
+            a.from
+        } else {
+            a.at
+        };
         playing.set(true);
         let started = (now_seconds(), start);
         request_animation_frame(move || frame(fields, playing, a, started));

@@ -53,7 +53,11 @@ impl EmbedView {
         let parts = if parts.is_empty() {
             PARTS.to_vec()
         } else {
-            PARTS.iter().copied().filter(|p| parts.contains(p)).collect()
+            PARTS
+                .iter()
+                .copied()
+                .filter(|p| parts.contains(p))
+                .collect()
         };
         (EmbedView { embedded, parts }, notices)
     }
@@ -184,7 +188,10 @@ mod tests {
     #[test]
     fn editing_keeps_the_view_parameters() {
         assert_eq!(
-            keep_view_params("?c=hammer&m1=2", "?c=hammer&embed=1&show=inputs,results&m1=1"),
+            keep_view_params(
+                "?c=hammer&m1=2",
+                "?c=hammer&embed=1&show=inputs,results&m1=1"
+            ),
             "?c=hammer&m1=2&embed=1&show=inputs,results"
         );
         assert_eq!(keep_view_params("?c=hammer", "?c=hammer"), "?c=hammer");

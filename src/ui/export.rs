@@ -75,21 +75,39 @@ fn input_text(calc: &Calculator, input: &crate::model::Input, state: &FieldState
 }
 
 fn output_text(calc: &Calculator, kind: OutputKind, value: &OutValue) -> String {
-    let number = |q: crate::units::Quantity, unit: &str, v: f64| format_sig(q.unit_or_si(unit).from_si(v), DIGITS);
+    let number = |q: crate::units::Quantity, unit: &str, v: f64| {
+        format_sig(q.unit_or_si(unit).from_si(v), DIGITS)
+    };
     match (kind, value) {
-        (OutputKind::Number { quantity, unit }, OutValue::Number(v)) => {
-            format!("{} {}", number(quantity, unit, *v), quantity.unit_or_si(unit).symbol).trim_end().to_string()
-        }
+        (OutputKind::Number { quantity, unit }, OutValue::Number(v)) => format!(
+            "{} {}",
+            number(quantity, unit, *v),
+            quantity.unit_or_si(unit).symbol
+        )
+        .trim_end()
+        .to_string(),
         (OutputKind::List { quantity, unit }, OutValue::List(vs)) => {
             let values: Vec<String> = vs.iter().map(|v| number(quantity, unit, *v)).collect();
-            format!("{} {}", values.join(", "), quantity.unit_or_si(unit).symbol).trim_end().to_string()
+            format!("{} {}", values.join(", "), quantity.unit_or_si(unit).symbol)
+                .trim_end()
+                .to_string()
         }
-        (_, OutValue::Word(w)) => lookup(&format!("{}.val.{w}", calc.id)).unwrap_or(w).to_string(),
+        (_, OutValue::Word(w)) => lookup(&format!("{}.val.{w}", calc.id))
+            .unwrap_or(w)
+            .to_string(),
         (_, OutValue::Bool(b)) => t(if *b { "page.yes" } else { "page.no" }),
         (_, OutValue::Number(v)) => format_sig(*v, DIGITS),
-        (_, OutValue::List(vs)) => vs.iter().map(|v| format_sig(*v, DIGITS)).collect::<Vec<_>>().join(", "),
+        (_, OutValue::List(vs)) => vs
+            .iter()
+            .map(|v| format_sig(*v, DIGITS))
+            .collect::<Vec<_>>()
+            .join(", "),
         (_, OutValue::Text(text)) => text.clone(),
-        (_, OutValue::Table(rows)) => rows.iter().map(|row| row.join(" ")).collect::<Vec<_>>().join("; "),
+        (_, OutValue::Table(rows)) => rows
+            .iter()
+            .map(|row| row.join(" "))
+            .collect::<Vec<_>>()
+            .join("; "),
         (_, OutValue::Absent) => t("page.no_result"),
     }
 }
@@ -104,26 +122,46 @@ fn table_rows(calc: &Calculator, states: &[FieldState], outcome: &Outcome) -> Op
         .iter()
         .zip(states)
         .filter(|(input, _)| is_active(calc, input, states))
-        .map(|(input, state)| (input.symbol, t(&format!("{}.in.{}", calc.id, input.id)), input_text(calc, input, state)))
+        .map(|(input, state)| {
+            (
+                input.symbol,
+                t(&format!("{}.in.{}", calc.id, input.id)),
+                input_text(calc, input, state),
+            )
+        })
         .collect();
     let results = calc
         .outputs
         .iter()
         .filter_map(|output| {
-            computed
-                .value(output.id)
-                .map(|v| (output.symbol, t(&format!("{}.out.{}", calc.id, output.id)), output_text(calc, output.kind, v)))
+            computed.value(output.id).map(|v| {
+                (
+                    output.symbol,
+                    t(&format!("{}.out.{}", calc.id, output.id)),
+                    output_text(calc, output.kind, v),
+                )
+            })
         })
         .collect();
     Some((inputs, results))
 }
 
 /// The results with their inputs as aligned plain text, ending with the link.
-pub fn results_text(calc: &Calculator, states: &[FieldState], outcome: &Outcome, link: &str) -> Option<String> {
+pub fn results_text(
+    calc: &Calculator,
+    states: &[FieldState],
+    outcome: &Outcome,
+    link: &str,
+) -> Option<String> {
     let (inputs, results) = table_rows(calc, states, outcome)?;
-    let width = |rows: &Rows, f: fn(&(&'static str, String, String)) -> usize| rows.iter().map(f).max().unwrap_or(0);
+    let width = |rows: &Rows, f: fn(&(&'static str, String, String)) -> usize| {
+        rows.iter().map(f).max().unwrap_or(0)
+    };
     let all: Rows = inputs.iter().chain(&results).cloned().collect();
-    let (ws, wn) = (width(&all, |r| r.0.chars().count()), width(&all, |r| r.1.chars().count()));
+    let (ws, wn) = (
+        width(&all, |r| r.0.chars().count()),
+        width(&all, |r| r.1.chars().count()),
+    );
     let block = |title: String, rows: &Rows| {
         let lines: Vec<String> = rows
             .iter()
@@ -144,14 +182,23 @@ fn md_cell(text: &str) -> String {
 }
 
 /// The results with their inputs as two Markdown tables under a linked title.
-pub fn results_markdown(calc: &Calculator, states: &[FieldState], outcome: &Outcome, link: &str) -> Option<String> {
+pub fn results_markdown(
+    calc: &Calculator,
+    states: &[FieldState],
+    outcome: &Outcome,
+    link: &str,
+) -> Option<String> {
     let (inputs, results) = table_rows(calc, states, outcome)?;
     let table = |head: String, rows: &Rows| {
         let body: Vec<String> = rows
             .iter()
             .map(|(s, n, v)| format!("| {} | {} | {} |", md_cell(s), md_cell(n), md_cell(v)))
             .collect();
-        format!("| | {head} | {} |\n|---|---|--:|\n{}\n", t("export.value"), body.join("\n"))
+        format!(
+            "| | {head} | {} |\n|---|---|--:|\n{}\n",
+            t("export.value"),
+            body.join("\n")
+        )
     };
     Some(format!(
         "**[{}]({link})**\n\n{}\n{}",
@@ -197,7 +244,10 @@ pub fn PlotExport(
     let png_name = format!("{name}.png");
     let csv_name = format!("{name}.csv");
     let save_png = move |_| {
-        if let Some(url) = canvas.get().and_then(|c| c.to_data_url_with_type("image/png").ok()) {
+        if let Some(url) = canvas
+            .get()
+            .and_then(|c| c.to_data_url_with_type("image/png").ok())
+        {
             download(&url, &png_name);
         }
     };
@@ -243,7 +293,11 @@ const TABLE_ROWS: usize = 21;
 fn data_table(title: String, plot: &Plot) -> impl IntoView {
     let head = |a: &crate::plot::Axis| {
         let unit = a.quantity.si_unit().symbol;
-        if unit.is_empty() { a.symbol.to_string() } else { format!("{} [{unit}]", a.symbol) }
+        if unit.is_empty() {
+            a.symbol.to_string()
+        } else {
+            format!("{} [{unit}]", a.symbol)
+        }
     };
     let number = |v: f64| format_sig(v, DIGITS);
     let rows: Vec<(String, String, String)> = plot
@@ -260,7 +314,13 @@ fn data_table(title: String, plot: &Plot) -> impl IntoView {
                 .filter(move |(i, _)| i % step == 0 || *i + 1 == n)
                 .map(move |(_, (x, y))| (name.clone(), number(*x), number(*y)))
         })
-        .chain(plot.markers.iter().map(|m| (format!("{}: {}", t("export.csv_marker"), t(&m.label)), number(m.x), number(m.y))))
+        .chain(plot.markers.iter().map(|m| {
+            (
+                format!("{}: {}", t("export.csv_marker"), t(&m.label)),
+                number(m.x),
+                number(m.y),
+            )
+        }))
         .collect();
     view! {
         <table data-plot-table=plot.id>
@@ -284,7 +344,11 @@ fn data_table(title: String, plot: &Plot) -> impl IntoView {
 
 /// Buttons that copy the results, with their inputs, as text or Markdown.
 #[component]
-pub fn ResultsCopy(calc: &'static Calculator, outcome: Memo<Outcome>, fields: Fields) -> impl IntoView {
+pub fn ResultsCopy(
+    calc: &'static Calculator,
+    outcome: Memo<Outcome>,
+    fields: Fields,
+) -> impl IntoView {
     let done = RwSignal::new("");
     let copy = move |format: &'static str| {
         let link = window().location().href().unwrap_or_default();
@@ -305,7 +369,13 @@ pub fn ResultsCopy(calc: &'static Calculator, outcome: Memo<Outcome>, fields: Fi
     };
     let invalid = move || outcome.with(|o| o.computed().is_none());
     let label = move |format: &'static str, key: &'static str| {
-        move || if done.get() == format { t("share.copied") } else { t(key) }
+        move || {
+            if done.get() == format {
+                t("share.copied")
+            } else {
+                t(key)
+            }
+        }
     };
     view! {
         <div class="results-copy" role="group" aria-label=t("export.results_group")>
@@ -329,9 +399,21 @@ mod tests {
     #[test]
     fn csv_names_quantities_and_si_units_and_quotes_labels() {
         let plot = Plot {
-            series: vec![Series::new("F(x), loading", vec![(0.0, 0.0), (0.001, 500.0)], 0)],
-            markers: vec![Marker { x: 0.001, y: 500.0, label: "stop".into() }],
-            ..Plot::new("force", Axis::new("x", Quantity::Length).unit("mm"), Axis::new("F", Quantity::Force))
+            series: vec![Series::new(
+                "F(x), loading",
+                vec![(0.0, 0.0), (0.001, 500.0)],
+                0,
+            )],
+            markers: vec![Marker {
+                x: 0.001,
+                y: 500.0,
+                label: "stop".into(),
+            }],
+            ..Plot::new(
+                "force",
+                Axis::new("x", Quantity::Length).unit("mm"),
+                Axis::new("F", Quantity::Force),
+            )
         };
         let csv = plot_csv(&plot);
         let lines: Vec<&str> = csv.lines().collect();
@@ -354,20 +436,41 @@ mod tests {
     #[test]
     fn results_as_text_list_inputs_and_results_with_units() {
         let (calc, states, outcome) = restitution("0.25");
-        let text = results_text(calc, &states, &outcome, "https://x/?c=restitution&hf=0.25").unwrap();
-        assert!(text.starts_with("Coefficient of restitution from a drop test\n"), "{text}");
+        let text =
+            results_text(calc, &states, &outcome, "https://x/?c=restitution&hf=0.25").unwrap();
+        assert!(
+            text.starts_with("Coefficient of restitution from a drop test\n"),
+            "{text}"
+        );
         assert!(text.contains("Inputs\n"), "{text}");
-        assert!(text.lines().any(|l| l.contains("h_f") && l.trim_end().ends_with("0.25 m")), "{text}");
-        assert!(text.lines().any(|l| l.trim_start().starts_with("e ") && l.trim_end().ends_with("0.5000")), "{text}");
-        assert!(text.lines().any(|l| l.contains("W/E_kin,0") && l.trim_end().ends_with("75.00 %")), "{text}");
-        assert!(text.trim_end().ends_with("https://x/?c=restitution&hf=0.25"));
+        assert!(
+            text.lines()
+                .any(|l| l.contains("h_f") && l.trim_end().ends_with("0.25 m")),
+            "{text}"
+        );
+        assert!(
+            text.lines()
+                .any(|l| l.trim_start().starts_with("e ") && l.trim_end().ends_with("0.5000")),
+            "{text}"
+        );
+        assert!(
+            text.lines()
+                .any(|l| l.contains("W/E_kin,0") && l.trim_end().ends_with("75.00 %")),
+            "{text}"
+        );
+        assert!(text
+            .trim_end()
+            .ends_with("https://x/?c=restitution&hf=0.25"));
     }
 
     #[test]
     fn results_as_markdown_are_two_tables() {
         let (calc, states, outcome) = restitution("0.25");
         let md = results_markdown(calc, &states, &outcome, "https://x/").unwrap();
-        assert!(md.starts_with("**[Coefficient of restitution from a drop test](https://x/)**"), "{md}");
+        assert!(
+            md.starts_with("**[Coefficient of restitution from a drop test](https://x/)**"),
+            "{md}"
+        );
         assert_eq!(md.matches("|---|---|--:|").count(), 2, "{md}");
         assert!(md.contains("| h_f | "), "{md}");
         assert!(md.contains("| 75.00 % |"), "{md}");

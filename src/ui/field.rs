@@ -32,7 +32,11 @@ fn switch_unit(
         InputKind::List { .. } => list_items(&state.text, mark)
             .map(convert)
             .collect::<Vec<_>>()
-            .join(if mark == DecimalMark::Comma || state.text.contains(';') { "; " } else { ", " }),
+            .join(if mark == DecimalMark::Comma || state.text.contains(';') {
+                "; "
+            } else {
+                ", "
+            }),
         _ => convert(&state.text),
     };
     FieldState {

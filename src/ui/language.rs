@@ -65,7 +65,11 @@ pub fn typed_in_language(input: &Input, state: FieldState) -> FieldState {
 /// The browser's preferred languages, most preferred first.
 fn browser_languages() -> Vec<String> {
     let navigator = window().navigator();
-    let mut tags: Vec<String> = navigator.languages().iter().filter_map(|v| v.as_string()).collect();
+    let mut tags: Vec<String> = navigator
+        .languages()
+        .iter()
+        .filter_map(|v| v.as_string())
+        .collect();
     if tags.is_empty() {
         tags.extend(navigator.language());
     }
@@ -76,7 +80,8 @@ fn browser_languages() -> Vec<String> {
 /// browser's preference) and puts it on `<html lang>`.
 pub fn init_language() {
     let search = window().location().search().unwrap_or_default();
-    let lang = language_in_query(&search).unwrap_or_else(|| Lang::from_preferences(&browser_languages()));
+    let lang =
+        language_in_query(&search).unwrap_or_else(|| Lang::from_preferences(&browser_languages()));
     set_language(lang);
     if let Some(root) = document().document_element() {
         let _ = root.set_attribute("lang", lang.code());
@@ -89,7 +94,8 @@ pub fn init_language() {
 #[component]
 pub fn LanguageSwitch() -> impl IntoView {
     let current = language();
-    let href = move |lang: Lang| with_language(&window().location().search().unwrap_or_default(), lang);
+    let href =
+        move |lang: Lang| with_language(&window().location().search().unwrap_or_default(), lang);
     view! {
         <nav class="language-switch" aria-label=t("site.language")>
             {Lang::ALL
@@ -128,15 +134,24 @@ mod tests {
 
     #[test]
     fn keeps_the_language_of_the_current_url() {
-        assert_eq!(keep_language_param("?c=stopping&m=2", "?c=x&lang=cs"), "?c=stopping&m=2&lang=cs");
+        assert_eq!(
+            keep_language_param("?c=stopping&m=2", "?c=x&lang=cs"),
+            "?c=stopping&m=2&lang=cs"
+        );
         assert_eq!(keep_language_param("", "?lang=en"), "?lang=en");
-        assert_eq!(keep_language_param("?c=stopping", "?c=stopping"), "?c=stopping");
+        assert_eq!(
+            keep_language_param("?c=stopping", "?c=stopping"),
+            "?c=stopping"
+        );
         assert_eq!(keep_language_param("", ""), "");
     }
 
     #[test]
     fn switching_replaces_the_language() {
-        assert_eq!(with_language("?c=stopping&lang=en&m=2", Lang::Cs), "?c=stopping&m=2&lang=cs");
+        assert_eq!(
+            with_language("?c=stopping&lang=en&m=2", Lang::Cs),
+            "?c=stopping&m=2&lang=cs"
+        );
         assert_eq!(language_in_query("?lang=CS"), Some(Lang::Cs));
         assert_eq!(language_in_query("?lang=de"), None);
     }

@@ -34,7 +34,8 @@ impl Fields {
     /// Writes an SI value into input `id`, in the field's display unit, to
     /// `digits` significant digits (a drag or an animation is no more precise).
     pub fn write_si(&self, id: &str, si: f64, digits: i32) {
-        let (Some(signal), Some(input)) = (self.get(id), self.calc.inputs.iter().find(|i| i.id == id))
+        let (Some(signal), Some(input)) =
+            (self.get(id), self.calc.inputs.iter().find(|i| i.id == id))
         else {
             return;
         };
@@ -93,7 +94,9 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
             on_next_frame(move || {
                 // A page left before the frame came writes nothing.
                 if url_queued.try_update_value(|q| *q = false).is_some() {
-                    if let Some(query) = states.try_with_untracked(|s| build_query_with(calc, s, decimal_mark())) {
+                    if let Some(query) =
+                        states.try_with_untracked(|s| build_query_with(calc, s, decimal_mark()))
+                    {
                         set_url(&query, false);
                     }
                 }
@@ -122,7 +125,10 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
         // The link of this very moment, even if this frame's URL update is still queued.
         if url_queued.get_value() {
             url_queued.set_value(false);
-            set_url(&states.with_untracked(|s| build_query_with(calc, s, decimal_mark())), false);
+            set_url(
+                &states.with_untracked(|s| build_query_with(calc, s, decimal_mark())),
+                false,
+            );
         }
         let href = window().location().href().unwrap_or_default();
         // The clipboard exists only on secure pages (https, localhost); elsewhere

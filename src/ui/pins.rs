@@ -6,7 +6,9 @@
 
 use leptos::prelude::*;
 
-use crate::form::{build_query, evaluate, is_active, parse_query, percent_encode, FieldState, Outcome};
+use crate::form::{
+    build_query, evaluate, is_active, parse_query, percent_encode, FieldState, Outcome,
+};
 use crate::i18n::{t, t_fmt};
 use crate::model::{Calculator, InputKind};
 use crate::plot::Plot;
@@ -89,13 +91,23 @@ fn difference(calc: &'static Calculator, pinned: &[FieldState], current: &[Field
         .filter(|(n, input)| is_active(calc, input, pinned) && pinned[*n] != current[*n])
         .map(|(n, input)| {
             let state = &pinned[n];
-            let symbol = if input.symbol.is_empty() { input.id } else { input.symbol };
+            let symbol = if input.symbol.is_empty() {
+                input.id
+            } else {
+                input.symbol
+            };
             let value = match &input.kind {
-                InputKind::Choice { .. } => t(&format!("{}.opt.{}.{}", calc.id, input.id, state.text)),
+                InputKind::Choice { .. } => {
+                    t(&format!("{}.opt.{}.{}", calc.id, input.id, state.text))
+                }
                 _ if state.massive => "∞".to_string(),
                 InputKind::Number { .. } | InputKind::List { .. } => {
-                    let unit = input.quantity().map_or("", |q| q.unit_or_si(state.unit).symbol);
-                    format!("{} {unit}", state.text.trim()).trim_end().to_string()
+                    let unit = input
+                        .quantity()
+                        .map_or("", |q| q.unit_or_si(state.unit).symbol);
+                    format!("{} {unit}", state.text.trim())
+                        .trim_end()
+                        .to_string()
                 }
                 InputKind::Text { .. } => state.text.trim().to_string(),
             };
@@ -116,7 +128,11 @@ impl Pins {
         let mut pinned = Vec::new();
         self.0.with(|pins| {
             for pin in pins {
-                let Some(other) = pin.outcome.computed().and_then(|c| c.plots.iter().find(|p| p.id == plot.id)) else {
+                let Some(other) = pin
+                    .outcome
+                    .computed()
+                    .and_then(|c| c.plots.iter().find(|p| p.id == plot.id))
+                else {
                     continue;
                 };
                 let label = difference(calc, &pin.states, &current);
@@ -135,7 +151,11 @@ impl Pins {
 
 /// The pin control under a plot and the list of pins, each removable.
 #[component]
-pub fn PinControls(calc: &'static Calculator, plot_id: &'static str, fields: Fields) -> impl IntoView {
+pub fn PinControls(
+    calc: &'static Calculator,
+    plot_id: &'static str,
+    fields: Fields,
+) -> impl IntoView {
     let Some(Pins(pins)) = use_pins() else {
         return ().into_any();
     };

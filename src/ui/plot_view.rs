@@ -78,14 +78,15 @@ pub fn PlotView(
     let pins = crate::ui::pins::use_pins();
     // A memo: a plot whose data did not change does not notify, so it is not redrawn.
     let plot = Memo::new(move |_| {
-        outcome.with(|o| {
-            o.computed()
-                .and_then(|c| c.plots.iter().find(|p| p.id == plot_id).cloned())
-        })
-        .map(|p| match pins {
-            Some(pins) => pins.overlay(calc, fields, p),
-            None => p,
-        })
+        outcome
+            .with(|o| {
+                o.computed()
+                    .and_then(|c| c.plots.iter().find(|p| p.id == plot_id).cloned())
+            })
+            .map(|p| match pins {
+                Some(pins) => pins.overlay(calc, fields, p),
+                None => p,
+            })
     });
     let has_plot = Memo::new(move |_| plot.with(Option::is_some));
 

@@ -27,7 +27,8 @@ fn ResultRow(
     let id = output.id;
     // Memos all the way down: a row whose value did not change is not touched,
     // and a changed value rewrites only its text node and attributes.
-    let value = Memo::new(move |_| outcome.with(|o| o.computed().and_then(|c| c.value(id).cloned())));
+    let value =
+        Memo::new(move |_| outcome.with(|o| o.computed().and_then(|c| c.value(id).cloned())));
     let (quantity, default_unit) = match output.kind {
         OutputKind::Number { quantity, unit } | OutputKind::List { quantity, unit } => {
             (Some(quantity), unit)

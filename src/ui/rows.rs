@@ -15,7 +15,10 @@ fn cells(text: &str, row: usize, width: usize) -> Vec<String> {
     let mut out: Vec<String> = if width == 1 {
         vec![entry.trim().to_string()]
     } else {
-        entry.splitn(width, ':').map(|c| c.trim().to_string()).collect()
+        entry
+            .splitn(width, ':')
+            .map(|c| c.trim().to_string())
+            .collect()
     };
     out.resize(width, String::new());
     out

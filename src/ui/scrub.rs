@@ -29,7 +29,11 @@ pub fn step_for(value: f64, up: bool) -> f64 {
     let decade = magnitude.log10().floor();
     let at_power = (magnitude / 10f64.powf(decade) - 1.0).abs() < 1e-9;
     let shrinking = (value > 0.0) != up;
-    let decade = if at_power && shrinking { decade - 1.0 } else { decade };
+    let decade = if at_power && shrinking {
+        decade - 1.0
+    } else {
+        decade
+    };
     10f64.powf(decade - 1.0)
 }
 
@@ -52,7 +56,12 @@ fn set_shown(input: &Input, state: RwSignal<FieldState>, shown: f64) {
 }
 
 /// The ArrowUp/ArrowDown handler of a numeric field.
-pub fn on_key(input: &Input, quantity: Quantity, state: RwSignal<FieldState>, ev: &leptos::ev::KeyboardEvent) {
+pub fn on_key(
+    input: &Input,
+    quantity: Quantity,
+    state: RwSignal<FieldState>,
+    ev: &leptos::ev::KeyboardEvent,
+) {
     let up = match ev.key().as_str() {
         "ArrowUp" => true,
         "ArrowDown" => false,
@@ -88,7 +97,11 @@ fn range(center: f64, log: bool) -> (f64, f64) {
     if log && center > 0.0 {
         (center / 10.0, center * 10.0)
     } else {
-        let half = if center == 0.0 { 1.0 } else { center.abs() * 2.0 };
+        let half = if center == 0.0 {
+            1.0
+        } else {
+            center.abs() * 2.0
+        };
         (center - half, center + half)
     }
 }
@@ -115,7 +128,11 @@ fn value_at(position: f64, (a, b): (f64, f64), log: bool) -> f64 {
 /// A slider that scrubs a numeric field over a range around the value it
 /// had when the drag began; between drags it rests at that value.
 #[component]
-pub fn Slider(input: &'static Input, quantity: Quantity, state: RwSignal<FieldState>) -> impl IntoView {
+pub fn Slider(
+    input: &'static Input,
+    quantity: Quantity,
+    state: RwSignal<FieldState>,
+) -> impl IntoView {
     let dragging = StoredValue::new(None::<(f64, f64)>);
     let log_scale = positive(input);
     let current = move || state.with(|s| shown_value(quantity, s));

@@ -38,7 +38,9 @@ fn stacked_height(parts: &[&str]) -> u32 {
 }
 
 fn escape_attr(text: &str) -> String {
-    text.replace('&', "&amp;").replace('"', "&quot;").replace('<', "&lt;")
+    text.replace('&', "&amp;")
+        .replace('"', "&quot;")
+        .replace('<', "&lt;")
 }
 
 fn iframe_snippet(link: &str, title: &str, parts: &[&str]) -> String {
@@ -78,7 +80,10 @@ fn CopyField(label: String, text: Signal<String>, name: &'static str, rows: u32)
         leptos::task::spawn_local(async move {
             if copy_text(&element.value()).await {
                 copied.set(true);
-                set_timeout(move || copied.set(false), std::time::Duration::from_millis(1500));
+                set_timeout(
+                    move || copied.set(false),
+                    std::time::Duration::from_millis(1500),
+                );
             } else {
                 // Without a clipboard the text is selected for Ctrl+C.
                 element.select();
@@ -119,7 +124,11 @@ pub fn ShareButton(calc: &'static Calculator) -> impl IntoView {
     let toggle = move |part: &'static str, on: bool| {
         parts.update(|p| {
             if on {
-                *p = PARTS.iter().copied().filter(|x| *x == part || p.contains(x)).collect();
+                *p = PARTS
+                    .iter()
+                    .copied()
+                    .filter(|x| *x == part || p.contains(x))
+                    .collect();
             } else if p.len() > 1 {
                 p.retain(|x| *x != part);
             }

@@ -24,7 +24,13 @@ use crate::ui::page::Fields;
 use crate::units::{has_explicit_unit, parse_quantity, Quantity};
 
 /// The URL parameters of the sweep.
-pub const URL_PARAMS: [&str; 5] = ["sweep", "sweep_from", "sweep_to", "sweep_scale", "sweep_out"];
+pub const URL_PARAMS: [&str; 5] = [
+    "sweep",
+    "sweep_from",
+    "sweep_to",
+    "sweep_scale",
+    "sweep_out",
+];
 
 pub fn is_param(key: &str) -> bool {
     URL_PARAMS.contains(&key)
@@ -96,7 +102,10 @@ fn spec_from_query(calc: &'static Calculator, search: &str) -> Spec {
     };
     let input = get("sweep");
     let (from, to) = match input_of(calc, &input) {
-        Some(field) => (panel_text(field, &get("sweep_from")), panel_text(field, &get("sweep_to"))),
+        Some(field) => (
+            panel_text(field, &get("sweep_from")),
+            panel_text(field, &get("sweep_to")),
+        ),
         None => (get("sweep_from"), get("sweep_to")),
     };
     Spec {
@@ -148,7 +157,11 @@ pub fn replace_params(is_mine: fn(&str) -> bool, params: Vec<String>) {
         .map(|(k, v)| format!("{}={}", percent_encode(&k), percent_encode(&v)))
         .collect();
     parts.extend(params);
-    let url = format!("{}?{}", location.pathname().unwrap_or_default(), parts.join("&"));
+    let url = format!(
+        "{}?{}",
+        location.pathname().unwrap_or_default(),
+        parts.join("&")
+    );
     if let Ok(history) = window().history() {
         let _ = history.replace_state_with_url(&wasm_bindgen::JsValue::NULL, "", Some(&url));
     }
@@ -162,16 +175,25 @@ fn sweep_plot(
     states: &[FieldState],
     outcome: &Outcome,
 ) -> Result<(Plot, Vec<String>), String> {
-    let field = input_of(calc, &spec.input).ok_or_else(|| t_fmt("sweep.error.input", &[&spec.input]))?;
+    let field =
+        input_of(calc, &spec.input).ok_or_else(|| t_fmt("sweep.error.input", &[&spec.input]))?;
     if !is_active(calc, field, states) {
         return Err(t("sweep.error.inactive"));
     }
-    let n = calc.inputs.iter().position(|i| i.id == field.id).unwrap_or(0);
+    let n = calc
+        .inputs
+        .iter()
+        .position(|i| i.id == field.id)
+        .unwrap_or(0);
     let quantity = field.quantity().unwrap_or(Quantity::Dimensionless);
     let unit = quantity.unit_or_si(states[n].unit);
     let end = |text: &str, key: &str| {
-        parse_quantity(text, quantity, unit)
-            .map_err(|e| t_fmt("sweep.error.end", &[&t(key), &crate::model::sentence(&e.to_string())]))
+        parse_quantity(text, quantity, unit).map_err(|e| {
+            t_fmt(
+                "sweep.error.end",
+                &[&t(key), &crate::model::sentence(&e.to_string())],
+            )
+        })
     };
     let from = end(&spec.from, "sweep.from")?;
     let to = end(&spec.to, "sweep.to")?;
@@ -199,15 +221,17 @@ fn sweep_plot(
         notes.push(t("sweep.other_quantity"));
     }
     let values = collect_values(calc, states).map_err(|_| t("page.fix_inputs"))?;
-    let result = sweep(calc, &values, field.id, &xs, &same).ok_or_else(|| t_fmt("sweep.error.input", &[&spec.input]))?;
+    let result = sweep(calc, &values, field.id, &xs, &same)
+        .ok_or_else(|| t_fmt("sweep.error.input", &[&spec.input]))?;
     let at = |x: f64| with_unit(x, quantity, unit.symbol);
     let symbol = field.symbol;
     notes.extend(result.limits.iter().map(|limit| match limit {
         Limit::Below { x, message } => t_fmt("sweep.limit.below", &[symbol, &at(*x), message]),
         Limit::Above { x, message } => t_fmt("sweep.limit.above", &[symbol, &at(*x), message]),
-        Limit::Between { from, to, message } => {
-            t_fmt("sweep.limit.between", &[symbol, &at(*from), &at(*to), message])
-        }
+        Limit::Between { from, to, message } => t_fmt(
+            "sweep.limit.between",
+            &[symbol, &at(*from), &at(*to), message],
+        ),
         Limit::Everywhere { message } => t_fmt("sweep.limit.everywhere", &[message.as_str()]),
     }));
     if result.curves.iter().all(|c| c.points.is_empty()) {
@@ -235,7 +259,10 @@ fn sweep_plot(
         .into_iter()
         .enumerate()
         .map(|(color, curve)| {
-            let symbol = outputs.iter().find(|o| o.id == curve.output).map_or(curve.output, |o| o.symbol);
+            let symbol = outputs
+                .iter()
+                .find(|o| o.id == curve.output)
+                .map_or(curve.output, |o| o.symbol);
             Series::new(symbol, curve.points, color)
         })
         .collect();
@@ -247,13 +274,21 @@ fn sweep_plot(
         series,
         markers,
         x_log: spec.scale == Scale::Log,
-        ..Plot::new("sweep", Axis::new(field.symbol, quantity).unit(unit.symbol), y_axis)
+        ..Plot::new(
+            "sweep",
+            Axis::new(field.symbol, quantity).unit(unit.symbol),
+            y_axis,
+        )
     };
     Ok((plot, notes))
 }
 
 #[component]
-pub fn SweepPanel(calc: &'static Calculator, outcome: Memo<Outcome>, fields: Fields) -> impl IntoView {
+pub fn SweepPanel(
+    calc: &'static Calculator,
+    outcome: Memo<Outcome>,
+    fields: Fields,
+) -> impl IntoView {
     let initial = spec_from_query(calc, &window().location().search().unwrap_or_default());
     let spec = RwSignal::new(initial);
     let states = Memo::new(move |_| fields.states());
@@ -278,7 +313,13 @@ pub fn SweepPanel(calc: &'static Calculator, outcome: Memo<Outcome>, fields: Fie
             }
         })
     });
-    let plot = Memo::new(move |_| result.with(|r| r.as_ref().and_then(|r| r.as_ref().ok()).map(|(p, _)| p.clone())));
+    let plot = Memo::new(move |_| {
+        result.with(|r| {
+            r.as_ref()
+                .and_then(|r| r.as_ref().ok())
+                .map(|(p, _)| p.clone())
+        })
+    });
     let messages = move || {
         result.with(|r| match r {
             Some(Ok((_, notes))) => notes.clone(),
@@ -289,17 +330,27 @@ pub fn SweepPanel(calc: &'static Calculator, outcome: Memo<Outcome>, fields: Fie
     let choose_input = move |id: String| {
         spec.update(|s| {
             s.input = id.clone();
-            let Some(field) = input_of(calc, &id) else { return };
+            let Some(field) = input_of(calc, &id) else {
+                return;
+            };
             // A range around the current value: ×½ to ×2.
-            let (text, unit) = fields.get(field.id).map_or((String::new(), ""), |sig| sig.with(|st| (st.text.clone(), st.unit)));
+            let (text, unit) = fields.get(field.id).map_or((String::new(), ""), |sig| {
+                sig.with(|st| (st.text.clone(), st.unit))
+            });
             let quantity = field.quantity().unwrap_or(Quantity::Dimensionless);
-            let value = parse_quantity(&text, quantity, quantity.unit_or_si(unit)).ok().filter(|v| *v != 0.0).unwrap_or(1.0);
+            let value = parse_quantity(&text, quantity, quantity.unit_or_si(unit))
+                .ok()
+                .filter(|v| *v != 0.0)
+                .unwrap_or(1.0);
             let shown = quantity.unit_or_si(unit);
             let (a, b) = (shown.from_si(value * 0.5), shown.from_si(value * 2.0));
             s.from = crate::units::format_plain(crate::units::round_sig(a.min(b), 3));
             s.to = crate::units::format_plain(crate::units::round_sig(a.max(b), 3));
             if s.outputs.is_empty() {
-                s.outputs = plottable_outputs(calc).take(1).map(|o| o.id.to_string()).collect();
+                s.outputs = plottable_outputs(calc)
+                    .take(1)
+                    .map(|o| o.id.to_string())
+                    .collect();
             }
         })
     };
@@ -395,7 +446,9 @@ fn SweepCanvas(plot: Memo<Option<Plot>>) -> impl IntoView {
     let renderer = StoredValue::new_local(None::<PlotCanvas>);
     let size = RwSignal::new(None::<(f64, f64)>);
     let draws = StoredValue::new(0u64);
-    let observer = StoredValue::new_local(None::<(web_sys::ResizeObserver, Closure<dyn FnMut(js_sys::Array)>)>);
+    let observer = StoredValue::new_local(
+        None::<(web_sys::ResizeObserver, Closure<dyn FnMut(js_sys::Array)>)>,
+    );
     canvas_ref.on_load(move |canvas| {
         match PlotCanvas::new(canvas.clone()) {
             Ok(r) => renderer.set_value(Some(r)),
@@ -433,7 +486,9 @@ fn SweepCanvas(plot: Memo<Option<Plot>>) -> impl IntoView {
             if queued.try_update_value(|q| *q = false).is_none() {
                 return;
             }
-            let (Some(Some((width, height))), Some(Some(canvas))) = (size.try_get_untracked(), canvas_ref.try_get_untracked()) else {
+            let (Some(Some((width, height))), Some(Some(canvas))) =
+                (size.try_get_untracked(), canvas_ref.try_get_untracked())
+            else {
                 return;
             };
             let dpr = window().device_pixel_ratio();

@@ -53,7 +53,8 @@ impl UnitExpr {
     /// rounding)?
     pub fn same_unit(&self, other: &UnitExpr) -> bool {
         self.same_dimension(other)
-            && (self.factor - other.factor).abs() <= 1e-12 * self.factor.abs().max(other.factor.abs())
+            && (self.factor - other.factor).abs()
+                <= 1e-12 * self.factor.abs().max(other.factor.abs())
     }
 }
 
@@ -159,7 +160,10 @@ fn tokenize(text: &str) -> Result<Vec<(Token, usize)>, UnitExprError> {
         let starts_factor = is_symbol_char(c) || c.is_ascii_digit() || c == '(';
         let after_factor = matches!(
             tokens.last(),
-            Some((Token::Symbol(_) | Token::Integer(_) | Token::Exponent(_) | Token::Close, _))
+            Some((
+                Token::Symbol(_) | Token::Integer(_) | Token::Exponent(_) | Token::Close,
+                _
+            ))
         );
         if space_before && starts_factor && after_factor {
             tokens.push((Token::Multiply, at));
@@ -232,8 +236,8 @@ fn tokenize(text: &str) -> Result<Vec<(Token, usize)>, UnitExprError> {
                     j += 1;
                 }
                 // Digits right after a symbol are its power (`mm2`, `m/s2`).
-                let glued_to_symbol =
-                    matches!(tokens.last(), Some((Token::Symbol(_), _))) && !space_before_digit(&chars, i);
+                let glued_to_symbol = matches!(tokens.last(), Some((Token::Symbol(_), _)))
+                    && !space_before_digit(&chars, i);
                 if glued_to_symbol {
                     tokens.push((Token::Exponent(digits), at));
                 } else {
@@ -331,7 +335,11 @@ impl Parser<'_> {
                 let inner = self.expression()?;
                 match self.next() {
                     Some((Token::Close, _)) => inner,
-                    _ => return Err(UnitExprError::Parenthesis(self.text[at..].trim().to_string())),
+                    _ => {
+                        return Err(UnitExprError::Parenthesis(
+                            self.text[at..].trim().to_string(),
+                        ))
+                    }
                 }
             }
             Some((Token::MissingExponent, at)) | Some((Token::Exponent(_), at)) => {
@@ -350,7 +358,9 @@ impl Parser<'_> {
                     .ok_or(UnitExprError::ExponentTooLarge(digits))?;
                 Ok(power_of(base, power))
             }
-            Some((Token::MissingExponent, at)) => Err(UnitExprError::MissingExponent(self.excerpt(at))),
+            Some((Token::MissingExponent, at)) => {
+                Err(UnitExprError::MissingExponent(self.excerpt(at)))
+            }
             _ => Ok(base),
         }
     }
@@ -487,7 +497,13 @@ const POUND: f64 = 0.453_592_37;
 static ATOMS: &[Atom] = &[
     // SI base units (the kilogram is the prefixed gram).
     si("m", LENGTH),
-    Atom { symbol: "g", mantissa: 1.0, decade: -3, dims: MASS, prefixable: true },
+    Atom {
+        symbol: "g",
+        mantissa: 1.0,
+        decade: -3,
+        dims: MASS,
+        prefixable: true,
+    },
     si("s", TIME),
     si("A", dims(0, 0, 0, 1, 0, 0, 0)),
     si("K", dims(0, 0, 0, 0, 1, 0, 0)),
@@ -504,15 +520,39 @@ static ATOMS: &[Atom] = &[
     si("C", dims(0, 0, 1, 1, 0, 0, 0)),
     si("V", dims(1, 2, -3, -1, 0, 0, 0)),
     // The watt hour, 3600 J: an atom of its own so that kWh reads.
-    Atom { symbol: "Wh", mantissa: 3600.0, decade: 0, dims: ENERGY, prefixable: true },
+    Atom {
+        symbol: "Wh",
+        mantissa: 3600.0,
+        decade: 0,
+        dims: ENERGY,
+        prefixable: true,
+    },
     // Non-SI units accepted for use with the SI (SI Brochure table 8).
     other("min", 60.0, 0, TIME),
     other("h", 3600.0, 0, TIME),
     other("d", 86400.0, 0, TIME),
     other("t", 1.0, 3, MASS),
-    Atom { symbol: "L", mantissa: 1.0, decade: -3, dims: VOLUME, prefixable: true },
-    Atom { symbol: "l", mantissa: 1.0, decade: -3, dims: VOLUME, prefixable: true },
-    Atom { symbol: "bar", mantissa: 1.0, decade: 5, dims: PRESSURE, prefixable: true },
+    Atom {
+        symbol: "L",
+        mantissa: 1.0,
+        decade: -3,
+        dims: VOLUME,
+        prefixable: true,
+    },
+    Atom {
+        symbol: "l",
+        mantissa: 1.0,
+        decade: -3,
+        dims: VOLUME,
+        prefixable: true,
+    },
+    Atom {
+        symbol: "bar",
+        mantissa: 1.0,
+        decade: 5,
+        dims: PRESSURE,
+        prefixable: true,
+    },
     other("°", std::f64::consts::PI / 180.0, 0, NONE),
     other("deg", std::f64::consts::PI / 180.0, 0, NONE),
     // One revolution, 2π rad, and the revolution per minute (NIST SP 811 B.8).
@@ -535,8 +575,18 @@ static ATOMS: &[Atom] = &[
     other("lbm", POUND, 0, MASS),
     other("lbf", POUND * STANDARD_GRAVITY, 0, FORCE),
     other("kgf", STANDARD_GRAVITY, 0, FORCE),
-    other("psi", POUND * STANDARD_GRAVITY / (0.0254 * 0.0254), 0, PRESSURE),
-    other("ksi", POUND * STANDARD_GRAVITY / (0.0254 * 0.0254), 3, PRESSURE),
+    other(
+        "psi",
+        POUND * STANDARD_GRAVITY / (0.0254 * 0.0254),
+        0,
+        PRESSURE,
+    ),
+    other(
+        "ksi",
+        POUND * STANDARD_GRAVITY / (0.0254 * 0.0254),
+        3,
+        PRESSURE,
+    ),
 ];
 
 /// SI prefixes (SI Brochure table 7), two-letter `da` before `d`; `u` is
