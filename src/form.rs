@@ -402,6 +402,21 @@ pub fn percent_encode(text: &str) -> String {
     out
 }
 
+/// `query` with the parameters of `current` for which `keep` holds appended
+/// (page parameters such as `embed` or `sweep` that outlive an edit).
+pub fn keep_params_of(query: &str, current: &str, keep: impl Fn(&str) -> bool) -> String {
+    let kept: Vec<String> = parse_query(current)
+        .into_iter()
+        .filter(|(k, _)| keep(k))
+        .map(|(k, v)| format!("{}={}", percent_encode(&k), percent_encode(&v)))
+        .collect();
+    if query.is_empty() || kept.is_empty() {
+        query.to_string()
+    } else {
+        format!("{query}&{}", kept.join("&"))
+    }
+}
+
 /// Builds the query for a calculator state: `c=<id>` and every non-default field.
 pub fn build_query(calc: &Calculator, states: &[FieldState]) -> String {
     build_query_with(calc, states, DecimalMark::Point)

@@ -71,19 +71,7 @@ impl EmbedView {
 /// `query` (a calculator state) with the view parameters of `current` kept,
 /// so editing an embedded calculator leaves it embedded.
 pub fn keep_view_params(query: &str, current: &str) -> String {
-    if query.is_empty() {
-        return String::new();
-    }
-    let kept: Vec<String> = parse_query(current)
-        .into_iter()
-        .filter(|(k, _)| is_view_param(k))
-        .map(|(k, v)| format!("{}={}", percent_encode(&k), percent_encode(&v)))
-        .collect();
-    if kept.is_empty() {
-        query.to_string()
-    } else {
-        format!("{query}&{}", kept.join("&"))
-    }
+    crate::form::keep_params_of(query, current, is_view_param)
 }
 
 /// `query` without the view parameters: the link of the full page of the same state.

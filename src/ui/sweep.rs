@@ -53,16 +53,7 @@ pub fn keep_params(query: &str, current: &str) -> String {
     if query.is_empty() || calc_of(query) != calc_of(current) {
         return query.to_string();
     }
-    let kept: Vec<String> = parse_query(current)
-        .into_iter()
-        .filter(|(k, _)| is_kept(k))
-        .map(|(k, v)| format!("{}={}", percent_encode(&k), percent_encode(&v)))
-        .collect();
-    if kept.is_empty() {
-        query.to_string()
-    } else {
-        format!("{query}&{}", kept.join("&"))
-    }
+    crate::form::keep_params_of(query, current, is_kept)
 }
 
 /// What the panel asks for: ends as typed in the panel (a bare number is in
