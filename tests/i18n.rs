@@ -18,14 +18,35 @@ fn every_key_exists_in_every_language() {
     let missing_en: Vec<_> = czech.difference(&english).collect();
     assert!(
         missing_cs.is_empty(),
-        "{} keys missing in cs.rs: {missing_cs:?}",
+        "{} keys missing in cs.txt: {missing_cs:?}",
         missing_cs.len()
     );
     assert!(
         missing_en.is_empty(),
-        "{} keys missing in en.rs: {missing_en:?}",
+        "{} keys missing in en.txt: {missing_en:?}",
         missing_en.len()
     );
+}
+
+#[test]
+fn every_line_of_a_table_is_an_entry_a_comment_or_blank() {
+    for lang in Lang::ALL {
+        let malformed = impacts::i18n::malformed_lines(lang);
+        assert!(malformed.is_empty(), "{}.txt: {malformed:?}", lang.code());
+    }
+}
+
+#[test]
+fn no_key_is_written_twice() {
+    for lang in Lang::ALL {
+        let mut seen = BTreeSet::new();
+        let twice: Vec<_> = lang
+            .entries()
+            .into_iter()
+            .filter(|(key, _)| !seen.insert(*key))
+            .collect();
+        assert!(twice.is_empty(), "{}.txt: {twice:?}", lang.code());
+    }
 }
 
 #[test]
@@ -50,7 +71,7 @@ fn placeholders_are_found() {
 
 #[test]
 fn czech_texts_are_translated() {
-    // The completeness test cannot see an English text copied into cs.rs;
+    // The completeness test cannot see an English text copied into cs.txt;
     // the long descriptions at least must differ.
     let czech: HashMap<_, _> = Lang::Cs.entries().iter().copied().collect();
     let copied: Vec<_> = Lang::En

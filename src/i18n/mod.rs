@@ -6,9 +6,6 @@
 //! falls back to itself, so symbols such as `F(x)` can be used directly as
 //! plot legends.
 
-mod cs;
-mod en;
-
 use std::cell::Cell;
 use std::collections::HashMap;
 use std::sync::OnceLock;
@@ -69,12 +66,20 @@ impl Lang {
         }
     }
 
-    /// This language's table as written in its source file.
-    pub fn entries(self) -> &'static [(&'static str, &'static str)] {
+    /// This language's table as written: `key = value` lines, `#` comments.
+    /// Plain text rather than a Rust array of string pairs, because the
+    /// array's pointer table alone would cost more of the shipped size than
+    /// the parsing at start-up costs time.
+    pub fn source(self) -> &'static str {
         match self {
-            Lang::En => en::EN,
-            Lang::Cs => cs::CS,
+            Lang::En => include_str!("en.txt"),
+            Lang::Cs => include_str!("cs.txt"),
         }
+    }
+
+    /// This language's entries in file order.
+    pub fn entries(self) -> Vec<(&'static str, &'static str)> {
+        entries_of(self.source()).collect()
     }
 
     fn table(self) -> &'static HashMap<&'static str, &'static str> {
@@ -84,8 +89,24 @@ impl Lang {
             Lang::En => &EN_TABLE,
             Lang::Cs => &CS_TABLE,
         };
-        cell.get_or_init(|| self.entries().iter().copied().collect())
+        cell.get_or_init(|| entries_of(self.source()).collect())
     }
+}
+
+/// The `key = value` entries of a table's text; blank lines and `#` comments
+/// are skipped (a line that is neither is reported by `malformed_lines`).
+fn entries_of(text: &'static str) -> impl Iterator<Item = (&'static str, &'static str)> {
+    text.lines()
+        .filter(|line| !line.is_empty() && !line.starts_with('#'))
+        .filter_map(|line| line.split_once(" = "))
+}
+
+/// The lines of a table's text that are not an entry, a comment or blank.
+pub fn malformed_lines(lang: Lang) -> Vec<&'static str> {
+    lang.source()
+        .lines()
+        .filter(|line| !line.is_empty() && !line.starts_with('#') && !line.contains(" = "))
+        .collect()
 }
 
 thread_local! {
@@ -242,5 +263,5 @@ pub fn arg<T: Arg + ?Sized>(value: &T) -> String {
 
 /// Every key of the English table (for completeness tests).
 pub fn keys() -> impl Iterator<Item = &'static str> {
-    en::EN.iter().map(|(k, _)| *k)
+    entries_of(Lang::En.source()).map(|(k, _)| k)
 }
