@@ -3,6 +3,7 @@
 //! results are collected from the calculator's pure `compute`. No web types.
 
 use crate::form::{validate, FieldState};
+use crate::i18n::render;
 use crate::model::{Calculator, InputKind, OutValue, OutputKind, Values};
 
 /// Points of a sweep (the issue asks for about 200).
@@ -153,7 +154,7 @@ pub fn sweep(
         };
         let outcome = validate(field, &state).and_then(|value| {
             values.0.insert(field.id, value);
-            (calc.compute)(&values).map_err(|e| e.message)
+            (calc.compute)(&values).map_err(|e| render(&e.message))
         });
         match outcome {
             Ok(computed) => {

@@ -1,7 +1,7 @@
 //! The state of a calculator's fields and its URL form, without web types:
 //! raw text as typed → validated [`Value`]s, and query string ↔ field state.
 
-use crate::i18n::{t, t_fmt};
+use crate::i18n::{render, t, t_fmt};
 use crate::model::{Bound, CalcError, Calculator, Computed, Input, InputKind, Value, Values};
 use crate::units::{
     format_plain, format_sig, parse_quantity, parse_quantity_with, split_number_text, DecimalMark,
@@ -260,7 +260,7 @@ pub fn validate_with(
             }
             let unit = unit_of(input, state.unit);
             let si = parse_quantity_with(&state.text, *quantity, unit, mark)
-                .map_err(|e| e.to_string())?;
+                .map_err(|e| render(&e.message()))?;
             check_bounds(si, *min, *max, unit).map(Value::Number)
         }
         InputKind::List { quantity, min, .. } => {
@@ -274,7 +274,7 @@ pub fn validate_with(
                 .enumerate()
                 .map(|(n, item)| {
                     parse_quantity_with(item, *quantity, unit, mark)
-                        .map_err(|e| e.to_string())
+                        .map_err(|e| render(&e.message()))
                         .and_then(|v| check_bounds(v, *min, Bound::None, unit))
                         .map_err(|m| t_fmt("error.list_item", &[&(n + 1).to_string(), &m]))
                 })
@@ -459,7 +459,7 @@ impl Outcome {
             Outcome::Failed(CalcError {
                 input: Some(k),
                 message,
-            }) if *k == id => Some(message.clone()),
+            }) if *k == id => Some(render(message)),
             _ => None,
         }
     }

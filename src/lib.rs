@@ -8,6 +8,7 @@ pub mod calculators;
 pub mod explore;
 pub mod form;
 pub mod i18n;
+pub mod message;
 pub mod model;
 pub mod numerics;
 pub mod physics;

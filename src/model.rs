@@ -10,6 +10,7 @@
 
 use std::collections::HashMap;
 
+use crate::message::{message, Message};
 use crate::physics::Fault;
 use crate::plot::Plot;
 use crate::units::{Quantity, Unit};
@@ -327,18 +328,18 @@ impl Computed {
     }
 }
 
-/// Why a calculator could not compute: a sentence, and the input it is about.
+/// Why a calculator could not compute: a message, and the input it is about.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CalcError {
     pub input: Option<&'static str>,
-    pub message: String,
+    pub message: Message,
 }
 
 impl CalcError {
     fn missing(id: &'static str) -> Self {
         CalcError {
             input: Some(id),
-            message: format!("{id} is missing."),
+            message: message!("error.missing", id),
         }
     }
 }
@@ -347,55 +348,9 @@ impl<E: Fault> From<E> for CalcError {
     fn from(error: E) -> Self {
         CalcError {
             input: error.input(),
-            message: sentence(&error.to_string()),
+            message: error.message(),
         }
     }
-}
-
-/// A physics message as shown: a leading word capitalised, ending with a full stop, and
-/// with long numbers such as 0.09645061728395061 cut to 4 significant digits.
-pub fn sentence(text: &str) -> String {
-    let mut out = String::with_capacity(text.len());
-    let mut rest = text;
-    while let Some(start) = rest.find(|c: char| c.is_ascii_digit()) {
-        // A digit right after a letter or underscore belongs to a name (v10, x_b).
-        let after_name = rest[..start]
-            .chars()
-            .next_back()
-            .is_some_and(|c| c.is_alphanumeric() || c == '_');
-        let len = rest[start..]
-            .find(|c: char| !(c.is_ascii_digit() || c == '.' || c == 'e' || c == '-'))
-            .unwrap_or(rest.len() - start);
-        let token = rest[start..start + len].trim_end_matches(['.', 'e', '-']);
-        let digits = token
-            .chars()
-            .take_while(|c| *c != 'e')
-            .filter(char::is_ascii_digit)
-            .count();
-        out.push_str(&rest[..start]);
-        match token.parse::<f64>() {
-            Ok(value) if !after_name && digits > 6 => {
-                out.push_str(&crate::units::format_sig(value, 4))
-            }
-            _ => out.push_str(token),
-        }
-        rest = &rest[start + token.len()..];
-    }
-    out.push_str(rest);
-    // Capitalise a leading word, never a leading symbol such as m or x_allow.
-    let first_word = out.split(' ').next().unwrap_or("");
-    let mut text = if first_word.len() > 1 && first_word.chars().all(|c| c.is_ascii_lowercase()) {
-        let mut chars = out.chars();
-        chars
-            .next()
-            .map_or_else(String::new, |c| c.to_uppercase().chain(chars).collect())
-    } else {
-        out
-    };
-    if !text.ends_with(['.', '!', '?']) {
-        text.push('.');
-    }
-    text
 }
 
 impl Input {
@@ -588,27 +543,5 @@ impl Input {
             }
             InputKind::Choice { .. } | InputKind::Text { .. } => None,
         }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::sentence;
-
-    #[test]
-    fn physics_messages_read_as_sentences() {
-        assert_eq!(
-            sentence("friction alone stops the body within 0.09645061728395061 m, inside x_allow = 0.15 m"),
-            "Friction alone stops the body within 0.09645 m, inside x_allow = 0.15 m."
-        );
-        assert_eq!(
-            sentence("m must be greater than zero (got -5)"),
-            "m must be greater than zero (got -5)."
-        );
-        assert_eq!(
-            sentence("v10 (1.23456789 m/s) must exceed v20"),
-            "v10 (1.235 m/s) must exceed v20."
-        );
-        assert_eq!(sentence("W (1e-7 J) is fine."), "W (1e-7 J) is fine.");
     }
 }

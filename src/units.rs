@@ -5,6 +5,8 @@
 
 use thiserror::Error;
 
+use crate::message::{display_as_message, message, Message, MessageArg};
+
 mod expression;
 
 pub use expression::{parse_unit_expression, UnitExpr, UnitExprError, STANDARD_GRAVITY};
@@ -579,18 +581,19 @@ impl Quantity {
     }
 
     /// The units a field of this quantity offers, for messages: `m, mm, km`.
-    pub fn accepted_units(self) -> String {
-        self.units()
-            .iter()
-            .map(|u| {
-                if u.symbol.is_empty() {
-                    crate::i18n::t("quantity.no_unit")
-                } else {
-                    u.label.to_string()
-                }
-            })
-            .collect::<Vec<_>>()
-            .join(", ")
+    fn accepted_units(self) -> MessageArg {
+        MessageArg::List(
+            self.units()
+                .iter()
+                .map(|u| {
+                    if u.symbol.is_empty() {
+                        Message::key("quantity.no_unit").into()
+                    } else {
+                        u.label.into()
+                    }
+                })
+                .collect(),
+        )
     }
 }
 
@@ -618,63 +621,75 @@ impl DecimalMark {
 /// Why a typed value could not be read.
 #[derive(Debug, Clone, PartialEq, Eq, Error)]
 pub enum ParseError {
-    #[error("{}", crate::i18n::t("error.parse.empty"))]
     Empty,
-    #[error("{}", crate::i18n::t_fmt("error.parse.not_a_number", &[crate::i18n::arg(.0)]))]
     NotANumber(String),
-    #[error("{}", crate::i18n::t_fmt("error.parse.unknown_unit", &[crate::i18n::arg(.unit), crate::i18n::arg(.quantity), crate::i18n::arg(.accepted)]))]
-    UnknownUnit {
-        unit: String,
-        quantity: String,
-        accepted: String,
-    },
-    #[error("{}", crate::i18n::t("error.parse.overflow"))]
+    UnknownUnit { unit: String, quantity: Quantity },
     Overflow,
-    #[error("{}", crate::i18n::t_fmt("error.parse.separator", &[crate::i18n::arg(.0)]))]
     Separator(String),
 }
 
-/// Human name of a quantity, used in messages.
-pub fn quantity_name(q: Quantity) -> String {
-    use Quantity::*;
-    let id = match q {
-        Dimensionless => "dimensionless",
-        Mass => "mass",
-        Length => "length",
-        Time => "time",
-        Velocity => "velocity",
-        Acceleration => "acceleration",
-        Force => "force",
-        Stiffness => "stiffness",
-        Compliance => "compliance",
-        Damping => "damping",
-        InverseLength => "inverse_length",
-        Pressure => "pressure",
-        Energy => "energy",
-        Angle => "angle",
-        AngularFrequency => "angular_frequency",
-        Rate => "rate",
-        Area => "area",
-        SecondMoment => "second_moment",
-        SectionModulus => "section_modulus",
-        Moment => "moment",
-        StressIntensity => "stress_intensity",
-        EnergyPerArea => "energy_per_area",
-        EnergyDensity => "energy_density",
-        Viscosity => "viscosity",
-        CreepCompliance => "creep_compliance",
-        ContactCompliance => "contact_compliance",
-        Density => "density",
-        Volume => "volume",
-        Power => "power",
-        MomentOfInertia => "moment_of_inertia",
-        SpecificEnergy => "specific_energy",
-        Frequency => "frequency",
-        Diffusivity => "diffusivity",
-        HeatTransfer => "heat_transfer",
-        Conductivity => "conductivity",
-    };
-    crate::i18n::t(&format!("quantity.{id}"))
+impl ParseError {
+    /// What is wrong, as a key of the language tables and its arguments.
+    pub fn message(&self) -> Message {
+        match self {
+            ParseError::Empty => Message::key("error.parse.empty"),
+            ParseError::NotANumber(text) => message!("error.parse.not_a_number", text.clone()),
+            ParseError::UnknownUnit { unit, quantity } => message!(
+                "error.parse.unknown_unit",
+                unit.clone(),
+                Message::key(quantity.name_key()),
+                quantity.accepted_units()
+            ),
+            ParseError::Overflow => Message::key("error.parse.overflow"),
+            ParseError::Separator(text) => message!("error.parse.separator", text.clone()),
+        }
+    }
+}
+
+display_as_message!(ParseError);
+
+impl Quantity {
+    /// The language-table key of the quantity's name, used in messages.
+    pub fn name_key(self) -> &'static str {
+        use Quantity::*;
+        match self {
+            Dimensionless => "quantity.dimensionless",
+            Mass => "quantity.mass",
+            Length => "quantity.length",
+            Time => "quantity.time",
+            Velocity => "quantity.velocity",
+            Acceleration => "quantity.acceleration",
+            Force => "quantity.force",
+            Stiffness => "quantity.stiffness",
+            Compliance => "quantity.compliance",
+            Damping => "quantity.damping",
+            InverseLength => "quantity.inverse_length",
+            Pressure => "quantity.pressure",
+            Energy => "quantity.energy",
+            Angle => "quantity.angle",
+            AngularFrequency => "quantity.angular_frequency",
+            Rate => "quantity.rate",
+            Area => "quantity.area",
+            SecondMoment => "quantity.second_moment",
+            SectionModulus => "quantity.section_modulus",
+            Moment => "quantity.moment",
+            StressIntensity => "quantity.stress_intensity",
+            EnergyPerArea => "quantity.energy_per_area",
+            EnergyDensity => "quantity.energy_density",
+            Viscosity => "quantity.viscosity",
+            CreepCompliance => "quantity.creep_compliance",
+            ContactCompliance => "quantity.contact_compliance",
+            Density => "quantity.density",
+            Volume => "quantity.volume",
+            Power => "quantity.power",
+            MomentOfInertia => "quantity.moment_of_inertia",
+            SpecificEnergy => "quantity.specific_energy",
+            Frequency => "quantity.frequency",
+            Diffusivity => "quantity.diffusivity",
+            HeatTransfer => "quantity.heat_transfer",
+            Conductivity => "quantity.conductivity",
+        }
+    }
 }
 
 /// Splits typed text into its leading number and the rest (the unit).
@@ -758,8 +773,7 @@ pub fn parse_quantity_with(
         }
         None => Err(ParseError::UnknownUnit {
             unit: rest.to_string(),
-            quantity: quantity_name(q),
-            accepted: q.accepted_units(),
+            quantity: q,
         }),
     }
 }

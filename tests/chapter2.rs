@@ -4,6 +4,7 @@
 //! conservation laws and an independent ODE integration.
 
 use approx::{assert_abs_diff_eq, assert_relative_eq};
+use impacts::i18n::render;
 use impacts::physics::collision::{
     ballistic_pendulum, collide, hammer, hammer_efficiencies, hammer_fall_velocity, oblique,
     restitution_from_drop, BallisticPendulum, CollisionError, Loss, Partner, Swing,
@@ -500,9 +501,7 @@ fn oblique_separating_is_an_error() {
     .unwrap_err();
     assert!(matches!(err, CollisionError::Separating { .. }));
     assert_eq!(err.input(), None);
-    assert!(err
-        .to_string()
-        .contains("separate along the normal; no impact"));
+    assert!(render(&err.message()).contains("separate along the normal; no impact"));
     // Same speed and direction: no approach either.
     assert!(oblique(1.0, Partner::Massive, 1.0, 0.3, 1.0, 0.3, 0.5).is_err());
 }
@@ -715,14 +714,14 @@ fn invalid_collision_inputs() {
     }
     let err = collide(1.0, f, 1.0, 2.0, r).unwrap_err();
     assert_eq!(
-        err.to_string(),
+        render(&err.message()),
         "The bodies do not approach each other: v10 (1 m/s) must exceed v20 (2 m/s)."
     );
     // ½ μ Δv² = ½ · 0.5 · 1 = 0.25 J is all there is.
     assert!(collide(1.0, f, 2.0, 1.0, Loss::Dissipated(0.25)).is_ok());
     let err = collide(1.0, f, 2.0, 1.0, Loss::Dissipated(0.26)).unwrap_err();
     assert!(matches!(err, CollisionError::TooMuchDissipation { .. }));
-    assert!(err.to_string().contains("0.26 J"));
+    assert!(render(&err.message()).contains("0.26 J"));
 }
 
 #[test]

@@ -8,6 +8,7 @@
 #![allow(clippy::excessive_precision)]
 
 use approx::assert_relative_eq;
+use impacts::i18n::render;
 use impacts::numerics::lambert_w::{lambert_w0, lambert_w0_branch_ratio};
 use impacts::numerics::ode::{self, Direction, OdeError, Options};
 use impacts::numerics::roots::{brent, RootError};
@@ -935,7 +936,7 @@ fn impossible_designs_are_reported() {
         design_for_distance(m, v0, DesignCase::SpringViscous { b: 1e4 }, m * v0 / 1e4).unwrap_err();
     assert!(matches!(e, StoppingError::DamperStopsSooner { .. }));
     assert_eq!(e.input(), Some("x_allow"));
-    assert!(e.to_string().contains("no spring is needed"));
+    assert!(render(&e.message()).contains("no spring is needed"));
     // Just inside the damper-only limit a (soft) spring still exists.
     let d = design_for_distance(
         m,
@@ -1024,7 +1025,7 @@ fn springs_series_and_parallel() {
     let e = combine(&[1.0, -2.0], Arrangement::Parallel).unwrap_err();
     assert!(matches!(e, SpringsError::BadStiffness { index: 2, .. }));
     assert_eq!(e.input(), Some("k_list"));
-    assert!(e.to_string().contains("no. 2"));
+    assert!(render(&e.message()).contains("no. 2"));
     assert_eq!(
         combine(&[f64::NAN], Arrangement::Series)
             .unwrap_err()

@@ -9,6 +9,7 @@
 use approx::assert_relative_eq;
 use impacts::calculators::find;
 use impacts::form::{evaluate, from_preset_value, FieldState, Outcome};
+use impacts::i18n::render;
 use impacts::model::{Computed, OutValue};
 use impacts::physics::gas_cushion::{Cushion, GasCushionError};
 use impacts::physics::Fault;
@@ -160,9 +161,9 @@ fn gas_invalid_inputs_name_the_field() {
         Outcome::Failed(e) => {
             assert_eq!(e.input, Some("delta"));
             assert!(
-                e.message.contains("less than the cushion height"),
+                render(&e.message).contains("less than the cushion height"),
                 "{}",
-                e.message
+                render(&e.message)
             );
         }
         other => panic!("{other:?}"),

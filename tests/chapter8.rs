@@ -4,6 +4,7 @@
 
 use impacts::calculators::ALL;
 use impacts::form::{evaluate, from_preset_value, FieldState, Outcome};
+use impacts::i18n::render;
 use impacts::model::{Calculator, Computed, OutValue};
 use impacts::physics::similarity::{regime, scale, value, Law, Number, Quantities};
 
@@ -160,7 +161,7 @@ fn text(c: &Computed, id: &str) -> String {
 
 fn failure(id: &str, inputs: &[(&str, &str)]) -> (Option<&'static str>, String) {
     match run(id, inputs) {
-        Outcome::Failed(e) => (e.input, e.message),
+        Outcome::Failed(e) => (e.input, render(&e.message)),
         other => panic!("{id} {inputs:?} should fail: {other:?}"),
     }
 }

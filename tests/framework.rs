@@ -4,7 +4,7 @@
 
 use impacts::calculators::ALL;
 use impacts::form::{build_query, evaluate, from_preset_value, validate, FieldState, Outcome};
-use impacts::i18n::lookup;
+use impacts::i18n::{lookup, render};
 use impacts::model::{Calculator, InputKind, OutValue};
 use impacts::ui::route_from_query;
 
@@ -256,7 +256,7 @@ fn bad_input_gives_a_message_never_a_panic() {
                         &format!("{}={text}", input.id),
                     ),
                     Outcome::Invalid(errors) => assert!(errors.iter().all(|(_, m)| !m.is_empty())),
-                    Outcome::Failed(error) => assert!(!error.message.is_empty()),
+                    Outcome::Failed(error) => assert!(!render(&error.message).is_empty()),
                 }
             }
         }

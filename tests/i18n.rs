@@ -115,3 +115,156 @@ fn browser_preferences_choose_the_language() {
     assert_eq!(Lang::from_code("cs"), Some(Lang::Cs));
     assert_eq!(Lang::from_code("xx"), None);
 }
+
+/// Every `.rs` file under `dir`.
+fn rust_files(dir: &std::path::Path) -> Vec<std::path::PathBuf> {
+    let mut files = Vec::new();
+    for entry in std::fs::read_dir(dir).unwrap().flatten() {
+        let path = entry.path();
+        if path.is_dir() {
+            files.extend(rust_files(&path));
+        } else if path.extension().is_some_and(|e| e == "rs") {
+            files.push(path);
+        }
+    }
+    files
+}
+
+fn source_dir(dir: &str) -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("src")
+        .join(dir)
+}
+
+#[test]
+fn physics_and_numerics_need_no_language_table() {
+    let mut checked = 0;
+    for dir in ["physics", "numerics"] {
+        for file in rust_files(&source_dir(dir)) {
+            let text = std::fs::read_to_string(&file).unwrap();
+            assert!(
+                !text.contains("i18n"),
+                "{} mentions i18n: its errors should be messages (keys and arguments)",
+                file.display()
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked > 20, "only {checked} files found");
+}
+
+/// Every string literal in the sources (outside the tables) that starts with
+/// one of `prefixes`, such as `"error.param.negative"`.
+fn literal_keys(prefixes: &[&str]) -> BTreeSet<String> {
+    let tables = source_dir("i18n");
+    let mut found = BTreeSet::new();
+    for file in rust_files(&source_dir("")) {
+        if file.starts_with(&tables) {
+            continue;
+        }
+        let text = std::fs::read_to_string(&file).unwrap();
+        for prefix in prefixes {
+            let quoted = format!("\"{prefix}");
+            for (at, _) in text.match_indices(&quoted) {
+                let rest = &text[at + 1..];
+                let key = &rest[..rest.find('"').unwrap()];
+                if !key.contains(['{', ' ']) && !key.ends_with('.') {
+                    found.insert(key.to_string());
+                }
+            }
+        }
+    }
+    found
+}
+
+#[test]
+fn every_message_key_exists_in_both_tables() {
+    let used = literal_keys(&["error.", "quantity."]);
+    assert!(used.len() > 100, "only {} keys found", used.len());
+    for lang in Lang::ALL {
+        let table = keys(lang);
+        let missing: Vec<_> = used
+            .iter()
+            .filter(|k| !table.contains(k.as_str()))
+            .collect();
+        assert!(missing.is_empty(), "missing in {lang:?}: {missing:?}");
+    }
+}
+
+#[test]
+fn physics_errors_read_as_sentences_in_both_languages() {
+    use impacts::i18n::render;
+    use impacts::physics::stopping::StoppingError;
+    use impacts::physics::{Fault, ParamError};
+    use impacts::units::{parse_quantity, Quantity};
+
+    let negative = ParamError::NotPositive {
+        name: "m",
+        value: -0.5,
+    };
+    let friction = StoppingError::FrictionStopsSooner {
+        x_allow: 0.15,
+        x_friction: 0.09645061728395061,
+    };
+    let samples = StoppingError::DampingTooStrong {
+        rho: 1234000.0,
+        max: 0.0001234,
+    };
+    let unit = parse_quantity("3 furlong", Quantity::Length, Quantity::Length.si_unit())
+        .unwrap_err()
+        .message();
+
+    set_language(Lang::En);
+    // A symbol stays as it is, a leading word is capitalised, both end with a full stop.
+    assert_eq!(
+        render(&negative.message()),
+        "m must be greater than zero (got -0.5)."
+    );
+    assert_eq!(
+        render(&friction.message()),
+        "Friction alone stops the body within 0.09645 m, inside x_allow = 0.15 m, so no spring is needed."
+    );
+    assert!(
+        render(&samples.message()).contains("= 1.234 × 10⁶ exceeds 1.234 × 10⁻⁴"),
+        "{}",
+        render(&samples.message())
+    );
+    assert_eq!(
+        render(&unit),
+        "“furlong” is not a unit of length; use one of m, µm, mm, cm, km, in, ft."
+    );
+
+    set_language(Lang::Cs);
+    assert_eq!(
+        render(&negative.message()),
+        "m musí být větší než nula (zadáno -0,5)."
+    );
+    assert_eq!(
+        render(&friction.message()),
+        "samotné tření zastaví těleso na dráze 0,09645 m, tedy v mezích x_allow = 0,15 m, pružina tedy není potřeba."
+    );
+    assert!(
+        render(&samples.message()).contains("= 1,234 × 10⁶ převyšuje 1,234 × 10⁻⁴"),
+        "{}",
+        render(&samples.message())
+    );
+    assert!(
+        render(&unit)
+            .starts_with("„furlong“ není jednotkou veličiny délka; použijte jednu z m, µm"),
+        "{}",
+        render(&unit)
+    );
+    set_language(Lang::En);
+}
+
+#[test]
+fn errors_display_without_the_language_table() {
+    use impacts::physics::ParamError;
+    let error = ParamError::OutOfRange {
+        name: "e",
+        value: 1.5,
+        min: 0.0,
+        max: 1.0,
+    };
+    assert_eq!(error.to_string(), "error.param.out_of_range(e, 0, 1, 1.5)");
+}

@@ -1,6 +1,7 @@
 //! Units: the unit-expression parser, every unit factor against its
 //! defining value, round trips, typed spellings, lists and decimal comma.
 
+use impacts::i18n::render;
 use impacts::units::{parse_unit_expression, UnitExpr, UnitExprError};
 
 fn expr(text: &str) -> UnitExpr {
@@ -77,7 +78,7 @@ fn inverse_units_have_every_usual_spelling() {
 
 #[test]
 fn bad_expressions_name_the_bad_part() {
-    let message = |text: &str| parse_unit_expression(text).unwrap_err().to_string();
+    let message = |text: &str| render(&parse_unit_expression(text).unwrap_err().message());
     assert_eq!(
         parse_unit_expression("kg^"),
         Err(UnitExprError::MissingExponent("kg^".into()))
@@ -512,18 +513,22 @@ fn inverse_lengths_can_be_linked() {
 
 #[test]
 fn an_unknown_unit_names_the_accepted_ones() {
-    let message = parse_quantity("3 furlong", Quantity::Length, Quantity::Length.si_unit())
-        .unwrap_err()
-        .to_string();
+    let message = render(
+        &parse_quantity("3 furlong", Quantity::Length, Quantity::Length.si_unit())
+            .unwrap_err()
+            .message(),
+    );
     assert!(message.contains("furlong"), "{message}");
     assert!(message.contains("m, µm, mm, cm, km, in, ft"), "{message}");
-    let message = parse_quantity(
-        "3 x",
-        Quantity::Acceleration,
-        Quantity::Acceleration.si_unit(),
-    )
-    .unwrap_err()
-    .to_string();
+    let message = render(
+        &parse_quantity(
+            "3 x",
+            Quantity::Acceleration,
+            Quantity::Acceleration.si_unit(),
+        )
+        .unwrap_err()
+        .message(),
+    );
     assert!(message.contains("m/s², g₀"), "{message}");
 }
 

@@ -2,6 +2,7 @@
 //! thickness of 1e300 m) can overflow a result to infinity; the page then
 //! says so in a sentence instead of showing it.
 
+use crate::message::Message;
 use crate::model::{CalcError, Computed, OutValue};
 
 /// `computed` if every result and every plotted point is finite.
@@ -31,7 +32,7 @@ pub(crate) fn representable(computed: Computed) -> Result<Computed, CalcError> {
     } else {
         Err(CalcError {
             input: None,
-            message: crate::i18n::t("error.not_representable"),
+            message: Message::key("error.not_representable"),
         })
     }
 }

@@ -1,12 +1,11 @@
 //! Secs. 4.1–4.6: courses of stopping for every kind of resistance.
 
 use crate::calculators::with_unit;
-use crate::model::{
-    sentence, CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values,
-};
+use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
 use crate::physics::stopping::{
     design_for_distance, design_for_force, stop, Design, DesignCase, Resistance, State, Stopping,
 };
+use crate::physics::Fault;
 use crate::plot::{sample, Axis, Cursor, Marker, Plot, Series};
 use crate::units::Quantity;
 
@@ -275,7 +274,7 @@ fn design(
                 out.num(consequence_id, consequence(&d));
             }
             Err(e) => {
-                out.note(note, vec![sentence(&e.to_string())]);
+                out.note(note, vec![crate::i18n::render(&e.message())]);
             }
         }
     }

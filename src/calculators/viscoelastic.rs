@@ -108,7 +108,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     if !representable {
         return Err(CalcError {
             input: None,
-            message: crate::i18n::t("error.not_representable"),
+            message: crate::message::Message::key("error.not_representable"),
         });
     }
 

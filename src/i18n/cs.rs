@@ -1573,4 +1573,6 @@ pub static CS: &[(&str, &str)] = &[
     ("sweep.limit.above", "{0} nad {1}: {2}"),
     ("sweep.limit.between", "{0} mezi {1} a {2}: {3}"),
     ("sweep.limit.everywhere", "Žádný bod rozsahu nelze spočítat: {0}"),
+    // errors-as-data
+    ("error.missing", "{0} chybí."),
 ];

@@ -1572,4 +1572,6 @@ pub static EN: &[(&str, &str)] = &[
     ("scaling.note.strain_rate", "With the same strain rate the impact velocities differ, so the inertial stresses ρv² do not stay equal: the model is similar in rate-dependent plastic behaviour, not in inertia (Sec. 8.4)."),
     // (end of chapter 8 block)
 
+    // errors-as-data
+    ("error.missing", "{0} is missing."),
 ];

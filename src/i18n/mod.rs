@@ -13,7 +13,8 @@ use std::cell::Cell;
 use std::collections::HashMap;
 use std::sync::OnceLock;
 
-use crate::units::DecimalMark;
+use crate::message::{Message, MessageArg};
+use crate::units::{format_plain, format_sig, round_sig, DecimalMark};
 
 /// A language of the interface.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -205,9 +206,7 @@ pub trait Arg {
 /// (0.09645061728395061 → 0.09645, 2 → 2).
 impl Arg for f64 {
     fn arg(&self) -> String {
-        number(&crate::units::format_plain(crate::units::round_sig(
-            *self, 4,
-        )))
+        number(&format_plain(round_sig(*self, 4)))
     }
 }
 
@@ -229,15 +228,87 @@ impl Arg for String {
     }
 }
 
-impl Arg for crate::numerics::ode::OdeError {
-    fn arg(&self) -> String {
-        self.to_string()
-    }
-}
-
 /// A message argument (used by the error types' messages).
 pub fn arg<T: Arg + ?Sized>(value: &T) -> String {
     value.arg()
+}
+
+/// A message as a sentence in the current language: the text of its key
+/// with `{0}`, `{1}` … filled in, a leading word capitalised and a full stop
+/// at the end.
+pub fn render(message: &Message) -> String {
+    let text = fill(message);
+    // Capitalise a leading word, never a leading symbol such as m or x_allow.
+    let first_word = text.split(' ').next().unwrap_or("");
+    let mut text = if first_word.len() > 1 && first_word.chars().all(|c| c.is_ascii_lowercase()) {
+        let mut chars = text.chars();
+        chars
+            .next()
+            .map_or_else(String::new, |c| c.to_uppercase().chain(chars).collect())
+    } else {
+        text
+    };
+    if !text.ends_with(['.', '!', '?']) {
+        text.push('.');
+    }
+    text
+}
+
+/// The text of a message's key with its placeholders filled in one pass, so
+/// that an argument's own text (say a typed `{1}`) stays as it is.
+fn fill(message: &Message) -> String {
+    let template = t(message.key);
+    let mut out = String::with_capacity(template.len());
+    let mut rest = template.as_str();
+    while let Some(start) = rest.find('{') {
+        out.push_str(&rest[..start]);
+        let after = &rest[start + 1..];
+        let index = after
+            .find('}')
+            .and_then(|end| Some((after[..end].parse::<usize>().ok()?, end)));
+        match index.and_then(|(n, end)| Some((message.args.get(n)?, end))) {
+            Some((arg, end)) => {
+                out.push_str(&arg_text(arg));
+                rest = &after[end + 1..];
+            }
+            None => {
+                out.push('{');
+                rest = after;
+            }
+        }
+    }
+    out.push_str(rest);
+    out
+}
+
+fn arg_text(arg: &MessageArg) -> String {
+    match arg {
+        MessageArg::Number(value) => message_number(*value),
+        MessageArg::Count(count) => count.to_string(),
+        MessageArg::Name(name) => name.to_string(),
+        MessageArg::Text(text) => text.clone(),
+        MessageArg::Message(message) => fill(message),
+        MessageArg::List(items) => items.iter().map(arg_text).collect::<Vec<_>>().join(", "),
+    }
+}
+
+/// A number in a message: four significant digits, no float noise
+/// (0.09645061728395061 → 0.09645, 2 → 2), and a power of ten where the
+/// digits would run long (1234000 → 1.234 × 10⁶, 0.0001234 → 1.234 × 10⁻⁴),
+/// with the current language's decimal mark.
+fn message_number(value: f64) -> String {
+    let plain = format_plain(round_sig(value, 4));
+    let digits = plain
+        .chars()
+        .take_while(|c| *c != 'e')
+        .filter(char::is_ascii_digit)
+        .count();
+    if digits > 6 {
+        let sign = if value < 0.0 { "-" } else { "" };
+        number(&format!("{sign}{}", format_sig(value.abs(), 4)))
+    } else {
+        number(&plain)
+    }
 }
 
 /// Every key of the English table (for completeness tests).

@@ -2,23 +2,18 @@
 //! absorbers, and the energy balance used to size a shock absorber.
 
 use super::{in_range, non_negative, positive, Fault, ParamError};
+use crate::message::{display_as_message, message, Message};
 use std::f64::consts::PI;
 use thiserror::Error;
 
 /// Why an absorber calculation cannot be done.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum AbsorberError {
-    #[error(transparent)]
     Param(#[from] ParamError),
-    #[error("{}", crate::i18n::t_fmt("error.absorber.density_order", &[crate::i18n::arg(.rho_star), crate::i18n::arg(.rho)]))]
     DensityOrder { rho_star: f64, rho: f64 },
-    #[error("{}", crate::i18n::t_fmt("error.absorber.short_list", &[crate::i18n::arg(.count)]))]
     ShortList { count: usize },
-    #[error("{}", crate::i18n::t_fmt("error.absorber.densification_before_yield", &[crate::i18n::arg(.eps_y), crate::i18n::arg(.eps_d)]))]
     DensificationBeforeYield { eps_y: f64, eps_d: f64 },
-    #[error("{}", crate::i18n::t("error.absorber.no_motion"))]
     NoMotion,
-    #[error("{}", crate::i18n::t_fmt("error.absorber.whole_count", &[crate::i18n::arg(.0)]))]
     NotWholeCount(f64),
 }
 
@@ -33,7 +28,24 @@ impl Fault for AbsorberError {
             AbsorberError::NotWholeCount(_) => Some("count"),
         }
     }
+
+    fn message(&self) -> Message {
+        match self {
+            AbsorberError::Param(p) => p.message(),
+            AbsorberError::DensityOrder { rho_star, rho } => {
+                message!("error.absorber.density_order", *rho_star, *rho)
+            }
+            AbsorberError::ShortList { count } => message!("error.absorber.short_list", *count),
+            AbsorberError::DensificationBeforeYield { eps_y, eps_d } => {
+                message!("error.absorber.densification_before_yield", *eps_y, *eps_d)
+            }
+            AbsorberError::NoMotion => Message::key("error.absorber.no_motion"),
+            AbsorberError::NotWholeCount(count) => message!("error.absorber.whole_count", *count),
+        }
+    }
 }
+
+display_as_message!(AbsorberError);
 
 // ---------------------------------------------------------------------------
 // 6.4 Cellular materials

@@ -4,21 +4,17 @@
 //! (Figs. 5.7–5.9, Eqs. (5.9)–(5.14)).
 
 use super::{finite, positive, Fault, ParamError};
+use crate::message::{display_as_message, message, Message};
 use std::f64::consts::PI;
 use thiserror::Error;
 
 /// Why a section or a bending state cannot be computed.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum BendingError {
-    #[error(transparent)]
     Param(#[from] ParamError),
-    #[error("{}", crate::i18n::t_fmt("error.bending.bore", &[crate::i18n::arg(.d), crate::i18n::arg(.outer)]))]
     BoreTooLarge { d: f64, outer: f64 },
-    #[error("{}", crate::i18n::t_fmt("error.bending.web", &[crate::i18n::arg(.t_w), crate::i18n::arg(.b)]))]
     WebTooWide { t_w: f64, b: f64 },
-    #[error("{}", crate::i18n::t_fmt("error.bending.flanges", &[crate::i18n::arg(.t_f), crate::i18n::arg(.h)]))]
     FlangesTooThick { t_f: f64, h: f64 },
-    #[error("{}", crate::i18n::t("error.not_representable"))]
     NotRepresentable,
 }
 
@@ -32,7 +28,19 @@ impl Fault for BendingError {
             BendingError::NotRepresentable => None,
         }
     }
+
+    fn message(&self) -> Message {
+        match self {
+            BendingError::Param(p) => p.message(),
+            BendingError::BoreTooLarge { d, outer } => message!("error.bending.bore", *d, *outer),
+            BendingError::WebTooWide { t_w, b } => message!("error.bending.web", *t_w, *b),
+            BendingError::FlangesTooThick { t_f, h } => message!("error.bending.flanges", *t_f, *h),
+            BendingError::NotRepresentable => Message::key("error.not_representable"),
+        }
+    }
 }
+
+display_as_message!(BendingError);
 
 /// A cross-section symmetric about its neutral axis (bending about the
 /// horizontal axis, z measured upwards from it), dimensions in m.

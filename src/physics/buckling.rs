@@ -2,6 +2,7 @@
 //! (Eqs. (5.15)–(5.19)), with the end factors of errata A7.
 
 use super::{finite, non_negative, positive, Fault, ParamError};
+use crate::message::{display_as_message, Message};
 use crate::numerics::roots::brent;
 use std::f64::consts::PI;
 use thiserror::Error;
@@ -9,7 +10,6 @@ use thiserror::Error;
 /// Why a buckling calculation cannot be done.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum BucklingError {
-    #[error(transparent)]
     Param(#[from] ParamError),
 }
 
@@ -19,7 +19,15 @@ impl Fault for BucklingError {
             BucklingError::Param(p) => Some(p.input()),
         }
     }
+
+    fn message(&self) -> Message {
+        match self {
+            BucklingError::Param(p) => p.message(),
+        }
+    }
 }
+
+display_as_message!(BucklingError);
 
 /// How the ends of the bar are held.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -6,27 +6,20 @@
 //! are positive in the direction in which body 1 moves towards body 2.
 
 use super::{finite, in_range, non_negative, positive, Fault, ParamError};
+use crate::message::{display_as_message, message, Message};
 use std::f64::consts::PI;
 use thiserror::Error;
 
 /// Why a chapter-2 calculation cannot be done.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum CollisionError {
-    #[error(transparent)]
     Param(#[from] ParamError),
-    #[error("{}", crate::i18n::t_fmt("error.collision.not_approaching", &[crate::i18n::arg(.v10), crate::i18n::arg(.v20)]))]
     NotApproaching { v10: f64, v20: f64 },
-    #[error("{}", crate::i18n::t_fmt("error.collision.too_much_dissipation", &[crate::i18n::arg(.w), crate::i18n::arg(.available)]))]
     TooMuchDissipation { w: f64, available: f64 },
-    #[error("{}", crate::i18n::t_fmt("error.collision.rebound_above_drop", &[crate::i18n::arg(.hf), crate::i18n::arg(.h0)]))]
     ReboundAboveDrop { h0: f64, hf: f64 },
-    #[error("{}", crate::i18n::t_fmt("error.collision.swing_too_high", &[crate::i18n::arg(.h), crate::i18n::arg(.r)]))]
     SwingTooHigh { h: f64, r: f64 },
-    #[error("{}", crate::i18n::t_fmt("error.collision.swing_too_wide", &[crate::i18n::arg(.d), crate::i18n::arg(.r)]))]
     SwingTooWide { d: f64, r: f64 },
-    #[error("{}", crate::i18n::t_fmt("error.collision.separating", &[crate::i18n::arg(.v1n), crate::i18n::arg(.v2n)]))]
     Separating { v1n: f64, v2n: f64 },
-    #[error("{}", crate::i18n::t("error.not_representable"))]
     NotRepresentable,
 }
 
@@ -44,7 +37,34 @@ impl Fault for CollisionError {
             CollisionError::Separating { .. } | CollisionError::NotRepresentable => None,
         }
     }
+
+    fn message(&self) -> Message {
+        match self {
+            CollisionError::Param(p) => p.message(),
+            CollisionError::NotApproaching { v10, v20 } => {
+                message!("error.collision.not_approaching", *v10, *v20)
+            }
+            CollisionError::TooMuchDissipation { w, available } => {
+                message!("error.collision.too_much_dissipation", *w, *available)
+            }
+            CollisionError::ReboundAboveDrop { h0, hf } => {
+                message!("error.collision.rebound_above_drop", *hf, *h0)
+            }
+            CollisionError::SwingTooHigh { h, r } => {
+                message!("error.collision.swing_too_high", *h, *r)
+            }
+            CollisionError::SwingTooWide { d, r } => {
+                message!("error.collision.swing_too_wide", *d, *r)
+            }
+            CollisionError::Separating { v1n, v2n } => {
+                message!("error.collision.separating", *v1n, *v2n)
+            }
+            CollisionError::NotRepresentable => Message::key("error.not_representable"),
+        }
+    }
 }
+
+display_as_message!(CollisionError);
 
 /// Body 2 of a collision.
 #[derive(Debug, Clone, Copy, PartialEq)]

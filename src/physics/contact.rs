@@ -7,6 +7,7 @@
 //! of the beam, the body being damaged (decision D8).
 
 use super::{finite, in_range, non_negative, positive, Fault, ParamError, G_STANDARD};
+use crate::message::{display_as_message, message, Message};
 use crate::numerics::roots::{brent, RootError};
 use std::f64::consts::PI;
 use thiserror::Error;
@@ -14,13 +15,9 @@ use thiserror::Error;
 /// Why a ball-on-beam calculation cannot be done.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum ContactError {
-    #[error(transparent)]
     Param(#[from] ParamError),
-    #[error("{}", crate::i18n::t("error.not_representable"))]
     NotRepresentable,
-    #[error("{}", crate::i18n::t("error.contact.no_compliance"))]
     NoCompliance,
-    #[error("{}", crate::i18n::t_fmt("error.contact.root", &[crate::i18n::arg(&.0.to_string())]))]
     Root(RootError),
 }
 
@@ -32,7 +29,18 @@ impl Fault for ContactError {
             ContactError::Root(_) | ContactError::NotRepresentable => None,
         }
     }
+
+    fn message(&self) -> Message {
+        match self {
+            ContactError::Param(p) => p.message(),
+            ContactError::NotRepresentable => Message::key("error.not_representable"),
+            ContactError::NoCompliance => Message::key("error.contact.no_compliance"),
+            ContactError::Root(e) => message!("error.contact.root", e.to_string()),
+        }
+    }
 }
+
+display_as_message!(ContactError);
 
 /// Bending compliance of a simply supported beam under a central force,
 /// C0 = l³/(48 E J), m/N (Eq. (5.28)).

@@ -10,7 +10,7 @@
 use thiserror::Error;
 
 use super::Fault;
-use crate::i18n::{arg, t, t_fmt};
+use crate::message::{display_as_message, message, Message, MessageArg};
 
 /// Symbols of the SI base units, in the order of a [`Dimension`].
 pub const BASE_SYMBOLS: [&str; 7] = ["kg", "m", "s", "A", "K", "mol", "cd"];
@@ -21,33 +21,19 @@ pub type Dimension = [i32; 7];
 /// Why an analysis or a check cannot be done.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum DimError {
-    #[error("{}", t("error.dim.no_variables"))]
     NoVariables,
-    #[error("{}", t_fmt("error.dim.bad_entry", &[arg(.entry)]))]
     BadEntry { entry: String },
-    #[error("{}", t_fmt("error.dim.bad_name", &[arg(.name)]))]
     BadName { name: String },
-    #[error("{}", t_fmt("error.dim.duplicate", &[arg(.name)]))]
     DuplicateName { name: String },
-    #[error("{}", t_fmt("error.dim.unit", &[arg(.name), arg(.message)]))]
-    Unit { name: String, message: String },
-    #[error("{}", t_fmt("error.dim.unknown_repeating", &[arg(.name)]))]
+    Unit { name: String, message: Message },
     UnknownRepeating { name: String },
-    #[error("{}", t_fmt("error.dim.too_few_repeating", &[arg(.given), arg(.rank)]))]
     TooFewRepeating { given: usize, rank: usize },
-    #[error("{}", t_fmt("error.dim.too_many_repeating", &[arg(.given), arg(.rank)]))]
     TooManyRepeating { given: usize, rank: usize },
-    #[error("{}", t_fmt("error.dim.dependent_repeating", &[arg(.names)]))]
     DependentRepeating { names: String },
-    #[error("{}", t_fmt("error.dim.formula", &[arg(.message)]))]
-    Formula { message: String },
-    #[error("{}", t_fmt("error.dim.unknown_variable", &[arg(.name)]))]
+    Formula { message: Message },
     UnknownVariable { name: String },
-    #[error("{}", t_fmt("error.dim.two_unknowns", &[arg(.first), arg(.second)]))]
     TwoUnknowns { first: String, second: String },
-    #[error("{}", t_fmt("error.dim.nonlinear", &[arg(.name)]))]
     Nonlinear { name: String },
-    #[error("{}", t("error.dim.too_large"))]
     TooLarge,
 }
 
@@ -70,7 +56,42 @@ impl Fault for DimError {
             | DimError::Nonlinear { .. } => Some("formula"),
         }
     }
+
+    fn message(&self) -> Message {
+        match self {
+            DimError::NoVariables => Message::key("error.dim.no_variables"),
+            DimError::BadEntry { entry } => message!("error.dim.bad_entry", entry.clone()),
+            DimError::BadName { name } => message!("error.dim.bad_name", name.clone()),
+            DimError::DuplicateName { name } => message!("error.dim.duplicate", name.clone()),
+            DimError::Unit { name, message } => {
+                message!("error.dim.unit", name.clone(), message.clone())
+            }
+            DimError::UnknownRepeating { name } => {
+                message!("error.dim.unknown_repeating", name.clone())
+            }
+            DimError::TooFewRepeating { given, rank } => {
+                message!("error.dim.too_few_repeating", *given, *rank)
+            }
+            DimError::TooManyRepeating { given, rank } => {
+                message!("error.dim.too_many_repeating", *given, *rank)
+            }
+            DimError::DependentRepeating { names } => {
+                message!("error.dim.dependent_repeating", names.clone())
+            }
+            DimError::Formula { message } => message!("error.dim.formula", message.clone()),
+            DimError::UnknownVariable { name } => {
+                message!("error.dim.unknown_variable", name.clone())
+            }
+            DimError::TwoUnknowns { first, second } => {
+                message!("error.dim.two_unknowns", first.clone(), second.clone())
+            }
+            DimError::Nonlinear { name } => message!("error.dim.nonlinear", name.clone()),
+            DimError::TooLarge => Message::key("error.dim.too_large"),
+        }
+    }
 }
+
+display_as_message!(DimError);
 
 /// An exact fraction `num/den` in lowest terms, `den > 0`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -404,10 +425,10 @@ pub fn group_formula(names: &[&str], exponents: &[i64]) -> String {
 
 /// The dimension of a unit expression (`N/m^2`, `kg*m^-1*s^-2`, `1`), or the
 /// unit parser's message, which names the part it cannot read.
-pub fn unit_dimension(text: &str) -> Result<Dimension, String> {
+pub fn unit_dimension(text: &str) -> Result<Dimension, Message> {
     crate::units::parse_unit_expression(text)
         .map(|unit| unit.dims)
-        .map_err(|e| e.to_string())
+        .map_err(|e| e.message())
 }
 
 /// A variable of an analysis: its name and dimension.
@@ -427,7 +448,7 @@ fn is_name(text: &str) -> bool {
 /// dimension of a unit expression or a message.
 pub fn parse_variables(
     text: &str,
-    unit: impl Fn(&str) -> Result<Dimension, String>,
+    unit: impl Fn(&str) -> Result<Dimension, Message>,
 ) -> Result<Vec<Variable>, DimError> {
     let mut variables: Vec<Variable> = Vec::new();
     for entry in text.split(',').map(str::trim).filter(|e| !e.is_empty()) {
@@ -624,7 +645,7 @@ fn tokens(text: &str) -> Result<Vec<Token>, DimError> {
             }
             let number: String = chars[start..i].iter().collect();
             let value = number.parse().map_err(|_| DimError::Formula {
-                message: t_fmt("error.dim.formula.number", &[&number]),
+                message: message!("error.dim.formula.number", number.clone()),
             })?;
             out.push(Token::Number(value));
         } else if "=+-*/^()·×−".contains(c) {
@@ -636,7 +657,7 @@ fn tokens(text: &str) -> Result<Vec<Token>, DimError> {
             i += 1;
         } else {
             return Err(DimError::Formula {
-                message: t_fmt("error.dim.formula.character", &[&c.to_string()]),
+                message: message!("error.dim.formula.character", c.to_string()),
             });
         }
     }
@@ -667,15 +688,16 @@ impl Reader<'_> {
         }
     }
 
-    fn expected(&self, what: &str) -> DimError {
-        let found = match self.peek() {
-            None => t("error.dim.formula.end"),
-            Some(Token::Name(n)) => n.clone(),
-            Some(Token::Number(x)) => x.to_string(),
-            Some(Token::Op(c)) => c.to_string(),
+    /// `what` is the key of the text naming what should come next.
+    fn expected(&self, what: &'static str) -> DimError {
+        let found: MessageArg = match self.peek() {
+            None => Message::key("error.dim.formula.end").into(),
+            Some(Token::Name(n)) => n.clone().into(),
+            Some(Token::Number(x)) => x.to_string().into(),
+            Some(Token::Op(c)) => c.to_string().into(),
         };
         DimError::Formula {
-            message: t_fmt("error.dim.formula.expected", &[&t(what), &found]),
+            message: message!("error.dim.formula.expected", Message::key(what), found),
         }
     }
 

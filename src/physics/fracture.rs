@@ -2,16 +2,14 @@
 //! linear elastic fracture mechanics of a crack (Eqs. (5.22)–(5.27)).
 
 use super::{finite, in_range, positive, Fault, ParamError};
+use crate::message::{display_as_message, message, Message};
 use thiserror::Error;
 
 /// Why a notch or crack calculation cannot be done.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum FractureError {
-    #[error(transparent)]
     Param(#[from] ParamError),
-    #[error("{}", crate::i18n::t_fmt("error.fracture.alpha", &[crate::i18n::arg(.0)]))]
     AlphaBelowOne(f64),
-    #[error("{}", crate::i18n::t("error.not_representable"))]
     NotRepresentable,
 }
 
@@ -23,7 +21,17 @@ impl Fault for FractureError {
             FractureError::NotRepresentable => None,
         }
     }
+
+    fn message(&self) -> Message {
+        match self {
+            FractureError::Param(p) => p.message(),
+            FractureError::AlphaBelowOne(alpha) => message!("error.fracture.alpha", *alpha),
+            FractureError::NotRepresentable => Message::key("error.not_representable"),
+        }
+    }
 }
+
+display_as_message!(FractureError);
 
 /// A notch of stress concentration factor α under the nominal stress σ_nom
 /// in a brittle material of strength σ_p.

@@ -9,17 +9,15 @@
 //! W_body = E_gas − p_amb·S·δ.
 
 use super::{in_range, non_negative, positive, Fault, ParamError};
+use crate::message::{display_as_message, message, Message};
 use crate::numerics::roots::brent;
 use thiserror::Error;
 
 /// Why a gas-cushion calculation cannot be done.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum GasCushionError {
-    #[error(transparent)]
     Param(#[from] ParamError),
-    #[error("{}", crate::i18n::t_fmt("error.gas.compression_too_large", &[crate::i18n::arg(.delta), crate::i18n::arg(.h0)]))]
     CompressionTooLarge { delta: f64, h0: f64 },
-    #[error("{}", crate::i18n::t_fmt("error.gas.energy_out_of_reach", &[crate::i18n::arg(.energy)]))]
     EnergyOutOfReach { energy: f64 },
 }
 
@@ -31,7 +29,21 @@ impl Fault for GasCushionError {
             GasCushionError::EnergyOutOfReach { .. } => Some("E"),
         }
     }
+
+    fn message(&self) -> Message {
+        match self {
+            GasCushionError::Param(p) => p.message(),
+            GasCushionError::CompressionTooLarge { delta, h0 } => {
+                message!("error.gas.compression_too_large", *delta, *h0)
+            }
+            GasCushionError::EnergyOutOfReach { energy } => {
+                message!("error.gas.energy_out_of_reach", *energy)
+            }
+        }
+    }
 }
+
+display_as_message!(GasCushionError);
 
 /// The cushion: p0 [Pa], H0 [m], S [m²], polytropic exponent n, and the
 /// ambient pressure p_amb [Pa] acting behind the body.

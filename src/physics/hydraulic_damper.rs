@@ -14,14 +14,13 @@
 //! v = v0′ (1 − x/x_b)^k with k = m/(2m′).
 
 use super::{positive, Fault, ParamError};
+use crate::message::{display_as_message, message, Message};
 use thiserror::Error;
 
 /// Why a damper calculation cannot be done.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum DamperError {
-    #[error(transparent)]
     Param(#[from] ParamError),
-    #[error("{}", crate::i18n::t_fmt("error.damper.position_outside_stroke", &[crate::i18n::arg(.value)]))]
     PositionOutsideStroke { value: f64 },
 }
 
@@ -32,7 +31,18 @@ impl Fault for DamperError {
             DamperError::PositionOutsideStroke { .. } => Some("x_rel"),
         }
     }
+
+    fn message(&self) -> Message {
+        match self {
+            DamperError::Param(p) => p.message(),
+            DamperError::PositionOutsideStroke { value } => {
+                message!("error.damper.position_outside_stroke", *value)
+            }
+        }
+    }
 }
+
+display_as_message!(DamperError);
 
 /// A damper designed for mass m and impact velocity v0 over the stroke x_b:
 /// loss factor ξ, oil density ρ [kg/m³], piston area S_p [m²].

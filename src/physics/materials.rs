@@ -3,24 +3,18 @@
 //! (Eqs. (5.5)–(5.7)) and the creep of viscoelastic bodies (Fig. 5.5, Eq. (5.8)).
 
 use super::{finite, non_negative, positive, Fault, ParamError};
+use crate::message::{display_as_message, message, Message};
 use thiserror::Error;
 
 /// Why a material calculation cannot be done.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum MaterialError {
-    #[error(transparent)]
     Param(#[from] ParamError),
-    #[error("{}", crate::i18n::t_fmt("error.materials.above_yield", &[crate::i18n::arg(.sigma), crate::i18n::arg(.sigma_y)]))]
     AboveYield { sigma: f64, sigma_y: f64 },
-    #[error("{}", crate::i18n::t_fmt("error.materials.power_below_elastic", &[crate::i18n::arg(.eps_power), crate::i18n::arg(.eps_y)]))]
     PowerBelowElastic { eps_power: f64, eps_y: f64 },
-    #[error("{}", crate::i18n::t_fmt("error.materials.shorter", &[crate::i18n::arg(.lu), crate::i18n::arg(.l0)]))]
     Shorter { lu: f64, l0: f64 },
-    #[error("{}", crate::i18n::t_fmt("error.materials.wider", &[crate::i18n::arg(.su), crate::i18n::arg(.s0)]))]
     Wider { su: f64, s0: f64 },
-    #[error("{}", crate::i18n::t_fmt("error.materials.prony_lengths", &[crate::i18n::arg(.c), crate::i18n::arg(.tau)]))]
     PronyLengths { c: usize, tau: usize },
-    #[error("{}", crate::i18n::t("error.not_representable"))]
     NotRepresentable,
 }
 
@@ -36,7 +30,27 @@ impl Fault for MaterialError {
             MaterialError::NotRepresentable => None,
         }
     }
+
+    fn message(&self) -> Message {
+        match self {
+            MaterialError::Param(p) => p.message(),
+            MaterialError::AboveYield { sigma, sigma_y } => {
+                message!("error.materials.above_yield", *sigma, *sigma_y)
+            }
+            MaterialError::PowerBelowElastic { eps_power, eps_y } => {
+                message!("error.materials.power_below_elastic", *eps_power, *eps_y)
+            }
+            MaterialError::Shorter { lu, l0 } => message!("error.materials.shorter", *lu, *l0),
+            MaterialError::Wider { su, s0 } => message!("error.materials.wider", *su, *s0),
+            MaterialError::PronyLengths { c, tau } => {
+                message!("error.materials.prony_lengths", *c, *tau)
+            }
+            MaterialError::NotRepresentable => Message::key("error.not_representable"),
+        }
+    }
 }
+
+display_as_message!(MaterialError);
 
 /// The stress unit of the power law's constant K: ε = K (σ/1 MPa)^m.
 pub const POWER_LAW_STRESS_UNIT: f64 = 1e6;

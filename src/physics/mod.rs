@@ -1,7 +1,8 @@
 //! Pure physics of the book, one module per topic. No web or UI types here:
 //! every function takes and returns plain SI `f64` values and reports bad
-//! parameters as typed errors that carry their values; their messages are
-//! sentences from the language table ([`crate::i18n`], keys `error.*`).
+//! parameters as typed errors that carry their values. An error's message
+//! is data ([`Message`]: a key `error.*` of the language tables and its
+//! arguments), which the UI writes out in the current language.
 
 pub mod collision;
 pub mod spring_impact;
@@ -33,19 +34,25 @@ pub mod similarity;
 
 use thiserror::Error;
 
+use crate::message::{display_as_message, message, Message};
+
 /// A parameter that a physics function cannot work with.
 ///
 /// `name` is the public input id of the parameter (`"m1"`, `"k"`, …), so the
 /// UI can show the message next to the right field.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum ParamError {
-    #[error("{}", crate::i18n::t_fmt("error.param.not_finite", &[crate::i18n::arg(.name)]))]
-    NotFinite { name: &'static str },
-    #[error("{}", crate::i18n::t_fmt("error.param.not_positive", &[crate::i18n::arg(.name), crate::i18n::arg(.value)]))]
-    NotPositive { name: &'static str, value: f64 },
-    #[error("{}", crate::i18n::t_fmt("error.param.negative", &[crate::i18n::arg(.name), crate::i18n::arg(.value)]))]
-    Negative { name: &'static str, value: f64 },
-    #[error("{}", crate::i18n::t_fmt("error.param.out_of_range", &[crate::i18n::arg(.name), crate::i18n::arg(.min), crate::i18n::arg(.max), crate::i18n::arg(.value)]))]
+    NotFinite {
+        name: &'static str,
+    },
+    NotPositive {
+        name: &'static str,
+        value: f64,
+    },
+    Negative {
+        name: &'static str,
+        value: f64,
+    },
     OutOfRange {
         name: &'static str,
         value: f64,
@@ -67,17 +74,39 @@ impl ParamError {
 }
 
 /// Errors of every physics module implement this, so the UI can place the
-/// message next to the input that caused it (or above the results if none).
+/// message next to the input that caused it (or above the results if none)
+/// and write it in the current language.
 pub trait Fault: std::error::Error {
     /// The public input id that the error is about, if it is about one.
     fn input(&self) -> Option<&'static str>;
+
+    /// What is wrong, as a key of the language tables and its arguments.
+    fn message(&self) -> Message;
 }
 
 impl Fault for ParamError {
     fn input(&self) -> Option<&'static str> {
         Some(ParamError::input(self))
     }
+
+    fn message(&self) -> Message {
+        match *self {
+            ParamError::NotFinite { name } => message!("error.param.not_finite", name),
+            ParamError::NotPositive { name, value } => {
+                message!("error.param.not_positive", name, value)
+            }
+            ParamError::Negative { name, value } => message!("error.param.negative", name, value),
+            ParamError::OutOfRange {
+                name,
+                value,
+                min,
+                max,
+            } => message!("error.param.out_of_range", name, min, max, value),
+        }
+    }
 }
+
+display_as_message!(ParamError);
 
 /// `value` if it is finite and > 0.
 pub fn positive(name: &'static str, value: f64) -> Result<f64, ParamError> {

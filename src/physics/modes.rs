@@ -10,6 +10,7 @@ use nalgebra::{DMatrix, SymmetricEigen};
 use thiserror::Error;
 
 use super::{Fault, ParamError};
+use crate::message::{display_as_message, message, Message};
 
 /// Largest chain this calculator solves.
 pub const MAX_DOF: usize = 500;
@@ -17,17 +18,11 @@ pub const MAX_DOF: usize = 500;
 /// Errors of this module.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum ModesError {
-    #[error(transparent)]
     Param(#[from] ParamError),
-    #[error("{}", crate::i18n::t_fmt("error.modes.spring_count", &[crate::i18n::arg(.masses), crate::i18n::arg(.springs), crate::i18n::arg(&(.masses + 1))]))]
     SpringCount { masses: usize, springs: usize },
-    #[error("{}", crate::i18n::t_fmt("error.modes.too_many", &[crate::i18n::arg(.masses), crate::i18n::arg(&MAX_DOF)]))]
     TooMany { masses: usize },
-    #[error("{}", crate::i18n::t_fmt("error.modes.bad_item", &[crate::i18n::arg(.list), crate::i18n::arg(.index)]))]
     BadItem { list: &'static str, index: usize },
-    #[error("{}", crate::i18n::t("error.modes.empty"))]
     Empty,
-    #[error("{}", crate::i18n::t("error.out_of_range"))]
     OutOfRange,
 }
 
@@ -41,7 +36,22 @@ impl Fault for ModesError {
             ModesError::OutOfRange => None,
         }
     }
+
+    fn message(&self) -> Message {
+        match self {
+            ModesError::Param(e) => e.message(),
+            ModesError::SpringCount { masses, springs } => {
+                message!("error.modes.spring_count", *masses, *springs, masses + 1)
+            }
+            ModesError::TooMany { masses } => message!("error.modes.too_many", *masses, MAX_DOF),
+            ModesError::BadItem { list, index } => message!("error.modes.bad_item", *list, *index),
+            ModesError::Empty => Message::key("error.modes.empty"),
+            ModesError::OutOfRange => Message::key("error.out_of_range"),
+        }
+    }
 }
+
+display_as_message!(ModesError);
 
 /// How the chain's far end is held.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -14,17 +14,15 @@
 //! tubes is 2/√3 (von Mises), not 4/3.
 
 use super::{in_range, positive, Fault, ParamError};
+use crate::message::{display_as_message, message, Message};
 use std::f64::consts::PI;
 use thiserror::Error;
 
 /// Why a ring or zig-zag calculation cannot be done.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum RingError {
-    #[error(transparent)]
     Param(#[from] ParamError),
-    #[error("{}", crate::i18n::t_fmt("error.ring.moduli_order", &[crate::i18n::arg(.z), crate::i18n::arg(.z_pl)]))]
     ModuliOrder { z: f64, z_pl: f64 },
-    #[error("{}", crate::i18n::t_fmt("error.ring.whole_number", &[crate::i18n::arg(.0)]))]
     NotWholeNumber(f64),
 }
 
@@ -36,7 +34,17 @@ impl Fault for RingError {
             RingError::NotWholeNumber(_) => Some("n"),
         }
     }
+
+    fn message(&self) -> Message {
+        match self {
+            RingError::Param(p) => p.message(),
+            RingError::ModuliOrder { z, z_pl } => message!("error.ring.moduli_order", *z, *z_pl),
+            RingError::NotWholeNumber(n) => message!("error.ring.whole_number", *n),
+        }
+    }
 }
+
+display_as_message!(RingError);
 
 /// The plane-strain constraint factor 2/√3 (von Mises) for long tubes (D9).
 pub const PLANE_STRAIN_FACTOR: f64 = 1.154_700_538_379_251_5;

@@ -4,13 +4,12 @@
 use thiserror::Error;
 
 use super::{positive, Fault, ParamError};
+use crate::message::{display_as_message, Message};
 
 /// Errors of this module.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum SimilarityError {
-    #[error(transparent)]
     Param(#[from] ParamError),
-    #[error("{}", crate::i18n::t("error.out_of_range"))]
     OutOfRange,
 }
 
@@ -21,7 +20,16 @@ impl Fault for SimilarityError {
             SimilarityError::OutOfRange => None,
         }
     }
+
+    fn message(&self) -> Message {
+        match self {
+            SimilarityError::Param(e) => e.message(),
+            SimilarityError::OutOfRange => Message::key("error.out_of_range"),
+        }
+    }
 }
+
+display_as_message!(SimilarityError);
 
 /// The similarity numbers of Sec. 8.6.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

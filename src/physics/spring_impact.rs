@@ -7,15 +7,14 @@
 //! first contact.
 
 use super::{non_negative, positive, Fault, ParamError};
+use crate::message::{display_as_message, Message};
 use std::f64::consts::{FRAC_PI_2, PI};
 use thiserror::Error;
 
 /// Why a spring-impact calculation cannot be done.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum SpringImpactError {
-    #[error(transparent)]
     Param(#[from] ParamError),
-    #[error("{}", crate::i18n::t("error.not_representable"))]
     NotRepresentable,
 }
 
@@ -26,7 +25,16 @@ impl Fault for SpringImpactError {
             SpringImpactError::NotRepresentable => None,
         }
     }
+
+    fn message(&self) -> Message {
+        match self {
+            SpringImpactError::Param(p) => p.message(),
+            SpringImpactError::NotRepresentable => Message::key("error.not_representable"),
+        }
+    }
 }
+
+display_as_message!(SpringImpactError);
 
 /// Result of an impact on a spring. Public ids: `F_max` = `f_max`, `a_max`,
 /// `x_b`, `t_b`, `omega`, `E_kin` = `e_kin`, `CFE` = `cfe`, `v_contact`,

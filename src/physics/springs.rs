@@ -8,17 +8,14 @@
 use thiserror::Error;
 
 use super::{non_negative, positive, Fault, ParamError};
+use crate::message::{display_as_message, message, Message};
 
 /// Errors of this module.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum SpringsError {
-    #[error(transparent)]
     Param(#[from] ParamError),
-    #[error("{}", crate::i18n::t("error.springs.empty"))]
     Empty,
-    #[error("{}", crate::i18n::t_fmt("error.springs.bad_stiffness", &[crate::i18n::arg(.index), crate::i18n::arg(.value)]))]
     BadStiffness { index: usize, value: f64 },
-    #[error("{}", crate::i18n::t("error.out_of_range"))]
     OutOfRange { input: Option<&'static str> },
 }
 
@@ -30,7 +27,20 @@ impl Fault for SpringsError {
             SpringsError::OutOfRange { input } => *input,
         }
     }
+
+    fn message(&self) -> Message {
+        match self {
+            SpringsError::Param(e) => e.message(),
+            SpringsError::Empty => Message::key("error.springs.empty"),
+            SpringsError::BadStiffness { index, value } => {
+                message!("error.springs.bad_stiffness", *index, *value)
+            }
+            SpringsError::OutOfRange { .. } => Message::key("error.out_of_range"),
+        }
+    }
 }
+
+display_as_message!(SpringsError);
 
 /// How springs are connected.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

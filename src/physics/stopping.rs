@@ -30,6 +30,7 @@
 use thiserror::Error;
 
 use super::{in_range, non_negative, positive, Fault, ParamError};
+use crate::message::{display_as_message, message, Message};
 use crate::numerics::lambert_w::lambert_w0_branch_ratio;
 use crate::numerics::ode::{self, Direction, OdeError, Solution};
 use crate::numerics::roots::brent;
@@ -37,27 +38,16 @@ use crate::numerics::roots::brent;
 /// Errors of this module.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum StoppingError {
-    #[error(transparent)]
     Param(#[from] ParamError),
-    #[error("{}", crate::i18n::t_fmt("error.stopping.force_not_above_friction", &[crate::i18n::arg(.f_allow), crate::i18n::arg(.f_t)]))]
     ForceNotAboveFriction { f_allow: f64, f_t: f64 },
-    #[error("{}", crate::i18n::t_fmt("error.stopping.force_not_above_damper_start", &[crate::i18n::arg(.f_allow), crate::i18n::arg(.f_start)]))]
     ForceNotAboveDamperStart { f_allow: f64, f_start: f64 },
-    #[error("{}", crate::i18n::t_fmt("error.stopping.friction_stops_sooner", &[crate::i18n::arg(.x_friction), crate::i18n::arg(.x_allow)]))]
     FrictionStopsSooner { x_allow: f64, x_friction: f64 },
-    #[error("{}", crate::i18n::t_fmt("error.stopping.damper_stops_sooner", &[crate::i18n::arg(.x_damper), crate::i18n::arg(.x_allow)]))]
     DamperStopsSooner { x_allow: f64, x_damper: f64 },
-    #[error("{}", crate::i18n::t("error.stopping.no_design"))]
     NoDesign { input: &'static str },
-    #[error("{}", crate::i18n::t("error.out_of_range"))]
     OutOfRange,
-    #[error("{}", crate::i18n::t_fmt("error.stopping.integration", &[crate::i18n::arg(.0)]))]
     Integration(#[from] OdeError),
-    #[error("{}", crate::i18n::t_fmt("error.stopping.no_stop", &[crate::i18n::arg(.tau_max)]))]
     NoStop { tau_max: f64 },
-    #[error("{}", crate::i18n::t_fmt("error.stopping.damping_too_strong", &[crate::i18n::arg(.rho), crate::i18n::arg(.max)]))]
     DampingTooStrong { rho: f64, max: f64 },
-    #[error("{}", crate::i18n::t_fmt("error.stopping.too_many_samples", &[crate::i18n::arg(.n), crate::i18n::arg(.max)]))]
     TooManySamples { n: usize, max: usize },
 }
 
@@ -78,7 +68,44 @@ impl Fault for StoppingError {
             | StoppingError::TooManySamples { .. } => None,
         }
     }
+
+    fn message(&self) -> Message {
+        match self {
+            StoppingError::Param(e) => e.message(),
+            StoppingError::ForceNotAboveFriction { f_allow, f_t } => {
+                message!("error.stopping.force_not_above_friction", *f_allow, *f_t)
+            }
+            StoppingError::ForceNotAboveDamperStart { f_allow, f_start } => message!(
+                "error.stopping.force_not_above_damper_start",
+                *f_allow,
+                *f_start
+            ),
+            StoppingError::FrictionStopsSooner {
+                x_allow,
+                x_friction,
+            } => message!(
+                "error.stopping.friction_stops_sooner",
+                *x_friction,
+                *x_allow
+            ),
+            StoppingError::DamperStopsSooner { x_allow, x_damper } => {
+                message!("error.stopping.damper_stops_sooner", *x_damper, *x_allow)
+            }
+            StoppingError::NoDesign { .. } => Message::key("error.stopping.no_design"),
+            StoppingError::OutOfRange => Message::key("error.out_of_range"),
+            StoppingError::Integration(e) => message!("error.stopping.integration", e.to_string()),
+            StoppingError::NoStop { tau_max } => message!("error.stopping.no_stop", *tau_max),
+            StoppingError::DampingTooStrong { rho, max } => {
+                message!("error.stopping.damping_too_strong", *rho, *max)
+            }
+            StoppingError::TooManySamples { n, max } => {
+                message!("error.stopping.too_many_samples", *n, *max)
+            }
+        }
+    }
 }
+
+display_as_message!(StoppingError);
 
 /// The resisting element. Forces in N, stiffness in N/m, b in N·s/m, R in 1/m.
 #[derive(Debug, Clone, Copy, PartialEq)]

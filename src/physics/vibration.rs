@@ -12,13 +12,12 @@ use thiserror::Error;
 
 pub use super::stopping::Regime;
 use super::{non_negative, positive, Fault, ParamError};
+use crate::message::{display_as_message, Message};
 
 /// Errors of this module.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum VibrationError {
-    #[error(transparent)]
     Param(#[from] ParamError),
-    #[error("{}", crate::i18n::t("error.out_of_range"))]
     OutOfRange,
 }
 
@@ -29,7 +28,16 @@ impl Fault for VibrationError {
             VibrationError::OutOfRange => None,
         }
     }
+
+    fn message(&self) -> Message {
+        match self {
+            VibrationError::Param(e) => e.message(),
+            VibrationError::OutOfRange => Message::key("error.out_of_range"),
+        }
+    }
 }
+
+display_as_message!(VibrationError);
 
 fn checked(values: &[f64]) -> Result<(), VibrationError> {
     if values.iter().all(|v| v.is_finite()) {

@@ -8,16 +8,14 @@
 //! d'Alembert σ(x,t) = f(t − x/c) + g(t + x/c) and ρ c v = f − g.
 
 use super::{finite, non_negative, positive, Fault, ParamError};
+use crate::message::{display_as_message, message, Message};
 use thiserror::Error;
 
 /// Why a stress-wave calculation cannot be done.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum WaveError {
-    #[error(transparent)]
     Param(#[from] ParamError),
-    #[error("{}", crate::i18n::t_fmt("error.waves.window", &[crate::i18n::arg(.max)]))]
     WindowTooLong { max: usize },
-    #[error("{}", crate::i18n::t("error.not_representable"))]
     NotRepresentable,
 }
 
@@ -38,7 +36,17 @@ impl Fault for WaveError {
             WaveError::NotRepresentable => None,
         }
     }
+
+    fn message(&self) -> Message {
+        match self {
+            WaveError::Param(p) => p.message(),
+            WaveError::WindowTooLong { max } => message!("error.waves.window", *max),
+            WaveError::NotRepresentable => Message::key("error.not_representable"),
+        }
+    }
 }
+
+display_as_message!(WaveError);
 
 /// Speed of longitudinal waves in a thin bar, Eq. (3.3): c = √(E/ρ).
 pub fn bar_wave_speed(e: f64, rho: f64) -> Result<f64, ParamError> {

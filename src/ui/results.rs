@@ -4,7 +4,7 @@
 use leptos::prelude::*;
 
 use crate::form::Outcome;
-use crate::i18n::{lookup, number, t};
+use crate::i18n::{lookup, number, render, t};
 use crate::model::{Calculator, OutValue, Output, OutputKind};
 use crate::ui::unit_label;
 use crate::units::format_sig;
@@ -168,7 +168,7 @@ pub fn Results(calc: &'static Calculator, outcome: Memo<Outcome>) -> impl IntoVi
     // a memo, so the paragraph is rebuilt only when the message changes.
     let failure = Memo::new(move |_| {
         outcome.with(|o| match o {
-            Outcome::Failed(e) => Some((e.message.clone(), e.input.is_none())),
+            Outcome::Failed(e) => Some((render(&e.message), e.input.is_none())),
             Outcome::Invalid(_) => Some((t("page.fix_inputs"), false)),
             Outcome::Computed(_) => None,
         })

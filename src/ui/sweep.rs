@@ -182,7 +182,7 @@ fn sweep_plot(
         parse_quantity(text, quantity, unit).map_err(|e| {
             t_fmt(
                 "sweep.error.end",
-                &[&t(key), &crate::model::sentence(&e.to_string())],
+                &[&t(key), &crate::i18n::render(&e.message())],
             )
         })
     };

@@ -18,7 +18,7 @@
 
 use thiserror::Error;
 
-use crate::i18n::{arg, t_fmt};
+use crate::message::{display_as_message, message, Message};
 
 /// A unit reduced to SI: `value in this unit × factor = value in SI`, and the
 /// exponents of kg, m, s, A, K, mol, cd (in that order; see [`UnitExpr::KG`] …).
@@ -62,23 +62,39 @@ impl UnitExpr {
 /// that is wrong.
 #[derive(Debug, Clone, PartialEq, Eq, Error)]
 pub enum UnitExprError {
-    #[error("{}", crate::i18n::t("error.unit.empty"))]
     Empty,
-    #[error("{}", t_fmt("error.unit.unknown", &[arg(.0)]))]
     UnknownUnit(String),
-    #[error("{}", t_fmt("error.unit.missing_exponent", &[arg(.0)]))]
     MissingExponent(String),
-    #[error("{}", t_fmt("error.unit.exponent_too_large", &[arg(.0)]))]
     ExponentTooLarge(String),
-    #[error("{}", t_fmt("error.unit.missing_unit", &[arg(.0)]))]
     MissingUnit(String),
-    #[error("{}", t_fmt("error.unit.ambiguous_division", &[arg(.0)]))]
     AmbiguousDivision(String),
-    #[error("{}", t_fmt("error.unit.parenthesis", &[arg(.0)]))]
     Parenthesis(String),
-    #[error("{}", t_fmt("error.unit.unexpected", &[arg(.0)]))]
     Unexpected(String),
 }
+
+impl UnitExprError {
+    /// What is wrong, as a key of the language tables and the part quoted.
+    pub fn message(&self) -> Message {
+        match self {
+            UnitExprError::Empty => Message::key("error.unit.empty"),
+            UnitExprError::UnknownUnit(part) => message!("error.unit.unknown", part.clone()),
+            UnitExprError::MissingExponent(part) => {
+                message!("error.unit.missing_exponent", part.clone())
+            }
+            UnitExprError::ExponentTooLarge(part) => {
+                message!("error.unit.exponent_too_large", part.clone())
+            }
+            UnitExprError::MissingUnit(part) => message!("error.unit.missing_unit", part.clone()),
+            UnitExprError::AmbiguousDivision(part) => {
+                message!("error.unit.ambiguous_division", part.clone())
+            }
+            UnitExprError::Parenthesis(part) => message!("error.unit.parenthesis", part.clone()),
+            UnitExprError::Unexpected(part) => message!("error.unit.unexpected", part.clone()),
+        }
+    }
+}
+
+display_as_message!(UnitExprError);
 
 /// Exponents beyond this are typing errors, not units.
 const MAX_EXPONENT: i32 = 12;
