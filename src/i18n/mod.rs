@@ -197,40 +197,10 @@ pub fn t_fmt<S: AsRef<str>>(key: &str, args: &[S]) -> String {
     text
 }
 
-/// A value as it appears inside a message.
-pub trait Arg {
-    fn arg(&self) -> String;
-}
-
-/// Numbers in messages: four significant digits, no float noise
-/// (0.09645061728395061 → 0.09645, 2 → 2).
-impl Arg for f64 {
-    fn arg(&self) -> String {
-        number(&format_plain(round_sig(*self, 4)))
-    }
-}
-
-impl Arg for usize {
-    fn arg(&self) -> String {
-        self.to_string()
-    }
-}
-
-impl Arg for &str {
-    fn arg(&self) -> String {
-        self.to_string()
-    }
-}
-
-impl Arg for String {
-    fn arg(&self) -> String {
-        self.clone()
-    }
-}
-
-/// A message argument (used by the error types' messages).
-pub fn arg<T: Arg + ?Sized>(value: &T) -> String {
-    value.arg()
+/// A number as it appears in a text filled by [`t_fmt`]: four significant
+/// digits, no float noise (0.09645061728395061 → 0.09645, 2 → 2).
+pub fn arg(value: &f64) -> String {
+    number(&format_plain(round_sig(*value, 4)))
 }
 
 /// A message as a sentence in the current language: the text of its key
