@@ -268,3 +268,107 @@ fn errors_display_without_the_language_table() {
     };
     assert_eq!(error.to_string(), "error.param.out_of_range(e, 0, 1, 1.5)");
 }
+
+/// The contents of the `<mtext>` elements of every calculator's formulas.
+fn formula_texts() -> BTreeSet<&'static str> {
+    let mut texts = BTreeSet::new();
+    for calc in impacts::calculators::ALL {
+        for equation in calc.equations {
+            let mut rest = equation.mathml;
+            while let Some(start) = rest.find("<mtext>") {
+                let after = &rest[start + "<mtext>".len()..];
+                let end = after.find("</mtext>").expect("an <mtext> is closed");
+                texts.insert(&after[..end]);
+                rest = &after[end..];
+            }
+        }
+    }
+    texts
+}
+
+/// Symbols that read the same in both languages: subscripts by convention
+/// and the names of people.
+const FORMULA_SYMBOLS: [&str; 23] = [
+    "max",
+    "kin",
+    "st",
+    "nom",
+    "pl",
+    "cont",
+    "CFE",
+    "qs",
+    "cr",
+    "amb",
+    "SEA",
+    "opt",
+    "imp",
+    "eff",
+    "plast",
+    "membr",
+    "abs",
+    "J/cm²",
+    "Den Hartog:",
+    "Froude:",
+    "Reynolds:",
+    "Maxwell:",
+    "Kelvin–Voigt:",
+];
+
+#[test]
+fn every_word_in_a_formula_has_a_translation() {
+    // A word is two letters in a row, once entities such as &gt; are left out.
+    let is_word = |text: &str| {
+        let without_entities: String = text
+            .split('&')
+            .enumerate()
+            .map(|(n, part)| {
+                if n == 0 {
+                    part
+                } else {
+                    part.split_once(';').map_or(part, |(_, p)| p)
+                }
+            })
+            .collect();
+        without_entities
+            .as_bytes()
+            .windows(2)
+            .any(|pair| pair.iter().all(u8::is_ascii_alphabetic))
+    };
+    let texts = formula_texts();
+    assert!(texts.len() > 50, "only {} formula texts found", texts.len());
+    let words: Vec<_> = texts
+        .into_iter()
+        .filter(|text| is_word(text) && !FORMULA_SYMBOLS.contains(text))
+        .collect();
+    assert!(words.contains(&"unloaded at") && words.contains(&"drive"));
+    for lang in Lang::ALL {
+        let table = keys(lang);
+        let missing: Vec<_> = words
+            .iter()
+            .filter(|w| !table.contains(format!("math.{w}").as_str()))
+            .collect();
+        assert!(
+            missing.is_empty(),
+            "formula words without math.* key in {lang:?}: {missing:?}"
+        );
+    }
+    let unused: Vec<_> = keys(Lang::En)
+        .into_iter()
+        .filter_map(|key| key.strip_prefix("math."))
+        .filter(|word| !words.contains(word))
+        .collect();
+    assert!(unused.is_empty(), "math.* keys no formula uses: {unused:?}");
+}
+
+#[test]
+fn formulas_are_written_in_the_current_language() {
+    use impacts::i18n::math;
+    let mathml = "<mtext>E</mtext><mtext>or</mtext><msub><mi>F</mi><mtext>drive</mtext></msub><msub><mi>a</mi><mtext>max</mtext></msub>";
+    set_language(Lang::Cs);
+    assert_eq!(
+        math(mathml),
+        "<mtext>E</mtext><mtext>nebo</mtext><msub><mi>F</mi><mtext>pohon</mtext></msub><msub><mi>a</mi><mtext>max</mtext></msub>"
+    );
+    set_language(Lang::En);
+    assert_eq!(math(mathml), mathml);
+}

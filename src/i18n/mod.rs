@@ -281,6 +281,29 @@ fn message_number(value: f64) -> String {
     }
 }
 
+/// MathML with the words of its `<mtext>` elements (`<mtext>or</mtext>`, a
+/// subscript `<mtext>drive</mtext>`) in the current language: the text of
+/// key `math.<word>` where the table has one. Conventional symbols such as
+/// `max` have no key and stay as they are.
+pub fn math(mathml: &str) -> String {
+    const OPEN: &str = "<mtext>";
+    const CLOSE: &str = "</mtext>";
+    let mut out = String::with_capacity(mathml.len());
+    let mut rest = mathml;
+    while let Some(start) = rest.find(OPEN) {
+        let content_start = start + OPEN.len();
+        let Some(length) = rest[content_start..].find(CLOSE) else {
+            break;
+        };
+        let content = &rest[content_start..content_start + length];
+        out.push_str(&rest[..content_start]);
+        out.push_str(lookup(&format!("math.{content}")).unwrap_or(content));
+        rest = &rest[content_start + length..];
+    }
+    out.push_str(rest);
+    out
+}
+
 /// Every key of the English table (for completeness tests).
 pub fn keys() -> impl Iterator<Item = &'static str> {
     en::EN.iter().map(|(k, _)| *k)

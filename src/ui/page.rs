@@ -252,7 +252,7 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
                             .equations
                             .iter()
                             .map(|eq| {
-                                let math = format!("<math display=\"block\">{}</math>", eq.mathml);
+                                let math = format!("<math display=\"block\">{}</math>", crate::i18n::math(eq.mathml));
                                 let number = if eq.number.is_empty() { String::new() } else { format!("({})", eq.number) };
                                 view! {
                                     <div class="equation">
