@@ -286,9 +286,11 @@ fn formula_texts() -> BTreeSet<&'static str> {
     texts
 }
 
-/// Symbols that read the same in both languages: subscripts by convention
-/// and the names of people.
-const FORMULA_SYMBOLS: [&str; 23] = [
+/// Texts of formulas that read the same in both languages: subscripts by
+/// convention, the names of people, and subscripts that are part of a symbol
+/// the pages show as it is (results F_drive, E_total, inputs t_close), which
+/// a formula must spell the same way.
+const FORMULA_SYMBOLS: [&str; 37] = [
     "max",
     "kin",
     "st",
@@ -312,6 +314,20 @@ const FORMULA_SYMBOLS: [&str; 23] = [
     "Reynolds:",
     "Maxwell:",
     "Kelvin–Voigt:",
+    "drive",
+    "total",
+    "hour",
+    "peak",
+    "mean",
+    "knee",
+    "gas",
+    "body",
+    "collapse",
+    "final",
+    "forging",
+    "pile",
+    "cycle",
+    "close",
 ];
 
 #[test]
@@ -340,7 +356,7 @@ fn every_word_in_a_formula_has_a_translation() {
         .into_iter()
         .filter(|text| is_word(text) && !FORMULA_SYMBOLS.contains(text))
         .collect();
-    assert!(words.contains(&"unloaded at") && words.contains(&"drive"));
+    assert!(words.contains(&"unloaded at") && words.contains(&"tear"));
     for lang in Lang::ALL {
         let table = keys(lang);
         let missing: Vec<_> = words
@@ -363,11 +379,11 @@ fn every_word_in_a_formula_has_a_translation() {
 #[test]
 fn formulas_are_written_in_the_current_language() {
     use impacts::i18n::math;
-    let mathml = "<mtext>E</mtext><mtext>or</mtext><msub><mi>F</mi><mtext>drive</mtext></msub><msub><mi>a</mi><mtext>max</mtext></msub>";
+    let mathml = "<mtext>E</mtext><mtext>or</mtext><msub><mi>W</mi><mtext>tear</mtext></msub><msub><mi>a</mi><mtext>max</mtext></msub>";
     set_language(Lang::Cs);
     assert_eq!(
         math(mathml),
-        "<mtext>E</mtext><mtext>nebo</mtext><msub><mi>F</mi><mtext>pohon</mtext></msub><msub><mi>a</mi><mtext>max</mtext></msub>"
+        "<mtext>E</mtext><mtext>nebo</mtext><msub><mi>W</mi><mtext>trh</mtext></msub><msub><mi>a</mi><mtext>max</mtext></msub>"
     );
     set_language(Lang::En);
     assert_eq!(math(mathml), mathml);

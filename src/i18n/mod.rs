@@ -282,9 +282,10 @@ fn message_number(value: f64) -> String {
 }
 
 /// MathML with the words of its `<mtext>` elements (`<mtext>or</mtext>`, a
-/// subscript `<mtext>drive</mtext>`) in the current language: the text of
-/// key `math.<word>` where the table has one. Conventional symbols such as
-/// `max` have no key and stay as they are.
+/// subscript `<mtext>tear</mtext>`) in the current language: the text of
+/// key `math.<word>` where the table has one. Symbols have no key and stay
+/// as they are: conventional subscripts such as `max`, and those of symbols
+/// the page shows elsewhere (`F_drive` in the results).
 pub fn math(mathml: &str) -> String {
     const OPEN: &str = "<mtext>";
     const CLOSE: &str = "</mtext>";
