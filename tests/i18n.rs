@@ -206,7 +206,7 @@ fn physics_errors_read_as_sentences_in_both_languages() {
         x_allow: 0.15,
         x_friction: 0.09645061728395061,
     };
-    let samples = StoppingError::DampingTooStrong {
+    let damping = StoppingError::DampingTooStrong {
         rho: 1234000.0,
         max: 0.0001234,
     };
@@ -225,9 +225,9 @@ fn physics_errors_read_as_sentences_in_both_languages() {
         "Friction alone stops the body within 0.09645 m, inside x_allow = 0.15 m, so no spring is needed."
     );
     assert!(
-        render(&samples.message()).contains("= 1.234 × 10⁶ exceeds 1.234 × 10⁻⁴"),
+        render(&damping.message()).contains("= 1.234 × 10⁶ exceeds 1.234 × 10⁻⁴"),
         "{}",
-        render(&samples.message())
+        render(&damping.message())
     );
     assert_eq!(
         render(&unit),
@@ -244,9 +244,9 @@ fn physics_errors_read_as_sentences_in_both_languages() {
         "samotné tření zastaví těleso na dráze 0,09645 m, tedy v mezích x_allow = 0,15 m, pružina tedy není potřeba."
     );
     assert!(
-        render(&samples.message()).contains("= 1,234 × 10⁶ převyšuje 1,234 × 10⁻⁴"),
+        render(&damping.message()).contains("= 1,234 × 10⁶ převyšuje 1,234 × 10⁻⁴"),
         "{}",
-        render(&samples.message())
+        render(&damping.message())
     );
     assert!(
         render(&unit)
