@@ -262,7 +262,7 @@ fn physics_errors_read_as_sentences_in_both_languages() {
     );
     assert_eq!(
         render(&friction.message()),
-        "samotné tření zastaví těleso na dráze 0,09645 m, tedy v mezích x_allow = 0,15 m, pružina tedy není potřeba."
+        "Samotné tření zastaví těleso na dráze 0,09645 m, tedy v mezích x_allow = 0,15 m, pružina tedy není potřeba."
     );
     assert!(
         render(&damping.message()).contains("= 1,234 × 10⁶ převyšuje 1,234 × 10⁻⁴"),
@@ -408,4 +408,48 @@ fn formulas_are_written_in_the_current_language() {
     );
     set_language(Lang::En);
     assert_eq!(math(mathml), mathml);
+}
+
+#[test]
+fn latin_case_agrees_with_unicode_for_every_czech_and_slovak_letter() {
+    // Every letter of ASCII, Latin-1 and Latin Extended-A with a one-letter
+    // case mapping in Unicode maps the same way here, but for the Turkish
+    // dotted and dotless i and the long s, which map outside their pair.
+    for code in (0x41..=0x7Au32).chain(0xC0..=0x17F) {
+        if matches!(code, 0x130 | 0x131 | 0x17F) {
+            continue;
+        }
+        let Some(c) = char::from_u32(code) else {
+            continue;
+        };
+        let lower: Vec<char> = c.to_lowercase().collect();
+        if lower.len() == 1 && lower[0] != c && lower[0] as u32 <= 0x17F {
+            assert_eq!(
+                impacts::i18n::latin_lowercase(&c.to_string()),
+                lower[0].to_string(),
+                "{c}"
+            );
+        }
+        let upper: Vec<char> = c.to_uppercase().collect();
+        if upper.len() == 1 && upper[0] != c && upper[0] as u32 <= 0x17F {
+            assert_eq!(impacts::i18n::latin_upper(c), upper[0], "{c}");
+        }
+    }
+    assert_eq!(
+        impacts::i18n::latin_lowercase("ŽLUŤOUČKÝ KŮŇ ĽAĎ Ŕ"),
+        "žluťoučký kůň ľaď ŕ"
+    );
+}
+
+#[test]
+fn a_czech_message_starting_with_a_word_is_capitalised() {
+    use impacts::message::Message;
+    set_language(Lang::Cs);
+    let sentence = impacts::i18n::render(&Message {
+        key: "error.absorber.no_motion",
+        args: Vec::new(),
+    });
+    set_language(Lang::En);
+    let first = sentence.chars().next().unwrap();
+    assert_eq!(impacts::i18n::latin_upper(first), first, "{sentence}");
 }

@@ -231,11 +231,15 @@ pub fn render(message: &Message) -> String {
     let text = fill(message);
     // Capitalise a leading word, never a leading symbol such as m or x_allow.
     let first_word = text.split(' ').next().unwrap_or("");
-    let mut text = if first_word.len() > 1 && first_word.chars().all(|c| c.is_ascii_lowercase()) {
+    let is_word = first_word.chars().nth(1).is_some()
+        && first_word
+            .chars()
+            .all(|c| latin_case_pair(c).is_some_and(|(_, lower)| lower == c));
+    let mut text = if is_word {
         let mut chars = text.chars();
-        chars
-            .next()
-            .map_or_else(String::new, |c| c.to_uppercase().chain(chars).collect())
+        chars.next().map_or_else(String::new, |c| {
+            std::iter::once(latin_upper(c)).chain(chars).collect()
+        })
     } else {
         text
     };
@@ -243,6 +247,41 @@ pub fn render(message: &Message) -> String {
         text.push('.');
     }
     text
+}
+
+/// The (upper, lower) case pair of a cased letter of the Latin alphabets the
+/// interface's languages write (ASCII, Latin-1 and Latin Extended-A, which
+/// hold every Czech and Slovak letter). The standard library's full Unicode
+/// case tables would ship about 24 KB for letters these texts never hold.
+fn latin_case_pair(c: char) -> Option<(char, char)> {
+    let code = c as u32;
+    let pair =
+        |upper: u32, offset: u32| Some((char::from_u32(upper)?, char::from_u32(upper + offset)?));
+    match code {
+        0x41..=0x5A => pair(code, 0x20),
+        0x61..=0x7A => pair(code - 0x20, 0x20),
+        0xC0..=0xDE if code != 0xD7 => pair(code, 0x20),
+        0xE0..=0xFE if code != 0xF7 => pair(code - 0x20, 0x20),
+        0xFF | 0x178 => Some(('Ÿ', 'ÿ')),
+        // Extended-A: upper case on the even code point, lower on the next…
+        0x100..=0x12F | 0x132..=0x137 | 0x14A..=0x177 => pair(code & !1, 1),
+        // …except in these two runs, where the upper case is odd.
+        0x139..=0x148 | 0x179..=0x17E => pair(code - (1 - code % 2), 1),
+        _ => None,
+    }
+}
+
+/// `c` in upper case, for the letters of [`latin_case_pair`]; other
+/// characters stay as they are.
+pub fn latin_upper(c: char) -> char {
+    latin_case_pair(c).map_or(c, |(upper, _)| upper)
+}
+
+/// `text` in lower case, for the letters of [`latin_case_pair`] (search).
+pub fn latin_lowercase(text: &str) -> String {
+    text.chars()
+        .map(|c| latin_case_pair(c).map_or(c, |(_, lower)| lower))
+        .collect()
 }
 
 /// The text of a message's key with its placeholders filled in one pass, so

@@ -3,14 +3,14 @@
 use leptos::prelude::*;
 
 use crate::calculators;
-use crate::i18n::{t, t_fmt};
+use crate::i18n::{latin_lowercase, t, t_fmt};
 use crate::ui::Navigator;
 
 /// Does every word of the query occur in the calculator's id, title,
 /// summary, chapter title, section or equation numbers (so "4.38" finds
 /// the calculator that implements that equation)?
 fn matches(id: &str, query: &str) -> bool {
-    let query = query.trim().to_lowercase();
+    let query = latin_lowercase(query.trim());
     if query.is_empty() {
         return true;
     }
@@ -18,15 +18,14 @@ fn matches(id: &str, query: &str) -> bool {
         return false;
     };
     let equations: Vec<&str> = calc.equations.iter().map(|e| e.number).collect();
-    let haystack = format!(
+    let haystack = latin_lowercase(&format!(
         "{id} {} {} {} {} {}",
         t(&format!("{id}.title")),
         t(&format!("{id}.summary")),
         t(&format!("chapter.{}", calc.chapter)),
         calc.section,
         equations.join(" ")
-    )
-    .to_lowercase();
+    ));
     query.split_whitespace().all(|word| haystack.contains(word))
 }
 
