@@ -453,3 +453,19 @@ fn a_czech_message_starting_with_a_word_is_capitalised() {
     let first = sentence.chars().next().unwrap();
     assert_eq!(impacts::i18n::latin_upper(first), first, "{sentence}");
 }
+
+#[test]
+fn the_shipped_table_holds_every_text_as_written() {
+    // The app looks texts up in the interleaved text of tools/build.rs, not
+    // in the files themselves.
+    for lang in Lang::ALL {
+        set_language(lang);
+        let differing: Vec<_> = lang
+            .entries()
+            .into_iter()
+            .filter(|(key, text)| impacts::i18n::lookup(key) != Some(*text))
+            .collect();
+        set_language(Lang::En);
+        assert!(differing.is_empty(), "{}: {differing:?}", lang.code());
+    }
+}

@@ -68,9 +68,6 @@ impl Lang {
     }
 
     /// This language's table as written: `key = value` lines, `#` comments.
-    /// Plain text rather than a Rust array of string pairs, because the
-    /// array's pointer table alone would cost more of the shipped size than
-    /// the parsing at start-up costs time.
     pub fn source(self) -> &'static str {
         match self {
             Lang::En => include_str!("en.txt"),
@@ -83,14 +80,30 @@ impl Lang {
         entries_of(self.source()).collect()
     }
 
+    /// The lookup table, from the interleaved text the build script writes
+    /// (`tools/build.rs`): one line per key, `key␟English␟Czech`. The app
+    /// ships that text, not the two files: plain text rather than a Rust array
+    /// of string pairs, whose pointer table would cost more shipped size than
+    /// parsing at start-up costs time, and interleaved so that the key is
+    /// stored once and gzip finds what the two texts share.
     fn table(self) -> &'static HashMap<&'static str, &'static str> {
+        static TEXTS: &str = include_str!(concat!(env!("OUT_DIR"), "/texts.txt"));
         static EN_TABLE: OnceLock<HashMap<&'static str, &'static str>> = OnceLock::new();
         static CS_TABLE: OnceLock<HashMap<&'static str, &'static str>> = OnceLock::new();
-        let cell = match self {
-            Lang::En => &EN_TABLE,
-            Lang::Cs => &CS_TABLE,
+        let (cell, column) = match self {
+            Lang::En => (&EN_TABLE, 1),
+            Lang::Cs => (&CS_TABLE, 2),
         };
-        cell.get_or_init(|| entries_of(self.source()).collect())
+        cell.get_or_init(|| {
+            TEXTS
+                .lines()
+                .filter_map(|line| {
+                    let key = line.split('\u{1f}').next()?;
+                    let text = line.split('\u{1f}').nth(column)?;
+                    (!text.is_empty()).then_some((key, text))
+                })
+                .collect()
+        })
     }
 }
 

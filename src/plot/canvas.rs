@@ -438,7 +438,12 @@ fn draw_axes(
         BLACK,
     ))?;
     let text = RGBColor(0x1f, 0x23, 0x28);
-    let labels = TextStyle::from(FontDesc::new(FontFamily::SansSerif, 11.0 * dpr, FontStyle::Normal)).color(&text);
+    let labels = TextStyle::from(FontDesc::new(
+        FontFamily::SansSerif,
+        11.0 * dpr,
+        FontStyle::Normal,
+    ))
+    .color(&text);
     let (width, height) = area.dim_in_pixel();
     // The last label may reach past the canvas (a log axis ends on a decade):
     // it then ends at the edge. Only this one label is measured.
@@ -468,7 +473,12 @@ fn draw_axes(
         let style = labels.pos(Pos::new(HPos::Right, VPos::Center));
         area.draw(&Text::new(label.as_str(), (left - tick - gap, y), style))?;
     }
-    let titles = TextStyle::from(FontDesc::new(FontFamily::SansSerif, 12.0 * dpr, FontStyle::Normal)).color(&text);
+    let titles = TextStyle::from(FontDesc::new(
+        FontFamily::SansSerif,
+        12.0 * dpr,
+        FontStyle::Normal,
+    ))
+    .color(&text);
     let margin = (MARGIN * dpr).round() as i32;
     let x_title = axis_title(plot.x.symbol, layout.x.unit);
     area.draw(&Text::new(
