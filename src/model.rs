@@ -346,6 +346,13 @@ impl CalcError {
 
 impl<E: Fault> From<E> for CalcError {
     fn from(error: E) -> Self {
+        CalcError::of_fault(&error)
+    }
+}
+
+impl CalcError {
+    /// The one body of every `From`, compiled once rather than per error type.
+    fn of_fault(error: &dyn Fault) -> Self {
         CalcError {
             input: error.input(),
             message: error.message(),

@@ -338,3 +338,26 @@ fn every_literal_key_exists() {
     }
     assert!(checked > 50, "only {checked} keys found");
 }
+
+#[test]
+fn the_index_lists_every_calculator_once_by_chapter() {
+    let chapters = impacts::calculators::chapters();
+    let listed: Vec<&str> = chapters
+        .iter()
+        .flat_map(|(_, list)| list.iter().map(|c| c.id))
+        .collect();
+    assert_eq!(listed.len(), impacts::calculators::ALL.len());
+    for calc in impacts::calculators::ALL {
+        assert_eq!(
+            listed.iter().filter(|id| **id == calc.id).count(),
+            1,
+            "{}",
+            calc.id
+        );
+    }
+    let numbers: Vec<u8> = chapters.iter().map(|(n, _)| *n).collect();
+    assert_eq!(numbers, vec![2, 3, 4, 5, 6, 7, 8]);
+    assert!(chapters
+        .iter()
+        .all(|(n, list)| list.iter().all(|c| c.chapter == *n)));
+}

@@ -114,15 +114,17 @@ pub fn find(id: &str) -> Option<&'static Calculator> {
 
 /// Calculators grouped by chapter, in order.
 pub fn chapters() -> Vec<(u8, Vec<&'static Calculator>)> {
-    let mut groups: Vec<(u8, Vec<&'static Calculator>)> = Vec::new();
-    for calc in ALL.iter().copied() {
-        match groups.iter_mut().find(|(c, _)| *c == calc.chapter) {
-            Some((_, list)) => list.push(calc),
-            None => groups.push((calc.chapter, vec![calc])),
-        }
-    }
-    groups.sort_by_key(|(c, _)| *c);
-    groups
+    (2..=8)
+        .map(|chapter| {
+            let list: Vec<&'static Calculator> = ALL
+                .iter()
+                .copied()
+                .filter(|c| c.chapter == chapter)
+                .collect();
+            (chapter, list)
+        })
+        .filter(|(_, list)| !list.is_empty())
+        .collect()
 }
 
 /// A number formatted with its unit for notes, e.g. `62.16 kN`.

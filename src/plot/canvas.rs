@@ -342,13 +342,10 @@ fn draw_base(layer: &Layer, layout: &Layout, plot: &Plot) {
     ctx.set_line_join("round");
     ctx.set_line_cap("butt");
     // Faint curves first, so that the current case lies on top of its family.
-    let order = |e: Emphasis| match e {
-        Emphasis::Faint => 0,
-        Emphasis::Normal => 1,
-        Emphasis::Strong => 2,
-    };
-    let mut series: Vec<&Series> = plot.series.iter().collect();
-    series.sort_by_key(|s| order(s.emphasis));
+    let layers = [Emphasis::Faint, Emphasis::Normal, Emphasis::Strong];
+    let series = layers
+        .iter()
+        .flat_map(|&layer| plot.series.iter().filter(move |s| s.emphasis == layer));
     for s in series {
         let (line, alpha) = stroke_of(s.emphasis);
         trace(ctx, layout, &s.points);

@@ -186,6 +186,11 @@ pub struct Cursor {
 /// Samples `f` on `n + 1` evenly spaced points of `[a, b]`, dropping any
 /// non-finite value so that no NaN reaches a plot.
 pub fn sample(a: f64, b: f64, n: usize, f: impl Fn(f64) -> f64) -> Vec<(f64, f64)> {
+    sample_dyn(a, b, n, &f)
+}
+
+/// [`sample`] compiled once rather than once per curve function.
+fn sample_dyn(a: f64, b: f64, n: usize, f: &dyn Fn(f64) -> f64) -> Vec<(f64, f64)> {
     let n = n.max(1);
     (0..=n)
         .map(|i| a + (b - a) * i as f64 / n as f64)
