@@ -3,9 +3,15 @@
 //
 // 1. gzip size (zlib level 9) of the shipped .wasm, .js and .css, each and in total.
 // 2. For every case in CASES, in headless chromium at 1280x900, at devicePixelRatio 1 and 2:
-//    - compute + draw: time from dispatching an `input` event on the case's input to
-//      window.__impactsLastDraw after every canvas[data-plot] has redrawn (data-drawn increased),
-//      measured inside the page with performance.now(), alternating two values (median, p90).
+//    - compute + draw: the work an `input` event on the case's input causes until every
+//      canvas[data-plot] has redrawn (data-drawn increased), measured inside the page with
+//      performance.now(), alternating two values (median, p90): the time from dispatching the
+//      event until its reactive updates are done (a message posted after them arrives), plus
+//      the duration of the animation frame that draws (window.__impactsFrameStart/End, set by
+//      src/ui/frame.rs). The wait for that frame is not work and is not counted; samples whose
+//      frame came before the reactive updates had settled are measured again.
+//    - input to drawn: the wall time from the event to the end of that frame (includes the
+//      wait for the display's next frame, at most one frame period).
 //    - busy per input: the main-thread time an input event costs as the user feels it (reactive
 //      updates, URL, style, layout, paint): Chrome DevTools Protocol `Performance.getMetrics`
 //      TaskDuration summed over 60 input events 40 ms apart, minus the TaskDuration of the same
@@ -96,7 +102,8 @@ const CASES = [
     query: 'c=stopping&case=spring-quadratic&sweep=R&sweep_from=0.1&sweep_to=10&sweep_scale=log&sweep_out=F_max',
     input: 'k',
     values: ['480', '520'],
-    target: { latency: 50 },
+    // "Updates within 50 ms of an input change": the wall time, wait for the frame included.
+    target: { wall: 50 },
   },
 ];
 
@@ -156,7 +163,7 @@ async function openCase(c, dpr) {
   return { context, page, errors };
 }
 
-// Time from an input event to the end of the redraw of every plot (inside the page).
+// The work of an input event until every plot has redrawn, and its wall time (inside the page).
 async function computeAndDraw(page, c) {
   return page.evaluate(
     async ({ input, values, iter, warmup }) => {
@@ -164,41 +171,62 @@ async function computeAndDraw(page, c) {
       const canvases = [...document.querySelectorAll('canvas[data-plot]')];
       const counts = () => canvases.map((x) => Number(x.dataset.drawn ?? 0));
       const idle = () => new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
-      const once = (value) =>
+      const channel = new MessageChannel();
+      // A message posted now arrives after every microtask queued so far (the reactive updates).
+      const afterMicrotasks = () =>
+        new Promise((r) => {
+          channel.port1.onmessage = () => r(performance.now());
+          channel.port2.postMessage(0);
+        });
+      const drawn = (before) =>
         new Promise((resolve, reject) => {
-          const before = counts();
-          const done = () => {
-            const now = counts();
-            return now.every((n, i) => n > before[i]) && typeof window.__impactsLastDraw === 'number' && window.__impactsLastDraw >= t0;
-          };
-          let timer;
+          const done = () => counts().every((n, i) => n > before[i]);
+          if (done()) return resolve();
           const obs = new MutationObserver(() => {
-            if (done()) finish();
+            if (done()) {
+              obs.disconnect();
+              clearTimeout(timer);
+              resolve();
+            }
           });
-          const finish = () => {
-            obs.disconnect();
-            clearTimeout(timer);
-            resolve(window.__impactsLastDraw - t0);
-          };
-          for (const c of canvases) obs.observe(c, { attributes: true, attributeFilter: ['data-drawn'] });
-          timer = setTimeout(() => {
+          const timer = setTimeout(() => {
             obs.disconnect();
             reject(new Error(`plots did not all redraw within 5 s (data-drawn ${JSON.stringify(before)} -> ${JSON.stringify(counts())})`));
           }, 5000);
-          el.value = value;
-          const t0 = performance.now();
-          el.dispatchEvent(new Event('input', { bubbles: true }));
-          if (done()) finish(); // drew synchronously
+          for (const c of canvases) obs.observe(c, { attributes: true, attributeFilter: ['data-drawn'] });
         });
-      const times = [];
+      const once = async (value) => {
+        const before = counts();
+        el.value = value;
+        const t0 = performance.now();
+        el.dispatchEvent(new Event('input', { bubbles: true }));
+        const settled = await afterMicrotasks();
+        await drawn(before);
+        const start = window.__impactsFrameStart;
+        const end = window.__impactsFrameEnd;
+        if (!(start >= settled)) return null; // the frame came first: measure again
+        return { work: settled - t0 + (end - start), wall: end - t0 };
+      };
+      const work = [];
+      const wall = [];
       // Start with the value that differs from the field's current text (an unchanged value may not redraw).
       const off = el.value.trim() === values[0] ? 1 : 0;
-      for (let i = 0; i < warmup + iter; i++) {
-        const dt = await once(values[(i + off) % 2]);
-        if (i >= warmup) times.push(dt);
+      let i = 0;
+      let retries = 0;
+      while (work.length < iter) {
+        const r = await once(values[(i + off) % 2]);
+        i += 1;
         await idle();
+        if (r === null) {
+          if (++retries > iter) throw new Error('the frame always came before the reactive updates settled');
+          continue;
+        }
+        if (i > warmup) {
+          work.push(r.work);
+          wall.push(r.wall);
+        }
       }
-      return { times, plots: canvases.length, sizes: canvases.map((c) => `${c.width}x${c.height}`) };
+      return { times: work, wall, plots: canvases.length, sizes: canvases.map((c) => `${c.width}x${c.height}`) };
     },
     { input: c.input, values: c.values, iter: ITER, warmup: WARMUP },
   );
@@ -273,7 +301,7 @@ async function busyPerDragFrame(page, cdp, c) {
 }
 
 async function measure(c, dpr) {
-  const runs = { latency: [], p90: [], busy: [], busyCpu: [], drag: [], dragCpu: [] };
+  const runs = { latency: [], p90: [], wall: [], busy: [], busyCpu: [], drag: [], dragCpu: [] };
   let shape = '';
   for (let run = 0; run < REPEAT; run++) {
     const { context, page, errors } = await openCase(c, dpr);
@@ -282,6 +310,7 @@ async function measure(c, dpr) {
       const t = [...r.times].sort((a, b) => a - b);
       runs.latency.push(median(t));
       runs.p90.push(t[Math.min(t.length - 1, Math.ceil(0.9 * t.length) - 1)]);
+      runs.wall.push(median([...r.wall].sort((a, b) => a - b)));
       shape = `${r.plots} plots ${r.sizes[0]}`;
       const cdp = await context.newCDPSession(page);
       await cdp.send('Performance.enable');
@@ -301,6 +330,7 @@ async function measure(c, dpr) {
   return {
     latency: median(runs.latency),
     p90: median(runs.p90),
+    wall: median(runs.wall),
     busy: median(runs.busy),
     busyCpu: median(runs.busyCpu),
     drag: c.drag ? median(runs.drag) : null,
@@ -315,7 +345,7 @@ const fmt = (v) => lpad(v.toFixed(2), 6);
 
 try {
   console.log(
-    `  ${pad('case', 28)} dpr  ${lpad('compute+draw', 13)} ${lpad('p90', 7)}  ${lpad('busy/input', 12)} ${lpad('cpu', 6)}  ${lpad('busy/drag frame', 16)} ${lpad('cpu', 6)}` +
+    `  ${pad('case', 28)} dpr  ${lpad('compute+draw', 13)} ${lpad('p90', 7)}  ${lpad('input→drawn', 13)}  ${lpad('busy/input', 12)} ${lpad('cpu', 6)}  ${lpad('busy/drag frame', 16)} ${lpad('cpu', 6)}` +
       '   (ms; busy = TaskDuration, cpu = ThreadTime; targets on busy at dpr 2)',
   );
   for (const c of CASES.filter((c) => !ONLY || c.name === ONLY)) {
@@ -327,6 +357,7 @@ try {
         const runs = (xs) => xs.map((b) => b.toFixed(1)).join(' ');
         console.log(
           `  ${pad(c.name, 28)} ${lpad(dpr, 3)}  ${lpad(fmt(r.latency), 7)}${pad(verdict(r.latency, check.latency), 6)} ${fmt(r.p90)}   ` +
+            `${lpad(fmt(r.wall), 7)}${pad(verdict(r.wall, check.wall), 7)}  ` +
             `${fmt(r.busy)}${pad(verdict(r.busy, check.busy), 7)}${fmt(r.busyCpu)}  ${drag}   (${r.shape}; busy runs ${runs(r.runs.busy)}` +
             `${c.drag ? `; drag runs ${runs(r.runs.drag)}` : ''})`,
         );

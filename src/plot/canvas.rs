@@ -6,10 +6,12 @@
 //! screens without sub-pixel snapping.
 //!
 //! What depends only on the axes and the curves (frame, grid, tick labels,
-//! axis titles, shaded areas, curves) is drawn once into an offscreen layer
-//! and kept while it stays the same, as is the legend; a change of only the
-//! cursor or the markers (a drag of the probe cursor) copies the layers and
-//! draws just those. Fonts are set once per layer, and text widths are
+//! axis titles, shaded areas, curves) is the base. New data draws the base
+//! straight onto the canvas; the first change of only the cursor or the
+//! markers after it (a drag of the probe cursor) draws it once more into an
+//! offscreen layer, and every further such change copies that layer and draws
+//! just the cursor and markers. The legend has a layer of its own, redrawn
+//! when its entries change. Fonts are set once per layer, and text widths are
 //! measured once per label.
 
 use std::collections::HashMap;
@@ -130,10 +132,12 @@ enum LegendSample {
 
 /// A plot's canvas with its cached layers.
 pub struct PlotCanvas {
-    canvas: HtmlCanvasElement,
-    ctx: CanvasRenderingContext2d,
+    view: Layer,
     base: Layer,
+    /// What the canvas's base shows now.
     base_key: Option<BaseKey>,
+    /// Whether the offscreen `base` layer holds that base too.
+    base_cached: bool,
     legend: Layer,
     legend_key: Option<(Vec<(String, LegendSample)>, u64)>,
     /// Widths of marker labels in device pixels, at the dpr of `widths_dpr`.
@@ -145,10 +149,10 @@ impl PlotCanvas {
     pub fn new(canvas: HtmlCanvasElement) -> Result<PlotCanvas, String> {
         let ctx = context_of(&canvas)?;
         Ok(PlotCanvas {
-            canvas,
-            ctx,
+            view: Layer { canvas, ctx },
             base: Layer::new()?,
             base_key: None,
+            base_cached: false,
             legend: Layer::new()?,
             legend_key: None,
             widths: HashMap::new(),
@@ -161,11 +165,7 @@ impl PlotCanvas {
     pub fn draw(&mut self, plot: &Plot, css_width: f64, css_height: f64, dpr: f64) -> Frame {
         let width = (css_width.max(200.0) * dpr).round() as u32;
         let height = (css_height.max(150.0) * dpr).round() as u32;
-        if self.canvas.width() != width || self.canvas.height() != height {
-            self.canvas.set_width(width);
-            self.canvas.set_height(height);
-        }
-        if self.base.resize(width, height) {
+        if self.view.resize(width, height) {
             self.base_key = None;
         }
         let layout = Layout::new(plot, f64::from(width), f64::from(height), dpr);
@@ -177,7 +177,8 @@ impl PlotCanvas {
                 && k.fills == plot.fills
         });
         if !base_current {
-            draw_base(&self.base, &layout, plot);
+            // New data: drawn where it is shown, with no copy between canvases.
+            draw_base(&self.view, &layout, plot);
             self.base_key = Some(BaseKey {
                 layout: layout.clone(),
                 x: plot.x.clone(),
@@ -185,9 +186,20 @@ impl PlotCanvas {
                 series: plot.series.clone(),
                 fills: plot.fills.clone(),
             });
+            self.base_cached = false;
+        } else {
+            // Only the cursor or markers moved: the base from its layer.
+            if !self.base_cached {
+                self.base.resize(width, height);
+                draw_base(&self.base, &layout, plot);
+                self.base_cached = true;
+            }
+            let _ = self
+                .view
+                .ctx
+                .draw_image_with_html_canvas_element(&self.base.canvas, 0.0, 0.0);
         }
-        let ctx = &self.ctx;
-        let _ = ctx.draw_image_with_html_canvas_element(&self.base.canvas, 0.0, 0.0);
+        let ctx = &self.view.ctx;
         if dpr != self.widths_dpr {
             self.widths.clear();
             self.widths_dpr = dpr;
@@ -203,11 +215,12 @@ impl PlotCanvas {
 
     /// Blanks the canvas (the plot has no data while inputs are invalid).
     pub fn clear(&self) {
-        self.ctx.clear_rect(
+        let canvas = &self.view.canvas;
+        self.view.ctx.clear_rect(
             0.0,
             0.0,
-            f64::from(self.canvas.width()),
-            f64::from(self.canvas.height()),
+            f64::from(canvas.width()),
+            f64::from(canvas.height()),
         );
     }
 
@@ -248,7 +261,7 @@ impl PlotCanvas {
         );
         let (left, top) = legend_corner(layout, plot, width, height, 6.0 * dpr);
         // On whole pixels, so the copy stays sharp.
-        let _ = self.ctx.draw_image_with_html_canvas_element(
+        let _ = self.view.ctx.draw_image_with_html_canvas_element(
             &self.legend.canvas,
             left.round(),
             top.round(),

@@ -26,9 +26,24 @@ pub fn on_next_frame(job: impl FnOnce() + 'static) {
 }
 
 fn run_jobs() {
+    let started = now();
     // Taken first, so that a job queueing another one gets the next frame.
     let jobs = JOBS.with(|jobs| std::mem::take(&mut *jobs.borrow_mut()));
     for job in jobs {
         job();
     }
+    // The frame's work, for the benchmark (tools/bench.mjs): when it began and ended.
+    let window = leptos::prelude::window();
+    for (name, time) in [
+        ("__impactsFrameStart", started),
+        ("__impactsFrameEnd", now()),
+    ] {
+        let _ = js_sys::Reflect::set(&window, &name.into(), &time.into());
+    }
+}
+
+fn now() -> f64 {
+    leptos::prelude::window()
+        .performance()
+        .map_or(0.0, |p| p.now())
 }
