@@ -89,7 +89,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             Marker {
                 x: mu,
                 y: w.c1_over_c,
-                label: format!("μ = {mu}"),
+                label: format!("μ = {}", crate::i18n::arg(&mu)),
             },
             Marker {
                 x: mu,
