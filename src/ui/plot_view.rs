@@ -35,13 +35,14 @@ fn observed_size(entries: &js_sys::Array) -> Option<(f64, f64)> {
     Some((rect.width(), rect.height()))
 }
 
-#[component]
-pub fn PlotView(
-    calc: &'static crate::model::Calculator,
+/// Makes a canvas draw `plot` in the next animation frame whenever the plot
+/// or the canvas's size changes (a plot whose data did not change is not
+/// redrawn), and blank while there is none. Returns the node ref to give the
+/// `<canvas>` and the frame of its latest draw (to map a pointer to the x axis).
+pub(crate) fn live_canvas(
     plot_id: &'static str,
-    outcome: Memo<Outcome>,
-    fields: Fields,
-) -> impl IntoView {
+    plot: Memo<Option<crate::plot::Plot>>,
+) -> (NodeRef<Canvas>, StoredValue<Option<Frame>>) {
     let canvas_ref = NodeRef::<Canvas>::new();
     let frame = StoredValue::new(None::<Frame>);
     let renderer = StoredValue::new_local(None::<PlotCanvas>);
@@ -73,22 +74,6 @@ pub fn PlotView(
             watch.disconnect();
         }
     });
-
-    let title = t(&format!("{}.plot.{plot_id}", calc.id));
-    let pins = crate::ui::pins::use_pins();
-    // A memo: a plot whose data did not change does not notify, so it is not redrawn.
-    let plot = Memo::new(move |_| {
-        outcome
-            .with(|o| {
-                o.computed()
-                    .and_then(|c| c.plots.iter().find(|p| p.id == plot_id).cloned())
-            })
-            .map(|p| match pins {
-                Some(pins) => pins.overlay(calc, fields, p),
-                None => p,
-            })
-    });
-    let has_plot = Memo::new(move |_| plot.with(Option::is_some));
 
     // Draws the latest plot at the latest size; run in the animation frame.
     let redraw = move || {
@@ -130,6 +115,34 @@ pub fn PlotView(
             });
         }
     });
+
+    (canvas_ref, frame)
+}
+
+#[component]
+pub fn PlotView(
+    calc: &'static crate::model::Calculator,
+    plot_id: &'static str,
+    outcome: Memo<Outcome>,
+    fields: Fields,
+) -> impl IntoView {
+    let title = t(&format!("{}.plot.{plot_id}", calc.id));
+    let pins = crate::ui::pins::use_pins();
+    // A memo: a plot whose data did not change does not notify, so it is not redrawn.
+    let plot = Memo::new(move |_| {
+        outcome
+            .with(|o| {
+                o.computed()
+                    .and_then(|c| c.plots.iter().find(|p| p.id == plot_id).cloned())
+            })
+            .map(|p| match pins {
+                Some(pins) => pins.overlay(calc, fields, p),
+                None => p,
+            })
+    });
+    let has_plot = Memo::new(move |_| plot.with(Option::is_some));
+
+    let (canvas_ref, frame) = live_canvas(plot_id, plot);
 
     let cursor_input = Memo::new(move |_| {
         plot.with(|p| p.as_ref().and_then(|p| p.cursor.as_ref().map(|c| c.input)))

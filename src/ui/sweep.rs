@@ -4,10 +4,7 @@
 //! data downloadable as CSV. The sweep lives in the URL:
 //! `sweep=<input>&sweep_from=<value>&sweep_to=<value>&sweep_scale=lin|log&sweep_out=<id>,<id>`.
 
-use leptos::html::Canvas;
 use leptos::prelude::*;
-use wasm_bindgen::closure::Closure;
-use wasm_bindgen::JsCast;
 
 use crate::calculators::with_unit;
 use crate::explore::{plottable_outputs, spacing, sweep, sweepable_inputs, Limit, Scale, POINTS};
@@ -17,9 +14,7 @@ use crate::form::{
 };
 use crate::i18n::{t, t_fmt};
 use crate::model::{Calculator, Input, OutValue, OutputKind};
-use crate::plot::canvas::PlotCanvas;
 use crate::plot::{Axis, Marker, Plot, Series};
-use crate::ui::frame::on_next_frame;
 use crate::ui::page::Fields;
 use crate::units::{has_explicit_unit, parse_quantity, Quantity};
 
@@ -433,74 +428,6 @@ pub fn SweepPanel(
 /// canvas size changes.
 #[component]
 fn SweepCanvas(plot: Memo<Option<Plot>>) -> impl IntoView {
-    let canvas_ref = NodeRef::<Canvas>::new();
-    let renderer = StoredValue::new_local(None::<PlotCanvas>);
-    let size = RwSignal::new(None::<(f64, f64)>);
-    let draws = StoredValue::new(0u64);
-    let observer = StoredValue::new_local(
-        None::<(web_sys::ResizeObserver, Closure<dyn FnMut(js_sys::Array)>)>,
-    );
-    canvas_ref.on_load(move |canvas| {
-        match PlotCanvas::new(canvas.clone()) {
-            Ok(r) => renderer.set_value(Some(r)),
-            Err(e) => leptos::logging::error!("sweep plot: {e}"),
-        }
-        let callback = Closure::<dyn FnMut(js_sys::Array)>::new(move |entries: js_sys::Array| {
-            let last = entries.length().checked_sub(1).map(|n| entries.get(n));
-            if let Some(Ok(entry)) = last.map(|e| e.dyn_into::<web_sys::ResizeObserverEntry>()) {
-                let rect = entry.content_rect();
-                let observed = Some((rect.width(), rect.height()));
-                if size.get_untracked() != observed {
-                    size.set(observed);
-                }
-            }
-        });
-        if let Ok(watch) = web_sys::ResizeObserver::new(callback.as_ref().unchecked_ref()) {
-            watch.observe(&canvas);
-            observer.set_value(Some((watch, callback)));
-        }
-    });
-    on_cleanup(move || {
-        if let Some((watch, _)) = observer.try_update_value(Option::take).flatten() {
-            watch.disconnect();
-        }
-    });
-    let queued = StoredValue::new(false);
-    Effect::new(move |_| {
-        size.track();
-        plot.track();
-        if queued.get_value() {
-            return;
-        }
-        queued.set_value(true);
-        on_next_frame(move || {
-            if queued.try_update_value(|q| *q = false).is_none() {
-                return;
-            }
-            let (Some(Some((width, height))), Some(Some(canvas))) =
-                (size.try_get_untracked(), canvas_ref.try_get_untracked())
-            else {
-                return;
-            };
-            let dpr = window().device_pixel_ratio();
-            plot.with_untracked(|p| {
-                renderer.update_value(|r| {
-                    if let (Some(r), Some(p)) = (r, p) {
-                        r.draw(p, width, height, dpr);
-                        draws.update_value(|n| *n += 1);
-                        let _ = canvas.set_attribute("data-drawn", &draws.get_value().to_string());
-                        // The benchmark's and tests' stamp of the page's latest draw.
-                        if let Some(performance) = window().performance() {
-                            let _ = js_sys::Reflect::set(
-                                &window(),
-                                &wasm_bindgen::JsValue::from_str("__impactsLastDraw"),
-                                &wasm_bindgen::JsValue::from_f64(performance.now()),
-                            );
-                        }
-                    }
-                })
-            });
-        });
-    });
+    let (canvas_ref, _) = crate::ui::plot_view::live_canvas("sweep", plot);
     view! { <canvas node_ref=canvas_ref data-plot="sweep" role="img" aria-label=t("sweep.title")></canvas> }
 }
