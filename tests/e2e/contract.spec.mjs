@@ -114,6 +114,21 @@ describe('calculator page furniture', () => {
     assert.equal(await h.page.locator('[role="alert"][data-err]').filter({ hasText: /\S/ }).count(), 0, 'no error shown for the defaults');
   });
 
+  test('every calculator fits a 390 px phone screen, in Czech (the longer words): no sideways scrolling', async () => {
+    await h.open('lang=cs');
+    const ids = await h.page.evaluate(() => [...new Set([...document.querySelectorAll('[data-calc]')].map((a) => a.dataset.calc))]);
+    assert.ok(ids.length >= 42, `calculators listed: ${ids.length}`);
+    const wide = [];
+    for (const id of ids) {
+      await h.openCalc(id, 'lang=cs');
+      await h.page.setViewportSize({ width: 390, height: 800 });
+      await h.settle();
+      const overflow = await h.page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
+      if (overflow > 0) wide.push(`${id} (${overflow} px too wide)`);
+    }
+    assert.deepEqual(wide, []);
+  });
+
   test('copy-link puts the current URL on the clipboard', async () => {
     await h.open('c=spring-impact&m=1000&v0=10km/h&k=500N/mm', { permissions: ['clipboard-read', 'clipboard-write'] });
     await h.page.locator('button[data-copy-link]').click();
