@@ -447,42 +447,40 @@ fn draw_axes(
         vec![(left, top), (left, bottom), (right, bottom)],
         BLACK,
     ))?;
-    let text = RGBColor(0x1f, 0x23, 0x28);
-    let labels = TextStyle::from(FontDesc::new(
-        FontFamily::SansSerif,
-        11.0 * dpr,
-        FontStyle::Normal,
-    ))
-    .color(&text);
     let (width, height) = area.dim_in_pixel();
+    // Tick labels straight on the 2D context, with one font for all of them
+    // (plotters would set the font again for every label).
+    ctx.set_font(&format!("{}px sans-serif", 11.0 * dpr));
+    ctx.set_fill_style_str("#1f2328");
     // The last label may reach past the canvas (a log axis ends on a decade):
     // it then ends at the edge. Only this one label is measured.
     let last_centre = x_ticks.last().map(|(x, label)| {
-        ctx.set_font(&format!("{}px sans-serif", 11.0 * dpr));
         let half = 0.5 * ctx.measure_text(label).map_or(0.0, |m| m.width());
         let edge = f64::from(width) - 2.0 * dpr;
-        ((f64::from(x_px(*x)) + half).min(edge) - half).round() as i32
+        (f64::from(x_px(*x)) + half).min(edge) - half
     });
+    ctx.set_text_align("center");
+    ctx.set_text_baseline("top");
     for (n, (x, label)) in x_ticks.iter().enumerate() {
         let x = x_px(*x);
         area.draw(&PathElement::new(
             vec![(x, bottom), (x, bottom + tick)],
             BLACK,
         ))?;
-        let at = if n + 1 == x_ticks.len() {
-            last_centre.unwrap_or(x)
-        } else {
-            x
+        let at = match last_centre {
+            Some(centre) if n + 1 == x_ticks.len() => centre.round(),
+            _ => f64::from(x),
         };
-        let style = labels.pos(Pos::new(HPos::Center, VPos::Top));
-        area.draw(&Text::new(label.as_str(), (at, bottom + tick + gap), style))?;
+        let _ = ctx.fill_text(label, at, f64::from(bottom + tick + gap));
     }
+    ctx.set_text_align("right");
+    ctx.set_text_baseline("middle");
     for (y, label) in y_ticks {
         let y = y_px(*y);
         area.draw(&PathElement::new(vec![(left - tick, y), (left, y)], BLACK))?;
-        let style = labels.pos(Pos::new(HPos::Right, VPos::Center));
-        area.draw(&Text::new(label.as_str(), (left - tick - gap, y), style))?;
+        let _ = ctx.fill_text(label, f64::from(left - tick - gap), f64::from(y));
     }
+    let text = RGBColor(0x1f, 0x23, 0x28);
     let titles = TextStyle::from(FontDesc::new(
         FontFamily::SansSerif,
         12.0 * dpr,
