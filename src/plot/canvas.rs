@@ -323,9 +323,9 @@ fn clip_to_area(ctx: &CanvasRenderingContext2d, layout: &Layout) {
 /// The frame, grid, tick labels, axis titles, shaded areas and curves.
 ///
 /// plotters (on the layer's canvas) draws the chart frame: background, grid,
-/// axis lines, tick marks and labels, and the axis titles; the shaded areas
-/// and curves go straight to the 2D context as one path each, with sub-pixel
-/// coordinates and native dashes.
+/// axis lines, tick marks and the axis titles; the tick labels go straight to
+/// the 2D context under one font, and the shaded areas and curves as one path
+/// each, with sub-pixel coordinates and native dashes.
 fn draw_base(layer: &Layer, layout: &Layout, plot: &Plot) {
     let ctx = &layer.ctx;
     let area = CanvasBackend::with_canvas_object(layer.canvas.clone())
