@@ -15,24 +15,10 @@ use impacts::physics::{Fault, G_STANDARD};
 use proptest::prelude::*;
 use std::f64::consts::PI;
 
+mod common;
+use common::{assert_rounds, rounds_to};
+
 // ---------------------------------------------------------------- helpers
-
-/// Whether `value` rounds to the printed decimal `printed`: within half a unit
-/// of its last digit (plus a hair for binary rounding).
-fn rounds_to(value: f64, printed: &str) -> bool {
-    let p: f64 = printed.parse().unwrap();
-    let decimals = printed.split('.').nth(1).map_or(0, str::len) as i32;
-    let half_unit = 0.5 * 10f64.powi(-decimals);
-    (value - p).abs() <= half_unit * (1.0 + 1e-9)
-}
-
-#[track_caller]
-fn assert_rounds(value: f64, printed: &str) {
-    assert!(
-        rounds_to(value, printed),
-        "{value} does not round to {printed}"
-    );
-}
 
 fn elastic(m1: f64, m2: Partner, v10: f64, v20: f64) -> impacts::physics::collision::Collision {
     collide(m1, m2, v10, v20, Loss::Restitution(1.0)).unwrap()

@@ -11,17 +11,8 @@ use impacts::physics::waves::{
 };
 use impacts::physics::Fault;
 
-/// Whether `value` rounds to the printed decimal `printed`.
-#[track_caller]
-fn assert_rounds(value: f64, printed: &str) {
-    let p: f64 = printed.parse().unwrap();
-    let decimals = printed.split('.').nth(1).map_or(0, str::len) as i32;
-    let half_unit = 0.5 * 10f64.powi(-decimals);
-    assert!(
-        (value - p).abs() <= half_unit * (1.0 + 1e-9),
-        "{value} does not round to {printed}"
-    );
-}
+mod common;
+use common::assert_rounds;
 
 const E_STEEL: f64 = 210e9;
 const RHO_STEEL: f64 = 7850.0;

@@ -3,9 +3,7 @@
 //! with the tolerance their printed rounding implies; closed forms against
 //! numerical integration; limiting cases.
 
-use impacts::calculators::find;
-use impacts::form::{evaluate, from_preset_value, FieldState, Outcome};
-use impacts::model::{Computed, OutValue};
+use impacts::form::Outcome;
 use impacts::numerics::roots::brent;
 use impacts::physics::bending::{BendingState, PlasticBeam, Section};
 use impacts::physics::buckling::{clamped_pinned_root, deflected_stress, euler, Ends};
@@ -14,23 +12,14 @@ use impacts::physics::contact::{
     stored_energy, BallBeam, ContactError,
 };
 use impacts::physics::fracture::{crack, notch};
+
+mod common;
+use common::{assert_rounds, computed, num, preset, run, simpson, word};
 use impacts::physics::materials::{material_tests, Law, MaterialError, Viscoelastic};
 use impacts::physics::G_STANDARD;
 use std::f64::consts::PI;
 
 // ---------------------------------------------------------------- helpers
-
-/// Whether `value` rounds to the printed decimal `printed` (in the same unit).
-#[track_caller]
-fn assert_rounds(value: f64, printed: &str) {
-    let p: f64 = printed.parse().unwrap();
-    let decimals = printed.split('.').nth(1).map_or(0, str::len) as i32;
-    let half_unit = 0.5 * 10f64.powi(-decimals);
-    assert!(
-        (value - p).abs() <= half_unit * (1.0 + 1e-9),
-        "{value} does not round to {printed}"
-    );
-}
 
 #[track_caller]
 fn assert_rel(value: f64, expected: f64, rel: f64) {
@@ -38,47 +27,6 @@ fn assert_rel(value: f64, expected: f64, rel: f64) {
         ((value - expected) / expected).abs() <= rel,
         "{value} differs from {expected} by more than {rel} relative"
     );
-}
-
-/// Evaluates calculator `id` with its defaults, then `values` (as typed).
-fn run(id: &str, values: &[(&str, &str)]) -> Outcome {
-    let calc = find(id).unwrap();
-    let mut states: Vec<FieldState> = calc.inputs.iter().map(FieldState::default_for).collect();
-    for (input, text) in values {
-        let n = calc.inputs.iter().position(|i| i.id == *input).unwrap();
-        states[n] = from_preset_value(&calc.inputs[n], text);
-    }
-    evaluate(calc, &states)
-}
-
-fn computed(id: &str, values: &[(&str, &str)]) -> Computed {
-    match run(id, values) {
-        Outcome::Computed(c) => c,
-        other => panic!("{id} {values:?}: {other:?}"),
-    }
-}
-
-fn preset(id: &str, preset: &str) -> Computed {
-    let calc = find(id).unwrap();
-    let p = calc.presets.iter().find(|p| p.id == preset).unwrap();
-    computed(id, p.values)
-}
-
-#[track_caller]
-fn num(c: &Computed, id: &str) -> f64 {
-    match c.value(id) {
-        Some(OutValue::Number(v)) => *v,
-        other => panic!("{id}: {other:?}"),
-    }
-}
-
-#[track_caller]
-fn word(c: &Computed, id: &str) -> String {
-    match c.value(id) {
-        Some(OutValue::Word(w)) => w.to_string(),
-        Some(OutValue::Bool(b)) => b.to_string(),
-        other => panic!("{id}: {other:?}"),
-    }
 }
 
 // ------------------------------------------------ 5.9 ball on a brittle beam
@@ -257,15 +205,6 @@ fn zero_compliances_and_bad_inputs_are_messages() {
 }
 
 // ------------------------------------------ 5.5 plastic bending, Table 5.1
-
-/// ∫ f(z) dz over [a, b] by composite Simpson with n (even) intervals.
-fn simpson(f: impl Fn(f64) -> f64, a: f64, b: f64, n: usize) -> f64 {
-    let h = (b - a) / n as f64;
-    let inner: f64 = (1..n)
-        .map(|i| f(a + h * i as f64) * if i % 2 == 1 { 4.0 } else { 2.0 })
-        .sum();
-    (f(a) + f(b) + inner) * h / 3.0
-}
 
 /// ∫ g(z) w(z) dz over the depth, split at the section's kinks so that
 /// Simpson converges fast even for the I-profile's steps.

@@ -7,50 +7,14 @@
 #![allow(clippy::approx_constant)]
 
 use approx::assert_relative_eq;
-use impacts::calculators::find;
-use impacts::form::{evaluate, from_preset_value, FieldState, Outcome};
+use impacts::form::Outcome;
 use impacts::i18n::render;
 use impacts::model::{Computed, OutValue};
 use impacts::physics::gas_cushion::{Cushion, GasCushionError};
 use impacts::physics::Fault;
 
-/// Composite Simpson rule with `n` (even) intervals.
-fn simpson(f: impl Fn(f64) -> f64, a: f64, b: f64, n: usize) -> f64 {
-    let h = (b - a) / n as f64;
-    let inner: f64 = (1..n)
-        .map(|i| f(a + i as f64 * h) * if i % 2 == 1 { 4.0 } else { 2.0 })
-        .sum();
-    (f(a) + f(b) + inner) * h / 3.0
-}
-
-/// Runs a calculator with some inputs set (text as typed), the rest default.
-fn run(calc_id: &str, set: &[(&str, &str)]) -> Outcome {
-    let calc = find(calc_id).expect("calculator exists");
-    let mut states: Vec<FieldState> = calc.inputs.iter().map(FieldState::default_for).collect();
-    for (id, text) in set {
-        let n = calc
-            .inputs
-            .iter()
-            .position(|i| i.id == *id)
-            .expect("input exists");
-        states[n] = from_preset_value(&calc.inputs[n], text);
-    }
-    evaluate(calc, &states)
-}
-
-fn computed(calc_id: &str, set: &[(&str, &str)]) -> Computed {
-    match run(calc_id, set) {
-        Outcome::Computed(c) => c,
-        other => panic!("{calc_id} {set:?}: {other:?}"),
-    }
-}
-
-fn num(c: &Computed, id: &str) -> f64 {
-    match c.value(id) {
-        Some(OutValue::Number(v)) => *v,
-        other => panic!("{id}: {other:?}"),
-    }
-}
+mod common;
+use common::{computed, num, run, simpson};
 
 fn list(c: &Computed, id: &str) -> Vec<f64> {
     match c.value(id) {

@@ -2,57 +2,13 @@
 //! against the book's examples and randomised dimension matrices; similarity
 //! numbers and scale factors against hand calculation.
 
-use impacts::calculators::ALL;
-use impacts::form::{evaluate, from_preset_value, FieldState, Outcome};
+use impacts::form::Outcome;
 use impacts::i18n::render;
-use impacts::model::{Calculator, Computed, OutValue};
+use impacts::model::{Computed, OutValue};
 use impacts::physics::similarity::{regime, scale, value, Law, Number, Quantities};
 
-fn calc(id: &str) -> &'static Calculator {
-    ALL.iter().copied().find(|c| c.id == id).unwrap()
-}
-
-/// Evaluates calculator `id` with some inputs (preset text form) set.
-fn run(id: &str, inputs: &[(&str, &str)]) -> Outcome {
-    let calc = calc(id);
-    let mut states: Vec<FieldState> = calc.inputs.iter().map(FieldState::default_for).collect();
-    for (input, text) in inputs {
-        let n = calc.inputs.iter().position(|i| i.id == *input).unwrap();
-        states[n] = from_preset_value(&calc.inputs[n], text);
-    }
-    evaluate(calc, &states)
-}
-
-fn computed(id: &str, inputs: &[(&str, &str)]) -> Computed {
-    match run(id, inputs) {
-        Outcome::Computed(c) => c,
-        other => panic!("{id} {inputs:?}: {other:?}"),
-    }
-}
-
-fn preset(id: &str, preset: &str) -> Computed {
-    let values = calc(id)
-        .presets
-        .iter()
-        .find(|p| p.id == preset)
-        .unwrap()
-        .values;
-    computed(id, values)
-}
-
-fn num(c: &Computed, id: &str) -> f64 {
-    match c.value(id) {
-        Some(OutValue::Number(v)) => *v,
-        other => panic!("{id}: {other:?}"),
-    }
-}
-
-fn word(c: &Computed, id: &str) -> &'static str {
-    match c.value(id) {
-        Some(OutValue::Word(w)) => w,
-        other => panic!("{id}: {other:?}"),
-    }
-}
+mod common;
+use common::{computed, num, preset, run, word};
 
 #[test]
 fn similarity_numbers_by_hand() {
