@@ -826,12 +826,24 @@ pub fn format_sig(value: f64, sig: usize) -> String {
         let rounded: f64 = scientific.parse().unwrap_or(value);
         format!("{rounded:.decimals$}").replace('-', "−")
     } else {
-        format!("{mantissa} × 10{}", superscript(exponent)).replace('-', "−")
+        format!("{mantissa} × 10{}", superscript(i64::from(exponent))).replace('-', "−")
     }
 }
 
+/// A whole number in subscript digits (`12` → `₁₂`), for indices such as φ₁, Π₂.
+pub fn subscript(n: usize) -> String {
+    n.to_string()
+        .chars()
+        .map(|c| {
+            c.to_digit(10)
+                .and_then(|d| char::from_u32(0x2080 + d))
+                .unwrap_or(c)
+        })
+        .collect()
+}
+
 /// An integer in superscript digits (`-3` → `⁻³`).
-pub fn superscript(n: i32) -> String {
+pub fn superscript(n: i64) -> String {
     n.to_string()
         .chars()
         .map(|c| match c {

@@ -642,3 +642,14 @@ fn decimal_comma_mode_reads_commas_as_decimals_and_semicolons_as_separators() {
     states[n] = state("12,5", "km/h");
     assert!(build_query_with(spring_impact, &states, comma).contains("v0=12.5km/h"));
 }
+
+#[test]
+fn indices_and_powers_are_written_in_sub_and_superscript_digits() {
+    use impacts::units::{subscript, superscript};
+    assert_eq!(subscript(1), "₁");
+    assert_eq!(subscript(12), "₁₂");
+    assert_eq!(subscript(90), "₉₀");
+    assert_eq!(superscript(-3), "⁻³");
+    assert_eq!(superscript(10), "¹⁰");
+    assert_eq!(superscript(456_789), "⁴⁵⁶⁷⁸⁹");
+}

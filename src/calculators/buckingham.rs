@@ -79,7 +79,13 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             .groups
             .iter()
             .enumerate()
-            .map(|(k, g)| format!("Π{} = {}", subscript(k + 1), group_formula(&names, g)))
+            .map(|(k, g)| {
+                format!(
+                    "Π{} = {}",
+                    crate::units::subscript(k + 1),
+                    group_formula(&names, g)
+                )
+            })
             .collect();
         out.note("buckingham.note.formulas", vec![formulas.join(", ")]);
         let repeating: Vec<&str> = result.repeating.iter().map(|&i| names[i]).collect();
@@ -105,11 +111,4 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         );
     }
     Ok(out)
-}
-
-fn subscript(n: usize) -> String {
-    n.to_string()
-        .chars()
-        .map(|c| char::from_u32(0x2080 + c.to_digit(10).unwrap_or(0)).unwrap_or(c))
-        .collect()
 }

@@ -75,7 +75,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         // Rows: the masses; columns: the lowest modes, mass-normalised (φᵀMφ = 1).
         let shown = &modes.shapes[..modes.shapes.len().min(TABLE_MODES)];
         let header = std::iter::once(String::from("i"))
-            .chain((1..=shown.len()).map(|j| format!("φ{}", subscript(j))));
+            .chain((1..=shown.len()).map(|j| format!("φ{}", crate::units::subscript(j))));
         let mut table = vec![header.collect::<Vec<_>>()];
         for i in 0..n {
             let row = std::iter::once((i + 1).to_string())
@@ -128,12 +128,4 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         )
     });
     crate::calculators::forced_vibration::finite_results(out)
-}
-
-/// `12` → `₁₂`, for the column headers φ₁, φ₂, …
-fn subscript(n: usize) -> String {
-    n.to_string()
-        .chars()
-        .map(|c| char::from_u32(0x2080 + c.to_digit(10).unwrap_or(0)).unwrap_or(c))
-        .collect()
 }

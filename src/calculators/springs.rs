@@ -46,7 +46,14 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     let mut series: Vec<Series> = ks
         .iter()
         .enumerate()
-        .map(|(j, k)| Series::new(format!("k{}", subscript(j + 1)), line(*k), 1 + j % 5).dashed())
+        .map(|(j, k)| {
+            Series::new(
+                format!("k{}", crate::units::subscript(j + 1)),
+                line(*k),
+                1 + j % 5,
+            )
+            .dashed()
+        })
         .collect();
     series.push(Series::new("legend.resultant", line(r.k), 0));
     out.plots.push(Plot {
@@ -60,11 +67,4 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         ..Plot::default()
     });
     Ok(out)
-}
-
-fn subscript(n: usize) -> String {
-    n.to_string()
-        .chars()
-        .map(|c| char::from_u32(0x2080 + c.to_digit(10).unwrap_or(0)).unwrap_or(c))
-        .collect()
 }

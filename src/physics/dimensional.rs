@@ -361,22 +361,6 @@ pub fn group_text(names: &[&str], exponents: &[i64]) -> String {
         .join("*")
 }
 
-fn superscript(n: i64) -> String {
-    n.to_string()
-        .chars()
-        .map(|c| match c {
-            '-' => '⁻',
-            '1' => '¹',
-            '2' => '²',
-            '3' => '³',
-            d => d
-                .to_digit(10)
-                .and_then(|d| char::from_u32(0x2070 + d))
-                .unwrap_or(d),
-        })
-        .collect()
-}
-
 /// A variable name as printed: trailing digits become subscripts (`v0` → v₀).
 fn pretty_name(name: &str) -> String {
     let stem = name.trim_end_matches(|c: char| c.is_ascii_digit());
@@ -404,7 +388,7 @@ pub fn group_formula(names: &[&str], exponents: &[i64]) -> String {
                 if power == 1 {
                     name
                 } else {
-                    format!("{name}{}", superscript(power))
+                    format!("{name}{}", crate::units::superscript(power))
                 }
             })
             .collect::<Vec<_>>()

@@ -110,7 +110,7 @@ pub fn log_ticks(lo: i32, hi: i32) -> Vec<(f64, String)> {
                 1 => "10".to_string(),
                 _ if plain && e < 0 => format!("{:.*}", (-e) as usize, decade(e)),
                 _ if plain => format!("{}", decade(e)),
-                _ => format!("10{}", superscript(e)),
+                _ => format!("10{}", superscript(i64::from(e))),
             };
             (decade(e), label)
         })

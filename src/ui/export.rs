@@ -25,23 +25,25 @@ fn csv_field(text: &str) -> String {
     }
 }
 
+/// An axis as a column heading in SI units: `t [s]`, or the bare symbol of a ratio.
+fn axis_heading(a: &crate::plot::Axis) -> String {
+    let unit = a.quantity.si_unit().symbol;
+    if unit.is_empty() {
+        a.symbol.to_string()
+    } else {
+        format!("{} [{unit}]", a.symbol)
+    }
+}
+
 /// The plot's points as CSV in SI units: one row per point, the curve's name
 /// first; the header names each axis's quantity and its SI unit, e.g.
 /// `curve,t [s],F [N]`. Marked points follow as `marker: <label>` rows.
 pub fn plot_csv(plot: &Plot) -> String {
-    let axis = |a: &crate::plot::Axis| {
-        let unit = a.quantity.si_unit().symbol;
-        if unit.is_empty() {
-            a.symbol.to_string()
-        } else {
-            format!("{} [{unit}]", a.symbol)
-        }
-    };
     let mut out = format!(
         "{},{},{}\n",
         csv_field(&t("export.csv_curve")),
-        csv_field(&axis(&plot.x)),
-        csv_field(&axis(&plot.y))
+        csv_field(&axis_heading(&plot.x)),
+        csv_field(&axis_heading(&plot.y))
     );
     for series in &plot.series {
         let name = csv_field(&t(&series.label));
@@ -291,14 +293,6 @@ const TABLE_ROWS: usize = 21;
 
 /// The plot's data as a table (the text alternative of the canvas), in SI units.
 fn data_table(title: String, plot: &Plot) -> impl IntoView {
-    let head = |a: &crate::plot::Axis| {
-        let unit = a.quantity.si_unit().symbol;
-        if unit.is_empty() {
-            a.symbol.to_string()
-        } else {
-            format!("{} [{unit}]", a.symbol)
-        }
-    };
     let number = |v: f64| format_sig(v, DIGITS);
     let rows: Vec<(String, String, String)> = plot
         .series
@@ -328,8 +322,8 @@ fn data_table(title: String, plot: &Plot) -> impl IntoView {
             <thead>
                 <tr>
                     <th scope="col">{t("export.csv_curve")}</th>
-                    <th scope="col">{head(&plot.x)}</th>
-                    <th scope="col">{head(&plot.y)}</th>
+                    <th scope="col">{axis_heading(&plot.x)}</th>
+                    <th scope="col">{axis_heading(&plot.y)}</th>
                 </tr>
             </thead>
             <tbody>
