@@ -658,3 +658,20 @@ fn chain_input_errors_name_the_list() {
         other => panic!("{other:?}"),
     }
 }
+
+#[test]
+fn a_node_of_a_mode_shows_as_zero_not_rounding_noise() {
+    // Three equal masses between two walls (the defaults): the middle mass
+    // stands still in the second mode.
+    let values = results("modes", &[]);
+    let table = values
+        .iter()
+        .find_map(|(id, v)| match v {
+            OutValue::Table(rows) if *id == "shapes" => Some(rows.clone()),
+            _ => None,
+        })
+        .expect("shapes table");
+    assert_eq!(table[0][2], "φ₂");
+    assert_eq!(table[2][2], "0", "{table:?}");
+    assert_ne!(table[1][2], "0");
+}

@@ -30,7 +30,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Input::positive_list("springs", "k₁, k₂, …", Quantity::Stiffness, "1000, 1000, 1000, 1000", "N/m"),
     ],
     outputs: &[
-        Output::number("n", "n", Quantity::Dimensionless, ""),
+        Output::count("n", "n"),
         Output::text("ends", "ends"),
         Output::list("omegas", "ω", Quantity::AngularFrequency, "rad/s"),
         Output::list("f", "f", Quantity::Frequency, "Hz"),
@@ -77,9 +77,23 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         let header = std::iter::once(String::from("i"))
             .chain((1..=shown.len()).map(|j| format!("φ{}", crate::units::subscript(j))));
         let mut table = vec![header.collect::<Vec<_>>()];
+        // A node of a mode is exactly zero; the eigensolver leaves rounding
+        // noise there (−2.4 × 10⁻¹⁶), which would read as a value.
+        let largest: Vec<f64> = shown
+            .iter()
+            .map(|shape| shape.iter().fold(0.0f64, |a, v| a.max(v.abs())))
+            .collect();
         for i in 0..n {
-            let row = std::iter::once((i + 1).to_string())
-                .chain(shown.iter().map(|shape| format_sig(shape[i], 4)));
+            let row = std::iter::once((i + 1).to_string()).chain(shown.iter().zip(&largest).map(
+                |(shape, &max)| {
+                    let v = if shape[i].abs() < 1e-12 * max {
+                        0.0
+                    } else {
+                        shape[i]
+                    };
+                    format_sig(v, 4)
+                },
+            ));
             table.push(row.collect());
         }
         out.values.push(("shapes", OutValue::Table(table)));
