@@ -456,10 +456,7 @@ impl Outcome {
                 .iter()
                 .find(|(k, _)| *k == id)
                 .map(|(_, m)| m.clone()),
-            Outcome::Failed(CalcError {
-                input: Some(k),
-                message,
-            }) if *k == id => Some(render(message)),
+            Outcome::Failed(e) if e.input == Some(id) => Some(render(&e.message)),
             _ => None,
         }
     }

@@ -5,9 +5,12 @@
 //! and plots ([`plot`]).
 
 pub mod calculators;
+pub mod decimal;
 pub mod explore;
 pub mod form;
 pub mod i18n;
+#[cfg(target_arch = "wasm32")]
+mod js_math;
 pub mod message;
 pub mod model;
 pub mod numerics;

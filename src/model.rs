@@ -329,18 +329,32 @@ impl Computed {
 }
 
 /// Why a calculator could not compute: a message, and the input it is about.
+/// Boxed, so that a `Result` of a value and this error stays two words: every
+/// `?` in the compute functions copies it, and the bundle is smaller for it.
 #[derive(Debug, Clone, PartialEq)]
-pub struct CalcError {
+pub struct CalcError(Box<Cause>);
+
+/// The contents of a [`CalcError`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Cause {
     pub input: Option<&'static str>,
     pub message: Message,
 }
 
+impl std::ops::Deref for CalcError {
+    type Target = Cause;
+    fn deref(&self) -> &Cause {
+        &self.0
+    }
+}
+
 impl CalcError {
+    pub fn new(input: Option<&'static str>, message: Message) -> Self {
+        CalcError(Box::new(Cause { input, message }))
+    }
+
     fn missing(id: &'static str) -> Self {
-        CalcError {
-            input: Some(id),
-            message: message!("error.missing", id),
-        }
+        CalcError::new(Some(id), message!("error.missing", id))
     }
 }
 
@@ -353,10 +367,7 @@ impl<E: Fault> From<E> for CalcError {
 impl CalcError {
     /// The one body of every `From`, compiled once rather than per error type.
     fn of_fault(error: &dyn Fault) -> Self {
-        CalcError {
-            input: error.input(),
-            message: error.message(),
-        }
+        CalcError::new(error.input(), error.message())
     }
 }
 

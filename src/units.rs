@@ -728,7 +728,7 @@ fn split_number(text: &str) -> Option<(f64, &str)> {
         }
         end = exp_end;
     }
-    let value: f64 = text[..end].parse().ok()?;
+    let value = crate::decimal::parse(&text[..end])?;
     Some((value, &text[end..]))
 }
 
@@ -818,13 +818,13 @@ pub fn format_sig(value: f64, sig: usize) -> String {
     let sig = sig.max(1);
     // The exponent after rounding to `sig` digits, from Rust's own
     // scientific formatting (no scaling, so no overflow for tiny values).
-    let scientific = format!("{:.*e}", sig - 1, value);
+    let scientific = crate::decimal::scientific(value, sig - 1);
     let (mantissa, exponent) = scientific.split_once('e').unwrap_or((&scientific, "0"));
     let exponent: i32 = exponent.parse().unwrap_or(0);
     if (-3..6).contains(&exponent) {
         let decimals = (sig as i32 - 1 - exponent).max(0) as usize;
-        let rounded: f64 = scientific.parse().unwrap_or(value);
-        format!("{rounded:.decimals$}").replace('-', "−")
+        let rounded = crate::decimal::parse(&scientific).unwrap_or(value);
+        crate::decimal::fixed(rounded, decimals).replace('-', "−")
     } else {
         format!("{mantissa} × 10{}", superscript(i64::from(exponent))).replace('-', "−")
     }
@@ -880,14 +880,14 @@ pub fn format_plain(value: f64) -> String {
     let magnitude = value.abs();
     if (1e-4..1e12).contains(&magnitude) {
         let decimals = (11 - magnitude.log10().floor() as i32).max(0) as usize;
-        let text = format!("{value:.decimals$}");
+        let text = crate::decimal::fixed(value, decimals);
         if text.contains('.') {
             text.trim_end_matches('0').trim_end_matches('.').to_string()
         } else {
             text
         }
     } else {
-        let text = format!("{value:.11e}");
+        let text = crate::decimal::scientific(value, 11);
         let (mantissa, exponent) = text.split_once('e').unwrap_or((&text, "0"));
         let mantissa = if mantissa.contains('.') {
             mantissa.trim_end_matches('0').trim_end_matches('.')

@@ -30,9 +30,6 @@ pub(crate) fn representable(computed: Computed) -> Result<Computed, CalcError> {
     if finite_values && finite_plots {
         Ok(computed)
     } else {
-        Err(CalcError {
-            input: None,
-            message: Message::key("error.not_representable"),
-        })
+        Err(CalcError::new(None, Message::key("error.not_representable")))
     }
 }

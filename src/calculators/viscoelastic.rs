@@ -106,10 +106,10 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         _ => true,
     });
     if !representable {
-        return Err(CalcError {
-            input: None,
-            message: crate::message::Message::key("error.not_representable"),
-        });
+        return Err(CalcError::new(
+            None,
+            crate::message::Message::key("error.not_representable"),
+        ));
     }
 
     // The creep curve, the jump down at unloading and the recovery.

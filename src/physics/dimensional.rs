@@ -628,7 +628,7 @@ fn tokens(text: &str) -> Result<Vec<Token>, DimError> {
                 i += 1;
             }
             let number: String = chars[start..i].iter().collect();
-            let value = number.parse().map_err(|_| DimError::Formula {
+            let value = crate::decimal::parse(&number).ok_or_else(|| DimError::Formula {
                 message: message!("error.dim.formula.number", number.clone()),
             })?;
             out.push(Token::Number(value));

@@ -74,7 +74,7 @@ pub fn linear_ticks(lo: f64, hi: f64) -> (Vec<f64>, f64) {
 /// `2.5`, `0.025`), a true minus sign, and no `-0`.
 pub fn linear_label(value: f64, step: f64) -> String {
     let decimals = (-(step.log10() + 1e-9).floor()).max(0.0) as usize;
-    let text = format!("{value:.decimals$}");
+    let text = crate::decimal::fixed(value, decimals);
     if text
         .trim_start_matches('-')
         .chars()
@@ -108,7 +108,7 @@ pub fn log_ticks(lo: i32, hi: i32) -> Vec<(f64, String)> {
             let label = match e {
                 0 => "1".to_string(),
                 1 => "10".to_string(),
-                _ if plain && e < 0 => format!("{:.*}", (-e) as usize, decade(e)),
+                _ if plain && e < 0 => crate::decimal::fixed(decade(e), (-e) as usize),
                 _ if plain => format!("{}", decade(e)),
                 _ => format!("10{}", superscript(i64::from(e))),
             };

@@ -86,10 +86,10 @@ fn ResultRow(
     };
     let data_si = Memo::new(move |_| {
         value.with(|v| match v {
-            Some(OutValue::Number(v)) => Some(format!("{v:e}")),
+            Some(OutValue::Number(v)) => Some(crate::decimal::shortest_scientific(*v)),
             Some(OutValue::List(vs)) => Some(
                 vs.iter()
-                    .map(|v| format!("{v:e}"))
+                    .map(|v| crate::decimal::shortest_scientific(*v))
                     .collect::<Vec<_>>()
                     .join(","),
             ),

@@ -160,7 +160,7 @@ pub fn Slider(
                 if dragging.get_value().is_none() {
                     dragging.set_value(range_now());
                 }
-                let (Some(r), Ok(p)) = (dragging.get_value(), event_target_value(&ev).parse::<f64>()) else {
+                let (Some(r), Some(p)) = (dragging.get_value(), crate::decimal::parse(&event_target_value(&ev))) else {
                     return;
                 };
                 set_shown(input, state, value_at(p, r, log_now(r)));
