@@ -153,7 +153,7 @@ pub fn sweep(
             massive: false,
         };
         let outcome = validate(field, &state).and_then(|value| {
-            values.0.insert(field.id, value);
+            values.insert(field.id, value);
             (calc.compute)(&values).map_err(|e| render(&e.message))
         });
         match outcome {

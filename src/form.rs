@@ -332,7 +332,7 @@ pub fn collect_values_with(
         }
         match validate_with(input, state, mark) {
             Ok(v) => {
-                values.0.insert(input.id, v);
+                values.insert(input.id, v);
             }
             Err(message) => errors.push((input.id, message)),
         }

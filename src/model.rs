@@ -8,7 +8,6 @@
 //! `<calc>.opt.<input>.<option>`, `<calc>.preset.<preset>`, `<calc>.plot.<plot>`,
 //! `<calc>.about`.
 
-use std::collections::HashMap;
 
 use crate::message::{message, Message};
 use crate::physics::Fault;
@@ -186,8 +185,21 @@ impl Output {
 /// A set of input values, e.g. one of the book's worked examples.
 pub struct Preset {
     pub id: &'static str,
-    /// Input id and text (a number with an optional unit, or an option id).
-    pub values: &'static [(&'static str, &'static str)],
+    /// `input=text` pairs joined by `&`, the text as typed (a number with an
+    /// optional unit, an option id, a list or a formula; the first `=` ends
+    /// the id). One string rather than a slice of string pairs, whose
+    /// pointers would cost the bundle about 3 KB.
+    pub values: &'static str,
+}
+
+impl Preset {
+    /// The (input id, text) pairs.
+    pub fn pairs(&self) -> Vec<(&'static str, &'static str)> {
+        self.values
+            .split('&')
+            .filter_map(|pair| pair.split_once('='))
+            .collect()
+    }
 }
 
 /// A validated input value.
@@ -204,13 +216,26 @@ pub enum Value {
     Text(String),
 }
 
-/// The validated inputs a compute function reads.
+/// The validated inputs a compute function reads: a handful per calculator,
+/// so a list searched in order (no hash table to ship).
 #[derive(Debug, Clone, Default, PartialEq)]
-pub struct Values(pub HashMap<&'static str, Value>);
+pub struct Values(Vec<(&'static str, Value)>);
 
 impl Values {
+    /// Sets input `id` to `value`, replacing an earlier value.
+    pub fn insert(&mut self, id: &'static str, value: Value) {
+        match self.0.iter_mut().find(|(k, _)| *k == id) {
+            Some((_, v)) => *v = value,
+            None => self.0.push((id, value)),
+        }
+    }
+
     fn get(&self, id: &'static str) -> Result<&Value, CalcError> {
-        self.0.get(id).ok_or_else(|| CalcError::missing(id))
+        self.0
+            .iter()
+            .find(|(k, _)| *k == id)
+            .map(|(_, v)| v)
+            .ok_or_else(|| CalcError::missing(id))
     }
 
     /// A finite number (SI).

@@ -5,20 +5,20 @@
 use impacts::calculators::ALL;
 use impacts::form::{build_query, evaluate, from_preset_value, validate, FieldState, Outcome};
 use impacts::i18n::{lookup, render};
-use impacts::model::{Calculator, InputKind, OutValue};
+use impacts::model::{Calculator, InputKind, OutValue, Preset};
 use impacts::ui::route_from_query;
 
 fn defaults(calc: &Calculator) -> Vec<FieldState> {
     calc.inputs.iter().map(FieldState::default_for).collect()
 }
 
-fn preset_states(calc: &Calculator, values: &[(&str, &str)]) -> Vec<FieldState> {
+fn preset_states(calc: &Calculator, preset: &Preset) -> Vec<FieldState> {
     let mut states = defaults(calc);
-    for (id, text) in values {
+    for (id, text) in preset.pairs() {
         let n = calc
             .inputs
             .iter()
-            .position(|i| i.id == *id)
+            .position(|i| i.id == id)
             .unwrap_or_else(|| panic!("{}: preset sets unknown input {id}", calc.id));
         states[n] = from_preset_value(&calc.inputs[n], text);
     }
@@ -134,7 +134,7 @@ fn defaults_and_presets_compute() {
         for preset in calc.presets {
             assert_sound(
                 calc,
-                &evaluate(calc, &preset_states(calc, preset.values)),
+                &evaluate(calc, &preset_states(calc, preset)),
                 preset.id,
             );
         }
@@ -189,7 +189,7 @@ fn defaults_are_valid_and_preset_values_parse() {
 fn urls_round_trip() {
     for calc in ALL {
         let mut states_list = vec![defaults(calc)];
-        states_list.extend(calc.presets.iter().map(|p| preset_states(calc, p.values)));
+        states_list.extend(calc.presets.iter().map(|p| preset_states(calc, p)));
         for states in states_list {
             let query = build_query(calc, &states);
             let (route, notices) = route_from_query(&query);
@@ -286,7 +286,7 @@ fn book_presets_give_the_book_numbers() {
     for (calc_id, preset_id, output, expected) in cases {
         let calc = ALL.iter().find(|c| c.id == *calc_id).unwrap();
         let preset = calc.presets.iter().find(|p| p.id == *preset_id).unwrap();
-        let Outcome::Computed(c) = evaluate(calc, &preset_states(calc, preset.values)) else {
+        let Outcome::Computed(c) = evaluate(calc, &preset_states(calc, preset)) else {
             panic!("{calc_id}/{preset_id} does not compute");
         };
         let Some(OutValue::Number(got)) = c.value(output) else {

@@ -23,20 +23,24 @@ fn entries(path: &str) -> Vec<(String, String)> {
 fn main() {
     let english = entries("src/i18n/en.txt");
     let czech: HashMap<String, String> = entries("src/i18n/cs.txt").into_iter().collect();
-    let mut interleaved = String::new();
+    let mut lines = Vec::new();
     for (key, text) in &english {
         let translated = czech.get(key).map_or("", String::as_str);
         for field in [key.as_str(), text, translated] {
             assert!(!field.contains(SEPARATOR), "{key}: the text holds U+001F");
         }
-        interleaved.push_str(&format!("{key}{SEPARATOR}{text}{SEPARATOR}{translated}\n"));
+        lines.push(format!("{key}{SEPARATOR}{text}{SEPARATOR}{translated}\n"));
     }
     // Keys only in the Czech table are kept too (the completeness test names them).
     for (key, translated) in &czech {
         if !english.iter().any(|(k, _)| k == key) {
-            interleaved.push_str(&format!("{key}{SEPARATOR}{SEPARATOR}{translated}\n"));
+            lines.push(format!("{key}{SEPARATOR}{SEPARATOR}{translated}\n"));
         }
     }
+    // Sorted by key (the separator sorts before every printable character, so
+    // a key sorts before its extensions): the app looks keys up by binary search.
+    lines.sort();
+    let interleaved = lines.concat();
     let out = Path::new(&env::var("OUT_DIR").expect("cargo sets OUT_DIR")).join("texts.txt");
     fs::write(out, interleaved).expect("OUT_DIR is writable");
 }

@@ -76,9 +76,9 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["energy"],
     presets: &[
-        Preset { id: "example-1", values: &[("mode", "ball-beam"), ("m", "32.7563 g"), ("v0", "0.99045444"), ("R_ball", "10 mm"), ("E_ball", "210 GPa"), ("mu_ball", "0.3"), ("E_beam", "70 GPa"), ("mu_beam", "0.25"), ("b", "10 mm"), ("t", "3 mm"), ("l", "100 mm"), ("bending", "quasi-static")] },
-        Preset { id: "example-2", values: &[("mode", "ball-beam"), ("m", "2.0943951e-9 kg"), ("v0", "1"), ("R_ball", "0.01 mm"), ("E_ball", "370 GPa"), ("mu_ball", "0.25"), ("E_beam", "70 GPa"), ("mu_beam", "0.25"), ("b", "10 mm"), ("t", "3 mm"), ("l", "100 mm"), ("bending", "contact-only")] },
-        Preset { id: "example-1-compliances", values: &[("mode", "compliances"), ("E_imp", "16.067 mJ"), ("C0", "0.0132 mm/N"), ("C_cont", "0.261 µm/N^(2/3)")] },
+        Preset { id: "example-1", values: "mode=ball-beam&m=32.7563 g&v0=0.99045444&R_ball=10 mm&E_ball=210 GPa&mu_ball=0.3&E_beam=70 GPa&mu_beam=0.25&b=10 mm&t=3 mm&l=100 mm&bending=quasi-static" },
+        Preset { id: "example-2", values: "mode=ball-beam&m=2.0943951e-9 kg&v0=1&R_ball=0.01 mm&E_ball=370 GPa&mu_ball=0.25&E_beam=70 GPa&mu_beam=0.25&b=10 mm&t=3 mm&l=100 mm&bending=contact-only" },
+        Preset { id: "example-1-compliances", values: "mode=compliances&E_imp=16.067 mJ&C0=0.0132 mm/N&C_cont=0.261 µm/N^(2/3)" },
     ],
     compute,
 };

@@ -36,7 +36,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Output::number("t_b", "t_b", Quantity::Time, "ms"),
     ],
     plots: &[],
-    presets: &[Preset { id: "problem-3", values: &[("m1", "0.01 kg"), ("m2", "10"), ("R", "3"), ("measure", "h"), ("h", "5")] }],
+    presets: &[Preset { id: "problem-3", values: "m1=0.01 kg&m2=10&R=3&measure=h&h=5" }],
     compute,
 };
 

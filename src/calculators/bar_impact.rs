@@ -59,11 +59,11 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["staircase", "profile", "x-t"],
     presets: &[
-        Preset { id: "a4-example", values: &[("E", "210 GPa"), ("rho", "7850"), ("S", "1 cm²"), ("L", "1"), ("M", "3.925"), ("v0", "1"), ("end", "fixed"), ("window", "6"), ("t", "0.25 ms")] },
-        Preset { id: "massive", values: &[("E", "210 GPa"), ("rho", "7850"), ("S", "1 cm²"), ("L", "1"), ("M", "inf"), ("v0", "1"), ("end", "fixed"), ("window", "5"), ("t", "0.5 ms")] },
-        Preset { id: "heavy", values: &[("E", "210 GPa"), ("rho", "7850"), ("S", "1 cm²"), ("L", "1"), ("M", "39.25"), ("v0", "1"), ("end", "fixed"), ("window", "14"), ("t", "2 ms")] },
-        Preset { id: "light", values: &[("E", "210 GPa"), ("rho", "7850"), ("S", "1 cm²"), ("L", "1"), ("M", "0.3925"), ("v0", "1"), ("end", "fixed"), ("window", "3"), ("t", "0.1 ms")] },
-        Preset { id: "concrete-spall", values: &[("E", "44 GPa"), ("rho", "1950"), ("S", "100 cm²"), ("L", "1"), ("M", "10"), ("v0", "2"), ("end", "free"), ("R_t", "3 MPa"), ("window", "3"), ("t", "0.3 ms")] },
+        Preset { id: "a4-example", values: "E=210 GPa&rho=7850&S=1 cm²&L=1&M=3.925&v0=1&end=fixed&window=6&t=0.25 ms" },
+        Preset { id: "massive", values: "E=210 GPa&rho=7850&S=1 cm²&L=1&M=inf&v0=1&end=fixed&window=5&t=0.5 ms" },
+        Preset { id: "heavy", values: "E=210 GPa&rho=7850&S=1 cm²&L=1&M=39.25&v0=1&end=fixed&window=14&t=2 ms" },
+        Preset { id: "light", values: "E=210 GPa&rho=7850&S=1 cm²&L=1&M=0.3925&v0=1&end=fixed&window=3&t=0.1 ms" },
+        Preset { id: "concrete-spall", values: "E=44 GPa&rho=1950&S=100 cm²&L=1&M=10&v0=2&end=free&R_t=3 MPa&window=3&t=0.3 ms" },
     ],
     compute,
 };

@@ -32,10 +32,10 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &[],
     presets: &[
-        Preset { id: "falling-body", values: &[("vars", "y:m,y0:m,v0:m/s,g:m/s^2,t:s"), ("repeat", "y0,t")] },
-        Preset { id: "beam-deflection", values: &[("vars", "y:m,w:m,h:m,L:m,F:N,E:N/m^2"), ("repeat", "h,E")] },
-        Preset { id: "brake-wear", values: &[("vars", "w:m/s,v:m/s,p:N/m^2"), ("repeat", "v,p")] },
-        Preset { id: "brake-wear-hardness", values: &[("vars", "w:m/s,v:m/s,p:N/m^2,H:N/m^2"), ("repeat", "v,H")] },
+        Preset { id: "falling-body", values: "vars=y:m,y0:m,v0:m/s,g:m/s^2,t:s&repeat=y0,t" },
+        Preset { id: "beam-deflection", values: "vars=y:m,w:m,h:m,L:m,F:N,E:N/m^2&repeat=h,E" },
+        Preset { id: "brake-wear", values: "vars=w:m/s,v:m/s,p:N/m^2&repeat=v,p" },
+        Preset { id: "brake-wear-hardness", values: "vars=w:m/s,v:m/s,p:N/m^2,H:N/m^2&repeat=v,H" },
     ],
     compute,
 };

@@ -43,11 +43,11 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["positions"],
     presets: &[
-        Preset { id: "case-a", values: &[("m1", "1"), ("m2", "1"), ("v10", "1"), ("v20", "-1"), ("e", "1")] },
-        Preset { id: "case-b", values: &[("m1", "1"), ("m2", "1"), ("v10", "1"), ("v20", "0"), ("e", "1")] },
-        Preset { id: "case-c", values: &[("m1", "1"), ("m2", "inf"), ("v10", "1"), ("v20", "0"), ("e", "1")] },
-        Preset { id: "case-d", values: &[("m1", "1"), ("m2", "inf"), ("v10", "1"), ("v20", "-1"), ("e", "1")] },
-        Preset { id: "clay", values: &[("m1", "1"), ("m2", "1"), ("v10", "1"), ("v20", "-1"), ("e", "0")] },
+        Preset { id: "case-a", values: "m1=1&m2=1&v10=1&v20=-1&e=1" },
+        Preset { id: "case-b", values: "m1=1&m2=1&v10=1&v20=0&e=1" },
+        Preset { id: "case-c", values: "m1=1&m2=inf&v10=1&v20=0&e=1" },
+        Preset { id: "case-d", values: "m1=1&m2=inf&v10=1&v20=-1&e=1" },
+        Preset { id: "clay", values: "m1=1&m2=1&v10=1&v20=-1&e=0" },
     ],
     compute,
 };

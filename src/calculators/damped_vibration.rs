@@ -34,9 +34,9 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["displacement"],
     presets: &[
-        Preset { id: "light", values: &[("m", "100"), ("k", "19620"), ("b", "200"), ("x0", "20 mm"), ("v0", "0")] },
-        Preset { id: "critical", values: &[("m", "100"), ("k", "19620"), ("b", "2801.43"), ("x0", "20 mm"), ("v0", "0")] },
-        Preset { id: "over", values: &[("m", "100"), ("k", "19620"), ("b", "8000"), ("x0", "20 mm"), ("v0", "0")] },
+        Preset { id: "light", values: "m=100&k=19620&b=200&x0=20 mm&v0=0" },
+        Preset { id: "critical", values: "m=100&k=19620&b=2801.43&x0=20 mm&v0=0" },
+        Preset { id: "over", values: "m=100&k=19620&b=8000&x0=20 mm&v0=0" },
     ],
     compute,
 };

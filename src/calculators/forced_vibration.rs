@@ -58,10 +58,10 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["resonance", "phase", "transmissibility", "response"],
     presets: &[
-        Preset { id: "resonance-undamped", values: &[("m", "100"), ("k", "100 kN/m"), ("b", "0"), ("F0", "1 kN"), ("Omega", "31.6227766 rad/s")] },
-        Preset { id: "resonance-damped", values: &[("m", "100"), ("k", "100 kN/m"), ("b", "632.5"), ("F0", "1 kN"), ("Omega", "31.6227766 rad/s")] },
-        Preset { id: "isolation", values: &[("m", "100"), ("k", "100 kN/m"), ("b", "632.5"), ("F0", "1 kN"), ("Omega", "94.87 rad/s")] },
-        Preset { id: "heavy-damping", values: &[("m", "100"), ("k", "100 kN/m"), ("b", "4472"), ("F0", "1 kN"), ("Omega", "30 rad/s")] },
+        Preset { id: "resonance-undamped", values: "m=100&k=100 kN/m&b=0&F0=1 kN&Omega=31.6227766 rad/s" },
+        Preset { id: "resonance-damped", values: "m=100&k=100 kN/m&b=632.5&F0=1 kN&Omega=31.6227766 rad/s" },
+        Preset { id: "isolation", values: "m=100&k=100 kN/m&b=632.5&F0=1 kN&Omega=94.87 rad/s" },
+        Preset { id: "heavy-damping", values: "m=100&k=100 kN/m&b=4472&F0=1 kN&Omega=30 rad/s" },
     ],
     compute,
 };

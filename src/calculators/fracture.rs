@@ -37,11 +37,11 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["critical"],
     presets: &[
-        Preset { id: "steel", values: &[("K_C", "30 MPa·√m"), ("E", "210 GPa"), ("nu", "0.3"), ("sigma", "200 MPa"), ("l", "5 mm"), ("Y", "1.98")] },
-        Preset { id: "cast-iron", values: &[("K_C", "10 MPa·√m"), ("E", "110 GPa"), ("nu", "0.26"), ("sigma", "100 MPa"), ("l", "5 mm"), ("Y", "1.98")] },
-        Preset { id: "ceramics", values: &[("K_C", "4 MPa·√m"), ("E", "380 GPa"), ("nu", "0.22"), ("sigma", "200 MPa"), ("l", "0.1 mm"), ("Y", "1.98")] },
-        Preset { id: "glass", values: &[("K_C", "0.75 MPa·√m"), ("E", "70 GPa"), ("nu", "0.22"), ("sigma", "50 MPa"), ("l", "0.05 mm"), ("Y", "1.98")] },
-        Preset { id: "epoxy", values: &[("K_C", "0.5 MPa·√m"), ("E", "3 GPa"), ("nu", "0.35"), ("sigma", "20 MPa"), ("l", "0.5 mm"), ("Y", "1.98")] },
+        Preset { id: "steel", values: "K_C=30 MPa·√m&E=210 GPa&nu=0.3&sigma=200 MPa&l=5 mm&Y=1.98" },
+        Preset { id: "cast-iron", values: "K_C=10 MPa·√m&E=110 GPa&nu=0.26&sigma=100 MPa&l=5 mm&Y=1.98" },
+        Preset { id: "ceramics", values: "K_C=4 MPa·√m&E=380 GPa&nu=0.22&sigma=200 MPa&l=0.1 mm&Y=1.98" },
+        Preset { id: "glass", values: "K_C=0.75 MPa·√m&E=70 GPa&nu=0.22&sigma=50 MPa&l=0.05 mm&Y=1.98" },
+        Preset { id: "epoxy", values: "K_C=0.5 MPa·√m&E=3 GPa&nu=0.35&sigma=20 MPa&l=0.5 mm&Y=1.98" },
     ],
     compute,
 };

@@ -32,9 +32,9 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["displacement"],
     presets: &[
-        Preset { id: "road-body", values: &[("m", "100"), ("k", "19620"), ("x0", "20 mm"), ("v0", "0"), ("m_s", "0")] },
-        Preset { id: "heavy-spring", values: &[("m", "100"), ("k", "19620"), ("x0", "20 mm"), ("v0", "0"), ("m_s", "30")] },
-        Preset { id: "kicked", values: &[("m", "1"), ("k", "1 kN/m"), ("x0", "0"), ("v0", "1"), ("m_s", "0")] },
+        Preset { id: "road-body", values: "m=100&k=19620&x0=20 mm&v0=0&m_s=0" },
+        Preset { id: "heavy-spring", values: "m=100&k=19620&x0=20 mm&v0=0&m_s=30" },
+        Preset { id: "kicked", values: "m=1&k=1 kN/m&x0=0&v0=1&m_s=0" },
     ],
     compute,
 };

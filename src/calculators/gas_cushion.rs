@@ -41,11 +41,11 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["pressure", "force", "energy"],
     presets: &[
-        Preset { id: "ten-percent", values: &[("n", "1.4"), ("H0", "100 mm"), ("given", "compression"), ("delta", "10 mm"), ("ambient", "p0")] },
-        Preset { id: "twenty-percent", values: &[("n", "1.4"), ("H0", "100 mm"), ("given", "compression"), ("delta", "20 mm"), ("ambient", "p0")] },
-        Preset { id: "half-isothermal", values: &[("p0", "1 bar"), ("S", "100 cm²"), ("H0", "100 mm"), ("n", "1"), ("given", "compression"), ("delta", "50 mm"), ("ambient", "p0")] },
-        Preset { id: "half-adiabatic", values: &[("p0", "1 bar"), ("S", "100 cm²"), ("H0", "100 mm"), ("n", "1.4"), ("given", "compression"), ("delta", "50 mm"), ("ambient", "p0")] },
-        Preset { id: "vacuum-behind", values: &[("p0", "1 bar"), ("S", "100 cm²"), ("H0", "100 mm"), ("n", "1.4"), ("given", "energy"), ("E", "50 J"), ("ambient", "given"), ("p_amb", "0")] },
+        Preset { id: "ten-percent", values: "n=1.4&H0=100 mm&given=compression&delta=10 mm&ambient=p0" },
+        Preset { id: "twenty-percent", values: "n=1.4&H0=100 mm&given=compression&delta=20 mm&ambient=p0" },
+        Preset { id: "half-isothermal", values: "p0=1 bar&S=100 cm²&H0=100 mm&n=1&given=compression&delta=50 mm&ambient=p0" },
+        Preset { id: "half-adiabatic", values: "p0=1 bar&S=100 cm²&H0=100 mm&n=1.4&given=compression&delta=50 mm&ambient=p0" },
+        Preset { id: "vacuum-behind", values: "p0=1 bar&S=100 cm²&H0=100 mm&n=1.4&given=energy&E=50 J&ambient=given&p_amb=0" },
     ],
     compute,
 };

@@ -41,8 +41,8 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["efficiency"],
     presets: &[
-        Preset { id: "forging", values: &[("m1", "500"), ("m2", "10 t"), ("drive", "height"), ("h", "1.2"), ("e", "0")] },
-        Preset { id: "pile", values: &[("m1", "3 t"), ("m2", "1 t"), ("drive", "height"), ("h", "1"), ("e", "0")] },
+        Preset { id: "forging", values: "m1=500&m2=10 t&drive=height&h=1.2&e=0" },
+        Preset { id: "pile", values: "m1=3 t&m2=1 t&drive=height&h=1&e=0" },
     ],
     compute,
 };

@@ -26,9 +26,9 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &[],
     presets: &[
-        Preset { id: "beam-deflection", values: &[("formula", "y = C*F*L^S/(E*J)"), ("vars", "y:m,C:1,F:N,L:m,E:N*m^-2,J:m^4")] },
-        Preset { id: "falling-body", values: &[("formula", "y = y0 + v0*t + g*t^2/2"), ("vars", "y:m,y0:m,v0:m/s,g:m/s^2,t:s")] },
-        Preset { id: "wrong-formula", values: &[("formula", "y = y0 + v0*t^2"), ("vars", "y:m,y0:m,v0:m/s,t:s")] },
+        Preset { id: "beam-deflection", values: "formula=y = C*F*L^S/(E*J)&vars=y:m,C:1,F:N,L:m,E:N*m^-2,J:m^4" },
+        Preset { id: "falling-body", values: "formula=y = y0 + v0*t + g*t^2/2&vars=y:m,y0:m,v0:m/s,g:m/s^2,t:s" },
+        Preset { id: "wrong-formula", values: "formula=y = y0 + v0*t^2&vars=y:m,y0:m,v0:m/s,t:s" },
     ],
     compute,
 };

@@ -53,10 +53,10 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["profile", "velocity", "force"],
     presets: &[
-        Preset { id: "design", values: &[("m", "500 kg"), ("v0", "1.5 m/s"), ("m_real", "500 kg"), ("v0_real", "1.5 m/s")] },
-        Preset { id: "heavier", values: &[("m", "500 kg"), ("v0", "1.5 m/s"), ("m_real", "750 kg"), ("v0_real", "1.5 m/s")] },
-        Preset { id: "lighter", values: &[("m", "500 kg"), ("v0", "1.5 m/s"), ("m_real", "200 kg"), ("v0_real", "1.5 m/s")] },
-        Preset { id: "faster", values: &[("m", "500 kg"), ("v0", "1.5 m/s"), ("m_real", "500 kg"), ("v0_real", "2 m/s")] },
+        Preset { id: "design", values: "m=500 kg&v0=1.5 m/s&m_real=500 kg&v0_real=1.5 m/s" },
+        Preset { id: "heavier", values: "m=500 kg&v0=1.5 m/s&m_real=750 kg&v0_real=1.5 m/s" },
+        Preset { id: "lighter", values: "m=500 kg&v0=1.5 m/s&m_real=200 kg&v0_real=1.5 m/s" },
+        Preset { id: "faster", values: "m=500 kg&v0=1.5 m/s&m_real=500 kg&v0_real=2 m/s" },
     ],
     compute,
 };

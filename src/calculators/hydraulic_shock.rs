@@ -31,9 +31,9 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["valve-pressure"],
     presets: &[
-        Preset { id: "water-sudden", values: &[("K", "2.1 GPa"), ("rho", "1000"), ("v0", "2"), ("L_pipe", "500"), ("t_close", "0")] },
-        Preset { id: "water-gradual", values: &[("K", "2.1 GPa"), ("rho", "1000"), ("v0", "2"), ("L_pipe", "500"), ("t_close", "3 s")] },
-        Preset { id: "oil", values: &[("K", "1.5 GPa"), ("rho", "870"), ("v0", "5"), ("L_pipe", "10"), ("t_close", "5 ms")] },
+        Preset { id: "water-sudden", values: "K=2.1 GPa&rho=1000&v0=2&L_pipe=500&t_close=0" },
+        Preset { id: "water-gradual", values: "K=2.1 GPa&rho=1000&v0=2&L_pipe=500&t_close=3 s" },
+        Preset { id: "oil", values: "K=1.5 GPa&rho=870&v0=5&L_pipe=10&t_close=5 ms" },
     ],
     compute,
 };

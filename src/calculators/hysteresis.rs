@@ -32,9 +32,9 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["loop", "time"],
     presets: &[
-        Preset { id: "lag-30", values: &[("F0", "1 kN"), ("x0", "2 mm"), ("phi", "30 deg"), ("omega", "10 Hz")] },
-        Preset { id: "lag-90", values: &[("F0", "1 kN"), ("x0", "2 mm"), ("phi", "90 deg"), ("omega", "10 Hz")] },
-        Preset { id: "elastic", values: &[("F0", "1 kN"), ("x0", "2 mm"), ("phi", "0 deg"), ("omega", "10 Hz")] },
+        Preset { id: "lag-30", values: "F0=1 kN&x0=2 mm&phi=30 deg&omega=10 Hz" },
+        Preset { id: "lag-90", values: "F0=1 kN&x0=2 mm&phi=90 deg&omega=10 Hz" },
+        Preset { id: "elastic", values: "F0=1 kN&x0=2 mm&phi=0 deg&omega=10 Hz" },
     ],
     compute,
 };

@@ -39,9 +39,9 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["shapes", "frequencies"],
     presets: &[
-        Preset { id: "two-dof", values: &[("masses", "1000, 100"), ("springs", "1000 kN/m, 100 kN/m")] },
-        Preset { id: "uniform-3", values: &[("masses", "1, 1, 1"), ("springs", "1000, 1000, 1000, 1000")] },
-        Preset { id: "building-5", values: &[("masses", "10 t, 10 t, 10 t, 10 t, 10 t"), ("springs", "50 MN/m, 50 MN/m, 50 MN/m, 50 MN/m, 50 MN/m")] },
+        Preset { id: "two-dof", values: "masses=1000, 100&springs=1000 kN/m, 100 kN/m" },
+        Preset { id: "uniform-3", values: "masses=1, 1, 1&springs=1000, 1000, 1000, 1000" },
+        Preset { id: "building-5", values: "masses=10 t, 10 t, 10 t, 10 t, 10 t&springs=50 MN/m, 50 MN/m, 50 MN/m, 50 MN/m, 50 MN/m" },
     ],
     compute,
 };

@@ -25,7 +25,7 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &[],
     presets: &[
-        Preset { id: "hole", values: &[("alpha", "3"), ("sigma_nom", "40 MPa"), ("sigma_p", "100 MPa")] },
+        Preset { id: "hole", values: "alpha=3&sigma_nom=40 MPa&sigma_p=100 MPa" },
     ],
     compute,
 };

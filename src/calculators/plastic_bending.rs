@@ -44,10 +44,10 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["stress", "residual", "moment", "zone"],
     presets: &[
-        Preset { id: "state-1", values: &[("b", "20 mm"), ("h", "40 mm"), ("sigma_Y", "235 MPa"), ("l", "1 m"), ("M", "800 N·m")] },
-        Preset { id: "state-2", values: &[("b", "20 mm"), ("h", "40 mm"), ("sigma_Y", "235 MPa"), ("l", "1 m"), ("M", "1253.3333333 N·m")] },
-        Preset { id: "state-3", values: &[("b", "20 mm"), ("h", "40 mm"), ("sigma_Y", "235 MPa"), ("l", "1 m"), ("M", "1600 N·m")] },
-        Preset { id: "state-4", values: &[("b", "20 mm"), ("h", "40 mm"), ("sigma_Y", "235 MPa"), ("l", "1 m"), ("M", "1880 N·m")] },
+        Preset { id: "state-1", values: "b=20 mm&h=40 mm&sigma_Y=235 MPa&l=1 m&M=800 N·m" },
+        Preset { id: "state-2", values: "b=20 mm&h=40 mm&sigma_Y=235 MPa&l=1 m&M=1253.3333333 N·m" },
+        Preset { id: "state-3", values: "b=20 mm&h=40 mm&sigma_Y=235 MPa&l=1 m&M=1600 N·m" },
+        Preset { id: "state-4", values: "b=20 mm&h=40 mm&sigma_Y=235 MPa&l=1 m&M=1880 N·m" },
     ],
     compute,
 };

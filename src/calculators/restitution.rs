@@ -38,9 +38,9 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["bounces"],
     presets: &[
-        Preset { id: "quarter-height", values: &[("h0", "1"), ("hf", "0.25")] },
-        Preset { id: "ivory", values: &[("material", "ivory"), ("h0", "1")] },
-        Preset { id: "clay", values: &[("material", "clay"), ("h0", "1")] },
+        Preset { id: "quarter-height", values: "h0=1&hf=0.25" },
+        Preset { id: "ivory", values: "material=ivory&h0=1" },
+        Preset { id: "clay", values: "material=clay&h0=1" },
     ],
     compute,
 };

@@ -52,10 +52,10 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["moment", "flattening"],
     presets: &[
-        Preset { id: "two-forces", values: &[("n", "2"), ("section", "rectangle"), ("b", "20 mm"), ("h", "3 mm"), ("R", "50 mm"), ("sigma_Y", "250 MPa")] },
-        Preset { id: "four-forces", values: &[("n", "4"), ("section", "rectangle"), ("b", "20 mm"), ("h", "3 mm"), ("R", "50 mm"), ("sigma_Y", "250 MPa")] },
-        Preset { id: "round-wire", values: &[("n", "2"), ("section", "round"), ("d", "5 mm"), ("R", "30 mm"), ("sigma_Y", "300 MPa")] },
-        Preset { id: "tube-slice", values: &[("n", "2"), ("section", "rectangle"), ("b", "100 mm"), ("h", "3 mm"), ("R", "50 mm"), ("sigma_Y", "250 MPa"), ("plane_strain", "on")] },
+        Preset { id: "two-forces", values: "n=2&section=rectangle&b=20 mm&h=3 mm&R=50 mm&sigma_Y=250 MPa" },
+        Preset { id: "four-forces", values: "n=4&section=rectangle&b=20 mm&h=3 mm&R=50 mm&sigma_Y=250 MPa" },
+        Preset { id: "round-wire", values: "n=2&section=round&d=5 mm&R=30 mm&sigma_Y=300 MPa" },
+        Preset { id: "tube-slice", values: "n=2&section=rectangle&b=100 mm&h=3 mm&R=50 mm&sigma_Y=250 MPa&plane_strain=on" },
     ],
     compute,
 };

@@ -44,9 +44,9 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["amplitude-speed"],
     presets: &[
-        Preset { id: "book-5", values: &[("m", "100"), ("k", "19620"), ("b", "0"), ("a", "20 mm"), ("L", "1"), ("v", "5")] },
-        Preset { id: "book-20", values: &[("m", "100"), ("k", "19620"), ("b", "0"), ("a", "20 mm"), ("L", "1"), ("v", "20")] },
-        Preset { id: "damped", values: &[("m", "100"), ("k", "19620"), ("b", "800"), ("a", "20 mm"), ("L", "1"), ("v", "5")] },
+        Preset { id: "book-5", values: "m=100&k=19620&b=0&a=20 mm&L=1&v=5" },
+        Preset { id: "book-20", values: "m=100&k=19620&b=0&a=20 mm&L=1&v=20" },
+        Preset { id: "damped", values: "m=100&k=19620&b=800&a=20 mm&L=1&v=5" },
     ],
     compute,
 };

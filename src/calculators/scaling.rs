@@ -31,8 +31,8 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &[],
     presets: &[
-        Preset { id: "building-1-20", values: &[("L_p", "20"), ("L_m", "1"), ("law", "strain-rate"), ("v_p", "10")] },
-        Preset { id: "ship-froude", values: &[("L_p", "100"), ("L_m", "4"), ("law", "froude"), ("v_p", "10")] },
+        Preset { id: "building-1-20", values: "L_p=20&L_m=1&law=strain-rate&v_p=10" },
+        Preset { id: "ship-froude", values: "L_p=100&L_m=4&law=froude&v_p=10" },
     ],
     compute,
 };

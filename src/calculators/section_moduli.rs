@@ -40,10 +40,10 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["section"],
     presets: &[
-        Preset { id: "rectangle", values: &[("shape", "rectangle"), ("b", "20 mm"), ("h", "40 mm")] },
-        Preset { id: "circle", values: &[("shape", "circle"), ("D", "40 mm")] },
-        Preset { id: "tube", values: &[("shape", "tube"), ("D", "60 mm"), ("d", "50 mm")] },
-        Preset { id: "i-beam", values: &[("shape", "i-beam"), ("B", "100 mm"), ("H", "200 mm"), ("t_f", "8.5 mm"), ("t_w", "5.6 mm")] },
+        Preset { id: "rectangle", values: "shape=rectangle&b=20 mm&h=40 mm" },
+        Preset { id: "circle", values: "shape=circle&D=40 mm" },
+        Preset { id: "tube", values: "shape=tube&D=60 mm&d=50 mm" },
+        Preset { id: "i-beam", values: "shape=i-beam&B=100 mm&H=200 mm&t_f=8.5 mm&t_w=5.6 mm" },
     ],
     compute,
 };

@@ -57,10 +57,10 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["energy"],
     presets: &[
-        Preset { id: "conveyor", values: &[("motion", "horizontal"), ("m", "100 kg"), ("v", "1.5 m/s"), ("F", "400 N"), ("s", "50 mm"), ("cycles", "500"), ("count", "1"), ("eta", "0.85")] },
-        Preset { id: "drop", values: &[("motion", "free-fall"), ("m", "50 kg"), ("h", "300 mm"), ("F", "0"), ("s", "25 mm"), ("cycles", "120"), ("count", "2")] },
-        Preset { id: "ramp", values: &[("motion", "inclined"), ("m", "250 kg"), ("h", "500 mm"), ("angle", "20 deg"), ("F", "0"), ("s", "75 mm"), ("cycles", "60")] },
-        Preset { id: "swing-arm", values: &[("motion", "rotating"), ("J", "20 kg·m²"), ("omega", "2 rad/s"), ("T", "50 N·m"), ("R", "0.5 m"), ("s", "25 mm"), ("cycles", "900")] },
+        Preset { id: "conveyor", values: "motion=horizontal&m=100 kg&v=1.5 m/s&F=400 N&s=50 mm&cycles=500&count=1&eta=0.85" },
+        Preset { id: "drop", values: "motion=free-fall&m=50 kg&h=300 mm&F=0&s=25 mm&cycles=120&count=2" },
+        Preset { id: "ramp", values: "motion=inclined&m=250 kg&h=500 mm&angle=20 deg&F=0&s=75 mm&cycles=60" },
+        Preset { id: "swing-arm", values: "motion=rotating&J=20 kg·m²&omega=2 rad/s&T=50 N·m&R=0.5 m&s=25 mm&cycles=900" },
     ],
     compute,
 };

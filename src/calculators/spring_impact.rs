@@ -41,10 +41,10 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["displacement", "force"],
     presets: &[
-        Preset { id: "bumper-10kmh", values: &[("m", "1000"), ("v0", "10 km/h"), ("k", "500 N/mm")] },
-        Preset { id: "bumper-soft", values: &[("m", "1000"), ("v0", "10 km/h"), ("k", "50 N/mm")] },
-        Preset { id: "bumper-50kmh", values: &[("m", "1000"), ("v0", "50 km/h"), ("k", "500 N/mm")] },
-        Preset { id: "drop", values: &[("m", "10"), ("v0", "0"), ("k", "20 N/mm"), ("direction", "vertical"), ("h", "0.5")] },
+        Preset { id: "bumper-10kmh", values: "m=1000&v0=10 km/h&k=500 N/mm" },
+        Preset { id: "bumper-soft", values: "m=1000&v0=10 km/h&k=50 N/mm" },
+        Preset { id: "bumper-50kmh", values: "m=1000&v0=50 km/h&k=500 N/mm" },
+        Preset { id: "drop", values: "m=10&v0=0&k=20 N/mm&direction=vertical&h=0.5" },
     ],
     compute,
 };

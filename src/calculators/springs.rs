@@ -24,8 +24,8 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["characteristics"],
     presets: &[
-        Preset { id: "car-barrier", values: &[("k_list", "500, 200"), ("arrangement", "series")] },
-        Preset { id: "parallel-pair", values: &[("k_list", "500, 200"), ("arrangement", "parallel")] },
+        Preset { id: "car-barrier", values: "k_list=500, 200&arrangement=series" },
+        Preset { id: "parallel-pair", values: "k_list=500, 200&arrangement=parallel" },
     ],
     compute,
 };

@@ -85,11 +85,11 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["x-t", "v-t", "a-t", "F-t", "F-x", "v-x", "energy"],
     presets: &[
-        Preset { id: "buffer-stop", values: &[("case", "constant-force"), ("m", "400 t"), ("v0", "10 km/h"), ("F_t", "1 MN"), ("t", "1 s"), ("F_allow", "1.5 MN"), ("x_allow", "1 m")] },
-        Preset { id: "bumper", values: &[("case", "spring"), ("m", "1000"), ("v0", "10 km/h"), ("k", "500 N/mm"), ("t", "30 ms")] },
-        Preset { id: "friction", values: &[("case", "spring-friction"), ("m", "1000"), ("v0", "10 km/h"), ("k", "500 N/mm"), ("F_t", "20 kN"), ("t", "30 ms")] },
-        Preset { id: "viscous", values: &[("case", "spring-viscous"), ("m", "1000"), ("v0", "10 km/h"), ("k", "500 N/mm"), ("b", "30 kN·s/m"), ("t", "30 ms")] },
-        Preset { id: "quadratic", values: &[("case", "spring-quadratic"), ("m", "900"), ("v0", "4 m/s"), ("k", "300 N/mm"), ("R", "1.5"), ("t", "20 ms")] },
+        Preset { id: "buffer-stop", values: "case=constant-force&m=400 t&v0=10 km/h&F_t=1 MN&t=1 s&F_allow=1.5 MN&x_allow=1 m" },
+        Preset { id: "bumper", values: "case=spring&m=1000&v0=10 km/h&k=500 N/mm&t=30 ms" },
+        Preset { id: "friction", values: "case=spring-friction&m=1000&v0=10 km/h&k=500 N/mm&F_t=20 kN&t=30 ms" },
+        Preset { id: "viscous", values: "case=spring-viscous&m=1000&v0=10 km/h&k=500 N/mm&b=30 kN·s/m&t=30 ms" },
+        Preset { id: "quadratic", values: "case=spring-quadratic&m=900&v0=4 m/s&k=300 N/mm&R=1.5&t=20 ms" },
     ],
     compute,
 };

@@ -35,8 +35,8 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["forces", "velocities"],
     presets: &[
-        Preset { id: "car-10kmh", values: &[("m", "1000"), ("v0", "10 km/h"), ("x_b", "124.2 mm")] },
-        Preset { id: "train", values: &[("m", "400 t"), ("v0", "15 km/h"), ("x_b", "1.5 m")] },
+        Preset { id: "car-10kmh", values: "m=1000&v0=10 km/h&x_b=124.2 mm" },
+        Preset { id: "train", values: "m=400 t&v0=15 km/h&x_b=1.5 m" },
     ],
     compute,
 };

@@ -37,9 +37,9 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["diagram"],
     presets: &[
-        Preset { id: "bilinear-steel", values: &[("model", "bilinear"), ("E", "210 GPa"), ("sigma_Y", "235 MPa"), ("E_pl", "2 GPa"), ("given", "strain"), ("eps", "1 %")] },
-        Preset { id: "power-steel", values: &[("model", "power"), ("E", "210 GPa"), ("sigma_Y", "235 MPa"), ("K", "2.4e-14"), ("m", "4.5"), ("given", "stress"), ("sigma", "300 MPa")] },
-        Preset { id: "ideal-steel", values: &[("model", "ideal"), ("E", "210 GPa"), ("sigma_Y", "235 MPa"), ("given", "strain"), ("eps", "2 %")] },
+        Preset { id: "bilinear-steel", values: "model=bilinear&E=210 GPa&sigma_Y=235 MPa&E_pl=2 GPa&given=strain&eps=1 %" },
+        Preset { id: "power-steel", values: "model=power&E=210 GPa&sigma_Y=235 MPa&K=2.4e-14&m=4.5&given=stress&sigma=300 MPa" },
+        Preset { id: "ideal-steel", values: "model=ideal&E=210 GPa&sigma_Y=235 MPa&given=strain&eps=2 %" },
     ],
     compute,
 };

@@ -42,8 +42,8 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["force-stroke"],
     presets: &[
-        Preset { id: "inversion", values: &[("F", "50 kN"), ("x", "200 mm"), ("m_abs", "1.2 kg"), ("record", "none")] },
-        Preset { id: "measured", values: &[("F", "50 kN"), ("x", "200 mm"), ("m_abs", "1.2 kg"), ("record", "list"), ("F_list", "0, 62, 48, 52, 50, 49, 51, 50, 50 kN")] },
+        Preset { id: "inversion", values: "F=50 kN&x=200 mm&m_abs=1.2 kg&record=none" },
+        Preset { id: "measured", values: "F=50 kN&x=200 mm&m_abs=1.2 kg&record=list&F_list=0, 62, 48, 52, 50, 49, 51, 50, 50 kN" },
     ],
     compute,
 };

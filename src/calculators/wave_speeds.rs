@@ -42,10 +42,10 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["c1-over-c"],
     presets: &[
-        Preset { id: "steel", values: &[("E", "210 GPa"), ("rho", "7850"), ("mu", "0.3"), ("E_pl", "2.1 GPa"), ("L", "1")] },
-        Preset { id: "concrete", values: &[("E", "44 GPa"), ("rho", "1950"), ("mu", "0.2"), ("E_pl", "0"), ("L", "1")] },
-        Preset { id: "aluminium", values: &[("E", "70 GPa"), ("rho", "2700"), ("mu", "0.33"), ("E_pl", "0.7 GPa"), ("L", "1")] },
-        Preset { id: "mu-0.45", values: &[("E", "210 GPa"), ("rho", "7850"), ("mu", "0.45"), ("E_pl", "2.1 GPa"), ("L", "1")] },
+        Preset { id: "steel", values: "E=210 GPa&rho=7850&mu=0.3&E_pl=2.1 GPa&L=1" },
+        Preset { id: "concrete", values: "E=44 GPa&rho=1950&mu=0.2&E_pl=0&L=1" },
+        Preset { id: "aluminium", values: "E=70 GPa&rho=2700&mu=0.33&E_pl=0.7 GPa&L=1" },
+        Preset { id: "mu-0.45", values: "E=210 GPa&rho=7850&mu=0.45&E_pl=2.1 GPa&L=1" },
     ],
     compute,
 };

@@ -7,7 +7,6 @@
 //! plot legends.
 
 use std::cell::Cell;
-use std::collections::HashMap;
 use std::sync::OnceLock;
 
 use crate::message::{Message, MessageArg};
@@ -86,10 +85,11 @@ impl Lang {
     /// of string pairs, whose pointer table would cost more shipped size than
     /// parsing at start-up costs time, and interleaved so that the key is
     /// stored once and gzip finds what the two texts share.
-    fn table(self) -> &'static HashMap<&'static str, &'static str> {
+    /// The lines come sorted by key, so a lookup is a binary search.
+    fn table(self) -> &'static [(&'static str, &'static str)] {
         static TEXTS: &str = include_str!(concat!(env!("OUT_DIR"), "/texts.txt"));
-        static EN_TABLE: OnceLock<HashMap<&'static str, &'static str>> = OnceLock::new();
-        static CS_TABLE: OnceLock<HashMap<&'static str, &'static str>> = OnceLock::new();
+        static EN_TABLE: OnceLock<Vec<(&'static str, &'static str)>> = OnceLock::new();
+        static CS_TABLE: OnceLock<Vec<(&'static str, &'static str)>> = OnceLock::new();
         let (cell, column) = match self {
             Lang::En => (&EN_TABLE, 1),
             Lang::Cs => (&CS_TABLE, 2),
@@ -142,8 +142,13 @@ pub fn decimal_mark() -> DecimalMark {
     language().decimal_mark()
 }
 
-fn table() -> &'static HashMap<&'static str, &'static str> {
-    language().table()
+/// The current language's text for `key`.
+fn text_of(key: &str) -> Option<&'static str> {
+    let table = language().table();
+    table
+        .binary_search_by(|(k, _)| (*k).cmp(key))
+        .ok()
+        .map(|n| table[n].1)
 }
 
 /// The separator written between the numbers of a list: `;` where the
@@ -212,14 +217,12 @@ pub fn placeholders(text: &str) -> Vec<String> {
 
 /// The text for `key`, or the key itself where the table has none.
 pub fn t(key: &str) -> String {
-    table()
-        .get(key)
-        .map_or_else(|| key.to_string(), |s| s.to_string())
+    text_of(key).map_or_else(|| key.to_string(), str::to_string)
 }
 
 /// The text for `key`, if the table has it.
 pub fn lookup(key: &str) -> Option<&'static str> {
-    table().get(key).copied()
+    text_of(key)
 }
 
 /// The text for `key` with `{0}`, `{1}` … replaced by `args`.

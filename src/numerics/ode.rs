@@ -175,14 +175,8 @@ pub fn solve<const N: usize, F>(
 where
     F: FnMut(f64, &[f64; N]) -> [f64; N],
 {
-    run(
-        f,
-        t0,
-        y0,
-        t_end,
-        options,
-        None::<(fn(f64, &[f64; N]) -> f64, Direction)>,
-    )
+    let mut f = f;
+    run(&mut f, t0, y0, t_end, options, None)
 }
 
 /// Integrates y' = f(t, y) from (t0, y0) until g(t, y) crosses zero in
@@ -204,7 +198,8 @@ where
     F: FnMut(f64, &[f64; N]) -> [f64; N],
     G: FnMut(f64, &[f64; N]) -> f64,
 {
-    run(f, t0, y0, t_max, options, Some((g, direction)))
+    let (mut f, mut g) = (f, g);
+    run(&mut f, t0, y0, t_max, options, Some((&mut g, direction)))
 }
 
 // Dormand–Prince 5(4) tableau.
@@ -270,18 +265,17 @@ fn all_finite<const N: usize>(y: &[f64; N]) -> bool {
     y.iter().all(|v| v.is_finite())
 }
 
-fn run<const N: usize, F, G>(
-    mut f: F,
+/// The integrator, compiled once per dimension rather than once per pair of
+/// closures (the right-hand side and the event are called through `dyn`).
+#[allow(clippy::type_complexity)]
+fn run<const N: usize>(
+    f: &mut dyn FnMut(f64, &[f64; N]) -> [f64; N],
     t0: f64,
     y0: [f64; N],
     t_end: f64,
     opt: &Options,
-    mut event: Option<(G, Direction)>,
-) -> Result<Solution<N>, OdeError>
-where
-    F: FnMut(f64, &[f64; N]) -> [f64; N],
-    G: FnMut(f64, &[f64; N]) -> f64,
-{
+    mut event: Option<(&mut dyn FnMut(f64, &[f64; N]) -> f64, Direction)>,
+) -> Result<Solution<N>, OdeError> {
     if !(opt.rtol > 0.0 && opt.rtol.is_finite() && opt.atol > 0.0 && opt.atol.is_finite()) {
         return Err(OdeError::InvalidOptions(
             "rtol and atol must be finite and positive",
@@ -334,7 +328,7 @@ where
     }
     let mut h = match opt.h_init {
         Some(h) => h,
-        None => initial_step(&mut f, t0, &y0, &k1, opt, &mut sol.evaluations),
+        None => initial_step(f, t0, &y0, &k1, opt, &mut sol.evaluations),
     }
     .min(opt.h_max)
     .min(t_end - t0);
@@ -461,17 +455,14 @@ where
 /// Hairer's `hinit`: a first step from the size of f and of its change over
 /// a trial Euler step. Norms are scaled so that a huge f (a fast initial
 /// transient) does not overflow to a zero step.
-fn initial_step<const N: usize, F>(
-    f: &mut F,
+fn initial_step<const N: usize>(
+    f: &mut dyn FnMut(f64, &[f64; N]) -> [f64; N],
     t0: f64,
     y0: &[f64; N],
     f0: &[f64; N],
     opt: &Options,
     evaluations: &mut usize,
-) -> f64
-where
-    F: FnMut(f64, &[f64; N]) -> [f64; N],
-{
+) -> f64 {
     let sk = |i: usize| opt.atol + opt.rtol * y0[i].abs();
     let nf = norm((0..N).map(|i| f0[i] / sk(i)));
     let ny = norm((0..N).map(|i| y0[i] / sk(i)));

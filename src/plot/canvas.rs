@@ -14,8 +14,6 @@
 //! when its entries change. Fonts are set once per layer, and text widths are
 //! measured once per label.
 
-use std::collections::HashMap;
-
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
@@ -141,7 +139,7 @@ pub struct PlotCanvas {
     legend: Layer,
     legend_key: Option<(Vec<(String, LegendSample)>, u64)>,
     /// Widths of marker labels in device pixels, at the dpr of `widths_dpr`.
-    widths: HashMap<String, f64>,
+    widths: Vec<(String, f64)>,
     widths_dpr: f64,
 }
 
@@ -155,7 +153,7 @@ impl PlotCanvas {
             base_cached: false,
             legend: Layer::new()?,
             legend_key: None,
-            widths: HashMap::new(),
+            widths: Vec::new(),
             widths_dpr: 0.0,
         })
     }
@@ -518,7 +516,7 @@ fn draw_cursor_and_markers(
     ctx: &CanvasRenderingContext2d,
     layout: &Layout,
     plot: &Plot,
-    widths: &mut HashMap<String, f64>,
+    widths: &mut Vec<(String, f64)>,
 ) {
     let dpr = layout.dpr;
     if let Some(cursor) = &plot.cursor {
@@ -550,9 +548,14 @@ fn draw_cursor_and_markers(
         ctx.set_fill_style_str("#000");
         ctx.fill();
         if !marker.label.is_empty() {
-            let width = *widths
-                .entry(marker.label.clone())
-                .or_insert_with(|| ctx.measure_text(&marker.label).map_or(0.0, |m| m.width()));
+            let width = match widths.iter().find(|(label, _)| *label == marker.label) {
+                Some((_, width)) => *width,
+                None => {
+                    let width = ctx.measure_text(&marker.label).map_or(0.0, |m| m.width());
+                    widths.push((marker.label.clone(), width));
+                    width
+                }
+            };
             // Near the right edge the label goes to the left of its point.
             if px + 6.0 * dpr + width > layout.right {
                 ctx.set_text_align("right");

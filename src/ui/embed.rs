@@ -139,7 +139,7 @@ pub fn EmbedChrome(calculator: Option<&'static str>) -> impl IntoView {
         else {
             return;
         };
-        let query = without_view_params(&window().location().search().unwrap_or_default());
+        let query = without_view_params(&crate::ui::current_search());
         let path = window().location().pathname().unwrap_or_default();
         link.set_href(&format!("{path}{query}"));
     };

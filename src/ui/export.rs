@@ -345,7 +345,7 @@ pub fn ResultsCopy(
 ) -> impl IntoView {
     let done = RwSignal::new("");
     let copy = move |format: &'static str| {
-        let link = window().location().href().unwrap_or_default();
+        let link = crate::ui::current_href();
         let states = fields.states();
         let text = outcome.with(|o| match format {
             "markdown" => results_markdown(calc, &states, o, &link),

@@ -95,7 +95,7 @@ pub fn init_language() {
 pub fn LanguageSwitch() -> impl IntoView {
     let current = language();
     let href =
-        move |lang: Lang| with_language(&window().location().search().unwrap_or_default(), lang);
+        move |lang: Lang| with_language(&crate::ui::current_search(), lang);
     view! {
         <nav class="language-switch" aria-label=t("site.language")>
             {Lang::ALL

@@ -66,8 +66,77 @@ pub fn route_from_query(search: &str) -> (Route, Vec<String>) {
     (Route::Calculator { calc, states }, notices)
 }
 
-fn current_search() -> String {
+/// The address bar's query, with any pending edit written first.
+pub fn current_search() -> String {
+    flush_url();
     window().location().search().unwrap_or_default()
+}
+
+/// The address bar's whole link, with any pending edit written first.
+pub fn current_href() -> String {
+    flush_url();
+    window().location().href().unwrap_or_default()
+}
+
+/// How long edits must pause before the address bar follows them.
+const URL_PAUSE: std::time::Duration = std::time::Duration::from_millis(250);
+
+type QueryOfNow = Box<dyn Fn() -> Option<String>>;
+
+thread_local! {
+    /// The address-bar update waiting for the edits to pause: how to build
+    /// the query, and the timer that will write it.
+    static PENDING_URL: std::cell::RefCell<Option<(QueryOfNow, TimeoutHandle)>> =
+        const { std::cell::RefCell::new(None) };
+}
+
+/// Keeps the address bar in step with edits, in place, once they pause for
+/// [`URL_PAUSE`]: typing or dragging writes it once, not once per frame. A
+/// `replaceState` costs the main thread about a millisecond, and Chromium
+/// ignores more than 200 of them in 10 s, so a long drag written per frame
+/// would stop updating the link. Everything that reads the link
+/// ([`current_search`], [`current_href`]) and leaving the page write the
+/// pending edit first. `query` gives `None` once its page is gone.
+/// While an edit is pending, `<html>` carries `data-url-pending` (the browser
+/// tests wait for it to clear).
+pub fn set_url_after_pause(query: impl Fn() -> Option<String> + 'static) {
+    let Ok(timer) = set_timeout_with_handle(flush_url, URL_PAUSE) else {
+        return;
+    };
+    let earlier = PENDING_URL.with(|p| p.borrow_mut().replace((Box::new(query), timer)));
+    match earlier {
+        Some((_, earlier_timer)) => earlier_timer.clear(),
+        None => mark_url_pending(true),
+    }
+}
+
+/// Writes the pending edit, if any, now.
+pub fn flush_url() {
+    if let Some((query, timer)) = PENDING_URL.with(|p| p.borrow_mut().take()) {
+        timer.clear();
+        mark_url_pending(false);
+        if let Some(query) = query() {
+            set_url(&query, false);
+        }
+    }
+}
+
+/// Forgets the pending edit (its page is being replaced).
+pub fn cancel_url() {
+    if let Some((_, timer)) = PENDING_URL.with(|p| p.borrow_mut().take()) {
+        timer.clear();
+        mark_url_pending(false);
+    }
+}
+
+fn mark_url_pending(pending: bool) {
+    if let Some(root) = document().document_element() {
+        let _ = if pending {
+            root.set_attribute("data-url-pending", "")
+        } else {
+            root.remove_attribute("data-url-pending")
+        };
+    }
 }
 
 /// Puts `query` in the address bar: a new history entry, or in place.
@@ -76,9 +145,10 @@ pub fn set_url(query: &str, push: bool) {
         return;
     };
     let path = window().location().pathname().unwrap_or_default();
-    let query = embed::keep_view_params(query, &current_search());
-    let query = sweep::keep_params(&query, &current_search());
-    let query = language::keep_language_param(&query, &current_search());
+    let search = window().location().search().unwrap_or_default();
+    let query = embed::keep_view_params(query, &search);
+    let query = sweep::keep_params(&query, &search);
+    let query = language::keep_language_param(&query, &search);
     let url = if query.is_empty() {
         path
     } else {
@@ -127,7 +197,12 @@ pub fn App() -> impl IntoView {
         route.set(r);
         generation.update(|g| *g += 1);
     });
-    on_cleanup(move || on_popstate.remove());
+    // Leaving the page (reload, another site, closing the tab) keeps the last edit.
+    let on_pagehide = window_event_listener(leptos::ev::pagehide, |_| flush_url());
+    on_cleanup(move || {
+        on_popstate.remove();
+        on_pagehide.remove();
+    });
 
     view! {
         <div class="app" data-embed=embed_view.embedded.then_some("") data-show=embed_view.show_attr()>

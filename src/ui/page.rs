@@ -5,13 +5,12 @@ use leptos::prelude::*;
 
 use crate::form::{build_query_with, evaluate_with, from_preset_value, is_active, FieldState};
 use crate::i18n::{decimal_mark, lookup, numbers_in, t, t_fmt};
-use crate::model::Calculator;
+use crate::model::{Calculator, Preset};
 use crate::ui::field::Field;
-use crate::ui::frame::on_next_frame;
 use crate::ui::language::typed_in_language;
 use crate::ui::plot_view::PlotView;
 use crate::ui::results::Results;
-use crate::ui::{navigate, set_url, Notices};
+use crate::ui::{cancel_url, current_href, navigate, set_url, set_url_after_pause, Notices};
 
 /// The field signals of a page, shared with its parts.
 #[derive(Clone, Copy)]
@@ -74,11 +73,10 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
     let states = Memo::new(move |_| fields.states());
     let outcome = Memo::new(move |_| states.with(|s| evaluate_with(calc, s, decimal_mark())));
 
-    // Editing keeps the address bar in step, in place, written at most once
-    // per frame however many fields changed; the notices about the link that
-    // opened the page no longer apply.
+    // Editing keeps the address bar in step, in place, once the edits pause;
+    // the notices about the link that opened the page no longer apply.
     let notices = use_context::<Notices>();
-    let url_queued = StoredValue::new(false);
+    on_cleanup(cancel_url);
     Effect::new(move |previous: Option<()>| {
         states.track();
         if previous.is_none() {
@@ -89,19 +87,9 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
                 n.update(|list| list.clear());
             }
         }
-        if !url_queued.get_value() {
-            url_queued.set_value(true);
-            on_next_frame(move || {
-                // A page left before the frame came writes nothing.
-                if url_queued.try_update_value(|q| *q = false).is_some() {
-                    if let Some(query) =
-                        states.try_with_untracked(|s| build_query_with(calc, s, decimal_mark()))
-                    {
-                        set_url(&query, false);
-                    }
-                }
-            });
-        }
+        set_url_after_pause(move || {
+            states.try_with_untracked(|s| build_query_with(calc, s, decimal_mark()))
+        });
     });
 
     // The tab title names the calculator (bookmarks, history).
@@ -109,10 +97,10 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
     document().set_title(&page_title);
     on_cleanup(|| document().set_title(&t("site.title")));
 
-    let apply_preset = move |values: &'static [(&'static str, &'static str)]| {
+    let apply_preset = move |preset: &'static Preset| {
         let mut states: Vec<FieldState> = calc.inputs.iter().map(FieldState::default_for).collect();
-        for (id, text) in values {
-            if let Some(n) = calc.inputs.iter().position(|i| i.id == *id) {
+        for (id, text) in preset.pairs() {
+            if let Some(n) = calc.inputs.iter().position(|i| i.id == id) {
                 states[n] = from_preset_value(&calc.inputs[n], text);
             }
         }
@@ -122,15 +110,8 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
 
     let copied = RwSignal::new(false);
     let copy_link = move |_| {
-        // The link of this very moment, even if this frame's URL update is still queued.
-        if url_queued.get_value() {
-            url_queued.set_value(false);
-            set_url(
-                &states.with_untracked(|s| build_query_with(calc, s, decimal_mark())),
-                false,
-            );
-        }
-        let href = window().location().href().unwrap_or_default();
+        // The link of this very moment, with the last edit in it.
+        let href = current_href();
         // The clipboard exists only on secure pages (https, localhost); elsewhere
         // the link is offered in a prompt to copy by hand.
         let navigator = window().navigator();
@@ -190,7 +171,7 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
                                         <button
                                             type="button"
                                             data-preset=preset.id
-                                            on:click=move |_| apply_preset(preset.values)
+                                            on:click=move |_| apply_preset(preset)
                                         >
                                             {t(&format!("{id}.preset.{}", preset.id))}
                                         </button>

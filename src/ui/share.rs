@@ -18,7 +18,7 @@ fn current_link() -> String {
     let location = window().location();
     let origin = location.origin().unwrap_or_default();
     let path = location.pathname().unwrap_or_default();
-    let query = without_view_params(&location.search().unwrap_or_default());
+    let query = without_view_params(&crate::ui::current_search());
     format!("{origin}{path}{query}")
 }
 

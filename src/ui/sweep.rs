@@ -135,8 +135,8 @@ fn spec_query(calc: &'static Calculator, spec: &Spec, unit: &'static str) -> Vec
 /// Replaces the URL parameters for which `is_mine` holds by `params`
 /// (`key=value`, encoded), in place.
 pub fn replace_params(is_mine: fn(&str) -> bool, params: Vec<String>) {
+    let current = crate::ui::current_search();
     let location = window().location();
-    let current = location.search().unwrap_or_default();
     let mut parts: Vec<String> = parse_query(&current)
         .into_iter()
         .filter(|(k, _)| !is_mine(k))

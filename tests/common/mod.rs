@@ -67,7 +67,7 @@ pub fn preset(id: &str, preset: &str) -> Computed {
         .iter()
         .find(|p| p.id == preset)
         .unwrap_or_else(|| panic!("{id} has no preset {preset}"));
-    computed(id, p.values)
+    computed(id, &p.pairs())
 }
 
 #[track_caller]

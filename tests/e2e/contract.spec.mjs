@@ -138,6 +138,28 @@ describe('calculator page furniture', () => {
     assert.equal(u.searchParams.get('c'), 'spring-impact');
     assert.equal(parseFloat(u.searchParams.get('m')), 1000);
   });
+
+  test('the address bar follows edits once they pause, and a link read before that has the last edit', async () => {
+    await h.open('c=spring-impact', { permissions: ['clipboard-read', 'clipboard-write'] });
+    const entries = await h.historyLength();
+    const field = h.$in('k');
+    // A burst of edits 30 ms apart (faster than the pause): the link waits for the end of it.
+    await field.click();
+    for (const text of ['40', '410', '420', '430']) {
+      await field.fill(text);
+      await h.page.waitForTimeout(30);
+    }
+    assert.equal(await h.page.evaluate(() => document.documentElement.hasAttribute('data-url-pending')), true, 'an edit is pending');
+    assert.notEqual(h.query().get('k'), '430N/mm', 'not written during the burst');
+    await waitUntil(() => h.query().get('k'), (k) => k === '430N/mm', { message: 'k=430 N/mm written after the pause' });
+    assert.equal(await h.page.evaluate(() => document.documentElement.hasAttribute('data-url-pending')), false);
+    assert.equal(await h.historyLength(), entries, 'written in place, no history entries');
+    // Copying the link right after an edit copies that edit.
+    await field.fill('440');
+    await h.page.locator('button[data-copy-link]').click();
+    const text = await waitUntil(() => h.page.evaluate(() => navigator.clipboard.readText()), (t) => t.length > 0, { message: 'clipboard text' });
+    assert.equal(new URL(text).searchParams.get('k'), '440N/mm', `copied link holds the last edit: ${text}`);
+  });
 });
 
 describe('served from a sub-path, nothing leaves the origin', () => {

@@ -106,9 +106,11 @@ describe('embedded in a course page', () => {
     await typeInto(collide, 'e', '0');
     await waitUntil(() => si(collide, 'v2f'), (v) => Math.abs(v - 0.5) < 1e-9, { message: 'v2f = 0.5 after editing' });
 
-    // Each frame keeps its own state and stays embedded; the course page's URL is untouched.
-    const qa = new URL(bounce.url()).searchParams;
-    const qb = new URL(collide.url()).searchParams;
+    // Each frame keeps its own state and stays embedded (its address follows once the edits
+    // pause); the course page's URL is untouched.
+    const query = (frame) => new URL(frame.url()).searchParams;
+    const qa = await waitUntil(() => query(bounce), (q) => q.get('hf') === '0.36', { message: 'hf=0.36 in the first frame' });
+    const qb = await waitUntil(() => query(collide), (q) => q.get('e') === '0', { message: 'e=0 in the second frame' });
     assert.equal(qa.get('hf'), '0.36');
     assert.equal(qa.get('embed'), '1');
     assert.equal(qa.get('e'), null, 'the other frame’s edit is not in this one');

@@ -193,10 +193,21 @@ export function harness({ rootTimeout = 15000 } = {}) {
     await h.waitForRoot();
   };
 
-  /** Let the app react: two animation frames (plots typically draw in one). */
+  /**
+   * Let the app react: two animation frames (plots typically draw in one), then until the address
+   * bar has followed the last edit (the app writes it once edits pause: <html data-url-pending>).
+   */
   h.settle = () =>
     h.page.evaluate(
-      () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => setTimeout(r, 0)))),
+      () =>
+        new Promise((r) => {
+          const until = performance.now() + 3000;
+          const urlWritten = () => {
+            if (!document.documentElement.hasAttribute('data-url-pending') || performance.now() > until) r();
+            else setTimeout(urlWritten, 20);
+          };
+          requestAnimationFrame(() => requestAnimationFrame(() => setTimeout(urlWritten, 0)));
+        }),
     );
 
   h.$in = (id) => h.page.locator(`[data-in="${css(id)}"]`).first();
