@@ -2,9 +2,10 @@
 //! number back. Every such conversion in the product goes through here.
 //!
 //! In the wasm build these are the browser's `Number` methods (`toFixed`,
-//! `toExponential`, `parseFloat`), which are exact, as Rust's are: linking
-//! Rust's exact formatting and its parser with their power tables would cost
-//! about 14 KB of the bundle. Native builds (the tests) use Rust's own.
+//! `toExponential`, `parseFloat`), which are exact, as Rust's are, and ship
+//! with the browser: Rust's float parser (with its table of powers of five)
+//! and its exact formatting stay out of the bundle (with `js_math`, 24 KB
+//! gzip less). Native builds (the tests) use Rust's own.
 //! The one difference: a value exactly halfway between two results (0.125 to
 //! two decimals) rounds up in the browser and to even in Rust.
 
@@ -144,7 +145,9 @@ mod tests {
         ] {
             assert_eq!(parse(text), Some(value), "{text}");
         }
-        for text in ["", ".", "-", "e5", "1e", "1e+", "1.2.3", " 1", "1 ", "inf", "NaN", "0x10", "1,5"] {
+        for text in [
+            "", ".", "-", "e5", "1e", "1e+", "1.2.3", " 1", "1 ", "inf", "NaN", "0x10", "1,5",
+        ] {
             assert_eq!(parse(text), None, "{text:?}");
         }
     }

@@ -8,7 +8,6 @@
 //! `<calc>.opt.<input>.<option>`, `<calc>.preset.<preset>`, `<calc>.plot.<plot>`,
 //! `<calc>.about`.
 
-
 use crate::message::{message, Message};
 use crate::physics::Fault;
 use crate::plot::Plot;
@@ -188,7 +187,7 @@ pub struct Preset {
     /// `input=text` pairs joined by `&`, the text as typed (a number with an
     /// optional unit, an option id, a list or a formula; the first `=` ends
     /// the id). One string rather than a slice of string pairs, whose
-    /// pointers would cost the bundle about 3 KB.
+    /// pointers would ship about 0.5 KB more.
     pub values: &'static str,
 }
 

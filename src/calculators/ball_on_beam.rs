@@ -173,7 +173,10 @@ fn book_notes(out: &mut Computed, beam: &BallBeam, r: &BallBeamImpact) -> Result
         out.note(
             "ball-on-beam.note.book_example_1",
             vec![
-                format!("{} × 10⁻⁶ m/N^(2/3)", crate::decimal::fixed(r.c_cont * 1e6, 4)),
+                format!(
+                    "{} × 10⁻⁶ m/N^(2/3)",
+                    crate::decimal::fixed(r.c_cont * 1e6, 4)
+                ),
                 mpa(r.contact.sigma_cont),
             ],
         );

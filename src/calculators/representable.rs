@@ -30,6 +30,9 @@ pub(crate) fn representable(computed: Computed) -> Result<Computed, CalcError> {
     if finite_values && finite_plots {
         Ok(computed)
     } else {
-        Err(CalcError::new(None, Message::key("error.not_representable")))
+        Err(CalcError::new(
+            None,
+            Message::key("error.not_representable"),
+        ))
     }
 }

@@ -265,16 +265,21 @@ fn all_finite<const N: usize>(y: &[f64; N]) -> bool {
     y.iter().all(|v| v.is_finite())
 }
 
+/// The right-hand side f(t, y) as the integrator calls it.
+type Rhs<'a, const N: usize> = &'a mut dyn FnMut(f64, &[f64; N]) -> [f64; N];
+
+/// The event function g(t, y) as the integrator calls it.
+type EventFn<'a, const N: usize> = &'a mut dyn FnMut(f64, &[f64; N]) -> f64;
+
 /// The integrator, compiled once per dimension rather than once per pair of
 /// closures (the right-hand side and the event are called through `dyn`).
-#[allow(clippy::type_complexity)]
 fn run<const N: usize>(
-    f: &mut dyn FnMut(f64, &[f64; N]) -> [f64; N],
+    f: Rhs<'_, N>,
     t0: f64,
     y0: [f64; N],
     t_end: f64,
     opt: &Options,
-    mut event: Option<(&mut dyn FnMut(f64, &[f64; N]) -> f64, Direction)>,
+    mut event: Option<(EventFn<'_, N>, Direction)>,
 ) -> Result<Solution<N>, OdeError> {
     if !(opt.rtol > 0.0 && opt.rtol.is_finite() && opt.atol > 0.0 && opt.atol.is_finite()) {
         return Err(OdeError::InvalidOptions(
@@ -456,7 +461,7 @@ fn run<const N: usize>(
 /// a trial Euler step. Norms are scaled so that a huge f (a fast initial
 /// transient) does not overflow to a zero step.
 fn initial_step<const N: usize>(
-    f: &mut dyn FnMut(f64, &[f64; N]) -> [f64; N],
+    f: Rhs<'_, N>,
     t0: f64,
     y0: &[f64; N],
     f0: &[f64; N],

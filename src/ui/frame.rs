@@ -1,6 +1,6 @@
-//! One animation frame for all the drawing and URL writing that a change
-//! causes: work queued here runs together, once, before the next paint,
-//! however many reactive updates asked for it in between.
+//! One animation frame for all the drawing that a change causes: work queued
+//! here runs together, once, before the next paint, however many reactive
+//! updates asked for it in between.
 
 use std::cell::RefCell;
 

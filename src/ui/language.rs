@@ -94,8 +94,7 @@ pub fn init_language() {
 #[component]
 pub fn LanguageSwitch() -> impl IntoView {
     let current = language();
-    let href =
-        move |lang: Lang| with_language(&crate::ui::current_search(), lang);
+    let href = move |lang: Lang| with_language(&crate::ui::current_search(), lang);
     view! {
         <nav class="language-switch" aria-label=t("site.language")>
             {Lang::ALL

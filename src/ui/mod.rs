@@ -139,8 +139,12 @@ fn mark_url_pending(pending: bool) {
     }
 }
 
-/// Puts `query` in the address bar: a new history entry, or in place.
+/// Puts `query` in the address bar: a new history entry (after writing a
+/// pending edit into the entry it leaves), or in place.
 pub fn set_url(query: &str, push: bool) {
+    if push {
+        flush_url();
+    }
     let Ok(history) = window().history() else {
         return;
     };
@@ -192,6 +196,8 @@ pub fn App() -> impl IntoView {
     provide_context(Notices(notices));
 
     let on_popstate = window_event_listener(leptos::ev::popstate, move |_| {
+        // The entry is another one now: an edit pending for the one left is dropped.
+        cancel_url();
         let (r, n) = route_from_query(&current_search());
         notices.set(n);
         route.set(r);
