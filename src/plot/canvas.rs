@@ -223,7 +223,7 @@ impl PlotCanvas {
     }
 
     /// The legend, from its layer, in the corner of the plotting area where
-    /// it hides the fewest curve points and markers.
+    /// it hides the least of the curves and markers.
     fn draw_legend(&mut self, layout: &Layout, plot: &Plot) {
         let entries: Vec<(String, LegendSample)> = plot
             .series
@@ -257,7 +257,7 @@ impl PlotCanvas {
             f64::from(self.legend.canvas.width()),
             f64::from(self.legend.canvas.height()),
         );
-        let (left, top) = legend_corner(layout, plot, width, height, 6.0 * dpr);
+        let (left, top) = layout.legend_corner(plot, width, height, 6.0 * dpr);
         // On whole pixels, so the copy stays sharp.
         let _ = self.view.ctx.draw_image_with_html_canvas_element(
             &self.legend.canvas,
@@ -621,30 +621,4 @@ fn draw_legend_layer(layer: &Layer, entries: &[(String, LegendSample)], dpr: f64
         ctx.set_fill_style_str(TEXT);
         let _ = ctx.fill_text(label, pad + sample + pad, y);
     }
-}
-
-/// The corner of the plotting area (upper right first) where a legend box
-/// of this size hides the fewest curve points and markers.
-fn legend_corner(layout: &Layout, plot: &Plot, width: f64, height: f64, inset: f64) -> (f64, f64) {
-    let right = layout.right - width - inset;
-    let left = layout.left + inset;
-    let top = layout.top + inset;
-    let bottom = layout.bottom - height - inset;
-    let corners = [(right, top), (left, top), (right, bottom), (left, bottom)];
-    let mut hidden = [0usize; 4];
-    let points = plot
-        .series
-        .iter()
-        .flat_map(|s| s.points.iter().copied())
-        .chain(plot.markers.iter().map(|m| (m.x, m.y)))
-        .filter_map(|(x, y)| layout.px(x, y));
-    for (x, y) in points {
-        for (count, (x0, y0)) in hidden.iter_mut().zip(corners) {
-            if (x0..=x0 + width).contains(&x) && (y0..=y0 + height).contains(&y) {
-                *count += 1;
-            }
-        }
-    }
-    let best = (0..4).min_by_key(|&n| hidden[n]).unwrap_or(0);
-    corners[best]
 }

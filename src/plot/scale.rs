@@ -338,6 +338,45 @@ impl Layout {
             self.bottom - fy * (self.bottom - self.top),
         ))
     }
+
+    /// The corner of the plotting area (upper right first) where a legend box
+    /// of `width` × `height` device pixels, `inset` from the edges, crosses
+    /// the fewest curve segments and markers: a segment counts even when
+    /// both its ends lie outside the box, as a long straight line does.
+    pub fn legend_corner(&self, plot: &Plot, width: f64, height: f64, inset: f64) -> (f64, f64) {
+        let right = self.right - width - inset;
+        let left = self.left + inset;
+        let top = self.top + inset;
+        let bottom = self.bottom - height - inset;
+        let corners = [(right, top), (left, top), (right, bottom), (left, bottom)];
+        let mut hidden = [0usize; 4];
+        let mut count = |a: (f64, f64), b: (f64, f64)| {
+            for (n, &(x0, y0)) in corners.iter().enumerate() {
+                if segment_meets_box(a, b, (x0, y0, x0 + width, y0 + height)) {
+                    hidden[n] += 1;
+                }
+            }
+        };
+        for series in &plot.series {
+            let points: Vec<Option<(f64, f64)>> =
+                series.points.iter().map(|&(x, y)| self.px(x, y)).collect();
+            if let [Some(only)] = points[..] {
+                count(only, only);
+            }
+            for pair in points.windows(2) {
+                if let [Some(a), Some(b)] = *pair {
+                    count(a, b);
+                }
+            }
+        }
+        for marker in &plot.markers {
+            if let Some(at) = self.px(marker.x, marker.y) {
+                count(at, at);
+            }
+        }
+        let best = (0..4).min_by_key(|&n| hidden[n]).unwrap_or(0);
+        corners[best]
+    }
 }
 
 #[cfg(test)]
@@ -345,6 +384,49 @@ mod tests {
     use super::*;
     use crate::plot::Series;
     use crate::units::Quantity;
+
+    #[test]
+    fn the_legend_avoids_a_straight_line_that_runs_through_its_corner() {
+        // Two points at the far ends of a line near the top: no point lies
+        // under a top corner, but the line crosses both.
+        let mut plot = Plot::new(
+            "p",
+            Axis::new("t", Quantity::Time),
+            Axis::new("x", Quantity::Length),
+        );
+        plot.series
+            .push(Series::new("top", vec![(0.0, 1.0), (10.0, 1.0)], 0));
+        plot.series
+            .push(Series::new("low", vec![(0.0, 0.0), (1.0, 0.0)], 1));
+        let layout = Layout::new(&plot, 800.0, 500.0, 1.0);
+        let (width, height, inset) = (120.0, 40.0, 6.0);
+        let corner = layout.legend_corner(&plot, width, height, inset);
+        assert_eq!(
+            corner,
+            (layout.right - width - inset, layout.bottom - height - inset),
+            "the lower right corner is the free one"
+        );
+        assert!(segment_meets_box(
+            (0.0, 5.0),
+            (10.0, 5.0),
+            (2.0, 0.0, 4.0, 10.0)
+        ));
+        assert!(!segment_meets_box(
+            (0.0, 5.0),
+            (1.0, 5.0),
+            (2.0, 0.0, 4.0, 10.0)
+        ));
+        assert!(segment_meets_box(
+            (3.0, 3.0),
+            (3.0, 3.0),
+            (2.0, 0.0, 4.0, 10.0)
+        ));
+        assert!(!segment_meets_box(
+            (0.0, 0.0),
+            (10.0, 10.0),
+            (6.0, 0.0, 9.0, 3.0)
+        ));
+    }
 
     #[test]
     fn decades_hold_the_positive_values_only() {
@@ -418,4 +500,31 @@ mod tests {
         assert_eq!(layout.x.lo, 0.0);
         assert!(layout.y.lo < 0.0 && layout.y.hi > 5.0);
     }
+}
+
+/// Whether the segment from `a` to `b` (a point if they are equal) has a
+/// part inside the box `(x0, y0, x1, y1)`: Liang–Barsky clipping.
+fn segment_meets_box(a: (f64, f64), b: (f64, f64), (x0, y0, x1, y1): (f64, f64, f64, f64)) -> bool {
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let (mut enter, mut leave) = (0.0_f64, 1.0_f64);
+    for (p, q) in [
+        (-dx, a.0 - x0),
+        (dx, x1 - a.0),
+        (-dy, a.1 - y0),
+        (dy, y1 - a.1),
+    ] {
+        if p == 0.0 {
+            if q < 0.0 {
+                return false;
+            }
+        } else if p < 0.0 {
+            enter = enter.max(q / p);
+        } else {
+            leave = leave.min(q / p);
+        }
+        if enter > leave {
+            return false;
+        }
+    }
+    true
 }
