@@ -70,8 +70,10 @@ else
   apt-get install -y -qq chromium chromium-driver >/dev/null
 fi
 
-# 5. npm devDependencies: playwright-core, binaryen (wasm-opt). Never Debian's binaryen.
-if [ ! -d node_modules ] || [ package-lock.json -nt node_modules ] || [ ! -x node_modules/.bin/wasm-opt ]; then
+# 5. npm devDependencies: playwright-core, binaryen (wasm-opt), terser (post-build minifier).
+#    Never Debian's binaryen.
+if [ ! -d node_modules ] || [ package-lock.json -nt node_modules ] || [ ! -x node_modules/.bin/wasm-opt ] \
+  || [ ! -x node_modules/.bin/terser ]; then
   say "npm ci"
   npm ci --no-audit --no-fund --loglevel=error
   touch node_modules

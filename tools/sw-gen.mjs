@@ -1,10 +1,7 @@
-// Writes the service worker `sw.js` into a built site (Trunk's post-build hook, see Trunk.toml),
-// from tools/sw.template.js with the exact list of the site's files and a cache version derived
-// from their contents: any change of the build gives a new worker, a new cache and a clean switch.
-//
-//   node tools/sw-gen.mjs [dir]     dir defaults to $TRUNK_STAGING_DIR (Trunk's staging dist)
-//
-// Prints the version and the number of precached files.
+// Writes the service worker `sw.js` into a built site (from tools/post-build.mjs, Trunk's
+// post-build hook), from tools/sw.template.js with the exact list of the site's files and a cache
+// version derived from their contents: any change of the build gives a new worker, a new cache
+// and a clean switch.
 import crypto from 'node:crypto';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -45,12 +42,3 @@ export function writeWorker(dir) {
   return { version, assets };
 }
 
-if (process.argv[1] && path.resolve(process.argv[1]) === fileURLToPath(import.meta.url)) {
-  const dir = process.argv[2] ?? process.env.TRUNK_STAGING_DIR;
-  if (!dir) {
-    console.error('usage: node tools/sw-gen.mjs <dir>   (or run as a Trunk post_build hook)');
-    process.exit(2);
-  }
-  const { version, assets } = writeWorker(dir);
-  console.log(`sw-gen: ${WORKER} version ${version}, ${assets.length} files precached`);
-}
