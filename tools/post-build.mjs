@@ -2,7 +2,8 @@
 //  1. in release builds, minifies the JavaScript with terser and writes the new integrity
 //     hashes into index.html (Trunk 0.21's own minifier gives up on wasm-bindgen's module and
 //     ships it as it is: 9.7 KB gzip instead of 7.4);
-//  2. writes the service worker (tools/sw-gen.mjs), last, so that it lists the final files.
+//  2. writes the service worker (tools/sw-gen.mjs), last, so that it lists the final files, and
+//     in release builds minifies it too.
 //
 //   node tools/post-build.mjs [dir]   dir defaults to $TRUNK_STAGING_DIR; minifies when
 //                                     $TRUNK_PROFILE is "release"
@@ -14,15 +15,18 @@ import { siteFiles, WORKER, writeWorker } from './sw-gen.mjs';
 
 const integrity = (bytes) => `sha384-${crypto.createHash('sha384').update(bytes).digest('base64')}`;
 
-/** Minifies every script of `dir` in place; index.html's integrity attributes follow. */
-export async function minifyScripts(dir) {
+/** `text` minified; `module` for ES modules, else a classic script (the worker). */
+const minified = async (text, module) => (await minify(text, { module, compress: true, mangle: true })).code;
+
+/** Minifies every script of `dir` but the worker in place; index.html's integrity attributes follow. */
+async function minifyScripts(dir) {
   const indexPath = path.join(dir, 'index.html');
   let index = fs.readFileSync(indexPath, 'utf8');
   const scripts = siteFiles(dir).filter((rel) => rel.endsWith('.js') && rel !== WORKER);
   for (const rel of scripts) {
     const file = path.join(dir, rel);
     const before = fs.readFileSync(file);
-    const { code } = await minify(before.toString('utf8'), { module: true, compress: true, mangle: true });
+    const code = await minified(before.toString('utf8'), true);
     const oldHash = integrity(before);
     if (!index.includes(oldHash)) throw new Error(`post-build: index.html has no integrity for ${rel}`);
     fs.writeFileSync(file, code);
@@ -37,6 +41,11 @@ if (!dir) {
   console.error('usage: node tools/post-build.mjs <dir>   (or run as a Trunk post_build hook)');
   process.exit(2);
 }
-if (process.env.TRUNK_PROFILE === 'release') await minifyScripts(dir);
+const release = process.env.TRUNK_PROFILE === 'release';
+if (release) await minifyScripts(dir);
 const { version, assets } = writeWorker(dir);
+if (release) {
+  const worker = path.join(dir, WORKER);
+  fs.writeFileSync(worker, await minified(fs.readFileSync(worker, 'utf8'), false));
+}
 console.log(`post-build: ${WORKER} version ${version}, ${assets.length} files precached`);
