@@ -358,15 +358,16 @@ impl Layout {
             }
         };
         for series in &plot.series {
-            let points: Vec<Option<(f64, f64)>> =
-                series.points.iter().map(|&(x, y)| self.px(x, y)).collect();
-            if let [Some(only)] = points[..] {
+            let mut points = series.points.iter().map(|&(x, y)| self.px(x, y));
+            let mut previous = points.next().flatten();
+            if let (Some(only), 1) = (previous, series.points.len()) {
                 count(only, only);
             }
-            for pair in points.windows(2) {
-                if let [Some(a), Some(b)] = *pair {
+            for point in points {
+                if let (Some(a), Some(b)) = (previous, point) {
                     count(a, b);
                 }
+                previous = point;
             }
         }
         for marker in &plot.markers {
@@ -377,6 +378,33 @@ impl Layout {
         let best = (0..4).min_by_key(|&n| hidden[n]).unwrap_or(0);
         corners[best]
     }
+}
+
+/// Whether the segment from `a` to `b` (a point if they are equal) has a
+/// part inside the box `(x0, y0, x1, y1)`: Liang–Barsky clipping.
+fn segment_meets_box(a: (f64, f64), b: (f64, f64), (x0, y0, x1, y1): (f64, f64, f64, f64)) -> bool {
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let (mut enter, mut leave) = (0.0_f64, 1.0_f64);
+    for (p, q) in [
+        (-dx, a.0 - x0),
+        (dx, x1 - a.0),
+        (-dy, a.1 - y0),
+        (dy, y1 - a.1),
+    ] {
+        if p == 0.0 {
+            if q < 0.0 {
+                return false;
+            }
+        } else if p < 0.0 {
+            enter = enter.max(q / p);
+        } else {
+            leave = leave.min(q / p);
+        }
+        if enter > leave {
+            return false;
+        }
+    }
+    true
 }
 
 #[cfg(test)]
@@ -500,31 +528,4 @@ mod tests {
         assert_eq!(layout.x.lo, 0.0);
         assert!(layout.y.lo < 0.0 && layout.y.hi > 5.0);
     }
-}
-
-/// Whether the segment from `a` to `b` (a point if they are equal) has a
-/// part inside the box `(x0, y0, x1, y1)`: Liang–Barsky clipping.
-fn segment_meets_box(a: (f64, f64), b: (f64, f64), (x0, y0, x1, y1): (f64, f64, f64, f64)) -> bool {
-    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
-    let (mut enter, mut leave) = (0.0_f64, 1.0_f64);
-    for (p, q) in [
-        (-dx, a.0 - x0),
-        (dx, x1 - a.0),
-        (-dy, a.1 - y0),
-        (dy, y1 - a.1),
-    ] {
-        if p == 0.0 {
-            if q < 0.0 {
-                return false;
-            }
-        } else if p < 0.0 {
-            enter = enter.max(q / p);
-        } else {
-            leave = leave.min(q / p);
-        }
-        if enter > leave {
-            return false;
-        }
-    }
-    true
 }
