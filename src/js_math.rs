@@ -1,12 +1,12 @@
 //! The elementary functions of the wasm build, taken from the browser's
 //! `Math` instead of Rust's own libm: the browser ships them anyway, and
 //! linking Rust's copies (with their argument-reduction tables) costs about
-//! 16 KB of code before compression, 8 KB gzip. These strong definitions take the place of the weak libm
-//! symbols that `f64::sin` and its kin call on `wasm32-unknown-unknown`;
-//! native builds keep the platform's libm. Both are accurate to about one
-//! unit in the last place (V8's `Math` is a port of fdlibm, as Rust's libm is),
-//! and the benchmark's compute-heavy cases (`forced-vibration`, `modes`) run
-//! as fast with either.
+//! 16 KB of code before compression, 8 KB gzip. These strong definitions take
+//! the place of the weak libm symbols that `f64::sin` and its kin call on
+//! `wasm32-unknown-unknown`; native builds keep the platform's libm. Both
+//! are accurate to about one unit in the last place (V8's `Math` is a port of
+//! fdlibm, as Rust's libm is), and the benchmark's compute-heavy cases
+//! (`forced-vibration`, `modes`) run as fast with either.
 
 use wasm_bindgen::prelude::wasm_bindgen;
 

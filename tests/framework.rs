@@ -13,6 +13,14 @@ fn defaults(calc: &Calculator) -> Vec<FieldState> {
 }
 
 fn preset_states(calc: &Calculator, preset: &Preset) -> Vec<FieldState> {
+    // Every `&`-separated part is an `input=text` pair: none is dropped unread.
+    assert_eq!(
+        preset.pairs().len(),
+        preset.values.split('&').count(),
+        "{}: preset {} has a part without `=`",
+        calc.id,
+        preset.id
+    );
     let mut states = defaults(calc);
     for (id, text) in preset.pairs() {
         let n = calc

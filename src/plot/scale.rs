@@ -434,26 +434,15 @@ mod tests {
             (layout.right - width - inset, layout.bottom - height - inset),
             "the lower right corner is the free one"
         );
-        assert!(segment_meets_box(
-            (0.0, 5.0),
-            (10.0, 5.0),
-            (2.0, 0.0, 4.0, 10.0)
-        ));
-        assert!(!segment_meets_box(
-            (0.0, 5.0),
-            (1.0, 5.0),
-            (2.0, 0.0, 4.0, 10.0)
-        ));
-        assert!(segment_meets_box(
-            (3.0, 3.0),
-            (3.0, 3.0),
-            (2.0, 0.0, 4.0, 10.0)
-        ));
-        assert!(!segment_meets_box(
-            (0.0, 0.0),
-            (10.0, 10.0),
-            (6.0, 0.0, 9.0, 3.0)
-        ));
+        let column = (2.0, 0.0, 4.0, 10.0);
+        for (a, b, area, meets) in [
+            ((0.0, 5.0), (10.0, 5.0), column, true),
+            ((0.0, 5.0), (1.0, 5.0), column, false),
+            ((3.0, 3.0), (3.0, 3.0), column, true),
+            ((0.0, 0.0), (10.0, 10.0), (6.0, 0.0, 9.0, 3.0), false),
+        ] {
+            assert_eq!(segment_meets_box(a, b, area), meets, "{a:?} to {b:?}");
+        }
     }
 
     #[test]
