@@ -1,7 +1,8 @@
 // Size and speed benchmark of the release build in dist/ (run after `trunk build --release --offline`).
-//   node tools/bench.mjs [--repeat 3] [--iterations 100] [--dist dist] [--only spring-impact]
+//   node tools/bench.mjs [--repeat 3] [--iterations 100] [--dist dist] [--only spring-impact] [--startup 7]
 //
-// 1. gzip size (zlib level 9) of the shipped .wasm, .js and .css, each and in total.
+// 1. gzip size (zlib level 9) of every shipped file, each and in total (the wasm ships
+//    LZMA-packed, which gzip does not shrink further: its size is what a visitor downloads).
 // 2. For every case in CASES, in headless chromium at 1280x900, at devicePixelRatio 1 and 2:
 //    - compute + draw: the work an `input` event on the case's input causes until every
 //      canvas[data-plot] has redrawn (data-drawn increased), measured inside the page with
@@ -21,6 +22,10 @@
 //      dragging the probe cursor of that plot (each move a frame of its own).
 //    Each figure is the median over --repeat runs (the machine may be shared: the load average
 //    is printed before and after).
+// 3. Startup (--startup N, default 7 loads): the time from navigation until the first plot is
+//    drawn, on a first visit (fresh context: the wasm is fetched and unpacked; the time spent
+//    unpacking is the page's "impacts: unpack wasm" measure) and on a reload (the unpacked copy
+//    is kept), medians.
 // Adding a case (another chapter's calculator) is one entry in CASES.
 import fs from 'node:fs';
 import os from 'node:os';
@@ -40,6 +45,7 @@ const DIST = path.resolve(opt('dist', path.join(here, '..', 'dist')));
 const ITER = Number(opt('iterations', 100));
 const REPEAT = Number(opt('repeat', 3));
 const ONLY = opt('only', null);
+const STARTUP_LOADS = Number(opt('startup', 7));
 const WARMUP = 10;
 const DPRS = [1, 2];
 const EVENTS = 60;
@@ -124,7 +130,7 @@ if (!fs.existsSync(path.join(DIST, 'index.html'))) {
   process.exit(2);
 }
 const walk = (d) => fs.readdirSync(d, { withFileTypes: true }).flatMap((e) => (e.isDirectory() ? walk(path.join(d, e.name)) : [path.join(d, e.name)]));
-const shipped = walk(DIST).filter((f) => /\.(wasm|js|css)$/.test(f)).sort();
+const shipped = walk(DIST).sort();
 console.log(`Bundle size (${path.relative(process.cwd(), DIST) || '.'}, gzip -9)`);
 console.log(`  ${pad('file', 44)} ${lpad('raw KB', 9)} ${lpad('gzip KB', 9)}`);
 let totalRaw = 0;
@@ -340,6 +346,33 @@ async function measure(c, dpr) {
   };
 }
 
+/** Startup of the page of case `c`: first visits (each in a fresh context) and reloads. */
+async function startup(c) {
+  const drawn = () => Number(document.querySelector('canvas[data-plot]')?.dataset.drawn ?? 0) >= 1;
+  const runs = { first: [], unpack: [], reload: [] };
+  for (let i = 0; i < STARTUP_LOADS; i++) {
+    const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
+    const page = await context.newPage();
+    await page.goto(`${server.url}?${c.query}`);
+    await page.waitForFunction(drawn, null, { timeout: 30000 });
+    const first = await page.evaluate(() => [performance.now(), performance.getEntriesByName('impacts: unpack wasm')[0]?.duration]);
+    runs.first.push(first[0]);
+    if (first[1] !== undefined) {
+      runs.unpack.push(first[1]);
+      // The unpacked copy is written to Cache Storage after the load: wait for it.
+      await page.waitForFunction(async () => (await (await caches.open('impacts unpacked wasm')).keys()).length === 1, null, { polling: 100 });
+    }
+    await page.reload();
+    await page.waitForFunction(drawn, null, { timeout: 30000 });
+    runs.reload.push(await page.evaluate(() => performance.now()));
+    await context.close();
+  }
+  const ms = (xs) => (xs.length ? `${lpad(median(xs).toFixed(0), 5)} ms` : '      -');
+  console.log(`\nStartup (${c.name}, dpr 1, navigation to the first plot drawn, median of ${STARTUP_LOADS} loads; load average ${loadavg()})`);
+  console.log(`  first visit ${ms(runs.first)}   of which unpacking the wasm ${ms(runs.unpack)} (from the fetch to the last byte)`);
+  console.log(`  reload      ${ms(runs.reload)}   (the unpacked wasm kept)`);
+}
+
 const verdict = (value, target) => (target === undefined ? '' : value <= target ? ' OK' : ' MISSED');
 const fmt = (v) => lpad(v.toFixed(2), 6);
 
@@ -368,6 +401,7 @@ try {
     }
   }
   console.log(`  load average after: ${loadavg()}`);
+  if (STARTUP_LOADS > 0) await startup(CASES[0]);
 } finally {
   await browser.close();
   await server.close();

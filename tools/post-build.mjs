@@ -2,14 +2,20 @@
 //  1. in release builds, minifies the JavaScript with terser and writes the new integrity
 //     hashes into index.html (Trunk 0.21's own minifier gives up on wasm-bindgen's module and
 //     ships it as it is: 9.7 KB gzip instead of 7.4);
-//  2. writes the service worker (tools/sw-gen.mjs), last, so that it lists the final files, and
+//  2. in release builds, packs the wasm with LZMA (`xz`): 335 KB instead of the 426 KB gzip
+//     makes of it. The page's module script gets it from `unpackedWasm` (src/unpack/unpack.js,
+//     shipped minified beside it, with the decoder module built from src/unpack/lib.rs inside),
+//     which unpacks it once per build;
+//  3. writes the service worker (tools/sw-gen.mjs), last, so that it lists the final files, and
 //     in release builds minifies it too.
 //
-//   node tools/post-build.mjs [dir]   dir defaults to $TRUNK_STAGING_DIR; minifies when
-//                                     $TRUNK_PROFILE is "release"
+//   node tools/post-build.mjs [dir]   dir defaults to $TRUNK_STAGING_DIR; minifies and packs
+//                                     when $TRUNK_PROFILE is "release"
+import { execFileSync } from 'node:child_process';
 import crypto from 'node:crypto';
 import fs from 'node:fs';
 import path from 'node:path';
+import { fileURLToPath } from 'node:url';
 import { minify } from 'terser';
 import { siteFiles, WORKER, writeWorker } from './sw-gen.mjs';
 
@@ -36,13 +42,83 @@ async function minifyScripts(dir) {
   fs.writeFileSync(indexPath, index);
 }
 
+const ROOT = path.join(path.dirname(fileURLToPath(import.meta.url)), '..');
+const UNPACK = path.join(ROOT, 'src', 'unpack');
+
+/** The decoder module (src/unpack/lib.rs), built for the browser and optimised by wasm-opt. */
+function buildDecoder() {
+  const target = path.join(ROOT, 'target', 'unpack');
+  execFileSync('cargo', ['build', '--release', '--quiet', '--target', 'wasm32-unknown-unknown', '--manifest-path', path.join(UNPACK, 'Cargo.toml')], {
+    stdio: 'inherit',
+    env: { ...process.env, CARGO_TARGET_DIR: target },
+  });
+  const built = path.join(target, 'wasm32-unknown-unknown', 'release', 'unpack.wasm');
+  const optimised = path.join(target, 'unpack.opt.wasm');
+  execFileSync(path.join(ROOT, 'node_modules', '.bin', 'wasm-opt'), ['-O3', built, '-o', optimised], { stdio: 'inherit' });
+  return fs.readFileSync(optimised);
+}
+
+/** `text` with `from` replaced by `to`, which must be there exactly once. */
+function replaceOnce(text, from, to, what) {
+  const at = text.indexOf(from);
+  if (at < 0 || text.indexOf(from, at + 1) >= 0) throw new Error(`post-build: index.html has not one ${what}`);
+  return text.slice(0, at) + to + text.slice(at + from.length);
+}
+
+/**
+ * Replaces the wasm of `dir` by its LZMA-packed copy `<name>.lzma` and points index.html's
+ * preload and module script at it, through the unpacking module `unpack-<hash>.js`.
+ */
+async function packWasm(dir) {
+  const indexPath = path.join(dir, 'index.html');
+  let index = fs.readFileSync(indexPath, 'utf8');
+  const wasms = siteFiles(dir).filter((rel) => rel.endsWith('.wasm'));
+  if (wasms.length !== 1) throw new Error(`post-build: expected one .wasm, found ${wasms.join(', ')}`);
+  const [wasm] = wasms;
+  const bytes = fs.readFileSync(path.join(dir, wasm));
+  // The most thorough preset: packing takes a few seconds, unpacking is no slower for it.
+  const packed = execFileSync('xz', ['--format=lzma', '-9e', '--stdout', path.join(dir, wasm)], { maxBuffer: 1 << 26 });
+  const packedName = `${wasm}.lzma`;
+  fs.writeFileSync(path.join(dir, packedName), packed);
+  fs.rmSync(path.join(dir, wasm));
+
+  const source = fs.readFileSync(path.join(UNPACK, 'unpack.js'), 'utf8');
+  if (!source.includes("'__DECODER__'")) throw new Error('post-build: src/unpack/unpack.js has no DECODER to fill in');
+  const decoder = buildDecoder().toString('base64');
+  const code = await minified(source.replace("'__DECODER__'", `'${decoder}'`), true);
+  const hash = crypto.createHash('sha256').update(code).digest('hex').slice(0, 16);
+  const unpacker = `unpack-${hash}.js`;
+  fs.writeFileSync(path.join(dir, unpacker), code);
+
+  const packedIntegrity = integrity(packed);
+  index = replaceOnce(
+    index,
+    `<link as=fetch crossorigin href=./${wasm} integrity=${integrity(bytes)} rel=preload type=application/wasm>`,
+    `<link as=fetch crossorigin href=./${packedName} integrity=${packedIntegrity} rel=preload>` +
+      `<link crossorigin href=./${unpacker} integrity=${integrity(Buffer.from(code, 'utf8'))} rel=modulepreload>`,
+    'wasm preload',
+  );
+  index = replaceOnce(
+    index,
+    `init({ module_or_path: './${wasm}' })`,
+    `init({ module_or_path: await unpackedWasm('./${packedName}', ${bytes.length}, '${packedIntegrity}') })`,
+    'wasm init call',
+  );
+  index = replaceOnce(index, '<script type=module>', `<script type=module>import { unpackedWasm } from './${unpacker}';\n`, 'module script');
+  fs.writeFileSync(indexPath, index);
+  console.log(`post-build: ${wasm} ${bytes.length} → ${packedName} ${packed.length} bytes, unpacked by ${unpacker}`);
+}
+
 const dir = process.argv[2] ?? process.env.TRUNK_STAGING_DIR;
 if (!dir) {
   console.error('usage: node tools/post-build.mjs <dir>   (or run as a Trunk post_build hook)');
   process.exit(2);
 }
 const release = process.env.TRUNK_PROFILE === 'release';
-if (release) await minifyScripts(dir);
+if (release) {
+  await minifyScripts(dir);
+  await packWasm(dir);
+}
 const { version, assets } = writeWorker(dir);
 if (release) {
   const worker = path.join(dir, WORKER);

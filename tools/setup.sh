@@ -70,7 +70,17 @@ else
   apt-get install -y -qq chromium chromium-driver >/dev/null
 fi
 
-# 5. npm devDependencies: playwright-core, binaryen (wasm-opt), terser (post-build minifier).
+# 5. xz (Debian xz-utils), which packs the release wasm (tools/post-build.mjs).
+if command -v xz >/dev/null 2>&1; then
+  say "xz: present ($(xz --version | head -1))"
+else
+  say "xz: installing (apt-get xz-utils)"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq xz-utils >/dev/null
+fi
+
+# 6. npm devDependencies: playwright-core, binaryen (wasm-opt), terser (post-build minifier).
 #    Never Debian's binaryen.
 if [ ! -d node_modules ] || [ package-lock.json -nt node_modules ] || [ ! -x node_modules/.bin/wasm-opt ] \
   || [ ! -x node_modules/.bin/terser ]; then

@@ -163,18 +163,35 @@ describe('calculator page furniture', () => {
 });
 
 describe('served from a sub-path, nothing leaves the origin', () => {
-  test('all assets load from under the sub-path, wasm as application/wasm', async () => {
+  test('all assets load from under the sub-path; the wasm is packed, unpacked once', async () => {
     await h.openCalc('spring-impact');
     const own = h.requests.filter((u) => !/^(data|blob|about):/.test(u));
     assert.ok(own.length >= 3, `html + js + wasm at least: ${own}`);
     for (const u of own) assert.ok(u.startsWith(h.server.url), `request under ${BASE_PATH}: ${u}`);
-    const wasm = h.responses.filter((r) => r.url.endsWith('.wasm'));
-    assert.ok(wasm.length >= 1, 'the .wasm was fetched');
-    for (const r of wasm) {
-      assert.equal(r.status, 200);
-      assert.match(r.type, /^application\/wasm/);
-    }
-    assert.ok(!h.console.some((m) => /instantiateStreaming|MIME/i.test(m.text)), 'no MIME warning from the wasm loader');
+    // The release build ships the wasm LZMA-packed only (tools/post-build.mjs).
+    assert.ok(!h.requests.some((u) => u.endsWith('.wasm')), 'no unpacked .wasm is fetched');
+    const packed = h.responses.filter((r) => r.url.endsWith('.wasm.lzma'));
+    assert.equal(packed.length, 1, 'the packed wasm is fetched once (the fetch takes the preload)');
+    assert.equal(packed[0].status, 200);
+    assert.deepEqual(h.console.filter((m) => /instantiateStreaming|MIME|not used/i.test(m.text)), [], 'no warning from the wasm loader');
+    // The unpacked copy is kept, so the next load of this build does not fetch or unpack it.
+    const kept = await waitUntil(
+      () => h.page.evaluate(async () => (await (await caches.open('impacts unpacked wasm')).keys()).map((r) => r.url)),
+      (urls) => urls.length === 1,
+      { message: 'one unpacked wasm kept' },
+    );
+    assert.equal(kept[0], packed[0].url);
+    const timeline = () =>
+      h.page.evaluate(() => performance.getEntries().filter((e) => e.name.startsWith('impacts: ')).map((e) => e.name));
+    assert.deepEqual(await timeline(), ['impacts: unpack wasm'], 'the first load unpacks');
+    const force = await h.waitSi('F_max');
+    await h.reload();
+    assert.equal(await h.waitSi('F_max'), force, 'F_max after the reload');
+    assert.deepEqual(await timeline(), ['impacts: unpacked wasm kept'], 'the reload takes the kept copy');
+    // Chromium warns about a preload still unused 3 s after the load.
+    h.console = [];
+    await h.page.waitForTimeout(3500);
+    assert.deepEqual(h.console.filter((m) => /not used within/i.test(m.text)), [], 'the preload is taken on the reload too');
   });
 
   test('no console errors on the index and on every calculator', async () => {

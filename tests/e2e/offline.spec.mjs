@@ -46,7 +46,8 @@ function changedBuild() {
   return { dir, version, renamed };
 }
 
-const cacheNames = () => h.page.evaluate(() => caches.keys());
+/** The service worker's caches (beside them the page keeps its unpacked wasm, src/unpack.js). */
+const cacheNames = () => h.page.evaluate(async () => (await caches.keys()).filter((k) => k !== 'impacts unpacked wasm'));
 const buildMarker = () =>
   h.page.evaluate(() => document.querySelector('meta[name="impacts-build"]')?.content ?? 'first');
 

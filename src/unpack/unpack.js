@@ -1,0 +1,110 @@
+// Unpacks the app's wasm. The release build ships it compressed in the LZMA "alone" format
+// (`xz --format=lzma`), a fifth smaller than gzip makes it, and the module script of index.html
+// asks `unpackedWasm` for it (tools/post-build.mjs). The decoder is the tiny wasm module built
+// from lib.rs beside this file; tools/post-build.mjs writes it into DECODER, in base64.
+
+const DECODER = '__DECODER__';
+
+/** The Cache Storage cache of unpacked wasm, one entry per copy of the site. */
+const CACHE = 'impacts unpacked wasm';
+
+/** How much is unpacked at a time: the compiler takes each piece while the next is unpacked. */
+const PIECE = 1 << 16;
+
+/** The decoder's failures (lib.rs, `Failure`), by their codes. */
+const FAILURES = {
+  [-1]: 'bad properties byte',
+  [-2]: 'bad range-coder start',
+  [-3]: 'the header records another size',
+  [-4]: 'a distance beyond the start',
+  [-5]: 'the stream ended early',
+  [-6]: 'the stream is cut short',
+  [-7]: 'not started',
+};
+
+/**
+ * The app's wasm as a `Response` for wasm-bindgen's `init`, from the packed file at `url` (`size`
+ * bytes unpacked; `integrity` its hash). The body is unpacked as the browser's streaming
+ * compiler asks for it, so compiling overlaps unpacking. A build is unpacked once: the result is
+ * kept in Cache Storage, where the next load finds it (where there is no Cache Storage, as in a
+ * page opened from a file, every load unpacks). The page's timeline records which it was: a
+ * measure "impacts: unpack wasm" or a mark "impacts: unpacked wasm kept".
+ */
+export async function unpackedWasm(url, size, integrity) {
+  const begin = performance.now();
+  // Taken at once, so that it is the page's preload of the packed file (index.html).
+  const fetching = fetch(url, { integrity });
+  const key = new URL(url, location.href).href;
+  const cache = await globalThis.caches?.open(CACHE).catch(() => null);
+  const kept = await cache?.match(key).catch(() => undefined);
+  if (kept) {
+    // The preload is not needed; taking it keeps the browser from warning about it.
+    fetching.then((response) => response.body?.cancel()).catch(() => {});
+    performance.mark('impacts: unpacked wasm kept');
+    return kept;
+  }
+  const [response, unpacker] = await Promise.all([fetching, unpackerFor(size)]);
+  if (!response.ok) throw new Error(`${url}: HTTP ${response.status}`);
+  unpacker.start(new Uint8Array(await response.arrayBuffer()));
+  const body = new ReadableStream({
+    pull(controller) {
+      const from = unpacker.done;
+      controller.enqueue(unpacker.decodeTo(from + PIECE).slice(from));
+      if (unpacker.done < size) return;
+      controller.close();
+      performance.measure('impacts: unpack wasm', { start: begin });
+      if (cache) keep(cache, key, wasmResponse(unpacker.decodeTo(size)));
+    },
+  });
+  return wasmResponse(body);
+}
+
+/** The bytes the LZMA-alone stream `packed` unpacks to, `size` of them. */
+export async function unlzma(packed, size) {
+  const unpacker = await unpackerFor(size);
+  unpacker.start(packed);
+  return unpacker.decodeTo(size).slice();
+}
+
+const wasmResponse = (body) => new Response(body, { headers: { 'Content-Type': 'application/wasm' } });
+
+/** A decoder for an output of `size` bytes. */
+async function unpackerFor(size) {
+  const module = Uint8Array.from(atob(DECODER), (c) => c.charCodeAt(0));
+  const { instance } = await WebAssembly.instantiate(module);
+  const { memory, prepare, start, decode_to: decodeToLimit } = instance.exports;
+  const check = (result) => {
+    if (result < 0) throw new Error(`unlzma: ${FAILURES[result] ?? result}`);
+    return result;
+  };
+  let output = null;
+  return {
+    /** How many bytes are unpacked. */
+    done: 0,
+    start(packed) {
+      const at = prepare(packed.length, size);
+      if (at === 0) throw new Error('unlzma: no memory for the output');
+      new Uint8Array(memory.buffer, at, packed.length).set(packed);
+      check(start());
+      output = new Uint8Array(memory.buffer, at + packed.length, size);
+    },
+    /** The output unpacked so far, at least up to `limit` bytes or to its end (a view). */
+    decodeTo(limit) {
+      this.done = check(decodeToLimit(Math.min(limit, size)));
+      return output.subarray(0, this.done);
+    },
+  };
+}
+
+/** Keeps `response` under `key`, in place of earlier builds of the same copy of the site. */
+async function keep(cache, key, response) {
+  try {
+    const site = new URL('./', key).href;
+    for (const old of await cache.keys()) {
+      if (old.url !== key && new URL('./', old.url).href === site) await cache.delete(old);
+    }
+    await cache.put(key, response);
+  } catch (error) {
+    console.warn('the unpacked wasm is not kept:', error?.message ?? error);
+  }
+}
