@@ -123,7 +123,9 @@ pub struct Scale {
     /// Range in display units (for a log axis: whole decades).
     pub lo: f64,
     pub hi: f64,
-    pub log: bool,
+    /// A log axis: the exponents of `lo` and `hi`, kept so that placing a
+    /// point takes one logarithm (curves have thousands of points).
+    pub decades: Option<(i32, i32)>,
     /// SI per display unit.
     pub factor: f64,
     pub unit: &'static str,
@@ -134,19 +136,20 @@ impl Scale {
     /// Non-positive values on a log axis have no place: `None`.
     pub fn fraction(&self, si: f64) -> Option<f64> {
         let v = si / self.factor;
-        if self.log {
-            (v > 0.0).then(|| (v.log10() - self.lo.log10()) / (self.hi.log10() - self.lo.log10()))
-        } else {
-            Some((v - self.lo) / (self.hi - self.lo))
+        match self.decades {
+            Some((lo, hi)) => {
+                let (lo, hi) = (f64::from(lo), f64::from(hi));
+                (v > 0.0).then(|| (v.log10() - lo) / (hi - lo))
+            }
+            None => Some((v - self.lo) / (self.hi - self.lo)),
         }
     }
 
     /// The SI value at a fraction of the axis.
     pub fn at(&self, fraction: f64) -> f64 {
-        let v = if self.log {
-            10f64.powf(self.lo.log10() + fraction * (self.hi.log10() - self.lo.log10()))
-        } else {
-            self.lo + fraction * (self.hi - self.lo)
+        let v = match self.decades {
+            Some((lo, hi)) => 10f64.powf(f64::from(lo) + fraction * f64::from(hi - lo)),
+            None => self.lo + fraction * (self.hi - self.lo),
         };
         v * self.factor
     }
@@ -154,11 +157,7 @@ impl Scale {
     /// Labelled ticks (display value, label) and the unlabelled grid lines
     /// between them.
     pub fn ticks(&self) -> (Vec<(f64, String)>, Vec<f64>) {
-        if self.log {
-            let (lo, hi) = (
-                self.lo.log10().round() as i32,
-                self.hi.log10().round() as i32,
-            );
+        if let Some((lo, hi)) = self.decades {
             let labelled = log_ticks(lo, hi);
             // Light lines at 2…9 × 10ⁿ while the decades are few enough to show them.
             let minor = if hi - lo <= 4 {
@@ -266,7 +265,7 @@ impl Layout {
             Scale {
                 lo: decade(lo),
                 hi: decade(hi),
-                log: true,
+                decades: Some((lo, hi)),
                 factor: x_factor,
                 unit: x_unit,
             }
@@ -277,7 +276,7 @@ impl Layout {
             Scale {
                 lo: lo / x_factor,
                 hi: (hi + pad) / x_factor,
-                log: false,
+                decades: None,
                 factor: x_factor,
                 unit: x_unit,
             }
@@ -287,7 +286,7 @@ impl Layout {
             Scale {
                 lo: decade(lo),
                 hi: decade(hi),
-                log: true,
+                decades: Some((lo, hi)),
                 factor: y_factor,
                 unit: y_unit,
             }
@@ -297,7 +296,7 @@ impl Layout {
             Scale {
                 lo: (lo - pad) / y_factor,
                 hi: (hi + pad) / y_factor,
-                log: false,
+                decades: None,
                 factor: y_factor,
                 unit: y_unit,
             }
