@@ -174,7 +174,7 @@ describe('served from a sub-path, nothing leaves the origin', () => {
     assert.equal(packed.length, 1, 'the packed wasm is fetched once (the fetch takes the preload)');
     assert.equal(packed[0].status, 200);
     assert.deepEqual(h.console.filter((m) => /instantiateStreaming|MIME|not used/i.test(m.text)), [], 'no warning from the wasm loader');
-    // The unpacked copy is kept, so the next load of this build does not fetch or unpack it.
+    // The unpacked copy is kept, so the next load of this build does not unpack it again.
     const kept = await waitUntil(
       () => h.page.evaluate(async () => (await (await caches.open('impacts unpacked wasm')).keys()).map((r) => r.url)),
       (urls) => urls.length === 1,

@@ -46,7 +46,7 @@ function changedBuild() {
   return { dir, version, renamed };
 }
 
-/** The service worker's caches (beside them the page keeps its unpacked wasm, src/unpack.js). */
+/** The service worker’s caches (beside them the page keeps its unpacked wasm, src/unpack/unpack.js). */
 const cacheNames = () => h.page.evaluate(async () => (await caches.keys()).filter((k) => k !== 'impacts unpacked wasm'));
 const buildMarker = () =>
   h.page.evaluate(() => document.querySelector('meta[name="impacts-build"]')?.content ?? 'first');
