@@ -22,7 +22,7 @@
 //      dragging the probe cursor of that plot (each move a frame of its own).
 //    Each figure is the median over --repeat runs (the machine may be shared: the load average
 //    is printed before and after).
-// 3. Startup (--startup N, default 7 loads): the time from navigation until the first plot is
+// 3. Startup (--startup N, default 7 loads): the time from navigation until every plot is
 //    drawn, on a first visit (fresh context: the wasm is fetched and unpacked; the time spent
 //    unpacking is the page's "impacts: unpack wasm" measure) and on a reload (the unpacked copy
 //    is kept), medians.
@@ -158,15 +158,14 @@ async function openCase(c, dpr) {
   page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
   await page.goto(`${server.url}?${c.query}`);
   await page.waitForSelector(`[data-in="${c.input}"]`, { timeout: 15000 });
-  await page.waitForFunction(
-    () => {
-      const cs = [...document.querySelectorAll('canvas[data-plot]')];
-      return cs.length > 0 && cs.every((x) => Number(x.dataset.drawn ?? 0) >= 1);
-    },
-    null,
-    { timeout: 15000 },
-  );
+  await page.waitForFunction(allPlotsDrawn, null, { timeout: 15000 });
   return { context, page, errors };
+}
+
+/** In the page: every plot has been drawn at least once. */
+function allPlotsDrawn() {
+  const cs = [...document.querySelectorAll('canvas[data-plot]')];
+  return cs.length > 0 && cs.every((x) => Number(x.dataset.drawn ?? 0) >= 1);
 }
 
 // The work of an input event until every plot has redrawn, and its wall time (inside the page).
@@ -348,13 +347,9 @@ async function measure(c, dpr) {
 
 /** Startup of the page of case `c`: first visits (each in a fresh context) and reloads. */
 async function startup(c) {
-  const drawn = () => Number(document.querySelector('canvas[data-plot]')?.dataset.drawn ?? 0) >= 1;
   const runs = { first: [], unpack: [], reload: [] };
   for (let i = 0; i < STARTUP_LOADS; i++) {
-    const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
-    const page = await context.newPage();
-    await page.goto(`${server.url}?${c.query}`);
-    await page.waitForFunction(drawn, null, { timeout: 30000 });
+    const { context, page } = await openCase(c, 1);
     const first = await page.evaluate(() => [performance.now(), performance.getEntriesByName('impacts: unpack wasm')[0]?.duration]);
     runs.first.push(first[0]);
     if (first[1] !== undefined) {
@@ -363,12 +358,12 @@ async function startup(c) {
       await page.waitForFunction(async () => (await (await caches.open('impacts unpacked wasm')).keys()).length === 1, null, { polling: 100 });
     }
     await page.reload();
-    await page.waitForFunction(drawn, null, { timeout: 30000 });
+    await page.waitForFunction(allPlotsDrawn, null, { timeout: 15000 });
     runs.reload.push(await page.evaluate(() => performance.now()));
     await context.close();
   }
   const ms = (xs) => (xs.length ? `${lpad(median(xs).toFixed(0), 5)} ms` : '      -');
-  console.log(`\nStartup (${c.name}, dpr 1, navigation to the first plot drawn, median of ${STARTUP_LOADS} loads; load average ${loadavg()})`);
+  console.log(`\nStartup (${c.name}, dpr 1, navigation to every plot drawn, median of ${STARTUP_LOADS} loads; load average ${loadavg()})`);
   console.log(`  first visit ${ms(runs.first)}   of which unpacking the wasm ${ms(runs.unpack)} (from the fetch to the last byte)`);
   console.log(`  reload      ${ms(runs.reload)}   (the unpacked wasm kept)`);
 }
