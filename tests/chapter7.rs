@@ -547,9 +547,11 @@ fn den_hartog_optimum_levels_the_fixed_points() {
 // 7.12: chains of masses and springs
 // ---------------------------------------------------------------------------
 
+use impacts::numerics::tridiagonal::symmetric_tridiagonal_eigen;
 use impacts::physics::modes::{
     chain_modes, stiffness_matrix, two_mass_closed_form, Ends, ModesError,
 };
+use nalgebra::{DMatrix, SymmetricEigen};
 
 #[test]
 fn two_masses_agree_with_the_closed_form() {
@@ -633,6 +635,109 @@ fn modes_are_mass_orthonormal_and_solve_the_eigenproblem() {
         assert!((unit.iter().fold(0.0f64, |m, v| m.max(v.abs())) - 1.0).abs() < 1e-15);
     }
     assert!(modes.omegas.windows(2).all(|w| w[0] <= w[1]), "ascending");
+}
+
+/// Checks a decomposition of the tridiagonal matrix (diag, off) against
+/// nalgebra's dense `SymmetricEigen`: the same eigenvalues, orthonormal
+/// vectors, and T v = λ v, each to a few ε ‖T‖ per row.
+fn check_tridiagonal(diag: &[f64], off: &[f64]) {
+    let n = diag.len();
+    let t = DMatrix::from_fn(n, n, |i, j| {
+        if i == j {
+            diag[i]
+        } else if i == j + 1 {
+            off[j]
+        } else if j == i + 1 {
+            off[i]
+        } else {
+            0.0
+        }
+    });
+    let norm = (0..n).map(|i| t.row(i).abs().sum()).fold(0.0, f64::max);
+    let tol = 1e3 * f64::EPSILON * norm.max(f64::MIN_POSITIVE);
+    let eig = symmetric_tridiagonal_eigen(diag, off).unwrap();
+    let mut dense: Vec<f64> = SymmetricEigen::new(t.clone())
+        .eigenvalues
+        .iter()
+        .copied()
+        .collect();
+    dense.sort_by(f64::total_cmp);
+    for (got, want) in eig.values.iter().zip(&dense) {
+        assert!(
+            (got - want).abs() <= tol,
+            "eigenvalue {got} vs dense {want}"
+        );
+    }
+    assert!(eig.values.windows(2).all(|w| w[0] <= w[1]), "ascending");
+    let gram = eig.vectors.transpose() * &eig.vectors;
+    let off_identity = (gram - DMatrix::identity(n, n)).amax();
+    assert!(
+        off_identity < 1e3 * n as f64 * f64::EPSILON,
+        "VᵀV − I = {off_identity}"
+    );
+    let residual = (&t * &eig.vectors
+        - &eig.vectors * DMatrix::from_diagonal(&eig.values.clone().into()))
+    .amax();
+    assert!(residual <= tol, "T V − V Λ = {residual}, ‖T‖ = {norm}");
+}
+
+#[test]
+fn tridiagonal_solver_matches_the_dense_one_on_hard_matrices() {
+    // One entry; two; a constant diagonal with no coupling (every eigenvalue
+    // the same, any basis); a split matrix with equal blocks.
+    check_tridiagonal(&[3.0], &[]);
+    check_tridiagonal(&[2.0, -1.0], &[0.5]);
+    check_tridiagonal(&[4.0; 6], &[0.0; 5]);
+    check_tridiagonal(&[1.0, 2.0, 1.0, 2.0, 1.0, 2.0], &[1.0, 1.0, 0.0, 1.0, 1.0]);
+    // Wilkinson's W₂₁⁺: its largest eigenvalues come in pairs that agree to
+    // about 10⁻¹⁴, so their vectors need the cluster's orthogonalisation.
+    let w: Vec<f64> = (0..21).map(|i| (10.0 - i as f64).abs()).collect();
+    check_tridiagonal(&w, &[1.0; 20]);
+    // Entries over twelve orders of magnitude, and a uniform chain of 500.
+    let graded: Vec<f64> = (0..30).map(|i| 10f64.powi(i / 2 - 6)).collect();
+    let graded_off: Vec<f64> = (0..29).map(|i| 0.3 * 10f64.powi(i / 2 - 6)).collect();
+    check_tridiagonal(&graded, &graded_off);
+    check_tridiagonal(&[2.0; 500], &[-1.0; 499]);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+    #[test]
+    fn tridiagonal_solver_matches_the_dense_one(
+        diag in prop::collection::vec(-1e3f64..1e3, 1..40),
+        seed in prop::collection::vec(-1e3f64..1e3, 40),
+    ) {
+        let off = &seed[..diag.len() - 1];
+        check_tridiagonal(&diag, off);
+    }
+
+    #[test]
+    fn chains_of_any_masses_and_springs_are_mass_orthonormal(
+        masses in prop::collection::vec(1e-3f64..1e3, 1..30),
+        springs in prop::collection::vec(1e-2f64..1e6, 31),
+        fixed_fixed in any::<bool>(),
+    ) {
+        let n = masses.len();
+        let springs = &springs[..n + usize::from(fixed_fixed)];
+        let modes = chain_modes(&masses, springs).unwrap();
+        let k = stiffness_matrix(n, springs);
+        let k_norm = k.amax();
+        for a in 0..n {
+            let w2 = modes.omegas[a].powi(2);
+            for b in 0..n {
+                let mo: f64 = (0..n).map(|i| modes.shapes[a][i] * masses[i] * modes.shapes[b][i]).sum();
+                let want = if a == b { 1.0 } else { 0.0 };
+                prop_assert!((mo - want).abs() < 1e-9, "φ{}ᵀMφ{} = {}", a, b, mo);
+            }
+            // K φ = ω² M φ, to rounding of ‖K‖ times the mode's size.
+            let size = modes.shapes[a].iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            for i in 0..n {
+                let kphi: f64 = (0..n).map(|j| k[(i, j)] * modes.shapes[a][j]).sum();
+                let err = (kphi - w2 * masses[i] * modes.shapes[a][i]).abs();
+                prop_assert!(err < 1e-9 * k_norm * size, "row {}: {}", i, err);
+            }
+        }
+    }
 }
 
 #[test]

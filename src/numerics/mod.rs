@@ -1,8 +1,9 @@
 //! Small numerical tools used by the physics modules: an adaptive ODE
-//! integrator with dense output and event location, Brent root finding and
-//! the principal branch of the Lambert W function. Pure Rust, no allocation
-//! beyond the optional step history of the integrator.
+//! integrator with dense output and event location, Brent root finding, the
+//! principal branch of the Lambert W function and the eigen-decomposition of
+//! a symmetric tridiagonal matrix. Pure Rust.
 
 pub mod lambert_w;
 pub mod ode;
 pub mod roots;
+pub mod tridiagonal;

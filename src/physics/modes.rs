@@ -5,12 +5,17 @@
 //! The mass matrix of a lumped chain is diagonal, M = L Lᵀ with L = diag(√mᵢ)
 //! (its Cholesky factor), so A = L⁻¹ K L⁻ᵀ is symmetric with the same
 //! eigenvalues ω², and φ = L⁻ᵀ u are the mass-normalised modes (φᵀ M φ = 1).
+//! K of a chain is tridiagonal, and so is A: it is solved in O(n²) work
+//! ([`symmetric_tridiagonal_eigen`]), where a dense solver spends O(n³): for
+//! 200 masses nalgebra's `SymmetricEigen` took 55 ms of a 67 ms input in the
+//! browser.
 
-use nalgebra::{DMatrix, SymmetricEigen};
+use nalgebra::DMatrix;
 use thiserror::Error;
 
 use super::{Fault, ParamError};
 use crate::message::{display_as_message, message, Message};
+use crate::numerics::tridiagonal::symmetric_tridiagonal_eigen;
 
 /// Largest chain this calculator solves.
 pub const MAX_DOF: usize = 500;
@@ -120,22 +125,25 @@ pub fn chain_modes(masses: &[f64], springs: &[f64]) -> Result<Modes, ModesError>
             return Err(ModesError::BadItem { list, index: i + 1 });
         }
     }
-    let k = stiffness_matrix(n, springs);
     let inv_sqrt_m: Vec<f64> = masses.iter().map(|m| 1.0 / m.sqrt()).collect();
-    let a = DMatrix::from_fn(n, n, |i, j| k[(i, j)] * inv_sqrt_m[i] * inv_sqrt_m[j]);
-    if a.iter().any(|v| !v.is_finite()) {
+    // A = L⁻¹ K L⁻ᵀ: K's diagonal kᵢ + kᵢ₊₁ and off-diagonal −kᵢ₊₁, scaled.
+    let diag: Vec<f64> = (0..n)
+        .map(|i| (springs[i] + springs.get(i + 1).copied().unwrap_or(0.0)) / masses[i])
+        .collect();
+    let off: Vec<f64> = (0..n - 1)
+        .map(|i| -springs[i + 1] * inv_sqrt_m[i] * inv_sqrt_m[i + 1])
+        .collect();
+    if diag.iter().chain(&off).any(|v| !v.is_finite()) {
         return Err(ModesError::OutOfRange);
     }
-    let eig = SymmetricEigen::new(a);
-    let mut order: Vec<usize> = (0..n).collect();
-    order.sort_by(|&p, &q| eig.eigenvalues[p].total_cmp(&eig.eigenvalues[q]));
+    let eig = symmetric_tridiagonal_eigen(&diag, &off).map_err(|_| ModesError::OutOfRange)?;
     let mut omegas = Vec::with_capacity(n);
     let mut shapes = Vec::with_capacity(n);
-    for &j in &order {
+    for (j, lambda) in eig.values.iter().enumerate() {
         // K is positive definite (one end is always held), so λ > 0 up to rounding.
-        omegas.push(eig.eigenvalues[j].max(0.0).sqrt());
+        omegas.push(lambda.max(0.0).sqrt());
         let mut phi: Vec<f64> = (0..n)
-            .map(|i| eig.eigenvectors[(i, j)] * inv_sqrt_m[i])
+            .map(|i| eig.vectors[(i, j)] * inv_sqrt_m[i])
             .collect();
         let big = phi
             .iter()
