@@ -22,7 +22,7 @@ use plotters_canvas::CanvasBackend;
 use wasm_bindgen::{JsCast, JsValue};
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
-use super::scale::{Layout, Scale, MARGIN};
+use super::scale::{curve_extents, label_places, Extent, Layout, Scale, MARGIN};
 use super::{Axis, Emphasis, Fill, Plot, Series, Style};
 use crate::i18n::t;
 
@@ -35,6 +35,8 @@ const PALETTE: [(u8, u8, u8); 6] = [
     (0x57, 0x60, 0x6a),
 ];
 const TEXT: &str = "#1f2328";
+/// The height of a marker label's box in CSS pixels (11 px text).
+const LABEL_HEIGHT: f64 = 13.0;
 
 fn rgba(color: usize, alpha: f64) -> String {
     let (r, g, b) = PALETTE[color % PALETTE.len()];
@@ -106,13 +108,14 @@ impl Layer {
 }
 
 /// What the base layer shows; it is redrawn only when this changes.
-#[derive(PartialEq)]
 struct BaseKey {
     layout: Layout,
     x: Axis,
     y: Axis,
     series: Vec<Series>,
     fills: Vec<Fill>,
+    /// The extents of `series` and `fills`.
+    extents: (Extent, Extent),
 }
 
 /// One legend line: its text and how its sample is drawn.
@@ -138,6 +141,9 @@ pub struct PlotCanvas {
     base_cached: bool,
     legend: Layer,
     legend_key: Option<(Vec<(String, LegendSample)>, u64)>,
+    /// Curve segments under each place of the legend, for the base shown now
+    /// and the legend's size.
+    curves_under_legend: Option<[usize; 4]>,
     /// Widths of marker labels in device pixels, at the dpr of `widths_dpr`.
     widths: Vec<(String, f64)>,
     widths_dpr: f64,
@@ -153,6 +159,7 @@ impl PlotCanvas {
             base_cached: false,
             legend: Layer::new()?,
             legend_key: None,
+            curves_under_legend: None,
             widths: Vec::new(),
             widths_dpr: 0.0,
         })
@@ -166,14 +173,15 @@ impl PlotCanvas {
         if self.view.resize(width, height) {
             self.base_key = None;
         }
-        let layout = Layout::new(plot, f64::from(width), f64::from(height), dpr);
-        let base_current = self.base_key.as_ref().is_some_and(|k| {
-            k.layout == layout
-                && k.x == plot.x
-                && k.y == plot.y
-                && k.series == plot.series
-                && k.fills == plot.fills
-        });
+        let same_curves = self
+            .base_key
+            .as_ref()
+            .filter(|k| k.series == plot.series && k.fills == plot.fills);
+        let extents = same_curves.map_or_else(|| curve_extents(plot), |k| k.extents);
+        let layout =
+            Layout::with_curve_extents(plot, extents, f64::from(width), f64::from(height), dpr);
+        let base_current =
+            same_curves.is_some_and(|k| k.layout == layout && k.x == plot.x && k.y == plot.y);
         if !base_current {
             // New data: drawn where it is shown, with no copy between canvases.
             draw_base(&self.view, &layout, plot);
@@ -183,8 +191,10 @@ impl PlotCanvas {
                 y: plot.y.clone(),
                 series: plot.series.clone(),
                 fills: plot.fills.clone(),
+                extents,
             });
             self.base_cached = false;
+            self.curves_under_legend = None;
         } else {
             // Only the cursor or markers moved: the base from its layer.
             if !self.base_cached {
@@ -252,12 +262,17 @@ impl PlotCanvas {
         if self.legend_key.as_ref() != Some(&key) {
             draw_legend_layer(&self.legend, &key.0, dpr);
             self.legend_key = Some(key);
+            self.curves_under_legend = None;
         }
         let (width, height) = (
             f64::from(self.legend.canvas.width()),
             f64::from(self.legend.canvas.height()),
         );
-        let (left, top) = layout.legend_corner(plot, width, height, 6.0 * dpr);
+        let places = layout.legend_places(width, height, 6.0 * dpr);
+        let curves = *self
+            .curves_under_legend
+            .get_or_insert_with(|| layout.curves_under(plot, &places, width, height));
+        let (left, top) = layout.least_hidden(plot, &places, width, height, curves);
         // On whole pixels, so the copy stays sharp.
         let _ = self.view.ctx.draw_image_with_html_canvas_element(
             &self.legend.canvas,
@@ -538,32 +553,43 @@ fn draw_cursor_and_markers(
         return;
     }
     ctx.set_font(&format!("{}px sans-serif", 11.0 * dpr));
-    ctx.set_text_baseline("bottom");
+    let mut points = Vec::with_capacity(plot.markers.len());
+    let mut sizes = Vec::with_capacity(plot.markers.len());
     for marker in &plot.markers {
-        let Some((px, py)) = layout.px(marker.x, marker.y) else {
+        let Some(at) = layout.px(marker.x, marker.y) else {
             continue;
         };
         ctx.begin_path();
-        let _ = ctx.arc(px, py, 4.0 * dpr, 0.0, std::f64::consts::TAU);
+        let _ = ctx.arc(at.0, at.1, 4.0 * dpr, 0.0, std::f64::consts::TAU);
         ctx.set_fill_style_str("#000");
         ctx.fill();
-        if !marker.label.is_empty() {
-            let width = match widths.iter().find(|(label, _)| *label == marker.label) {
+        let width = if marker.label.is_empty() {
+            0.0
+        } else {
+            match widths.iter().find(|(label, _)| *label == marker.label) {
                 Some((_, width)) => *width,
                 None => {
                     let width = ctx.measure_text(&marker.label).map_or(0.0, |m| m.width());
                     widths.push((marker.label.clone(), width));
                     width
                 }
-            };
-            // Near the right edge the label goes to the left of its point.
-            if px + 6.0 * dpr + width > layout.right {
-                ctx.set_text_align("right");
-                let _ = ctx.fill_text(&marker.label, px - 6.0 * dpr, py - 5.0 * dpr);
-            } else {
-                ctx.set_text_align("left");
-                let _ = ctx.fill_text(&marker.label, px + 6.0 * dpr, py - 5.0 * dpr);
             }
+        };
+        points.push((at, marker.label.as_str()));
+        sizes.push((width, LABEL_HEIGHT * dpr));
+    }
+    let centres: Vec<(f64, f64)> = points.iter().map(|p| p.0).collect();
+    let places = label_places(
+        &centres,
+        &sizes,
+        (layout.left, layout.right, layout.bottom),
+        dpr,
+    );
+    ctx.set_text_align("left");
+    ctx.set_text_baseline("top");
+    for ((_, label), (x, y)) in points.iter().zip(places) {
+        if !label.is_empty() {
+            let _ = ctx.fill_text(label, x, y);
         }
     }
 }

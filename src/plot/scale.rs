@@ -13,42 +13,96 @@ pub const Y_LABEL_AREA: f64 = 62.0;
 /// At most this many labelled ticks on an axis.
 const MAX_TICKS: usize = 6;
 
-/// The span of the finite values of a linear axis, widened to include zero;
-/// a single value gets some room around it.
-pub fn linear_span(values: impl Iterator<Item = f64>) -> (f64, f64) {
-    let (mut min, mut max) = values
-        .filter(|v| v.is_finite())
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
-            (lo.min(v), hi.max(v))
-        });
-    if !min.is_finite() {
-        (min, max) = (0.0, 1.0);
-    }
-    min = min.min(0.0);
-    max = max.max(0.0);
-    if max - min <= 1e-12 * max.abs().max(min.abs()).max(1e-300) {
-        let half = if max == 0.0 { 1.0 } else { 0.1 * max.abs() };
-        (min, max) = (min - half, max + half);
-    }
-    (min, max)
+/// What a scale needs of the values on an axis: the least and greatest
+/// finite ones, and the least and greatest positive ones (for a log axis).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Extent {
+    min: f64,
+    max: f64,
+    positive_min: f64,
+    positive_max: f64,
 }
 
-/// The whole decades `(10^lo, 10^hi)` that hold the positive finite values
-/// of a logarithmic axis (zero and negative values cannot be shown on it);
-/// at least one decade, and `(1, 10)` when there is no positive value.
-pub fn log_decades(values: impl Iterator<Item = f64>) -> (i32, i32) {
-    let (min, max) = values
-        .filter(|v| v.is_finite() && *v > 0.0)
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
-            (lo.min(v), hi.max(v))
-        });
-    if !min.is_finite() {
-        return (0, 1);
+impl Extent {
+    const EMPTY: Extent = Extent {
+        min: f64::INFINITY,
+        max: f64::NEG_INFINITY,
+        positive_min: f64::INFINITY,
+        positive_max: f64::NEG_INFINITY,
+    };
+
+    pub fn of(values: impl Iterator<Item = f64>) -> Extent {
+        values.fold(Extent::EMPTY, Extent::with)
     }
-    // A tolerance keeps a value of exactly 10ⁿ (after unit scaling) on its decade.
-    let lo = (min.log10() + 1e-9).floor() as i32;
-    let hi = ((max.log10() - 1e-9).ceil() as i32).max(lo + 1);
-    (lo, hi)
+
+    fn with(self, v: f64) -> Extent {
+        if !v.is_finite() {
+            return self;
+        }
+        let mut e = Extent {
+            min: self.min.min(v),
+            max: self.max.max(v),
+            ..self
+        };
+        if v > 0.0 {
+            e.positive_min = e.positive_min.min(v);
+            e.positive_max = e.positive_max.max(v);
+        }
+        e
+    }
+
+    /// The span of a linear axis, widened to include zero; a single value
+    /// gets some room around it.
+    pub fn linear_span(&self) -> (f64, f64) {
+        let (mut min, mut max) = (self.min, self.max);
+        if !min.is_finite() {
+            (min, max) = (0.0, 1.0);
+        }
+        min = min.min(0.0);
+        max = max.max(0.0);
+        if max - min <= 1e-12 * max.abs().max(min.abs()).max(1e-300) {
+            let half = if max == 0.0 { 1.0 } else { 0.1 * max.abs() };
+            (min, max) = (min - half, max + half);
+        }
+        (min, max)
+    }
+
+    /// The whole decades `(10^lo, 10^hi)` that hold the positive values
+    /// divided by `factor` (zero and negative values cannot be shown on a log
+    /// axis); at least one decade, and `(1, 10)` when there is no positive value.
+    pub fn log_decades(&self, factor: f64) -> (i32, i32) {
+        if !self.positive_min.is_finite() {
+            return (0, 1);
+        }
+        // A tolerance keeps a value of exactly 10ⁿ (after unit scaling) on its decade.
+        let lo = ((self.positive_min / factor).log10() + 1e-9).floor() as i32;
+        let hi = (((self.positive_max / factor).log10() - 1e-9).ceil() as i32).max(lo + 1);
+        (lo, hi)
+    }
+
+    /// The largest magnitude a linear axis shows, or the largest value a log
+    /// axis shows: what its unit is chosen for.
+    fn largest(&self, log: bool) -> f64 {
+        if log {
+            self.positive_max.max(0.0)
+        } else {
+            let (lo, hi) = self.linear_span();
+            lo.abs().max(hi.abs())
+        }
+    }
+}
+
+/// The x and y extents of a plot's curves and shaded areas. They are most of
+/// the work of a [`Layout`], and a plot whose curves did not change keeps them.
+pub fn curve_extents(plot: &Plot) -> (Extent, Extent) {
+    let points = plot
+        .series
+        .iter()
+        .flat_map(|s| s.points.iter())
+        .chain(plot.fills.iter().flat_map(|f| f.points.iter()));
+    points.fold((Extent::EMPTY, Extent::EMPTY), |(x, y), p| {
+        (x.with(p.0), y.with(p.1))
+    })
 }
 
 /// Linear ticks: multiples of 1, 2 or 5 × 10ⁿ inside `[lo, hi]`, at most
@@ -209,39 +263,28 @@ fn display_unit(axis: &Axis, fitting: f64) -> (&'static str, f64) {
 
 impl Layout {
     pub fn new(plot: &Plot, width: f64, height: f64, dpr: f64) -> Layout {
-        let xs = || {
-            plot.series
-                .iter()
-                .flat_map(|s| s.points.iter().map(|p| p.0))
-                .chain(plot.fills.iter().flat_map(|f| f.points.iter().map(|p| p.0)))
-                .chain(plot.markers.iter().map(|m| m.x))
-                .chain(plot.cursor.iter().map(|c| c.x))
-        };
-        let ys = || {
-            plot.series
-                .iter()
-                .flat_map(|s| s.points.iter().map(|p| p.1))
-                .chain(plot.fills.iter().flat_map(|f| f.points.iter().map(|p| p.1)))
-                .chain(plot.markers.iter().map(|m| m.y))
-        };
+        Layout::with_curve_extents(plot, curve_extents(plot), width, height, dpr)
+    }
+
+    /// As [`Layout::new`], with the extents of the curves already known.
+    pub fn with_curve_extents(
+        plot: &Plot,
+        curves: (Extent, Extent),
+        width: f64,
+        height: f64,
+        dpr: f64,
+    ) -> Layout {
+        // The markers and the cursor stay in view too.
+        let x_values = curves.0;
+        let x_values = plot.markers.iter().fold(x_values, |e, m| e.with(m.x));
+        let x_values = plot.cursor.iter().fold(x_values, |e, c| e.with(c.x));
+        let y_values = plot.markers.iter().fold(curves.1, |e, m| e.with(m.y));
         let left = (MARGIN + Y_LABEL_AREA) * dpr;
         let right = (width - MARGIN * dpr).max(left + 1.0);
         let top = MARGIN * dpr;
         let bottom = (height - (MARGIN + X_LABEL_AREA) * dpr).max(top + 1.0);
-        let largest_x = if plot.x_log {
-            xs().filter(|v| v.is_finite() && *v > 0.0)
-                .fold(0.0, f64::max)
-        } else {
-            let (lo, hi) = linear_span(xs());
-            lo.abs().max(hi.abs())
-        };
-        let largest_y = if plot.y_log {
-            ys().filter(|v| v.is_finite() && *v > 0.0)
-                .fold(0.0, f64::max)
-        } else {
-            let (lo, hi) = linear_span(ys());
-            lo.abs().max(hi.abs())
-        };
+        let largest_x = x_values.largest(plot.x_log);
+        let largest_y = y_values.largest(plot.y_log);
         let largest = largest_x.max(largest_y);
         let (x_unit, x_factor) = display_unit(
             &plot.x,
@@ -261,7 +304,7 @@ impl Layout {
         );
 
         let x = if plot.x_log {
-            let (lo, hi) = log_decades(xs().map(|v| v / x_factor));
+            let (lo, hi) = x_values.log_decades(x_factor);
             Scale {
                 lo: decade(lo),
                 hi: decade(hi),
@@ -270,7 +313,7 @@ impl Layout {
                 unit: x_unit,
             }
         } else {
-            let (lo, hi) = linear_span(xs());
+            let (lo, hi) = x_values.linear_span();
             // A little room on the right so end markers and their labels show.
             let pad = 0.03 * (hi - lo);
             Scale {
@@ -282,7 +325,7 @@ impl Layout {
             }
         };
         let mut y = if plot.y_log {
-            let (lo, hi) = log_decades(ys().map(|v| v / y_factor));
+            let (lo, hi) = y_values.log_decades(y_factor);
             Scale {
                 lo: decade(lo),
                 hi: decade(hi),
@@ -291,7 +334,7 @@ impl Layout {
                 unit: y_unit,
             }
         } else {
-            let (lo, hi) = linear_span(ys());
+            let (lo, hi) = y_values.linear_span();
             let pad = 0.05 * (hi - lo);
             Scale {
                 lo: (lo - pad) / y_factor,
@@ -338,44 +381,129 @@ impl Layout {
         ))
     }
 
-    /// The corner of the plotting area (upper right first) where a legend box
-    /// of `width` × `height` device pixels, `inset` from the edges, crosses
-    /// the fewest curve segments and markers: a segment counts even when
-    /// both its ends lie outside the box, as a long straight line does.
-    pub fn legend_corner(&self, plot: &Plot, width: f64, height: f64, inset: f64) -> (f64, f64) {
+    /// The places a legend box of `width` × `height` device pixels may go:
+    /// the corners of the plotting area, `inset` from its edges, upper right
+    /// first.
+    pub fn legend_places(&self, width: f64, height: f64, inset: f64) -> [(f64, f64); 4] {
         let right = self.right - width - inset;
         let left = self.left + inset;
         let top = self.top + inset;
         let bottom = self.bottom - height - inset;
-        let corners = [(right, top), (left, top), (right, bottom), (left, bottom)];
+        [(right, top), (left, top), (right, bottom), (left, bottom)]
+    }
+
+    /// How many curve segments cross each of the `places` of a legend box: a
+    /// segment counts even when both its ends lie outside the box, as a long
+    /// straight line does. It depends on the curves alone, so a plot whose
+    /// curves did not change can keep it.
+    pub fn curves_under(
+        &self,
+        plot: &Plot,
+        places: &[(f64, f64); 4],
+        width: f64,
+        height: f64,
+    ) -> [usize; 4] {
         let mut hidden = [0usize; 4];
-        let mut count = |a: (f64, f64), b: (f64, f64)| {
-            for (n, &(x0, y0)) in corners.iter().enumerate() {
-                if segment_meets_box(a, b, (x0, y0, x0 + width, y0 + height)) {
-                    hidden[n] += 1;
-                }
-            }
-        };
         for series in &plot.series {
             let mut points = series.points.iter().map(|&(x, y)| self.px(x, y));
             let mut previous = points.next().flatten();
             if let (Some(only), 1) = (previous, series.points.len()) {
-                count(only, only);
+                count_under(&mut hidden, places, width, height, only, only);
             }
             for point in points {
                 if let (Some(a), Some(b)) = (previous, point) {
-                    count(a, b);
+                    count_under(&mut hidden, places, width, height, a, b);
                 }
                 previous = point;
             }
         }
+        hidden
+    }
+
+    /// The place that hides the fewest curve segments (`curves`, from
+    /// [`Layout::curves_under`]) and markers; the earlier one on a tie.
+    pub fn least_hidden(
+        &self,
+        plot: &Plot,
+        places: &[(f64, f64); 4],
+        width: f64,
+        height: f64,
+        curves: [usize; 4],
+    ) -> (f64, f64) {
+        let mut hidden = curves;
         for marker in &plot.markers {
             if let Some(at) = self.px(marker.x, marker.y) {
-                count(at, at);
+                count_under(&mut hidden, places, width, height, at, at);
             }
         }
         let best = (0..4).min_by_key(|&n| hidden[n]).unwrap_or(0);
-        corners[best]
+        places[best]
+    }
+}
+
+/// Where the labels of markers go, as the top-left corners of their boxes
+/// (device pixels). Each goes beside its point (`points[i]`, a label of
+/// `sizes[i]` = width × height), on the first side, of above right, above
+/// left, below right and below left, where it stays within `(left, right)`
+/// and above `bottom`, and covers no earlier label and no other point. If no
+/// side is free, the first side that fits: labels of points that lie close
+/// together then overlap as little as this can help.
+pub fn label_places(
+    points: &[(f64, f64)],
+    sizes: &[(f64, f64)],
+    (left, right, bottom): (f64, f64, f64),
+    dpr: f64,
+) -> Vec<(f64, f64)> {
+    let (gap_x, gap_y, dot) = (6.0 * dpr, 5.0 * dpr, 4.0 * dpr);
+    let overlaps = |a: (f64, f64, f64, f64), b: (f64, f64, f64, f64)| {
+        a.0 < b.2 && b.0 < a.2 && a.1 < b.3 && b.1 < a.3
+    };
+    let mut placed: Vec<(f64, f64, f64, f64)> = Vec::with_capacity(points.len());
+    points
+        .iter()
+        .zip(sizes)
+        .enumerate()
+        .map(|(n, (&(px, py), &(width, height)))| {
+            let sides = [
+                (px + gap_x, py - gap_y - height),
+                (px - gap_x - width, py - gap_y - height),
+                (px + gap_x, py + gap_y),
+                (px - gap_x - width, py + gap_y),
+            ];
+            let fits =
+                |&(x, y): &(f64, f64)| x >= left && x + width <= right && y + height <= bottom;
+            let free = |&(x, y): &(f64, f64)| {
+                let label = (x, y, x + width, y + height);
+                placed.iter().all(|&other| !overlaps(label, other))
+                    && points.iter().enumerate().all(|(m, &(qx, qy))| {
+                        m == n || !overlaps(label, (qx - dot, qy - dot, qx + dot, qy + dot))
+                    })
+            };
+            let (x, y) = sides
+                .iter()
+                .find(|side| fits(side) && free(side))
+                .or_else(|| sides.iter().find(|side| fits(side)))
+                .copied()
+                .unwrap_or(sides[0]);
+            placed.push((x, y, x + width, y + height));
+            (x, y)
+        })
+        .collect()
+}
+
+/// Adds one to each place whose box the segment from `a` to `b` meets.
+fn count_under(
+    hidden: &mut [usize; 4],
+    places: &[(f64, f64); 4],
+    width: f64,
+    height: f64,
+    a: (f64, f64),
+    b: (f64, f64),
+) {
+    for (n, &(x0, y0)) in places.iter().enumerate() {
+        if segment_meets_box(a, b, (x0, y0, x0 + width, y0 + height)) {
+            hidden[n] += 1;
+        }
     }
 }
 
@@ -427,7 +555,9 @@ mod tests {
             .push(Series::new("low", vec![(0.0, 0.0), (1.0, 0.0)], 1));
         let layout = Layout::new(&plot, 800.0, 500.0, 1.0);
         let (width, height, inset) = (120.0, 40.0, 6.0);
-        let corner = layout.legend_corner(&plot, width, height, inset);
+        let places = layout.legend_places(width, height, inset);
+        let curves = layout.curves_under(&plot, &places, width, height);
+        let corner = layout.least_hidden(&plot, &places, width, height, curves);
         assert_eq!(
             corner,
             (layout.right - width - inset, layout.bottom - height - inset),
@@ -445,11 +575,39 @@ mod tests {
     }
 
     #[test]
+    fn labels_of_close_markers_do_not_overlap() {
+        let area = (0.0, 400.0, 300.0);
+        // Two points 10 px apart: the second label moves off the first.
+        let points = [(100.0, 100.0), (110.0, 102.0)];
+        let sizes = [(48.0, 13.0), (30.0, 13.0)];
+        let places = label_places(&points, &sizes, area, 1.0);
+        assert_eq!(places[0], (106.0, 82.0), "above right, as alone");
+        let boxes: Vec<_> = places
+            .iter()
+            .zip(&sizes)
+            .map(|(&(x, y), &(w, h))| (x, y, x + w, y + h))
+            .collect();
+        let (a, b) = (boxes[0], boxes[1]);
+        assert!(
+            !(a.0 < b.2 && b.0 < a.2 && a.1 < b.3 && b.1 < a.3),
+            "{a:?} and {b:?} overlap"
+        );
+        // At the right edge the label goes left of its point.
+        let edge = label_places(&[(395.0, 100.0)], &[(40.0, 13.0)], area, 1.0);
+        assert_eq!(edge[0], (349.0, 82.0));
+    }
+
+    #[test]
     fn decades_hold_the_positive_values_only() {
-        assert_eq!(log_decades([0.3, 50.0].into_iter()), (-1, 2));
-        assert_eq!(log_decades([-5.0, 0.0, 2.0, 3.0].into_iter()), (0, 1));
-        assert_eq!(log_decades([1.0, 100.0].into_iter()), (0, 2));
-        assert_eq!(log_decades([0.0, f64::NAN].into_iter()), (0, 1));
+        let decades = |values: &[f64]| Extent::of(values.iter().copied()).log_decades(1.0);
+        assert_eq!(decades(&[0.3, 50.0]), (-1, 2));
+        assert_eq!(decades(&[-5.0, 0.0, 2.0, 3.0]), (0, 1));
+        assert_eq!(decades(&[1.0, 100.0]), (0, 2));
+        assert_eq!(decades(&[0.0, f64::NAN]), (0, 1));
+        assert_eq!(
+            Extent::of([3.0, 7.0].into_iter()).log_decades(10.0),
+            (-1, 0)
+        );
     }
 
     #[test]
