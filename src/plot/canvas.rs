@@ -178,8 +178,7 @@ impl PlotCanvas {
             .as_ref()
             .filter(|k| k.series == plot.series && k.fills == plot.fills);
         let extents = same_curves.map_or_else(|| curve_extents(plot), |k| k.extents);
-        let layout =
-            Layout::with_curve_extents(plot, extents, f64::from(width), f64::from(height), dpr);
+        let layout = Layout::new(plot, extents, f64::from(width), f64::from(height), dpr);
         let base_current =
             same_curves.is_some_and(|k| k.layout == layout && k.x == plot.x && k.y == plot.y);
         if !base_current {

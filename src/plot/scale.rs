@@ -31,10 +31,6 @@ impl Extent {
         positive_max: f64::NEG_INFINITY,
     };
 
-    pub fn of(values: impl Iterator<Item = f64>) -> Extent {
-        values.fold(Extent::EMPTY, Extent::with)
-    }
-
     fn with(self, v: f64) -> Extent {
         if !v.is_finite() {
             return self;
@@ -262,18 +258,9 @@ fn display_unit(axis: &Axis, fitting: f64) -> (&'static str, f64) {
 }
 
 impl Layout {
-    pub fn new(plot: &Plot, width: f64, height: f64, dpr: f64) -> Layout {
-        Layout::with_curve_extents(plot, curve_extents(plot), width, height, dpr)
-    }
-
-    /// As [`Layout::new`], with the extents of the curves already known.
-    pub fn with_curve_extents(
-        plot: &Plot,
-        curves: (Extent, Extent),
-        width: f64,
-        height: f64,
-        dpr: f64,
-    ) -> Layout {
+    /// The layout of `plot` on a canvas of `width` × `height` device pixels,
+    /// with the extents of its curves from [`curve_extents`].
+    pub fn new(plot: &Plot, curves: (Extent, Extent), width: f64, height: f64, dpr: f64) -> Layout {
         // The markers and the cursor stay in view too.
         let x_values = curves.0;
         let x_values = plot.markers.iter().fold(x_values, |e, m| e.with(m.x));
@@ -553,7 +540,7 @@ mod tests {
             .push(Series::new("top", vec![(0.0, 1.0), (10.0, 1.0)], 0));
         plot.series
             .push(Series::new("low", vec![(0.0, 0.0), (1.0, 0.0)], 1));
-        let layout = Layout::new(&plot, 800.0, 500.0, 1.0);
+        let layout = Layout::new(&plot, curve_extents(&plot), 800.0, 500.0, 1.0);
         let (width, height, inset) = (120.0, 40.0, 6.0);
         let places = layout.legend_places(width, height, inset);
         let curves = layout.curves_under(&plot, &places, width, height);
@@ -599,15 +586,13 @@ mod tests {
 
     #[test]
     fn decades_hold_the_positive_values_only() {
-        let decades = |values: &[f64]| Extent::of(values.iter().copied()).log_decades(1.0);
+        let extent = |values: &[f64]| values.iter().fold(Extent::EMPTY, |e, &v| e.with(v));
+        let decades = |values: &[f64]| extent(values).log_decades(1.0);
         assert_eq!(decades(&[0.3, 50.0]), (-1, 2));
         assert_eq!(decades(&[-5.0, 0.0, 2.0, 3.0]), (0, 1));
         assert_eq!(decades(&[1.0, 100.0]), (0, 2));
         assert_eq!(decades(&[0.0, f64::NAN]), (0, 1));
-        assert_eq!(
-            Extent::of([3.0, 7.0].into_iter()).log_decades(10.0),
-            (-1, 0)
-        );
+        assert_eq!(extent(&[3.0, 7.0]).log_decades(10.0), (-1, 0));
     }
 
     #[test]
@@ -651,7 +636,7 @@ mod tests {
                 Axis::new("A", Quantity::Dimensionless),
             )
         };
-        let layout = Layout::new(&plot, 800.0, 600.0, 2.0);
+        let layout = Layout::new(&plot, curve_extents(&plot), 800.0, 600.0, 2.0);
         assert_eq!((layout.x.lo, layout.x.hi), (0.1, 100.0));
         assert_eq!((layout.y.lo, layout.y.hi), (1e-3, 10.0));
         assert_eq!(layout.px(0.0, 1.0), None);
@@ -670,7 +655,7 @@ mod tests {
                 Axis::new("x", Quantity::Length),
             )
         };
-        let layout = Layout::new(&plot, 400.0, 300.0, 1.0);
+        let layout = Layout::new(&plot, curve_extents(&plot), 400.0, 300.0, 1.0);
         assert_eq!(layout.x.lo, 0.0);
         assert!(layout.y.lo < 0.0 && layout.y.hi > 5.0);
     }
