@@ -9,10 +9,11 @@
 //! axis titles, shaded areas, curves) is the base. New data draws the base
 //! straight onto the canvas; the first change of only the cursor or the
 //! markers after it (a drag of the probe cursor) draws it once more into an
-//! offscreen layer, and every further such change copies that layer and draws
-//! just the cursor and markers. The legend has a layer of its own, redrawn
-//! when its entries change. Fonts are set once per layer, and text widths are
-//! measured once per label.
+//! offscreen layer, and every further such change copies back from that layer
+//! just the boxes that the cursor, markers, labels and legend covered, and
+//! draws them anew. The legend has a layer of its own, redrawn when its
+//! entries change. Fonts are set once per layer, and text widths are measured
+//! once per label.
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -107,6 +108,9 @@ impl Layer {
     }
 }
 
+/// A box in device pixels: left, top, right, bottom.
+type Bounds = [f64; 4];
+
 /// What the base layer shows; it is redrawn only when this changes.
 struct BaseKey {
     layout: Layout,
@@ -144,6 +148,10 @@ pub struct PlotCanvas {
     /// Curve segments under each place of the legend, for the base shown now
     /// and the legend's size.
     curves_under_legend: Option<[usize; 4]>,
+    /// What was drawn over the base on the canvas (cursor, markers, labels,
+    /// legend) as boxes in device pixels; `None` when the canvas does not show
+    /// the base with them (blanked, resized, or drawn from new data).
+    overlay: Option<Vec<Bounds>>,
     /// Widths of marker labels in device pixels, at the dpr of `widths_dpr`.
     widths: Vec<(String, f64)>,
     widths_dpr: f64,
@@ -160,6 +168,7 @@ impl PlotCanvas {
             legend: Layer::new()?,
             legend_key: None,
             curves_under_legend: None,
+            overlay: None,
             widths: Vec::new(),
             widths_dpr: 0.0,
         })
@@ -194,8 +203,11 @@ impl PlotCanvas {
             });
             self.base_cached = false;
             self.curves_under_legend = None;
+        } else if let (true, Some(overlay)) = (self.base_cached, self.overlay.take()) {
+            // Only the cursor or markers moved, over the base the canvas
+            // shows: the base comes back from its layer where they were.
+            self.restore(&overlay);
         } else {
-            // Only the cursor or markers moved: the base from its layer.
             if !self.base_cached {
                 self.base.resize(width, height);
                 draw_base(&self.base, &layout, plot);
@@ -206,13 +218,13 @@ impl PlotCanvas {
                 .ctx
                 .draw_image_with_html_canvas_element(&self.base.canvas, 0.0, 0.0);
         }
-        let ctx = &self.view.ctx;
         if dpr != self.widths_dpr {
             self.widths.clear();
             self.widths_dpr = dpr;
         }
-        draw_cursor_and_markers(ctx, &layout, plot, &mut self.widths);
-        self.draw_legend(&layout, plot);
+        let mut overlay = draw_cursor_and_markers(&self.view.ctx, &layout, plot, &mut self.widths);
+        overlay.extend(self.draw_legend(&layout, plot));
+        self.overlay = Some(overlay);
         Frame {
             left: layout.left / dpr,
             right: layout.right / dpr,
@@ -221,7 +233,8 @@ impl PlotCanvas {
     }
 
     /// Blanks the canvas (the plot has no data while inputs are invalid).
-    pub fn clear(&self) {
+    pub fn clear(&mut self) {
+        self.overlay = None;
         let canvas = &self.view.canvas;
         self.view.ctx.clear_rect(
             0.0,
@@ -231,9 +244,40 @@ impl PlotCanvas {
         );
     }
 
+    /// Copies the base from its layer into `boxes` (widened to whole pixels
+    /// and a margin for anti-aliasing), where the canvas shows something else.
+    fn restore(&self, boxes: &[Bounds]) {
+        let canvas = &self.view.canvas;
+        let (width, height) = (f64::from(canvas.width()), f64::from(canvas.height()));
+        let ctx = &self.view.ctx;
+        for &[left, top, right, bottom] in boxes {
+            let (x0, y0) = ((left - 2.0).floor().max(0.0), (top - 2.0).floor().max(0.0));
+            let (x1, y1) = (
+                (right + 2.0).ceil().min(width),
+                (bottom + 2.0).ceil().min(height),
+            );
+            if x1 > x0 && y1 > y0 {
+                let (w, h) = (x1 - x0, y1 - y0);
+                ctx.clear_rect(x0, y0, w, h);
+                let _ = ctx
+                    .draw_image_with_html_canvas_element_and_sw_and_sh_and_dx_and_dy_and_dw_and_dh(
+                        &self.base.canvas,
+                        x0,
+                        y0,
+                        w,
+                        h,
+                        x0,
+                        y0,
+                        w,
+                        h,
+                    );
+            }
+        }
+    }
+
     /// The legend, from its layer, in the corner of the plotting area where
-    /// it hides the least of the curves and markers.
-    fn draw_legend(&mut self, layout: &Layout, plot: &Plot) {
+    /// it hides the least of the curves and markers; its box.
+    fn draw_legend(&mut self, layout: &Layout, plot: &Plot) -> Option<Bounds> {
         let entries: Vec<(String, LegendSample)> = plot
             .series
             .iter()
@@ -254,7 +298,7 @@ impl PlotCanvas {
             )
             .collect();
         if entries.is_empty() {
-            return;
+            return None;
         }
         let dpr = layout.dpr;
         let key = (entries, dpr.to_bits());
@@ -273,11 +317,12 @@ impl PlotCanvas {
             .get_or_insert_with(|| layout.curves_under(plot, &places, width, height));
         let (left, top) = layout.least_hidden(plot, &places, width, height, curves);
         // On whole pixels, so the copy stays sharp.
-        let _ = self.view.ctx.draw_image_with_html_canvas_element(
-            &self.legend.canvas,
-            left.round(),
-            top.round(),
-        );
+        let (left, top) = (left.round(), top.round());
+        let _ = self
+            .view
+            .ctx
+            .draw_image_with_html_canvas_element(&self.legend.canvas, left, top);
+        Some([left, top, left + width, top + height])
     }
 }
 
@@ -531,8 +576,9 @@ fn draw_cursor_and_markers(
     layout: &Layout,
     plot: &Plot,
     widths: &mut Vec<(String, f64)>,
-) {
+) -> Vec<Bounds> {
     let dpr = layout.dpr;
+    let mut drawn = Vec::new();
     if let Some(cursor) = &plot.cursor {
         if let Some((x, _)) = layout.px(cursor.x, layout.y.at(0.5)) {
             ctx.save();
@@ -546,10 +592,12 @@ fn draw_cursor_and_markers(
             ctx.set_line_width(1.5 * dpr);
             ctx.stroke();
             ctx.restore();
+            let half = 0.75 * dpr;
+            drawn.push([x - half, layout.top, x + half, layout.bottom]);
         }
     }
     if plot.markers.is_empty() {
-        return;
+        return drawn;
     }
     ctx.set_font(&format!("{}px sans-serif", 11.0 * dpr));
     let mut points = Vec::with_capacity(plot.markers.len());
@@ -558,8 +606,10 @@ fn draw_cursor_and_markers(
         let Some(at) = layout.px(marker.x, marker.y) else {
             continue;
         };
+        let radius = 4.0 * dpr;
         ctx.begin_path();
-        let _ = ctx.arc(at.0, at.1, 4.0 * dpr, 0.0, std::f64::consts::TAU);
+        let _ = ctx.arc(at.0, at.1, radius, 0.0, std::f64::consts::TAU);
+        drawn.push([at.0 - radius, at.1 - radius, at.0 + radius, at.1 + radius]);
         ctx.set_fill_style_str("#000");
         ctx.fill();
         let width = if marker.label.is_empty() {
@@ -586,11 +636,13 @@ fn draw_cursor_and_markers(
     );
     ctx.set_text_align("left");
     ctx.set_text_baseline("top");
-    for ((_, label), (x, y)) in points.iter().zip(places) {
+    for (((_, label), (x, y)), (width, height)) in points.iter().zip(places).zip(sizes) {
         if !label.is_empty() {
             let _ = ctx.fill_text(label, x, y);
+            drawn.push([x, y, x + width, y + height]);
         }
     }
+    drawn
 }
 
 /// Draws the legend box into its own layer, sized to fit it.

@@ -238,6 +238,19 @@ describe('stopping: switching the case', () => {
   });
 });
 
+/** A hash of every plot canvas's pixels: { plotId: hash }. */
+const pixelHashes = () =>
+  h.page.evaluate(() =>
+    Object.fromEntries(
+      [...document.querySelectorAll('canvas[data-plot]')].map((c) => {
+        const data = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+        let hash = 0;
+        for (const byte of data) hash = (Math.imul(hash, 31) + byte) | 0;
+        return [c.dataset.plot, hash];
+      }),
+    ),
+  );
+
 describe('stopping: plots and the probe time', () => {
   test('typing t = 20 ms moves x_at and redraws every plot', async () => {
     await h.openCalc('stopping', `case=spring&${BASE}`);
@@ -276,6 +289,12 @@ describe('stopping: plots and the probe time', () => {
     await waitUntil(() => h.drawCounts(), (c) => c['x-t'] > before, { message: 'x-t redrawn' });
     assert.equal(h.query().get('t')?.replace(/ms$/, ''), text, 'the dragged t is in the URL');
     await noNaN();
+    // A drag redraws only where the cursor, markers and legend were: the
+    // plots must then look exactly as a fresh load of the same link draws them.
+    const dragged = await pixelHashes();
+    await h.page.goto(h.page.url());
+    for (const p of PLOTS) await h.canvasStats(p);
+    assert.deepEqual(await pixelHashes(), dragged, 'every plot as freshly drawn');
   });
 
   test('the arrow keys move the cursor of a focused time plot', async () => {
