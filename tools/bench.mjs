@@ -9,8 +9,8 @@
 //      performance.now(), alternating two values (median, p90): the time from dispatching the
 //      event until its reactive updates are done (a message posted after them arrives), plus
 //      the duration of the animation frame that draws (window.__impactsFrameStart/End, set by
-//      src/ui/frame.rs). The wait for that frame is not work and is not counted; samples whose
-//      frame came before the reactive updates had settled are measured again.
+//      src/ui/frame.rs). The wait for that frame is not work and is not counted; a sample whose
+//      frame came before the message counts the whole span from the event to the frame's end.
 //    - input to drawn: the wall time from the event to the end of that frame (includes the
 //      wait for the display's next frame, at most one frame period).
 //    - busy per input: the main-thread time an input event costs as the user feels it (reactive
@@ -209,7 +209,9 @@ async function computeAndDraw(page, c) {
         await drawn(before);
         const start = window.__impactsFrameStart;
         const end = window.__impactsFrameEnd;
-        if (!(start >= settled)) return null; // the frame came first: measure again
+        // If the frame came before the message (a long update can make the frame due first),
+        // the updates ended before the frame began: count the whole span, an upper bound.
+        if (!(start >= settled)) return { work: end - t0, wall: end - t0 };
         return { work: settled - t0 + (end - start), wall: end - t0 };
       };
       const work = [];
@@ -217,15 +219,10 @@ async function computeAndDraw(page, c) {
       // Start with the value that differs from the field's current text (an unchanged value may not redraw).
       const off = el.value.trim() === values[0] ? 1 : 0;
       let i = 0;
-      let retries = 0;
       while (work.length < iter) {
         const r = await once(values[(i + off) % 2]);
         i += 1;
         await idle();
-        if (r === null) {
-          if (++retries > iter) throw new Error('the frame always came before the reactive updates settled');
-          continue;
-        }
         if (i > warmup) {
           work.push(r.work);
           wall.push(r.wall);
