@@ -256,6 +256,8 @@ pub fn symmetric_tridiagonal_eigen(diag: &[f64], off: &[f64]) -> Result<Eigen, E
                 let along = earlier.dot(&b);
                 b.axpy(-along, &earlier, 1.0);
             }
+            // Converged once the solve has grown the tiny start vector to
+            // about one; one more solve after that, for accuracy.
             if b.amax() >= accepted {
                 extra += 1;
                 if extra > 1 {
