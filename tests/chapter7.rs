@@ -145,7 +145,7 @@ fn motion_from_rest_matches_numerical_integration_and_settles_to_the_steady_stat
     ] {
         let osc = Oscillator::new(100.0, 1e5, b).unwrap();
         let f = Forced::new(osc, 1000.0, w).unwrap();
-        let x = f.from_rest();
+        let motion = f.from_rest();
         let t_end = 3.0;
         let sol = integrate_forced(&f, t_end);
         let scale = f.r().max(f.r_st());
@@ -153,9 +153,9 @@ fn motion_from_rest_matches_numerical_integration_and_settles_to_the_steady_stat
             let t = t_end * i as f64 / 300.0;
             let num = sol.sample(t).unwrap()[0];
             assert!(
-                (x(t) - num).abs() < 1e-7 * scale,
+                (motion.x(t) - num).abs() < 1e-7 * scale,
                 "b={b} Ω={w} t={t}: {} vs {num}",
-                x(t)
+                motion.x(t)
             );
         }
         if b > 0.0 {
@@ -180,16 +180,16 @@ fn undamped_resonance_grows_linearly() {
     let osc = Oscillator::new(100.0, 1e5, 0.0).unwrap();
     let f = Forced::new(osc, 1000.0, osc.omega()).unwrap();
     assert!(f.unbounded());
-    let x = f.from_rest();
+    let motion = f.from_rest();
     let sol = integrate_forced(&f, 5.0);
     for i in 1..=100 {
         let t = 0.05 * i as f64;
-        assert!((x(t) - sol.sample(t).unwrap()[0]).abs() < 1e-8);
+        assert!((motion.x(t) - sol.sample(t).unwrap()[0]).abs() < 1e-8);
     }
     // Peaks of x grow by a_p/(2ω) per second (7.28–7.29).
     let growth = 1000.0 / 100.0 / (2.0 * osc.omega());
     let t = 2.0 * PI / osc.omega() * 20.0;
-    assert!(rel(x(t).abs(), growth * t) < 1e-3);
+    assert!(rel(motion.x(t).abs(), growth * t) < 1e-3);
 }
 
 #[test]

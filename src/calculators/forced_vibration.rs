@@ -304,36 +304,26 @@ fn response_plot(forced: &Forced) -> Plot {
     } else {
         20.0 * period
     };
-    let x = forced.from_rest();
-    let grid: Vec<f64> = (0..=RESPONSE_POINTS)
-        .map(|i| t_end * i as f64 / RESPONSE_POINTS as f64)
-        .collect();
-    let pts = |f: &dyn Fn(f64) -> f64| -> Vec<(f64, f64)> {
-        grid.iter()
-            .map(|&t| (t, f(t)))
-            .filter(|(_, y)| y.is_finite())
-            .collect()
-    };
-    let mut series = vec![Series::new("x(t)", pts(&x), 0).strong()];
+    let motion = forced.from_rest();
+    let mut x = Vec::with_capacity(RESPONSE_POINTS + 1);
+    let mut steady = Vec::with_capacity(RESPONSE_POINTS + 1);
+    for i in 0..=RESPONSE_POINTS {
+        let t = t_end * i as f64 / RESPONSE_POINTS as f64;
+        let x_p = motion.steady.x(t);
+        x.push((t, x_p + motion.transient.x(t)));
+        steady.push((t, x_p));
+    }
+    let mut series = vec![Series::new("x(t)", x, 0).strong()];
     if forced.unbounded() {
-        series.push(
-            Series::new(
-                "forced-vibration.legend.growth",
-                pts(&|t| forced.resonant_growth(t)),
-                1,
-            )
-            .dashed(),
-        );
-        series.push(Series::new("", pts(&|t| -forced.resonant_growth(t)), 1).dashed());
+        let growth = forced.resonant_growth(1.0);
+        let envelope = |sign: f64| [(0.0, 0.0), (t_end, sign * growth * t_end)].to_vec();
+        series.push(Series::new("forced-vibration.legend.growth", envelope(1.0), 1).dashed());
+        series.push(Series::new("", envelope(-1.0), 1).dashed());
     } else {
         series.push(
-            Series::new(
-                "forced-vibration.legend.steady",
-                pts(&|t| forced.steady(t)),
-                1,
-            )
-            .dashed()
-            .faint(),
+            Series::new("forced-vibration.legend.steady", steady, 1)
+                .dashed()
+                .faint(),
         );
     }
     Plot {

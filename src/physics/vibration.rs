@@ -340,11 +340,24 @@ impl Forced {
     /// Steady state x_p(t) = r sin(Ωt − φ); at undamped resonance the
     /// particular solution −(a_p/2ω) t cos ωt of (7.28)–(7.29).
     pub fn steady(&self, t: f64) -> f64 {
+        self.steady_state().x(t)
+    }
+
+    /// The steady state with its amplitude and lag worked out once, for
+    /// evaluating it at many instants.
+    pub fn steady_state(&self) -> SteadyState {
         if self.unbounded() {
-            let w = self.osc.omega();
-            return -self.f0 / self.osc.m / (2.0 * w) * t * (w * t).cos();
+            SteadyState::Resonant {
+                growth: self.resonant_growth(1.0),
+                omega: self.osc.omega(),
+            }
+        } else {
+            SteadyState::Harmonic {
+                r: self.r(),
+                phi: self.phi(),
+                big_omega: self.big_omega,
+            }
         }
-        self.r() * (self.big_omega * t - self.phi()).sin()
     }
 
     /// Growth of the amplitude at undamped resonance, a_p t/(2ω), Eq. (7.29).
@@ -352,27 +365,59 @@ impl Forced {
         self.f0 / self.osc.m / (2.0 * self.osc.omega()) * t
     }
 
-    /// The motion from rest, x(0) = ẋ(0) = 0: steady state plus the free
+    /// The motion from rest, x(0) = ẋ(0) = 0: the steady state plus the free
     /// motion that cancels its initial displacement and velocity (7.21), exact.
-    pub fn from_rest(&self) -> impl Fn(f64) -> f64 + '_ {
-        let (x_p0, v_p0) = if self.unbounded() {
-            (0.0, 0.0)
-        } else {
-            let (r, phi, w) = (self.r(), self.phi(), self.big_omega);
-            (-r * phi.sin(), r * w * phi.cos())
-        };
-        let unbounded = self.unbounded();
-        let homogeneous = self.osc.free(-x_p0, -v_p0);
-        // At undamped resonance x_p(0) = 0 and ẋ_p(0) = 0, so x = (a_p/2ω²)(sin ωt − ωt cos ωt).
-        let w = self.osc.omega();
-        let ap = self.f0 / self.osc.m;
-        move |t| {
-            if unbounded {
-                ap / (2.0 * w * w) * ((w * t).sin() - w * t * (w * t).cos())
-            } else {
-                self.steady(t) + homogeneous.x(t)
-            }
+    pub fn from_rest(&self) -> FromRest {
+        let steady = self.steady_state();
+        let (x_p0, v_p0) = steady.start();
+        FromRest {
+            steady,
+            transient: self.osc.free(-x_p0, -v_p0),
         }
+    }
+}
+
+/// The steady state of a forced oscillator, Eqs. (7.18), (7.25) and (7.28).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SteadyState {
+    /// r sin(Ωt − φ)
+    Harmonic { r: f64, phi: f64, big_omega: f64 },
+    /// −(a_p/2ω) t cos ωt at undamped resonance; `growth` = a_p/2ω, m/s.
+    Resonant { growth: f64, omega: f64 },
+}
+
+impl SteadyState {
+    /// Displacement x_p(t), m.
+    pub fn x(&self, t: f64) -> f64 {
+        match *self {
+            SteadyState::Harmonic { r, phi, big_omega } => r * (big_omega * t - phi).sin(),
+            SteadyState::Resonant { growth, omega } => -growth * t * (omega * t).cos(),
+        }
+    }
+
+    /// x_p(0), m, and ẋ_p(0), m/s.
+    fn start(&self) -> (f64, f64) {
+        match *self {
+            SteadyState::Harmonic { r, phi, big_omega } => {
+                (-r * phi.sin(), r * big_omega * phi.cos())
+            }
+            SteadyState::Resonant { growth, .. } => (0.0, -growth),
+        }
+    }
+}
+
+/// Motion of a forced oscillator from rest: steady state plus transient.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FromRest {
+    pub steady: SteadyState,
+    /// The free motion that starts at −x_p(0), −ẋ_p(0).
+    pub transient: FreeMotion,
+}
+
+impl FromRest {
+    /// Displacement x(t), m.
+    pub fn x(&self, t: f64) -> f64 {
+        self.steady.x(t) + self.transient.x(t)
     }
 }
 
