@@ -24,6 +24,7 @@ use wasm_bindgen::{JsCast, JsValue};
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
 use super::scale::{curve_extents, label_places, Extent, Layout, Scale, MARGIN};
+use super::simplify::Simplifier;
 use super::{Axis, Emphasis, Fill, Plot, Series, Style};
 use crate::i18n::t;
 
@@ -326,20 +327,36 @@ impl PlotCanvas {
     }
 }
 
-/// A polyline through device pixels; a point a log axis cannot show breaks it.
+/// How far (device pixels) a drawn curve may pass from a point it drops.
+const SIMPLIFY_TOLERANCE: f64 = 0.2;
+
+/// A polyline through device pixels, through only the points needed to pass
+/// within [`SIMPLIFY_TOLERANCE`] of every one; a point a log axis cannot show
+/// breaks it.
 fn trace(ctx: &CanvasRenderingContext2d, layout: &Layout, points: &[(f64, f64)]) {
     ctx.begin_path();
+    let mut line = Simplifier::new(SIMPLIFY_TOLERANCE);
     let mut pen_down = false;
+    let draw = |point: Option<(f64, f64)>, pen_down: &mut bool| {
+        if let Some((px, py)) = point {
+            if *pen_down {
+                ctx.line_to(px, py);
+            } else {
+                ctx.move_to(px, py);
+                *pen_down = true;
+            }
+        }
+    };
     for &(x, y) in points {
         match layout.px(x, y) {
-            Some((px, py)) if pen_down => ctx.line_to(px, py),
-            Some((px, py)) => {
-                ctx.move_to(px, py);
-                pen_down = true;
+            Some(p) => draw(line.push(p), &mut pen_down),
+            None => {
+                draw(line.finish(), &mut pen_down);
+                pen_down = false;
             }
-            None => pen_down = false,
         }
     }
+    draw(line.finish(), &mut pen_down);
 }
 
 fn set_dash(ctx: &CanvasRenderingContext2d, dash: &[f64]) {

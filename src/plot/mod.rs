@@ -4,6 +4,7 @@
 
 pub mod canvas;
 pub mod scale;
+pub mod simplify;
 
 use crate::units::Quantity;
 
