@@ -350,6 +350,39 @@ proptest! {
         let p = phase_lag(eta, zeta);
         prop_assert!((0.0..=PI).contains(&p));
     }
+
+    /// The plotted curves step from instant to instant by complex
+    /// multiplication; they must equal the closed forms evaluated at each
+    /// instant, in every regime, for the longest spans the plots show.
+    #[test]
+    fn motion_on_a_grid_equals_the_closed_form_at_each_instant(
+        m in 0.1f64..1e3,
+        k in 1.0f64..1e6,
+        damping in prop_oneof![Just(0.0), Just(1.0), 0.0f64..3.0],
+        x0 in -1.0f64..1.0,
+        v0 in -10.0f64..10.0,
+        f0 in 1.0f64..1e4,
+        eta in prop_oneof![Just(1.0), 0.05f64..5.0],
+        periods in 1.0f64..40.0,
+        n in 1usize..2000,
+    ) {
+        let b = damping * 2.0 * (k * m).sqrt();
+        let osc = Oscillator::new(m, k, b).unwrap();
+        let t_end = periods * 2.0 * PI / osc.omega();
+        let grid = |i: usize| t_end * i as f64 / n as f64;
+        let free = osc.free(x0, v0);
+        let scale = x0.abs() + v0.abs() / osc.omega() + 1e-300;
+        for (i, x) in free.x_on_grid(t_end, n).into_iter().enumerate() {
+            prop_assert!((x - free.x(grid(i))).abs() <= 1e-12 * scale, "free, i = {}", i);
+        }
+        let forced = Forced::new(osc, f0, eta * osc.omega()).unwrap();
+        let motion = forced.from_rest();
+        let steady = motion.steady.x_on_grid(t_end, n);
+        let scale = forced.r_st() * (1.0 + forced.xi().min(1e6)) + forced.resonant_growth(t_end);
+        for (i, x) in steady.into_iter().enumerate() {
+            prop_assert!((x - motion.steady.x(grid(i))).abs() <= 1e-12 * scale, "steady, i = {}", i);
+        }
+    }
 }
 
 // ---------------------------------------------------------------------------

@@ -2,7 +2,7 @@
 
 use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
 use crate::physics::vibration::{Oscillator, Regime, VibrationError};
-use crate::plot::{sample, Axis, Plot, Series};
+use crate::plot::{on_grid, sample, Axis, Plot, Series};
 use crate::units::Quantity;
 
 pub static CALCULATOR: Calculator = Calculator {
@@ -72,8 +72,12 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     if !(t_end.is_finite() && t_end > 0.0) {
         return Err(VibrationError::OutOfRange.into());
     }
-    let mut series =
-        vec![Series::new("x(t)", sample(0.0, t_end, 1000, |t| motion.x(t)), 0).strong()];
+    let mut series = vec![Series::new(
+        "x(t)",
+        on_grid(0.0, t_end, &motion.x_on_grid(t_end, 1000)),
+        0,
+    )
+    .strong()];
     if motion.amplitude().is_some() {
         let env = |sign: f64| {
             sample(0.0, t_end, 200, move |t| {

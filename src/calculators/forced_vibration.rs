@@ -6,7 +6,7 @@ use std::f64::consts::{PI, SQRT_2};
 use crate::calculators::with_unit;
 use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
 use crate::physics::vibration::{eta_peak, phase_lag, xi, xi_max, xi_r, Forced, Oscillator};
-use crate::plot::{Axis, Marker, Plot, Series};
+use crate::plot::{on_grid, Axis, Marker, Plot, Series};
 use crate::units::Quantity;
 
 /// The damping ratios of the book's Figs. 7.5, 7.6 and 7.8.
@@ -305,14 +305,15 @@ fn response_plot(forced: &Forced) -> Plot {
         20.0 * period
     };
     let motion = forced.from_rest();
-    let mut x = Vec::with_capacity(RESPONSE_POINTS + 1);
-    let mut steady = Vec::with_capacity(RESPONSE_POINTS + 1);
-    for i in 0..=RESPONSE_POINTS {
-        let t = t_end * i as f64 / RESPONSE_POINTS as f64;
-        let x_p = motion.steady.x(t);
-        x.push((t, x_p + motion.transient.x(t)));
-        steady.push((t, x_p));
-    }
+    let steady = motion.steady.x_on_grid(t_end, RESPONSE_POINTS);
+    let x: Vec<f64> = motion
+        .transient
+        .x_on_grid(t_end, RESPONSE_POINTS)
+        .iter()
+        .zip(&steady)
+        .map(|(transient, steady)| transient + steady)
+        .collect();
+    let (x, steady) = (on_grid(0.0, t_end, &x), on_grid(0.0, t_end, &steady));
     let mut series = vec![Series::new("x(t)", x, 0).strong()];
     if forced.unbounded() {
         let growth = forced.resonant_growth(1.0);

@@ -172,6 +172,37 @@ pub struct FreeMotion {
     shape: Shape,
 }
 
+/// e^{(σ + iω)t} as (re, im) at t = t_end·i/n, i = 0…n: one complex
+/// multiplication per step from the last, computed afresh every 64 steps,
+/// so that the rounding of at most 64 products (about 10⁻¹⁴) is all the
+/// error. A curve of 1500 instants then costs 70 calls of the browser's
+/// exp, cos and sin instead of 4500.
+fn exp_on_grid(sigma: f64, omega: f64, t_end: f64, n: usize) -> impl Iterator<Item = (f64, f64)> {
+    const FRESH_EVERY: usize = 64;
+    let n = n.max(1);
+    let exact = move |t: f64| {
+        let e = (sigma * t).exp();
+        let (sin, cos) = (omega * t).sin_cos();
+        (e * cos, e * sin)
+    };
+    let step = exact(t_end / n as f64);
+    let mut z = (1.0, 0.0);
+    (0..=n).map(move |i| {
+        z = if i % FRESH_EVERY == 0 {
+            exact(t_end * i as f64 / n as f64)
+        } else {
+            (z.0 * step.0 - z.1 * step.1, z.0 * step.1 + z.1 * step.0)
+        };
+        z
+    })
+}
+
+/// The instants t_end·i/n, i = 0…n.
+fn instants(t_end: f64, n: usize) -> impl Iterator<Item = f64> {
+    let n = n.max(1);
+    (0..=n).map(move |i| t_end * i as f64 / n as f64)
+}
+
 impl FreeMotion {
     /// Displacement x(t), m.
     pub fn x(&self, t: f64) -> f64 {
@@ -181,6 +212,23 @@ impl FreeMotion {
             }
             Shape::Critical { a, c } => (-self.n * t).exp() * (a + c * t),
             Shape::Over { r1, r2, a, c } => a * (r1 * t).exp() + c * (r2 * t).exp(),
+        }
+    }
+
+    /// x(t) at t = t_end·i/n, i = 0…n, m (as [`FreeMotion::x`], for a plot).
+    pub fn x_on_grid(&self, t_end: f64, n: usize) -> Vec<f64> {
+        match self.shape {
+            Shape::Under { w1, a, c } => exp_on_grid(-self.n, w1, t_end, n)
+                .map(|(cos, sin)| a * cos + c * sin)
+                .collect(),
+            Shape::Critical { a, c } => exp_on_grid(-self.n, 0.0, t_end, n)
+                .zip(instants(t_end, n))
+                .map(|((e, _), t)| e * (a + c * t))
+                .collect(),
+            Shape::Over { r1, r2, a, c } => exp_on_grid(r1, 0.0, t_end, n)
+                .zip(exp_on_grid(r2, 0.0, t_end, n))
+                .map(|((e1, _), (e2, _))| a * e1 + c * e2)
+                .collect(),
         }
     }
 
@@ -392,6 +440,22 @@ impl SteadyState {
         match *self {
             SteadyState::Harmonic { r, phi, big_omega } => r * (big_omega * t - phi).sin(),
             SteadyState::Resonant { growth, omega } => -growth * t * (omega * t).cos(),
+        }
+    }
+
+    /// x_p(t) at t = t_end·i/n, i = 0…n, m (as [`SteadyState::x`], for a plot).
+    pub fn x_on_grid(&self, t_end: f64, n: usize) -> Vec<f64> {
+        match *self {
+            SteadyState::Harmonic { r, phi, big_omega } => {
+                let (sin_phi, cos_phi) = phi.sin_cos();
+                exp_on_grid(0.0, big_omega, t_end, n)
+                    .map(|(cos, sin)| r * (sin * cos_phi - cos * sin_phi))
+                    .collect()
+            }
+            SteadyState::Resonant { growth, omega } => exp_on_grid(0.0, omega, t_end, n)
+                .zip(instants(t_end, n))
+                .map(|((cos, _), t)| -growth * t * cos)
+                .collect(),
         }
     }
 

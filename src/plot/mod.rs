@@ -190,6 +190,17 @@ pub fn sample(a: f64, b: f64, n: usize, f: impl Fn(f64) -> f64) -> Vec<(f64, f64
     sample_dyn(a, b, n, &f)
 }
 
+/// The values `ys` as points on the grid of [`sample`]: (a + (b − a)·i/n, ys[i])
+/// with n + 1 = `ys.len()`, dropping any non-finite one.
+pub fn on_grid(a: f64, b: f64, ys: &[f64]) -> Vec<(f64, f64)> {
+    let n = ys.len().saturating_sub(1).max(1);
+    ys.iter()
+        .enumerate()
+        .map(|(i, &y)| (a + (b - a) * i as f64 / n as f64, y))
+        .filter(|(x, y)| x.is_finite() && y.is_finite())
+        .collect()
+}
+
 /// [`sample`] compiled once rather than once per curve function.
 fn sample_dyn(a: f64, b: f64, n: usize, f: &dyn Fn(f64) -> f64) -> Vec<(f64, f64)> {
     let n = n.max(1);

@@ -76,7 +76,14 @@ impl Simplifier {
     /// of every point since the anchor; if so, narrows the cone by `p`.
     fn admits(&mut self, anchor: (f64, f64), p: (f64, f64)) -> bool {
         let (dx, dy) = (p.0 - anchor.0, p.1 - anchor.1);
-        let d = dx.hypot(dy);
+        // `sqrt` is one wasm instruction, `hypot` a call into the browser's
+        // Math, needed only where the square overflows.
+        let d2 = dx * dx + dy * dy;
+        let d = if d2.is_finite() {
+            d2.sqrt()
+        } else {
+            dx.hypot(dy)
+        };
         // A point nearer than an earlier one would end the segment short of it
         // (unless all lie near the anchor, which is on every segment from it).
         if d < self.reach && self.reach > self.tolerance {
