@@ -74,8 +74,11 @@ pub(crate) fn eta_grid(log: bool, eta_now: f64) -> Vec<f64> {
             (0.1f64).min(eta_now / 2.0).ln(),
             (10.0f64).max(eta_now * 2.0).ln(),
         );
-        (0..=n)
-            .map(|i| (lo + (hi - lo) * i as f64 / n as f64).exp())
+        // A geometric progression: one multiplication per point instead of
+        // a call of exp (its rounding, 10⁻¹³ at the end, is far below a pixel).
+        let ratio = ((hi - lo) / n as f64).exp();
+        std::iter::successors(Some(lo.exp()), |eta| Some(eta * ratio))
+            .take(n + 1)
             .collect()
     } else {
         let hi = (3.0f64).max(eta_now * 1.25);
