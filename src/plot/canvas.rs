@@ -28,13 +28,17 @@ use super::simplify::Simplifier;
 use super::{Axis, Emphasis, Fill, Plot, Series, Style};
 use crate::i18n::t;
 
-const PALETTE: [(u8, u8, u8); 6] = [
+/// Eight colours: a family of seven curves (Figs. 7.5–7.8) and a current
+/// case outside it each get their own.
+const PALETTE: [(u8, u8, u8); 8] = [
     (0x1f, 0x6f, 0xeb),
     (0xd1, 0x24, 0x2f),
     (0x1a, 0x7f, 0x37),
     (0x9a, 0x67, 0x00),
     (0x82, 0x50, 0xdf),
     (0x57, 0x60, 0x6a),
+    (0x0e, 0x7c, 0x86),
+    (0xbf, 0x38, 0x89),
 ];
 const TEXT: &str = "#1f2328";
 /// The height of a marker label's box in CSS pixels (11 px text).
