@@ -175,7 +175,7 @@ pub struct FreeMotion {
 /// e^{(σ + iω)t} as (re, im) at t = t_end·i/n, i = 0…n: one complex
 /// multiplication per step from the last, computed afresh every 64 steps,
 /// so that the rounding of at most 64 products (about 10⁻¹⁴) is all the
-/// error. A curve of 1500 instants then costs 70 calls of the browser's
+/// error. A curve of 1500 instants then costs about 75 calls of the browser’s
 /// exp, cos and sin instead of 4500.
 fn exp_on_grid(sigma: f64, omega: f64, t_end: f64, n: usize) -> impl Iterator<Item = (f64, f64)> {
     const FRESH_EVERY: usize = 64;

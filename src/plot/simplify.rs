@@ -202,6 +202,9 @@ mod tests {
             check(&reversal, 0.25),
             vec![(0.0, 0.0), (20.0, 0.0), (5.0, 0.0)]
         );
+        // Out and back to near the anchor: the far point must stay (proptest found it).
+        let back = [(0.0, 0.0), (0.258, 0.642), (0.258, 0.007)];
+        assert_eq!(check(&back, 0.49), back.to_vec());
         check(&[(3.0, 3.0); 5], 0.25);
         check(&[(1.0, 2.0)], 0.25);
     }
