@@ -124,6 +124,10 @@ fn difference(calc: &'static Calculator, pinned: &[FieldState], current: &[Field
 impl Pins {
     /// `plot` with the pinned curves of the same plot drawn faded beneath it.
     pub fn overlay(&self, calc: &'static Calculator, fields: Fields, mut plot: Plot) -> Plot {
+        // Without pins the plot depends on nothing but its own data.
+        if self.0.with(Vec::is_empty) {
+            return plot;
+        }
         let current = fields.states();
         let mut pinned = Vec::new();
         self.0.with(|pins| {
@@ -173,7 +177,8 @@ pub fn PinControls(
         <div class="pins" role="group" aria-label=t("pin.group")>
             <button type="button" class="secondary" data-pin=plot_id on:click=pin_now>{t("pin.pin")}</button>
             {move || {
-                let current = fields.states();
+                // The labels follow the fields only while there are pins to label.
+                let current = if pins.with(Vec::is_empty) { Vec::new() } else { fields.states() };
                 pins.with(|list| {
                     list.iter()
                         .enumerate()
