@@ -35,10 +35,26 @@ fn observed_size(entries: &js_sys::Array) -> Option<(f64, f64)> {
     Some((rect.width(), rect.height()))
 }
 
+/// Whether the latest observation of the canvas found it on screen or
+/// within [`NEAR_SCREEN`] of it.
+fn observed_near(entries: &js_sys::Array) -> Option<bool> {
+    let entry: web_sys::IntersectionObserverEntry = entries
+        .get(entries.length().checked_sub(1)?)
+        .dyn_into()
+        .ok()?;
+    Some(entry.is_intersecting())
+}
+
+/// How far beyond the screen a plot is still kept up to date (the observer's
+/// root margin): scrolling at a reading pace finds it drawn.
+const NEAR_SCREEN: &str = "25% 0px";
+
 /// Makes a canvas draw `plot` in the next animation frame whenever the plot
-/// or the canvas's size changes (a plot whose data did not change is not
-/// redrawn), and blank while there is none. Returns the node ref to give the
-/// `<canvas>` and the frame of its latest draw (to map a pointer to the x axis).
+/// or the canvas's size changes, and blank while there is none. A plot whose
+/// data did not change is not redrawn, and neither is one off screen: it is
+/// drawn when it comes near the screen (or the page is printed), and carries
+/// `data-offscreen` meanwhile. Returns the node ref to give the `<canvas>`
+/// and the frame of its latest draw (to map a pointer to the x axis).
 pub(crate) fn live_canvas(
     plot_id: &'static str,
     plot: Memo<Option<crate::plot::Plot>>,
@@ -50,38 +66,72 @@ pub(crate) fn live_canvas(
     // The canvas's CSS size, as the ResizeObserver reports it (layout,
     // window, zoom): a redraw never reads layout itself.
     let size = RwSignal::new(None::<(f64, f64)>);
-    let observer = StoredValue::new_local(
-        None::<(web_sys::ResizeObserver, Closure<dyn FnMut(js_sys::Array)>)>,
-    );
+    // Near the screen until the first observation says otherwise, so that
+    // every plot is drawn once when the page opens.
+    let near = RwSignal::new(true);
+    // The plot or the size changed since the latest draw.
+    let outdated = StoredValue::new(true);
+    let observers =
+        StoredValue::new_local(Vec::<(Observer, Closure<dyn FnMut(js_sys::Array)>)>::new());
     canvas_ref.on_load(move |canvas| {
         match PlotCanvas::new(canvas.clone()) {
             Ok(r) => renderer.set_value(Some(r)),
             Err(e) => leptos::logging::error!("plot {plot_id}: {e}"),
         }
-        let callback = Closure::<dyn FnMut(js_sys::Array)>::new(move |entries: js_sys::Array| {
+        let on_resize = Closure::<dyn FnMut(js_sys::Array)>::new(move |entries: js_sys::Array| {
             let observed = observed_size(&entries);
             if observed.is_some() && size.get_untracked() != observed {
                 size.set(observed);
             }
         });
-        if let Ok(watch) = web_sys::ResizeObserver::new(callback.as_ref().unchecked_ref()) {
-            watch.observe(&canvas);
-            observer.set_value(Some((watch, callback)));
+        let marked = canvas.clone();
+        let on_intersection =
+            Closure::<dyn FnMut(js_sys::Array)>::new(move |entries: js_sys::Array| {
+                let Some(observed) = observed_near(&entries) else {
+                    return;
+                };
+                if near.get_untracked() != observed {
+                    let _ = if observed {
+                        marked.remove_attribute("data-offscreen")
+                    } else {
+                        marked.set_attribute("data-offscreen", "")
+                    };
+                    near.set(observed);
+                }
+            });
+        let options = web_sys::IntersectionObserverInit::new();
+        options.set_root_margin(NEAR_SCREEN);
+        let watchers = [
+            web_sys::ResizeObserver::new(on_resize.as_ref().unchecked_ref()).map(Observer::Resize),
+            web_sys::IntersectionObserver::new_with_options(
+                on_intersection.as_ref().unchecked_ref(),
+                &options,
+            )
+            .map(Observer::Intersection),
+        ];
+        for (watch, callback) in watchers.into_iter().zip([on_resize, on_intersection]) {
+            if let Ok(watch) = watch {
+                watch.observe(&canvas);
+                observers.update_value(|o| o.push((watch, callback)));
+            }
         }
     });
     on_cleanup(move || {
-        if let Some((watch, _)) = observer.try_update_value(Option::take).flatten() {
-            watch.disconnect();
+        if let Some(watchers) = observers.try_update_value(std::mem::take) {
+            for (watch, _) in watchers {
+                watch.disconnect();
+            }
         }
     });
 
-    // Draws the latest plot at the latest size; run in the animation frame.
+    // Draws the latest plot at the latest size.
     let redraw = move || {
         let (Some(Some((width, height))), Some(Some(canvas))) =
             (size.try_get_untracked(), canvas_ref.try_get_untracked())
         else {
             return;
         };
+        outdated.set_value(false);
         let dpr = window().device_pixel_ratio();
         plot.with_untracked(|p| {
             renderer.update_value(|r| {
@@ -102,9 +152,7 @@ pub(crate) fn live_canvas(
     };
     // All the redraws that one change causes, on every plot, share one frame.
     let queued = StoredValue::new(false);
-    Effect::new(move |_| {
-        size.track();
-        plot.track();
+    let queue_redraw = move || {
         if !queued.get_value() {
             queued.set_value(true);
             on_next_frame(move || {
@@ -114,9 +162,51 @@ pub(crate) fn live_canvas(
                 }
             });
         }
+    };
+    Effect::new(move |_| {
+        size.track();
+        plot.track();
+        outdated.set_value(true);
+        if near.get_untracked() {
+            queue_redraw();
+        }
     });
+    Effect::new(move |_| {
+        if near.get() && outdated.get_value() {
+            queue_redraw();
+        }
+    });
+    // A printout shows every plot: those off screen are drawn at once.
+    let on_print = window_event_listener_untyped("beforeprint", move |_| {
+        if outdated.try_get_value() == Some(true) {
+            redraw();
+        }
+    });
+    on_cleanup(move || on_print.remove());
 
     (canvas_ref, frame)
+}
+
+/// The two observers of a canvas, which share their way of being stopped.
+enum Observer {
+    Resize(web_sys::ResizeObserver),
+    Intersection(web_sys::IntersectionObserver),
+}
+
+impl Observer {
+    fn observe(&self, target: &web_sys::Element) {
+        match self {
+            Observer::Resize(o) => o.observe(target),
+            Observer::Intersection(o) => o.observe(target),
+        }
+    }
+
+    fn disconnect(&self) {
+        match self {
+            Observer::Resize(o) => o.disconnect(),
+            Observer::Intersection(o) => o.disconnect(),
+        }
+    }
 }
 
 #[component]

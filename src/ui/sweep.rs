@@ -425,7 +425,7 @@ pub fn SweepPanel(
 }
 
 /// The sweep's canvas, redrawn in the next frame whenever the plot or the
-/// canvas size changes.
+/// canvas size changes (when off screen, once it comes near).
 #[component]
 fn SweepCanvas(plot: Memo<Option<Plot>>) -> impl IntoView {
     let (canvas_ref, _) = crate::ui::plot_view::live_canvas("sweep", plot);

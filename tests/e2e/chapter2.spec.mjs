@@ -184,7 +184,7 @@ describe('plots', () => {
     for (const p of plots) await h.canvasStats(p);
     const before = await h.drawCounts();
     await h.setInput('v0', '20 km/h');
-    await waitUntil(h.drawCounts, (c) => plots.every((p) => c[p] > before[p]), { message: 'all data-drawn increased' });
+    await h.waitRedrawn(plots, before, 'redrawn after the edit');
     const t = await h.page.evaluate(() => window.__impactsLastDraw);
     assert.ok(typeof t === 'number' && t > 0, `window.__impactsLastDraw set: ${t}`);
   });

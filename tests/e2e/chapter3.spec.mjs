@@ -137,12 +137,16 @@ describe('bar-impact', () => {
     await waitUntil(() => h.readSi('sigma_at'), (v) => Number.isFinite(v) && Math.abs(v - SIGMA0) > 1e-3 * SIGMA0, {
       message: 'the probe moved',
     });
-    await waitUntil(() => h.drawCounts(), (c) => BAR_PLOTS.every((p) => c[p] > before[p] + 2), { message: 'plots redrawn while playing' });
+    // The plots on screen follow the animation; those off screen catch up when shown.
+    const onScreen = await h.page.evaluate(() => [...document.querySelectorAll('canvas[data-plot]:not([data-offscreen])')].map((c) => c.dataset.plot));
+    assert.ok(onScreen.includes('profile'), `the played plot is on screen: ${onScreen}`);
+    await waitUntil(() => h.drawCounts(), (c) => onScreen.every((p) => c[p] > before[p] + 2), { message: 'plots on screen redrawn while playing' });
     await play.press('Enter');
     assert.equal(await play.getAttribute('aria-pressed'), 'false', 'paused by the keyboard');
     const paused = await h.value('t');
     await h.page.waitForTimeout(300);
     assert.equal(await h.value('t'), paused, 'paused: t keeps still');
+    await h.waitRedrawn(BAR_PLOTS, before, 'redrawn for the paused probe');
     assert.notEqual(h.query().get('t'), '0', 'the URL follows the probe');
     await noNaN();
   });

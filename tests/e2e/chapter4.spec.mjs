@@ -260,7 +260,7 @@ describe('stopping: plots and the probe time', () => {
     const before = await h.drawCounts();
     await h.setInput('t', '20 ms');
     await waitUntil(() => h.readSi('x_at'), (v) => Math.abs(v - s.x(0.02)) <= REL * s.x(0.02), { message: 'x_at at 20 ms' });
-    await waitUntil(h.drawCounts, (c) => PLOTS.every((p) => c[p] > before[p]), { message: 'every data-drawn increased' });
+    await h.waitRedrawn(PLOTS, before, 'redrawn for t = 20 ms');
     assert.match(h.query().get('t') ?? '', /20/, 't in the URL');
     assert.ok(await h.canvasDrawn('x-t'), 'x-t still drawn');
   });
@@ -291,10 +291,38 @@ describe('stopping: plots and the probe time', () => {
     await noNaN();
     // A drag redraws only where the cursor, markers and legend were: the
     // plots must then look exactly as a fresh load of the same link draws them.
+    for (const p of PLOTS) await h.showPlot(p);
     const dragged = await pixelHashes();
     await h.page.goto(h.page.url());
     for (const p of PLOTS) await h.canvasStats(p);
     assert.deepEqual(await pixelHashes(), dragged, 'every plot as freshly drawn');
+  });
+
+  test('a plot off screen is redrawn when it comes into view, as a fresh load draws it, and for printing', async () => {
+    await h.openCalc('stopping', `case=spring&${BASE}`);
+    const s = spring(1000, V10, 5e5);
+    const offscreen = () => h.page.evaluate(() => document.querySelector('canvas[data-plot="energy"]').hasAttribute('data-offscreen'));
+    await waitUntil(offscreen, (v) => v, { message: 'the last plot, below the window, is marked off screen' });
+    const before = await h.drawCounts();
+    await h.setInput('t', '20 ms');
+    await waitUntil(() => h.readSi('x_at'), (v) => Math.abs(v - s.x(0.02)) <= REL * s.x(0.02), { message: 'x_at at 20 ms' });
+    await h.settle();
+    assert.ok(await offscreen(), 'still off screen');
+    assert.equal((await h.drawCounts()).energy, before.energy, 'not redrawn while off screen');
+    await h.waitRedrawn(['energy'], before, 'drawn when scrolled into view');
+    const shown = (await pixelHashes()).energy;
+    await h.page.goto(h.page.url());
+    await h.canvasStats('energy');
+    assert.equal((await pixelHashes()).energy, shown, 'as a fresh load draws it');
+    // Printing draws the plots off screen too.
+    await h.page.evaluate(() => window.scrollTo(0, 0));
+    await waitUntil(offscreen, (v) => v, { message: 'off screen again' });
+    const beforePrint = await h.drawCounts();
+    await h.setInput('t', '40 ms');
+    await waitUntil(() => h.readSi('x_at'), (v) => Math.abs(v - s.x(0.04)) <= REL * s.x(0.04), { message: 'x_at at 40 ms' });
+    await h.settle();
+    await h.page.pdf({ format: 'A4' });
+    assert.ok((await h.drawCounts()).energy > beforePrint.energy, 'drawn for the printout');
   });
 
   test('the arrow keys move the cursor of a focused time plot', async () => {

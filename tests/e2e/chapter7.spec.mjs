@@ -211,7 +211,8 @@ describe('modes', () => {
     // Time from an edit of the list to the redraw of both plots, median of a few runs.
     const times = await h.page.evaluate(async ({ a, b }) => {
       const el = document.querySelector('[data-in="springs"]');
-      const canvases = [...document.querySelectorAll('canvas[data-plot]')];
+      // The plots on screen: one off screen is redrawn when it comes near.
+      const canvases = [...document.querySelectorAll('canvas[data-plot]:not([data-offscreen])')];
       const out = [];
       for (let i = 0; i < 7; i++) {
         const before = canvases.map((c) => Number(c.dataset.drawn ?? 0));

@@ -308,11 +308,32 @@ export function harness({ rootTimeout = 15000 } = {}) {
     );
 
   /**
-   * Pixel statistics of canvas[data-plot=plotId] after its first completed draw:
+   * Scrolls canvas[data-plot=plotId] into view, as a reader would, and waits until it shows the
+   * current data: a plot off screen (data-offscreen) is redrawn only when it comes near the screen.
+   */
+  h.showPlot = async (plotId) => {
+    const sel = `canvas[data-plot="${css(plotId)}"]`;
+    await h.page.locator(sel).scrollIntoViewIfNeeded();
+    await h.page.waitForFunction((s) => !document.querySelector(s)?.hasAttribute('data-offscreen'), sel, { timeout: 5000 });
+    // The observer's notice queues the redraw for the next frame: two frames later it is done.
+    await h.page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  };
+
+  /** Waits until every plot of `plots` has redrawn since the drawCounts `before`, showing each in turn. */
+  h.waitRedrawn = async (plots, before, message = 'redrawn') => {
+    for (const p of plots) {
+      await h.showPlot(p);
+      await waitUntil(h.drawCounts, (c) => c[p] > before[p], { message: `${p} ${message}` });
+    }
+  };
+
+  /**
+   * Pixel statistics of canvas[data-plot=plotId], shown and drawn at least once:
    * { width, height, drawn, nonBackground } where background is the colour of pixel (0,0).
    */
   h.canvasStats = async (plotId, timeout = 5000) => {
     const sel = `canvas[data-plot="${css(plotId)}"]`;
+    await h.showPlot(plotId);
     await waitUntil(
       () => h.page.evaluate((s) => Number(document.querySelector(s)?.dataset.drawn ?? 0), sel),
       (n) => n >= 1,
