@@ -3,9 +3,12 @@
 //
 // 1. gzip size (zlib level 9) of every shipped file, each and in total (the wasm ships
 //    LZMA-packed, which gzip does not shrink further: its size is what a visitor downloads).
-// 2. For every case in CASES, in headless chromium at 1280x900, at devicePixelRatio 1 and 2:
+// 2. For every case in CASES, in headless chromium at 1280x900, at devicePixelRatio 1 and 2, in
+//    two views: `top`, the page as opened, and `plots`, scrolled so that its first plot is at
+//    the top of the window (a plot off screen is redrawn only when it comes near, so the views
+//    differ in the plots an input redraws; each line says how many):
 //    - compute + draw: the work an `input` event on the case's input causes until every
-//      canvas[data-plot] has redrawn (data-drawn increased), measured inside the page with
+//      canvas[data-plot] on or near the screen has redrawn (data-drawn increased), measured inside the page with
 //      performance.now(), alternating two values (median, p90): the time from dispatching the
 //      event until its reactive updates are done (a message posted after them arrives), plus
 //      the duration of the animation frame that draws (window.__impactsFrameStart/End, set by
@@ -18,8 +21,8 @@
 //      TaskDuration summed over 60 input events 40 ms apart, minus the TaskDuration of the same
 //      time idle, divided by 60; beside it the same for ThreadTime (CPU time of the main thread,
 //      robust when other programs share the cores).
-//    - busy per drag frame (cases with `drag`): the same for 60 pointer moves 20 ms apart while
-//      dragging the probe cursor of that plot (each move a frame of its own).
+//    - busy per drag frame (cases with `drag`, view `plots`): the same for 60 pointer moves 20 ms
+//      apart while dragging the probe cursor of that plot (each move a frame of its own).
 //    Each figure is the median over --repeat runs (the machine may be shared: the load average
 //    is printed before and after).
 // 3. Startup (--startup N, default 7 loads): the time from navigation until every plot is
@@ -48,6 +51,9 @@ const ONLY = opt('only', null);
 const STARTUP_LOADS = Number(opt('startup', 7));
 const WARMUP = 10;
 const DPRS = [1, 2];
+// The page as opened (plots below the window are not redrawn until they come near), and scrolled
+// to its plots (as many redrawn per input as fit on the screen).
+const VIEWS = ['top', 'plots'];
 const EVENTS = 60;
 const INPUT_GAP_MS = 40;
 const DRAG_GAP_MS = 20;
@@ -173,7 +179,9 @@ async function computeAndDraw(page, c) {
   return page.evaluate(
     async ({ input, values, iter, warmup }) => {
       const el = document.querySelector(`[data-in="${input}"]`);
-      const canvases = [...document.querySelectorAll('canvas[data-plot]')];
+      // The plots on or near the screen: one off screen is redrawn only when it comes near.
+      const canvases = [...document.querySelectorAll('canvas[data-plot]:not([data-offscreen])')];
+      const all = document.querySelectorAll('canvas[data-plot]').length;
       const counts = () => canvases.map((x) => Number(x.dataset.drawn ?? 0));
       const idle = () => new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
       const channel = new MessageChannel();
@@ -206,6 +214,8 @@ async function computeAndDraw(page, c) {
         const t0 = performance.now();
         el.dispatchEvent(new Event('input', { bubbles: true }));
         const settled = await afterMicrotasks();
+        // No plot near the screen: the work ends with the reactive updates.
+        if (!canvases.length) return { work: settled - t0, wall: settled - t0 };
         await drawn(before);
         const start = window.__impactsFrameStart;
         const end = window.__impactsFrameEnd;
@@ -228,7 +238,7 @@ async function computeAndDraw(page, c) {
           wall.push(r.wall);
         }
       }
-      return { times: work, wall, plots: canvases.length, sizes: canvases.map((c) => `${c.width}x${c.height}`) };
+      return { times: work, wall, plots: `${canvases.length} of ${all} plots`, sizes: canvases.map((c) => `${c.width}x${c.height}`) };
     },
     { input: c.input, values: c.values, iter: ITER, warmup: WARMUP },
   );
@@ -302,24 +312,38 @@ async function busyPerDragFrame(page, cdp, c) {
   return { task: ms.task / EVENTS, cpu: ms.cpu / EVENTS };
 }
 
-async function measure(c, dpr) {
+/**
+ * Scrolls the page so that its first plot is at the top of the window and as many plots as fit
+ * are in view, and waits until those that came near the screen are drawn.
+ */
+async function scrollToPlots(page) {
+  await page.evaluate(async () => {
+    document.querySelector('canvas[data-plot]').closest('figure').scrollIntoView({ block: 'start' });
+    const frames = (n) => new Promise((r) => (n ? requestAnimationFrame(() => frames(n - 1).then(r)) : r()));
+    await frames(3);
+    await new Promise((r) => setTimeout(r, 200));
+  });
+}
+
+async function measure(c, dpr, view) {
   const runs = { latency: [], p90: [], wall: [], busy: [], busyCpu: [], drag: [], dragCpu: [] };
   let shape = '';
   for (let run = 0; run < REPEAT; run++) {
     const { context, page, errors } = await openCase(c, dpr);
     try {
+      if (view === 'plots') await scrollToPlots(page);
       const r = await computeAndDraw(page, c);
       const t = [...r.times].sort((a, b) => a - b);
       runs.latency.push(median(t));
       runs.p90.push(t[Math.min(t.length - 1, Math.ceil(0.9 * t.length) - 1)]);
       runs.wall.push(median([...r.wall].sort((a, b) => a - b)));
-      shape = `${r.plots} plots ${r.sizes[0]}`;
+      shape = `${r.plots} ${r.sizes[0] ?? ''}`;
       const cdp = await context.newCDPSession(page);
       await cdp.send('Performance.enable');
       const busy = await busyPerInput(page, cdp, c);
       runs.busy.push(busy.task);
       runs.busyCpu.push(busy.cpu);
-      if (c.drag) {
+      if (c.drag && view === 'plots') {
         const drag = await busyPerDragFrame(page, cdp, c);
         runs.drag.push(drag.task);
         runs.dragCpu.push(drag.cpu);
@@ -335,8 +359,8 @@ async function measure(c, dpr) {
     wall: median(runs.wall),
     busy: median(runs.busy),
     busyCpu: median(runs.busyCpu),
-    drag: c.drag ? median(runs.drag) : null,
-    dragCpu: c.drag ? median(runs.dragCpu) : null,
+    drag: runs.drag.length ? median(runs.drag) : null,
+    dragCpu: runs.dragCpu.length ? median(runs.dragCpu) : null,
     shape,
     runs,
   };
@@ -370,25 +394,25 @@ const fmt = (v) => lpad(v.toFixed(2), 6);
 
 try {
   console.log(
-    `  ${pad('case', 28)} dpr  ${lpad('compute+draw', 13)} ${lpad('p90', 7)}  ${lpad('input→drawn', 13)}  ${lpad('busy/input', 12)} ${lpad('cpu', 6)}  ${lpad('busy/drag frame', 16)} ${lpad('cpu', 6)}` +
+    `  ${pad('case', 28)} ${pad('view', 6)} dpr  ${lpad('compute+draw', 13)} ${lpad('p90', 7)}  ${lpad('input→drawn', 13)}  ${lpad('busy/input', 12)} ${lpad('cpu', 6)}  ${lpad('busy/drag frame', 16)} ${lpad('cpu', 6)}` +
       '   (ms; busy = TaskDuration, cpu = ThreadTime; targets on busy at dpr 2)',
   );
   for (const c of CASES.filter((c) => !ONLY || c.name === ONLY)) {
-    for (const dpr of DPRS) {
+    for (const [view, dpr] of VIEWS.flatMap((v) => DPRS.map((d) => [v, d]))) {
       try {
-        const r = await measure(c, dpr);
+        const r = await measure(c, dpr, view);
         const check = dpr === 2 ? c.target : {};
         const drag = r.drag === null ? `${lpad('-', 16)} ${lpad('-', 6)}` : `${lpad(fmt(r.drag), 10)}${pad(verdict(r.drag, check.drag), 7)}${fmt(r.dragCpu)}`;
         const runs = (xs) => xs.map((b) => b.toFixed(1)).join(' ');
         console.log(
-          `  ${pad(c.name, 28)} ${lpad(dpr, 3)}  ${lpad(fmt(r.latency), 7)}${pad(verdict(r.latency, check.latency), 6)} ${fmt(r.p90)}   ` +
+          `  ${pad(c.name, 28)} ${pad(view, 6)} ${lpad(dpr, 3)}  ${lpad(fmt(r.latency), 7)}${pad(verdict(r.latency, check.latency), 6)} ${fmt(r.p90)}   ` +
             `${lpad(fmt(r.wall), 7)}${pad(verdict(r.wall, check.wall), 7)}  ` +
             `${fmt(r.busy)}${pad(verdict(r.busy, check.busy), 7)}${fmt(r.busyCpu)}  ${drag}   (${r.shape}; busy runs ${runs(r.runs.busy)}` +
-            `${c.drag ? `; drag runs ${runs(r.runs.drag)}` : ''})`,
+            `${r.drag === null ? '' : `; drag runs ${runs(r.runs.drag)}`})`,
         );
       } catch (err) {
         failed = true;
-        console.log(`  ${pad(c.name, 28)} ${lpad(dpr, 3)}  FAILED: ${String(err.message ?? err).split('\n')[0]}`);
+        console.log(`  ${pad(c.name, 28)} ${pad(view, 6)} ${lpad(dpr, 3)}  FAILED: ${String(err.message ?? err).split('\n')[0]}`);
       }
     }
   }
