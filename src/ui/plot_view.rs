@@ -25,24 +25,24 @@ fn mark_draw_finished(canvas: &web_sys::HtmlCanvasElement, count: u64) {
     }
 }
 
-/// The CSS size of the canvas's content box in the latest observation.
-fn observed_size(entries: &js_sys::Array) -> Option<(f64, f64)> {
-    let entry: web_sys::ResizeObserverEntry = entries
+/// The latest entry of an observer's notice (the one that holds now).
+fn latest_entry<T: JsCast>(entries: &js_sys::Array) -> Option<T> {
+    entries
         .get(entries.length().checked_sub(1)?)
         .dyn_into()
-        .ok()?;
-    let rect = entry.content_rect();
+        .ok()
+}
+
+/// The CSS size of the canvas's content box in the latest observation.
+fn observed_size(entries: &js_sys::Array) -> Option<(f64, f64)> {
+    let rect = latest_entry::<web_sys::ResizeObserverEntry>(entries)?.content_rect();
     Some((rect.width(), rect.height()))
 }
 
 /// Whether the latest observation of the canvas found it on screen or
 /// within [`NEAR_SCREEN`] of it.
 fn observed_near(entries: &js_sys::Array) -> Option<bool> {
-    let entry: web_sys::IntersectionObserverEntry = entries
-        .get(entries.length().checked_sub(1)?)
-        .dyn_into()
-        .ok()?;
-    Some(entry.is_intersecting())
+    Some(latest_entry::<web_sys::IntersectionObserverEntry>(entries)?.is_intersecting())
 }
 
 /// How far beyond the screen a plot is still kept up to date (the observer's
