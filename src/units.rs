@@ -150,6 +150,47 @@ pub enum Quantity {
     Conductivity,
 }
 
+impl Quantity {
+    /// Every quantity, in the order of declaration: `ALL[q as usize] == q`.
+    pub const ALL: &'static [Quantity] = &[
+        Quantity::Dimensionless,
+        Quantity::Mass,
+        Quantity::Length,
+        Quantity::Time,
+        Quantity::Velocity,
+        Quantity::Acceleration,
+        Quantity::Force,
+        Quantity::Stiffness,
+        Quantity::Compliance,
+        Quantity::Damping,
+        Quantity::InverseLength,
+        Quantity::Pressure,
+        Quantity::Energy,
+        Quantity::Angle,
+        Quantity::AngularFrequency,
+        Quantity::Rate,
+        Quantity::Area,
+        Quantity::SecondMoment,
+        Quantity::SectionModulus,
+        Quantity::Moment,
+        Quantity::StressIntensity,
+        Quantity::EnergyPerArea,
+        Quantity::EnergyDensity,
+        Quantity::Viscosity,
+        Quantity::CreepCompliance,
+        Quantity::ContactCompliance,
+        Quantity::Density,
+        Quantity::Volume,
+        Quantity::Power,
+        Quantity::MomentOfInertia,
+        Quantity::SpecificEnergy,
+        Quantity::Frequency,
+        Quantity::Diffusivity,
+        Quantity::HeatTransfer,
+        Quantity::Conductivity,
+    ];
+}
+
 const PI: f64 = std::f64::consts::PI;
 
 /// Customary units, exact by definition (NIST SP 811, 2008 ed., appendix

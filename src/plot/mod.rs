@@ -5,6 +5,7 @@
 pub mod canvas;
 pub mod scale;
 pub mod simplify;
+pub mod wire;
 
 use crate::units::Quantity;
 
