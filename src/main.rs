@@ -1,4 +1,8 @@
 fn main() {
     console_error_panic_hook::set_once();
+    // The plot worker (src/ui/plot_worker.js) runs this module too, with no page to show.
+    if web_sys::window().is_none() {
+        return;
+    }
     leptos::mount::mount_to_body(impacts::ui::App);
 }

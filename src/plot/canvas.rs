@@ -59,6 +59,29 @@ pub struct Frame {
 }
 
 impl Frame {
+    /// The frame in which [`PlotCanvas::draw`] draws `plot` at this size: it
+    /// depends on the data and the size alone, so the page knows it without
+    /// asking the worker that draws.
+    pub fn of(plot: &Plot, css_width: f64, css_height: f64, dpr: f64) -> Frame {
+        let (width, height) = device_size(css_width, css_height, dpr);
+        let layout = Layout::new(
+            plot,
+            curve_extents(plot),
+            f64::from(width),
+            f64::from(height),
+            dpr,
+        );
+        Frame::from_layout(&layout)
+    }
+
+    fn from_layout(layout: &Layout) -> Frame {
+        Frame {
+            left: layout.left / layout.dpr,
+            right: layout.right / layout.dpr,
+            x: layout.x,
+        }
+    }
+
     /// The SI x value under a pointer at `css_x`, clamped to the range.
     pub fn x_at(&self, css_x: f64) -> f64 {
         self.x
@@ -76,28 +99,47 @@ impl Frame {
     }
 }
 
+/// The backing store's size in device pixels for a canvas of this CSS size
+/// (at least 200 × 150 CSS pixels).
+fn device_size(css_width: f64, css_height: f64, dpr: f64) -> (u32, u32) {
+    (
+        (css_width.max(200.0) * dpr).round() as u32,
+        (css_height.max(150.0) * dpr).round() as u32,
+    )
+}
+
 /// A canvas of the page's size that is not in the document.
 struct Layer {
     canvas: HtmlCanvasElement,
     ctx: CanvasRenderingContext2d,
 }
 
+/// The 2D context of `canvas`. In the plot worker (`src/ui/plot_worker.rs`)
+/// the canvas is an `OffscreenCanvas` and the context its own kind, which
+/// offers every method used here: the page's types stand for both.
 fn context_of(canvas: &HtmlCanvasElement) -> Result<CanvasRenderingContext2d, String> {
     canvas
         .get_context("2d")
         .ok()
         .flatten()
-        .and_then(|c| c.dyn_into().ok())
+        .map(JsCast::unchecked_into)
         .ok_or_else(|| "no 2d context".to_string())
 }
 
 impl Layer {
+    /// A canvas outside the document: an element on the page, an
+    /// `OffscreenCanvas` in a worker (which has no document).
     fn new() -> Result<Layer, String> {
-        let canvas: HtmlCanvasElement = web_sys::window()
-            .and_then(|w| w.document())
-            .and_then(|d| d.create_element("canvas").ok())
-            .and_then(|c| c.dyn_into().ok())
-            .ok_or("cannot create a canvas")?;
+        let canvas: HtmlCanvasElement = match web_sys::window().and_then(|w| w.document()) {
+            Some(document) => document
+                .create_element("canvas")
+                .ok()
+                .and_then(|c| c.dyn_into().ok()),
+            None => web_sys::OffscreenCanvas::new(1, 1)
+                .ok()
+                .map(JsCast::unchecked_into),
+        }
+        .ok_or("cannot create a canvas")?;
         let ctx = context_of(&canvas)?;
         Ok(Layer { canvas, ctx })
     }
@@ -182,8 +224,7 @@ impl PlotCanvas {
     /// Draws `plot` at `css_width` × `css_height` (the canvas's CSS box, as
     /// the ResizeObserver reported it: no layout is read here).
     pub fn draw(&mut self, plot: &Plot, css_width: f64, css_height: f64, dpr: f64) -> Frame {
-        let width = (css_width.max(200.0) * dpr).round() as u32;
-        let height = (css_height.max(150.0) * dpr).round() as u32;
+        let (width, height) = device_size(css_width, css_height, dpr);
         if self.view.resize(width, height) {
             self.base_key = None;
         }
@@ -230,11 +271,7 @@ impl PlotCanvas {
         let mut overlay = draw_cursor_and_markers(&self.view.ctx, &layout, plot, &mut self.widths);
         overlay.extend(self.draw_legend(&layout, plot));
         self.overlay = Some(overlay);
-        Frame {
-            left: layout.left / dpr,
-            right: layout.right / dpr,
-            x: layout.x,
-        }
+        Frame::from_layout(&layout)
     }
 
     /// Blanks the canvas (the plot has no data while inputs are invalid).

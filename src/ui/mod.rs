@@ -12,6 +12,7 @@ mod offline;
 mod page;
 mod pins;
 mod plot_view;
+mod plot_worker;
 mod results;
 mod rows;
 mod scrub;

@@ -1,5 +1,7 @@
 //! A canvas that redraws its plot whenever the results or its size change,
 //! and turns a drag on the plot into a new value of the plot's cursor input.
+//! The plot worker draws it where the browser can draw a canvas from a worker
+//! ([`crate::ui::plot_worker`]), the page itself elsewhere.
 
 use leptos::html::Canvas;
 use leptos::prelude::*;
@@ -11,6 +13,14 @@ use crate::i18n::t;
 use crate::plot::canvas::{Frame, PlotCanvas};
 use crate::ui::frame::on_next_frame;
 use crate::ui::page::Fields;
+use crate::ui::plot_worker::RemotePlot;
+
+/// What draws a plot's canvas: the plot worker, or the page where a browser
+/// cannot draw from a worker.
+enum Renderer {
+    Worker(RemotePlot),
+    Page(Box<PlotCanvas>),
+}
 
 /// Counts a completed draw in `data-drawn` (tests and the benchmark wait
 /// for it) and stamps the time of the latest draw of the page.
@@ -61,8 +71,17 @@ pub(crate) fn live_canvas(
 ) -> (NodeRef<Canvas>, StoredValue<Option<Frame>>) {
     let canvas_ref = NodeRef::<Canvas>::new();
     let frame = StoredValue::new(None::<Frame>);
-    let renderer = StoredValue::new_local(None::<PlotCanvas>);
+    let renderer = StoredValue::new_local(None::<Renderer>);
     let draws = StoredValue::new(0u64);
+    // Counts a finished draw, on the canvas too.
+    let drawn = move |canvas: &web_sys::HtmlCanvasElement| {
+        if let Some(count) = draws.try_update_value(|n| {
+            *n += 1;
+            *n
+        }) {
+            mark_draw_finished(canvas, count);
+        }
+    };
     // The canvas's CSS size, as the ResizeObserver reports it (layout,
     // window, zoom): a redraw never reads layout itself.
     let size = RwSignal::new(None::<(f64, f64)>);
@@ -74,7 +93,12 @@ pub(crate) fn live_canvas(
     let observers =
         StoredValue::new_local(Vec::<(Observer, Closure<dyn FnMut(js_sys::Array)>)>::new());
     canvas_ref.on_load(move |canvas| {
-        match PlotCanvas::new(canvas.clone()) {
+        let shown = canvas.clone();
+        let drawn_by_worker = RemotePlot::attach(&canvas, move || drawn(&shown));
+        match drawn_by_worker.map_or_else(
+            || PlotCanvas::new(canvas.clone()).map(|r| Renderer::Page(Box::new(r))),
+            |r| Ok(Renderer::Worker(r)),
+        ) {
             Ok(r) => renderer.set_value(Some(r)),
             Err(e) => leptos::logging::error!("plot {plot_id}: {e}"),
         }
@@ -136,31 +160,44 @@ pub(crate) fn live_canvas(
         plot.with_untracked(|p| {
             renderer.update_value(|r| {
                 let Some(r) = r else { return };
-                match p {
-                    Some(p) => {
-                        frame.set_value(Some(r.draw(p, width, height, dpr)));
-                        draws.update_value(|n| *n += 1);
-                        mark_draw_finished(&canvas, draws.get_value());
+                frame.set_value(p.as_ref().map(|p| match r {
+                    Renderer::Worker(r) => {
+                        r.draw(p, width, height, dpr);
+                        Frame::of(p, width, height, dpr)
                     }
-                    None => {
-                        frame.set_value(None);
-                        r.clear();
+                    Renderer::Page(r) => {
+                        let drawn_in = r.draw(p, width, height, dpr);
+                        drawn(&canvas);
+                        drawn_in
+                    }
+                }));
+                if p.is_none() {
+                    match r {
+                        Renderer::Worker(r) => r.clear(),
+                        Renderer::Page(r) => r.clear(),
                     }
                 }
             })
         });
     };
     // All the redraws that one change causes, on every plot, share one frame.
+    // The worker is sent a plot as soon as the change is over (at the end of
+    // the task), so that it draws while the page lays out and paints.
     let queued = StoredValue::new(false);
     let queue_redraw = move || {
         if !queued.get_value() {
             queued.set_value(true);
-            on_next_frame(move || {
+            let job = move || {
                 // The page may be gone by the time the frame comes.
                 if queued.try_update_value(|q| *q = false).is_some() {
                     redraw();
                 }
-            });
+            };
+            if renderer.with_value(|r| matches!(r, Some(Renderer::Worker(_)))) {
+                queue_microtask(job);
+            } else {
+                on_next_frame(job);
+            }
         }
     };
     Effect::new(move |_| {
@@ -176,15 +213,72 @@ pub(crate) fn live_canvas(
             queue_redraw();
         }
     });
-    // A printout shows every plot: those off screen are drawn at once.
+    // A printout shows every plot: those off screen are drawn at once. The
+    // page prints as it stands when `beforeprint` returns, before the worker
+    // could answer, so the page draws a copy of a worker's plot for it.
+    let print_copy = StoredValue::new_local(None::<web_sys::HtmlCanvasElement>);
+    let remove_print_copy = move || {
+        if let Some(Some(copy)) = print_copy.try_update_value(Option::take) {
+            copy.remove();
+            if let Some(Some(canvas)) = canvas_ref.try_get_untracked() {
+                let _ = canvas.remove_attribute("data-print-replaced");
+            }
+        }
+    };
     let on_print = window_event_listener_untyped("beforeprint", move |_| {
-        if outdated.try_get_value() == Some(true) {
+        remove_print_copy();
+        let on_worker = renderer.try_with_value(|r| matches!(r, Some(Renderer::Worker(_))));
+        if on_worker == Some(true) {
+            let (Some(Some((width, height))), Some(Some(canvas))) =
+                (size.try_get_untracked(), canvas_ref.try_get_untracked())
+            else {
+                return;
+            };
+            let dpr = window().device_pixel_ratio();
+            let copy = plot.with_untracked(|p| {
+                p.as_ref()
+                    .and_then(|p| draw_print_copy(&canvas, p, width, height, dpr))
+            });
+            if copy.is_some() {
+                drawn(&canvas);
+            }
+            print_copy.set_value(copy);
+        } else if outdated.try_get_value() == Some(true) {
             redraw();
         }
     });
-    on_cleanup(move || on_print.remove());
+    let after_print = window_event_listener_untyped("afterprint", move |_| remove_print_copy());
+    on_cleanup(move || {
+        on_print.remove();
+        after_print.remove();
+    });
 
     (canvas_ref, frame)
+}
+
+/// Draws `plot` on a new canvas put after `canvas`, which the printout
+/// shows in its place (`data-print-replaced`, style/print.css).
+fn draw_print_copy(
+    canvas: &web_sys::HtmlCanvasElement,
+    plot: &crate::plot::Plot,
+    css_width: f64,
+    css_height: f64,
+    dpr: f64,
+) -> Option<web_sys::HtmlCanvasElement> {
+    let copy: web_sys::HtmlCanvasElement = canvas
+        .owner_document()?
+        .create_element("canvas")
+        .ok()?
+        .dyn_into()
+        .ok()?;
+    copy.set_class_name("plot-print");
+    let _ = copy.set_attribute("aria-hidden", "true");
+    PlotCanvas::new(copy.clone())
+        .ok()?
+        .draw(plot, css_width, css_height, dpr);
+    canvas.after_with_node_1(&copy).ok()?;
+    let _ = canvas.set_attribute("data-print-replaced", "");
+    Some(copy)
 }
 
 /// The two observers of a canvas, which share their way of being stopped.

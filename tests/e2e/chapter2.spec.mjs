@@ -188,6 +188,36 @@ describe('plots', () => {
     const t = await h.page.evaluate(() => window.__impactsLastDraw);
     assert.ok(typeof t === 'number' && t > 0, `window.__impactsLastDraw set: ${t}`);
   });
+
+  test('spring-impact: the plot worker draws the plots, off the main thread, and follows an edit', async () => {
+    await h.openCalc('spring-impact', SPRING);
+    const plots = await h.plots();
+    // A canvas handed to a worker (transferControlToOffscreen) gives the page no context of its own.
+    const onPage = () =>
+      h.page.evaluate(() =>
+        [...document.querySelectorAll('canvas[data-plot]')].filter((c) => {
+          try {
+            return c.getContext('2d') !== null;
+          } catch {
+            return false;
+          }
+        }).length,
+      );
+    assert.equal(await onPage(), 0, 'no plot is drawn by the page itself');
+    const picture = async (p) => {
+      const s = await h.canvasStats(p);
+      assert.ok(s.nonBackground > 500, `${p} drawn by the worker: ${JSON.stringify(s)}`);
+      return s.nonBackground;
+    };
+    const first = await Promise.all(plots.map(picture));
+    const before = await h.drawCounts();
+    await h.setInput('k', '50 N/mm');
+    await h.waitRedrawn(plots, before, 'redrawn by the worker after the edit');
+    await h.settle();
+    assert.equal(await h.page.evaluate(() => document.documentElement.hasAttribute('data-plots-pending')), false, 'nothing left to draw');
+    const second = await Promise.all(plots.map(picture));
+    assert.notDeepEqual(second, first, 'the softer spring shows other curves');
+  });
 });
 
 describe('URL state', () => {

@@ -243,7 +243,10 @@ const pixelHashes = () =>
   h.page.evaluate(() =>
     Object.fromEntries(
       [...document.querySelectorAll('canvas[data-plot]')].map((c) => {
-        const data = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+        // A copy of what the canvas shows (a canvas that the plot worker draws has no context here).
+        const copy = new OffscreenCanvas(c.width, c.height).getContext('2d');
+        copy.drawImage(c, 0, 0);
+        const data = copy.getImageData(0, 0, c.width, c.height).data;
         let hash = 0;
         for (const byte of data) hash = (Math.imul(hash, 31) + byte) | 0;
         return [c.dataset.plot, hash];

@@ -194,16 +194,19 @@ export function harness({ rootTimeout = 15000 } = {}) {
   };
 
   /**
-   * Let the app react: two animation frames (plots typically draw in one), then until the address
-   * bar has followed the last edit (the app writes it once edits pause: <html data-url-pending>).
+   * Let the app react: two animation frames (plots are asked for in one), then until the address
+   * bar has followed the last edit (the app writes it once edits pause: <html data-url-pending>)
+   * and the plot worker has drawn every plot asked of it (<html data-plots-pending>).
    */
   h.settle = () =>
     h.page.evaluate(
       () =>
         new Promise((r) => {
           const until = performance.now() + 3000;
+          // The URL is written and the plot worker has drawn every plot asked of it.
+          const root = document.documentElement;
           const urlWritten = () => {
-            if (!document.documentElement.hasAttribute('data-url-pending') || performance.now() > until) r();
+            if (!(root.hasAttribute('data-url-pending') || root.hasAttribute('data-plots-pending')) || performance.now() > until) r();
             else setTimeout(urlWritten, 20);
           };
           requestAnimationFrame(() => requestAnimationFrame(() => setTimeout(urlWritten, 0)));
@@ -315,8 +318,10 @@ export function harness({ rootTimeout = 15000 } = {}) {
     const sel = `canvas[data-plot="${css(plotId)}"]`;
     await h.page.locator(sel).scrollIntoViewIfNeeded();
     await h.page.waitForFunction((s) => !document.querySelector(s)?.hasAttribute('data-offscreen'), sel, { timeout: 5000 });
-    // The observer's notice queues the redraw for the next frame: two frames later it is done.
+    // The observer's notice queues the redraw for the next frame: two frames later it is asked
+    // for, and done once the plot worker has no plot left to draw.
     await h.page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    await h.page.waitForFunction(() => !document.documentElement.hasAttribute('data-plots-pending'), null, { timeout: 5000 });
   };
 
   /** Waits until every plot of `plots` has redrawn since the drawCounts `before`, showing each in turn. */
@@ -343,7 +348,10 @@ export function harness({ rootTimeout = 15000 } = {}) {
       const c = document.querySelector(s);
       const out = { width: c.width, height: c.height, drawn: Number(c.dataset.drawn ?? 0), nonBackground: 0 };
       if (!c.width || !c.height) return out;
-      const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+      // A copy of what the canvas shows (a canvas that the plot worker draws has no context here).
+      const copy = new OffscreenCanvas(c.width, c.height).getContext('2d');
+      copy.drawImage(c, 0, 0);
+      const d = copy.getImageData(0, 0, c.width, c.height).data;
       const [r0, g0, b0, a0] = [d[0], d[1], d[2], d[3]];
       for (let i = 0; i < d.length; i += 4) {
         if (Math.abs(d[i] - r0) + Math.abs(d[i + 1] - g0) + Math.abs(d[i + 2] - b0) + Math.abs(d[i + 3] - a0) > 24) out.nonBackground++;
