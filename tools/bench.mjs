@@ -14,8 +14,13 @@
 //      the duration of the animation frame that draws (window.__impactsFrameStart/End, set by
 //      src/ui/frame.rs). The wait for that frame is not work and is not counted; a sample whose
 //      frame came before the message counts the whole span from the event to the frame's end.
-//    - input to drawn: the wall time from the event to the end of that frame (includes the
-//      wait for the display's next frame, at most one frame period).
+//      Where the plot worker draws (src/ui/plot_worker.rs), the page hands it the plots at the
+//      end of the reactive updates and draws nothing itself: the work ends with the updates.
+//    - worker: the time the plot worker spent drawing them (window.__impactsWorkerDraw, median),
+//      off the main thread; "-" where the page draws its plots itself.
+//    - input to drawn: the wall time from the event to the end of that frame, or with the worker
+//      until the page hears that every plot is drawn (includes the wait for the display's next
+//      frame, at most one frame period).
 //    - busy per input: the main-thread time an input event costs as the user feels it (reactive
 //      updates, URL, style, layout, paint): Chrome DevTools Protocol `Performance.getMetrics`
 //      TaskDuration summed over 60 input events 40 ms apart, minus the TaskDuration of the same
@@ -23,6 +28,8 @@
 //      robust when other programs share the cores).
 //    - busy per drag frame (cases with `drag`, view `plots`): the same for 60 pointer moves 20 ms
 //      apart while dragging the probe cursor of that plot (each move a frame of its own).
+//    - floor (without --only, or with --only floor): busy per input, measured the same way, on a page whose input
+//      changes one number and nothing else: what any input costs this browser on this machine.
 //    Each figure is the median over --repeat runs (the machine may be shared: the load average
 //    is printed before and after).
 // 3. Startup (--startup N, default 7 loads): the time from navigation until every plot is
@@ -211,21 +218,30 @@ async function computeAndDraw(page, c) {
       const once = async (value) => {
         const before = counts();
         el.value = value;
+        window.__impactsWorkerDraw = undefined;
         const t0 = performance.now();
         el.dispatchEvent(new Event('input', { bubbles: true }));
         const settled = await afterMicrotasks();
         // No plot near the screen: the work ends with the reactive updates.
         if (!canvases.length) return { work: settled - t0, wall: settled - t0 };
         await drawn(before);
+        const drawnAt = performance.now();
         const start = window.__impactsFrameStart;
         const end = window.__impactsFrameEnd;
+        // Drawn by the plot worker: the frame only hands the plots over, and they are drawn when
+        // the worker says so.
+        const worker = window.__impactsWorkerDraw;
+        // The page hands its plots to the worker as soon as the reactive updates are over.
+        if (worker !== undefined) return { work: settled - t0, wall: drawnAt - t0, worker };
+        const wallTime = end - t0;
         // If the frame came before the message (a long update can make the frame due first),
         // the updates ended before the frame began: count the whole span, an upper bound.
-        if (!(start >= settled)) return { work: end - t0, wall: end - t0 };
-        return { work: settled - t0 + (end - start), wall: end - t0 };
+        if (!(start >= settled)) return { work: end - t0, wall: wallTime, worker };
+        return { work: settled - t0 + (end - start), wall: wallTime, worker };
       };
       const work = [];
       const wall = [];
+      const worker = [];
       // Start with the value that differs from the field's current text (an unchanged value may not redraw).
       const off = el.value.trim() === values[0] ? 1 : 0;
       let i = 0;
@@ -236,9 +252,10 @@ async function computeAndDraw(page, c) {
         if (i > warmup) {
           work.push(r.work);
           wall.push(r.wall);
+          if (r.worker !== undefined) worker.push(r.worker);
         }
       }
-      return { times: work, wall, plots: `${canvases.length} of ${all} plots`, sizes: canvases.map((c) => `${c.width}x${c.height}`) };
+      return { times: work, wall, worker, plots: `${canvases.length} of ${all} plots`, sizes: canvases.map((c) => `${c.width}x${c.height}`) };
     },
     { input: c.input, values: c.values, iter: ITER, warmup: WARMUP },
   );
@@ -326,7 +343,7 @@ async function scrollToPlots(page) {
 }
 
 async function measure(c, dpr, view) {
-  const runs = { latency: [], p90: [], wall: [], busy: [], busyCpu: [], drag: [], dragCpu: [] };
+  const runs = { latency: [], p90: [], wall: [], worker: [], busy: [], busyCpu: [], drag: [], dragCpu: [] };
   let shape = '';
   for (let run = 0; run < REPEAT; run++) {
     const { context, page, errors } = await openCase(c, dpr);
@@ -337,6 +354,7 @@ async function measure(c, dpr, view) {
       runs.latency.push(median(t));
       runs.p90.push(t[Math.min(t.length - 1, Math.ceil(0.9 * t.length) - 1)]);
       runs.wall.push(median([...r.wall].sort((a, b) => a - b)));
+      if (r.worker.length) runs.worker.push(median([...r.worker].sort((a, b) => a - b)));
       shape = `${r.plots} ${r.sizes[0] ?? ''}`;
       const cdp = await context.newCDPSession(page);
       await cdp.send('Performance.enable');
@@ -357,6 +375,7 @@ async function measure(c, dpr, view) {
     latency: median(runs.latency),
     p90: median(runs.p90),
     wall: median(runs.wall),
+    worker: runs.worker.length ? median(runs.worker) : null,
     busy: median(runs.busy),
     busyCpu: median(runs.busyCpu),
     drag: runs.drag.length ? median(runs.drag) : null,
@@ -364,6 +383,34 @@ async function measure(c, dpr, view) {
     shape,
     runs,
   };
+}
+
+// A page whose input changes one number and nothing else: what any input costs in this browser on
+// this machine, the floor under every busy figure above.
+const FLOOR_PAGE = `<!doctype html><input data-in="k" value="500"><p>F = <output>0</output> kN</p>
+<script>
+  const k = document.querySelector('[data-in="k"]');
+  const out = document.querySelector('output');
+  k.addEventListener('input', () => { out.textContent = Math.sqrt(Number(k.value)).toFixed(4); });
+</script>`;
+
+/** Busy per input on FLOOR_PAGE at `dpr` (median of REPEAT runs). */
+async function floorBusy(dpr) {
+  const runs = [];
+  for (let run = 0; run < REPEAT; run++) {
+    const context = await browser.newContext({ viewport: { width: 1280, height: 900 }, deviceScaleFactor: dpr });
+    try {
+      const page = await context.newPage();
+      await page.setContent(FLOOR_PAGE);
+      await sleep(500);
+      const cdp = await context.newCDPSession(page);
+      await cdp.send('Performance.enable');
+      runs.push((await busyPerInput(page, cdp, { input: 'k', values: ['480', '520'] })).task);
+    } finally {
+      await context.close();
+    }
+  }
+  return median(runs);
 }
 
 /** Startup of the page of case `c`: first visits (each in a fresh context) and reloads. */
@@ -394,8 +441,8 @@ const fmt = (v) => lpad(v.toFixed(2), 6);
 
 try {
   console.log(
-    `  ${pad('case', 28)} ${pad('view', 6)} dpr  ${lpad('compute+draw', 13)} ${lpad('p90', 7)}  ${lpad('input→drawn', 13)}  ${lpad('busy/input', 12)} ${lpad('cpu', 6)}  ${lpad('busy/drag frame', 16)} ${lpad('cpu', 6)}` +
-      '   (ms; busy = TaskDuration, cpu = ThreadTime; targets on busy at dpr 2)',
+    `  ${pad('case', 28)} ${pad('view', 6)} dpr  ${lpad('compute+draw', 13)} ${lpad('p90', 7)}  ${lpad('worker', 7)}  ${lpad('input→drawn', 13)}  ${lpad('busy/input', 12)} ${lpad('cpu', 6)}  ${lpad('busy/drag frame', 16)} ${lpad('cpu', 6)}` +
+      '   (ms; compute+draw on the main thread, worker = drawing in the plot worker; busy = TaskDuration, cpu = ThreadTime of the main thread; targets on busy at dpr 2)',
   );
   for (const c of CASES.filter((c) => !ONLY || c.name === ONLY)) {
     for (const [view, dpr] of VIEWS.flatMap((v) => DPRS.map((d) => [v, d]))) {
@@ -405,7 +452,8 @@ try {
         const drag = r.drag === null ? `${lpad('-', 16)} ${lpad('-', 6)}` : `${lpad(fmt(r.drag), 10)}${pad(verdict(r.drag, check.drag), 7)}${fmt(r.dragCpu)}`;
         const runs = (xs) => xs.map((b) => b.toFixed(1)).join(' ');
         console.log(
-          `  ${pad(c.name, 28)} ${pad(view, 6)} ${lpad(dpr, 3)}  ${lpad(fmt(r.latency), 7)}${pad(verdict(r.latency, check.latency), 6)} ${fmt(r.p90)}   ` +
+          `  ${pad(c.name, 28)} ${pad(view, 6)} ${lpad(dpr, 3)}  ${lpad(fmt(r.latency), 7)}${pad(verdict(r.latency, check.latency), 6)} ${fmt(r.p90)}  ` +
+            `${r.worker === null ? lpad('-', 7) : lpad(fmt(r.worker), 7)}   ` +
             `${lpad(fmt(r.wall), 7)}${pad(verdict(r.wall, check.wall), 7)}  ` +
             `${fmt(r.busy)}${pad(verdict(r.busy, check.busy), 7)}${fmt(r.busyCpu)}  ${drag}   (${r.shape}; busy runs ${runs(r.runs.busy)}` +
             `${r.drag === null ? '' : `; drag runs ${runs(r.runs.drag)}`})`,
@@ -415,6 +463,11 @@ try {
         console.log(`  ${pad(c.name, 28)} ${pad(view, 6)} ${lpad(dpr, 3)}  FAILED: ${String(err.message ?? err).split('\n')[0]}`);
       }
     }
+  }
+  if (!ONLY || ONLY === 'floor') {
+    const floors = [];
+    for (const dpr of DPRS) floors.push(`dpr ${dpr} ${(await floorBusy(dpr)).toFixed(2)} ms`);
+    console.log(`  floor: busy per input on a page whose input changes one number and nothing else: ${floors.join(', ')}`);
   }
   console.log(`  load average after: ${loadavg()}`);
   if (STARTUP_LOADS > 0) await startup(CASES[0]);
