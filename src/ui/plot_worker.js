@@ -7,8 +7,15 @@
 // calls startPlotWorker. The worker runs it as its script: it loads the same glue and the very
 // module the page compiled (so nothing is downloaded twice), and draws with the same Rust code.
 
-/** Whether this browser can draw a page's canvas from a module worker. */
+/**
+ * Whether plots are drawn in a worker: the browser can draw a page's canvas from a module
+ * worker, and the machine has a core to spare for it. With two cores the worker competes with
+ * the page and the compositor: measured in headless Chromium on two cores, `stopping` with six
+ * plots in view took 39–46 ms of the main thread per input instead of 27, a drag frame 34
+ * instead of 20 (README, Benchmark).
+ */
 function canDrawInWorker() {
+  if (!(navigator.hardwareConcurrency > 2)) return false;
   if (typeof OffscreenCanvas === 'undefined' || typeof OffscreenCanvasRenderingContext2D === 'undefined') return false;
   if (!('transferControlToOffscreen' in HTMLCanvasElement.prototype)) return false;
   // A browser without module workers ignores `type` and never reads it (the bad URL then

@@ -6,7 +6,8 @@
 //! ([`RemotePlot::attach`]) and then sends each new plot as a
 //! [`crate::plot::wire::Wire`]; the worker draws it with the same
 //! [`PlotCanvas`] as the page would. Where a browser cannot draw a canvas
-//! from a worker, `attach` says so and the page draws the plot itself.
+//! from a worker, or the machine has no core to spare for one,
+//! `attach` says so and the page draws the plot itself.
 
 use std::cell::{Cell, OnceCell, RefCell};
 use std::rc::Rc;

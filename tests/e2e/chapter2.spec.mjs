@@ -189,8 +189,12 @@ describe('plots', () => {
     assert.ok(typeof t === 'number' && t > 0, `window.__impactsLastDraw set: ${t}`);
   });
 
-  test('spring-impact: the plot worker draws the plots, off the main thread, and follows an edit', async () => {
-    await h.openCalc('spring-impact', SPRING);
+  test('spring-impact: on a machine of eight cores the plot worker draws the plots, follows an edit, and the printout has them', async () => {
+    // The worker is used where a core is free for it (src/ui/plot_worker.js); this machine may have two.
+    await h.newPage();
+    await h.page.addInitScript(() => Object.defineProperty(Navigator.prototype, 'hardwareConcurrency', { get: () => 8 }));
+    await h.page.goto(h.url(`c=spring-impact&${SPRING}`), { waitUntil: 'load' });
+    await h.waitForRoot();
     const plots = await h.plots();
     // A canvas handed to a worker (transferControlToOffscreen) gives the page no context of its own.
     const onPage = () =>
@@ -217,6 +221,12 @@ describe('plots', () => {
     assert.equal(await h.page.evaluate(() => document.documentElement.hasAttribute('data-plots-pending')), false, 'nothing left to draw');
     const second = await Promise.all(plots.map(picture));
     assert.notDeepEqual(second, first, 'the softer spring shows other curves');
+    // The printout takes the page as it stands after `beforeprint`: the page draws a copy of each plot for it.
+    const beforePrint = await h.drawCounts();
+    await h.page.pdf({ format: 'A4' });
+    const printed = await h.drawCounts();
+    for (const p of plots) assert.ok(printed[p] > beforePrint[p], `${p} drawn for the printout`);
+    assert.equal(await h.page.locator('canvas.plot-print').count(), 0, 'the copies are gone after printing');
   });
 });
 
