@@ -152,44 +152,6 @@ use impacts::units::{
 };
 use std::f64::consts::PI;
 
-const QUANTITIES: &[Quantity] = &[
-    Quantity::Dimensionless,
-    Quantity::Mass,
-    Quantity::Length,
-    Quantity::Time,
-    Quantity::Velocity,
-    Quantity::Acceleration,
-    Quantity::Force,
-    Quantity::Stiffness,
-    Quantity::Compliance,
-    Quantity::Damping,
-    Quantity::InverseLength,
-    Quantity::Pressure,
-    Quantity::Energy,
-    Quantity::Angle,
-    Quantity::AngularFrequency,
-    Quantity::Rate,
-    Quantity::Area,
-    Quantity::SecondMoment,
-    Quantity::SectionModulus,
-    Quantity::Moment,
-    Quantity::StressIntensity,
-    Quantity::EnergyPerArea,
-    Quantity::EnergyDensity,
-    Quantity::Viscosity,
-    Quantity::CreepCompliance,
-    Quantity::ContactCompliance,
-    Quantity::Density,
-    Quantity::Volume,
-    Quantity::Power,
-    Quantity::MomentOfInertia,
-    Quantity::SpecificEnergy,
-    Quantity::Frequency,
-    Quantity::Diffusivity,
-    Quantity::HeatTransfer,
-    Quantity::Conductivity,
-];
-
 /// Definitions, written out from the sources (SI Brochure 9th ed.; NIST SP
 /// 811 appendix B; ISO 80000-3), independently of the table in src/units.rs.
 const INCH: f64 = 0.0254; // NIST SP 811 B.8: 1 in = 2.54 cm exactly
@@ -309,7 +271,7 @@ fn defining_value(q: Quantity, symbol: &str) -> f64 {
 }
 
 fn all_units() -> impl Iterator<Item = (Quantity, Unit)> {
-    QUANTITIES
+    Quantity::ALL
         .iter()
         .flat_map(|&q| q.units().iter().map(move |&u| (q, u)))
 }

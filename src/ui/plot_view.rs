@@ -1,7 +1,8 @@
 //! A canvas that redraws its plot whenever the results or its size change,
 //! and turns a drag on the plot into a new value of the plot's cursor input.
 //! The plot worker draws it where the browser can draw a canvas from a worker
-//! ([`crate::ui::plot_worker`]), the page itself elsewhere.
+//! and a core is free for one ([`crate::ui::plot_worker`]), the page itself
+//! elsewhere.
 
 use leptos::html::Canvas;
 use leptos::prelude::*;
@@ -15,8 +16,8 @@ use crate::ui::frame::on_next_frame;
 use crate::ui::page::Fields;
 use crate::ui::plot_worker::RemotePlot;
 
-/// What draws a plot's canvas: the plot worker, or the page where a browser
-/// cannot draw from a worker.
+/// What draws a plot's canvas: the plot worker, or the page where there is
+/// none (see [`RemotePlot::attach`]).
 enum Renderer {
     Worker(RemotePlot),
     Page(Box<PlotCanvas>),
