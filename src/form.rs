@@ -265,8 +265,17 @@ pub fn validate_with(
         }
         InputKind::List { quantity, min, .. } => {
             let unit = unit_of(input, state.unit);
-            let items: Vec<&str> = list_items(&state.text, mark).collect();
-            if items.is_empty() {
+            // Unlike `list_items`, an empty item is an error ("500,,200" is
+            // not two values), but a separator just typed at the end is not.
+            let mut items: Vec<&str> = state
+                .text
+                .split(mark.list_separators())
+                .map(str::trim)
+                .collect();
+            if items.last() == Some(&"") {
+                items.pop();
+            }
+            if items.iter().all(|item| item.is_empty()) {
                 return Err(t("error.empty_list"));
             }
             items

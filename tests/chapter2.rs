@@ -954,3 +954,23 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn falling_body_g_load_is_the_spring_force_over_its_weight() {
+    let c = common::preset("spring-impact", "drop");
+    let (m, k, h, g, g0): (f64, f64, f64, f64, f64) = (10.0, 20e3, 0.5, 9.81, 9.80665);
+    // The classic drop-test load factor 1 + √(1 + 2kh/(mg)) in multiples of
+    // the local weight m·g, here expressed in units of m·g₀.
+    let expected = g / g0 * (1.0 + (1.0 + 2.0 * k * h / (m * g)).sqrt());
+    let n_max = common::num(&c, "n_max");
+    assert!(
+        (n_max - expected).abs() < 1e-12 * expected,
+        "{n_max} vs {expected}"
+    );
+    assert!((n_max - common::num(&c, "F_max") / (m * g0)).abs() < 1e-12 * n_max);
+    // The deceleration is the spring force less the weight.
+    assert!((common::num(&c, "a_max") - (n_max * g0 - g)).abs() < 1e-9);
+    // Horizontal: the two would be the same number, so only a_max/g is shown.
+    let horizontal = common::preset("spring-impact", "bumper-10kmh");
+    assert!(horizontal.value("n_max").is_none());
+}

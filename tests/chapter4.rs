@@ -7,6 +7,8 @@
 // Reference values are quoted as mpmath printed them.
 #![allow(clippy::excessive_precision)]
 
+mod common;
+
 use approx::assert_relative_eq;
 use impacts::i18n::render;
 use impacts::numerics::lambert_w::{lambert_w0, lambert_w0_branch_ratio};
@@ -1405,7 +1407,28 @@ fn friction_free_spring_friction_case_is_the_spring_case() {
         );
     }
     assert_eq!(f.value("W_dis"), Some(&OutValue::Number(0.0)));
+    // Without friction the book's (4.35) is the bare spring's and right: no note.
+    assert!(
+        !f.notes
+            .iter()
+            .any(|n| n.key == "stopping.note.book_friction"),
+        "{:?}",
+        f.notes
+    );
     // A constant force of zero never stops the body: the field says so.
     let constant = stopping_outcome(&format!("?c=stopping&case=constant-force&F_t=0&{common}"));
     assert!(constant.error_for("F_t").is_some(), "{constant:?}");
+}
+
+#[test]
+fn knee_note_only_where_the_knee_differs_from_the_stroke_as_shown() {
+    let notes = |k2: &str| {
+        common::computed("springs-limited", &[("k1", "10"), ("k2", k2)])
+            .notes
+            .iter()
+            .any(|n| n.key == "springs-limited.note.book_knee")
+    };
+    assert!(notes("20"));
+    // k₁/k₂ = 10⁻⁴ puts the knee at δ₁(1 + 10⁻⁴), the same to the digits shown.
+    assert!(!notes("100000"));
 }

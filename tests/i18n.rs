@@ -250,6 +250,17 @@ fn physics_errors_read_as_sentences_in_both_languages() {
         "{}",
         render(&damping.message())
     );
+    // Exponents stay out of sentences, and four digits do not pad a five-digit
+    // number with a zero that reads as exact.
+    let tiny = StoppingError::FrictionStopsSooner {
+        x_allow: 83333.33,
+        x_friction: 3.858e-5,
+    };
+    assert!(
+        render(&tiny.message()).contains("within 3.858 × 10⁻⁵ m, inside x_allow = 83333 m"),
+        "{}",
+        render(&tiny.message())
+    );
     assert_eq!(
         render(&unit),
         "“furlong” is not a unit of length; use one of m, µm, mm, cm, km, in, ft."

@@ -511,6 +511,15 @@ fn lists_take_semicolons_and_commas() {
             "{text}"
         );
     }
+    // An empty item is not skipped: "500,,200" is a typo, not two springs.
+    for text in ["500,,200", ", 500", "500; ;200"] {
+        let message = validate(k_list, &state(text, "N/mm")).unwrap_err();
+        assert!(message.starts_with("Value "), "{text}: {message}");
+    }
+    assert_eq!(
+        validate(k_list, &state(" ; ", "N/mm")).unwrap_err(),
+        "Enter at least one value; separate values with “,” or “;”."
+    );
     assert_eq!(list_items("1; 2, 3", DecimalMark::Point).count(), 3);
     // The link of a list is comma-separated SI, whatever was typed.
     assert_eq!(

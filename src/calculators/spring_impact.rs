@@ -18,6 +18,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "4.20", mathml: "<msub><mi>x</mi><mi>b</mi></msub><mo>=</mo><msub><mi>v</mi><mn>0</mn></msub><mo>/</mo><mi>ω</mi><mo>,</mo><mspace width=\"1em\"/><mi>ω</mi><mo>=</mo><msqrt><mi>k</mi><mo>/</mo><mi>m</mi></msqrt>" },
         Equation { number: "4.19", mathml: "<msub><mi>t</mi><mi>b</mi></msub><mo>=</mo><mfrac><mi>π</mi><mrow><mn>2</mn><mi>ω</mi></mrow></mfrac>" },
         Equation { number: "", mathml: "<mtext>falling:</mtext><mspace width=\"0.5em\"/><msub><mi>x</mi><mi>b</mi></msub><mo>=</mo><msub><mi>x</mi><mi>s</mi></msub><mo>+</mo><msqrt><msubsup><mi>x</mi><mi>s</mi><mn>2</mn></msubsup><mo>+</mo><msup><mrow><mo>(</mo><mi>v</mi><mo>/</mo><mi>ω</mi><mo>)</mo></mrow><mn>2</mn></msup></msqrt><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>x</mi><mi>s</mi></msub><mo>=</mo><mi>m</mi><mi>g</mi><mo>/</mo><mi>k</mi><mo>,</mo><mspace width=\"0.5em\"/><mi>v</mi><mo>=</mo><msqrt><msubsup><mi>v</mi><mn>0</mn><mn>2</mn></msubsup><mo>+</mo><mn>2</mn><mi>g</mi><mi>h</mi></msqrt>" },
+        Equation { number: "", mathml: "<mtext>falling:</mtext><mspace width=\"0.5em\"/><msub><mi>a</mi><mtext>max</mtext></msub><mo>=</mo><mi>k</mi><msub><mi>x</mi><mi>b</mi></msub><mo>/</mo><mi>m</mi><mo>−</mo><mi>g</mi><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>n</mi><mtext>max</mtext></msub><mo>=</mo><msub><mi>F</mi><mtext>max</mtext></msub><mo>/</mo><mo>(</mo><mi>m</mi><msub><mi>g</mi><mn>0</mn></msub><mo>)</mo>" },
     ],
     inputs: &[
         Input::number("m", "m", Quantity::Mass, "1000", "kg").positive(),
@@ -31,6 +32,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Output::number("F_max", "F_max", Quantity::Force, "kN"),
         Output::number("a_max", "a_max", Quantity::Acceleration, "m/s²"),
         Output::number("a_max_g", "a_max/g", Quantity::Dimensionless, ""),
+        Output::number("n_max", "n_max", Quantity::Dimensionless, ""),
         Output::number("x_b", "x_b", Quantity::Length, "mm"),
         Output::number("t_b", "t_b", Quantity::Time, "ms"),
         Output::number("omega", "ω", Quantity::AngularFrequency, "rad/s"),
@@ -78,7 +80,11 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         .num("E_kin", r.e_kin)
         .num("CFE", r.cfe);
     if vertical {
-        out.num("v_contact", r.v_contact);
+        // A falling body's deceleration is (k x − m g)/m, but what loads it
+        // and its fixings (and what an accelerometer on it reads) is the
+        // spring force: in multiples of its weight, a drop test's g-load.
+        out.num("n_max", r.f_max / (values.num("m")? * STANDARD_GRAVITY))
+            .num("v_contact", r.v_contact);
     }
     out.num("t_contact", r.t_contact);
     if let (Some(x), Some(f)) = (r.book_x_b, r.book_f_max) {

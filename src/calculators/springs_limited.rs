@@ -68,13 +68,13 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         .num("F", state.force)
         .num("E", state.e)
         .flag("beyond_knee", state.beyond_knee);
-    out.note(
-        "springs-limited.note.book_knee",
-        vec![
-            crate::calculators::with_unit(pair.x_knee, Quantity::Length, "mm"),
-            crate::calculators::with_unit(pair.delta1, Quantity::Length, "mm"),
-        ],
-    );
+    // Only where the book's reading δ₁ differs from the knee as shown (a
+    // spring 2 far stiffer than spring 1 puts the knee at δ₁).
+    let x_knee = crate::calculators::with_unit(pair.x_knee, Quantity::Length, "mm");
+    let delta1 = crate::calculators::with_unit(pair.delta1, Quantity::Length, "mm");
+    if x_knee != delta1 {
+        out.note("springs-limited.note.book_knee", vec![x_knee, delta1]);
+    }
 
     let x_end = (1.5 * pair.x_knee).max(1.15 * state.x);
     let curve = |energy: bool| {

@@ -200,14 +200,21 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
 fn book_notes(out: &mut Computed, s: &Stopping) {
     let len = |x: f64| with_unit(x, Quantity::Length, "mm");
     let time = |t: f64| with_unit(t, Quantity::Time, "ms");
+    // The book's value is worth a note only where it differs as shown (with
+    // F_t = 0 or b = 0 its solution is the bare spring's, and right).
     match (s.resistance, s.x_b_book, s.t_b_book) {
         (Resistance::SpringFriction { .. }, Some(x), Some(t)) => {
-            out.note(
-                "stopping.note.book_friction",
-                vec![len(x), time(t), len(s.x_b), time(s.t_b)],
-            );
+            let (book, correct) = ([len(x), time(t)], [len(s.x_b), time(s.t_b)]);
+            if book != correct {
+                let [x_book, t_book] = book;
+                let [x_b, t_b] = correct;
+                out.note(
+                    "stopping.note.book_friction",
+                    vec![x_book, t_book, x_b, t_b],
+                );
+            }
         }
-        (Resistance::SpringQuadratic { .. }, Some(x), _) => {
+        (Resistance::SpringQuadratic { .. }, Some(x), _) if len(x) != len(s.x_b) => {
             out.note("stopping.note.book_quadratic", vec![len(x), len(s.x_b)]);
         }
         _ => {}
