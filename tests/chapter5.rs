@@ -4,6 +4,7 @@
 //! numerical integration; limiting cases.
 
 use impacts::form::Outcome;
+use impacts::model::OutValue;
 use impacts::numerics::roots::brent;
 use impacts::physics::bending::{BendingState, PlasticBeam, Section};
 use impacts::physics::buckling::{clamped_pinned_root, deflected_stress, euler, Ends};
@@ -46,6 +47,7 @@ fn example_1() -> BallBeam {
         t: 0.003,
         l: 0.1,
         bending: true,
+        g: G_STANDARD,
     }
 }
 
@@ -399,7 +401,11 @@ fn row_55_deflection_equal_to_the_diameter_gives_nine_times_the_stress() {
     let d: f64 = 0.02;
     let (s, z) = (PI * d * d / 4.0, PI * d.powi(3) / 32.0);
     let f = 1000.0;
-    assert_rel(deflected_stress(f, s, z, d).unwrap() / (f / s), 9.0, 1e-12);
+    assert_rel(
+        deflected_stress(f, s, z, d, Ends::PinnedPinned).unwrap() / (f / s),
+        9.0,
+        1e-12,
+    );
     let c = preset("buckling", "round-bar");
     assert_rel(num(&c, "sigma_max_ratio"), 9.0, 1e-5);
     // σ_cr = π² E/λ² (5.19) and F_cr/S (5.18) agree.
@@ -661,4 +667,91 @@ fn rows_79_80_table_5_2_fracture_energies_from_5_27() {
         let c = preset("fracture", id);
         assert!(num(&c, "K_I") > 0.0 && num(&c, "G_C") > 0.0, "{id}");
     }
+}
+
+/// The buckled shapes w(βx) of the four bars (each solves w'''' + w'' = 0 in
+/// βx with its end conditions), sampled: the largest |w''| over the largest
+/// |w| is the moment factor c of M_max = c F w_max, as F = β² E J.
+#[test]
+fn bending_moment_of_a_buckled_bar_follows_its_mode_shape() {
+    let beta_l = clamped_pinned_root();
+    type Shape = fn(f64, f64) -> (f64, f64);
+    let shapes: [(Ends, f64, Shape); 4] = [
+        (Ends::PinnedPinned, PI, |x, _| (x.sin(), -x.sin())),
+        (Ends::ClampedClamped, 2.0 * PI, |x, _| {
+            (1.0 - x.cos(), x.cos())
+        }),
+        (Ends::ClampedFree, PI / 2.0, |x, _| (1.0 - x.cos(), x.cos())),
+        (Ends::ClampedPinned, beta_l, |x, bl| {
+            (bl * (1.0 - x.cos()) - x + x.sin(), bl * x.cos() - x.sin())
+        }),
+    ];
+    for (ends, span, shape) in shapes {
+        let (mut w_max, mut curvature_max) = (0.0f64, 0.0f64);
+        for i in 0..=100_000 {
+            let (w, w2) = shape(span * f64::from(i) / 100_000.0, beta_l);
+            w_max = w_max.max(w.abs());
+            curvature_max = curvature_max.max(w2.abs());
+        }
+        assert_rel(ends.moment_factor(), curvature_max / w_max, 1e-8);
+    }
+    // A round bar deflected by its diameter: 1 + 8c times the compression.
+    let c = computed("buckling", &[("ends", "clamped-clamped")]);
+    assert_rel(num(&c, "sigma_max_ratio"), 5.0, 1e-5);
+    let c = computed("buckling", &[("ends", "clamped-pinned")]);
+    assert_rel(num(&c, "sigma_max_ratio"), 1.0 + 8.0 * 0.732644, 1e-5);
+}
+
+/// A limit met exactly counts as met, though floating point lands a hair below it.
+#[test]
+fn flags_at_their_limit_hold() {
+    let c = computed("material-tests", &[("L0", "40 mm"), ("Lu", "46 mm")]);
+    assert!((0.046 - 0.04) / 0.04 < 0.15, "the case must round below");
+    assert_eq!(c.value("ductility_ok"), Some(&OutValue::Bool(true)));
+    let c = computed(
+        "notch",
+        &[
+            ("alpha", "2.3"),
+            ("sigma_nom", "100 MPa"),
+            ("sigma_p", "230 MPa"),
+        ],
+    );
+    assert_eq!(c.value("fails"), Some(&OutValue::Bool(true)));
+}
+
+/// Beyond yield no law may rise more steeply than the elastic line: the
+/// permanent strain ε − σ/E would shrink as the load grows.
+#[test]
+fn hardening_steeper_than_elastic_is_refused() {
+    let bilinear = run(
+        "stress-strain",
+        &[("model", "bilinear"), ("E_pl", "300 GPa")],
+    );
+    assert!(bilinear.error_for("E_pl").is_some(), "{bilinear:?}");
+    let power = run(
+        "stress-strain",
+        &[("model", "power"), ("K", "1e-4"), ("m", "0.5")],
+    );
+    assert!(power.error_for("m").is_some(), "{power:?}");
+    // Just below E the bilinear law still computes, with a plastic part.
+    let c = computed(
+        "stress-strain",
+        &[("model", "bilinear"), ("E_pl", "200 GPa")],
+    );
+    assert!(num(&c, "w_pl") > 0.0);
+}
+
+#[test]
+fn ductility_demand_is_on_the_proportional_bar_and_strength_above_yield() {
+    let has_note = |l0: &str, lu: &str| {
+        computed("material-tests", &[("L0", l0), ("Lu", lu)])
+            .notes
+            .iter()
+            .any(|n| n.key == "material-tests.note.not_proportional")
+    };
+    // S0 = 78.54 mm² (10 mm diameter): L0 = 5.65 √S0 = 50.07 mm.
+    assert!(!has_note("50 mm", "63 mm"));
+    assert!(has_note("100 mm", "116 mm"));
+    let weaker = run("material-tests", &[("sigma_p", "200 MPa")]);
+    assert!(weaker.error_for("sigma_p").is_some(), "{weaker:?}");
 }

@@ -8,6 +8,7 @@ use crate::model::{
 use crate::physics::contact::{
     allowable, ball_on_beam, peak_force, stored_energy, BallBeam, BallBeamImpact,
 };
+use crate::physics::reaches;
 use crate::plot::{sample, Axis, Marker, Plot, Series};
 use crate::units::Quantity;
 
@@ -46,6 +47,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Input::number("l", "l", Quantity::Length, "100", "mm").positive().when("mode", BALL),
         Input::choice("bending", &["quasi-static", "contact-only"], "quasi-static").when("mode", BALL),
         Input::number("sigma_p", "σ_p", Quantity::Pressure, "50", "MPa").positive().when("mode", BALL),
+        Input::number("g", "g", Quantity::Acceleration, "9.81", "m/s²").positive().when("mode", BALL),
         Input::number("E_imp", "E_imp", Quantity::Energy, "16.067", "mJ").positive().when("mode", COMPLIANCES),
         Input::number("C0", "C_0", Quantity::Compliance, "0.0132", "mm/N").non_negative().when("mode", COMPLIANCES),
         Input::number("C_cont", "C_cont", Quantity::ContactCompliance, "0.2605", "µm/N^(2/3)").non_negative().when("mode", COMPLIANCES),
@@ -115,6 +117,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         t: values.num("t")?,
         l: values.num("l")?,
         bending: values.choice("bending")? == "quasi-static",
+        g: values.num("g")?,
     };
     let r = ball_on_beam(&beam)?;
     let sigma_p = values.num("sigma_p")?;
@@ -149,7 +152,10 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
 /// Which stress reaches the strength σ_p: bending breaks the beam, the
 /// contact stress starts a cone crack at the surface (Fig. 5.15).
 fn verdict(r: &BallBeamImpact, sigma_p: f64) -> &'static str {
-    match (r.sigma_bend >= sigma_p, r.contact.sigma_cont >= sigma_p) {
+    match (
+        reaches(r.sigma_bend, sigma_p),
+        reaches(r.contact.sigma_cont, sigma_p),
+    ) {
         (false, false) => "survives",
         (true, false) => "breaks-bending",
         (false, true) => "cracks-contact",

@@ -13,7 +13,7 @@ pub static CALCULATOR: Calculator = Calculator {
     chapter: 5,
     section: "5.6",
     equations: &[
-        Equation { number: "5.15–5.16", mathml: "<msub><mi>σ</mi><mi>tl</mi></msub><mo>=</mo><mfrac><mi>F</mi><mi>S</mi></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>σ</mi><mtext>max</mtext></msub><mo>=</mo><msub><mi>σ</mi><mi>tl</mi></msub><mo>+</mo><mfrac><mrow><mi>F</mi><mi>e</mi></mrow><mi>Z</mi></mfrac>" },
+        Equation { number: "5.15–5.16", mathml: "<msub><mi>σ</mi><mi>tl</mi></msub><mo>=</mo><mfrac><mi>F</mi><mi>S</mi></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>σ</mi><mtext>max</mtext></msub><mo>=</mo><msub><mi>σ</mi><mi>tl</mi></msub><mo>+</mo><mfrac><mrow><mi>c</mi><mi>F</mi><mi>d</mi></mrow><mi>Z</mi></mfrac><mo>,</mo><mspace width=\"0.5em\"/><mi>c</mi><mo>=</mo><mn>1</mn><mo>,</mo><mspace width=\"0.3em\"/><mn>0.5</mn><mo>,</mo><mspace width=\"0.3em\"/><mn>1</mn><mo>,</mo><mspace width=\"0.3em\"/><mn>0.7326</mn>" },
         Equation { number: "5.17", mathml: "<msub><mi>σ</mi><mtext>max</mtext></msub><mo>=</mo><msub><mi>σ</mi><mi>tl</mi></msub><mo>[</mo><mn>1</mn><mo>+</mo><mn>8</mn><mo>(</mo><mi>d</mi><mo>/</mo><mi>D</mi><mo>)</mo><mo>]</mo><mspace width=\"0.5em\"/><mtext>(round bar)</mtext>" },
         Equation { number: "5.18", mathml: "<msub><mi>F</mi><mi>cr</mi></msub><mo>=</mo><mfrac><mrow><msup><mi>π</mi><mn>2</mn></msup><mi>E</mi><mi>J</mi></mrow><msubsup><mi>l</mi><mn>0</mn><mn>2</mn></msubsup></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>l</mi><mn>0</mn></msub><mo>=</mo><mi>K</mi><mi>l</mi>" },
         Equation { number: "5.19", mathml: "<msub><mi>σ</mi><mi>cr</mi></msub><mo>=</mo><mfrac><mrow><msup><mi>π</mi><mn>2</mn></msup><mi>E</mi></mrow><msup><mi>λ</mi><mn>2</mn></msup></mfrac><mo>,</mo><mspace width=\"1em\"/><mi>λ</mi><mo>=</mo><mfrac><msub><mi>l</mi><mn>0</mn></msub><mi>i</mi></mfrac><mo>,</mo><mspace width=\"1em\"/><mi>i</mi><mo>=</mo><msqrt><mi>J</mi><mo>/</mo><mi>S</mi></msqrt>" },
@@ -40,6 +40,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Output::text("euler_valid", "σ_cr < σ_Y"),
         Output::number("sigma_max", "σ_max", Quantity::Pressure, "MPa"),
         Output::number("sigma_max_ratio", "σ_max/σ_tl", Quantity::Dimensionless, ""),
+        Output::number("moment_factor", "c", Quantity::Dimensionless, ""),
     ],
     plots: &["sigma-slenderness"],
     presets: &[
@@ -65,7 +66,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     let ends = ends(values)?;
     let b = euler(e, values.num("J")?, s, values.num("l")?, ends)?;
     let sigma_y = values.num("sigma_Y")?;
-    let sigma_max = deflected_stress(b.f_cr, s, values.num("Z")?, values.num("d")?)?;
+    let sigma_max = deflected_stress(b.f_cr, s, values.num("Z")?, values.num("d")?, ends)?;
     let mut out = Computed::default();
     out.num("F_cr", b.f_cr)
         .num("sigma_cr", b.sigma_cr)
@@ -88,7 +89,8 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         }
     }
     out.num("sigma_max", sigma_max)
-        .num("sigma_max_ratio", sigma_max / b.sigma_cr);
+        .num("sigma_max_ratio", sigma_max / b.sigma_cr)
+        .num("moment_factor", ends.moment_factor());
     if ends == Ends::ClampedClamped {
         // (6.13) with c = 4 gives π² E J/(4 l²), 16 times too low (errata A7).
         out.note(

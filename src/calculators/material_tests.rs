@@ -1,9 +1,11 @@
 //! Sec. 5.2: ductility, contraction and notch toughness from the tensile and
 //! the pendulum impact test (Eqs. (5.5)–(5.7)), with the demands quoted there.
 
+use crate::calculators::with_unit;
+use crate::message::message;
 use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
 use crate::physics::materials::{material_tests, DUCTILITY_DEMANDED, STRENGTH_RATIO_DEMANDED};
-use crate::physics::positive;
+use crate::physics::{positive, reaches};
 use crate::units::Quantity;
 
 pub static CALCULATOR: Calculator = Calculator {
@@ -54,12 +56,33 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         "sigma_p",
         positive("sigma_p", values.num("sigma_p")?)? / positive("sigma_Y", values.num("sigma_Y")?)?,
     )?;
+    // The ultimate strength is the largest stress of the test, so never
+    // below the stress at which the bar yielded.
+    if ratio < 1.0 {
+        return Err(CalcError::new(
+            Some("sigma_p"),
+            message!("error.materials.ultimate_below_yield"),
+        ));
+    }
     let mut out = Computed::default();
     out.num("A", t.a)
-        .flag("ductility_ok", t.a >= DUCTILITY_DEMANDED)
+        .flag("ductility_ok", reaches(t.a, DUCTILITY_DEMANDED))
         .num("Z", t.z)
         .num("KC", t.kc)
         .num("strength_ratio", ratio)
-        .flag("strength_ok", ratio >= STRENGTH_RATIO_DEMANDED);
+        .flag("strength_ok", reaches(ratio, STRENGTH_RATIO_DEMANDED));
+    // The 15 % demand is on A₅, measured on the short proportional bar
+    // L0 = 5.65 √S0 (five diameters); a longer gauge gives a smaller A.
+    let (l0, s0) = (values.num("L0")?, values.num("S0")?);
+    let proportional = 5.65 * s0.sqrt();
+    if (l0 / proportional - 1.0).abs() > 0.02 {
+        out.note(
+            "material-tests.note.not_proportional",
+            vec![
+                with_unit(proportional, Quantity::Length, "mm"),
+                with_unit(l0, Quantity::Length, "mm"),
+            ],
+        );
+    }
     Ok(out)
 }

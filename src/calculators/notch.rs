@@ -3,6 +3,7 @@
 
 use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
 use crate::physics::fracture::notch;
+use crate::physics::reaches;
 use crate::units::Quantity;
 
 pub static CALCULATOR: Calculator = Calculator {
@@ -36,6 +37,6 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     let mut out = Computed::default();
     out.num("sigma_max", n.sigma_max)
         .num("sigma_nom_fail", n.sigma_nom_fail)
-        .flag("fails", n.sigma_max >= sigma_p);
+        .flag("fails", reaches(n.sigma_max, sigma_p));
     Ok(out)
 }

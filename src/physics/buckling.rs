@@ -107,11 +107,33 @@ pub fn limit_slenderness(e: f64, sigma_y: f64) -> f64 {
     PI * (e / sigma_y).sqrt()
 }
 
-/// Largest stress in a bar deflected by d under the force F: the uniform
-/// compression F/S (5.15) plus the bending F d/Z (5.16), Pa. For a round
-/// bar of diameter D this is σ_tl (1 + 8 d/D) (5.17).
-pub fn deflected_stress(f: f64, s: f64, z: f64, d: f64) -> Result<f64, ParamError> {
+impl Ends {
+    /// The largest bending moment of the buckled shape over F times its
+    /// largest deflection, M_max/(F w_max) = max|w''|/(β² max|w|) with
+    /// β² = F/(E J). Pinned–pinned (a half sine) and the cantilever (a
+    /// quarter cosine) take their moment F·w_max where the deflection is
+    /// largest, as (5.16) assumes; clamped–clamped, w = (d/2)(1 − cos 2πx/l),
+    /// has half of it, at the ends and in the middle; clamped–pinned,
+    /// w ∝ βl(1 − cos βx) − βx + sin βx, has √(1 + (βl)²)/(2π) = 0.7326.
+    pub fn moment_factor(self) -> f64 {
+        match self {
+            Ends::PinnedPinned | Ends::ClampedFree => 1.0,
+            Ends::ClampedClamped => 0.5,
+            Ends::ClampedPinned => {
+                let beta_l = clamped_pinned_root();
+                (1.0 + beta_l * beta_l).sqrt() / (2.0 * PI)
+            }
+        }
+    }
+}
+
+/// Largest stress in a bar with these ends, buckled to the largest lateral
+/// deflection d under the force F: the uniform compression F/S (5.15) plus
+/// the bending c F d/Z, Pa, with c = [`Ends::moment_factor`] (1 for the
+/// pinned bar of (5.16); for a round pinned bar of diameter D this is
+/// σ_tl (1 + 8 d/D) (5.17)).
+pub fn deflected_stress(f: f64, s: f64, z: f64, d: f64, ends: Ends) -> Result<f64, ParamError> {
     let d = non_negative("d", d)?;
     let z = positive("Z", z)?;
-    finite("d", f / s + f * d / z)
+    finite("d", f / s + ends.moment_factor() * f * d / z)
 }

@@ -6,7 +6,7 @@
 //! tensile stress (5.33) at the edge of the contact uses the Poisson ratio
 //! of the beam, the body being damaged (decision D8).
 
-use super::{finite, in_range, non_negative, positive, Fault, ParamError, G_STANDARD};
+use super::{finite, in_range, non_negative, positive, Fault, ParamError};
 use crate::message::{display_as_message, message, Message};
 use crate::numerics::roots::{brent, RootError};
 use std::f64::consts::PI;
@@ -145,6 +145,9 @@ pub struct BallBeam {
     /// Whether the beam bends during the impact (quasi-statically) or only
     /// the contact takes the energy (a tiny, fast particle, Example 2).
     pub bending: bool,
+    /// Acceleration of gravity for the ball's weight, the static load it is
+    /// compared with, m/s².
+    pub g: f64,
 }
 
 /// Everything Sec. 5.9 computes for one impact.
@@ -197,7 +200,7 @@ pub fn ball_on_beam(p: &BallBeam) -> Result<BallBeamImpact, ContactError> {
     let c_cont = contact_compliance(r_e, e_e);
     let e_imp = 0.5 * m * v0 * v0;
     let f = peak_force(e_imp, c0, c_cont)?;
-    let f_static = m * G_STANDARD;
+    let f_static = m * positive("g", p.g)?;
     let r = BallBeamImpact {
         e_imp,
         c0,

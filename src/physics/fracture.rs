@@ -1,7 +1,7 @@
 //! Secs. 5.7–5.8: stress concentration at notches (Eqs. (5.20)–(5.21)) and
 //! linear elastic fracture mechanics of a crack (Eqs. (5.22)–(5.27)).
 
-use super::{finite, in_range, positive, Fault, ParamError};
+use super::{finite, in_range, positive, reaches, Fault, ParamError};
 use crate::message::{display_as_message, message, Message};
 use thiserror::Error;
 
@@ -101,7 +101,7 @@ pub fn crack(
     let plane_strain = (1.0 - nu * nu) / e;
     let c = Crack {
         k_i,
-        fails: k_i >= k_c,
+        fails: reaches(k_i, k_c),
         safety_factor: k_c / k_i,
         sigma_cr: k_c / (y * l.sqrt()),
         l_cr: (k_c / (y * sigma)).powi(2),

@@ -12,6 +12,8 @@ pub enum MaterialError {
     Param(#[from] ParamError),
     AboveYield { sigma: f64, sigma_y: f64 },
     PowerBelowElastic { eps_power: f64, eps_y: f64 },
+    HardeningAboveElastic { e_pl: f64, e: f64 },
+    PowerExponentBelowOne { m: f64 },
     Shorter { lu: f64, l0: f64 },
     Wider { su: f64, s0: f64 },
     PronyLengths { c: usize, tau: usize },
@@ -24,6 +26,8 @@ impl Fault for MaterialError {
             MaterialError::Param(p) => Some(p.input()),
             MaterialError::AboveYield { .. } => Some("sigma"),
             MaterialError::PowerBelowElastic { .. } => Some("K"),
+            MaterialError::HardeningAboveElastic { .. } => Some("E_pl"),
+            MaterialError::PowerExponentBelowOne { .. } => Some("m"),
             MaterialError::Shorter { .. } => Some("Lu"),
             MaterialError::Wider { .. } => Some("Su"),
             MaterialError::PronyLengths { .. } => Some("tau_list"),
@@ -39,6 +43,12 @@ impl Fault for MaterialError {
             }
             MaterialError::PowerBelowElastic { eps_power, eps_y } => {
                 message!("error.materials.power_below_elastic", *eps_power, *eps_y)
+            }
+            MaterialError::HardeningAboveElastic { e_pl, e } => {
+                message!("error.materials.hardening_above_elastic", *e_pl, *e)
+            }
+            MaterialError::PowerExponentBelowOne { m } => {
+                message!("error.materials.power_exponent_below_one", *m)
             }
             MaterialError::Shorter { lu, l0 } => message!("error.materials.shorter", *lu, *l0),
             MaterialError::Wider { su, s0 } => message!("error.materials.wider", *su, *s0),
@@ -95,12 +105,22 @@ impl Law {
                 positive("E", e)?;
                 positive("sigma_Y", sigma_y)?;
                 positive("E_pl", e_pl)?;
+                // A plastic strain cannot shrink as the load grows: the
+                // curve beyond yield must be less steep than the elastic line.
+                if e_pl >= e {
+                    return Err(MaterialError::HardeningAboveElastic { e_pl, e });
+                }
             }
             Law::Power { e, sigma_y, k, m } => {
                 positive("E", e)?;
                 positive("sigma_Y", sigma_y)?;
                 positive("K", k)?;
                 positive("m", m)?;
+                // dε/dσ = K m σ^(m−1) falls with σ for m < 1, so beyond some
+                // stress the curve would be steeper than the elastic line.
+                if m < 1.0 {
+                    return Err(MaterialError::PowerExponentBelowOne { m });
+                }
                 let eps_power = k * (sigma_y / POWER_LAW_STRESS_UNIT).powf(m);
                 let eps_y = sigma_y / e;
                 if !(eps_power >= eps_y * (1.0 - 1e-9)) {

@@ -152,5 +152,12 @@ pub fn finite(name: &'static str, value: f64) -> Result<f64, ParamError> {
     }
 }
 
+/// Whether `value` reaches `limit` (value ≥ limit > 0), counting as equal
+/// what differs only by the rounding of floating point: a test elongation of
+/// exactly 15 % computes as (46 − 40)/40 = 0.149999….
+pub fn reaches(value: f64, limit: f64) -> bool {
+    value >= limit * (1.0 - 1e-12)
+}
+
 /// Standard gravity used by the book, m/s².
 pub const G_STANDARD: f64 = 9.81;
