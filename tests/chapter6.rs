@@ -355,6 +355,17 @@ fn ring_sections_and_plane_strain() {
         rect.f_yield(),
         "first yield is elastic, no factor"
     );
+    // The book's formulas keep the book's factor 4/3 of its REMARK.
+    assert_relative_eq!(
+        long.f_collapse_book(),
+        rect.f_collapse_book() * 4.0 / 3.0,
+        max_relative = 1e-15
+    );
+    assert_relative_eq!(
+        long.w_flatten_book(),
+        rect.w_flatten_book() * 4.0 / 3.0,
+        max_relative = 1e-15
+    );
     // Bad sections name their field.
     let e = Ring::new(2.0, 0.05, Section::Moduli { z: 2.0, z_pl: 1.0 }, 1.0, false).unwrap_err();
     assert!(matches!(e, RingError::ModuliOrder { .. }));

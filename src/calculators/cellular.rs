@@ -93,8 +93,15 @@ fn results(values: &Values) -> Result<Computed, CalcError> {
             "MPa",
         )],
     );
-    if sigma_pl > layer.sigma_cr {
-        out.note("cellular.note.plateau_above_buckling", vec![]);
+    // σ_pl is a stress on the whole layer, σ_cr one in a wall: walls loaded
+    // along their length carry the load on about the fraction r of the area.
+    let wall_stress = sigma_pl / layer.r;
+    if wall_stress > layer.sigma_cr {
+        let mpa = |s: f64| crate::calculators::with_unit(s, Quantity::Pressure, "MPa");
+        out.note(
+            "cellular.note.plateau_above_buckling",
+            vec![mpa(sigma_pl), mpa(wall_stress), mpa(layer.sigma_cr)],
+        );
     }
 
     let eps_end = 1.0 - (1.0 - eps_d) / 4f64.cbrt();

@@ -103,6 +103,9 @@ pub struct Ring {
     pub sigma_y: f64,
     /// σ_Y times the plane-strain factor where it applies (plastic moments).
     pub sigma_y_plastic: f64,
+    /// The same with the book's factor 4/3 (its REMARK in 6.1), for the
+    /// book's formulas.
+    pub sigma_y_plastic_book: f64,
 }
 
 impl Ring {
@@ -132,6 +135,11 @@ impl Ring {
             sigma_y,
             sigma_y_plastic: if plane_strain {
                 sigma_y * PLANE_STRAIN_FACTOR
+            } else {
+                sigma_y
+            },
+            sigma_y_plastic_book: if plane_strain {
+                sigma_y * PLANE_STRAIN_FACTOR_BOOK
             } else {
                 sigma_y
             },
@@ -167,6 +175,11 @@ impl Ring {
         self.sigma_y_plastic * self.z_pl
     }
 
+    /// The plastic moment as the book takes it (4/3 in plane strain), N·m.
+    fn m_pl_book(&self) -> f64 {
+        self.sigma_y_plastic_book * self.z_pl
+    }
+
     /// Force at first yield, σ_Y Z/(c_A R), N; π σ_Y Z/R for n = 2, Eq. (6.5).
     pub fn f_yield(&self) -> f64 {
         self.sigma_y * self.z / (self.c_a * self.r)
@@ -182,9 +195,10 @@ impl Ring {
         4.0 * self.m_pl() / self.r / (0.5 * self.phi0()).tan()
     }
 
-    /// The book's collapse load (4 M_pl/R)/sin(π/n), N, Eq. (6.11).
+    /// The book's collapse load (4 M_pl/R)/sin(π/n), N, Eq. (6.11), with its
+    /// plastic moment (4/3 in plane strain).
     pub fn f_collapse_book(&self) -> f64 {
-        4.0 * self.m_pl() / self.r / self.phi0().sin()
+        4.0 * self.m_pl_book() / self.r / self.phi0().sin()
     }
 
     /// Rigid-plastic flattening of the 2n-hinge mechanism: each arc between
@@ -215,9 +229,10 @@ impl Ring {
         2.0 * self.n as f64 * self.m_pl() * (PI - self.phi0())
     }
 
-    /// The book's flattening work 4 M_pl, J, Eq. (6.9) (n = 2).
+    /// The book's flattening work 4 M_pl, J, Eq. (6.9) (n = 2), with its
+    /// plastic moment.
     pub fn w_flatten_book(&self) -> f64 {
-        4.0 * self.m_pl()
+        4.0 * self.m_pl_book()
     }
 }
 
