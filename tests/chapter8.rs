@@ -342,3 +342,34 @@ mod algebra {
         }
     }
 }
+
+/// Sec. 8.2: the argument of exp, sin, log … must be a pure number; a
+/// square root halves the dimension.
+#[test]
+fn functions_need_dimensionless_arguments() {
+    let homogeneous = |formula: &str, vars: &str| {
+        computed("homogeneity", &[("formula", formula), ("vars", vars)]).value("homogeneous")
+            == Some(&OutValue::Bool(true))
+    };
+    assert!(!homogeneous("y = A*exp(t)", "y:m,A:m,t:s"));
+    assert!(homogeneous(
+        "y = A*exp(-t/T)*sin(w*t)",
+        "y:m,A:m,t:s,T:s,w:Hz"
+    ));
+    assert!(homogeneous("v = sqrt(2*g*h)", "v:m/s,g:m/s^2,h:m"));
+    assert!(!homogeneous("v = sqrt(g*h^2)", "v:m/s,g:m/s^2,h:m"));
+    let unknown = run(
+        "homogeneity",
+        &[("formula", "y = foo(t)"), ("vars", "y:m,t:s")],
+    );
+    assert!(unknown.error_for("formula").is_some(), "{unknown:?}");
+}
+
+/// Exponents that outgrow exact arithmetic give a message, never a wrapped
+/// number taken for a result.
+#[test]
+fn overflowing_exponents_are_an_error() {
+    let huge = "y = ((((((((L^65536)^65536)^65536)^65536)^65536)^65536)^65536)^65536)*y";
+    let outcome = run("homogeneity", &[("formula", huge), ("vars", "y:m,L:m")]);
+    assert!(outcome.error_for("formula").is_some(), "{outcome:?}");
+}

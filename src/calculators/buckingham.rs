@@ -89,7 +89,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             .collect();
         out.note("buckingham.note.formulas", vec![formulas.join(", ")]);
         let repeating: Vec<&str> = result.repeating.iter().map(|&i| names[i]).collect();
-        out.note("buckingham.note.repeating", vec![repeating.join(", ")]);
+        if !repeating.is_empty() {
+            out.note("buckingham.note.repeating", vec![repeating.join(", ")]);
+        }
         out.note("buckingham.note.not_unique", vec![]);
         let dropped: Vec<&str> = (0..n)
             .filter(|&i| result.groups.iter().all(|g| g[i] == 0))

@@ -35,6 +35,8 @@ pub enum DimError {
     TwoUnknowns { first: String, second: String },
     Nonlinear { name: String },
     TooLarge,
+    FormulaTooLarge,
+    UnknownFunction { name: String },
 }
 
 impl Fault for DimError {
@@ -53,7 +55,9 @@ impl Fault for DimError {
             DimError::Formula { .. }
             | DimError::UnknownVariable { .. }
             | DimError::TwoUnknowns { .. }
-            | DimError::Nonlinear { .. } => Some("formula"),
+            | DimError::Nonlinear { .. }
+            | DimError::FormulaTooLarge
+            | DimError::UnknownFunction { .. } => Some("formula"),
         }
     }
 
@@ -87,6 +91,14 @@ impl Fault for DimError {
             }
             DimError::Nonlinear { name } => message!("error.dim.nonlinear", name.clone()),
             DimError::TooLarge => Message::key("error.dim.too_large"),
+            DimError::FormulaTooLarge => Message::key("error.dim.formula.too_large"),
+            DimError::UnknownFunction { name } => {
+                message!(
+                    "error.dim.formula.function",
+                    name.clone(),
+                    FUNCTIONS.join(", ")
+                )
+            }
         }
     }
 }
@@ -111,8 +123,16 @@ fn gcd(a: i128, b: i128) -> i128 {
 impl Ratio {
     pub const ZERO: Ratio = Ratio { num: 0, den: 1 };
     pub const ONE: Ratio = Ratio { num: 1, den: 1 };
+    /// What an operation gives whose result does not fit (or a division by
+    /// zero): every operation on it gives it again, so one check of
+    /// [`Ratio::is_exact`] at the end finds it, and no wrapped number is
+    /// ever taken for a result.
+    const OVERFLOW: Ratio = Ratio { num: 0, den: 0 };
 
     pub fn new(num: i128, den: i128) -> Ratio {
+        if den == 0 {
+            return Ratio::OVERFLOW;
+        }
         let g = gcd(num, den).max(1);
         let sign = if den < 0 { -1 } else { 1 };
         Ratio {
@@ -126,7 +146,19 @@ impl Ratio {
     }
 
     pub fn is_zero(self) -> bool {
-        self.num == 0
+        self.num == 0 && self.den != 0
+    }
+
+    /// False for the result of an operation that overflowed.
+    pub fn is_exact(self) -> bool {
+        self.den != 0
+    }
+
+    fn checked(num: Option<i128>, den: Option<i128>) -> Ratio {
+        match (num, den) {
+            (Some(num), Some(den)) => Ratio::new(num, den),
+            _ => Ratio::OVERFLOW,
+        }
     }
 
     pub fn num(self) -> i128 {
@@ -142,7 +174,12 @@ impl Ratio {
     }
 
     fn add(self, o: Ratio) -> Ratio {
-        Ratio::new(self.num * o.den + o.num * self.den, self.den * o.den)
+        let num = self
+            .num
+            .checked_mul(o.den)
+            .zip(o.num.checked_mul(self.den))
+            .and_then(|(a, b)| a.checked_add(b));
+        Ratio::checked(num, self.den.checked_mul(o.den))
     }
 
     fn sub(self, o: Ratio) -> Ratio {
@@ -157,12 +194,12 @@ impl Ratio {
     }
 
     fn mul(self, o: Ratio) -> Ratio {
-        Ratio::new(self.num * o.num, self.den * o.den)
+        Ratio::checked(self.num.checked_mul(o.num), self.den.checked_mul(o.den))
     }
 
-    /// `self / o`; `o` must not be zero.
+    /// `self / o` (overflow where `o` is zero).
     fn div(self, o: Ratio) -> Ratio {
-        Ratio::new(self.num * o.den, self.den * o.num)
+        Ratio::checked(self.num.checked_mul(o.den), self.den.checked_mul(o.num))
     }
 }
 
@@ -245,10 +282,18 @@ impl DimensionMatrix {
 /// Scales a rational vector to the smallest integers with the same
 /// direction (the first non-zero entry's sign kept).
 fn smallest_integers(vector: &[Ratio]) -> Result<Vec<i64>, DimError> {
-    let lcm = vector
+    if !vector.iter().all(|x| x.is_exact()) {
+        return Err(DimError::TooLarge);
+    }
+    let lcm = vector.iter().try_fold(1i128, |l, x| {
+        (l / gcd(l, x.den()))
+            .checked_mul(x.den())
+            .ok_or(DimError::TooLarge)
+    })?;
+    let ints: Vec<i128> = vector
         .iter()
-        .fold(1i128, |l, x| l / gcd(l, x.den()) * x.den());
-    let ints: Vec<i128> = vector.iter().map(|x| x.num() * (lcm / x.den())).collect();
+        .map(|x| x.num().checked_mul(lcm / x.den()).ok_or(DimError::TooLarge))
+        .collect::<Result<_, _>>()?;
     let g = ints.iter().fold(0, |g, &x| gcd(g, x)).max(1);
     ints.iter()
         .map(|&x| i64::try_from(x / g).map_err(|_| DimError::TooLarge))
@@ -534,6 +579,10 @@ impl LinearDimension {
         self.unknown.iter().any(|x| !x.is_zero())
     }
 
+    fn is_exact(&self) -> bool {
+        self.fixed.iter().chain(&self.unknown).all(|x| x.is_exact())
+    }
+
     /// As text over the base units, `kg*m^-1*s^-2`, `m^(S-2)`, `1`.
     pub fn text(&self, symbol: &str) -> String {
         let factors: Vec<String> = (0..7)
@@ -786,9 +835,11 @@ impl Reader<'_> {
             }
             Some(Token::Name(name)) => {
                 self.at += 1;
-                self.variables
-                    .iter()
-                    .find(|v| v.name == name)
+                let variable = self.variables.iter().find(|v| v.name == name);
+                if variable.is_none() && self.eat('(') {
+                    return self.function(name);
+                }
+                variable
                     .map(|v| LinearDimension::of(&v.dimension))
                     .ok_or(DimError::UnknownVariable { name })
             }
@@ -803,6 +854,32 @@ impl Reader<'_> {
             }
             _ => Err(self.expected("error.dim.formula.operand")),
         }
+    }
+}
+
+/// The functions a formula may call. A square root halves the dimension;
+/// every other function needs a pure number (Sec. 8.2: the arguments of sin,
+/// exp, log … must be dimensionless) and gives one.
+const FUNCTIONS: [&str; 14] = [
+    "sqrt", "sin", "cos", "tan", "asin", "acos", "atan", "sinh", "cosh", "tanh", "exp", "ln",
+    "log", "log10",
+];
+
+impl Reader<'_> {
+    /// name '(' sum ')', the '(' already read.
+    fn function(&mut self, name: String) -> Result<LinearDimension, DimError> {
+        if !FUNCTIONS.contains(&name.as_str()) {
+            return Err(DimError::UnknownFunction { name });
+        }
+        let argument = self.sum()?;
+        if !self.eat(')') {
+            return Err(self.expected("error.dim.formula.close"));
+        }
+        if name == "sqrt" {
+            return Ok(argument.scale(Ratio::new(1, 2)));
+        }
+        self.equal.push((argument, LinearDimension::NONE));
+        Ok(LinearDimension::NONE)
     }
 }
 
@@ -834,6 +911,13 @@ pub fn check_homogeneity(formula: &str, variables: &[Variable]) -> Result<Homoge
     let mut equal = reader.equal;
     equal.insert(0, (left, right));
     let verdict = solve(&equal, reader.symbol.is_some());
+    let exact = match verdict {
+        Verdict::Homogeneous { exponent } => exponent.is_none_or(Ratio::is_exact),
+        _ => true,
+    };
+    if !exact || !equal.iter().all(|(a, b)| a.is_exact() && b.is_exact()) {
+        return Err(DimError::FormulaTooLarge);
+    }
     Ok(Homogeneity {
         left,
         right,
