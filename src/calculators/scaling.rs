@@ -58,7 +58,8 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         .num("k_E", k.energy)
         .num("k_a", k.acceleration)
         .num("v_m", v_m);
-    if law == Law::StrainRate {
+    // A full-size "model" (k_L = 1) is the prototype: nothing to warn of.
+    if law == Law::StrainRate && k.length != 1.0 {
         out.note("scaling.note.strain_rate", vec![]);
     }
     Ok(out)
