@@ -12,7 +12,7 @@ use impacts::physics::waves::{
 use impacts::physics::Fault;
 
 mod common;
-use common::assert_rounds;
+use common::{assert_rounds, computed, num, preset, run};
 
 const E_STEEL: f64 = 210e9;
 const RHO_STEEL: f64 = 7850.0;
@@ -70,7 +70,13 @@ fn rows_41_43_c1_over_c() {
         "grows without bound at μ → 0.5"
     );
     assert_eq!(c1_over_c(0.5).unwrap_err().input(), "mu");
-    assert!(c1_over_c(-0.1).is_err());
+    // Auxetic materials (μ < 0) are isotropic solids too, down to μ > −1.
+    assert_relative_eq!(
+        c1_over_c(-0.1).unwrap(),
+        (1.1f64 / (0.9 * 1.2)).sqrt(),
+        max_relative = 1e-15
+    );
+    assert!(c1_over_c(-1.0).is_err());
 }
 
 #[test]
@@ -611,4 +617,54 @@ fn hydraulic_shock_gradual_closure_follows_the_2l_over_c_rule() {
             .input(),
         Some("t_close")
     );
+}
+
+/// A probe time past the followed round trips has no known waves: a
+/// message on t, not a stress of zero.
+#[test]
+fn probe_beyond_the_window_is_refused() {
+    // The heavy striker of the presets is still in contact at 3 ms (until 4.19 ms).
+    let beyond = run(
+        "bar-impact",
+        &[("M", "39.25"), ("window", "1"), ("t", "3 ms")],
+    );
+    assert!(beyond.error_for("t").is_some(), "{beyond:?}");
+    let within = computed(
+        "bar-impact",
+        &[("M", "39.25"), ("window", "14"), ("t", "3 ms")],
+    );
+    assert!(
+        num(&within, "sigma_at") > 2e8,
+        "{}",
+        num(&within, "sigma_at")
+    );
+}
+
+/// A sudden stop gives a square wave at the valve: at each k·T the pressure
+/// jumps, with no ramp between corners (T/T·3 rounds below 3 in floating point).
+#[test]
+fn sudden_valve_pressure_is_a_square_wave() {
+    let c = preset("hydraulic-shock", "water-sudden");
+    let course = &c.plots[0].series[0].points;
+    for pair in course.windows(2) {
+        let ((t0, p0), (t1, p1)) = (pair[0], pair[1]);
+        if t1 > t0 {
+            assert!((p1 - p0).abs() < 1e-6 * p0.abs().max(1.0), "ramp {pair:?}");
+        }
+    }
+}
+
+/// The wall of a fixed far end sees each wave doubled: for M = ρSL the
+/// largest stress there is Timoshenko's 2σ₀(1 + e^(−2ρSL/M)) = 2.2707σ₀,
+/// above the struck end's 2.135σ₀.
+#[test]
+fn largest_stress_of_a_fixed_bar_is_at_the_wall() {
+    let c = computed("bar-impact", &[("M", "0.785"), ("window", "6")]);
+    let s0 = num(&c, "sigma0");
+    let expected = 2.0 * (1.0 + (-2.0f64).exp());
+    let wall = num(&c, "sigma_max_wall") / s0;
+    assert!((wall - expected).abs() < 1e-6, "{wall} vs {expected}");
+    assert!(num(&c, "sigma_max") / s0 < wall);
+    let free = computed("bar-impact", &[("end", "free")]);
+    assert!(free.value("sigma_max_wall").is_none());
 }

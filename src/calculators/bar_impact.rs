@@ -3,6 +3,7 @@
 //! stress along the bar, the x–t diagram and the book's criterion.
 
 use crate::calculators::with_unit;
+use crate::message::message;
 use crate::model::{
     Bound, CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values,
 };
@@ -46,6 +47,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Output::number("sigma_max", "σ_max", Quantity::Pressure, "MPa"),
         Output::number("sigma_max_ratio", "σ_max/σ_0", Quantity::Dimensionless, ""),
         Output::number("t_max", "t_max", Quantity::Time, "µs"),
+        Output::number("sigma_max_wall", "σ_max,L", Quantity::Pressure, "MPa"),
         Output::number("t_contact", "t_c", Quantity::Time, "µs"),
         Output::number("v_mass_end", "V_end", Quantity::Velocity, "m/s"),
         Output::number("sigma_quasistatic", "σ_qs", Quantity::Pressure, "MPa"),
@@ -104,6 +106,17 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         round_trips * t_round,
     )?;
     let probe = values.num("t")?;
+    // Past the followed round trips the waves are not known.
+    if probe > bar.window * (1.0 + 1e-12) {
+        return Err(CalcError::new(
+            Some("t"),
+            message!(
+                "error.waves.probe_beyond_window",
+                with_unit(probe, Quantity::Time, "ms"),
+                with_unit(bar.window, Quantity::Time, "ms")
+            ),
+        ));
+    }
 
     let mut out = Computed::default();
     out.num("c", bar.c)
@@ -118,6 +131,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             out.num("sigma_max", sigma)
                 .num("sigma_max_ratio", sigma / bar.sigma0)
                 .num("t_max", t);
+            if let Some(wall) = bar.wall_peak {
+                out.num("sigma_max_wall", wall);
+            }
         }
         None => {
             out.absent("sigma_max")
@@ -287,7 +303,9 @@ fn staircase(bar: &BarImpact, probe: f64) -> Plot {
         .enumerate()
         .map(|(i, t)| Marker {
             x: t,
-            y: bar.struck_end_stress(t) / s0,
+            // Just after the reflection arrives: t/T at exactly n·T may round
+            // to just below n.
+            y: bar.struck_end_stress(t + 1e-9 * t_round) / s0,
             label: if i < 3 {
                 format!("{}L/c", 2 * (i + 1))
             } else {

@@ -75,7 +75,12 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     let eps = 1e-9 * t_r;
     let course: Vec<(f64, f64)> = corners
         .iter()
-        .flat_map(|&t| [(t, h.valve_pressure(t - eps)), (t, h.valve_pressure(t))])
+        .flat_map(|&t| {
+            [
+                (t, h.valve_pressure(t - eps)),
+                (t, h.valve_pressure(t + eps)),
+            ]
+        })
         .collect();
     let mut series = vec![Series::new("hydraulic-shock.legend.valve", course, 0).strong()];
     if !h.sudden {

@@ -23,7 +23,7 @@ pub static CALCULATOR: Calculator = Calculator {
     inputs: &[
         Input::number("E", "E", Quantity::Pressure, "210", "GPa").positive(),
         Input::number("rho", "ρ", Quantity::Density, "7850", "kg/m³").positive(),
-        Input::number("mu", "μ", Quantity::Dimensionless, "0.3", "").bounds(Bound::Inclusive(0.0), Bound::Exclusive(0.5)),
+        Input::number("mu", "μ", Quantity::Dimensionless, "0.3", "").bounds(Bound::Exclusive(-1.0), Bound::Exclusive(0.5)),
         Input::choice("shear", &["from-mu", "given"], "from-mu"),
         Input::number("G", "G", Quantity::Pressure, "80", "GPa").positive().when("shear", &["given"]),
         Input::number("E_pl", "E_pl", Quantity::Pressure, "2.1", "GPa").non_negative(),

@@ -61,15 +61,17 @@ pub fn c1_over_c(mu: f64) -> Result<f64, ParamError> {
     Ok(((1.0 - mu) / ((1.0 + mu) * (1.0 - 2.0 * mu))).sqrt())
 }
 
+/// A Poisson ratio of an isotropic material: −1 < μ < 0.5 (negative for
+/// auxetic foams and lattices), where bulk and shear moduli are positive.
 fn poisson(mu: f64) -> Result<f64, ParamError> {
     finite("mu", mu)?;
-    if (0.0..0.5).contains(&mu) {
+    if mu > -1.0 && mu < 0.5 {
         Ok(mu)
     } else {
         Err(ParamError::OutOfRange {
             name: "mu",
             value: mu,
-            min: 0.0,
+            min: -1.0,
             max: 0.5,
         })
     }
@@ -256,6 +258,10 @@ pub struct BarImpact {
     /// Largest compressive stress at the struck end (right-hand limit) and
     /// when it occurs, (Pa, s); `None` when the contact does not end.
     pub peak: Option<(f64, f64)>,
+    /// Fixed far end: the largest stress in the bar, at the wall, where the
+    /// wave arrives doubled, σ(L, t) = 2 f(t − L/c), Pa; `None` for a free
+    /// far end or where the contact does not end.
+    pub wall_peak: Option<f64>,
     /// Static-spring estimate v₀ √(E M/(S L)), Pa (`None` for M = ∞).
     pub sigma_quasistatic: Option<f64>,
     /// Static-spring contact time π √(M L/(E S)), s (`None` for M = ∞).
@@ -323,6 +329,8 @@ pub fn bar_impact(
     let mut current = Poly(vec![sigma0]);
     let mut separation = None;
     let mut peak = (sigma0, 0.0);
+    // The largest outgoing wave f, and when it leaves the struck end.
+    let mut wave_peak = (sigma0, 0.0);
     let mut v_end = None;
     let last = if mass.is_none() && end == FarEnd::Fixed {
         intervals
@@ -333,6 +341,10 @@ pub fn bar_impact(
         let stress = current.add(&previous, r);
         let velocity = current.add(&previous, -r);
         let local = |u: f64| (-a * u).exp() * stress.at(u);
+        let wave = |u: f64| (-a * u).exp() * current.at(u);
+        if current.at(0.0) > wave_peak.0 {
+            wave_peak = (current.at(0.0), n as f64 * t_round);
+        }
         let start = stress.at(0.0);
         if start <= 0.0 {
             separation = Some(Separation {
@@ -349,9 +361,11 @@ pub fn bar_impact(
             separation = Some(Separation { interval: n, u });
             v_end = Some((-a * u).exp() * velocity.at(u) / impedance);
             refine_peak(&local, u, n, t_round, &mut peak);
+            refine_peak(&wave, u, n, t_round, &mut wave_peak);
             break;
         }
         refine_peak(&local, 1.0, n, t_round, &mut peak);
+        refine_peak(&wave, 1.0, n, t_round, &mut wave_peak);
         // Striker velocity is continuous at the next arrival: Pₙ₊₁(0) = ρc V + r Pₙ(0).
         let z_velocity = (-a).exp() * velocity.at(1.0);
         let next = current.next(r, a, z_velocity + r * current.at(0.0));
@@ -390,6 +404,9 @@ pub fn bar_impact(
         t_contact,
         v_mass_end: v_end,
         peak: separation.map(|_| peak),
+        wall_peak: separation
+            .filter(|_| end == FarEnd::Fixed)
+            .map(|_| 2.0 * wave_peak.0),
         sigma_quasistatic,
         t_quasistatic,
         window,
