@@ -813,3 +813,49 @@ fn a_node_of_a_mode_shows_as_zero_not_rounding_noise() {
     assert_eq!(table[2][2], "0", "{table:?}");
     assert_ne!(table[1][2], "0");
 }
+
+/// The one-mass chain is the oscillator of Sec. 7.1: ω = √(k/m).
+#[test]
+fn a_chain_of_one_mass_is_the_single_oscillator() {
+    let free = results("modes", &[("masses", "1"), ("springs", "5")]);
+    let Some((_, OutValue::List(omegas))) = free.iter().find(|(k, _)| *k == "omegas") else {
+        panic!("{free:?}")
+    };
+    assert!(rel(omegas[0], 5f64.sqrt()) < 1e-12, "{omegas:?}");
+    let fixed = results("modes", &[("masses", "2"), ("springs", "5, 5")]);
+    let Some((_, OutValue::List(omegas))) = fixed.iter().find(|(k, _)| *k == "omegas") else {
+        panic!("{fixed:?}")
+    };
+    assert!(rel(omegas[0], 5f64.sqrt()) < 1e-12, "{omegas:?}");
+}
+
+/// The preset of δ = 1 is critical as typed, an over-damped motion has no
+/// envelope to halve, and near δ = 1 the plot spans the decay, not the
+/// ever longer period.
+#[test]
+fn near_critical_damping_reads_and_plots_sensibly() {
+    let critical = results("damped-vibration", &[("b", "2801.428207")]);
+    assert!(critical.contains(&("regime", OutValue::Word("critical"))));
+    assert!(!has(&critical, "t_half"));
+    let over = results("damped-vibration", &[("b", "8000")]);
+    assert!(!has(&over, "t_half"));
+    let near = {
+        let calc = find("damped-vibration").unwrap();
+        let states: Vec<FieldState> = calc
+            .inputs
+            .iter()
+            .map(|input| match input.id {
+                "b" => impacts::form::from_preset_value(input, "2801.428"),
+                _ => FieldState::default_for(input),
+            })
+            .collect();
+        match evaluate(calc, &states) {
+            Outcome::Computed(c) => c,
+            other => panic!("{other:?}"),
+        }
+    };
+    let x = &near.plots[0].series[0].points;
+    let n = 2801.428 / (2.0 * 100.0);
+    assert!(x.last().unwrap().0 <= 8.0 / n * (1.0 + 1e-12));
+    assert_eq!(near.plots[0].series.len(), 1, "no envelope far above x(t)");
+}

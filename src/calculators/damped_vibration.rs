@@ -35,7 +35,7 @@ pub static CALCULATOR: Calculator = Calculator {
     plots: &["displacement"],
     presets: &[
         Preset { id: "light", values: "m=100&k=19620&b=200&x0=20 mm&v0=0" },
-        Preset { id: "critical", values: "m=100&k=19620&b=2801.43&x0=20 mm&v0=0" },
+        Preset { id: "critical", values: "m=100&k=19620&b=2801.428207&x0=20 mm&v0=0" },
         Preset { id: "over", values: "m=100&k=19620&b=8000&x0=20 mm&v0=0" },
     ],
     compute,
@@ -62,10 +62,12 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     if let Some(c) = motion.amplitude() {
         out.num("C", c);
     }
-    // Long enough to see the decay: a few time constants, at most 15 periods.
+    // Long enough to see the decay: a few time constants, at least 3 and at
+    // most 15 periods, but never much beyond the decay (near δ = 1 the
+    // period grows without bound while the motion dies out within 8/N).
     let period = 2.0 * std::f64::consts::PI / osc.omega_d().unwrap_or(w);
     let t_end = match regime {
-        Regime::Under if n > 0.0 => (4.0 / n).clamp(3.0 * period, 15.0 * period),
+        Regime::Under if n > 0.0 => (4.0 / n).max(3.0 * period).min(15.0 * period).min(8.0 / n),
         Regime::Under => 4.0 * period,
         Regime::Critical | Regime::Over => 6.0 / osc.decay_rate(),
     };
@@ -78,7 +80,13 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         0,
     )
     .strong()];
-    if motion.amplitude().is_some() {
+    // Near δ = 1 the envelope C e^(−Nt) starts far above the motion (C grows
+    // as 1/ω₁): drawn, it would flatten x(t) to a line.
+    let x_max = series[0]
+        .points
+        .iter()
+        .fold(0.0f64, |a, p| a.max(p.1.abs()));
+    if motion.amplitude().is_some_and(|c| c <= 5.0 * x_max) {
         let env = |sign: f64| {
             sample(0.0, t_end, 200, move |t| {
                 sign * motion.envelope(t).unwrap_or(0.0)

@@ -61,7 +61,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "resonance-undamped", values: "m=100&k=100 kN/m&b=0&F0=1 kN&Omega=31.6227766 rad/s" },
         Preset { id: "resonance-damped", values: "m=100&k=100 kN/m&b=632.5&F0=1 kN&Omega=31.6227766 rad/s" },
         Preset { id: "isolation", values: "m=100&k=100 kN/m&b=632.5&F0=1 kN&Omega=94.87 rad/s" },
-        Preset { id: "heavy-damping", values: "m=100&k=100 kN/m&b=4472&F0=1 kN&Omega=30 rad/s" },
+        Preset { id: "heavy-damping", values: "m=100&k=100 kN/m&b=4473&F0=1 kN&Omega=30 rad/s" },
     ],
     compute,
 };
@@ -293,8 +293,11 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     finite_results(out)
 }
 
-/// Points of the time response.
+/// Points of the time response, at least; and at least this many per period
+/// of the force, up to a limit, so that a fast force is not aliased.
 const RESPONSE_POINTS: usize = 1500;
+const POINTS_PER_FORCE_PERIOD: f64 = 24.0;
+const MAX_RESPONSE_POINTS: usize = 24_000;
 
 /// x(t) from rest with the steady state, or the linear growth at undamped resonance (Figs. 7.4, 7.7).
 fn response_plot(forced: &Forced) -> Plot {
@@ -307,11 +310,14 @@ fn response_plot(forced: &Forced) -> Plot {
     } else {
         20.0 * period
     };
+    let force_periods = t_end * forced.big_omega / (2.0 * PI);
+    let points = ((POINTS_PER_FORCE_PERIOD * force_periods) as usize)
+        .clamp(RESPONSE_POINTS, MAX_RESPONSE_POINTS);
     let motion = forced.from_rest();
-    let steady = motion.steady.x_on_grid(t_end, RESPONSE_POINTS);
+    let steady = motion.steady.x_on_grid(t_end, points);
     let x: Vec<f64> = motion
         .transient
-        .x_on_grid(t_end, RESPONSE_POINTS)
+        .x_on_grid(t_end, points)
         .iter()
         .zip(&steady)
         .map(|(transient, steady)| transient + steady)

@@ -6,7 +6,7 @@ use crate::model::{
     CalcError, Calculator, Computed, Equation, Input, OutValue, Output, Preset, Values,
 };
 use crate::physics::modes::{chain_modes, two_mass_closed_form, Ends};
-use crate::plot::{Axis, Plot, Series};
+use crate::plot::{Axis, Marker, Plot, Series};
 use crate::units::{format_sig, Quantity};
 
 /// Modes drawn in the shape plot.
@@ -15,6 +15,8 @@ const PLOTTED_MODES: usize = 4;
 const TABLE_MASSES: usize = 20;
 /// Modes listed in that table.
 const TABLE_MODES: usize = 6;
+/// Chains up to this many masses mark each natural frequency with a dot.
+const MARKED_FREQUENCIES: usize = 20;
 
 pub static CALCULATOR: Calculator = Calculator {
     id: "modes",
@@ -133,8 +135,29 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         .enumerate()
         .map(|(j, w)| ((j + 1) as f64, *w))
         .collect();
+    // A dot at each frequency of a short chain (a single mass has no line).
+    let markers = if n <= MARKED_FREQUENCIES {
+        points
+            .iter()
+            .map(|&(x, y)| Marker {
+                x,
+                y,
+                label: String::new(),
+            })
+            .collect()
+    } else {
+        Vec::new()
+    };
+    // One mass has one frequency: a stem from the axis, which a line through
+    // the frequencies of the modes would not show.
+    let line = if n == 1 {
+        vec![(1.0, 0.0), points[0]]
+    } else {
+        points
+    };
     out.plots.push(Plot {
-        series: vec![Series::new("ω_j", points, 0)],
+        series: vec![Series::new("ω_j", line, 0)],
+        markers,
         ..Plot::new(
             "frequencies",
             Axis::new("j", Quantity::Dimensionless),

@@ -84,8 +84,10 @@ impl Oscillator {
 
     pub fn regime(&self) -> Regime {
         let z = self.zeta();
-        // Within rounding of δ = 1 the motion is critical.
-        if (z - 1.0).abs() <= 1e-12 {
+        // Within 10⁻⁹ of δ = 1 the motion is critical: a damping typed to ten
+        // digits can then reach it, and the critical solution differs from
+        // the neighbouring ones by about |δ − 1|·(ωt)², far below what is shown.
+        if (z - 1.0).abs() <= 1e-9 {
             Regime::Critical
         } else if z < 1.0 {
             Regime::Under
@@ -115,9 +117,10 @@ impl Oscillator {
         }
     }
 
-    /// Time in which the envelope e^{−Nt} halves, ln 2/N; `None` without damping.
+    /// Time in which the envelope e^{−Nt} halves, ln 2/N; `None` without
+    /// damping and where there is no oscillation to have an envelope.
     pub fn half_life(&self) -> Option<f64> {
-        (self.b > 0.0).then(|| std::f64::consts::LN_2 / self.n())
+        (self.b > 0.0 && self.regime() == Regime::Under).then(|| std::f64::consts::LN_2 / self.n())
     }
 
     /// The free motion from x(0) = x0, ẋ(0) = v0 (exact in every regime).
