@@ -619,25 +619,30 @@ fn hydraulic_shock_gradual_closure_follows_the_2l_over_c_rule() {
     );
 }
 
-/// A probe time past the followed round trips has no known waves: a
-/// message on t, not a stress of zero.
+/// A probe time past the plotted round trips reads waves followed as far as
+/// the probe (not a stress of zero), with a note; past all that can be
+/// followed it is refused.
 #[test]
-fn probe_beyond_the_window_is_refused() {
+fn probe_beyond_the_window_follows_the_waves_that_far() {
     // The heavy striker of the presets is still in contact at 3 ms (until 4.19 ms).
-    let beyond = run(
-        "bar-impact",
-        &[("M", "39.25"), ("window", "1"), ("t", "3 ms")],
-    );
-    assert!(beyond.error_for("t").is_some(), "{beyond:?}");
-    let within = computed(
-        "bar-impact",
-        &[("M", "39.25"), ("window", "14"), ("t", "3 ms")],
-    );
-    assert!(
-        num(&within, "sigma_at") > 2e8,
-        "{}",
-        num(&within, "sigma_at")
-    );
+    let heavy = [("M", "39.25"), ("t", "3 ms")];
+    let beyond = computed("bar-impact", &[heavy[0], heavy[1], ("window", "1")]);
+    let within = computed("bar-impact", &[heavy[0], heavy[1], ("window", "14")]);
+    for id in ["sigma_at", "v_mass_at"] {
+        let (a, b) = (num(&beyond, id), num(&within, id));
+        assert!((a - b).abs() <= 1e-9 * b.abs(), "{id}: {a} vs {b}");
+    }
+    assert!((num(&within, "sigma_at") / 1e6 - 210.78).abs() < 0.01);
+    assert!(beyond
+        .notes
+        .iter()
+        .any(|n| n.key == "bar-impact.note.probe_beyond_window"));
+    assert!(!within
+        .notes
+        .iter()
+        .any(|n| n.key == "bar-impact.note.probe_beyond_window"));
+    let too_late = run("bar-impact", &[heavy[0], ("t", "200 ms")]);
+    assert!(too_late.error_for("t").is_some(), "{too_late:?}");
 }
 
 /// A sudden stop gives a square wave at the valve: at each k·T the pressure

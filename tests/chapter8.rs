@@ -372,4 +372,13 @@ fn overflowing_exponents_are_an_error() {
     let huge = "y = ((((((((L^65536)^65536)^65536)^65536)^65536)^65536)^65536)^65536)*y";
     let outcome = run("homogeneity", &[("formula", huge), ("vars", "y:m,L:m")]);
     assert!(outcome.error_for("formula").is_some(), "{outcome:?}");
+    // An exponent of exactly −2¹²⁷, whose negative does not exist.
+    let edge = "y = ((((((x^-524288)^524288)^524288)^524288)^524288)^524288)^8192";
+    let outcome = run("homogeneity", &[("formula", edge), ("vars", "x:m,y:m")]);
+    assert!(outcome.error_for("formula").is_some(), "{outcome:?}");
+    // Like terms with large denominators still compare exactly.
+    let root = "((((x^(1/999983))^(1/999979))^(1/999961))^(1/999959))";
+    let same = format!("{root} = {root}");
+    let c = computed("homogeneity", &[("formula", &same), ("vars", "x:m")]);
+    assert_eq!(c.value("homogeneous"), Some(&OutValue::Bool(true)));
 }

@@ -261,6 +261,16 @@ fn physics_errors_read_as_sentences_in_both_languages() {
         "{}",
         render(&tiny.message())
     );
+    // A round small number stays as it is; a round power of ten has no zeros.
+    let round = StoppingError::FrictionStopsSooner {
+        x_allow: 2e6,
+        x_friction: 0.0005,
+    };
+    assert!(
+        render(&round.message()).contains("within 0.0005 m, inside x_allow = 2 × 10⁶ m"),
+        "{}",
+        render(&round.message())
+    );
     assert_eq!(
         render(&unit),
         "“furlong” is not a unit of length; use one of m, µm, mm, cm, km, in, ft."

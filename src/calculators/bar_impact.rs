@@ -7,7 +7,7 @@ use crate::message::message;
 use crate::model::{
     Bound, CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values,
 };
-use crate::physics::waves::{bar_impact, BarImpact, FarEnd};
+use crate::physics::waves::{bar_impact, BarImpact, FarEnd, MAX_ROUND_TRIPS};
 use crate::plot::{Animation, Axis, Cursor, Marker, Plot, Series};
 use crate::units::Quantity;
 
@@ -95,28 +95,34 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     let c = crate::physics::waves::bar_wave_speed(e, rho)?;
     let t_round = 2.0 * length / c;
     let round_trips = values.num("window")?;
-    let bar = bar_impact(
-        e,
-        rho,
+    let (area, mass, v0) = (
         values.num("S")?,
-        length,
         values.num_or_massive("M")?,
         values.num("v0")?,
-        end,
-        round_trips * t_round,
-    )?;
+    );
+    let follow = |window: f64| bar_impact(e, rho, area, length, mass, v0, end, window);
+    let bar = follow(round_trips * t_round)?;
     let probe = values.num("t")?;
-    // Past the followed round trips the waves are not known.
-    if probe > bar.window * (1.0 + 1e-12) {
-        return Err(CalcError::new(
-            Some("t"),
-            message!(
-                "error.waves.probe_beyond_window",
-                with_unit(probe, Quantity::Time, "ms"),
-                with_unit(bar.window, Quantity::Time, "ms")
-            ),
-        ));
-    }
+    // A probe past the plotted round trips reads waves followed as far as it
+    // (the end of the window, written to 12 digits, may read a hair beyond).
+    let beyond = probe > bar.window * (1.0 + 1e-9);
+    let probed = if beyond {
+        let far = follow(probe).map_err(|_| {
+            CalcError::new(
+                Some("t"),
+                message!(
+                    "error.waves.probe_beyond_window",
+                    with_unit(probe, Quantity::Time, "ms"),
+                    with_unit(MAX_ROUND_TRIPS as f64 * t_round, Quantity::Time, "ms"),
+                    MAX_ROUND_TRIPS
+                ),
+            )
+        })?;
+        Some(far)
+    } else {
+        None
+    };
+    let at = probed.as_ref().unwrap_or(&bar);
 
     let mut out = Computed::default();
     out.num("c", bar.c)
@@ -165,12 +171,21 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             out.num("spall_thickness", d);
         }
     }
-    out.num("sigma_at", bar.struck_end_stress(probe))
-        .num("v_mass_at", bar.striker_velocity(probe));
+    out.num("sigma_at", at.struck_end_stress(probe))
+        .num("v_mass_at", at.striker_velocity(probe));
 
     notes(&bar, &mut out);
+    if beyond {
+        out.note(
+            "bar-impact.note.probe_beyond_window",
+            vec![
+                with_unit(probe, Quantity::Time, "ms"),
+                with_unit(bar.window, Quantity::Time, "ms"),
+            ],
+        );
+    }
     out.plots.push(staircase(&bar, probe));
-    out.plots.push(profile(&bar, probe));
+    out.plots.push(profile(at, probe));
     out.plots.push(lagrange(&bar, probe));
     Ok(out)
 }

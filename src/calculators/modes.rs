@@ -135,7 +135,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         .enumerate()
         .map(|(j, w)| ((j + 1) as f64, *w))
         .collect();
-    // A dot at each frequency of a short chain (a single mass has no line).
+    // A dot at each natural frequency of a short chain.
     let markers = if n <= MARKED_FREQUENCIES {
         points
             .iter()

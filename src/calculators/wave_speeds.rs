@@ -78,12 +78,14 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
 
     // c₁/c grows without bound at μ → 0.5; the axis stops where it is 3.
     let mu_end = 0.48_f64.max(mu);
+    // From 0, or from an auxetic μ < 0 with a margin that stays above −1.
+    let mu_start = (mu - 0.05 * (mu_end - mu)).max(0.5 * (mu - 1.0)).min(0.0);
     let ratio = |m: f64| c1_over_c(m).unwrap_or(f64::NAN);
     let shear = |m: f64| (1.0 / (2.0 * (1.0 + m))).sqrt();
     out.plots.push(Plot {
         series: vec![
-            Series::new("c₁/c", sample(0.0, mu_end, 240, ratio), 0).strong(),
-            Series::new("c₂/c", sample(0.0, mu_end, 60, shear), 2).faint(),
+            Series::new("c₁/c", sample(mu_start, mu_end, 240, ratio), 0).strong(),
+            Series::new("c₂/c", sample(mu_start, mu_end, 60, shear), 2).faint(),
         ],
         markers: vec![
             Marker {

@@ -339,22 +339,30 @@ fn arg_text(arg: &MessageArg) -> String {
 }
 
 /// A number in a message: four significant digits, no float noise
-/// (0.09645061728395061 → 0.09645, 2 → 2), whole numbers from 10⁴ on
-/// (83 333 → 83333, not a 83330 that reads as exact), and a power of ten
-/// below 10⁻³ and from 10⁶ on (1234000 → 1.234 × 10⁶, 0.0001234 →
-/// 1.234 × 10⁻⁴), with the current language's decimal mark.
+/// (0.09645061728395061 → 0.09645, 2 → 2, 0.0005 → 0.0005), whole numbers
+/// from 10⁴ on (83 333 → 83333, not a 83330 that reads as exact), and a power
+/// of ten where the digits would run long (1234000 → 1.234 × 10⁶, 0.0001234 →
+/// 1.234 × 10⁻⁴, 2 × 10⁶), with the current language's decimal mark.
 fn message_number(value: f64) -> String {
-    let rounded = round_sig(value, 4);
-    let magnitude = rounded.abs();
-    if magnitude == 0.0 || !magnitude.is_finite() {
-        number(&format_plain(rounded))
-    } else if !(1e-3..1e6).contains(&magnitude) {
+    let plain = format_plain(round_sig(value, 4));
+    let digits = plain.chars().filter(char::is_ascii_digit).count();
+    let magnitude = value.abs();
+    let whole = (1e4..1e6).contains(&magnitude);
+    if plain.contains('e') || (digits > 6 && !whole) {
         let sign = if value < 0.0 { "-" } else { "" };
-        number(&format!("{sign}{}", format_sig(value.abs(), 4)))
-    } else if magnitude >= 1e4 {
+        let power = format_sig(magnitude, 4);
+        let power = match power.split_once(" × ") {
+            Some((mantissa, rest)) if mantissa.contains('.') => format!(
+                "{} × {rest}",
+                mantissa.trim_end_matches('0').trim_end_matches('.')
+            ),
+            _ => power,
+        };
+        number(&format!("{sign}{power}"))
+    } else if whole {
         format!("{}", value.round())
     } else {
-        number(&format_plain(rounded))
+        number(&plain)
     }
 }
 

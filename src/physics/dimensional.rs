@@ -154,9 +154,11 @@ impl Ratio {
         self.den != 0
     }
 
+    /// A fraction of exactly computed parts; i128::MIN counts as overflow,
+    /// as it has no negative.
     fn checked(num: Option<i128>, den: Option<i128>) -> Ratio {
         match (num, den) {
-            (Some(num), Some(den)) => Ratio::new(num, den),
+            (Some(num), Some(den)) if num != i128::MIN && den != i128::MIN => Ratio::new(num, den),
             _ => Ratio::OVERFLOW,
         }
     }
@@ -174,6 +176,10 @@ impl Ratio {
     }
 
     fn add(self, o: Ratio) -> Ratio {
+        if self.den == o.den {
+            // The common case of like terms: no product of denominators.
+            return Ratio::checked(self.num.checked_add(o.num), Some(self.den));
+        }
         let num = self
             .num
             .checked_mul(o.den)
@@ -910,14 +916,10 @@ pub fn check_homogeneity(formula: &str, variables: &[Variable]) -> Result<Homoge
     }
     let mut equal = reader.equal;
     equal.insert(0, (left, right));
-    let verdict = solve(&equal, reader.symbol.is_some());
-    let exact = match verdict {
-        Verdict::Homogeneous { exponent } => exponent.is_none_or(Ratio::is_exact),
-        _ => true,
-    };
-    if !exact || !equal.iter().all(|(a, b)| a.is_exact() && b.is_exact()) {
+    if !equal.iter().all(|(a, b)| a.is_exact() && b.is_exact()) {
         return Err(DimError::FormulaTooLarge);
     }
+    let verdict = solve(&equal, reader.symbol.is_some())?;
     Ok(Homogeneity {
         left,
         right,
@@ -928,39 +930,48 @@ pub fn check_homogeneity(formula: &str, variables: &[Variable]) -> Result<Homoge
 
 /// Finds the one exponent value that makes every pair equal, if there is one;
 /// `has_symbol`: the formula has an unknown exponent.
-fn solve(pairs: &[(LinearDimension, LinearDimension)], has_symbol: bool) -> Verdict {
+fn solve(
+    pairs: &[(LinearDimension, LinearDimension)],
+    has_symbol: bool,
+) -> Result<Verdict, DimError> {
     let mut exponent: Option<Ratio> = None;
     let mut uses_unknown = false;
     for (a, b) in pairs {
         let difference = a.combine(*b, Ratio::ONE.neg());
+        if !difference.is_exact() {
+            return Err(DimError::FormulaTooLarge);
+        }
         for base in 0..7 {
             let (c, u) = (difference.fixed[base], difference.unknown[base]);
             if u.is_zero() {
                 if !c.is_zero() {
-                    return Verdict::Not {
+                    return Ok(Verdict::Not {
                         first: *a,
                         second: *b,
-                    };
+                    });
                 }
                 continue;
             }
             uses_unknown = true;
             let value = c.neg().div(u);
+            if !value.is_exact() {
+                return Err(DimError::FormulaTooLarge);
+            }
             match exponent {
                 Some(e) if e != value => {
-                    return Verdict::Not {
+                    return Ok(Verdict::Not {
                         first: *a,
                         second: *b,
-                    }
+                    })
                 }
                 _ => exponent = Some(value),
             }
         }
     }
-    match (has_symbol, uses_unknown) {
+    Ok(match (has_symbol, uses_unknown) {
         (true, false) => Verdict::AnyExponent,
         _ => Verdict::Homogeneous { exponent },
-    }
+    })
 }
 
 #[cfg(test)]

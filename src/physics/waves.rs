@@ -329,7 +329,8 @@ pub fn bar_impact(
     let mut current = Poly(vec![sigma0]);
     let mut separation = None;
     let mut peak = (sigma0, 0.0);
-    // The largest outgoing wave f, and when it leaves the struck end.
+    // The largest outgoing wave f (and, as `refine_peak` keeps it, when it
+    // leaves the struck end: only the value is used).
     let mut wave_peak = (sigma0, 0.0);
     let mut v_end = None;
     let last = if mass.is_none() && end == FarEnd::Fixed {

@@ -129,14 +129,20 @@ describe('section-moduli (Table 5.1)', () => {
 });
 
 describe('buckling (5.6)', () => {
-  test('ends switched: K = 1, 0.5, 2, 0.6992; σ_max = 9 σ_tl at d = D; plot', async () => {
+  test('ends switched: K = 1, 0.5, 2, 0.6992; σ_max = (1 + 8c) σ_tl at d = D with the mode\'s moment factor c; plot', async () => {
     await h.openCalc('buckling');
     const J = (Math.PI * 0.02 ** 4) / 64;
-    for (const [ends, K] of [['pinned-pinned', 1], ['clamped-clamped', 0.5], ['clamped-free', 2], ['clamped-pinned', Math.PI / 4.493409457909064]]) {
-      await h.setInput('ends', ends);
-      await expectSi({ K, F_cr: (Math.PI ** 2 * 210e9 * 7853.98e-12) / K ** 2 }, 1e-6);
+    const betaL = 4.493409457909064;
+    const ends = [
+      ['pinned-pinned', 1, 1],
+      ['clamped-clamped', 0.5, 0.5],
+      ['clamped-free', 2, 1],
+      ['clamped-pinned', Math.PI / betaL, Math.sqrt(1 + betaL ** 2) / (2 * Math.PI)],
+    ];
+    for (const [end, K, c] of ends) {
+      await h.setInput('ends', end);
+      await expectSi({ K, F_cr: (Math.PI ** 2 * 210e9 * 7853.98e-12) / K ** 2, moment_factor: c, sigma_max_ratio: 1 + 8 * c }, 1e-5);
     }
-    await expectSi({ sigma_max_ratio: 9 }, 1e-5);
     assertClose(J, 7853.98e-12, 1e-6, 'J of the default bar');
     await expectPlots(['sigma-slenderness']);
     await noNaN();
