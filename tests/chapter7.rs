@@ -859,3 +859,12 @@ fn near_critical_damping_reads_and_plots_sensibly() {
     assert!(x.last().unwrap().0 <= 8.0 / n * (1.0 + 1e-12));
     assert_eq!(near.plots[0].series.len(), 1, "no envelope far above x(t)");
 }
+
+/// In phase (0°) and in antiphase (180°) a cycle does no net work (7.60).
+#[test]
+fn hysteresis_loop_closes_without_lag() {
+    for phi in ["0 deg", "180 deg"] {
+        let r = results("hysteresis", &[("phi", phi)]);
+        assert_eq!(num(&r, "W"), 0.0, "φ = {phi}");
+    }
+}

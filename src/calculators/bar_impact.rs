@@ -204,7 +204,8 @@ fn notes(bar: &BarImpact, out: &mut Computed) {
                 stress(bar.sigma0 * (-bar.alpha * bar.t_round * 0.5).exp()),
             ],
         );
-        if bar.end == FarEnd::Fixed {
+        // The heavy-striker limit says nothing of a striker lighter than the bar.
+        if bar.end == FarEnd::Fixed && bar.mass_ratio <= 1.0 {
             let heavy = bar.sigma0 * (1.0 + (1.0 / bar.mass_ratio).sqrt());
             out.note("bar-impact.note.heavy_limit", vec![stress(heavy)]);
         }

@@ -630,10 +630,15 @@ impl Shaft {
 /// Work of a harmonic force F0 sin ωt per cycle on x0 sin(ωt − φ):
 /// W = π F0 x0 sin φ, Eq. (7.60).
 pub fn hysteresis_work(f0: f64, x0: f64, phi: f64) -> Result<f64, VibrationError> {
-    let w = PI
-        * positive("F0", f0)?
-        * positive("x0", x0)?
-        * super::in_range("phi", phi, 0.0, PI)?.sin();
+    let phi = super::in_range("phi", phi, 0.0, PI)?;
+    // sin φ as sin(π − φ) above π/2, so that φ = 180° (π in f64 lies a hair
+    // below the true π) gives no work, not a dust of 10⁻¹⁶.
+    let sin = if phi > 0.5 * PI {
+        (PI - phi).sin()
+    } else {
+        phi.sin()
+    };
+    let w = PI * positive("F0", f0)? * positive("x0", x0)? * sin;
     checked(&[w])?;
     Ok(w)
 }
