@@ -553,8 +553,9 @@ fn damper_page_lists_and_messages() {
         .iter()
         .any(|n| n.key == "hydraulic-damper.note.never_reaches"));
     assert!(check_positions(&[0.5, 1.0]).is_err());
+    assert!(check_positions(&[0.0]).is_ok(), "the start of the stroke");
     assert!(matches!(
-        check_positions(&[0.0]),
+        check_positions(&[-0.1]),
         Err(DamperError::PositionOutsideStroke { .. })
     ));
     match run("hydraulic-damper", &[("x_rel", "0.5, 1.2")]) {
@@ -722,4 +723,17 @@ fn tube_work_and_record() {
     );
     assert_relative_eq!(num(&measured, "F_peak_list"), 62e3, max_relative = 1e-12);
     assert!(num(&measured, "CFE") < 1.0);
+}
+
+/// x = 0, where the body meets the damper, is a position of the stroke (the
+/// real body's own speed there); the end of the stroke is not.
+#[test]
+fn damper_positions_from_the_start_of_the_stroke() {
+    let c = computed("hydraulic-damper", &[("x_rel", "0, 0.5")]);
+    let Some(impacts::model::OutValue::List(v)) = c.value("v_at") else {
+        panic!("{c:?}")
+    };
+    assert_eq!(v[0], 1.5, "v₀′ at x = 0");
+    let end = run("hydraulic-damper", &[("x_rel", "0, 1")]);
+    assert!(end.error_for("x_rel").is_some(), "{end:?}");
 }

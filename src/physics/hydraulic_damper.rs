@@ -180,9 +180,10 @@ impl OffDesign {
     }
 }
 
-/// The relative positions x/x_b of a list, each strictly inside the stroke.
+/// The relative positions x/x_b of a list, each from the start of the stroke
+/// up to (not including) its end, where the ideal force may be unbounded.
 pub fn check_positions(x_rel: &[f64]) -> Result<(), DamperError> {
-    match x_rel.iter().find(|u| !(**u > 0.0 && **u < 1.0)) {
+    match x_rel.iter().find(|u| !(**u >= 0.0 && **u < 1.0)) {
         Some(&value) => Err(DamperError::PositionOutsideStroke { value }),
         None => Ok(()),
     }
