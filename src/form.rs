@@ -2,7 +2,9 @@
 //! raw text as typed → validated [`Value`]s, and query string ↔ field state.
 
 use crate::i18n::{render, t, t_fmt};
-use crate::model::{Bound, CalcError, Calculator, Computed, Input, InputKind, Value, Values};
+use crate::model::{
+    Bound, CalcError, Calculator, Computed, Input, InputKind, OutValue, Value, Values,
+};
 use crate::units::{
     format_plain, format_sig, parse_quantity, parse_quantity_with, split_number_text, DecimalMark,
     Quantity, Unit,
@@ -487,8 +489,36 @@ pub fn evaluate_with(calc: &Calculator, states: &[FieldState], mark: DecimalMark
     match collect_values_with(calc, states, mark) {
         Err(errors) => Outcome::Invalid(errors),
         Ok(values) => match (calc.compute)(&values) {
-            Ok(computed) => Outcome::Computed(computed),
+            Ok(computed) => Outcome::Computed(only_finite(computed)),
             Err(error) => Outcome::Failed(error),
         },
     }
+}
+
+/// The last guard of every calculator against inputs near the limits of
+/// floating point: a result that overflowed to ±∞ or NaN shows "—" (no
+/// `data-si`), and a plot leaves out such points, so neither reaches the page.
+fn only_finite(mut computed: Computed) -> Computed {
+    for (_, value) in &mut computed.values {
+        let finite = match value {
+            OutValue::Number(x) => x.is_finite(),
+            OutValue::List(xs) => xs.iter().all(|x| x.is_finite()),
+            _ => true,
+        };
+        if !finite {
+            *value = OutValue::Absent;
+        }
+    }
+    for plot in &mut computed.plots {
+        for series in &mut plot.series {
+            series
+                .points
+                .retain(|(x, y)| x.is_finite() && y.is_finite());
+        }
+        for fill in &mut plot.fills {
+            fill.points.retain(|(x, y)| x.is_finite() && y.is_finite());
+        }
+        plot.markers.retain(|m| m.x.is_finite() && m.y.is_finite());
+    }
+    computed
 }

@@ -369,3 +369,45 @@ fn the_index_lists_every_calculator_once_by_chapter() {
         .iter()
         .all(|(n, list)| list.iter().all(|c| c.chapter == *n)));
 }
+
+/// Values at the edges of floating point that pass every bound (tiny
+/// positive numbers, huge ones) may overflow inside a calculation: the page
+/// then shows "—", never ∞ or NaN, and plots hold only finite points.
+#[test]
+fn extreme_inputs_never_reach_the_page_as_infinity_or_nan() {
+    for calc in ALL {
+        for (n, input) in calc.inputs.iter().enumerate() {
+            if !matches!(input.kind, InputKind::Number { .. }) {
+                continue;
+            }
+            for text in ["5e-324", "1e-306", "1e307", "1e308"] {
+                let mut states = defaults(calc);
+                states[n] = from_preset_value(input, text);
+                let Outcome::Computed(c) = evaluate(calc, &states) else {
+                    continue;
+                };
+                let what = format!("{} {}={text}", calc.id, input.id);
+                for (id, value) in &c.values {
+                    match value {
+                        OutValue::Number(x) => assert!(x.is_finite(), "{what}: {id} = {x}"),
+                        OutValue::List(xs) => {
+                            assert!(xs.iter().all(|x| x.is_finite()), "{what}: {id}")
+                        }
+                        _ => {}
+                    }
+                }
+                for plot in &c.plots {
+                    let points = plot.series.iter().flat_map(|s| &s.points);
+                    let fills = plot.fills.iter().flat_map(|f| &f.points);
+                    assert!(
+                        points
+                            .chain(fills)
+                            .all(|(x, y)| x.is_finite() && y.is_finite()),
+                        "{what}: plot {}",
+                        plot.id
+                    );
+                }
+            }
+        }
+    }
+}
