@@ -250,27 +250,26 @@ fn physics_errors_read_as_sentences_in_both_languages() {
         "{}",
         render(&damping.message())
     );
-    // Exponents stay out of sentences, and four digits do not pad a five-digit
-    // number with a zero that reads as exact.
-    let tiny = StoppingError::FrictionStopsSooner {
-        x_allow: 83333.33,
-        x_friction: 3.858e-5,
-    };
-    assert!(
-        render(&tiny.message()).contains("within 3.858 × 10⁻⁵ m, inside x_allow = 83333 m"),
-        "{}",
-        render(&tiny.message())
-    );
-    // A round small number stays as it is; a round power of ten has no zeros.
-    let round = StoppingError::FrictionStopsSooner {
-        x_allow: 2e6,
-        x_friction: 0.0005,
-    };
-    assert!(
-        render(&round.message()).contains("within 0.0005 m, inside x_allow = 2 × 10⁶ m"),
-        "{}",
-        render(&round.message())
-    );
+    // Exponents stay out of sentences, four digits do not pad a five-digit
+    // number with a zero that reads as exact, a round small number stays as
+    // it is, and a round power of ten has no zeros.
+    for (x_friction, x_allow, expected) in [
+        (
+            3.858e-5,
+            83333.33,
+            "within 3.858 × 10⁻⁵ m, inside x_allow = 83333 m",
+        ),
+        (0.0005, 2e6, "within 0.0005 m, inside x_allow = 2 × 10⁶ m"),
+    ] {
+        let text = render(
+            &StoppingError::FrictionStopsSooner {
+                x_allow,
+                x_friction,
+            }
+            .message(),
+        );
+        assert!(text.contains(expected), "{text}");
+    }
     assert_eq!(
         render(&unit),
         "“furlong” is not a unit of length; use one of m, µm, mm, cm, km, in, ft."

@@ -296,8 +296,8 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
 /// Points of the time response, at least; and at least this many per period
 /// of the force, up to a limit, so that a fast force is not aliased.
 const RESPONSE_POINTS: usize = 1500;
-const POINTS_PER_FORCE_PERIOD: f64 = 24.0;
-const MAX_RESPONSE_POINTS: usize = 24_000;
+const POINTS_PER_FORCE_PERIOD: f64 = 12.0;
+const MAX_RESPONSE_POINTS: usize = 6_000;
 
 /// x(t) from rest with the steady state, or the linear growth at undamped resonance (Figs. 7.4, 7.7).
 fn response_plot(forced: &Forced) -> Plot {
