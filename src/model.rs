@@ -433,6 +433,17 @@ impl Input {
         }
     }
 
+    /// A comma-separated list of values each at least zero.
+    pub const fn non_negative_list(
+        id: &'static str,
+        symbol: &'static str,
+        quantity: Quantity,
+        default: &'static str,
+        unit: &'static str,
+    ) -> Self {
+        Input::positive_list(id, symbol, quantity, default, unit).non_negative()
+    }
+
     /// A comma-separated list of values each greater than zero.
     pub const fn positive_list(
         id: &'static str,
@@ -518,6 +529,21 @@ impl Input {
                     min,
                     max,
                     massive,
+                },
+                ..self
+            },
+            // A list has a lower bound only.
+            InputKind::List {
+                quantity,
+                default,
+                unit,
+                ..
+            } => Input {
+                kind: InputKind::List {
+                    quantity,
+                    default,
+                    unit,
+                    min,
                 },
                 ..self
             },

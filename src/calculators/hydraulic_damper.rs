@@ -3,8 +3,7 @@
 
 use crate::calculators::with_unit;
 use crate::model::{
-    Bound, CalcError, Calculator, Computed, Equation, Input, InputKind, OutValue, Output, Preset,
-    Values,
+    CalcError, Calculator, Computed, Equation, Input, OutValue, Output, Preset, Values,
 };
 use crate::physics::hydraulic_damper::{check_positions, mean_power, Damper, OffDesign};
 use crate::plot::{sample, Axis, Marker, Plot, Series};
@@ -32,12 +31,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Input::number("m_real", "m′", Quantity::Mass, "600", "kg").positive(),
         Input::number("v0_real", "v₀′", Quantity::Velocity, "1.5", "m/s").positive(),
         // x = 0, where the body meets the damper, is a position of the stroke too.
-        Input {
-            id: "x_rel",
-            symbol: "x/x_b",
-            kind: InputKind::List { quantity: Quantity::Dimensionless, default: "0.25, 0.5, 0.75, 0.9", unit: "", min: Bound::Inclusive(0.0) },
-            when: None,
-        },
+        Input::non_negative_list("x_rel", "x/x_b", Quantity::Dimensionless, "0.25, 0.5, 0.75, 0.9", ""),
         Input::number("t_cycle", "t_cycle", Quantity::Time, "10", "s").positive(),
     ],
     outputs: &[

@@ -1,9 +1,7 @@
 //! Sec. 6.5: tearing and inversion of metal tubes, absorbers of nearly
 //! constant force.
 
-use crate::model::{
-    Bound, CalcError, Calculator, Computed, Equation, Input, InputKind, Output, Preset, Values,
-};
+use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
 use crate::physics::absorbers::{force_record, tube};
 use crate::plot::{Axis, Fill, Plot, Series};
 use crate::units::Quantity;
@@ -23,13 +21,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Input::number("m_abs", "m_abs", Quantity::Mass, "1.2", "kg").positive(),
         Input::choice("record", &["none", "list"], "none"),
         // The record starts at zero stroke, where the force may be zero.
-        Input {
-            id: "F_list",
-            symbol: "F_i",
-            kind: InputKind::List { quantity: Quantity::Force, default: "0, 62, 48, 52, 50, 49, 51, 50, 50", unit: "kN", min: Bound::Inclusive(0.0) },
-            when: None,
-        }
-        .when("record", &["list"]),
+        Input::non_negative_list("F_list", "F_i", Quantity::Force, "0, 62, 48, 52, 50, 49, 51, 50, 50", "kN").when("record", &["list"]),
     ],
     outputs: &[
         Output::number("W", "W", Quantity::Energy, "kJ"),
