@@ -1,20 +1,15 @@
-//! Impacts and vibrations: calculators after J. Menčík (2018).
+//! Impacts and vibrations: the web app. The calculators themselves, with
+//! their physics, live in the core crate (`impacts_core`, folder `core/`);
+//! this crate renders them in the browser:
 //!
-//! Data flows one way: URL query → field states ([`form`]) → validated
-//! values → a calculator's pure `compute` (using [`physics`]) → results
-//! and plots ([`plot`]).
+//! [`present`] writes every number and message of the core in the page's
+//! language, [`draw`] draws plots on a canvas, [`ui`] is the Leptos app.
 
-pub mod calculators;
-pub mod decimal;
-pub mod explore;
-pub mod form;
+pub mod draw;
 pub mod i18n;
+pub mod present;
 #[cfg(target_arch = "wasm32")]
 mod js_math;
-pub mod message;
-pub mod model;
-pub mod numerics;
-pub mod physics;
-pub mod plot;
+#[cfg(target_arch = "wasm32")]
+mod js_number;
 pub mod ui;
-pub mod units;

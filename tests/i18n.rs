@@ -3,8 +3,9 @@
 
 use std::collections::{BTreeSet, HashMap};
 
-use impacts::i18n::{number, numbers_in, placeholders, set_language, t, t_fmt, Lang};
-use impacts::units::{parse_quantity_with, DecimalMark, Quantity};
+use impacts::i18n::{placeholders, set_language, Lang};
+use impacts::present::{localise, text, text_with};
+use impacts_core::units::{parse_quantity_with, DecimalMark, Quantity};
 
 fn keys(lang: Lang) -> BTreeSet<&'static str> {
     lang.entries().iter().map(|(k, _)| *k).collect()
@@ -86,23 +87,18 @@ fn czech_texts_are_translated() {
 #[test]
 fn czech_writes_a_decimal_comma() {
     set_language(Lang::Cs);
-    assert_eq!(t("page.inputs"), "Vstupy");
-    assert_eq!(number("0.1242"), "0,1242");
-    assert_eq!(number("2.5 × 10⁻³"), "2,5 × 10⁻³");
+    assert_eq!(text("page.inputs"), "Vstupy");
+    assert_eq!(localise("0.1242"), "0,1242");
+    assert_eq!(localise("2.5 × 10⁻³"), "2,5 × 10⁻³");
     assert_eq!(
-        numbers_in("x_b = 0.1242 m, 4. díl"),
-        "x_b = 0,1242 m, 4. díl"
-    );
-    assert_eq!(
-        t_fmt("error.min_inclusive", &[impacts::i18n::arg(&0.5)]),
+        text_with("error.min_inclusive", vec![0.5.into()]),
         "Musí být alespoň 0,5."
     );
     set_language(Lang::En);
-    assert_eq!(t("page.inputs"), "Inputs");
-    assert_eq!(number("0.1242"), "0.1242");
-    assert_eq!(numbers_in("x_b = 0.1242 m"), "x_b = 0.1242 m");
+    assert_eq!(text("page.inputs"), "Inputs");
+    assert_eq!(localise("0.1242"), "0.1242");
     assert_eq!(
-        t_fmt("error.min_inclusive", &[impacts::i18n::arg(&0.5)]),
+        text_with("error.min_inclusive", vec![0.5.into()]),
         "Must be at least 0.5."
     );
 }
@@ -152,34 +148,18 @@ fn rust_files(dir: &std::path::Path) -> Vec<std::path::PathBuf> {
 }
 
 fn source_dir(dir: &str) -> std::path::PathBuf {
-    std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("src")
-        .join(dir)
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(dir)
 }
 
-#[test]
-fn physics_and_numerics_need_no_language_table() {
-    let mut checked = 0;
-    for dir in ["physics", "numerics"] {
-        for file in rust_files(&source_dir(dir)) {
-            let text = std::fs::read_to_string(&file).unwrap();
-            assert!(
-                !text.contains("i18n"),
-                "{} mentions i18n: its errors should be messages (keys and arguments)",
-                file.display()
-            );
-            checked += 1;
-        }
-    }
-    assert!(checked > 20, "only {checked} files found");
-}
-
-/// Every string literal in the sources (outside the tables) that starts with
-/// one of `prefixes`, such as `"error.param.negative"`.
+/// Every string literal in the sources of both crates (outside the tables)
+/// that starts with one of `prefixes`, such as `"error.param.negative"`.
 fn literal_keys(prefixes: &[&str]) -> BTreeSet<String> {
-    let tables = source_dir("i18n");
+    let tables = source_dir("src/i18n");
     let mut found = BTreeSet::new();
-    for file in rust_files(&source_dir("")) {
+    let files = rust_files(&source_dir("src"))
+        .into_iter()
+        .chain(rust_files(&source_dir("core/src")));
+    for file in files {
         if file.starts_with(&tables) {
             continue;
         }
@@ -214,10 +194,10 @@ fn every_message_key_exists_in_both_tables() {
 
 #[test]
 fn physics_errors_read_as_sentences_in_both_languages() {
-    use impacts::i18n::render;
-    use impacts::physics::stopping::StoppingError;
-    use impacts::physics::{Fault, ParamError};
-    use impacts::units::{parse_quantity, Quantity};
+    use impacts::present::sentence as render;
+    use impacts_core::physics::stopping::StoppingError;
+    use impacts_core::physics::{Fault, ParamError};
+    use impacts_core::units::{parse_quantity, Quantity};
 
     let negative = ParamError::NotPositive {
         name: "m",
@@ -300,7 +280,7 @@ fn physics_errors_read_as_sentences_in_both_languages() {
 
 #[test]
 fn errors_display_without_the_language_table() {
-    use impacts::physics::ParamError;
+    use impacts_core::physics::ParamError;
     let error = ParamError::OutOfRange {
         name: "e",
         value: 1.5,
@@ -313,7 +293,7 @@ fn errors_display_without_the_language_table() {
 /// The contents of the `<mtext>` elements of every calculator's formulas.
 fn formula_texts() -> BTreeSet<&'static str> {
     let mut texts = BTreeSet::new();
-    for calc in impacts::calculators::ALL {
+    for calc in impacts_core::calculators::ALL {
         for equation in calc.equations {
             let mut rest = equation.mathml;
             while let Some(start) = rest.find("<mtext>") {
@@ -463,12 +443,9 @@ fn latin_case_agrees_with_unicode_for_every_czech_and_slovak_letter() {
 
 #[test]
 fn a_czech_message_starting_with_a_word_is_capitalised() {
-    use impacts::message::Message;
+    use impacts_core::message::Message;
     set_language(Lang::Cs);
-    let sentence = impacts::i18n::render(&Message {
-        key: "error.absorber.no_motion",
-        args: Vec::new(),
-    });
+    let sentence = impacts::present::sentence(&Message::key("error.absorber.no_motion"));
     set_language(Lang::En);
     let first = sentence.chars().next().unwrap();
     assert_eq!(impacts::i18n::latin_upper(first), first, "{sentence}");

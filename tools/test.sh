@@ -55,7 +55,7 @@ if [ "$SKIP_CARGO" = 0 ]; then
   step "cargo test"
   t0=$SECONDS
   set +e
-  cargo test 2>&1 | tee "$OUT/cargo-test.log"
+  cargo test --workspace 2>&1 | tee "$OUT/cargo-test.log"
   rc=${PIPESTATUS[0]}
   set -e
   read -r cp cf < <(awk '/^test result: /{ for (i=1;i<=NF;i++) { if ($(i+1) ~ /^passed;?$/) p+=$i; if ($(i+1) ~ /^failed;?$/) f+=$i } } END { print p+0, f+0 }' "$OUT/cargo-test.log")

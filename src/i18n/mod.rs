@@ -2,15 +2,13 @@
 //!
 //! The current language is chosen once per page load (from the URL or the
 //! browser) and read by every lookup; switching language reloads the page,
-//! which rebuilds every view in the new language. A key that is missing
-//! falls back to itself, so symbols such as `F(x)` can be used directly as
-//! plot legends.
+//! which rebuilds every view in the new language. Turning the core's
+//! messages and numbers into text is the presenter's work ([`crate::present`]).
 
 use std::cell::Cell;
 use std::sync::OnceLock;
 
-use crate::message::{Message, MessageArg};
-use crate::units::{format_plain, format_sig, round_sig, DecimalMark};
+use impacts_core::units::DecimalMark;
 
 /// A language of the interface.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -137,6 +135,16 @@ pub fn language() -> Lang {
     CURRENT.with(Cell::get)
 }
 
+/// `f` run with `lang` the current language (machine-readable text that
+/// must read the same on every page).
+pub fn in_language<T>(lang: Lang, f: impl FnOnce() -> T) -> T {
+    let before = language();
+    set_language(lang);
+    let out = f();
+    set_language(before);
+    out
+}
+
 /// How typed numbers mark decimals in the current language.
 pub fn decimal_mark() -> DecimalMark {
     language().decimal_mark()
@@ -149,49 +157,6 @@ fn text_of(key: &str) -> Option<&'static str> {
         .binary_search_by(|(k, _)| (*k).cmp(key))
         .ok()
         .map(|n| table[n].1)
-}
-
-/// The separator written between the numbers of a list: `;` where the
-/// comma is the decimal mark.
-pub fn list_separator() -> &'static str {
-    match decimal_mark() {
-        DecimalMark::Point => ", ",
-        DecimalMark::Comma => "; ",
-    }
-}
-
-/// A formatted number (`1.25`, `2.5 × 10⁻³`) written with the current
-/// language's decimal mark.
-pub fn number(formatted: &str) -> String {
-    match decimal_mark() {
-        DecimalMark::Point => formatted.to_string(),
-        DecimalMark::Comma => formatted.replace('.', ","),
-    }
-}
-
-/// `text` with the decimal point of every number in it (a `.` between two
-/// digits) written with the current language's decimal mark; other dots
-/// (sentences, section numbers after a word) stay.
-pub fn numbers_in(text: &str) -> String {
-    if decimal_mark() == DecimalMark::Point {
-        return text.to_string();
-    }
-    let chars: Vec<char> = text.chars().collect();
-    chars
-        .iter()
-        .enumerate()
-        .map(|(n, &c)| {
-            let between_digits = c == '.'
-                && n > 0
-                && chars[n - 1].is_ascii_digit()
-                && chars.get(n + 1).is_some_and(char::is_ascii_digit);
-            if between_digits {
-                ','
-            } else {
-                c
-            }
-        })
-        .collect()
 }
 
 /// The placeholders (`{0}`, `{1}` …) that `text` uses, sorted.
@@ -215,61 +180,16 @@ pub fn placeholders(text: &str) -> Vec<String> {
     found
 }
 
-/// The text for `key`, or the key itself where the table has none.
-pub fn t(key: &str) -> String {
-    text_of(key).map_or_else(|| key.to_string(), str::to_string)
-}
-
 /// The text for `key`, if the table has it.
 pub fn lookup(key: &str) -> Option<&'static str> {
     text_of(key)
-}
-
-/// The text for `key` with `{0}`, `{1}` … replaced by `args`.
-pub fn t_fmt<S: AsRef<str>>(key: &str, args: &[S]) -> String {
-    let mut text = t(key);
-    for (n, arg) in args.iter().enumerate() {
-        text = text.replace(&format!("{{{n}}}"), arg.as_ref());
-    }
-    text
-}
-
-/// A number as it appears in a text filled by [`t_fmt`]: four significant
-/// digits, no float noise (0.09645061728395061 → 0.09645, 2 → 2).
-pub fn arg(value: &f64) -> String {
-    number(&format_plain(round_sig(*value, 4)))
-}
-
-/// A message as a sentence in the current language: the text of its key
-/// with `{0}`, `{1}` … filled in, a leading word capitalised and a full stop
-/// at the end.
-pub fn render(message: &Message) -> String {
-    let text = fill(message);
-    // Capitalise a leading word, never a leading symbol such as m or x_allow.
-    let first_word = text.split(' ').next().unwrap_or("");
-    let is_word = first_word.chars().nth(1).is_some()
-        && first_word
-            .chars()
-            .all(|c| latin_case_pair(c).is_some_and(|(_, lower)| lower == c));
-    let mut text = if is_word {
-        let mut chars = text.chars();
-        chars.next().map_or_else(String::new, |c| {
-            std::iter::once(latin_upper(c)).chain(chars).collect()
-        })
-    } else {
-        text
-    };
-    if !text.ends_with(['.', '!', '?']) {
-        text.push('.');
-    }
-    text
 }
 
 /// The (upper, lower) case pair of a cased letter of the Latin alphabets the
 /// interface's languages write (ASCII, Latin-1 and Latin Extended-A, which
 /// hold every Czech and Slovak letter). The standard library's full Unicode
 /// case tables would ship about 24 KB for letters these texts never hold.
-fn latin_case_pair(c: char) -> Option<(char, char)> {
+pub fn latin_case_pair(c: char) -> Option<(char, char)> {
     let code = c as u32;
     let pair =
         |upper: u32, offset: u32| Some((char::from_u32(upper)?, char::from_u32(upper + offset)?));
@@ -298,72 +218,6 @@ pub fn latin_lowercase(text: &str) -> String {
     text.chars()
         .map(|c| latin_case_pair(c).map_or(c, |(_, lower)| lower))
         .collect()
-}
-
-/// The text of a message's key with its placeholders filled in one pass, so
-/// that an argument's own text (say a typed `{1}`) stays as it is.
-fn fill(message: &Message) -> String {
-    let template = t(message.key);
-    let mut out = String::with_capacity(template.len());
-    let mut rest = template.as_str();
-    while let Some(start) = rest.find('{') {
-        out.push_str(&rest[..start]);
-        let after = &rest[start + 1..];
-        let index = after
-            .find('}')
-            .and_then(|end| Some((after[..end].parse::<usize>().ok()?, end)));
-        match index.and_then(|(n, end)| Some((message.args.get(n)?, end))) {
-            Some((arg, end)) => {
-                out.push_str(&arg_text(arg));
-                rest = &after[end + 1..];
-            }
-            None => {
-                out.push('{');
-                rest = after;
-            }
-        }
-    }
-    out.push_str(rest);
-    out
-}
-
-fn arg_text(arg: &MessageArg) -> String {
-    match arg {
-        MessageArg::Number(value) => message_number(*value),
-        MessageArg::Count(count) => count.to_string(),
-        MessageArg::Name(name) => name.to_string(),
-        MessageArg::Text(text) => text.clone(),
-        MessageArg::Message(message) => fill(message),
-        MessageArg::List(items) => items.iter().map(arg_text).collect::<Vec<_>>().join(", "),
-    }
-}
-
-/// A number in a message: four significant digits, no float noise
-/// (0.09645061728395061 → 0.09645, 2 → 2, 0.0005 → 0.0005), whole numbers
-/// from 10⁴ on (83 333 → 83333, not a 83330 that reads as exact), and a power
-/// of ten where the digits would run long (1234000 → 1.234 × 10⁶, 0.0001234 →
-/// 1.234 × 10⁻⁴, 2 × 10⁶), with the current language's decimal mark.
-fn message_number(value: f64) -> String {
-    let plain = format_plain(round_sig(value, 4));
-    let digits = plain.chars().filter(char::is_ascii_digit).count();
-    let magnitude = value.abs();
-    let whole = (1e4..1e6).contains(&magnitude);
-    if plain.contains('e') || (digits > 6 && !whole) {
-        let sign = if value < 0.0 { "-" } else { "" };
-        let power = format_sig(magnitude, 4);
-        let power = match power.split_once(" × ") {
-            Some((mantissa, rest)) if mantissa.contains('.') => format!(
-                "{} × {rest}",
-                mantissa.trim_end_matches('0').trim_end_matches('.')
-            ),
-            _ => power,
-        };
-        number(&format!("{sign}{power}"))
-    } else if whole {
-        format!("{}", value.round())
-    } else {
-        number(&plain)
-    }
 }
 
 /// MathML with the words of its `<mtext>` elements (`<mtext>or</mtext>`, a

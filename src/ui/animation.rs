@@ -4,9 +4,9 @@
 
 use leptos::prelude::*;
 
-use crate::i18n::t;
-use crate::plot::{Animation, Plot};
-use crate::ui::page::Fields;
+use crate::present::text;
+use impacts_core::plot::{Animation, Plot};
+use crate::ui::state::Fields;
 
 fn now_seconds() -> f64 {
     window().performance().map_or(0.0, |p| p.now() / 1000.0)
@@ -63,7 +63,7 @@ pub fn Player(plot_id: &'static str, plot: Memo<Option<Plot>>, fields: Fields) -
                     aria-pressed=move || playing.get().to_string()
                     on:click=toggle
                 >
-                    {move || if playing.get() { t("page.pause") } else { t("page.play") }}
+                    {move || if playing.get() { text("page.pause") } else { text("page.play") }}
                 </button>
             </div>
         </Show>

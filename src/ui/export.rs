@@ -6,118 +6,70 @@ use leptos::html::Canvas;
 use leptos::prelude::*;
 use wasm_bindgen::JsCast;
 
-use crate::form::{is_active, FieldState, Outcome};
-use crate::i18n::{lookup, t};
-use crate::model::{Calculator, InputKind, OutValue, OutputKind};
-use crate::plot::Plot;
-use crate::ui::page::Fields;
-use crate::ui::share::copy_text;
-use crate::units::{format_sig, has_explicit_unit};
+use impacts_core::form::{is_active, FieldState, Outcome};
+use impacts_core::model::Calculator;
+use impacts_core::plot::Plot;
 
-/// Significant digits of exported results (as on the page).
-const DIGITS: usize = 4;
+use crate::present::{
+    csv_separator, data_number, input_name, input_value, label, number, output_name,
+    output_with_unit, plot_title, si_heading, text, title, DIGITS,
+};
+use crate::ui::clipboard::copy_text;
+use crate::ui::state::{current_href, Fields};
 
+/// A CSV field, quoted where it holds the separator, a quote or a line break.
 fn csv_field(text: &str) -> String {
-    if text.contains([',', '"', '\n']) {
+    if text.contains([csv_separator(), '"', '\n']) {
         format!("\"{}\"", text.replace('"', "\"\""))
     } else {
         text.to_string()
     }
 }
 
-/// An axis as a column heading in SI units: `t [s]`, or the bare symbol of a ratio.
-fn axis_heading(a: &crate::plot::Axis) -> String {
-    let unit = a.quantity.si_unit().symbol;
-    if unit.is_empty() {
-        a.symbol.to_string()
-    } else {
-        format!("{} [{unit}]", a.symbol)
-    }
-}
-
 /// The plot's points as CSV in SI units: one row per point, the curve's name
 /// first; the header names each axis's quantity and its SI unit, e.g.
 /// `curve,t [s],F [N]`. Marked points follow as `marker: <label>` rows.
+/// Where the decimal mark is a comma, the fields are separated by `;`.
 pub fn plot_csv(plot: &Plot) -> String {
-    let mut out = format!(
-        "{},{},{}\n",
-        csv_field(&t("export.csv_curve")),
-        csv_field(&axis_heading(&plot.x)),
-        csv_field(&axis_heading(&plot.y))
+    let sep = csv_separator();
+    let row = |name: &str, x: String, y: String| format!("{}{sep}{x}{sep}{y}\n", csv_field(name));
+    let mut out = row(
+        &text("export.csv_curve"),
+        csv_field(&si_heading(plot.x.symbol, plot.x.quantity)),
+        csv_field(&si_heading(plot.y.symbol, plot.y.quantity)),
     );
     for series in &plot.series {
-        let name = csv_field(&t(&series.label));
+        let name = label(&series.label);
         for (x, y) in &series.points {
-            out.push_str(&format!("{name},{x},{y}\n"));
+            out.push_str(&row(&name, data_number(*x), data_number(*y)));
         }
     }
     for marker in &plot.markers {
-        let name = csv_field(&format!("{}: {}", t("export.csv_marker"), t(&marker.label)));
-        out.push_str(&format!("{name},{},{}\n", marker.x, marker.y));
+        let name = format!("{}: {}", text("export.csv_marker"), label(&marker.label));
+        out.push_str(&row(&name, data_number(marker.x), data_number(marker.y)));
     }
     out
-}
-
-/// An input's value as the reader gave it, with its unit.
-fn input_text(calc: &Calculator, input: &crate::model::Input, state: &FieldState) -> String {
-    match &input.kind {
-        InputKind::Choice { .. } => lookup(&format!("{}.opt.{}.{}", calc.id, input.id, state.text))
-            .map_or_else(|| state.text.clone(), str::to_string),
-        InputKind::Text { .. } => state.text.trim().to_string(),
-        InputKind::Number { .. } if state.massive => "∞".to_string(),
-        InputKind::Number { .. } | InputKind::List { .. } => {
-            let text = state.text.trim();
-            if has_explicit_unit(text) || state.unit.is_empty() {
-                text.to_string()
-            } else {
-                format!("{text} {}", state.unit)
-            }
-        }
-    }
-}
-
-fn output_text(calc: &Calculator, kind: OutputKind, value: &OutValue) -> String {
-    let number = |q: crate::units::Quantity, unit: &str, v: f64| {
-        format_sig(q.unit_or_si(unit).from_si(v), DIGITS)
-    };
-    match (kind, value) {
-        (OutputKind::Number { quantity, unit }, OutValue::Number(v)) => format!(
-            "{} {}",
-            number(quantity, unit, *v),
-            quantity.unit_or_si(unit).symbol
-        )
-        .trim_end()
-        .to_string(),
-        (OutputKind::List { quantity, unit }, OutValue::List(vs)) => {
-            let values: Vec<String> = vs.iter().map(|v| number(quantity, unit, *v)).collect();
-            format!("{} {}", values.join(", "), quantity.unit_or_si(unit).symbol)
-                .trim_end()
-                .to_string()
-        }
-        (_, OutValue::Word(w)) => lookup(&format!("{}.val.{w}", calc.id))
-            .unwrap_or(w)
-            .to_string(),
-        (_, OutValue::Bool(b)) => t(if *b { "page.yes" } else { "page.no" }),
-        (_, OutValue::Number(v)) => format_sig(*v, DIGITS),
-        (_, OutValue::List(vs)) => vs
-            .iter()
-            .map(|v| format_sig(*v, DIGITS))
-            .collect::<Vec<_>>()
-            .join(", "),
-        (_, OutValue::Text(text)) => text.clone(),
-        (_, OutValue::Table(rows)) => rows
-            .iter()
-            .map(|row| row.join(" "))
-            .collect::<Vec<_>>()
-            .join("; "),
-        (_, OutValue::Absent) => t("page.no_result"),
-    }
 }
 
 /// (symbol, name, value) rows of the active inputs and of the computed results.
 type Rows = Vec<(&'static str, String, String)>;
 
-fn table_rows(calc: &Calculator, states: &[FieldState], outcome: &Outcome) -> Option<(Rows, Rows)> {
+/// What copies say of a page.
+pub struct PageNow<'a> {
+    pub calc: &'a Calculator,
+    pub states: &'a [FieldState],
+    /// The unit each result is shown in, in the outputs' order.
+    pub units: &'a [&'static str],
+    pub outcome: &'a Outcome,
+}
+
+fn table_rows(page: &PageNow) -> Option<(Rows, Rows)> {
+    let PageNow {
+        calc,
+        states,
+        units,
+        outcome,
+    } = *page;
     let computed = outcome.computed()?;
     let inputs = calc
         .inputs
@@ -127,20 +79,21 @@ fn table_rows(calc: &Calculator, states: &[FieldState], outcome: &Outcome) -> Op
         .map(|(input, state)| {
             (
                 input.symbol,
-                t(&format!("{}.in.{}", calc.id, input.id)),
-                input_text(calc, input, state),
+                input_name(calc, input),
+                input_value(calc, input, state),
             )
         })
         .collect();
     let results = calc
         .outputs
         .iter()
-        .filter_map(|output| {
+        .zip(units)
+        .filter_map(|(output, unit)| {
             computed.value(output.id).map(|v| {
                 (
                     output.symbol,
-                    t(&format!("{}.out.{}", calc.id, output.id)),
-                    output_text(calc, output.kind, v),
+                    output_name(calc, output),
+                    output_with_unit(calc, output, v, unit),
                 )
             })
         })
@@ -149,13 +102,8 @@ fn table_rows(calc: &Calculator, states: &[FieldState], outcome: &Outcome) -> Op
 }
 
 /// The results with their inputs as aligned plain text, ending with the link.
-pub fn results_text(
-    calc: &Calculator,
-    states: &[FieldState],
-    outcome: &Outcome,
-    link: &str,
-) -> Option<String> {
-    let (inputs, results) = table_rows(calc, states, outcome)?;
+pub fn results_text(page: &PageNow, link: &str) -> Option<String> {
+    let (inputs, results) = table_rows(page)?;
     let width = |rows: &Rows, f: fn(&(&'static str, String, String)) -> usize| {
         rows.iter().map(f).max().unwrap_or(0)
     };
@@ -173,9 +121,9 @@ pub fn results_text(
     };
     Some(format!(
         "{}\n\n{}\n{}\n{link}\n",
-        t(&format!("{}.title", calc.id)),
-        block(t("page.inputs"), &inputs),
-        block(t("page.results"), &results)
+        title(page.calc),
+        block(text("page.inputs"), &inputs),
+        block(text("page.results"), &results)
     ))
 }
 
@@ -184,13 +132,8 @@ fn md_cell(text: &str) -> String {
 }
 
 /// The results with their inputs as two Markdown tables under a linked title.
-pub fn results_markdown(
-    calc: &Calculator,
-    states: &[FieldState],
-    outcome: &Outcome,
-    link: &str,
-) -> Option<String> {
-    let (inputs, results) = table_rows(calc, states, outcome)?;
+pub fn results_markdown(page: &PageNow, link: &str) -> Option<String> {
+    let (inputs, results) = table_rows(page)?;
     let table = |head: String, rows: &Rows| {
         let body: Vec<String> = rows
             .iter()
@@ -198,15 +141,15 @@ pub fn results_markdown(
             .collect();
         format!(
             "| | {head} | {} |\n|---|---|--:|\n{}\n",
-            t("export.value"),
+            text("export.value"),
             body.join("\n")
         )
     };
     Some(format!(
         "**[{}]({link})**\n\n{}\n{}",
-        md_cell(&t(&format!("{}.title", calc.id))),
-        table(t("page.inputs"), &inputs),
-        table(t("page.results"), &results)
+        md_cell(&title(page.calc)),
+        table(text("page.inputs"), &inputs),
+        table(text("page.results"), &results)
     ))
 }
 
@@ -264,7 +207,7 @@ pub fn PlotExport(
     let table_shown = RwSignal::new(false);
     let table_id = format!("table-{name}");
     view! {
-        <div class="plot-export" role="group" aria-label=format!("{}: {}", t("export.plot_group"), t(&format!("{}.plot.{plot_id}", calc.id)))>
+        <div class="plot-export" role="group" aria-label=format!("{}: {}", text("export.plot_group"), plot_title(calc, plot_id))>
             <button
                 type="button"
                 class="secondary plot-table-toggle"
@@ -273,17 +216,17 @@ pub fn PlotExport(
                 aria-controls=table_id.clone()
                 on:click=move |_| table_shown.update(|s| *s = !*s)
             >
-                {t("export.table")}
+                {text("export.table")}
             </button>
             <button type="button" class="secondary" data-export-png=plot_id disabled=missing on:click=save_png>
-                {t("export.png")}
+                {text("export.png")}
             </button>
             <button type="button" class="secondary" data-export-csv=plot_id disabled=missing on:click=save_csv>
-                {t("export.csv")}
+                {text("export.csv")}
             </button>
         </div>
         <div id=table_id class="plot-table" hidden=move || !table_shown.get()>
-            {move || table_shown.get().then(|| plot.with(|p| p.as_ref().map(|p| data_table(t(&format!("{}.plot.{plot_id}", calc.id)), p))))}
+            {move || table_shown.get().then(|| plot.with(|p| p.as_ref().map(|p| data_table(plot_title(calc, plot_id), p))))}
         </div>
     }
 }
@@ -293,14 +236,14 @@ const TABLE_ROWS: usize = 21;
 
 /// The plot's data as a table (the text alternative of the canvas), in SI units.
 fn data_table(title: String, plot: &Plot) -> impl IntoView {
-    let number = |v: f64| format_sig(v, DIGITS);
+    let number = |v: f64| number(v, DIGITS);
     let rows: Vec<(String, String, String)> = plot
         .series
         .iter()
         .flat_map(|series| {
             let n = series.points.len();
             let step = n.div_ceil(TABLE_ROWS).max(1);
-            let name = t(&series.label);
+            let name = label(&series.label);
             series
                 .points
                 .iter()
@@ -310,7 +253,7 @@ fn data_table(title: String, plot: &Plot) -> impl IntoView {
         })
         .chain(plot.markers.iter().map(|m| {
             (
-                format!("{}: {}", t("export.csv_marker"), t(&m.label)),
+                format!("{}: {}", text("export.csv_marker"), label(&m.label)),
                 number(m.x),
                 number(m.y),
             )
@@ -321,9 +264,9 @@ fn data_table(title: String, plot: &Plot) -> impl IntoView {
             <caption>{title}</caption>
             <thead>
                 <tr>
-                    <th scope="col">{t("export.csv_curve")}</th>
-                    <th scope="col">{axis_heading(&plot.x)}</th>
-                    <th scope="col">{axis_heading(&plot.y)}</th>
+                    <th scope="col">{text("export.csv_curve")}</th>
+                    <th scope="col">{si_heading(plot.x.symbol, plot.x.quantity)}</th>
+                    <th scope="col">{si_heading(plot.y.symbol, plot.y.quantity)}</th>
                 </tr>
             </thead>
             <tbody>
@@ -345,17 +288,26 @@ pub fn ResultsCopy(
 ) -> impl IntoView {
     let done = RwSignal::new("");
     let copy = move |format: &'static str| {
-        let link = crate::ui::current_href();
+        let link = current_href();
         let states = fields.states();
-        let text = outcome.with(|o| match format {
-            "markdown" => results_markdown(calc, &states, o, &link),
-            _ => results_text(calc, &states, o, &link),
+        let units = fields.output_units_now();
+        let copy = outcome.with(|outcome| {
+            let page = PageNow {
+                calc,
+                states: &states,
+                units: &units,
+                outcome,
+            };
+            match format {
+                "markdown" => results_markdown(&page, &link),
+                _ => results_text(&page, &link),
+            }
         });
-        let Some(text) = text else {
+        let Some(copy) = copy else {
             return;
         };
         leptos::task::spawn_local(async move {
-            if copy_text(&text).await {
+            if copy_text(&copy).await {
                 done.set(format);
                 set_timeout(move || done.set(""), std::time::Duration::from_millis(1500));
             }
@@ -365,14 +317,14 @@ pub fn ResultsCopy(
     let label = move |format: &'static str, key: &'static str| {
         move || {
             if done.get() == format {
-                t("share.copied")
+                text("share.copied")
             } else {
-                t(key)
+                text(key)
             }
         }
     };
     view! {
-        <div class="results-copy" role="group" aria-label=t("export.results_group")>
+        <div class="results-copy" role="group" aria-label=text("export.results_group")>
             <button type="button" class="secondary" data-copy-results="text" disabled=invalid on:click=move |_| copy("text")>
                 {label("text", "export.copy_text")}
             </button>
@@ -386,9 +338,9 @@ pub fn ResultsCopy(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::form::evaluate;
-    use crate::plot::{Axis, Marker, Series};
-    use crate::units::Quantity;
+    use impacts_core::form::evaluate;
+    use impacts_core::plot::{Axis, Marker, Series};
+    use impacts_core::units::Quantity;
 
     #[test]
     fn csv_names_quantities_and_si_units_and_quotes_labels() {
@@ -418,20 +370,31 @@ mod tests {
         assert_eq!(lines.len(), 4);
     }
 
-    fn restitution(hf: &str) -> (&'static Calculator, Vec<FieldState>, Outcome) {
-        let calc = crate::calculators::find("restitution").expect("restitution calculator");
+    fn restitution(hf: &str) -> (&'static Calculator, Vec<FieldState>, Vec<&'static str>, Outcome) {
+        let calc = impacts_core::calculators::find("restitution").expect("restitution calculator");
         let mut states: Vec<FieldState> = calc.inputs.iter().map(FieldState::default_for).collect();
         let n = calc.inputs.iter().position(|i| i.id == "hf").unwrap();
         states[n].text = hf.to_string();
         let outcome = evaluate(calc, &states);
-        (calc, states, outcome)
+        let units = calc.outputs.iter().map(|o| o.default_unit()).collect();
+        (calc, states, units, outcome)
+    }
+
+    fn page<'a>(
+        (calc, states, units, outcome): &'a (&'static Calculator, Vec<FieldState>, Vec<&'static str>, Outcome),
+    ) -> PageNow<'a> {
+        PageNow {
+            calc,
+            states,
+            units,
+            outcome,
+        }
     }
 
     #[test]
     fn results_as_text_list_inputs_and_results_with_units() {
-        let (calc, states, outcome) = restitution("0.25");
-        let text =
-            results_text(calc, &states, &outcome, "https://x/?c=restitution&hf=0.25").unwrap();
+        let state = restitution("0.25");
+        let text = results_text(&page(&state), "https://x/?c=restitution&hf=0.25").unwrap();
         assert!(
             text.starts_with("Coefficient of restitution from a drop test\n"),
             "{text}"
@@ -459,8 +422,8 @@ mod tests {
 
     #[test]
     fn results_as_markdown_are_two_tables() {
-        let (calc, states, outcome) = restitution("0.25");
-        let md = results_markdown(calc, &states, &outcome, "https://x/").unwrap();
+        let state = restitution("0.25");
+        let md = results_markdown(&page(&state), "https://x/").unwrap();
         assert!(
             md.starts_with("**[Coefficient of restitution from a drop test](https://x/)**"),
             "{md}"
@@ -472,8 +435,8 @@ mod tests {
 
     #[test]
     fn nothing_to_copy_while_inputs_are_invalid() {
-        let (calc, states, outcome) = restitution("abc");
-        assert!(results_text(calc, &states, &outcome, "").is_none());
-        assert!(results_markdown(calc, &states, &outcome, "").is_none());
+        let state = restitution("abc");
+        assert!(results_text(&page(&state), "").is_none());
+        assert!(results_markdown(&page(&state), "").is_none());
     }
 }

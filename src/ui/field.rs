@@ -3,12 +3,18 @@
 
 use leptos::prelude::*;
 
-use crate::form::{list_items, validate_with, FieldState};
-use crate::i18n::{decimal_mark, number, numbers_in, t, t_fmt};
-use crate::model::{Calculator, Input, InputKind, Value};
+use impacts_core::form::{list_items, validate_with, FieldState};
+use impacts_core::message::Message;
+use impacts_core::model::{Calculator, Input, InputKind, Value};
+use impacts_core::units::{has_explicit_unit_with, parse_quantity_with, DecimalMark, Quantity};
+
+use crate::i18n::decimal_mark;
+use crate::present::{
+    calc_text, field_number, input_name, option_name, sentence, text, text_with, unit_label,
+};
+use crate::ui::markup::symbol;
 use crate::ui::rows::RowEditor;
-use crate::ui::unit_label;
-use crate::units::{format_plain, has_explicit_unit, parse_quantity_with, DecimalMark, Quantity};
+use crate::ui::scrub;
 
 /// Converts the field's value to `new_unit` when the unit picker changes,
 /// so the quantity stays the same. Each item of a list is converted; text
@@ -23,7 +29,7 @@ fn switch_unit(
     let new = quantity.unit_or_si(new_unit);
     let mark = decimal_mark();
     let convert = |item: &str| match parse_quantity_with(item, quantity, old, mark) {
-        Ok(si) if !has_explicit_unit(item) => number(&format_plain(new.from_si(si))),
+        Ok(si) if !has_explicit_unit_with(item, mark) => field_number(new.from_si(si)),
         _ => item.trim().to_string(),
     };
     let text = match input.kind {
@@ -78,7 +84,7 @@ fn QuantityControl(
                     let text = event_target_value(&ev);
                     state.update(|s| s.text = text);
                 }
-                on:keydown=move |ev| crate::ui::scrub::on_key(input, quantity, state, &ev)
+                on:keydown=move |ev| scrub::on_key(input, quantity, state, &ev)
             />
             {if units.len() > 1 {
                 view! {
@@ -86,7 +92,7 @@ fn QuantityControl(
                         id=format!("{dom_id}-unit")
                         class="unit"
                         data-unit=id
-                        aria-label=t_fmt("page.unit", &[input.symbol])
+                        aria-label=text_with("page.unit", vec![input.symbol.into()])
                         disabled=is_massive
                         on:change=move |ev| {
                             let symbol = event_target_value(&ev);
@@ -125,7 +131,7 @@ fn QuantityControl(
                                     state.update(|s| s.massive = checked);
                                 }
                             />
-                            {t("page.massive")}
+                            {text("page.massive")}
                         </label>
                     }
                 })}
@@ -137,8 +143,8 @@ fn QuantityControl(
 /// two values cannot pass unnoticed; empty while the list is invalid.
 fn values_read(input: &Input, state: &FieldState) -> String {
     match validate_with(input, state, decimal_mark()) {
-        Ok(Value::List(values)) if values.len() == 1 => t("page.values_one"),
-        Ok(Value::List(values)) => t_fmt("page.values_many", &[values.len().to_string()]),
+        Ok(Value::List(values)) if values.len() == 1 => text("page.values_one"),
+        Ok(Value::List(values)) => text_with("page.values_many", vec![values.len().into()]),
         _ => String::new(),
     }
 }
@@ -148,7 +154,7 @@ pub fn Field(
     calc: &'static Calculator,
     input: &'static Input,
     state: RwSignal<FieldState>,
-    error: Signal<Option<String>>,
+    error: Signal<Option<Message>>,
 ) -> impl IntoView {
     let id = input.id;
     let dom_id = format!("in-{}-{id}", calc.id);
@@ -170,7 +176,7 @@ pub fn Field(
                     .map(|option| {
                         view! {
                             <option value=*option selected=move || state.with(|s| s.text == *option)>
-                                {t(&format!("{}.opt.{id}.{option}", calc.id))}
+                                {option_name(calc, input, option)}
                             </option>
                         }
                     })
@@ -180,7 +186,7 @@ pub fn Field(
         .into_any(),
         InputKind::Number { quantity, massive, .. } => view! {
             <QuantityControl input=input quantity=*quantity dom_id=dom_id.clone() state=state invalid=invalid massive=*massive/>
-            <crate::ui::scrub::Slider input=input quantity=*quantity state=state/>
+            <scrub::Slider input=input quantity=*quantity state=state/>
         }
         .into_any(),
         InputKind::List { quantity, .. } => view! {
@@ -191,7 +197,7 @@ pub fn Field(
         InputKind::Text { rows, .. } => {
             let labels: Vec<String> = rows
                 .iter()
-                .map(|column| t(&format!("{}.col.{id}.{column}", calc.id)))
+                .map(|column| calc_text(calc, &format!("col.{id}.{column}")))
                 .collect();
             view! {
                 {(!rows.is_empty()).then(|| view! { <RowEditor id=id labels=labels state=state/> })}
@@ -220,15 +226,15 @@ pub fn Field(
     view! {
         <div class="field" class:invalid=move || invalid.get()>
             <label for=dom_id.clone() id=format!("{dom_id}-label")>
-                <span class="symbol">{crate::ui::symbol(input.symbol)}</span>
-                <span class="name">{t(&format!("{}.in.{id}", calc.id))}</span>
+                <span class="symbol">{symbol(input.symbol)}</span>
+                <span class="name">{input_name(calc, input)}</span>
             </label>
             {control}
             {move || {
                 error
                     .get()
                     .map(|message| {
-                        view! { <p class="error" role="alert" id=format!("{dom_id}-err") data-err=id>{numbers_in(&message)}</p> }
+                        view! { <p class="error" role="alert" id=format!("{dom_id}-err") data-err=id>{sentence(&message)}</p> }
                     })
             }}
         </div>

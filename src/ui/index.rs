@@ -2,9 +2,10 @@
 
 use leptos::prelude::*;
 
-use crate::calculators;
-use crate::i18n::{latin_lowercase, t, t_fmt};
-use crate::ui::Navigator;
+use impacts_core::calculators;
+use crate::i18n::latin_lowercase;
+use crate::present::{text, text_with};
+use crate::ui::state::Navigator;
 
 /// Does every word of the query occur in the calculator's id, title,
 /// summary, chapter title, section or equation numbers (so "4.38" finds
@@ -20,9 +21,9 @@ fn matches(id: &str, query: &str) -> bool {
     let equations: Vec<&str> = calc.equations.iter().map(|e| e.number).collect();
     let haystack = latin_lowercase(&format!(
         "{id} {} {} {} {} {}",
-        t(&format!("{id}.title")),
-        t(&format!("{id}.summary")),
-        t(&format!("chapter.{}", calc.chapter)),
+        text(&format!("{id}.title")),
+        text(&format!("{id}.summary")),
+        text(&format!("chapter.{}", calc.chapter)),
         calc.section,
         equations.join(" ")
     ));
@@ -40,19 +41,19 @@ pub fn Index() -> impl IntoView {
     };
     view! {
         <section class="index" data-index="">
-            <p class="lead">{t("site.subtitle")}</p>
+            <p class="lead">{text("site.subtitle")}</p>
             <label class="search">
-                <span>{t("site.search")}</span>
+                <span>{text("site.search")}</span>
                 <input
                     type="search"
                     data-search=""
-                    placeholder=t("site.search_placeholder")
+                    placeholder=text("site.search_placeholder")
                     prop:value=move || query.get()
                     on:input=move |ev| query.set(event_target_value(&ev))
                 />
             </label>
             <Show when=move || !any_match()>
-                <p class="empty">{t("site.no_match")}</p>
+                <p class="empty">{text("site.no_match")}</p>
             </Show>
             {chapters
                 .into_iter()
@@ -68,8 +69,8 @@ pub fn Index() -> impl IntoView {
                             }
                         >
                             <h2>
-                                <span class="chapter-no">{t_fmt("site.chapter", &[&chapter.to_string()])}</span>
-                                {t(&format!("chapter.{chapter}"))}
+                                <span class="chapter-no">{text_with("site.chapter", vec![usize::from(chapter).into()])}</span>
+                                {text(&format!("chapter.{chapter}"))}
                             </h2>
                             <ul class="cards">
                                 {calcs
@@ -90,9 +91,9 @@ pub fn Index() -> impl IntoView {
                                                         }
                                                     }
                                                 >
-                                                    <span class="card-title">{t(&format!("{id}.title"))}</span>
-                                                    <span class="card-section">{t_fmt("site.section", &[calc.section])}</span>
-                                                    <span class="card-summary">{t(&format!("{id}.summary"))}</span>
+                                                    <span class="card-title">{text(&format!("{id}.title"))}</span>
+                                                    <span class="card-section">{text_with("site.section", vec![calc.section.into()])}</span>
+                                                    <span class="card-summary">{text(&format!("{id}.summary"))}</span>
                                                 </a>
                                             </li>
                                         }

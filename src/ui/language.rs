@@ -4,62 +4,23 @@
 
 use leptos::prelude::*;
 
-use crate::form::{list_items, parse_query, percent_encode, FieldState};
-use crate::i18n::{decimal_mark, language, number, set_language, t, Lang};
-use crate::model::{Input, InputKind};
-use crate::units::DecimalMark;
+use impacts_core::query::{parse_query, replace, LANGUAGE};
 
-/// The query parameter that names the language.
-pub const LANGUAGE_PARAM: &str = "lang";
-
-pub fn is_language_param(key: &str) -> bool {
-    key == LANGUAGE_PARAM
-}
+use crate::i18n::{language, set_language, Lang};
+use crate::present::text;
+use crate::ui::state::current_search;
 
 /// The language a query string asks for, if it names a known one.
 pub fn language_in_query(search: &str) -> Option<Lang> {
     parse_query(search)
         .into_iter()
-        .filter(|(k, _)| is_language_param(k))
+        .filter(|(k, _)| k == LANGUAGE)
         .find_map(|(_, v)| Lang::from_code(&v))
-}
-
-/// `query` (a page state, `?c=…` or empty for the index) with the `lang=`
-/// of `current` kept, so navigating and editing stay in the chosen language.
-pub fn keep_language_param(query: &str, current: &str) -> String {
-    let Some(lang) = language_in_query(current) else {
-        return query.to_string();
-    };
-    with_language(query, lang)
 }
 
 /// `query` with `lang=` set to `lang` (replacing any it had).
 pub fn with_language(query: &str, lang: Lang) -> String {
-    let mut parts: Vec<String> = parse_query(query)
-        .into_iter()
-        .filter(|(k, _)| !is_language_param(k))
-        .map(|(k, v)| format!("{}={}", percent_encode(&k), percent_encode(&v)))
-        .collect();
-    parts.push(format!("{LANGUAGE_PARAM}={}", lang.code()));
-    format!("?{}", parts.join("&"))
-}
-
-/// A field state read from a link, a preset or a default (decimal points,
-/// comma-separated lists) as it is typed in the current language: with a
-/// decimal comma, `0.5` becomes `0,5` and `1.5,2` becomes `1,5; 2`.
-pub fn typed_in_language(input: &Input, state: FieldState) -> FieldState {
-    if decimal_mark() == DecimalMark::Point {
-        return state;
-    }
-    let text = match input.kind {
-        InputKind::Number { .. } => number(&state.text),
-        InputKind::List { .. } => list_items(&state.text, DecimalMark::Point)
-            .map(number)
-            .collect::<Vec<_>>()
-            .join("; "),
-        _ => return state,
-    };
-    FieldState { text, ..state }
+    replace(query, |k| k == LANGUAGE, &[format!("{LANGUAGE}={}", lang.code())])
 }
 
 /// The browser's preferred languages, most preferred first.
@@ -94,9 +55,9 @@ pub fn init_language() {
 #[component]
 pub fn LanguageSwitch() -> impl IntoView {
     let current = language();
-    let href = move |lang: Lang| with_language(&crate::ui::current_search(), lang);
+    let href = move |lang: Lang| with_language(&current_search(), lang);
     view! {
-        <nav class="language-switch" aria-label=t("site.language")>
+        <nav class="language-switch" aria-label=text("site.language")>
             {Lang::ALL
                 .into_iter()
                 .enumerate()
@@ -110,7 +71,7 @@ pub fn LanguageSwitch() -> impl IntoView {
                             lang=lang.code()
                             data-lang=lang.code()
                             aria-current=is_current.then_some("true")
-                            title=t(&format!("site.language.{}", lang.code()))
+                            title=text(&format!("site.language.{}", lang.code()))
                             on:click=move |ev| {
                                 ev.prevent_default();
                                 if !is_current {
@@ -130,20 +91,6 @@ pub fn LanguageSwitch() -> impl IntoView {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn keeps_the_language_of_the_current_url() {
-        assert_eq!(
-            keep_language_param("?c=stopping&m=2", "?c=x&lang=cs"),
-            "?c=stopping&m=2&lang=cs"
-        );
-        assert_eq!(keep_language_param("", "?lang=en"), "?lang=en");
-        assert_eq!(
-            keep_language_param("?c=stopping", "?c=stopping"),
-            "?c=stopping"
-        );
-        assert_eq!(keep_language_param("", ""), "");
-    }
 
     #[test]
     fn switching_replaces_the_language() {

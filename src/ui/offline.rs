@@ -5,7 +5,7 @@
 use leptos::prelude::*;
 use wasm_bindgen::prelude::*;
 
-use crate::i18n::t;
+use crate::present::text;
 
 #[wasm_bindgen(module = "/src/ui/offline.js")]
 extern "C" {
@@ -51,13 +51,13 @@ pub fn OfflineStatus() -> impl IntoView {
         <div class="offline-status" role="status" data-offline=attr>
             {move || match state.get() {
                 OfflineState::Unknown => None,
-                OfflineState::Ready => Some(view! { <span>{t("offline.ready")}</span> }.into_any()),
+                OfflineState::Ready => Some(view! { <span>{text("offline.ready")}</span> }.into_any()),
                 OfflineState::Update => Some(
                     view! {
-                        <span>{t("offline.update")}</span>
+                        <span>{text("offline.update")}</span>
                         " "
                         <button type="button" class="secondary" data-update="" on:click=|_| take_update()>
-                            {t("offline.reload")}
+                            {text("offline.reload")}
                         </button>
                     }
                     .into_any(),

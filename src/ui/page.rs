@@ -3,73 +3,28 @@
 
 use leptos::prelude::*;
 
-use crate::form::{build_query_with, evaluate_with, from_preset_value, is_active, FieldState};
-use crate::i18n::{decimal_mark, lookup, numbers_in, t, t_fmt};
-use crate::model::{Calculator, Preset};
+use impacts_core::form::{evaluate_with, from_preset_value, is_active, FieldState};
+use impacts_core::query::build_query_with;
+use impacts_core::model::{Calculator, Preset};
+
+use crate::i18n::{decimal_mark, lookup, math};
+use crate::present::{calc_text, message, text, text_with, title};
+use crate::ui::clipboard::copy_text;
+use crate::ui::export::ResultsCopy;
 use crate::ui::field::Field;
-use crate::ui::language::typed_in_language;
+use crate::ui::pins;
 use crate::ui::plot_view::PlotView;
 use crate::ui::results::Results;
-use crate::ui::{cancel_url, current_href, navigate, set_url, set_url_after_pause, Notices};
-
-/// The field signals of a page, shared with its parts.
-#[derive(Clone, Copy)]
-pub struct Fields {
-    pub calc: &'static Calculator,
-    pub signals: StoredValue<Vec<RwSignal<FieldState>>>,
-}
-
-impl Fields {
-    pub fn get(&self, id: &str) -> Option<RwSignal<FieldState>> {
-        let n = self.calc.inputs.iter().position(|i| i.id == id)?;
-        self.signals.with_value(|s| s.get(n).copied())
-    }
-
-    pub fn states(&self) -> Vec<FieldState> {
-        self.signals
-            .with_value(|s| s.iter().map(|f| f.get()).collect())
-    }
-
-    /// Writes an SI value into input `id`, in the field's display unit, to
-    /// `digits` significant digits (a drag or an animation is no more precise).
-    pub fn write_si(&self, id: &str, si: f64, digits: i32) {
-        let (Some(signal), Some(input)) =
-            (self.get(id), self.calc.inputs.iter().find(|i| i.id == id))
-        else {
-            return;
-        };
-        let quantity = input
-            .quantity()
-            .unwrap_or(crate::units::Quantity::Dimensionless);
-        signal.update(|s| {
-            s.text = crate::units::format_plain(crate::units::round_sig(
-                quantity.unit_or_si(s.unit).from_si(si),
-                digits,
-            ))
-        });
-    }
-
-    fn set_all(&self, states: Vec<FieldState>) {
-        self.signals.with_value(|s| {
-            for ((signal, state), input) in s.iter().zip(states).zip(self.calc.inputs) {
-                signal.set(typed_in_language(input, state));
-            }
-        });
-    }
-}
+use crate::ui::share::ShareButton;
+use crate::ui::state::{
+    cancel_url, current_href, navigate, set_url, set_url_after_pause, Fields, Notices,
+};
+use crate::ui::sweep::SweepPanel;
 
 #[component]
 pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> impl IntoView {
-    let signals: Vec<RwSignal<FieldState>> = initial
-        .into_iter()
-        .zip(calc.inputs)
-        .map(|(state, input)| RwSignal::new(typed_in_language(input, state)))
-        .collect();
-    let fields = Fields {
-        calc,
-        signals: StoredValue::new(signals),
-    };
-    crate::ui::pins::provide(calc);
+    let fields = Fields::new(calc, initial);
+    pins::provide(calc);
     let states = Memo::new(move |_| fields.states());
     let outcome = Memo::new(move |_| states.with(|s| evaluate_with(calc, s, decimal_mark())));
 
@@ -93,9 +48,9 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
     });
 
     // The tab title names the calculator (bookmarks, history).
-    let page_title = format!("{} — {}", t(&format!("{}.title", calc.id)), t("site.title"));
+    let page_title = format!("{} — {}", title(calc), text("site.title"));
     document().set_title(&page_title);
-    on_cleanup(|| document().set_title(&t("site.title")));
+    on_cleanup(|| document().set_title(&text("site.title")));
 
     let apply_preset = move |preset: &'static Preset| {
         let mut states: Vec<FieldState> = calc.inputs.iter().map(FieldState::default_for).collect();
@@ -112,29 +67,17 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
     let copy_link = move |_| {
         // The link of this very moment, with the last edit in it.
         let href = current_href();
-        // The clipboard exists only on secure pages (https, localhost); elsewhere
-        // the link is offered in a prompt to copy by hand.
-        let navigator = window().navigator();
-        let has_clipboard =
-            js_sys::Reflect::get(&navigator, &"clipboard".into()).is_ok_and(|c| !c.is_undefined());
-        let offer_by_hand = move |href: &str| {
-            let _ = window().prompt_with_message_and_default(&t("page.copy_prompt"), href);
-        };
-        if !has_clipboard {
-            offer_by_hand(&href);
-            return;
-        }
-        let promise = navigator.clipboard().write_text(&href);
         leptos::task::spawn_local(async move {
-            match wasm_bindgen_futures::JsFuture::from(promise).await {
-                Ok(_) => {
-                    copied.set(true);
-                    set_timeout(
-                        move || copied.set(false),
-                        std::time::Duration::from_millis(1500),
-                    );
-                }
-                Err(_) => offer_by_hand(&href),
+            if copy_text(&href).await {
+                copied.set(true);
+                set_timeout(
+                    move || copied.set(false),
+                    std::time::Duration::from_millis(1500),
+                );
+            } else {
+                // The clipboard exists only on secure pages (https, localhost);
+                // elsewhere the link is offered in a prompt to copy by hand.
+                let _ = window().prompt_with_message_and_default(&text("page.copy_prompt"), &href);
             }
         });
     };
@@ -150,19 +93,19 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
                 <a href="./" on:click=move |ev| {
                     ev.prevent_default();
                     navigate(String::new());
-                }>{"← "}{t("site.back")}</a>
+                }>{"← "}{text("site.back")}</a>
                 <span class="crumb-chapter">
-                    {t_fmt("site.chapter", &[&calc.chapter.to_string()])} " · "
-                    {t_fmt("site.section", &[calc.section])}
+                    {text_with("site.chapter", vec![usize::from(calc.chapter).into()])} " · "
+                    {text_with("site.section", vec![calc.section.into()])}
                 </span>
             </nav>
-            <h1>{t(&format!("{id}.title"))}</h1>
-            <p class="lead">{t(&format!("{id}.summary"))}</p>
+            <h1>{title(calc)}</h1>
+            <p class="lead">{calc_text(calc, "summary")}</p>
             <div class="layout">
                 <div class="column inputs-column">
                     <Show when=move || !calc.presets.is_empty()>
-                        <div class="presets" role="group" aria-label=t("page.presets")>
-                            <h2>{t("page.presets")}</h2>
+                        <div class="presets" role="group" aria-label=text("page.presets")>
+                            <h2>{text("page.presets")}</h2>
                             {calc
                                 .presets
                                 .iter()
@@ -173,7 +116,7 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
                                             data-preset=preset.id
                                             on:click=move |_| apply_preset(preset)
                                         >
-                                            {t(&format!("{id}.preset.{}", preset.id))}
+                                            {calc_text(calc, &format!("preset.{}", preset.id))}
                                         </button>
                                     }
                                 })
@@ -181,7 +124,7 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
                         </div>
                     </Show>
                     <form class="inputs" on:submit=|ev| ev.prevent_default()>
-                        <h2>{t("page.inputs")}</h2>
+                        <h2>{text("page.inputs")}</h2>
                         {calc
                             .inputs
                             .iter()
@@ -189,7 +132,7 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
                             .map(|(n, input)| {
                                 let signal = fields.signals.with_value(|s| s[n]);
                                 let active = move || states.with(|s| is_active(calc, input, s));
-                                let error = Memo::new(move |_| outcome.with(|o| o.error_for(input.id)));
+                                let error = Memo::new(move |_| outcome.with(|o| o.error_for(input.id).cloned()));
                                 view! {
                                     <Show when=active>
                                         <Field calc=calc input=input state=signal error=Signal::from(error)/>
@@ -202,17 +145,17 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
                                 let defaults = calc.inputs.iter().map(FieldState::default_for).collect::<Vec<_>>();
                                 set_url(&build_query_with(calc, &defaults, decimal_mark()), true);
                                 fields.set_all(defaults);
-                            }>{t("page.reset")}</button>
+                            }>{text("page.reset")}</button>
                             <button type="button" class="secondary" data-copy-link="" on:click=copy_link>
-                                {move || if copied.get() { t("page.copied") } else { t("page.copy_link") }}
+                                {move || if copied.get() { text("page.copied") } else { text("page.copy_link") }}
                             </button>
-                            <crate::ui::share::ShareButton calc=calc/>
+                            <ShareButton calc=calc/>
                         </div>
                     </form>
                 </div>
                 <div class="column results-column">
-                    <Results calc=calc outcome=outcome/>
-                    <crate::ui::export::ResultsCopy calc=calc outcome=outcome fields=fields/>
+                    <Results calc=calc outcome=outcome fields=fields/>
+                    <ResultsCopy calc=calc outcome=outcome fields=fields/>
                     <Show when=move || !calc.plots.is_empty()>
                         <div class="plots">
                             {calc
@@ -222,18 +165,18 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
                                 .collect_view()}
                         </div>
                     </Show>
-                    <crate::ui::sweep::SweepPanel calc=calc outcome=outcome fields=fields/>
+                    <SweepPanel calc=calc outcome=outcome fields=fields/>
                 </div>
             </div>
             <div class="explain">
                 <Show when=move || !calc.equations.is_empty()>
                     <section class="formulas">
-                        <h2>{t("page.formulas")}</h2>
+                        <h2>{text("page.formulas")}</h2>
                         {calc
                             .equations
                             .iter()
                             .map(|eq| {
-                                let math = format!("<math display=\"block\">{}</math>", crate::i18n::math(eq.mathml));
+                                let math = format!("<math display=\"block\">{}</math>", math(eq.mathml));
                                 let number = if eq.number.is_empty() { String::new() } else { format!("({})", eq.number) };
                                 view! {
                                     <div class="equation">
@@ -243,20 +186,17 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
                                 }
                             })
                             .collect_view()}
-                        <p class="hint">{t("page.formulas_key")}</p>
+                        <p class="hint">{text("page.formulas_key")}</p>
                     </section>
                 </Show>
                 <section class="notes">
-                    <h2>{t("page.notes")}</h2>
+                    <h2>{text("page.notes")}</h2>
                     {about.map(|text| view! { <div class="about" inner_html=text></div> })}
                     {move || {
                         notes.get().map(|notes| {
                             notes
                                 .into_iter()
-                                .map(|note| {
-                                    let args: Vec<String> = note.args.iter().map(|a| numbers_in(a)).collect();
-                                    view! { <p class="note" data-note=note.key>{t_fmt(note.key, &args)}</p> }
-                                })
+                                .map(|note| view! { <p class="note" data-note=note.key>{message(&note)}</p> })
                                 .collect_view()
                         })
                     }}

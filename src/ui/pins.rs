@@ -6,18 +6,16 @@
 
 use leptos::prelude::*;
 
-use crate::form::{
-    build_query, evaluate, is_active, parse_query, percent_encode, FieldState, Outcome,
-};
-use crate::i18n::{t, t_fmt};
-use crate::model::{Calculator, InputKind};
-use crate::plot::Plot;
-use crate::ui::page::Fields;
+use impacts_core::form::{evaluate, is_active, FieldState, Outcome};
+use impacts_core::model::{Calculator, InputKind};
+use impacts_core::plot::Plot;
+use impacts_core::query::{build_query, pair, parse_query, route, Route, PIN};
 
-pub const URL_PARAM: &str = "pin";
+use crate::present::{label as present_label, option_name, text, text_with};
+use crate::ui::state::{replace_page_params, Fields};
 
-pub fn is_param(key: &str) -> bool {
-    key == URL_PARAM
+fn is_param(key: &str) -> bool {
+    key == PIN
 }
 
 /// A pinned state and what it computed.
@@ -34,14 +32,13 @@ pub struct Pin {
 pub struct Pins(pub RwSignal<Vec<Pin>>);
 
 fn pin_of(calc: &'static Calculator, query: &str) -> Option<Pin> {
-    let (route, _) = crate::ui::route_from_query(&format!("c={}&{query}", calc.id));
-    match route {
-        crate::ui::Route::Calculator { states, .. } => Some(Pin {
+    match route(&format!("c={}&{query}", calc.id)).0 {
+        Route::Calculator { states, .. } => Some(Pin {
             query: query.to_string(),
             outcome: evaluate(calc, &states),
             states,
         }),
-        crate::ui::Route::Index => None,
+        Route::Index => None,
     }
 }
 
@@ -68,11 +65,11 @@ pub fn provide(calc: &'static Calculator) {
     Effect::new(move |previous: Option<()>| {
         let params: Vec<String> = signal.with(|p| {
             p.iter()
-                .map(|pin| format!("{URL_PARAM}={}", percent_encode(&pin.query)))
+                .map(|pin| pair(PIN, &pin.query))
                 .collect()
         });
         if previous.is_some() {
-            crate::ui::sweep::replace_params(is_param, params);
+            replace_page_params(is_param, &params);
         }
     });
     provide_context(Pins(signal));
@@ -97,9 +94,7 @@ fn difference(calc: &'static Calculator, pinned: &[FieldState], current: &[Field
                 input.symbol
             };
             let value = match &input.kind {
-                InputKind::Choice { .. } => {
-                    t(&format!("{}.opt.{}.{}", calc.id, input.id, state.text))
-                }
+                InputKind::Choice { .. } => option_name(calc, input, &state.text),
                 _ if state.massive => "∞".to_string(),
                 InputKind::Number { .. } | InputKind::List { .. } => {
                     let unit = input
@@ -115,7 +110,7 @@ fn difference(calc: &'static Calculator, pinned: &[FieldState], current: &[Field
         })
         .collect();
     if parts.is_empty() {
-        t("pin.same")
+        text("pin.same")
     } else {
         parts.join(", ")
     }
@@ -142,7 +137,8 @@ impl Pins {
                 let label = difference(calc, &pin.states, &current);
                 for series in &other.series {
                     let mut faded = series.clone().faint();
-                    faded.label = format!("{} ({label})", t(&series.label));
+                    // Written out here: the pin's label is the page's text already.
+                    faded.label = format!("{} ({label})", present_label(&series.label)).into();
                     pinned.push(faded);
                 }
             }
@@ -174,8 +170,8 @@ pub fn PinControls(
         }
     };
     view! {
-        <div class="pins" role="group" aria-label=t("pin.group")>
-            <button type="button" class="secondary" data-pin=plot_id on:click=pin_now>{t("pin.pin")}</button>
+        <div class="pins" role="group" aria-label=text("pin.group")>
+            <button type="button" class="secondary" data-pin=plot_id on:click=pin_now>{text("pin.pin")}</button>
             {move || {
                 // The labels follow the fields only while there are pins to label.
                 let current = if pins.with(Vec::is_empty) { Vec::new() } else { fields.states() };
@@ -188,7 +184,7 @@ pub fn PinControls(
                                 <span class="pin" data-pinned=n.to_string()>
                                     {label.clone()}
                                     <button type="button" class="unpin" data-unpin=n.to_string()
-                                        aria-label=t_fmt("pin.remove", &[&label])
+                                        aria-label=text_with("pin.remove", vec![label.clone().into()])
                                         on:click=move |_| pins.update(|p| { if n < p.len() { p.remove(n); } })>"×"</button>
                                 </span>
                             }

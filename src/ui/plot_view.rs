@@ -9,12 +9,15 @@ use leptos::prelude::*;
 use wasm_bindgen::closure::Closure;
 use wasm_bindgen::{JsCast, JsValue};
 
-use crate::form::Outcome;
-use crate::i18n::t;
-use crate::plot::canvas::{Frame, PlotCanvas};
+use impacts_core::form::Outcome;
+use crate::draw::canvas::{Frame, PlotCanvas};
+use crate::present::{plot_title, text};
+use crate::ui::animation::Player;
+use crate::ui::export::PlotExport;
 use crate::ui::frame::on_next_frame;
-use crate::ui::page::Fields;
+use crate::ui::pins::{use_pins, PinControls};
 use crate::ui::plot_worker::RemotePlot;
+use crate::ui::state::Fields;
 
 /// What draws a plot's canvas: the plot worker, or the page where there is
 /// none (see [`RemotePlot::attach`]).
@@ -68,7 +71,7 @@ const NEAR_SCREEN: &str = "25% 0px";
 /// and the frame of its latest draw (to map a pointer to the x axis).
 pub(crate) fn live_canvas(
     plot_id: &'static str,
-    plot: Memo<Option<crate::plot::Plot>>,
+    plot: Memo<Option<impacts_core::plot::Plot>>,
 ) -> (NodeRef<Canvas>, StoredValue<Option<Frame>>) {
     let canvas_ref = NodeRef::<Canvas>::new();
     let frame = StoredValue::new(None::<Frame>);
@@ -261,7 +264,7 @@ pub(crate) fn live_canvas(
 /// shows in its place (`data-print-replaced`, style/print.css).
 fn draw_print_copy(
     canvas: &web_sys::HtmlCanvasElement,
-    plot: &crate::plot::Plot,
+    plot: &impacts_core::plot::Plot,
     css_width: f64,
     css_height: f64,
     dpr: f64,
@@ -306,13 +309,13 @@ impl Observer {
 
 #[component]
 pub fn PlotView(
-    calc: &'static crate::model::Calculator,
+    calc: &'static impacts_core::model::Calculator,
     plot_id: &'static str,
     outcome: Memo<Outcome>,
     fields: Fields,
 ) -> impl IntoView {
-    let title = t(&format!("{}.plot.{plot_id}", calc.id));
-    let pins = crate::ui::pins::use_pins();
+    let title = plot_title(calc, plot_id);
+    let pins = use_pins();
     // A memo: a plot whose data did not change does not notify, so it is not redrawn.
     let plot = Memo::new(move |_| {
         outcome
@@ -392,12 +395,12 @@ pub fn PlotView(
                 on:pointerup=move |_| drag_frame.set_value(None)
                 on:pointercancel=move |_| drag_frame.set_value(None)
             ></canvas>
-            <crate::ui::animation::Player plot_id=plot_id plot=plot fields=fields/>
+            <Player plot_id=plot_id plot=plot fields=fields/>
             <Show when=move || !has_plot.get()>
-                <div class="plot-empty">{t("page.fix_inputs")}</div>
+                <div class="plot-empty">{text("page.fix_inputs")}</div>
             </Show>
-            <crate::ui::export::PlotExport calc=calc plot_id=plot_id canvas=canvas_ref plot=plot/>
-            <crate::ui::pins::PinControls calc=calc plot_id=plot_id fields=fields/>
+            <PlotExport calc=calc plot_id=plot_id canvas=canvas_ref plot=plot/>
+            <PinControls calc=calc plot_id=plot_id fields=fields/>
         </figure>
     }
 }

@@ -4,7 +4,7 @@
 //!
 //! The page hands a plot's `<canvas>` to the worker once
 //! ([`RemotePlot::attach`]) and then sends each new plot as a
-//! [`crate::plot::wire::Wire`]; the worker draws it with the same
+//! [`crate::draw::wire::Wire`]; the worker draws it with the same
 //! [`PlotCanvas`] as the page would. Where a browser cannot draw a canvas
 //! from a worker, or the machine has no core to spare for one,
 //! `attach` says so and the page draws the plot itself.
@@ -16,9 +16,9 @@ use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
 use crate::i18n::{language, set_language, Lang};
-use crate::plot::canvas::PlotCanvas;
-use crate::plot::wire::{decode, encode, Wire};
-use crate::plot::Plot;
+use crate::draw::canvas::PlotCanvas;
+use crate::draw::wire::{decode, encode, Wire};
+use impacts_core::plot::Plot;
 
 #[wasm_bindgen(module = "/src/ui/plot_worker.js")]
 extern "C" {

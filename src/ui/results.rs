@@ -3,18 +3,25 @@
 
 use leptos::prelude::*;
 
-use crate::form::Outcome;
-use crate::i18n::{lookup, number, render, t};
-use crate::model::{Calculator, OutValue, Output, OutputKind};
-use crate::ui::unit_label;
-use crate::units::format_sig;
+use impacts_core::decimal::shortest_scientific;
+use impacts_core::form::Outcome;
+use impacts_core::message::MessageArg;
+use impacts_core::model::{Calculator, OutValue, Output, OutputKind};
 
-/// Significant digits of displayed results.
-const DIGITS: usize = 4;
+use crate::i18n::{in_language, Lang};
+use crate::present::{arg, output_name, output_value, sentence, text, unit_label};
+use crate::ui::markup::symbol;
+use crate::ui::state::Fields;
 
-fn display_number(si: f64, quantity: crate::units::Quantity, unit: &str) -> String {
-    let unit = quantity.unit_or_si(unit);
-    number(&format_sig(unit.from_si(si), DIGITS))
+/// The machine-readable form of a table (`data-value`): cells as the
+/// English page writes them, `,` between cells and `;` between rows.
+fn table_value(rows: &[Vec<MessageArg>]) -> String {
+    in_language(Lang::En, || {
+        rows.iter()
+            .map(|r| r.iter().map(arg).collect::<Vec<_>>().join(","))
+            .collect::<Vec<_>>()
+            .join(";")
+    })
 }
 
 #[component]
@@ -23,6 +30,7 @@ fn ResultRow(
     output: &'static Output,
     outcome: Memo<Outcome>,
     shown: Memo<bool>,
+    unit: RwSignal<&'static str>,
 ) -> impl IntoView {
     let id = output.id;
     // Memos all the way down: a row whose value did not change is not touched,
@@ -35,24 +43,13 @@ fn ResultRow(
         }
         OutputKind::Text | OutputKind::Count => (None, ""),
     };
-    let unit = RwSignal::new(default_unit);
-    let text = Memo::new(move |_| {
+    let value_text = Memo::new(move |_| {
         let u = unit.get();
-        value.with(|v| match (v, quantity) {
-            (Some(OutValue::Number(v)), Some(q)) => display_number(*v, q, u),
-            (Some(OutValue::Number(v)), None) => crate::units::format_plain(*v),
-            (Some(OutValue::List(vs)), Some(q)) => vs
-                .iter()
-                .map(|v| display_number(*v, q, u))
-                .collect::<Vec<_>>()
-                .join(crate::i18n::list_separator()),
-            (Some(OutValue::Word(w)), _) => lookup(&format!("{}.val.{w}", calc.id))
-                .unwrap_or(w)
-                .to_string(),
-            (Some(OutValue::Bool(b)), _) => t(if *b { "page.yes" } else { "page.no" }),
-            (Some(OutValue::Text(text)), _) => text.clone(),
-            (Some(OutValue::Table(_)), _) => String::new(),
-            _ => t("page.no_result"),
+        value.with(|v| match v {
+            // A table is drawn as a table inside the cell.
+            Some(OutValue::Table(_)) => String::new(),
+            Some(v) => output_value(calc, output, v, u),
+            None => text("page.no_result"),
         })
     });
     // A table result is drawn as a small table inside its cell.
@@ -69,6 +66,7 @@ fn ResultRow(
                                     .into_iter()
                                     .enumerate()
                                     .map(|(c, cell)| {
+                                        let cell = arg(&cell);
                                         if r == 0 || c == 0 {
                                             view! { <th scope=if r == 0 { "col" } else { "row" }>{cell}</th> }.into_any()
                                         } else {
@@ -86,10 +84,10 @@ fn ResultRow(
     };
     let data_si = Memo::new(move |_| {
         value.with(|v| match v {
-            Some(OutValue::Number(v)) => Some(crate::decimal::shortest_scientific(*v)),
+            Some(OutValue::Number(v)) => Some(shortest_scientific(*v)),
             Some(OutValue::List(vs)) => Some(
                 vs.iter()
-                    .map(|v| crate::decimal::shortest_scientific(*v))
+                    .map(|v| shortest_scientific(*v))
                     .collect::<Vec<_>>()
                     .join(","),
             ),
@@ -101,22 +99,17 @@ fn ResultRow(
             Some(OutValue::Word(w)) => Some(w.to_string()),
             Some(OutValue::Bool(b)) => Some(b.to_string()),
             Some(OutValue::Text(text)) => Some(text.clone()),
-            Some(OutValue::Table(rows)) => Some(
-                rows.iter()
-                    .map(|r| r.join(","))
-                    .collect::<Vec<_>>()
-                    .join(";"),
-            ),
+            Some(OutValue::Table(rows)) => Some(table_value(rows)),
             _ => None,
         })
     });
     let units = quantity.map(|q| q.units()).unwrap_or(&[]);
     view! {
         <tr hidden=move || !shown.get()>
-            <th scope="row" class="symbol">{crate::ui::symbol(output.symbol)}</th>
-            <td class="name">{t(&format!("{}.out.{id}", calc.id))}</td>
+            <th scope="row" class="symbol">{symbol(output.symbol)}</th>
+            <td class="name">{output_name(calc, output)}</td>
             <td class="value">
-                <output data-out=id data-si=move || data_si.get() data-value=move || data_value.get()>{move || text.get()}{table}</output>
+                <output data-out=id data-si=move || data_si.get() data-value=move || data_value.get()>{move || value_text.get()}{table}</output>
             </td>
             <td class="unit">
                 {if units.len() > 1 {
@@ -151,7 +144,7 @@ fn ResultRow(
 }
 
 #[component]
-pub fn Results(calc: &'static Calculator, outcome: Memo<Outcome>) -> impl IntoView {
+pub fn Results(calc: &'static Calculator, outcome: Memo<Outcome>, fields: Fields) -> impl IntoView {
     // While inputs are invalid, keep showing the rows that applied last.
     let last_ids = StoredValue::new(Vec::<&'static str>::new());
     let present = Memo::new(move |_| {
@@ -168,14 +161,14 @@ pub fn Results(calc: &'static Calculator, outcome: Memo<Outcome>) -> impl IntoVi
     // a memo, so the paragraph is rebuilt only when the message changes.
     let failure = Memo::new(move |_| {
         outcome.with(|o| match o {
-            Outcome::Failed(e) => Some((render(&e.message), e.input.is_none())),
-            Outcome::Invalid(_) => Some((t("page.fix_inputs"), false)),
+            Outcome::Failed(e) => Some((sentence(&e.message), e.input.is_none())),
+            Outcome::Invalid(_) => Some((text("page.fix_inputs"), false)),
             Outcome::Computed(_) => None,
         })
     });
     view! {
         <section class="results" aria-live="polite">
-            <h2>{t("page.results")}</h2>
+            <h2>{text("page.results")}</h2>
             {move || {
                 failure
                     .get()
@@ -196,7 +189,10 @@ pub fn Results(calc: &'static Calculator, outcome: Memo<Outcome>) -> impl IntoVi
                             let shown = Memo::new(move |_| {
                                 present.with(|ids| ids.is_empty() || ids.contains(&output.id))
                             });
-                            view! { <ResultRow calc=calc output=output outcome=outcome shown=shown/> }
+                            let unit = fields
+                                .output_unit(output.id)
+                                .unwrap_or_else(|| RwSignal::new(output.default_unit()));
+                            view! { <ResultRow calc=calc output=output outcome=outcome shown=shown unit=unit/> }
                         })
                         .collect_view()}
                 </tbody>

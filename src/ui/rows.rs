@@ -6,8 +6,8 @@
 
 use leptos::prelude::*;
 
-use crate::form::FieldState;
-use crate::i18n::{t, t_fmt};
+use impacts_core::form::FieldState;
+use crate::present::{text, text_with};
 
 /// The cells of entry `row` of `text`, padded to `width`.
 fn cells(text: &str, row: usize, width: usize) -> Vec<String> {
@@ -66,7 +66,7 @@ pub fn RowEditor(
     let row = move |r: usize| {
         let labels = labels.clone();
         view! {
-            <div class="row" role="group" data-row=r aria-label=t_fmt("page.row", &[&(r + 1).to_string()])>
+            <div class="row" role="group" data-row=r aria-label=text_with("page.row", vec![(r + 1).into()])>
                 {(0..width)
                     .map(|c| {
                         view! {
@@ -93,7 +93,7 @@ pub fn RowEditor(
                     type="button"
                     class="secondary remove-row"
                     data-remove-row=r
-                    aria-label=t_fmt("page.remove_row", &[&(r + 1).to_string()])
+                    aria-label=text_with("page.remove_row", vec![(r + 1).into()])
                     on:click=move |_| state.update(|s| s.text = without_row(&s.text, r))
                 >
                     "×"
@@ -113,7 +113,7 @@ pub fn RowEditor(
                 data-add-row=id
                 on:click=move |_| state.update(|s| s.text = format!("{},", s.text.trim()))
             >
-                {t("page.add_row")}
+                {text("page.add_row")}
             </button>
         </div>
     }

@@ -4,15 +4,17 @@
 
 use leptos::prelude::*;
 
-use crate::form::{validate, FieldState};
-use crate::i18n::t_fmt;
-use crate::model::{Bound, Input, InputKind};
-use crate::units::{format_plain, parse_quantity, round_sig, Quantity};
+use impacts_core::form::{validate_with, FieldState};
+use crate::present::{field_number, text_with};
+use impacts_core::model::{Bound, Input, InputKind};
+use impacts_core::units::{parse_quantity_with, round_sig, Quantity};
+
+use crate::i18n::decimal_mark;
 
 /// The value of the field in its display unit, if it reads as a number.
 fn shown_value(quantity: Quantity, state: &FieldState) -> Option<f64> {
     let unit = quantity.unit_or_si(state.unit);
-    parse_quantity(&state.text, quantity, unit)
+    parse_quantity_with(&state.text, quantity, unit, decimal_mark())
         .ok()
         .map(|si| unit.from_si(si))
         .filter(|v| v.is_finite())
@@ -47,10 +49,10 @@ pub fn stepped(value: f64, up: bool, coarse: bool) -> f64 {
 /// Writes `shown` (in the display unit) into the field if it is valid there.
 fn set_shown(input: &Input, state: RwSignal<FieldState>, shown: f64) {
     let next = FieldState {
-        text: format_plain(shown),
+        text: field_number(shown),
         ..state.get_untracked()
     };
-    if validate(input, &next).is_ok() {
+    if validate_with(input, &next, decimal_mark()).is_ok() {
         state.set(next);
     }
 }
@@ -150,7 +152,7 @@ pub fn Slider(
             min="0"
             max=STEPS.to_string()
             step="1"
-            aria-label=t_fmt("scrub.label", &[input.symbol])
+            aria-label=text_with("scrub.label", vec![input.symbol.into()])
             disabled=move || state.with(|s| s.massive) || current().is_none()
             prop:value=move || {
                 let v = current();
@@ -160,7 +162,7 @@ pub fn Slider(
                 if dragging.get_value().is_none() {
                     dragging.set_value(range_now());
                 }
-                let (Some(r), Some(p)) = (dragging.get_value(), crate::decimal::parse(&event_target_value(&ev))) else {
+                let (Some(r), Some(p)) = (dragging.get_value(), impacts_core::decimal::parse(&event_target_value(&ev))) else {
                     return;
                 };
                 set_shown(input, state, value_at(p, r, log_now(r)));

@@ -4,9 +4,12 @@
 use leptos::html::{Dialog, Textarea};
 use leptos::prelude::*;
 
-use crate::i18n::t;
-use crate::model::Calculator;
-use crate::ui::embed::{without_view_params, PARTS};
+use impacts_core::model::Calculator;
+use impacts_core::query::{without, Scope, PARTS};
+
+use crate::present::{text, title};
+use crate::ui::clipboard::copy_text;
+use crate::ui::state::current_search;
 
 /// CSS selectors of the page parts that `show=` names, in `PARTS` order.
 const PART_SELECTORS: [&str; 4] = [".inputs-column", ".results", ".plots", ".formulas"];
@@ -18,7 +21,7 @@ fn current_link() -> String {
     let location = window().location();
     let origin = location.origin().unwrap_or_default();
     let path = location.pathname().unwrap_or_default();
-    let query = without_view_params(&crate::ui::current_search());
+    let query = without(&current_search(), Scope::View);
     format!("{origin}{path}{query}")
 }
 
@@ -57,20 +60,8 @@ fn iframe_snippet(link: &str, title: &str, parts: &[&str]) -> String {
     )
 }
 
-/// Puts `text` on the clipboard; false where there is none (pages that are
-/// not secure) or the browser refuses.
-pub async fn copy_text(text: &str) -> bool {
-    let navigator = window().navigator();
-    let has_clipboard =
-        js_sys::Reflect::get(&navigator, &"clipboard".into()).is_ok_and(|c| !c.is_undefined());
-    has_clipboard
-        && wasm_bindgen_futures::JsFuture::from(navigator.clipboard().write_text(text))
-            .await
-            .is_ok()
-}
-
 #[component]
-fn CopyField(label: String, text: Signal<String>, name: &'static str, rows: u32) -> impl IntoView {
+fn CopyField(label: String, content: Signal<String>, name: &'static str, rows: u32) -> impl IntoView {
     let area = NodeRef::<Textarea>::new();
     let copied = RwSignal::new(false);
     let copy = move |_| {
@@ -94,9 +85,9 @@ fn CopyField(label: String, text: Signal<String>, name: &'static str, rows: u32)
     view! {
         <div class="share-field">
             <label for=id.clone()>{label}</label>
-            <textarea id=id node_ref=area readonly rows=rows data-share=name prop:value=text></textarea>
+            <textarea id=id node_ref=area readonly rows=rows data-share=name prop:value=content></textarea>
             <button type="button" class="secondary" data-copy=name on:click=copy>
-                {move || if copied.get() { t("share.copied") } else { t("share.copy") }}
+                {move || if copied.get() { text("share.copied") } else { text("share.copy") }}
             </button>
         </div>
     }
@@ -108,7 +99,7 @@ pub fn ShareButton(calc: &'static Calculator) -> impl IntoView {
     let dialog = NodeRef::<Dialog>::new();
     let link = RwSignal::new(String::new());
     let parts = RwSignal::new(PARTS.to_vec());
-    let title = t(&format!("{}.title", calc.id));
+    let title = title(calc);
     let snippet = Signal::derive(move || parts.with(|p| iframe_snippet(&link.get(), &title, p)));
     let open = move |_| {
         link.set(current_link());
@@ -135,12 +126,12 @@ pub fn ShareButton(calc: &'static Calculator) -> impl IntoView {
         });
     };
     view! {
-        <button type="button" class="secondary" data-share-open="" on:click=open>{t("share.open")}</button>
+        <button type="button" class="secondary" data-share-open="" on:click=open>{text("share.open")}</button>
         <dialog class="share-dialog" node_ref=dialog aria-labelledby="share-title">
-            <h2 id="share-title">{t("share.title")}</h2>
-            <CopyField label=t("share.link") text=Signal::derive(move || link.get()) name="link" rows=2/>
+            <h2 id="share-title">{text("share.title")}</h2>
+            <CopyField label=text("share.link") content=Signal::derive(move || link.get()) name="link" rows=2/>
             <fieldset class="share-parts">
-                <legend>{t("share.parts")}</legend>
+                <legend>{text("share.parts")}</legend>
                 {PARTS
                     .iter()
                     .map(|part| {
@@ -153,16 +144,16 @@ pub fn ShareButton(calc: &'static Calculator) -> impl IntoView {
                                     prop:checked=move || parts.with(|p| p.contains(&part))
                                     on:change=move |ev| toggle(part, event_target_checked(&ev))
                                 />
-                                {t(&format!("share.part.{part}"))}
+                                {text(&format!("share.part.{part}"))}
                             </label>
                         }
                     })
                     .collect_view()}
             </fieldset>
-            <CopyField label=t("share.snippet") text=snippet name="snippet" rows=4/>
-            <p class="hint">{t("share.autosize")}</p>
+            <CopyField label=text("share.snippet") content=snippet name="snippet" rows=4/>
+            <p class="hint">{text("share.autosize")}</p>
             <div class="form-actions">
-                <button type="button" data-share-close="" on:click=close>{t("share.close")}</button>
+                <button type="button" data-share-close="" on:click=close>{text("share.close")}</button>
             </div>
         </dialog>
     }

@@ -6,49 +6,32 @@
 
 use leptos::prelude::*;
 
-use crate::calculators::with_unit;
-use crate::explore::{plottable_outputs, spacing, sweep, sweepable_inputs, Limit, Scale, POINTS};
-use crate::form::{
-    collect_values, from_query_value, is_active, parse_query, percent_encode, to_query_value,
-    FieldState, Outcome,
+use impacts_core::explore::{
+    plottable_outputs, spacing, sweep, sweepable_inputs, Limit, Scale, POINTS,
 };
-use crate::i18n::{t, t_fmt};
-use crate::model::{Calculator, Input, OutValue, OutputKind};
-use crate::plot::{Axis, Marker, Plot, Series};
-use crate::ui::page::Fields;
-use crate::units::{has_explicit_unit, parse_quantity, Quantity};
+use impacts_core::form::{
+    collect_values, from_query_value, is_active, to_query_value, FieldState, Outcome,
+};
+use impacts_core::message::{message, Label, Message, MessageArg};
+use impacts_core::model::{Calculator, Input, OutValue, OutputKind};
+use impacts_core::plot::{Axis, Marker, Plot, Series};
+use impacts_core::query::{
+    pair, parse_query, scope_of, Scope, SWEEP, SWEEP_FROM, SWEEP_OUT, SWEEP_SCALE, SWEEP_TO,
+};
+use impacts_core::units::{
+    format_plain, has_explicit_unit, measure, parse_quantity, round_sig, Quantity,
+};
 
-/// The URL parameters of the sweep.
-pub const URL_PARAMS: [&str; 5] = [
-    "sweep",
-    "sweep_from",
-    "sweep_to",
-    "sweep_scale",
-    "sweep_out",
-];
+use crate::present::{input_name, message as message_text, text, unit_label};
+use crate::ui::export::{plot_csv, save_csv};
+use crate::ui::markup::symbol;
+use crate::ui::plot_view::live_canvas;
+use crate::ui::state::{replace_page_params, Fields};
 
-pub fn is_param(key: &str) -> bool {
-    URL_PARAMS.contains(&key)
-}
-
-/// The parameters kept with a calculator's state while editing: the sweep and the pins.
-fn is_kept(key: &str) -> bool {
-    is_param(key) || crate::ui::pins::is_param(key)
-}
-
-/// `query` (a calculator state) with the sweep and pin parameters of
-/// `current` kept while it stays on the same calculator, so editing keeps them.
-pub fn keep_params(query: &str, current: &str) -> String {
-    let calc_of = |q: &str| {
-        parse_query(q)
-            .into_iter()
-            .find(|(k, _)| k == "c")
-            .map(|(_, v)| v)
-    };
-    if query.is_empty() || calc_of(query) != calc_of(current) {
-        return query.to_string();
-    }
-    crate::form::keep_params_of(query, current, is_kept)
+/// Is `key` one of the sweep's parameters?
+fn is_param(key: &str) -> bool {
+    [SWEEP, SWEEP_FROM, SWEEP_TO, SWEEP_SCALE, SWEEP_OUT].contains(&key)
+        && scope_of(key) == Some(Scope::Calculator)
 }
 
 /// What the panel asks for: ends as typed in the panel (a bare number is in
@@ -86,20 +69,20 @@ fn spec_from_query(calc: &'static Calculator, search: &str) -> Spec {
             .map(|(_, v)| v.clone())
             .unwrap_or_default()
     };
-    let input = get("sweep");
+    let input = get(SWEEP);
     let (from, to) = match input_of(calc, &input) {
         Some(field) => (
-            panel_text(field, &get("sweep_from")),
-            panel_text(field, &get("sweep_to")),
+            panel_text(field, &get(SWEEP_FROM)),
+            panel_text(field, &get(SWEEP_TO)),
         ),
-        None => (get("sweep_from"), get("sweep_to")),
+        None => (get(SWEEP_FROM), get(SWEEP_TO)),
     };
     Spec {
         input,
         from,
         to,
-        scale: Scale::from_word(&get("sweep_scale")).unwrap_or(Scale::Linear),
-        outputs: get("sweep_out")
+        scale: Scale::from_word(&get(SWEEP_SCALE)).unwrap_or(Scale::Linear),
+        outputs: get(SWEEP_OUT)
             .split(',')
             .map(str::trim)
             .filter(|s| !s.is_empty())
@@ -114,57 +97,36 @@ fn spec_query(calc: &'static Calculator, spec: &Spec, unit: &'static str) -> Vec
         return Vec::new();
     };
     let end = |text: &str| {
-        percent_encode(&to_query_value(
+        to_query_value(
             field,
             &FieldState {
                 text: text.to_string(),
                 unit,
                 massive: false,
             },
-        ))
+        )
     };
     vec![
-        format!("sweep={}", percent_encode(field.id)),
-        format!("sweep_from={}", end(&spec.from)),
-        format!("sweep_to={}", end(&spec.to)),
-        format!("sweep_scale={}", spec.scale.word()),
-        format!("sweep_out={}", percent_encode(&spec.outputs.join(","))),
+        pair(SWEEP, field.id),
+        pair(SWEEP_FROM, &end(&spec.from)),
+        pair(SWEEP_TO, &end(&spec.to)),
+        pair(SWEEP_SCALE, spec.scale.word()),
+        pair(SWEEP_OUT, &spec.outputs.join(",")),
     ]
 }
 
-/// Replaces the URL parameters for which `is_mine` holds by `params`
-/// (`key=value`, encoded), in place.
-pub fn replace_params(is_mine: fn(&str) -> bool, params: Vec<String>) {
-    let current = crate::ui::current_search();
-    let location = window().location();
-    let mut parts: Vec<String> = parse_query(&current)
-        .into_iter()
-        .filter(|(k, _)| !is_mine(k))
-        .map(|(k, v)| format!("{}={}", percent_encode(&k), percent_encode(&v)))
-        .collect();
-    parts.extend(params);
-    let url = format!(
-        "{}?{}",
-        location.pathname().unwrap_or_default(),
-        parts.join("&")
-    );
-    if let Ok(history) = window().history() {
-        let _ = history.replace_state_with_url(&wasm_bindgen::JsValue::NULL, "", Some(&url));
-    }
-}
-
-/// The sweep plot, or the sentence saying why there is none; and the
-/// sentences saying where the valid range ends.
+/// The sweep plot, or the message saying why there is none; and the
+/// messages saying where the valid range ends.
 fn sweep_plot(
     calc: &'static Calculator,
     spec: &Spec,
     states: &[FieldState],
     outcome: &Outcome,
-) -> Result<(Plot, Vec<String>), String> {
-    let field =
-        input_of(calc, &spec.input).ok_or_else(|| t_fmt("sweep.error.input", &[&spec.input]))?;
+) -> Result<(Plot, Vec<Message>), Vec<Message>> {
+    let unknown_input = || vec![message!("sweep.error.input", spec.input.clone())];
+    let field = input_of(calc, &spec.input).ok_or_else(unknown_input)?;
     if !is_active(calc, field, states) {
-        return Err(t("sweep.error.inactive"));
+        return Err(vec![Message::key("sweep.error.inactive")]);
     }
     let n = calc
         .inputs
@@ -173,23 +135,26 @@ fn sweep_plot(
         .unwrap_or(0);
     let quantity = field.quantity().unwrap_or(Quantity::Dimensionless);
     let unit = quantity.unit_or_si(states[n].unit);
-    let end = |text: &str, key: &str| {
-        parse_quantity(text, quantity, unit).map_err(|e| {
-            t_fmt(
+    let end = |typed: &str, key: &'static str| {
+        parse_quantity(typed, quantity, unit).map_err(|e| {
+            vec![message!(
                 "sweep.error.end",
-                &[&t(key), &crate::i18n::render(&e.message())],
-            )
+                Message::key(key),
+                MessageArg::sentence(e.message())
+            )]
         })
     };
     let from = end(&spec.from, "sweep.from")?;
     let to = end(&spec.to, "sweep.to")?;
-    let xs = spacing(from, to, POINTS, spec.scale).map_err(|e| t(e.key()))?;
-    let outputs: Vec<&'static crate::model::Output> = spec
+    let xs = spacing(from, to, POINTS, spec.scale).map_err(|e| vec![e.message()])?;
+    let outputs: Vec<&'static impacts_core::model::Output> = spec
         .outputs
         .iter()
         .filter_map(|id| plottable_outputs(calc).find(|o| o.id == id))
         .collect();
-    let first = outputs.first().ok_or_else(|| t("sweep.error.no_output"))?;
+    let first = outputs
+        .first()
+        .ok_or_else(|| vec![Message::key("sweep.error.no_output")])?;
     let (y_quantity, y_unit) = match first.kind {
         OutputKind::Number { quantity, unit } => (quantity, unit),
         _ => (Quantity::Dimensionless, ""),
@@ -204,24 +169,32 @@ fn sweep_plot(
         .collect();
     let mut notes = Vec::new();
     if same.len() < outputs.len() {
-        notes.push(t("sweep.other_quantity"));
+        notes.push(Message::key("sweep.other_quantity"));
     }
-    let values = collect_values(calc, states).map_err(|_| t("page.fix_inputs"))?;
-    let result = sweep(calc, &values, field.id, &xs, &same)
-        .ok_or_else(|| t_fmt("sweep.error.input", &[&spec.input]))?;
-    let at = |x: f64| with_unit(x, quantity, unit.symbol);
+    let values =
+        collect_values(calc, states).map_err(|_| vec![Message::key("page.fix_inputs")])?;
+    let result = sweep(calc, &values, field.id, &xs, &same).ok_or_else(unknown_input)?;
+    let at = |x: f64| measure(x, quantity, unit.symbol);
     let symbol = field.symbol;
+    let why = |m: &Message| MessageArg::sentence(m.clone());
     notes.extend(result.limits.iter().map(|limit| match limit {
-        Limit::Below { x, message } => t_fmt("sweep.limit.below", &[symbol, &at(*x), message]),
-        Limit::Above { x, message } => t_fmt("sweep.limit.above", &[symbol, &at(*x), message]),
-        Limit::Between { from, to, message } => t_fmt(
+        Limit::Below { x, message } => {
+            message!("sweep.limit.below", symbol, at(*x), why(message))
+        }
+        Limit::Above { x, message } => {
+            message!("sweep.limit.above", symbol, at(*x), why(message))
+        }
+        Limit::Between { from, to, message } => message!(
             "sweep.limit.between",
-            &[symbol, &at(*from), &at(*to), message],
+            symbol,
+            at(*from),
+            at(*to),
+            why(message)
         ),
-        Limit::Everywhere { message } => t_fmt("sweep.limit.everywhere", &[message.as_str()]),
+        Limit::Everywhere { message } => message!("sweep.limit.everywhere", why(message)),
     }));
     if result.curves.iter().all(|c| c.points.is_empty()) {
-        return Err(notes.join(" "));
+        return Err(notes);
     }
     let current_x = values.num(field.id).ok();
     let computed = outcome.computed();
@@ -234,7 +207,7 @@ fn sweep_plot(
                 OutValue::Number(y) if y.is_finite() => Some(Marker {
                     x,
                     y: *y,
-                    label: t("sweep.current"),
+                    label: Label::key("sweep.current"),
                 }),
                 _ => None,
             }
@@ -287,7 +260,7 @@ pub fn SweepPanel(
         let unit = field_unit();
         let current = spec.get();
         if previous.is_some() || !current.input.is_empty() {
-            replace_params(is_param, spec_query(calc, &current, unit));
+            replace_page_params(is_param, &spec_query(calc, &current, unit));
         }
     });
     let result = Memo::new(move |_| {
@@ -308,8 +281,13 @@ pub fn SweepPanel(
     });
     let messages = move || {
         result.with(|r| match r {
-            Some(Ok((_, notes))) => notes.clone(),
-            Some(Err(message)) => vec![message.clone()],
+            Some(Ok((_, notes))) => notes.iter().map(message_text).collect(),
+            // Why there is no plot, in one paragraph.
+            Some(Err(messages)) => vec![messages
+                .iter()
+                .map(message_text)
+                .collect::<Vec<_>>()
+                .join(" ")],
             None => Vec::new(),
         })
     };
@@ -330,8 +308,8 @@ pub fn SweepPanel(
                 .unwrap_or(1.0);
             let shown = quantity.unit_or_si(unit);
             let (a, b) = (shown.from_si(value * 0.5), shown.from_si(value * 2.0));
-            s.from = crate::units::format_plain(crate::units::round_sig(a.min(b), 3));
-            s.to = crate::units::format_plain(crate::units::round_sig(a.max(b), 3));
+            s.from = format_plain(round_sig(a.min(b), 3));
+            s.to = format_plain(round_sig(a.max(b), 3));
             if s.outputs.is_empty() {
                 s.outputs = plottable_outputs(calc)
                     .take(1)
@@ -342,8 +320,8 @@ pub fn SweepPanel(
     };
     let has_sweep = move || spec.with(|s| !s.input.is_empty());
     let csv = move |_| {
-        if let Some(text) = plot.with(|p| p.as_ref().map(crate::ui::export::plot_csv)) {
-            crate::ui::export::save_csv(&text, &format!("{}-sweep.csv", calc.id));
+        if let Some(csv) = plot.with(|p| p.as_ref().map(plot_csv)) {
+            save_csv(&csv, &format!("{}-sweep.csv", calc.id));
         }
     };
     // A calculator without a plain numeric input (only lists, choices) has nothing to sweep.
@@ -351,40 +329,40 @@ pub fn SweepPanel(
     view! {
         <Show when=move || offered>
         <section class="sweep" data-sweep="">
-            <h2>{t("sweep.title")}</h2>
+            <h2>{text("sweep.title")}</h2>
             <div class="sweep-controls">
                 <label>
-                    {t("sweep.input")} " "
+                    {text("sweep.input")} " "
                     <select data-sweep-input="" prop:value=move || spec.with(|s| s.input.clone())
                         on:change=move |ev| choose_input(event_target_value(&ev))>
-                        <option value="">{t("sweep.none")}</option>
+                        <option value="">{text("sweep.none")}</option>
                         {sweepable_inputs(calc)
-                            .map(|i| view! { <option value=i.id>{i.symbol} " — " {t(&format!("{}.in.{}", calc.id, i.id))}</option> })
+                            .map(|i| view! { <option value=i.id>{i.symbol} " — " {input_name(calc, i)}</option> })
                             .collect_view()}
                     </select>
                 </label>
                 <Show when=has_sweep>
                     <label>
-                        {t("sweep.from")} " "
+                        {text("sweep.from")} " "
                         <input type="text" data-sweep-from="" size="10" prop:value=move || spec.with(|s| s.from.clone())
                             on:input=move |ev| spec.update(|s| s.from = event_target_value(&ev))/>
                     </label>
                     <label>
-                        {t("sweep.to")} " "
+                        {text("sweep.to")} " "
                         <input type="text" data-sweep-to="" size="10" prop:value=move || spec.with(|s| s.to.clone())
                             on:input=move |ev| spec.update(|s| s.to = event_target_value(&ev))/>
-                        " " {move || crate::ui::unit_label(&spec.with(|s| input_of(calc, &s.input)).and_then(Input::quantity).unwrap_or(Quantity::Dimensionless).unit_or_si(field_unit()))}
+                        " " {move || unit_label(&spec.with(|s| input_of(calc, &s.input)).and_then(Input::quantity).unwrap_or(Quantity::Dimensionless).unit_or_si(field_unit()))}
                     </label>
                     <label>
-                        {t("sweep.scale")} " "
+                        {text("sweep.scale")} " "
                         <select data-sweep-scale="" prop:value=move || spec.with(|s| s.scale.word())
                             on:change=move |ev| spec.update(|s| s.scale = Scale::from_word(&event_target_value(&ev)).unwrap_or(Scale::Linear))>
-                            <option value="lin">{t("sweep.lin")}</option>
-                            <option value="log">{t("sweep.log")}</option>
+                            <option value="lin">{text("sweep.lin")}</option>
+                            <option value="log">{text("sweep.log")}</option>
                         </select>
                     </label>
                     <fieldset class="sweep-outputs">
-                        <legend>{t("sweep.outputs")}</legend>
+                        <legend>{text("sweep.outputs")}</legend>
                         {plottable_outputs(calc)
                             .map(|o| {
                                 let id = o.id;
@@ -401,7 +379,7 @@ pub fn SweepPanel(
                                                     }
                                                 });
                                             }/>
-                                        " " {crate::ui::symbol(o.symbol)}
+                                        " " {symbol(o.symbol)}
                                     </label>
                                 }
                             })
@@ -412,10 +390,10 @@ pub fn SweepPanel(
             {move || messages().into_iter().map(|m| view! { <p class="sweep-message" data-sweep-message="">{m}</p> }).collect_view()}
             <Show when=move || plot.with(Option::is_some)>
                 <figure class="plot">
-                    <figcaption>{t("sweep.title")}</figcaption>
+                    <figcaption>{text("sweep.title")}</figcaption>
                     <SweepCanvas plot=plot/>
                     <div class="plot-export">
-                        <button type="button" class="secondary" data-export-csv="sweep" on:click=csv>{t("export.csv")}</button>
+                        <button type="button" class="secondary" data-export-csv="sweep" on:click=csv>{text("export.csv")}</button>
                     </div>
                 </figure>
             </Show>
@@ -428,6 +406,6 @@ pub fn SweepPanel(
 /// canvas size changes (when off screen, once it comes near).
 #[component]
 fn SweepCanvas(plot: Memo<Option<Plot>>) -> impl IntoView {
-    let (canvas_ref, _) = crate::ui::plot_view::live_canvas("sweep", plot);
-    view! { <canvas node_ref=canvas_ref data-plot="sweep" role="img" aria-label=t("sweep.title")></canvas> }
+    let (canvas_ref, _) = live_canvas("sweep", plot);
+    view! { <canvas node_ref=canvas_ref data-plot="sweep" role="img" aria-label=text("sweep.title")></canvas> }
 }

@@ -2,6 +2,7 @@
 // language, decimal comma in results and typed input (links keep the decimal point).
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
+import fs from 'node:fs';
 import { harness, assertClose, waitUntil } from './harness.mjs';
 
 const h = harness();
@@ -97,3 +98,83 @@ describe('choosing the language', () => {
 function close(a, b, rel = 1e-6) {
   return Number.isFinite(a) && Math.abs(a - b) <= rel * Math.abs(b);
 }
+
+describe('Czech copies and files use the decimal comma and keep units', () => {
+  /**
+   * The values of a copy: the last column of each line of its blocks (names and notes may cite
+   * the book's equations and sections, such as (3.3), which are numbered with a point in every
+   * language; the link of the state keeps its decimal points too).
+   */
+  const textValues = (text) =>
+    text
+      .split('\n')
+      .filter((l) => l.startsWith('  ') && !/https?:\/\//.test(l))
+      .map((l) => l.trim().split(/\s{2,}/).pop().replace(/\(\d+\.\d+\)/g, '(eq)'));
+  const markdownValues = (md) =>
+    md
+      .split('\n')
+      .filter((l) => l.startsWith('| ') && !l.includes('---'))
+      .map((l) => l.split(' | ').pop().replace(/ \|$/, '').replace(/\(\d+\.\d+\)/g, '(eq)'));
+  /** The numeric inputs on the page: name and the unit shown beside the field. */
+  const numericInputs = () =>
+    h.page.evaluate(() =>
+      [...document.querySelectorAll('.field')]
+        .map((field) => {
+          const box = field.querySelector('input[type="text"][data-in]');
+          const picker = field.querySelector('select[data-unit]');
+          const fixed = field.querySelector('.unit-fixed');
+          const unit = picker ? picker.selectedOptions[0]?.textContent : fixed?.textContent;
+          const name = field.querySelector('label .name')?.textContent;
+          return box && !box.disabled && unit && unit !== '–' ? { name, unit: unit.trim() } : null;
+        })
+        .filter(Boolean),
+    );
+
+  for (const [calc, query, plot] of [
+    ['bar-impact', '', 'staircase'],
+    ['stopping', 'case=spring-quadratic', 'x-t'],
+    ['modes', 'masses=1.5,2.5,3.5', 'shapes'],
+  ]) {
+    test(`${calc}: text, Markdown and CSV have no decimal point; every input line has its unit`, async () => {
+      await h.open(`c=${calc}&${query}&lang=cs`, { permissions: ['clipboard-read', 'clipboard-write'] });
+      const clip = () => h.page.evaluate(() => navigator.clipboard.readText());
+      const inputs = await numericInputs();
+      assert.ok(inputs.length >= 2, `numeric inputs found: ${JSON.stringify(inputs)}`);
+
+      await h.page.locator('[data-copy-results="text"]').click();
+      const text = await waitUntil(clip, (t) => t.includes('Výsledky'), { message: 'text on the clipboard' });
+      const values = textValues(text);
+      assert.ok(values.length >= inputs.length + 3, `values found in:\n${text}`);
+      assert.deepEqual(values.filter((v) => /\d\.\d/.test(v)), [], 'no decimal point in the text');
+      assert.ok(values.some((v) => /\d,\d/.test(v)), `decimal commas in:\n${text}`);
+      const inputBlock = text.split('Výsledky')[0];
+      for (const { name, unit } of inputs) {
+        const line = inputBlock.split('\n').find((l) => l.includes(`  ${name}  `));
+        assert.ok(line?.trimEnd().endsWith(` ${unit}`), `input "${name}" copied with its unit ${unit}: ${JSON.stringify(line)}`);
+      }
+
+      await h.page.locator('[data-copy-results="markdown"]').click();
+      const md = await waitUntil(clip, (t) => t.startsWith('**['), { message: 'Markdown on the clipboard' });
+      const mdValues = markdownValues(md);
+      assert.ok(mdValues.length >= inputs.length + 3, `values found in:\n${md}`);
+      assert.deepEqual(mdValues.filter((v) => /\d\.\d/.test(v)), [], 'no decimal point in the Markdown');
+      for (const { name, unit } of inputs) {
+        assert.ok(
+          md.split('\n').some((l) => l.includes(`| ${name} |`) && l.endsWith(` ${unit} |`)),
+          `input "${name}" in the Markdown with its unit ${unit}`,
+        );
+      }
+
+      await h.showPlot(plot);
+      const [file] = await Promise.all([h.page.waitForEvent('download'), h.page.locator(`[data-export-csv="${plot}"]`).click()]);
+      const csv = fs.readFileSync(await file.path(), 'utf8').replace(/^\uFEFF/, '');
+      const [header, ...rows] = csv.trim().split('\n');
+      assert.match(header, /^křivka;/, `fields separated by ";": ${header}`);
+      assert.ok(rows.length > 5, `rows of data (${rows.length})`);
+      const numbers = rows.flatMap((r) => r.split(';').slice(-2));
+      assert.deepEqual(numbers.filter((n) => /\d\.\d/.test(n)), [], 'no decimal point in the CSV');
+      assert.ok(numbers.some((n) => /\d,\d/.test(n)), 'decimal commas in the CSV');
+      assert.ok(numbers.every((n) => Number.isFinite(Number(n.replace(',', '.').replace('−', '-')))), 'CSV numbers read back');
+    });
+  }
+});

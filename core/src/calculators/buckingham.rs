@@ -1,0 +1,117 @@
+//! Sec. 8.1–8.3: the Buckingham π groups of a set of variables, from the
+//! null space of their dimension matrix (Eq. 8.4 corrected per errata B11).
+
+use crate::message::{MessageArg};
+use crate::model::{
+    CalcError, Calculator, Computed, Equation, Input, OutValue, Output, Preset, Values,
+};
+use crate::physics::dimensional::{
+    group_formula, group_text, parse_repeating, parse_variables, pi_groups, unit_dimension,
+    BASE_SYMBOLS,
+};
+
+pub static CALCULATOR: Calculator = Calculator {
+    id: "buckingham",
+    chapter: 8,
+    section: "8.1–8.3",
+    equations: &[
+        Equation { number: "8.4", mathml: "<mi>P</mi><mo>=</mo><mi>N</mi><mo>−</mo><mi>D</mi>" },
+        Equation { number: "", mathml: "<mi>P</mi><mo>=</mo><mi>N</mi><mo>−</mo><mi>rank</mi><mo>(</mo><mi mathvariant=\"bold\">A</mi><mo>)</mo><mspace width=\"0.5em\"/><mtext>*</mtext>" },
+        Equation { number: "8.7", mathml: "<mi>Π</mi><mo>=</mo><msup><mi>w</mi><msub><mi>x</mi><mn>1</mn></msub></msup><msup><mi>v</mi><msub><mi>x</mi><mn>2</mn></msub></msup><msup><mi>p</mi><msub><mi>x</mi><mn>3</mn></msub></msup><mo>,</mo><mspace width=\"1em\"/><mtext>in general</mtext><mspace width=\"0.5em\"/><mi>Π</mi><mo>=</mo><munderover><mo>∏</mo><mrow><mi>i</mi><mo>=</mo><mn>1</mn></mrow><mi>N</mi></munderover><msubsup><mi>x</mi><mi>i</mi><msub><mi>a</mi><mi>i</mi></msub></msubsup><mo>,</mo><mspace width=\"0.5em\"/><mi mathvariant=\"bold\">A</mi><mi mathvariant=\"bold\">a</mi><mo>=</mo><mn>0</mn>" },
+    ],
+    inputs: &[
+        Input::text("vars", "x_i", "y:m,y0:m,v0:m/s,g:m/s^2,t:s").as_rows(&["name", "unit"]),
+        Input::text("repeat", "", "").optional(),
+    ],
+    outputs: &[
+        Output::count("N", "N"),
+        Output::count("D", "D"),
+        Output::count("rank", "r"),
+        Output::count("n_groups", "P"),
+        Output::text("groups", "Π"),
+        Output::text("matrix", "A"),
+    ],
+    plots: &[],
+    presets: &[
+        Preset { id: "falling-body", values: "vars=y:m,y0:m,v0:m/s,g:m/s^2,t:s&repeat=y0,t" },
+        Preset { id: "beam-deflection", values: "vars=y:m,w:m,h:m,L:m,F:N,E:N/m^2&repeat=h,E" },
+        Preset { id: "brake-wear", values: "vars=w:m/s,v:m/s,p:N/m^2&repeat=v,p" },
+        Preset { id: "brake-wear-hardness", values: "vars=w:m/s,v:m/s,p:N/m^2,H:N/m^2&repeat=v,H" },
+    ],
+    compute,
+};
+
+fn compute(values: &Values) -> Result<Computed, CalcError> {
+    let variables = parse_variables(values.text("vars")?, unit_dimension)?;
+    let repeating = parse_repeating(values.text("repeat")?, &variables)?;
+    let names: Vec<&str> = variables.iter().map(|v| v.name.as_str()).collect();
+    let dimensions: Vec<_> = variables.iter().map(|v| v.dimension).collect();
+    let result = pi_groups(&dimensions, repeating.as_deref(), &names)?;
+    let n = variables.len();
+    let d = result.matrix.bases.len();
+    let mut out = Computed::default();
+    out.num("N", n as f64)
+        .num("D", d as f64)
+        .num("rank", result.rank as f64)
+        .num("n_groups", result.groups.len() as f64);
+    let texts: Vec<String> = result
+        .groups
+        .iter()
+        .map(|g| group_text(&names, g))
+        .collect();
+    out.text("groups", texts.join("; "));
+
+    let mut table = vec![std::iter::once(MessageArg::Text(String::new()))
+        .chain(names.iter().map(|s| MessageArg::Text(s.to_string())))
+        .collect::<Vec<_>>()];
+    for (row, &base) in result.matrix.rows.iter().zip(&result.matrix.bases) {
+        table.push(
+            std::iter::once(MessageArg::Name(BASE_SYMBOLS[base]))
+                .chain(row.iter().map(|e| MessageArg::Text(e.to_string())))
+                .collect(),
+        );
+    }
+    out.values.push(("matrix", OutValue::Table(table)));
+
+    if result.groups.is_empty() {
+        out.note("buckingham.note.no_groups", vec![]);
+    } else {
+        let formulas: Vec<String> = result
+            .groups
+            .iter()
+            .enumerate()
+            .map(|(k, g)| {
+                format!(
+                    "Π{} = {}",
+                    crate::units::subscript(k + 1),
+                    group_formula(&names, g)
+                )
+            })
+            .collect();
+        out.note("buckingham.note.formulas", vec![formulas.join(", ").into()]);
+        let repeating: Vec<&str> = result.repeating.iter().map(|&i| names[i]).collect();
+        if !repeating.is_empty() {
+            out.note("buckingham.note.repeating", vec![repeating.join(", ").into()]);
+        }
+        out.note("buckingham.note.not_unique", vec![]);
+        let dropped: Vec<&str> = (0..n)
+            .filter(|&i| result.groups.iter().all(|g| g[i] == 0))
+            .map(|i| names[i])
+            .collect();
+        if !dropped.is_empty() {
+            out.note("buckingham.note.falls_out", vec![dropped.join(", ").into()]);
+        }
+    }
+    if result.rank < d {
+        out.note(
+            "buckingham.note.rank_below_d",
+            vec![
+                result.rank.into(),
+                d.into(),
+                (n - d).into(),
+                result.groups.len().into(),
+            ],
+        );
+    }
+    Ok(out)
+}

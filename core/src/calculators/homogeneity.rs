@@ -1,0 +1,75 @@
+//! Sec. 8.1: the check of dimensional homogeneity of a formula, and the
+//! unknown exponent that makes it homogeneous (8.1: S = 3).
+
+use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::physics::dimensional::{check_homogeneity, parse_variables, unit_dimension, Verdict};
+use crate::units::Quantity;
+
+pub static CALCULATOR: Calculator = Calculator {
+    id: "homogeneity",
+    chapter: 8,
+    section: "8.1",
+    equations: &[
+        Equation { number: "8.1", mathml: "<mi>y</mi><mo>=</mo><mi>C</mi><mo>×</mo><mi>F</mi><mo>×</mo><msup><mi>L</mi><mi>S</mi></msup><mo>/</mo><mo>(</mo><mi>E</mi><mo>×</mo><mi>J</mi><mo>)</mo>" },
+        Equation { number: "", mathml: "<mi mathvariant=\"normal\">m</mi><mo>=</mo><mn>1</mn><mo>×</mo><mi mathvariant=\"normal\">N</mi><mo>×</mo><msup><mi mathvariant=\"normal\">m</mi><mi>S</mi></msup><mo>/</mo><mo>(</mo><mi mathvariant=\"normal\">N</mi><msup><mi mathvariant=\"normal\">m</mi><mrow><mo>−</mo><mn>2</mn></mrow></msup><mo>×</mo><msup><mi mathvariant=\"normal\">m</mi><mn>4</mn></msup><mo>)</mo><mspace width=\"1em\"/><mo>⇒</mo><mspace width=\"1em\"/><mn>1</mn><mo>=</mo><mi>S</mi><mo>−</mo><mn>2</mn>" },
+        Equation { number: "8.2", mathml: "<mi>y</mi><mo>=</mo><msub><mi>y</mi><mn>0</mn></msub><mo>+</mo><msub><mi>v</mi><mn>0</mn></msub><mi>t</mi><mo>+</mo><mfrac><mn>1</mn><mn>2</mn></mfrac><mi>g</mi><msup><mi>t</mi><mn>2</mn></msup>" },
+    ],
+    inputs: &[
+        Input::text("formula", "", "y = C*F*L^S/(E*J)"),
+        Input::text("vars", "x_i", "y:m,C:1,F:N,L:m,E:Pa,J:m^4").as_rows(&["name", "unit"]),
+    ],
+    outputs: &[
+        Output::text("homogeneous", ""),
+        Output::text("lhs", "[L]"),
+        Output::text("rhs", "[R]"),
+        Output::number("exponent", "S", Quantity::Dimensionless, ""),
+    ],
+    plots: &[],
+    presets: &[
+        Preset { id: "beam-deflection", values: "formula=y = C*F*L^S/(E*J)&vars=y:m,C:1,F:N,L:m,E:N*m^-2,J:m^4" },
+        Preset { id: "falling-body", values: "formula=y = y0 + v0*t + g*t^2/2&vars=y:m,y0:m,v0:m/s,g:m/s^2,t:s" },
+        Preset { id: "wrong-formula", values: "formula=y = y0 + v0*t^2&vars=y:m,y0:m,v0:m/s,t:s" },
+    ],
+    compute,
+};
+
+fn compute(values: &Values) -> Result<Computed, CalcError> {
+    let variables = parse_variables(values.text("vars")?, unit_dimension)?;
+    let check = check_homogeneity(values.text("formula")?, &variables)?;
+    let symbol = check.symbol.clone().unwrap_or_default();
+    let mut out = Computed::default();
+    out.text("lhs", check.left.text(&symbol))
+        .text("rhs", check.right.text(&symbol));
+    match check.verdict {
+        Verdict::Homogeneous { exponent } => {
+            out.flag("homogeneous", true);
+            if let Some(value) = exponent {
+                out.num("exponent", value.to_f64());
+                out.note("homogeneity.note.solved", vec![symbol.into(), value.to_string().into()]);
+            }
+        }
+        Verdict::AnyExponent => {
+            out.flag("homogeneous", true);
+            out.note("homogeneity.note.any", vec![symbol.into()]);
+        }
+        Verdict::Not { first, second } => {
+            out.flag("homogeneous", false);
+            if check.symbol.is_some() {
+                out.note(
+                    "homogeneity.note.none",
+                    vec![
+                        symbol.clone().into(),
+                        first.text(&symbol).into(),
+                        second.text(&symbol).into(),
+                    ],
+                );
+            } else {
+                out.note(
+                    "homogeneity.note.differ",
+                    vec![first.text(&symbol).into(), second.text(&symbol).into()],
+                );
+            }
+        }
+    }
+    Ok(out)
+}

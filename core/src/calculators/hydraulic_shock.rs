@@ -1,0 +1,113 @@
+//! Sec. 3.5: hydraulic shock at a valve closing the end of a pipe.
+
+use crate::message::{Label, MessageArg};
+use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::physics::waves::hydraulic_shock;
+use crate::plot::{Axis, Marker, Plot, Series};
+use crate::units::{Quantity};
+
+pub static CALCULATOR: Calculator = Calculator {
+    id: "hydraulic-shock",
+    chapter: 3,
+    section: "3.5",
+    equations: &[
+        Equation { number: "3.13", mathml: "<msub><mi>c</mi><mi>h</mi></msub><mo>=</mo><msqrt><mfrac><mi>K</mi><mi>ρ</mi></mfrac></msqrt>" },
+        Equation { number: "3.14", mathml: "<msub><mi>p</mi><mi>h</mi></msub><mo>=</mo><msub><mi>v</mi><mn>0</mn></msub><msqrt><mi>ρ</mi><mi>K</mi></msqrt>" },
+        Equation { number: "", mathml: "<msub><mi>p</mi><mtext>max</mtext></msub><mo>=</mo><msub><mi>p</mi><mi>h</mi></msub><mo>·</mo><mo>min</mo><mo>(</mo><mn>1</mn><mo>,</mo><mfrac><mrow><mn>2</mn><mi>L</mi></mrow><mrow><msub><mi>c</mi><mi>h</mi></msub><msub><mi>t</mi><mtext>close</mtext></msub></mrow></mfrac><mo>)</mo>" },
+        Equation { number: "", mathml: "<mi>p</mi><mo>(</mo><mi>t</mi><mo>)</mo><mo>=</mo><mi>ρ</mi><msub><mi>c</mi><mi>h</mi></msub><mo>[</mo><mi>Δ</mi><mi>v</mi><mo>(</mo><mi>t</mi><mo>)</mo><mo>+</mo><mn>2</mn><munder><mo>∑</mo><mrow><mi>k</mi><mo>≥</mo><mn>1</mn></mrow></munder><msup><mrow><mo>(</mo><mo>−</mo><mn>1</mn><mo>)</mo></mrow><mi>k</mi></msup><mi>Δ</mi><mi>v</mi><mo>(</mo><mi>t</mi><mo>−</mo><mi>k</mi><mo>·</mo><mn>2</mn><mi>L</mi><mo>/</mo><msub><mi>c</mi><mi>h</mi></msub><mo>)</mo><mo>]</mo>" },
+    ],
+    inputs: &[
+        Input::number("K", "K", Quantity::Pressure, "2.1", "GPa").positive(),
+        Input::number("rho", "ρ", Quantity::Density, "1000", "kg/m³").positive(),
+        Input::number("v0", "v₀", Quantity::Velocity, "2", "m/s").non_negative(),
+        Input::number("L_pipe", "L", Quantity::Length, "500", "m").positive(),
+        Input::number("t_close", "t_close", Quantity::Time, "0", "s").non_negative(),
+    ],
+    outputs: &[
+        Output::number("c_h", "c_h", Quantity::Velocity, "m/s"),
+        Output::number("p_h", "p_h", Quantity::Pressure, "bar"),
+        Output::number("t_reflect", "2L/c_h", Quantity::Time, "s"),
+        Output::text("sudden", ""),
+        Output::number("p_max", "p_max", Quantity::Pressure, "bar"),
+    ],
+    plots: &["valve-pressure"],
+    presets: &[
+        Preset { id: "water-sudden", values: "K=2.1 GPa&rho=1000&v0=2&L_pipe=500&t_close=0" },
+        Preset { id: "water-gradual", values: "K=2.1 GPa&rho=1000&v0=2&L_pipe=500&t_close=3 s" },
+        Preset { id: "oil", values: "K=1.5 GPa&rho=870&v0=5&L_pipe=10&t_close=5 ms" },
+    ],
+    compute,
+};
+
+fn compute(values: &Values) -> Result<Computed, CalcError> {
+    let h = hydraulic_shock(
+        values.num("K")?,
+        values.num("rho")?,
+        values.num("v0")?,
+        values.num("L_pipe")?,
+        values.num("t_close")?,
+    )?;
+    let mut out = Computed::default();
+    out.num("c_h", h.c_h)
+        .num("p_h", h.p_h)
+        .num("t_reflect", h.t_reflect)
+        .flag("sudden", h.sudden)
+        .num("p_max", h.p_max);
+    if !h.sudden {
+        out.note(
+            "hydraulic-shock.note.gradual",
+            vec![MessageArg::ratio(h.t_reflect / h.t_close)],
+        );
+    }
+
+    // p(t) is piecewise linear with corners at k·2L/c and t_close + k·2L/c:
+    // both sides of every corner give the exact polyline.
+    let t_r = h.t_reflect;
+    // At most 400 round trips: the plot stays readable and quick.
+    let window = (h.t_close + 4.0 * t_r).min(400.0 * t_r);
+    let steps = (window / t_r).ceil() as usize + 1;
+    let mut corners: Vec<f64> = (0..=steps)
+        .flat_map(|k| [k as f64 * t_r, h.t_close + k as f64 * t_r])
+        .filter(|&t| t <= window)
+        .collect();
+    corners.push(window);
+    corners.sort_by(f64::total_cmp);
+    corners.dedup();
+    let eps = 1e-9 * t_r;
+    let course: Vec<(f64, f64)> = corners
+        .iter()
+        .flat_map(|&t| {
+            [
+                (t, h.valve_pressure(t - eps)),
+                (t, h.valve_pressure(t + eps)),
+            ]
+        })
+        .collect();
+    let mut series = vec![Series::new(Label::key("hydraulic-shock.legend.valve"), course, 0).strong()];
+    if !h.sudden {
+        series.push(
+            Series::new(
+                Label::key("hydraulic-shock.legend.joukowsky"),
+                vec![(0.0, h.p_h), (window, h.p_h)],
+                1,
+            )
+            .dashed()
+            .faint(),
+        );
+    }
+    let markers = vec![Marker {
+        x: t_r,
+        y: h.valve_pressure(t_r - eps),
+        label: "2L/c".into(),
+    }];
+    out.plots.push(Plot {
+        series,
+        markers,
+        ..Plot::new(
+            "valve-pressure",
+            Axis::new("t", Quantity::Time),
+            Axis::new("Δp", Quantity::Pressure),
+        )
+    });
+    Ok(out)
+}

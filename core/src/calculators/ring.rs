@@ -1,0 +1,195 @@
+//! Sec. 6.1: a ring under n equally spaced radial forces, with the corrected
+//! collapse load and flattening work (errata A6, A10, decision D9).
+
+use crate::message::{Label, MessageArg};
+use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::physics::rings::{Ring, Section, PLANE_STRAIN_FACTOR, PLANE_STRAIN_FACTOR_BOOK};
+use crate::plot::{sample, Axis, Fill, Marker, Plot, Series};
+use crate::units::{measure, Quantity};
+
+pub(crate) const SECTIONS: &[&str] = &["rectangle", "round", "moduli"];
+
+pub static CALCULATOR: Calculator = Calculator {
+    id: "ring",
+    chapter: 6,
+    section: "6.1",
+    equations: &[
+        Equation { number: "6.1", mathml: "<mi>M</mi><mo>(</mo><mi>φ</mi><mo>)</mo><mo>=</mo><mfrac><mn>1</mn><mn>2</mn></mfrac><mi>F</mi><mi>R</mi><mo>(</mo><mn>2</mn><mo>/</mo><mi>π</mi><mo>−</mo><mi>sin</mi><mi>φ</mi><mo>)</mo><mspace width=\"0.5em\"/><mtext>(n = 2)</mtext>" },
+        Equation { number: "6.10", mathml: "<msub><mi>M</mi><mi>A</mi></msub><mo>=</mo><mfrac><mn>1</mn><mn>2</mn></mfrac><mi>F</mi><mi>R</mi><mo>(</mo><mfrac><mn>1</mn><mi>φ</mi></mfrac><mo>−</mo><mi>cot</mi><mi>φ</mi><mo>)</mo><mo>,</mo><mspace width=\"1em\"/><msub><mi>M</mi><mi>B</mi></msub><mo>=</mo><mfrac><mn>1</mn><mn>2</mn></mfrac><mi>F</mi><mi>R</mi><mo>(</mo><mfrac><mn>1</mn><mi>φ</mi></mfrac><mo>−</mo><mfrac><mn>1</mn><mrow><mi>sin</mi><mi>φ</mi></mrow></mfrac><mo>)</mo><mo>,</mo><mspace width=\"0.5em\"/><mi>φ</mi><mo>=</mo><mi>π</mi><mo>/</mo><mi>n</mi>" },
+        Equation { number: "6.4–6.7", mathml: "<msub><mi>F</mi><mi>Y</mi></msub><mo>=</mo><mfrac><mrow><msub><mi>σ</mi><mi>Y</mi></msub><mi>Z</mi></mrow><mrow><msub><mi>c</mi><mi>A</mi></msub><mi>R</mi></mrow></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>F</mi><mrow><mi>p</mi><mi>l</mi><mo>,</mo><mn>1</mn></mrow></msub><mo>=</mo><mfrac><msub><mi>M</mi><mrow><mi>p</mi><mi>l</mi></mrow></msub><mrow><msub><mi>c</mi><mi>A</mi></msub><mi>R</mi></mrow></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>M</mi><mrow><mi>p</mi><mi>l</mi></mrow></msub><mo>=</mo><msub><mi>σ</mi><mi>Y</mi></msub><msub><mi>Z</mi><mrow><mi>p</mi><mi>l</mi></mrow></msub>" },
+        Equation { number: "6.11*", mathml: "<msub><mi>F</mi><mtext>collapse</mtext></msub><mo>=</mo><mfrac><mrow><mn>4</mn><msub><mi>M</mi><mrow><mi>p</mi><mi>l</mi></mrow></msub></mrow><mi>R</mi></mfrac><mi>cot</mi><mfrac><mi>π</mi><mrow><mn>2</mn><mi>n</mi></mrow></mfrac><mspace width=\"1em\"/><mtext>(book: </mtext><mfrac><mrow><mn>4</mn><msub><mi>M</mi><mrow><mi>p</mi><mi>l</mi></mrow></msub></mrow><mrow><mi>R</mi><mi>sin</mi><mo>(</mo><mi>π</mi><mo>/</mo><mi>n</mi><mo>)</mo></mrow></mfrac><mtext>)</mtext>" },
+        Equation { number: "6.9*", mathml: "<msub><mi>W</mi><mtext>mechanism</mtext></msub><mo>=</mo><mn>2</mn><mi>π</mi><msub><mi>M</mi><mrow><mi>p</mi><mi>l</mi></mrow></msub><mo>,</mo><mspace width=\"1em\"/><msub><mi>F</mi><mtext>collapse</mtext></msub><mo>·</mo><mn>2</mn><mi>R</mi><mo>=</mo><mn>8</mn><msub><mi>M</mi><mrow><mi>p</mi><mi>l</mi></mrow></msub><mspace width=\"1em\"/><mtext>(book: 4</mtext><msub><mi>M</mi><mrow><mi>p</mi><mi>l</mi></mrow></msub><mtext>)</mtext>" },
+    ],
+    inputs: &[
+        Input::number("F", "F", Quantity::Force, "0.3", "kN").non_negative(),
+        Input::number("R", "R", Quantity::Length, "50", "mm").positive(),
+        Input::number("n", "n", Quantity::Dimensionless, "2", "").bounds(crate::model::Bound::Inclusive(2.0), crate::model::Bound::Inclusive(12.0)),
+        Input::number("sigma_Y", "σ_Y", Quantity::Pressure, "250", "MPa").positive(),
+        Input::choice("section", SECTIONS, "rectangle"),
+        Input::number("b", "b", Quantity::Length, "20", "mm").positive().when("section", &["rectangle"]),
+        Input::number("h", "h", Quantity::Length, "3", "mm").positive().when("section", &["rectangle"]),
+        Input::number("d", "d", Quantity::Length, "5", "mm").positive().when("section", &["round"]),
+        Input::number("Z", "Z", Quantity::Volume, "30", "mm³").positive().when("section", &["moduli"]),
+        Input::number("Z_pl", "Z_pl", Quantity::Volume, "45", "mm³").positive().when("section", &["moduli"]),
+        Input::choice("plane_strain", &["off", "on"], "off"),
+    ],
+    outputs: &[
+        Output::number("M_A", "M_A", Quantity::Moment, "N·m"),
+        Output::number("M_B", "M_B", Quantity::Moment, "N·m"),
+        Output::number("cA", "c_A", Quantity::Dimensionless, ""),
+        Output::number("cB", "c_B", Quantity::Dimensionless, ""),
+        Output::number("hoop_force_B", "N_B", Quantity::Force, "N"),
+        Output::number("Z", "Z", Quantity::Volume, "mm³"),
+        Output::number("Z_pl", "Z_pl", Quantity::Volume, "mm³"),
+        Output::number("F_Y", "F_Y", Quantity::Force, "kN"),
+        Output::number("M_pl", "M_pl", Quantity::Moment, "N·m"),
+        Output::number("F_pl1", "F_pl,1", Quantity::Force, "kN"),
+        Output::number("F_collapse", "F_collapse", Quantity::Force, "kN"),
+        Output::number("F_collapse_book", "F_pl,n,book", Quantity::Force, "kN"),
+        Output::number("W_flatten_mechanism", "W_mech", Quantity::Energy, "J"),
+        Output::number("W_flatten_book", "L_book", Quantity::Energy, "J"),
+        Output::number("W_const_force_2R", "F_collapse·2R", Quantity::Energy, "J"),
+    ],
+    plots: &["moment", "flattening"],
+    presets: &[
+        Preset { id: "two-forces", values: "n=2&section=rectangle&b=20 mm&h=3 mm&R=50 mm&sigma_Y=250 MPa" },
+        Preset { id: "four-forces", values: "n=4&section=rectangle&b=20 mm&h=3 mm&R=50 mm&sigma_Y=250 MPa" },
+        Preset { id: "round-wire", values: "n=2&section=round&d=5 mm&R=30 mm&sigma_Y=300 MPa" },
+        Preset { id: "tube-slice", values: "n=2&section=rectangle&b=100 mm&h=3 mm&R=50 mm&sigma_Y=250 MPa&plane_strain=on" },
+    ],
+    compute,
+};
+
+/// The section chosen on a page with the `section` input and its fields.
+pub(crate) fn section(values: &Values) -> Result<Section, CalcError> {
+    Ok(match values.choice("section")? {
+        "round" => Section::Round {
+            d: values.num("d")?,
+        },
+        "moduli" => Section::Moduli {
+            z: values.num("Z")?,
+            z_pl: values.num("Z_pl")?,
+        },
+        _ => Section::Rectangle {
+            b: values.num("b")?,
+            h: values.num("h")?,
+        },
+    })
+}
+
+fn compute(values: &Values) -> Result<Computed, CalcError> {
+    crate::calculators::representable::representable(results(values)?)
+}
+
+fn results(values: &Values) -> Result<Computed, CalcError> {
+    let force = values.num("F")?;
+    let plane_strain = values.choice("plane_strain")? == "on";
+    let ring = Ring::new(
+        values.num("n")?,
+        values.num("R")?,
+        section(values)?,
+        values.num("sigma_Y")?,
+        plane_strain,
+    )?;
+    let mut out = Computed::default();
+    out.num("M_A", ring.c_a * force * ring.r)
+        .num("M_B", ring.c_b * force * ring.r)
+        .num("cA", ring.c_a)
+        .num("cB", ring.c_b)
+        .num("hoop_force_B", ring.hoop_force_b(force))
+        .num("Z", ring.z)
+        .num("Z_pl", ring.z_pl)
+        .num("F_Y", ring.f_yield())
+        .num("M_pl", ring.m_pl())
+        .num("F_pl1", ring.f_first_hinge())
+        .num("F_collapse", ring.f_collapse())
+        .num("F_collapse_book", ring.f_collapse_book());
+    let kn = |f: f64| measure(f, Quantity::Force, "kN");
+    let joules = |w: f64| measure(w, Quantity::Energy, "J");
+    if ring.n == 2 {
+        out.num("W_flatten_mechanism", ring.w_mechanism())
+            .num("W_flatten_book", ring.w_flatten_book())
+            .num("W_const_force_2R", ring.f_collapse() * 2.0 * ring.r);
+        out.note(
+            "ring.note.flattening",
+            vec![
+                joules(ring.w_flatten_book()),
+                joules(ring.w_mechanism()),
+                joules(ring.f_collapse() * 2.0 * ring.r),
+            ],
+        );
+    } else {
+        out.note(
+            "ring.note.collapse",
+            vec![kn(ring.f_collapse_book()), kn(ring.f_collapse())],
+        );
+    }
+    if plane_strain {
+        out.note(
+            "ring.note.plane_strain",
+            vec![
+                MessageArg::ratio(PLANE_STRAIN_FACTOR),
+                MessageArg::ratio(PLANE_STRAIN_FACTOR_BOOK),
+            ],
+        );
+    }
+    if force > ring.f_yield() {
+        out.note("ring.note.beyond_yield", vec![kn(ring.f_yield())]);
+    }
+    plots(&mut out, &ring, force);
+    Ok(out)
+}
+
+fn plots(out: &mut Computed, ring: &Ring, force: f64) {
+    let angle = Axis::new("φ", Quantity::Angle);
+    let full = 2.0 * std::f64::consts::PI;
+    let marks = |k: usize, label: &'static str, y: f64, offset: f64| Marker {
+        x: offset + k as f64 * 2.0 * ring.phi0(),
+        y,
+        label: label.into(),
+    };
+    let mut markers: Vec<Marker> = (0..ring.n)
+        .map(|k| marks(k, "A", ring.c_a * force * ring.r, 0.0))
+        .collect();
+    markers.extend((0..ring.n).map(|k| marks(k, "B", ring.c_b * force * ring.r, ring.phi0())));
+    out.plots.push(Plot {
+        series: vec![Series::new(
+            "M(φ)",
+            sample(0.0, full, 360, |phi| ring.moment(force, phi)),
+            0,
+        )],
+        markers,
+        ..Plot::new("moment", angle, Axis::new("M", Quantity::Moment))
+    });
+    let curve = ring.flattening_curve(200);
+    let end = curve.last().map_or(ring.r, |p| p.0);
+    let mut area = curve.clone();
+    area.push((end, 0.0));
+    area.insert(0, (0.0, 0.0));
+    out.plots.push(Plot {
+        series: vec![
+            Series::new(Label::key("ring.legend.mechanism"), curve, 1).strong(),
+            Series::new(
+                Label::key("ring.legend.collapse"),
+                vec![(0.0, ring.f_collapse()), (end, ring.f_collapse())],
+                2,
+            )
+            .dashed(),
+        ],
+        markers: vec![Marker {
+            x: 0.0,
+            y: ring.f_collapse(),
+            label: "F_collapse".into(),
+        }],
+        fills: vec![Fill {
+            label: Label::key("ring.legend.work"),
+            points: area,
+            color: 1,
+        }],
+        ..Plot::new(
+            "flattening",
+            Axis::new("δ", Quantity::Length),
+            Axis::new("F", Quantity::Force),
+        )
+    });
+}

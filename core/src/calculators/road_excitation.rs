@@ -1,0 +1,126 @@
+//! Sec. 7.5: vibration of a vehicle body excited by a wavy road.
+
+use std::f64::consts::PI;
+
+use crate::message::Label;
+use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::physics::vibration::{Oscillator, Road};
+use crate::plot::{Axis, Marker, Plot, Series};
+use crate::units::{measure, Quantity};
+
+/// Points of the amplitude-versus-speed curve.
+const CURVE_POINTS: usize = 800;
+
+pub static CALCULATOR: Calculator = Calculator {
+    id: "road-excitation",
+    chapter: 7,
+    section: "7.5",
+    equations: &[
+        Equation { number: "7.40–7.41", mathml: "<msub><mi>y</mi><mn>1</mn></msub><mo>=</mo><mi>a</mi><mi>sin</mi><mi>Ω</mi><mi>t</mi><mo>,</mo><mspace width=\"1em\"/><mi>Ω</mi><mo>=</mo><mi>π</mi><mi>v</mi><mo>/</mo><mi>L</mi>" },
+        Equation { number: "7.42–7.44*", mathml: "<mi>m</mi><mover><mi>y</mi><mo>¨</mo></mover><mo>+</mo><mi>k</mi><mo>(</mo><mi>y</mi><mo>−</mo><msub><mi>y</mi><mn>1</mn></msub><mo>)</mo><mo>=</mo><mn>0</mn><mspace width=\"0.5em\"/><mo>⇒</mo><mspace width=\"0.5em\"/><mi>y</mi><mo>=</mo><mfrac><mi>a</mi><mrow><mn>1</mn><mo>−</mo><msup><mi>η</mi><mn>2</mn></msup></mrow></mfrac><mi>sin</mi><mi>Ω</mi><mi>t</mi>" },
+        Equation { number: "", mathml: "<mtext>with damper b:</mtext><mspace width=\"0.5em\"/><mfrac><msub><mi>y</mi><mn>0</mn></msub><mi>a</mi></mfrac><mo>=</mo><mfrac><msqrt><mn>1</mn><mo>+</mo><msup><mrow><mo>(</mo><mn>2</mn><mi>δ</mi><mi>η</mi><mo>)</mo></mrow><mn>2</mn></msup></msqrt><msqrt><msup><mrow><mo>(</mo><mn>1</mn><mo>−</mo><msup><mi>η</mi><mn>2</mn></msup><mo>)</mo></mrow><mn>2</mn></msup><mo>+</mo><msup><mrow><mo>(</mo><mn>2</mn><mi>δ</mi><mi>η</mi><mo>)</mo></mrow><mn>2</mn></msup></msqrt></mfrac><mo>,</mo><mspace width=\"1em\"/><mfrac><msub><mi>z</mi><mn>0</mn></msub><mi>a</mi></mfrac><mo>=</mo><msup><mi>η</mi><mn>2</mn></msup><mi>ξ</mi>" },
+    ],
+    inputs: &[
+        Input::number("m", "m", Quantity::Mass, "100", "kg").positive(),
+        Input::number("k", "k", Quantity::Stiffness, "19620", "N/m").positive(),
+        Input::number("b", "b", Quantity::Damping, "0", "N·s/m").non_negative(),
+        Input::number("a", "a", Quantity::Length, "20", "mm").positive(),
+        Input::number("L", "L", Quantity::Length, "1", "m").positive(),
+        Input::number("v", "v", Quantity::Velocity, "5", "m/s").non_negative(),
+    ],
+    outputs: &[
+        Output::number("omega", "ω", Quantity::AngularFrequency, "rad/s"),
+        Output::number("f_n", "f", Quantity::Frequency, "Hz"),
+        Output::number("Omega", "Ω", Quantity::AngularFrequency, "rad/s"),
+        Output::number("f_exc", "f_v", Quantity::Frequency, "Hz"),
+        Output::number("eta", "η", Quantity::Dimensionless, ""),
+        Output::number("zeta", "δ", Quantity::Dimensionless, ""),
+        Output::number("T_abs", "y₀/a", Quantity::Dimensionless, ""),
+        Output::number("y0", "y₀", Quantity::Length, "mm"),
+        Output::number("y0_signed", "a/(1 − η²)", Quantity::Length, "mm"),
+        Output::number("z0", "z₀", Quantity::Length, "mm"),
+        Output::number("phi", "φ", Quantity::Angle, "deg"),
+        Output::number("acc0", "a_y", Quantity::Acceleration, "m/s²"),
+    ],
+    plots: &["amplitude-speed"],
+    presets: &[
+        Preset { id: "book-5", values: "m=100&k=19620&b=0&a=20 mm&L=1&v=5" },
+        Preset { id: "book-20", values: "m=100&k=19620&b=0&a=20 mm&L=1&v=20" },
+        Preset { id: "damped", values: "m=100&k=19620&b=800&a=20 mm&L=1&v=5" },
+    ],
+    compute,
+};
+
+fn compute(values: &Values) -> Result<Computed, CalcError> {
+    let osc = Oscillator::new(values.num("m")?, values.num("k")?, values.num("b")?)?;
+    let road = Road::new(osc, values.num("a")?, values.num("L")?, values.num("v")?)?;
+    let w = osc.omega();
+    let big = road.big_omega();
+    let mut out = Computed::default();
+    out.num("omega", w)
+        .num("f_n", w / (2.0 * PI))
+        .num("Omega", big)
+        .num("f_exc", big / (2.0 * PI))
+        .num("eta", road.eta())
+        .num("zeta", osc.zeta());
+    let y0 = road.y0();
+    if y0.is_finite() {
+        out.num("T_abs", road.t_abs())
+            .num("y0", y0)
+            .num("z0", road.z0())
+            .num("phi", road.phi())
+            .num("acc0", road.acc0());
+    } else {
+        out.note(
+            "road-excitation.note.resonance",
+            vec![measure(road.resonant_speed(), Quantity::Velocity, "km/h")],
+        );
+    }
+    if osc.b == 0.0 && road.y0_signed().is_finite() {
+        out.num("y0_signed", road.y0_signed());
+    }
+
+    // Body amplitude against speed up to twice the larger of the current and the resonant speed.
+    let v_res = road.resonant_speed();
+    let v_max = 2.5 * v_res.max(road.v);
+    let cap = (8.0 * road.a).max(if y0.is_finite() { 1.2 * y0 } else { 0.0 });
+    let grid: Vec<f64> = (0..=CURVE_POINTS)
+        .map(|i| v_max * i as f64 / CURVE_POINTS as f64)
+        .collect();
+    let series: Vec<Series> = crate::calculators::forced_vibration::clipped_series(
+        "y₀(v)".into(),
+        &grid,
+        |v| road.y0_at(v),
+        cap,
+        0,
+        true,
+    );
+    let mut markers = vec![Marker {
+        x: v_res,
+        y: cap.min(road.y0_at(v_res)),
+        label: Label::key("road-excitation.legend.resonance"),
+    }];
+    if y0.is_finite() {
+        markers.push(Marker {
+            x: road.v,
+            y: y0,
+            label: Label::key("legend.current"),
+        });
+    }
+    let mut series = series;
+    series.push(
+        Series::new("a", vec![(0.0, road.a), (v_max, road.a)], 1)
+            .dashed()
+            .faint(),
+    );
+    out.plots.push(Plot {
+        series,
+        markers,
+        ..Plot::new(
+            "amplitude-speed",
+            Axis::new("v", Quantity::Velocity).unit("m/s"),
+            Axis::new("y₀", Quantity::Length),
+        )
+    });
+    crate::calculators::forced_vibration::finite_results(out)
+}

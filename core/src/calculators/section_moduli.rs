@@ -1,0 +1,140 @@
+//! Sec. 5.5, Table 5.1 (extended): elastic and plastic section moduli.
+
+use crate::message::Label;
+use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::physics::bending::Section;
+use crate::plot::{Axis, Fill, Plot, Series};
+use crate::units::Quantity;
+
+const RECT: &[&str] = &["rectangle"];
+const ROUND: &[&str] = &["circle", "tube"];
+const TUBE: &[&str] = &["tube"];
+const I_BEAM: &[&str] = &["i-beam"];
+
+pub static CALCULATOR: Calculator = Calculator {
+    id: "section-moduli",
+    chapter: 5,
+    section: "5.5",
+    equations: &[
+        Equation { number: "5.13", mathml: "<msub><mi>M</mi><mi>M</mi></msub><mo>=</mo><msub><mi>σ</mi><mi>Y</mi></msub><msub><mi>Z</mi><mi>pl</mi></msub><mo>,</mo><mspace width=\"1em\"/><msub><mi>Z</mi><mi>pl</mi></msub><mo>=</mo><mo>∫</mo><mo>|</mo><mi>z</mi><mo>|</mo><mi>d</mi><mi>S</mi><mo>,</mo><mspace width=\"1em\"/><mi>Z</mi><mo>=</mo><mfrac><mi>J</mi><msub><mi>z</mi><mtext>max</mtext></msub></mfrac>" },
+        Equation { number: "Table 5.1", mathml: "<mtext>rectangle:</mtext><mspace width=\"0.5em\"/><mi>Z</mi><mo>=</mo><mfrac><mrow><mi>b</mi><msup><mi>h</mi><mn>2</mn></msup></mrow><mn>6</mn></mfrac><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>Z</mi><mi>pl</mi></msub><mo>=</mo><mfrac><mrow><mi>b</mi><msup><mi>h</mi><mn>2</mn></msup></mrow><mn>4</mn></mfrac><mo>;</mo><mspace width=\"1em\"/><mtext>circle:</mtext><mspace width=\"0.5em\"/><mi>Z</mi><mo>=</mo><mfrac><mrow><mi>π</mi><msup><mi>D</mi><mn>3</mn></msup></mrow><mn>32</mn></mfrac><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>Z</mi><mi>pl</mi></msub><mo>=</mo><mfrac><msup><mi>D</mi><mn>3</mn></msup><mn>6</mn></mfrac>" },
+        Equation { number: "", mathml: "<mtext>tube:</mtext><mspace width=\"0.5em\"/><mi>Z</mi><mo>=</mo><mfrac><mrow><mi>π</mi><mo>(</mo><msup><mi>D</mi><mn>4</mn></msup><mo>−</mo><msup><mi>d</mi><mn>4</mn></msup><mo>)</mo></mrow><mrow><mn>32</mn><mi>D</mi></mrow></mfrac><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>Z</mi><mi>pl</mi></msub><mo>=</mo><mfrac><mrow><msup><mi>D</mi><mn>3</mn></msup><mo>−</mo><msup><mi>d</mi><mn>3</mn></msup></mrow><mn>6</mn></mfrac>" },
+        Equation { number: "", mathml: "<mtext>I:</mtext><mspace width=\"0.5em\"/><mi>J</mi><mo>=</mo><mfrac><mrow><mi>B</mi><msup><mi>H</mi><mn>3</mn></msup><mo>−</mo><mo>(</mo><mi>B</mi><mo>−</mo><msub><mi>t</mi><mi>w</mi></msub><mo>)</mo><msup><mrow><mo>(</mo><mi>H</mi><mo>−</mo><mn>2</mn><msub><mi>t</mi><mi>f</mi></msub><mo>)</mo></mrow><mn>3</mn></msup></mrow><mn>12</mn></mfrac><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>Z</mi><mi>pl</mi></msub><mo>=</mo><mi>B</mi><msub><mi>t</mi><mi>f</mi></msub><mo>(</mo><mi>H</mi><mo>−</mo><msub><mi>t</mi><mi>f</mi></msub><mo>)</mo><mo>+</mo><mfrac><mrow><msub><mi>t</mi><mi>w</mi></msub><msup><mrow><mo>(</mo><mi>H</mi><mo>−</mo><mn>2</mn><msub><mi>t</mi><mi>f</mi></msub><mo>)</mo></mrow><mn>2</mn></msup></mrow><mn>4</mn></mfrac>" },
+    ],
+    inputs: &[
+        Input::choice("shape", &["rectangle", "circle", "tube", "i-beam"], "rectangle"),
+        Input::number("b", "b", Quantity::Length, "20", "mm").positive().when("shape", RECT),
+        Input::number("h", "h", Quantity::Length, "40", "mm").positive().when("shape", RECT),
+        Input::number("D", "D", Quantity::Length, "40", "mm").positive().when("shape", ROUND),
+        Input::number("d", "d", Quantity::Length, "30", "mm").non_negative().when("shape", TUBE),
+        Input::number("B", "B", Quantity::Length, "100", "mm").positive().when("shape", I_BEAM),
+        Input::number("H", "H", Quantity::Length, "200", "mm").positive().when("shape", I_BEAM),
+        Input::number("t_f", "t_f", Quantity::Length, "8.5", "mm").positive().when("shape", I_BEAM),
+        Input::number("t_w", "t_w", Quantity::Length, "5.6", "mm").positive().when("shape", I_BEAM),
+    ],
+    outputs: &[
+        Output::number("Z", "Z", Quantity::SectionModulus, "mm³"),
+        Output::number("Z_pl", "Z_pl", Quantity::SectionModulus, "mm³"),
+        Output::number("ratio", "Z_pl/Z", Quantity::Dimensionless, ""),
+        Output::number("J", "J", Quantity::SecondMoment, "mm⁴"),
+        Output::number("S", "S", Quantity::Area, "mm²"),
+    ],
+    plots: &["section"],
+    presets: &[
+        Preset { id: "rectangle", values: "shape=rectangle&b=20 mm&h=40 mm" },
+        Preset { id: "circle", values: "shape=circle&D=40 mm" },
+        Preset { id: "tube", values: "shape=tube&D=60 mm&d=50 mm" },
+        Preset { id: "i-beam", values: "shape=i-beam&B=100 mm&H=200 mm&t_f=8.5 mm&t_w=5.6 mm" },
+    ],
+    compute,
+};
+
+/// The section the inputs describe.
+pub(crate) fn section(values: &Values) -> Result<Section, CalcError> {
+    Ok(match values.choice("shape")? {
+        "circle" => Section::Circle {
+            d: values.num("D")?,
+        },
+        "tube" => Section::Tube {
+            d_out: values.num("D")?,
+            d_in: values.num("d")?,
+        },
+        "i-beam" => Section::IBeam {
+            b: values.num("B")?,
+            h: values.num("H")?,
+            t_f: values.num("t_f")?,
+            t_w: values.num("t_w")?,
+        },
+        _ => Section::Rectangle {
+            b: values.num("b")?,
+            h: values.num("h")?,
+        },
+    }
+    .validated()?)
+}
+
+fn compute(values: &Values) -> Result<Computed, CalcError> {
+    let s = section(values)?;
+    let p = s.properties();
+    let mut out = Computed::default();
+    out.num("Z", p.z)
+        .num("Z_pl", p.z_pl)
+        .num("ratio", p.ratio())
+        .num("J", p.j)
+        .num("S", p.area);
+    out.plots.push(section_plot(&s, p.z_max));
+    Ok(out)
+}
+
+/// The section to scale, shaded, with its neutral axis.
+fn section_plot(s: &Section, z_max: f64) -> Plot {
+    let rings = s.outline();
+    // One polygon: the outline, then the bore traced backwards (a hole
+    // under both the non-zero and the even-odd fill rule).
+    let mut shaded: Vec<(f64, f64)> = rings[0].clone();
+    for ring in &rings[1..] {
+        shaded.extend(ring.iter().rev());
+        shaded.push(rings[0][0]);
+    }
+    let half_width = rings[0].iter().fold(0.0f64, |w, p| w.max(p.0.abs()));
+    let mut series: Vec<Series> = rings
+        .iter()
+        .enumerate()
+        .map(|(n, ring)| {
+            Series::new(
+                if n == 0 {
+                    Label::key("section-moduli.legend.outline")
+                } else {
+                    Label::default()
+                },
+                ring.clone(),
+                0,
+            )
+        })
+        .collect();
+    series.push(
+        Series::new(
+            Label::key("section-moduli.legend.neutral_axis"),
+            vec![
+                (-1.25 * half_width.max(0.5 * z_max), 0.0),
+                (1.25 * half_width.max(0.5 * z_max), 0.0),
+            ],
+            3,
+        )
+        .dashed(),
+    );
+    Plot {
+        series,
+        fills: vec![Fill {
+            label: Label::default(),
+            points: shaded,
+            color: 0,
+        }],
+        equal_aspect: true,
+        ..Plot::new(
+            "section",
+            Axis::new("y", Quantity::Length),
+            Axis::new("z", Quantity::Length),
+        )
+    }
+}

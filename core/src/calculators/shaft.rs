@@ -1,0 +1,103 @@
+//! Secs. 7.7–7.9: critical speed and whirling of a shaft with an eccentric disc.
+
+use crate::message::Label;
+use crate::calculators::forced_vibration::clipped_series;
+use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::physics::vibration::Shaft;
+use crate::plot::{Axis, Marker, Plot, Series};
+use crate::units::Quantity;
+
+/// Points of the δ/e curve.
+const CURVE_POINTS: usize = 1000;
+/// The δ/e plot is cut at this magnitude near the critical speed.
+const CAP: f64 = 6.0;
+
+pub static CALCULATOR: Calculator = Calculator {
+    id: "shaft",
+    chapter: 7,
+    section: "7.7–7.9",
+    equations: &[
+        Equation { number: "7.53", mathml: "<msub><mi>Ω</mi><mi>c</mi></msub><mo>=</mo><msqrt><mi>k</mi><mo>/</mo><mi>m</mi></msqrt>" },
+        Equation { number: "7.54–7.56", mathml: "<mi>m</mi><mo>(</mo><mi>e</mi><mo>+</mo><mi>δ</mi><mo>)</mo><msup><mi>Ω</mi><mn>2</mn></msup><mo>=</mo><mi>k</mi><mi>δ</mi><mspace width=\"0.5em\"/><mo>⇒</mo><mspace width=\"0.5em\"/><mi>δ</mi><mo>=</mo><mfrac><mi>e</mi><mrow><msup><mi>ω</mi><mn>2</mn></msup><mo>/</mo><msup><mi>Ω</mi><mn>2</mn></msup><mo>−</mo><mn>1</mn></mrow></mfrac><mo>,</mo><mspace width=\"1em\"/><mi>y</mi><mo>=</mo><mi>e</mi><mo>+</mo><mi>δ</mi>" },
+        Equation { number: "", mathml: "<mtext>rigid rotor:</mtext><mspace width=\"0.5em\"/><mi>F</mi><mo>=</mo><mi>m</mi><mi>e</mi><msup><mi>Ω</mi><mn>2</mn></msup>" },
+    ],
+    inputs: &[
+        Input::number("m", "m", Quantity::Mass, "20", "kg").positive(),
+        Input::number("k", "k", Quantity::Stiffness, "2000", "kN/m").positive(),
+        Input::number("e", "e", Quantity::Length, "0.1", "mm").non_negative(),
+        Input::number("Omega", "Ω", Quantity::AngularFrequency, "3000", "rpm").non_negative(),
+    ],
+    outputs: &[
+        Output::number("Omega_c", "Ω_c", Quantity::AngularFrequency, "rpm"),
+        Output::number("eta", "Ω/Ω_c", Quantity::Dimensionless, ""),
+        Output::number("delta", "δ", Quantity::Length, "mm"),
+        Output::number("y", "y", Quantity::Length, "mm"),
+        Output::number("F_shaft", "F", Quantity::Force, "N"),
+        Output::number("F_rigid", "m e Ω²", Quantity::Force, "N"),
+    ],
+    plots: &["deflection"],
+    presets: &[
+        Preset { id: "below", values: "m=20&k=2000 kN/m&e=0.1 mm&Omega=2000 rpm" },
+        Preset { id: "above", values: "m=20&k=2000 kN/m&e=0.1 mm&Omega=10000 rpm" },
+    ],
+    compute,
+};
+
+fn compute(values: &Values) -> Result<Computed, CalcError> {
+    let shaft = Shaft::new(
+        values.num("m")?,
+        values.num("k")?,
+        values.num("e")?,
+        values.num("Omega")?,
+    )?;
+    let wc = shaft.critical();
+    let eta = shaft.big_omega / wc;
+    let mut out = Computed::default();
+    out.num("Omega_c", wc).num("eta", eta);
+    let delta = shaft.delta();
+    if delta.is_finite() {
+        out.num("delta", delta)
+            .num("y", shaft.centroid())
+            .num("F_shaft", shaft.shaft_force());
+    } else {
+        out.note("shaft.note.critical", vec![]);
+    }
+    out.num("F_rigid", shaft.rigid_unbalance());
+    if eta > 1.0 {
+        out.note("shaft.note.self_centring", vec![]);
+    }
+
+    let top = 4.0f64.max(1.25 * eta);
+    let grid: Vec<f64> = (0..=CURVE_POINTS)
+        .map(|i| top * i as f64 / CURVE_POINTS as f64)
+        .collect();
+    let mut series = clipped_series("δ/e".into(), &grid, Shaft::delta_ratio, CAP, 0, true);
+    series.push(
+        Series::new(Label::key("shaft.legend.centred"), vec![(1.0, -1.0), (top, -1.0)], 1)
+            .dashed()
+            .faint(),
+    );
+    let now = Shaft::delta_ratio(eta);
+    let mut markers = vec![Marker {
+        x: 1.0,
+        y: 0.0,
+        label: "Ω_c".into(),
+    }];
+    if now.is_finite() && now.abs() <= CAP {
+        markers.push(Marker {
+            x: eta,
+            y: now,
+            label: Label::key("legend.current"),
+        });
+    }
+    out.plots.push(Plot {
+        series,
+        markers,
+        ..Plot::new(
+            "deflection",
+            Axis::new("Ω/ω", Quantity::Dimensionless),
+            Axis::new("δ/e", Quantity::Dimensionless),
+        )
+    });
+    crate::calculators::forced_vibration::finite_results(out)
+}

@@ -1,0 +1,71 @@
+//! Sec. 4.2 "Several springs in series" and the REMARK on parallel springs.
+
+use crate::message::Label;
+use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::physics::springs::{combine, Arrangement};
+use crate::plot::{Axis, Plot, Series};
+use crate::units::Quantity;
+
+pub static CALCULATOR: Calculator = Calculator {
+    id: "springs",
+    chapter: 4,
+    section: "4.2",
+    equations: &[
+        Equation { number: "4.24", mathml: "<mtext>series:</mtext><mspace width=\"0.5em\"/><mi>C</mi><mo>=</mo><munderover><mo>∑</mo><mrow><mi>j</mi><mo>=</mo><mn>1</mn></mrow><mi>n</mi></munderover><msub><mi>C</mi><mi>j</mi></msub><mo>,</mo><mspace width=\"1em\"/><mi>k</mi><mo>=</mo><mfrac><mn>1</mn><mi>C</mi></mfrac><mo>=</mo><mfrac><mn>1</mn><mrow><mo>∑</mo><mn>1</mn><mo>/</mo><msub><mi>k</mi><mi>j</mi></msub></mrow></mfrac>" },
+        Equation { number: "4.25", mathml: "<mi>k</mi><mo>=</mo><mfrac><mrow><msub><mi>k</mi><mn>1</mn></msub><msub><mi>k</mi><mn>2</mn></msub></mrow><mrow><msub><mi>k</mi><mn>1</mn></msub><mo>+</mo><msub><mi>k</mi><mn>2</mn></msub></mrow></mfrac>" },
+        Equation { number: "4.30", mathml: "<mtext>parallel:</mtext><mspace width=\"0.5em\"/><mi>k</mi><mo>=</mo><mo>∑</mo><msub><mi>k</mi><mi>j</mi></msub>" },
+    ],
+    inputs: &[
+        Input::positive_list("k_list", "k_j", Quantity::Stiffness, "500, 200", "N/mm"),
+        Input::choice("arrangement", &["series", "parallel"], "series"),
+    ],
+    outputs: &[
+        Output::number("k", "k", Quantity::Stiffness, "N/mm"),
+        Output::number("C", "C", Quantity::Compliance, "mm/kN"),
+    ],
+    plots: &["characteristics"],
+    presets: &[
+        Preset { id: "car-barrier", values: "k_list=500, 200&arrangement=series" },
+        Preset { id: "parallel-pair", values: "k_list=500, 200&arrangement=parallel" },
+    ],
+    compute,
+};
+
+fn compute(values: &Values) -> Result<Computed, CalcError> {
+    let ks = values.list("k_list")?;
+    let arrangement = match values.choice("arrangement")? {
+        "parallel" => Arrangement::Parallel,
+        _ => Arrangement::Series,
+    };
+    let r = combine(ks, arrangement)?;
+    let mut out = Computed::default();
+    out.num("k", r.k).num("C", r.c);
+
+    // Force–compression lines up to where the resultant carries 1 kN.
+    let x_max = 1e3 / r.k;
+    let line = |k: f64| vec![(0.0, 0.0), (x_max, k * x_max)];
+    let mut series: Vec<Series> = ks
+        .iter()
+        .enumerate()
+        .map(|(j, k)| {
+            Series::new(
+                format!("k{}", crate::units::subscript(j + 1)),
+                line(*k),
+                1 + j % 5,
+            )
+            .dashed()
+        })
+        .collect();
+    series.push(Series::new(Label::key("legend.resultant"), line(r.k), 0));
+    out.plots.push(Plot {
+        id: "characteristics",
+        x: Axis::new("x", Quantity::Length),
+        y: Axis::new("F", Quantity::Force),
+        series,
+        markers: vec![],
+        cursor: None,
+        equal_aspect: false,
+        ..Plot::default()
+    });
+    Ok(out)
+}

@@ -1,0 +1,138 @@
+//! Sec. 4.2, Eqs. (4.26)–(4.29), Fig. 4.8: two springs in series, one with
+//! a limited stroke.
+
+use crate::message::Label;
+use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::physics::springs::LimitedSeries;
+use crate::plot::{sample, Axis, Marker, Plot, Series};
+use crate::units::{differ_as_shown, measure, Quantity};
+
+pub static CALCULATOR: Calculator = Calculator {
+    id: "springs-limited",
+    chapter: 4,
+    section: "4.2",
+    equations: &[
+        Equation { number: "4.26", mathml: "<msub><mi>F</mi><mrow><mi>δ</mi><mn>1</mn></mrow></msub><mo>=</mo><msub><mi>k</mi><mn>1</mn></msub><msub><mi>δ</mi><mn>1</mn></msub>" },
+        Equation { number: "4.27*", mathml: "<msub><mi>x</mi><mtext>knee</mtext></msub><mo>=</mo><msub><mi>F</mi><mrow><mi>δ</mi><mn>1</mn></mrow></msub><mi>C</mi><mo>=</mo><msub><mi>δ</mi><mn>1</mn></msub><mo>(</mo><mn>1</mn><mo>+</mo><msub><mi>k</mi><mn>1</mn></msub><mo>/</mo><msub><mi>k</mi><mn>2</mn></msub><mo>)</mo>" },
+        Equation { number: "4.28", mathml: "<mi>F</mi><mo>=</mo><msub><mi>F</mi><mrow><mi>δ</mi><mn>1</mn></mrow></msub><mo>+</mo><mo>(</mo><mi>x</mi><mo>−</mo><msub><mi>x</mi><mtext>knee</mtext></msub><mo>)</mo><msub><mi>k</mi><mn>2</mn></msub>" },
+        Equation { number: "4.29", mathml: "<mi>E</mi><mo>=</mo><mfrac><mn>1</mn><mn>2</mn></mfrac><msub><mi>F</mi><mrow><mi>δ</mi><mn>1</mn></mrow></msub><msub><mi>x</mi><mtext>knee</mtext></msub><mo>+</mo><mfrac><mn>1</mn><mn>2</mn></mfrac><mo>(</mo><mi>x</mi><mo>−</mo><msub><mi>x</mi><mtext>knee</mtext></msub><mo>)</mo><mo>(</mo><mi>F</mi><mo>+</mo><msub><mi>F</mi><mrow><mi>δ</mi><mn>1</mn></mrow></msub><mo>)</mo>" },
+    ],
+    inputs: &[
+        Input::number("k1", "k₁", Quantity::Stiffness, "200", "N/mm").positive(),
+        Input::number("k2", "k₂", Quantity::Stiffness, "1200", "N/mm").positive(),
+        Input::number("delta1", "δ₁", Quantity::Length, "40", "mm").positive(),
+        Input::choice("given", &["compression", "energy", "impact"], "compression"),
+        Input::number("x", "x", Quantity::Length, "60", "mm").non_negative().when("given", &["compression"]),
+        Input::number("E", "E", Quantity::Energy, "1", "kJ").non_negative().when("given", &["energy"]),
+        Input::number("m", "m", Quantity::Mass, "1000", "kg").positive().when("given", &["impact"]),
+        Input::number("v0", "v₀", Quantity::Velocity, "10", "km/h").non_negative().when("given", &["impact"]),
+    ],
+    outputs: &[
+        Output::number("k_series", "k", Quantity::Stiffness, "N/mm"),
+        Output::number("F_knee", "F_δ1", Quantity::Force, "kN"),
+        Output::number("x_knee", "x_knee", Quantity::Length, "mm"),
+        Output::number("E_knee", "E_knee", Quantity::Energy, "J"),
+        Output::number("x", "x", Quantity::Length, "mm"),
+        Output::number("F", "F", Quantity::Force, "kN"),
+        Output::number("E", "E", Quantity::Energy, "J"),
+        Output::text("beyond_knee", "x > x_knee"),
+    ],
+    plots: &["force", "energy"],
+    presets: &[
+        Preset { id: "a8", values: "k1=2e5 N/m&k2=1.2e6 N/m&delta1=0.04 m&given=compression&x=60" },
+        Preset { id: "bumper", values: "k1=200&k2=1200&delta1=40&given=impact&m=1000&v0=10 km/h" },
+    ],
+    compute,
+};
+
+fn compute(values: &Values) -> Result<Computed, CalcError> {
+    let pair = LimitedSeries::new(values.num("k1")?, values.num("k2")?, values.num("delta1")?)?;
+    let state = match values.choice("given")? {
+        "energy" => pair.compression_for_energy(values.num("E")?)?,
+        "impact" => pair.compression_for_impact(values.num("m")?, values.num("v0")?)?,
+        _ => {
+            let x = values.num("x")?;
+            crate::physics::springs::Absorbed {
+                e: pair.energy_at(x)?,
+                x,
+                force: pair.force_at(x)?,
+                beyond_knee: x > pair.x_knee,
+            }
+        }
+    };
+    let mut out = Computed::default();
+    out.num("k_series", pair.k_series)
+        .num("F_knee", pair.f_knee)
+        .num("x_knee", pair.x_knee)
+        .num("E_knee", pair.e_knee)
+        .num("x", state.x)
+        .num("F", state.force)
+        .num("E", state.e)
+        .flag("beyond_knee", state.beyond_knee);
+    // Only where the book's reading δ₁ differs from the knee as shown (a
+    // spring 2 far stiffer than spring 1 puts the knee at δ₁).
+    if differ_as_shown(pair.x_knee, pair.delta1, Quantity::Length, "mm") {
+        let mm = |x: f64| measure(x, Quantity::Length, "mm");
+        out.note(
+            "springs-limited.note.book_knee",
+            vec![mm(pair.x_knee), mm(pair.delta1)],
+        );
+    }
+
+    let x_end = (1.5 * pair.x_knee).max(1.15 * state.x);
+    let curve = |energy: bool| {
+        sample(0.0, x_end, 240, |x| {
+            if energy {
+                pair.energy_at(x)
+            } else {
+                pair.force_at(x)
+            }
+            .unwrap_or(f64::NAN)
+        })
+    };
+    let knee = Label::key("legend.knee");
+    let current = Label::key("legend.current");
+    out.plots.push(Plot {
+        id: "force",
+        x: Axis::new("x", Quantity::Length),
+        y: Axis::new("F", Quantity::Force),
+        series: vec![Series::new("F(x)", curve(false), 1)],
+        markers: vec![
+            Marker {
+                x: pair.x_knee,
+                y: pair.f_knee,
+                label: knee.clone(),
+            },
+            Marker {
+                x: state.x,
+                y: state.force,
+                label: current.clone(),
+            },
+        ],
+        cursor: None,
+        equal_aspect: false,
+        ..Plot::default()
+    });
+    out.plots.push(Plot {
+        id: "energy",
+        x: Axis::new("x", Quantity::Length),
+        y: Axis::new("U", Quantity::Energy),
+        series: vec![Series::new("U(x)", curve(true), 2)],
+        markers: vec![
+            Marker {
+                x: pair.x_knee,
+                y: pair.e_knee,
+                label: knee,
+            },
+            Marker {
+                x: state.x,
+                y: state.e,
+                label: current,
+            },
+        ],
+        cursor: None,
+        equal_aspect: false,
+        ..Plot::default()
+    });
+    Ok(out)
+}

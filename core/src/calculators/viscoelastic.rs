@@ -1,0 +1,155 @@
+//! Sec. 5.3: creep and recovery of viscoelastic bodies under a stress step
+//! that is held and then removed (Fig. 5.5, Eq. (5.8)).
+
+use crate::message::Label;
+use crate::model::{
+    CalcError, Calculator, Computed, Equation, Input, OutValue, Output, Preset, Values,
+};
+use crate::physics::materials::Viscoelastic;
+use crate::plot::{Axis, Cursor, Marker, Plot, Series};
+use crate::units::Quantity;
+
+const SPRING_DASHPOT: &[&str] = &["maxwell", "kelvin-voigt", "sls"];
+const PRONY: &[&str] = &["prony"];
+
+pub static CALCULATOR: Calculator = Calculator {
+    id: "viscoelastic",
+    chapter: 5,
+    section: "5.3",
+    equations: &[
+        Equation { number: "", mathml: "<mtext>Maxwell:</mtext><mspace width=\"0.5em\"/><mi>J</mi><mo>(</mo><mi>t</mi><mo>)</mo><mo>=</mo><mfrac><mn>1</mn><mi>E</mi></mfrac><mo>+</mo><mfrac><mi>t</mi><mi>η</mi></mfrac><mo>;</mo><mspace width=\"1em\"/><mtext>Kelvin–Voigt:</mtext><mspace width=\"0.5em\"/><mi>J</mi><mo>(</mo><mi>t</mi><mo>)</mo><mo>=</mo><mfrac><mn>1</mn><mi>E</mi></mfrac><mo>(</mo><mn>1</mn><mo>−</mo><msup><mi>e</mi><mrow><mo>−</mo><mi>t</mi><mo>/</mo><mi>τ</mi></mrow></msup><mo>)</mo><mo>,</mo><mspace width=\"0.5em\"/><mi>τ</mi><mo>=</mo><mfrac><mi>η</mi><mi>E</mi></mfrac>" },
+        Equation { number: "", mathml: "<mtext>SLS:</mtext><mspace width=\"0.5em\"/><mi>J</mi><mo>(</mo><mi>t</mi><mo>)</mo><mo>=</mo><mfrac><mn>1</mn><mi>E</mi></mfrac><mo>+</mo><mfrac><mn>1</mn><msub><mi>E</mi><mn>2</mn></msub></mfrac><mo>(</mo><mn>1</mn><mo>−</mo><msup><mi>e</mi><mrow><mo>−</mo><mi>t</mi><mo>/</mo><mi>τ</mi></mrow></msup><mo>)</mo><mo>,</mo><mspace width=\"0.5em\"/><mi>τ</mi><mo>=</mo><mfrac><mi>η</mi><msub><mi>E</mi><mn>2</mn></msub></mfrac>" },
+        Equation { number: "5.8*", mathml: "<mi>ε</mi><mo>(</mo><mi>t</mi><mo>)</mo><mo>=</mo><msub><mi>σ</mi><mn>0</mn></msub><mrow><mo>[</mo><msub><mi>C</mi><mn>0</mn></msub><mo>+</mo><munder><mo>∑</mo><mi>j</mi></munder><msub><mi>C</mi><mi>j</mi></msub><mo>(</mo><mn>1</mn><mo>−</mo><msup><mi>e</mi><mrow><mo>−</mo><mi>t</mi><mo>/</mo><msub><mi>τ</mi><mi>j</mi></msub></mrow></msup><mo>)</mo><mo>]</mo></mrow>" },
+        Equation { number: "", mathml: "<mtext>unloaded at</mtext><mspace width=\"0.3em\"/><msub><mi>t</mi><mi>h</mi></msub><mo>:</mo><mspace width=\"0.5em\"/><mi>ε</mi><mo>(</mo><mi>t</mi><mo>)</mo><mo>=</mo><msub><mi>σ</mi><mn>0</mn></msub><mo>[</mo><mi>J</mi><mo>(</mo><mi>t</mi><mo>)</mo><mo>−</mo><mi>J</mi><mo>(</mo><mi>t</mi><mo>−</mo><msub><mi>t</mi><mi>h</mi></msub><mo>)</mo><mo>]</mo>" },
+    ],
+    inputs: &[
+        Input::choice("model", &["maxwell", "kelvin-voigt", "sls", "prony"], "sls"),
+        Input::number("E", "E", Quantity::Pressure, "2000", "MPa").positive().when("model", SPRING_DASHPOT),
+        Input::number("E2", "E_2", Quantity::Pressure, "1000", "MPa").positive().when("model", &["sls"]),
+        Input::number("eta", "η", Quantity::Viscosity, "500", "GPa·s").positive().when("model", SPRING_DASHPOT),
+        Input::number("C0", "C_0", Quantity::CreepCompliance, "0.5", "GPa⁻¹").non_negative().when("model", PRONY),
+        Input::positive_list("C_list", "C_j", Quantity::CreepCompliance, "0.3, 0.2", "GPa⁻¹").when("model", PRONY),
+        Input::positive_list("tau_list", "τ_j", Quantity::Time, "10, 1000", "s").when("model", PRONY),
+        Input::number("sigma0", "σ_0", Quantity::Pressure, "10", "MPa").positive(),
+        Input::number("t_hold", "t_h", Quantity::Time, "1000", "s").positive(),
+        Input::number("t_end", "t_end", Quantity::Time, "3000", "s").positive(),
+        Input::number("t", "t", Quantity::Time, "500", "s").non_negative(),
+    ],
+    outputs: &[
+        Output::number("eps_at", "ε(t)", Quantity::Dimensionless, "%"),
+        Output::number("eps_0", "ε_0", Quantity::Dimensionless, "%"),
+        Output::number("eps_inf", "ε_∞", Quantity::Dimensionless, "%"),
+        Output::number("eps_hold", "ε(t_h)", Quantity::Dimensionless, "%"),
+        Output::number("eps_residual", "ε(t_end)", Quantity::Dimensionless, "%"),
+        Output::list("tau", "τ", Quantity::Time, "s"),
+    ],
+    plots: &["creep"],
+    presets: &[
+        Preset { id: "maxwell", values: "model=maxwell&E=2000 MPa&eta=500 GPa·s&sigma0=10 MPa&t_hold=1000 s&t_end=3000 s&t=500 s" },
+        Preset { id: "kelvin-voigt", values: "model=kelvin-voigt&E=2000 MPa&eta=500 GPa·s&sigma0=10 MPa&t_hold=1000 s&t_end=3000 s&t=500 s" },
+        Preset { id: "sls", values: "model=sls&E=2000 MPa&E2=1000 MPa&eta=500 GPa·s&sigma0=10 MPa&t_hold=1000 s&t_end=3000 s&t=500 s" },
+        Preset { id: "prony", values: "model=prony&C0=0.5 GPa⁻¹&C_list=0.3, 0.2&tau_list=10, 1000&sigma0=10 MPa&t_hold=2000 s&t_end=5000 s&t=100 s" },
+    ],
+    compute,
+};
+
+fn body(values: &Values) -> Result<Viscoelastic, CalcError> {
+    Ok(match values.choice("model")? {
+        "maxwell" => Viscoelastic::Maxwell {
+            e: values.num("E")?,
+            eta: values.num("eta")?,
+        },
+        "kelvin-voigt" => Viscoelastic::KelvinVoigt {
+            e: values.num("E")?,
+            eta: values.num("eta")?,
+        },
+        "prony" => Viscoelastic::prony(
+            values.num("C0")?,
+            values.list("C_list")?,
+            values.list("tau_list")?,
+        )?,
+        _ => Viscoelastic::Sls {
+            e: values.num("E")?,
+            e2: values.num("E2")?,
+            eta: values.num("eta")?,
+        },
+    }
+    .validated()?)
+}
+
+fn compute(values: &Values) -> Result<Computed, CalcError> {
+    let b = body(values)?;
+    let sigma0 = values.num("sigma0")?;
+    let (t_hold, t_end, probe) = (
+        values.num("t_hold")?,
+        values.num("t_end")?,
+        values.num("t")?,
+    );
+    let eps = |t: f64| b.creep_recovery(sigma0, t_hold, t);
+    let mut out = Computed::default();
+    out.num("eps_at", eps(probe))
+        .num("eps_0", sigma0 * b.instantaneous());
+    match b.long_time() {
+        Some(j) => {
+            out.num("eps_inf", sigma0 * j);
+        }
+        None => {
+            out.note("viscoelastic.note.maxwell_unbounded", vec![]);
+        }
+    }
+    // Just before the unloading: the largest strain of the creep phase.
+    out.num("eps_hold", sigma0 * b.compliance(t_hold))
+        .num("eps_residual", eps(t_end));
+    out.values.push(("tau", OutValue::List(b.times())));
+    let representable = out.values.iter().all(|(_, v)| match v {
+        OutValue::Number(x) => x.is_finite(),
+        OutValue::List(xs) => xs.iter().all(|x| x.is_finite()),
+        _ => true,
+    });
+    if !representable {
+        return Err(CalcError::new(
+            None,
+            crate::message::Message::key("error.not_representable"),
+        ));
+    }
+
+    // The creep curve, the jump down at unloading and the recovery.
+    let n = 240;
+    let mut load: Vec<(f64, f64)> = Vec::new();
+    let mut recovery: Vec<(f64, f64)> = Vec::new();
+    let span = t_end.max(probe);
+    for i in 0..=n {
+        let t = span * i as f64 / n as f64;
+        if t < t_hold {
+            load.push((t, eps(t)));
+        } else {
+            recovery.push((t, eps(t)));
+        }
+    }
+    if t_hold <= span {
+        load.push((t_hold, sigma0 * b.compliance(t_hold)));
+        recovery.insert(0, (t_hold, eps(t_hold)));
+    }
+    let mut series = vec![Series::new(Label::key("viscoelastic.legend.under_load"), load, 0).strong()];
+    if recovery.len() > 1 {
+        series.push(Series::new(Label::key("viscoelastic.legend.unloaded"), recovery, 1));
+    }
+    out.plots.push(Plot {
+        series,
+        markers: vec![Marker {
+            x: probe,
+            y: eps(probe),
+            label: "ε(t)".into(),
+        }],
+        cursor: Some(Cursor {
+            x: probe,
+            input: "t",
+        }),
+        ..Plot::new(
+            "creep",
+            Axis::new("t", Quantity::Time),
+            Axis::new("ε", Quantity::Dimensionless).unit("%"),
+        )
+    });
+    Ok(out)
+}
