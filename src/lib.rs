@@ -5,11 +5,13 @@
 //! [`present`] writes every number and message of the core in the page's
 //! language, [`draw`] draws plots on a canvas, [`ui`] is the Leptos app.
 
+pub mod catalog;
 pub mod draw;
 pub mod i18n;
-pub mod present;
 #[cfg(target_arch = "wasm32")]
 mod js_math;
 #[cfg(target_arch = "wasm32")]
 mod js_number;
+mod keys;
+pub mod present;
 pub mod ui;

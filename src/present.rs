@@ -6,7 +6,7 @@
 //! fields with `;`.
 
 use impacts_core::form::{list_items, FieldState};
-use impacts_core::message::{Label, Message, MessageArg};
+use impacts_core::message::{Key, Label, Message, MessageArg};
 use impacts_core::model::{Calculator, Input, InputKind, OutValue, Output, OutputKind};
 use impacts_core::units::{
     format_plain, format_sig, has_explicit_unit_with, round_sig, DecimalMark, Quantity, Unit,
@@ -17,9 +17,20 @@ use crate::i18n::{decimal_mark, latin_case_pair, latin_upper, lookup};
 /// Significant digits of results wherever they are shown or copied.
 pub const DIGITS: usize = 4;
 
-/// The text of `key`. A key missing from the table is a defect that the
-/// tests catch (every key is walked there); the page then shows the key.
-pub fn text(key: &str) -> String {
+/// The text of `key`.
+pub fn text(key: Key) -> String {
+    derived(key.as_str())
+}
+
+/// The text of `key` with its placeholders filled by `args`.
+pub fn text_with(key: Key, args: Vec<MessageArg>) -> String {
+    message(&Message::new(key, args))
+}
+
+/// The text of a key built from ids (`<calc>.title`, `chapter.5`). A key
+/// missing from the table is a defect that the tests catch (they walk every
+/// declared and every derived key); the page then shows the key.
+pub fn derived(key: &str) -> String {
     match lookup(key) {
         Some(text) => text.to_string(),
         None => {
@@ -29,15 +40,10 @@ pub fn text(key: &str) -> String {
     }
 }
 
-/// The text of `key` with its placeholders filled by `args`.
-pub fn text_with(key: &'static str, args: Vec<MessageArg>) -> String {
-    message(&Message::new(key, args))
-}
-
 /// The text of a key made of a calculator's id and a part of it
 /// (`<calc>.title`, `<calc>.in.<input>` …).
 pub fn calc_text(calc: &Calculator, part: &str) -> String {
-    text(&format!("{}.{part}", calc.id))
+    derived(&format!("{}.{part}", calc.id))
 }
 
 /// A calculator's title.
@@ -259,14 +265,14 @@ pub fn output_value(calc: &Calculator, output: &Output, value: &OutValue, unit: 
             .collect::<Vec<_>>()
             .join(list_separator()),
         OutValue::Word(word) => word_text(calc, word),
-        OutValue::Bool(yes) => text(if *yes { "page.yes" } else { "page.no" }),
+        OutValue::Bool(yes) => text(if *yes { key::PAGE_YES } else { key::PAGE_NO }),
         OutValue::Text(text) => text.clone(),
         OutValue::Table(rows) => rows
             .iter()
             .map(|row| row.iter().map(arg).collect::<Vec<_>>().join(" "))
             .collect::<Vec<_>>()
             .join(list_separator()),
-        OutValue::Absent => text("page.no_result"),
+        OutValue::Absent => text(key::PAGE_NO_RESULT),
     }
 }
 
@@ -327,5 +333,22 @@ pub fn si_heading(symbol: &str, quantity: Quantity) -> String {
         symbol.to_string()
     } else {
         format!("{symbol} [{unit}]")
+    }
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys::keys! {
+        EXPORT_CSV = "export.csv",
+        PAGE_FIX_INPUTS = "page.fix_inputs",
+        PAGE_INPUTS = "page.inputs",
+        PAGE_NO = "page.no",
+        PAGE_NO_RESULT = "page.no_result",
+        PAGE_RESULTS = "page.results",
+        PAGE_YES = "page.yes",
+        SHARE_COPIED = "share.copied",
+        SITE_CHAPTER = "site.chapter",
+        SITE_SECTION = "site.section",
+        SITE_TITLE = "site.title",
     }
 }

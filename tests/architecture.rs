@@ -5,19 +5,38 @@
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
-const WEB_CRATES: [&str; 5] = ["leptos", "web-sys", "js-sys", "wasm-bindgen", "plotters-canvas"];
+const WEB_CRATES: [&str; 5] = [
+    "leptos",
+    "web-sys",
+    "js-sys",
+    "wasm-bindgen",
+    "plotters-canvas",
+];
 
 /// The packages that `package` needs to build, for any target (`cargo tree`
 /// over its normal dependencies, the packages' names only).
 fn dependencies(package: &str) -> BTreeSet<String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let output = std::process::Command::new(cargo)
-        .args(["tree", "--offline", "-p", package, "-e", "normal", "--target", "all"])
+        .args([
+            "tree",
+            "--offline",
+            "-p",
+            package,
+            "-e",
+            "normal",
+            "--target",
+            "all",
+        ])
         .args(["--prefix", "none", "--format", "{p}"])
         .current_dir(env!("CARGO_MANIFEST_DIR"))
         .output()
         .expect("cargo tree runs");
-    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
     String::from_utf8_lossy(&output.stdout)
         .lines()
         .filter_map(|line| line.split(' ').next())
@@ -33,7 +52,10 @@ fn the_core_depends_on_nothing_of_the_web() {
         assert!(!core.contains(web), "impacts-core depends on {web}");
     }
     let app = dependencies("impacts");
-    assert!(app.contains("impacts-core") && app.contains("leptos"), "{app:?}");
+    assert!(
+        app.contains("impacts-core") && app.contains("leptos"),
+        "{app:?}"
+    );
 }
 
 /// Every `.rs` file under `dir`.
@@ -57,7 +79,10 @@ fn module_of(src: &Path, file: &Path) -> Vec<String> {
         .components()
         .map(|c| c.as_os_str().to_string_lossy().into_owned())
         .collect();
-    if matches!(parts.last().map(String::as_str), Some("mod" | "lib" | "main")) {
+    if matches!(
+        parts.last().map(String::as_str),
+        Some("mod" | "lib" | "main")
+    ) {
         parts.pop();
     }
     parts
@@ -118,8 +143,13 @@ fn references(text: &str, module: &[String]) -> Vec<Vec<String>> {
     let children: Vec<String> = code
         .lines()
         .filter_map(|l| {
-            let l = l.trim().trim_start_matches("pub ").trim_start_matches("pub(crate) ");
-            l.strip_prefix("mod ")?.strip_suffix(';').map(str::to_string)
+            let l = l
+                .trim()
+                .trim_start_matches("pub ")
+                .trim_start_matches("pub(crate) ");
+            l.strip_prefix("mod ")?
+                .strip_suffix(';')
+                .map(str::to_string)
         })
         .collect();
     let mut prefixes = vec!["crate::".to_string(), "super::".to_string()];
@@ -224,7 +254,11 @@ fn no_module_imports_one_that_imports_it_back() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     for src in ["src", "core/src"] {
         let graph = import_graph(&root.join(src));
-        assert!(graph.len() > 20, "{src}: only {} modules found", graph.len());
+        assert!(
+            graph.len() > 20,
+            "{src}: only {} modules found",
+            graph.len()
+        );
         assert!(
             graph.values().any(|used| !used.is_empty()),
             "{src}: no import found"
@@ -242,9 +276,16 @@ fn the_cycle_finder_finds_a_cycle() {
     graph.insert(module("b"), BTreeSet::from([module("c")]));
     graph.insert(module("c"), BTreeSet::from([module("a")]));
     graph.insert(module("d"), BTreeSet::from([module("a")]));
-    assert_eq!(cycles(&graph), vec![vec!["crate::a", "crate::b", "crate::c"]]);
+    assert_eq!(
+        cycles(&graph),
+        vec![vec!["crate::a", "crate::b", "crate::c"]]
+    );
     assert_eq!(
         expand_use("crate::ui::{state::{Fields, Notices}, page}"),
-        vec!["crate::ui::state::Fields", "crate::ui::state::Notices", "crate::ui::page"]
+        vec![
+            "crate::ui::state::Fields",
+            "crate::ui::state::Notices",
+            "crate::ui::page"
+        ]
     );
 }

@@ -5,6 +5,7 @@ use std::collections::{BTreeSet, HashMap};
 
 use impacts::i18n::{placeholders, set_language, Lang};
 use impacts::present::{localise, text, text_with};
+use impacts_core::message::Key;
 use impacts_core::units::{parse_quantity_with, DecimalMark, Quantity};
 
 fn keys(lang: Lang) -> BTreeSet<&'static str> {
@@ -87,18 +88,18 @@ fn czech_texts_are_translated() {
 #[test]
 fn czech_writes_a_decimal_comma() {
     set_language(Lang::Cs);
-    assert_eq!(text("page.inputs"), "Vstupy");
+    assert_eq!(text(Key::declared("page.inputs")), "Vstupy");
     assert_eq!(localise("0.1242"), "0,1242");
     assert_eq!(localise("2.5 × 10⁻³"), "2,5 × 10⁻³");
     assert_eq!(
-        text_with("error.min_inclusive", vec![0.5.into()]),
+        text_with(Key::declared("error.min_inclusive"), vec![0.5.into()]),
         "Musí být alespoň 0,5."
     );
     set_language(Lang::En);
-    assert_eq!(text("page.inputs"), "Inputs");
+    assert_eq!(text(Key::declared("page.inputs")), "Inputs");
     assert_eq!(localise("0.1242"), "0.1242");
     assert_eq!(
-        text_with("error.min_inclusive", vec![0.5.into()]),
+        text_with(Key::declared("error.min_inclusive"), vec![0.5.into()]),
         "Must be at least 0.5."
     );
 }
@@ -131,65 +132,6 @@ fn browser_preferences_choose_the_language() {
     assert_eq!(Lang::from_preferences::<&str>(&[]), Lang::En);
     assert_eq!(Lang::from_code("cs"), Some(Lang::Cs));
     assert_eq!(Lang::from_code("xx"), None);
-}
-
-/// Every `.rs` file under `dir`.
-fn rust_files(dir: &std::path::Path) -> Vec<std::path::PathBuf> {
-    let mut files = Vec::new();
-    for entry in std::fs::read_dir(dir).unwrap().flatten() {
-        let path = entry.path();
-        if path.is_dir() {
-            files.extend(rust_files(&path));
-        } else if path.extension().is_some_and(|e| e == "rs") {
-            files.push(path);
-        }
-    }
-    files
-}
-
-fn source_dir(dir: &str) -> std::path::PathBuf {
-    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(dir)
-}
-
-/// Every string literal in the sources of both crates (outside the tables)
-/// that starts with one of `prefixes`, such as `"error.param.negative"`.
-fn literal_keys(prefixes: &[&str]) -> BTreeSet<String> {
-    let tables = source_dir("src/i18n");
-    let mut found = BTreeSet::new();
-    let files = rust_files(&source_dir("src"))
-        .into_iter()
-        .chain(rust_files(&source_dir("core/src")));
-    for file in files {
-        if file.starts_with(&tables) {
-            continue;
-        }
-        let text = std::fs::read_to_string(&file).unwrap();
-        for prefix in prefixes {
-            let quoted = format!("\"{prefix}");
-            for (at, _) in text.match_indices(&quoted) {
-                let rest = &text[at + 1..];
-                let key = &rest[..rest.find('"').unwrap()];
-                if !key.contains(['{', ' ']) && !key.ends_with('.') {
-                    found.insert(key.to_string());
-                }
-            }
-        }
-    }
-    found
-}
-
-#[test]
-fn every_message_key_exists_in_both_tables() {
-    let used = literal_keys(&["error.", "quantity."]);
-    assert!(used.len() > 100, "only {} keys found", used.len());
-    for lang in Lang::ALL {
-        let table = keys(lang);
-        let missing: Vec<_> = used
-            .iter()
-            .filter(|k| !table.contains(k.as_str()))
-            .collect();
-        assert!(missing.is_empty(), "missing in {lang:?}: {missing:?}");
-    }
 }
 
 #[test]
@@ -445,7 +387,8 @@ fn latin_case_agrees_with_unicode_for_every_czech_and_slovak_letter() {
 fn a_czech_message_starting_with_a_word_is_capitalised() {
     use impacts_core::message::Message;
     set_language(Lang::Cs);
-    let sentence = impacts::present::sentence(&Message::key("error.absorber.no_motion"));
+    let sentence =
+        impacts::present::sentence(&Message::key(Key::declared("error.absorber.no_motion")));
     set_language(Lang::En);
     let first = sentence.chars().next().unwrap();
     assert_eq!(impacts::i18n::latin_upper(first), first, "{sentence}");

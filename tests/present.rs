@@ -9,7 +9,7 @@ use impacts::present::{
 };
 use impacts_core::calculators::find;
 use impacts_core::form::FieldState;
-use impacts_core::message::{message, Label, Message, MessageArg};
+use impacts_core::message::{message, Key, Label, Message, MessageArg};
 use impacts_core::model::{Calculator, Input, OutValue, Output};
 use impacts_core::units::{measure, Quantity};
 
@@ -39,7 +39,10 @@ fn both<T>(f: impl Fn() -> T) -> (T, T) {
 
 #[test]
 fn numbers_take_the_language_s_decimal_mark() {
-    assert_eq!(both(|| number(0.12422, 4)), ("0.1242".into(), "0,1242".into()));
+    assert_eq!(
+        both(|| number(0.12422, 4)),
+        ("0.1242".into(), "0,1242".into())
+    );
     assert_eq!(both(|| number(-3.0, 4)), ("−3.000".into(), "−3,000".into()));
     assert_eq!(
         both(|| number(1.5e-6, 4)),
@@ -47,13 +50,31 @@ fn numbers_take_the_language_s_decimal_mark() {
     );
     // Numbers of five and more digits: as many digits as are significant,
     // and no mark at all where they are whole.
-    assert_eq!(both(|| number(62113.3, 4)), ("62110".into(), "62110".into()));
+    assert_eq!(
+        both(|| number(62113.3, 4)),
+        ("62110".into(), "62110".into())
+    );
     assert_eq!(both(|| number(1234.6, 4)), ("1235".into(), "1235".into()));
-    assert_eq!(both(|| number(2.5e9, 4)), ("2.500 × 10⁹".into(), "2,500 × 10⁹".into()));
-    assert_eq!(both(|| field_number(10.0 / 3.6)), ("2.77777777778".into(), "2,77777777778".into()));
-    assert_eq!(both(|| data_number(0.001)), ("0.001".into(), "0,001".into()));
-    assert_eq!(both(|| message_number(83333.33)), ("83333".into(), "83333".into()));
-    assert_eq!(both(|| message_number(0.09645061728395061)), ("0.09645".into(), "0,09645".into()));
+    assert_eq!(
+        both(|| number(2.5e9, 4)),
+        ("2.500 × 10⁹".into(), "2,500 × 10⁹".into())
+    );
+    assert_eq!(
+        both(|| field_number(10.0 / 3.6)),
+        ("2.77777777778".into(), "2,77777777778".into())
+    );
+    assert_eq!(
+        both(|| data_number(0.001)),
+        ("0.001".into(), "0,001".into())
+    );
+    assert_eq!(
+        both(|| message_number(83333.33)),
+        ("83333".into(), "83333".into())
+    );
+    assert_eq!(
+        both(|| message_number(0.09645061728395061)),
+        ("0.09645".into(), "0,09645".into())
+    );
 }
 
 #[test]
@@ -63,7 +84,10 @@ fn quantities_are_written_in_their_unit() {
         ("62.11 kN".into(), "62,11 kN".into())
     );
     // A ratio has no unit; standard gravity is shown g₀.
-    assert_eq!(both(|| quantity(0.5, Quantity::Dimensionless, "")), ("0.5000".into(), "0,5000".into()));
+    assert_eq!(
+        both(|| quantity(0.5, Quantity::Dimensionless, "")),
+        ("0.5000".into(), "0,5000".into())
+    );
     assert_eq!(
         both(|| quantity(2.0 * 9.80665, Quantity::Acceleration, "g")),
         ("2.000 g₀".into(), "2,000 g₀".into())
@@ -140,20 +164,33 @@ fn inputs_are_written_with_their_unit_as_typed() {
 
 #[test]
 fn messages_and_labels_are_written_in_both_languages() {
-    let bound = message!("error.min_inclusive", measure(0.5e-3, Quantity::Length, "mm"));
+    let bound = message!(
+        Key::declared("error.min_inclusive"),
+        measure(0.5e-3, Quantity::Length, "mm")
+    );
     assert_eq!(
         both(|| sentence(&bound)),
-        ("Must be at least 0.5000 mm.".into(), "Musí být alespoň 0,5000 mm.".into())
+        (
+            "Must be at least 0.5000 mm.".into(),
+            "Musí být alespoň 0,5000 mm.".into()
+        )
     );
-    let nested = message!("error.list_item", 2usize, MessageArg::sentence(Message::key("error.not_positive")));
+    let nested = message!(
+        Key::declared("error.list_item"),
+        2usize,
+        MessageArg::sentence(Message::key(Key::declared("error.not_positive")))
+    );
     assert_eq!(
         both(|| sentence(&nested)).0,
         "Value 2: Must be greater than zero."
     );
-    let legend = Label::Text(message!("legend.equals", "δ", 0.25));
-    assert_eq!(both(|| label(&legend)), ("δ = 0.25".into(), "δ = 0,25".into()));
+    let legend = Label::Text(message!(Key::declared("legend.equals"), "δ", 0.25));
+    assert_eq!(
+        both(|| label(&legend)),
+        ("δ = 0.25".into(), "δ = 0,25".into())
+    );
     assert_eq!(label(&Label::from("x(t)")), "x(t)");
-    let (en, cs) = both(|| message(&Message::key("legend.stop")));
+    let (en, cs) = both(|| message(&Message::key(Key::declared("legend.stop"))));
     assert_eq!(en, "stop");
     assert_ne!(cs, en);
 }

@@ -1,12 +1,55 @@
-//! Every text the calculators name exists in both language tables: the keys
-//! derived from their descriptions, and every note and label their results
-//! carry at the defaults and at every preset.
+//! Every text the product can show exists in both language tables: every
+//! key the two crates declare (walked through their catalogues), the keys
+//! derived from ids (the calculators' descriptions, chapters, languages,
+//! embed parts), and every key the results of every default and preset
+//! carry.
+
+use std::collections::BTreeSet;
 
 use impacts::i18n::{lookup, set_language, Lang};
 use impacts_core::calculators::ALL;
 use impacts_core::form::{evaluate, from_preset_value, FieldState, Outcome};
-use impacts_core::message::{Label, Message, MessageArg};
+use impacts_core::message::{Key, Label, Message, MessageArg};
 use impacts_core::model::{Calculator, InputKind};
+use impacts_core::query::PARTS;
+
+fn declared_keys() -> BTreeSet<Key> {
+    impacts_core::catalog::all_keys()
+        .chain(impacts::catalog::all_keys())
+        .collect()
+}
+
+#[test]
+fn every_declared_key_exists_in_both_tables() {
+    let keys = declared_keys();
+    assert!(keys.len() > 350, "only {} keys declared", keys.len());
+    for lang in Lang::ALL {
+        set_language(lang);
+        let missing: Vec<_> = keys
+            .iter()
+            .filter(|k| lookup(k.as_str()).is_none())
+            .collect();
+        set_language(Lang::En);
+        assert!(missing.is_empty(), "{lang:?}: missing texts {missing:?}");
+    }
+}
+
+#[test]
+fn every_key_derived_from_ids_exists_in_both_tables() {
+    let mut keys: Vec<String> = (2..=8).map(|c| format!("chapter.{c}")).collect();
+    keys.extend(
+        Lang::ALL
+            .iter()
+            .map(|l| format!("site.language.{}", l.code())),
+    );
+    keys.extend(PARTS.iter().map(|p| format!("share.part.{p}")));
+    for lang in Lang::ALL {
+        set_language(lang);
+        let missing: Vec<_> = keys.iter().filter(|k| lookup(k).is_none()).collect();
+        set_language(Lang::En);
+        assert!(missing.is_empty(), "{lang:?}: missing texts {missing:?}");
+    }
+}
 
 fn keys_of_description(calc: &Calculator) -> Vec<String> {
     let id = calc.id;
@@ -48,14 +91,14 @@ fn every_text_of_every_description_exists() {
 }
 
 /// The keys of a message and of the messages inside it.
-fn message_keys(message: &Message, out: &mut Vec<&'static str>) {
+fn message_keys(message: &Message, out: &mut Vec<Key>) {
     out.push(message.key);
     for arg in &message.args {
         arg_keys(arg, out);
     }
 }
 
-fn arg_keys(arg: &MessageArg, out: &mut Vec<&'static str>) {
+fn arg_keys(arg: &MessageArg, out: &mut Vec<Key>) {
     match arg {
         MessageArg::Message(m) | MessageArg::Sentence(m) => message_keys(m, out),
         MessageArg::List(items) => items.iter().for_each(|a| arg_keys(a, out)),
@@ -63,14 +106,14 @@ fn arg_keys(arg: &MessageArg, out: &mut Vec<&'static str>) {
     }
 }
 
-fn label_keys(label: &Label, out: &mut Vec<&'static str>) {
+fn label_keys(label: &Label, out: &mut Vec<Key>) {
     if let Label::Text(message) = label {
         message_keys(message, out);
     }
 }
 
 /// The keys of the texts an outcome carries: notes, plot labels, messages.
-fn outcome_keys(outcome: &Outcome) -> Vec<&'static str> {
+fn outcome_keys(outcome: &Outcome) -> Vec<Key> {
     let mut keys = Vec::new();
     match outcome {
         Outcome::Computed(c) => {
@@ -78,9 +121,15 @@ fn outcome_keys(outcome: &Outcome) -> Vec<&'static str> {
                 message_keys(note, &mut keys);
             }
             for plot in &c.plots {
-                plot.series.iter().for_each(|s| label_keys(&s.label, &mut keys));
-                plot.fills.iter().for_each(|f| label_keys(&f.label, &mut keys));
-                plot.markers.iter().for_each(|m| label_keys(&m.label, &mut keys));
+                plot.series
+                    .iter()
+                    .for_each(|s| label_keys(&s.label, &mut keys));
+                plot.fills
+                    .iter()
+                    .for_each(|f| label_keys(&f.label, &mut keys));
+                plot.markers
+                    .iter()
+                    .for_each(|m| label_keys(&m.label, &mut keys));
             }
         }
         Outcome::Failed(e) => message_keys(&e.message, &mut keys),
@@ -90,7 +139,8 @@ fn outcome_keys(outcome: &Outcome) -> Vec<&'static str> {
 }
 
 #[test]
-fn every_text_of_every_preset_and_default_exists() {
+fn every_key_the_results_carry_is_declared() {
+    let declared = declared_keys();
     let mut checked = 0;
     for calc in ALL {
         let defaults: Vec<FieldState> = calc.inputs.iter().map(FieldState::default_for).collect();
@@ -105,14 +155,14 @@ fn every_text_of_every_preset_and_default_exists() {
         }
         for states in cases {
             for key in outcome_keys(&evaluate(calc, &states)) {
-                for lang in Lang::ALL {
-                    set_language(lang);
-                    assert!(lookup(key).is_some(), "{}: {lang:?}: missing text {key}", calc.id);
-                }
+                assert!(
+                    declared.contains(&key),
+                    "{}: {key} is not in a catalogue",
+                    calc.id
+                );
                 checked += 1;
             }
         }
     }
-    set_language(Lang::En);
     assert!(checked > 200, "only {checked} texts checked");
 }

@@ -49,9 +49,9 @@ impl RangeError {
     /// What is wrong with the range.
     pub fn message(self) -> Message {
         Message::key(match self {
-            RangeError::NotFinite => "sweep.error.not_finite",
-            RangeError::Empty => "sweep.error.empty",
-            RangeError::NotPositive => "sweep.error.log_positive",
+            RangeError::NotFinite => key::SWEEP_ERROR_NOT_FINITE,
+            RangeError::Empty => key::SWEEP_ERROR_EMPTY,
+            RangeError::NotPositive => key::SWEEP_ERROR_LOG_POSITIVE,
         })
     }
 }
@@ -101,7 +101,11 @@ pub enum Limit {
     /// No valid point above `x`.
     Above { x: f64, message: Message },
     /// No valid point strictly between `from` and `to`.
-    Between { from: f64, to: f64, message: Message },
+    Between {
+        from: f64,
+        to: f64,
+        message: Message,
+    },
     /// No point of the range computes.
     Everywhere { message: Message },
 }
@@ -248,4 +252,13 @@ fn limits(xs: &[f64], failures: &[Option<Message>]) -> Vec<Limit> {
         out.push(after(xs[last], message));
     }
     out
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        SWEEP_ERROR_EMPTY = "sweep.error.empty",
+        SWEEP_ERROR_LOG_POSITIVE = "sweep.error.log_positive",
+        SWEEP_ERROR_NOT_FINITE = "sweep.error.not_finite",
+    }
 }

@@ -1,7 +1,7 @@
 //! The state of a calculator's fields and its URL form, without web types:
 //! raw text as typed → validated [`Value`]s, and query string ↔ field state.
 
-use crate::message::{message, Message, MessageArg};
+use crate::message::{message, Key, Message, MessageArg};
 use crate::model::{
     Bound, CalcError, Calculator, Computed, Input, InputKind, OutValue, Value, Values,
 };
@@ -50,7 +50,7 @@ fn unit_of(input: &Input, symbol: &str) -> Unit {
 /// `12,8,5`). A bare number is SI. `Err` carries a notice for the page.
 pub fn from_query_value(input: &Input, raw: &str) -> Result<FieldState, Message> {
     let raw = raw.trim();
-    let fallback = || message!("notice.bad_value", input.id, raw.to_string());
+    let fallback = || message!(key::NOTICE_BAD_VALUE, input.id, raw.to_string());
     match &input.kind {
         InputKind::Number {
             quantity, massive, ..
@@ -212,29 +212,27 @@ fn check_bounds(
     quantity: Quantity,
     unit: Unit,
 ) -> Result<f64, Message> {
-    let bound = |key: &'static str, bound: f64| {
-        message!(key, measure(bound, quantity, unit.symbol))
-    };
+    let bound = |key: Key, bound: f64| message!(key, measure(bound, quantity, unit.symbol));
     match min {
         Bound::Inclusive(m) if value < m => {
             return Err(if m == 0.0 {
-                Message::key("error.negative")
+                Message::key(key::ERROR_NEGATIVE)
             } else {
-                bound("error.min_inclusive", m)
+                bound(key::ERROR_MIN_INCLUSIVE, m)
             })
         }
         Bound::Exclusive(m) if value <= m => {
             return Err(if m == 0.0 {
-                Message::key("error.not_positive")
+                Message::key(key::ERROR_NOT_POSITIVE)
             } else {
-                bound("error.min_exclusive", m)
+                bound(key::ERROR_MIN_EXCLUSIVE, m)
             })
         }
         _ => {}
     }
     match max {
-        Bound::Inclusive(m) if value > m => Err(bound("error.max_inclusive", m)),
-        Bound::Exclusive(m) if value >= m => Err(bound("error.max_exclusive", m)),
+        Bound::Inclusive(m) if value > m => Err(bound(key::ERROR_MAX_INCLUSIVE, m)),
+        Bound::Exclusive(m) if value >= m => Err(bound(key::ERROR_MAX_EXCLUSIVE, m)),
         _ => Ok(value),
     }
 }
@@ -279,7 +277,7 @@ pub fn validate_with(
                 items.pop();
             }
             if items.iter().all(|item| item.is_empty()) {
-                return Err(Message::key("error.empty_list"));
+                return Err(Message::key(key::ERROR_EMPTY_LIST));
             }
             items
                 .iter()
@@ -288,7 +286,7 @@ pub fn validate_with(
                     parse_quantity_with(item, *quantity, unit, mark)
                         .map_err(|e| e.message())
                         .and_then(|v| check_bounds(v, *min, Bound::None, *quantity, unit))
-                        .map_err(|m| message!("error.list_item", n + 1, MessageArg::sentence(m)))
+                        .map_err(|m| message!(key::ERROR_LIST_ITEM, n + 1, MessageArg::sentence(m)))
                 })
                 .collect::<Result<Vec<_>, _>>()
                 .map(Value::List)
@@ -297,11 +295,11 @@ pub fn validate_with(
             .iter()
             .find(|o| **o == state.text)
             .map(|o| Value::Choice(o))
-            .ok_or_else(|| Message::key("error.choice")),
+            .ok_or_else(|| Message::key(key::ERROR_CHOICE)),
         InputKind::Text { optional, .. } => {
             let text = state.text.trim();
             if text.is_empty() && !optional {
-                Err(Message::key("error.empty_text"))
+                Err(Message::key(key::ERROR_EMPTY_TEXT))
             } else {
                 Ok(Value::Text(text.to_string()))
             }
@@ -425,4 +423,21 @@ fn only_finite(mut computed: Computed) -> Computed {
         plot.markers.retain(|m| m.x.is_finite() && m.y.is_finite());
     }
     computed
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        ERROR_CHOICE = "error.choice",
+        ERROR_EMPTY_LIST = "error.empty_list",
+        ERROR_EMPTY_TEXT = "error.empty_text",
+        ERROR_LIST_ITEM = "error.list_item",
+        ERROR_MAX_EXCLUSIVE = "error.max_exclusive",
+        ERROR_MAX_INCLUSIVE = "error.max_inclusive",
+        ERROR_MIN_EXCLUSIVE = "error.min_exclusive",
+        ERROR_MIN_INCLUSIVE = "error.min_inclusive",
+        ERROR_NEGATIVE = "error.negative",
+        ERROR_NOT_POSITIVE = "error.not_positive",
+        NOTICE_BAD_VALUE = "notice.bad_value",
+    }
 }

@@ -7,6 +7,7 @@
 //! presenter writes out in the page's language.
 
 pub mod calculators;
+pub mod catalog;
 pub mod decimal;
 pub mod explore;
 pub mod form;

@@ -7,11 +7,54 @@
 use std::borrow::Cow;
 use std::fmt;
 
+/// A key of the language tables. Only [`keys!`](crate::keys) makes one: it
+/// declares a module's keys as constants and lists them in the module's
+/// `KEYS`, which [`all_keys`] (and, for a calculator, its description)
+/// walks, so that a test can check every key in every table. A module whose
+/// `KEYS` nobody walks is dead code, which the style gate refuses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct Key(&'static str);
+
+impl Key {
+    /// For [`keys!`](crate::keys) only.
+    #[doc(hidden)]
+    pub const fn declared(key: &'static str) -> Key {
+        Key(key)
+    }
+
+    /// The key as the tables write it (`error.param.negative`).
+    pub const fn as_str(self) -> &'static str {
+        self.0
+    }
+}
+
+impl PartialEq<&str> for Key {
+    fn eq(&self, other: &&str) -> bool {
+        self.0 == *other
+    }
+}
+
+impl fmt::Display for Key {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.0)
+    }
+}
+
+/// Declares keys of the language tables (`NAME = "table.key"`, …): a
+/// constant for each, and `KEYS`, the list of them all.
+#[macro_export]
+macro_rules! keys {
+    ($($name:ident = $key:literal),+ $(,)?) => {
+        $(pub(crate) const $name: $crate::message::Key = $crate::message::Key::declared($key);)+
+        /// Every key declared here, for the walk over all keys.
+        pub(crate) const KEYS: &[$crate::message::Key] = &[$($name),+];
+    };
+}
 
 /// A text of the language tables with its arguments.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Message {
-    pub key: &'static str,
+    pub key: Key,
     pub args: Vec<MessageArg>,
 }
 
@@ -42,12 +85,12 @@ pub enum MessageArg {
 }
 
 impl Message {
-    pub fn new(key: &'static str, args: Vec<MessageArg>) -> Message {
+    pub fn new(key: Key, args: Vec<MessageArg>) -> Message {
         Message { key, args }
     }
 
     /// The text of `key` alone, without arguments.
-    pub fn key(key: &'static str) -> Message {
+    pub fn key(key: Key) -> Message {
         Message::new(key, Vec::new())
     }
 }
@@ -62,7 +105,6 @@ impl MessageArg {
     pub fn sentence(message: Message) -> MessageArg {
         MessageArg::Sentence(Box::new(message))
     }
-
 }
 
 impl From<f64> for MessageArg {
@@ -167,7 +209,7 @@ pub enum Label {
 
 impl Label {
     /// The text of `key`.
-    pub fn key(key: &'static str) -> Label {
+    pub fn key(key: Key) -> Label {
         Label::Text(Message::key(key))
     }
 
@@ -194,6 +236,12 @@ impl From<&'static str> for Label {
 impl From<String> for Label {
     fn from(symbol: String) -> Self {
         Label::Symbol(Cow::Owned(symbol))
+    }
+}
+
+impl From<Key> for Label {
+    fn from(key: Key) -> Self {
+        Label::key(key)
     }
 }
 

@@ -8,7 +8,7 @@
 //! `<calc>.opt.<input>.<option>`, `<calc>.preset.<preset>`, `<calc>.plot.<plot>`,
 //! `<calc>.about`.
 
-use crate::message::{message, Message, MessageArg};
+use crate::message::{message, Key, Message, MessageArg};
 use crate::physics::Fault;
 use crate::plot::Plot;
 use crate::units::{Quantity, Unit};
@@ -28,6 +28,9 @@ pub struct Calculator {
     /// Ids of the plots `compute` draws, in display order.
     pub plots: &'static [&'static str],
     pub presets: &'static [Preset],
+    /// The keys of its notes and labels beside those derived from its ids
+    /// (`key::KEYS` of its module).
+    pub keys: &'static [Key],
     /// Maps valid inputs to results, plots and notes.
     pub compute: fn(&Values) -> Result<Computed, CalcError>,
 }
@@ -344,7 +347,7 @@ impl Computed {
         self
     }
 
-    pub fn note(&mut self, key: &'static str, args: Vec<MessageArg>) -> &mut Self {
+    pub fn note(&mut self, key: Key, args: Vec<MessageArg>) -> &mut Self {
         self.notes.push(Message::new(key, args));
         self
     }
@@ -380,7 +383,7 @@ impl CalcError {
     }
 
     fn missing(id: &'static str) -> Self {
-        CalcError::new(Some(id), message!("error.missing", id))
+        CalcError::new(Some(id), message!(key::ERROR_MISSING, id))
     }
 }
 
@@ -613,5 +616,12 @@ impl Input {
             }
             InputKind::Choice { .. } | InputKind::Text { .. } => None,
         }
+    }
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        ERROR_MISSING = "error.missing",
     }
 }

@@ -244,7 +244,7 @@ pub fn route(search: &str) -> (Route, Vec<Message>) {
         return (Route::Index, notices);
     };
     let Some(calc) = calculators::find(id) else {
-        notices.push(message!("notice.unknown_calculator", id.clone()));
+        notices.push(message!(key::NOTICE_UNKNOWN_CALCULATOR, id.clone()));
         return (Route::Index, notices);
     };
     let mut states: Vec<FieldState> = calc.inputs.iter().map(FieldState::default_for).collect();
@@ -257,7 +257,7 @@ pub fn route(search: &str) -> (Route, Vec<Message>) {
                 Ok(state) => states[n] = state,
                 Err(notice) => notices.push(notice),
             },
-            None => notices.push(message!("notice.unknown_key", key.clone())),
+            None => notices.push(message!(key::NOTICE_UNKNOWN_KEY, key.clone())),
         }
     }
     (Route::Calculator { calc, states }, notices)
@@ -290,7 +290,7 @@ impl View {
                 match PARTS.iter().find(|p| **p == name) {
                     Some(p) => parts.push(*p),
                     None => notices.push(message!(
-                        "notice.unknown_part",
+                        key::NOTICE_UNKNOWN_PART,
                         name.to_string(),
                         PARTS.join(", ")
                     )),
@@ -312,6 +312,15 @@ impl View {
     /// The `data-show` attribute: the shown parts, space-separated (for `[data-show~=…]`).
     pub fn show_attr(&self) -> String {
         self.parts.join(" ")
+    }
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        NOTICE_UNKNOWN_CALCULATOR = "notice.unknown_calculator",
+        NOTICE_UNKNOWN_KEY = "notice.unknown_key",
+        NOTICE_UNKNOWN_PART = "notice.unknown_part",
     }
 }
 

@@ -5,9 +5,9 @@
 
 use thiserror::Error;
 
-use crate::message::{display_as_message, message, Message, MessageArg};
+use crate::message::{display_as_message, message, Key, Message, MessageArg};
 
-mod expression;
+pub(crate) mod expression;
 
 pub use expression::{parse_unit_expression, UnitExpr, UnitExprError, STANDARD_GRAVITY};
 
@@ -628,7 +628,7 @@ impl Quantity {
                 .iter()
                 .map(|u| {
                     if u.symbol.is_empty() {
-                        Message::key("quantity.no_unit").into()
+                        Message::key(key::QUANTITY_NO_UNIT).into()
                     } else {
                         u.label.into()
                     }
@@ -691,16 +691,16 @@ impl ParseError {
     /// What is wrong, as a key of the language tables and its arguments.
     pub fn message(&self) -> Message {
         match self {
-            ParseError::Empty => Message::key("error.parse.empty"),
-            ParseError::NotANumber(text) => message!("error.parse.not_a_number", text.clone()),
+            ParseError::Empty => Message::key(key::PARSE_EMPTY),
+            ParseError::NotANumber(text) => message!(key::PARSE_NOT_A_NUMBER, text.clone()),
             ParseError::UnknownUnit { unit, quantity } => message!(
-                "error.parse.unknown_unit",
+                key::PARSE_UNKNOWN_UNIT,
                 unit.clone(),
                 Message::key(quantity.name_key()),
                 quantity.accepted_units()
             ),
-            ParseError::Overflow => Message::key("error.parse.overflow"),
-            ParseError::Separator(text) => message!("error.parse.separator", text.clone()),
+            ParseError::Overflow => Message::key(key::PARSE_OVERFLOW),
+            ParseError::Separator(text) => message!(key::PARSE_SEPARATOR, text.clone()),
         }
     }
 }
@@ -709,44 +709,44 @@ display_as_message!(ParseError);
 
 impl Quantity {
     /// The language-table key of the quantity's name, used in messages.
-    pub fn name_key(self) -> &'static str {
+    pub fn name_key(self) -> Key {
         use Quantity::*;
         match self {
-            Dimensionless => "quantity.dimensionless",
-            Mass => "quantity.mass",
-            Length => "quantity.length",
-            Time => "quantity.time",
-            Velocity => "quantity.velocity",
-            Acceleration => "quantity.acceleration",
-            Force => "quantity.force",
-            Stiffness => "quantity.stiffness",
-            Compliance => "quantity.compliance",
-            Damping => "quantity.damping",
-            InverseLength => "quantity.inverse_length",
-            Pressure => "quantity.pressure",
-            Energy => "quantity.energy",
-            Angle => "quantity.angle",
-            AngularFrequency => "quantity.angular_frequency",
-            Rate => "quantity.rate",
-            Area => "quantity.area",
-            SecondMoment => "quantity.second_moment",
-            SectionModulus => "quantity.section_modulus",
-            Moment => "quantity.moment",
-            StressIntensity => "quantity.stress_intensity",
-            EnergyPerArea => "quantity.energy_per_area",
-            EnergyDensity => "quantity.energy_density",
-            Viscosity => "quantity.viscosity",
-            CreepCompliance => "quantity.creep_compliance",
-            ContactCompliance => "quantity.contact_compliance",
-            Density => "quantity.density",
-            Volume => "quantity.volume",
-            Power => "quantity.power",
-            MomentOfInertia => "quantity.moment_of_inertia",
-            SpecificEnergy => "quantity.specific_energy",
-            Frequency => "quantity.frequency",
-            Diffusivity => "quantity.diffusivity",
-            HeatTransfer => "quantity.heat_transfer",
-            Conductivity => "quantity.conductivity",
+            Dimensionless => key::QUANTITY_DIMENSIONLESS,
+            Mass => key::QUANTITY_MASS,
+            Length => key::QUANTITY_LENGTH,
+            Time => key::QUANTITY_TIME,
+            Velocity => key::QUANTITY_VELOCITY,
+            Acceleration => key::QUANTITY_ACCELERATION,
+            Force => key::QUANTITY_FORCE,
+            Stiffness => key::QUANTITY_STIFFNESS,
+            Compliance => key::QUANTITY_COMPLIANCE,
+            Damping => key::QUANTITY_DAMPING,
+            InverseLength => key::QUANTITY_INVERSE_LENGTH,
+            Pressure => key::QUANTITY_PRESSURE,
+            Energy => key::QUANTITY_ENERGY,
+            Angle => key::QUANTITY_ANGLE,
+            AngularFrequency => key::QUANTITY_ANGULAR_FREQUENCY,
+            Rate => key::QUANTITY_RATE,
+            Area => key::QUANTITY_AREA,
+            SecondMoment => key::QUANTITY_SECOND_MOMENT,
+            SectionModulus => key::QUANTITY_SECTION_MODULUS,
+            Moment => key::QUANTITY_MOMENT,
+            StressIntensity => key::QUANTITY_STRESS_INTENSITY,
+            EnergyPerArea => key::QUANTITY_ENERGY_PER_AREA,
+            EnergyDensity => key::QUANTITY_ENERGY_DENSITY,
+            Viscosity => key::QUANTITY_VISCOSITY,
+            CreepCompliance => key::QUANTITY_CREEP_COMPLIANCE,
+            ContactCompliance => key::QUANTITY_CONTACT_COMPLIANCE,
+            Density => key::QUANTITY_DENSITY,
+            Volume => key::QUANTITY_VOLUME,
+            Power => key::QUANTITY_POWER,
+            MomentOfInertia => key::QUANTITY_MOMENT_OF_INERTIA,
+            SpecificEnergy => key::QUANTITY_SPECIFIC_ENERGY,
+            Frequency => key::QUANTITY_FREQUENCY,
+            Diffusivity => key::QUANTITY_DIFFUSIVITY,
+            HeatTransfer => key::QUANTITY_HEAT_TRANSFER,
+            Conductivity => key::QUANTITY_CONDUCTIVITY,
         }
     }
 }
@@ -964,6 +964,53 @@ pub fn format_plain(value: f64) -> String {
             mantissa
         };
         format!("{mantissa}e{exponent}")
+    }
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        PARSE_EMPTY = "error.parse.empty",
+        PARSE_NOT_A_NUMBER = "error.parse.not_a_number",
+        PARSE_OVERFLOW = "error.parse.overflow",
+        PARSE_SEPARATOR = "error.parse.separator",
+        PARSE_UNKNOWN_UNIT = "error.parse.unknown_unit",
+        QUANTITY_ACCELERATION = "quantity.acceleration",
+        QUANTITY_ANGLE = "quantity.angle",
+        QUANTITY_ANGULAR_FREQUENCY = "quantity.angular_frequency",
+        QUANTITY_AREA = "quantity.area",
+        QUANTITY_COMPLIANCE = "quantity.compliance",
+        QUANTITY_CONDUCTIVITY = "quantity.conductivity",
+        QUANTITY_CONTACT_COMPLIANCE = "quantity.contact_compliance",
+        QUANTITY_CREEP_COMPLIANCE = "quantity.creep_compliance",
+        QUANTITY_DAMPING = "quantity.damping",
+        QUANTITY_DENSITY = "quantity.density",
+        QUANTITY_DIFFUSIVITY = "quantity.diffusivity",
+        QUANTITY_DIMENSIONLESS = "quantity.dimensionless",
+        QUANTITY_ENERGY = "quantity.energy",
+        QUANTITY_ENERGY_DENSITY = "quantity.energy_density",
+        QUANTITY_ENERGY_PER_AREA = "quantity.energy_per_area",
+        QUANTITY_FORCE = "quantity.force",
+        QUANTITY_FREQUENCY = "quantity.frequency",
+        QUANTITY_HEAT_TRANSFER = "quantity.heat_transfer",
+        QUANTITY_INVERSE_LENGTH = "quantity.inverse_length",
+        QUANTITY_LENGTH = "quantity.length",
+        QUANTITY_MASS = "quantity.mass",
+        QUANTITY_MOMENT = "quantity.moment",
+        QUANTITY_MOMENT_OF_INERTIA = "quantity.moment_of_inertia",
+        QUANTITY_NO_UNIT = "quantity.no_unit",
+        QUANTITY_POWER = "quantity.power",
+        QUANTITY_PRESSURE = "quantity.pressure",
+        QUANTITY_RATE = "quantity.rate",
+        QUANTITY_SECOND_MOMENT = "quantity.second_moment",
+        QUANTITY_SECTION_MODULUS = "quantity.section_modulus",
+        QUANTITY_SPECIFIC_ENERGY = "quantity.specific_energy",
+        QUANTITY_STIFFNESS = "quantity.stiffness",
+        QUANTITY_STRESS_INTENSITY = "quantity.stress_intensity",
+        QUANTITY_TIME = "quantity.time",
+        QUANTITY_VELOCITY = "quantity.velocity",
+        QUANTITY_VISCOSITY = "quantity.viscosity",
+        QUANTITY_VOLUME = "quantity.volume",
     }
 }
 

@@ -20,7 +20,12 @@ use common::{assert_rounds, rounds_to};
 
 // ---------------------------------------------------------------- helpers
 
-fn elastic(m1: f64, m2: Partner, v10: f64, v20: f64) -> impacts_core::physics::collision::Collision {
+fn elastic(
+    m1: f64,
+    m2: Partner,
+    v10: f64,
+    v20: f64,
+) -> impacts_core::physics::collision::Collision {
     collide(m1, m2, v10, v20, Loss::Restitution(1.0)).unwrap()
 }
 

@@ -7,8 +7,8 @@
 #![allow(clippy::approx_constant)]
 
 use approx::assert_relative_eq;
-use impacts_core::form::Outcome;
 use common::neutral;
+use impacts_core::form::Outcome;
 use impacts_core::model::{Computed, OutValue};
 use impacts_core::physics::gas_cushion::{Cushion, GasCushionError};
 use impacts_core::physics::Fault;

@@ -268,7 +268,9 @@ fn forced_plots_hold_the_family_and_switch_to_log_axes() {
             let strong = res
                 .series
                 .iter()
-                .filter(|s| s.emphasis == impacts_core::plot::Emphasis::Strong && !s.label.is_empty())
+                .filter(|s| {
+                    s.emphasis == impacts_core::plot::Emphasis::Strong && !s.label.is_empty()
+                })
                 .count();
             assert_eq!(strong, 1, "one highlighted curve");
             let labelled = res.series.iter().filter(|s| !s.label.is_empty()).count();
@@ -790,7 +792,9 @@ fn chain_input_errors_name_the_list() {
     let states: Vec<FieldState> = calc
         .inputs
         .iter()
-        .map(|i| impacts_core::form::from_preset_value(i, if i.id == "masses" { "1, 2" } else { "5" }))
+        .map(|i| {
+            impacts_core::form::from_preset_value(i, if i.id == "masses" { "1, 2" } else { "5" })
+        })
         .collect();
     match evaluate(calc, &states) {
         Outcome::Failed(err) => assert_eq!(err.input, Some("springs")),

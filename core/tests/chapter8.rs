@@ -2,8 +2,8 @@
 //! against the book's examples and randomised dimension matrices; similarity
 //! numbers and scale factors against hand calculation.
 
-use impacts_core::form::Outcome;
 use common::neutral;
+use impacts_core::form::Outcome;
 use impacts_core::message::MessageArg;
 use impacts_core::model::{Computed, OutValue};
 use impacts_core::physics::similarity::{regime, scale, value, Law, Number, Quantities};

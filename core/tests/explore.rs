@@ -49,7 +49,10 @@ fn bad_ranges_are_refused() {
 fn values_of(
     id: &str,
     set: &[(&str, &str)],
-) -> (&'static impacts_core::model::Calculator, impacts_core::model::Values) {
+) -> (
+    &'static impacts_core::model::Calculator,
+    impacts_core::model::Values,
+) {
     let calc = calculators::find(id).unwrap();
     let mut states: Vec<FieldState> = calc.inputs.iter().map(FieldState::default_for).collect();
     for (input, text) in set {
@@ -86,7 +89,7 @@ fn points_outside_the_bounds_leave_a_gap_and_say_where_it_ends() {
     match &s.limits[..] {
         [Limit::Below { x, message }] => {
             assert!(close(*x, 100e3));
-            assert!(!message.key.is_empty());
+            assert!(!message.key.as_str().is_empty());
         }
         other => panic!("limits {other:?}"),
     }

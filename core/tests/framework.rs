@@ -88,7 +88,10 @@ fn assert_sound(calc: &Calculator, outcome: &Outcome, what: &str) {
             // A symbol that reads like a key (`legend.stop`) is a key passed as a symbol.
             if let Label::Symbol(symbol) = &series.label {
                 assert!(
-                    !(symbol.contains('.') && symbol.chars().all(|c| c.is_ascii_lowercase() || "._-".contains(c))),
+                    !(symbol.contains('.')
+                        && symbol
+                            .chars()
+                            .all(|c| c.is_ascii_lowercase() || "._-".contains(c))),
                     "{}: the symbol {symbol} looks like a key",
                     calc.id
                 );
@@ -234,7 +237,9 @@ fn bad_input_gives_a_message_never_a_panic() {
                         &evaluate(calc, &states),
                         &format!("{}={text}", input.id),
                     ),
-                    Outcome::Invalid(errors) => assert!(errors.iter().all(|(_, m)| !m.key.is_empty())),
+                    Outcome::Invalid(errors) => {
+                        assert!(errors.iter().all(|(_, m)| !m.key.as_str().is_empty()))
+                    }
                     Outcome::Failed(error) => assert!(!neutral(&error.message).is_empty()),
                 }
             }

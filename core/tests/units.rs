@@ -142,13 +142,13 @@ proptest::proptest! {
 // ---- The unit table of the fields and results ----
 
 use impacts_core::calculators;
-use impacts_core::query::build_query_with;
 use impacts_core::form::{
-    from_query_value, list_items, to_query_value, to_query_value_with, validate,
-    validate_with, FieldState,
+    from_query_value, list_items, to_query_value, to_query_value_with, validate, validate_with,
+    FieldState,
 };
 use impacts_core::model::{Input, Value};
 use impacts_core::physics::G_STANDARD;
+use impacts_core::query::build_query_with;
 use impacts_core::units::{
     format_plain, parse_quantity, parse_quantity_with, DecimalMark, ParseError, Quantity, Unit,
     STANDARD_GRAVITY,

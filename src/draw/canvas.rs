@@ -23,10 +23,10 @@ use plotters_canvas::CanvasBackend;
 use wasm_bindgen::{JsCast, JsValue};
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
+use crate::present::{label, localise};
 use impacts_core::plot::scale::{curve_extents, label_places, Extent, Layout, Scale, MARGIN};
 use impacts_core::plot::simplify::Simplifier;
 use impacts_core::plot::{Axis, Emphasis, Fill, Plot, Series, Style};
-use crate::present::{label, localise};
 
 /// Eight colours: a family of seven curves (Figs. 7.5–7.8) and a current
 /// case outside it each get their own.

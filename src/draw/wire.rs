@@ -251,11 +251,7 @@ mod tests {
     fn sample_plot() -> Plot {
         Plot {
             series: vec![
-                Series::new(
-                    "x(t)",
-                    vec![(0.0, 0.0), (0.01, 2.5e-3), (0.02, -1e-9)],
-                    0,
-                ),
+                Series::new("x(t)", vec![(0.0, 0.0), (0.01, 2.5e-3), (0.02, -1e-9)], 0),
                 Series::new("F(x)", vec![(1.0, f64::MAX), (2.0, f64::MIN_POSITIVE)], 3)
                     .dashed()
                     .faint(),

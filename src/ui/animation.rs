@@ -5,8 +5,8 @@
 use leptos::prelude::*;
 
 use crate::present::text;
-use impacts_core::plot::{Animation, Plot};
 use crate::ui::state::Fields;
+use impacts_core::plot::{Animation, Plot};
 
 fn now_seconds() -> f64 {
     window().performance().map_or(0.0, |p| p.now() / 1000.0)
@@ -63,9 +63,17 @@ pub fn Player(plot_id: &'static str, plot: Memo<Option<Plot>>, fields: Fields) -
                     aria-pressed=move || playing.get().to_string()
                     on:click=toggle
                 >
-                    {move || if playing.get() { text("page.pause") } else { text("page.play") }}
+                    {move || if playing.get() { text(key::PAGE_PAUSE) } else { text(key::PAGE_PLAY) }}
                 </button>
             </div>
         </Show>
+    }
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys::keys! {
+        PAGE_PAUSE = "page.pause",
+        PAGE_PLAY = "page.play",
     }
 }

@@ -63,7 +63,7 @@ pub fn App() -> impl IntoView {
                     navigate(String::new());
                 }>
                     <span class="brand-mark" aria-hidden="true">"⟂"</span>
-                    {text("site.title")}
+                    {text(crate::present::key::SITE_TITLE)}
                 </a>
                 <OfflineStatus/>
                 <LanguageSwitch/>
@@ -85,7 +85,14 @@ pub fn App() -> impl IntoView {
                 }}
             </main>
             {view.embedded.then(|| view! { <EmbedChrome calculator=embedded_calc/> })}
-            <footer class="site-footer">{text("site.footer")}</footer>
+            <footer class="site-footer">{text(key::SITE_FOOTER)}</footer>
         </div>
+    }
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys::keys! {
+        SITE_FOOTER = "site.footer",
     }
 }

@@ -74,8 +74,15 @@ pub fn EmbedChrome(calculator: Option<&'static str>) -> impl IntoView {
     view! {
         <p class="embed-full">
             <a href="./" target="_blank" rel="noopener" data-full-link="" on:click=full_page>
-                {text("embed.open_full")}
+                {text(key::EMBED_OPEN_FULL)}
             </a>
         </p>
+    }
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys::keys! {
+        EMBED_OPEN_FULL = "embed.open_full",
     }
 }

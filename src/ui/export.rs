@@ -14,6 +14,8 @@ use crate::present::{
     csv_separator, data_number, input_name, input_value, label, number, output_name,
     output_with_unit, plot_title, si_heading, text, title, DIGITS,
 };
+use impacts_core::message::Key;
+
 use crate::ui::clipboard::copy_text;
 use crate::ui::state::{current_href, Fields};
 
@@ -34,7 +36,7 @@ pub fn plot_csv(plot: &Plot) -> String {
     let sep = csv_separator();
     let row = |name: &str, x: String, y: String| format!("{}{sep}{x}{sep}{y}\n", csv_field(name));
     let mut out = row(
-        &text("export.csv_curve"),
+        &text(key::EXPORT_CSV_CURVE),
         csv_field(&si_heading(plot.x.symbol, plot.x.quantity)),
         csv_field(&si_heading(plot.y.symbol, plot.y.quantity)),
     );
@@ -45,7 +47,7 @@ pub fn plot_csv(plot: &Plot) -> String {
         }
     }
     for marker in &plot.markers {
-        let name = format!("{}: {}", text("export.csv_marker"), label(&marker.label));
+        let name = format!("{}: {}", text(key::EXPORT_CSV_MARKER), label(&marker.label));
         out.push_str(&row(&name, data_number(marker.x), data_number(marker.y)));
     }
     out
@@ -122,8 +124,8 @@ pub fn results_text(page: &PageNow, link: &str) -> Option<String> {
     Some(format!(
         "{}\n\n{}\n{}\n{link}\n",
         title(page.calc),
-        block(text("page.inputs"), &inputs),
-        block(text("page.results"), &results)
+        block(text(crate::present::key::PAGE_INPUTS), &inputs),
+        block(text(crate::present::key::PAGE_RESULTS), &results)
     ))
 }
 
@@ -141,15 +143,15 @@ pub fn results_markdown(page: &PageNow, link: &str) -> Option<String> {
             .collect();
         format!(
             "| | {head} | {} |\n|---|---|--:|\n{}\n",
-            text("export.value"),
+            text(key::EXPORT_VALUE),
             body.join("\n")
         )
     };
     Some(format!(
         "**[{}]({link})**\n\n{}\n{}",
         md_cell(&title(page.calc)),
-        table(text("page.inputs"), &inputs),
-        table(text("page.results"), &results)
+        table(text(crate::present::key::PAGE_INPUTS), &inputs),
+        table(text(crate::present::key::PAGE_RESULTS), &results)
     ))
 }
 
@@ -207,7 +209,7 @@ pub fn PlotExport(
     let table_shown = RwSignal::new(false);
     let table_id = format!("table-{name}");
     view! {
-        <div class="plot-export" role="group" aria-label=format!("{}: {}", text("export.plot_group"), plot_title(calc, plot_id))>
+        <div class="plot-export" role="group" aria-label=format!("{}: {}", text(key::EXPORT_PLOT_GROUP), plot_title(calc, plot_id))>
             <button
                 type="button"
                 class="secondary plot-table-toggle"
@@ -216,13 +218,13 @@ pub fn PlotExport(
                 aria-controls=table_id.clone()
                 on:click=move |_| table_shown.update(|s| *s = !*s)
             >
-                {text("export.table")}
+                {text(key::EXPORT_TABLE)}
             </button>
             <button type="button" class="secondary" data-export-png=plot_id disabled=missing on:click=save_png>
-                {text("export.png")}
+                {text(key::EXPORT_PNG)}
             </button>
             <button type="button" class="secondary" data-export-csv=plot_id disabled=missing on:click=save_csv>
-                {text("export.csv")}
+                {text(crate::present::key::EXPORT_CSV)}
             </button>
         </div>
         <div id=table_id class="plot-table" hidden=move || !table_shown.get()>
@@ -253,7 +255,7 @@ fn data_table(title: String, plot: &Plot) -> impl IntoView {
         })
         .chain(plot.markers.iter().map(|m| {
             (
-                format!("{}: {}", text("export.csv_marker"), label(&m.label)),
+                format!("{}: {}", text(key::EXPORT_CSV_MARKER), label(&m.label)),
                 number(m.x),
                 number(m.y),
             )
@@ -264,7 +266,7 @@ fn data_table(title: String, plot: &Plot) -> impl IntoView {
             <caption>{title}</caption>
             <thead>
                 <tr>
-                    <th scope="col">{text("export.csv_curve")}</th>
+                    <th scope="col">{text(key::EXPORT_CSV_CURVE)}</th>
                     <th scope="col">{si_heading(plot.x.symbol, plot.x.quantity)}</th>
                     <th scope="col">{si_heading(plot.y.symbol, plot.y.quantity)}</th>
                 </tr>
@@ -314,24 +316,39 @@ pub fn ResultsCopy(
         });
     };
     let invalid = move || outcome.with(|o| o.computed().is_none());
-    let label = move |format: &'static str, key: &'static str| {
+    let label = move |format: &'static str, key: Key| {
         move || {
             if done.get() == format {
-                text("share.copied")
+                text(crate::present::key::SHARE_COPIED)
             } else {
                 text(key)
             }
         }
     };
     view! {
-        <div class="results-copy" role="group" aria-label=text("export.results_group")>
+        <div class="results-copy" role="group" aria-label=text(key::EXPORT_RESULTS_GROUP)>
             <button type="button" class="secondary" data-copy-results="text" disabled=invalid on:click=move |_| copy("text")>
-                {label("text", "export.copy_text")}
+                {label("text", key::EXPORT_COPY_TEXT)}
             </button>
             <button type="button" class="secondary" data-copy-results="markdown" disabled=invalid on:click=move |_| copy("markdown")>
-                {label("markdown", "export.copy_markdown")}
+                {label("markdown", key::EXPORT_COPY_MARKDOWN)}
             </button>
         </div>
+    }
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys::keys! {
+        EXPORT_COPY_MARKDOWN = "export.copy_markdown",
+        EXPORT_COPY_TEXT = "export.copy_text",
+        EXPORT_CSV_CURVE = "export.csv_curve",
+        EXPORT_CSV_MARKER = "export.csv_marker",
+        EXPORT_PLOT_GROUP = "export.plot_group",
+        EXPORT_PNG = "export.png",
+        EXPORT_RESULTS_GROUP = "export.results_group",
+        EXPORT_TABLE = "export.table",
+        EXPORT_VALUE = "export.value",
     }
 }
 
@@ -370,7 +387,14 @@ mod tests {
         assert_eq!(lines.len(), 4);
     }
 
-    fn restitution(hf: &str) -> (&'static Calculator, Vec<FieldState>, Vec<&'static str>, Outcome) {
+    fn restitution(
+        hf: &str,
+    ) -> (
+        &'static Calculator,
+        Vec<FieldState>,
+        Vec<&'static str>,
+        Outcome,
+    ) {
         let calc = impacts_core::calculators::find("restitution").expect("restitution calculator");
         let mut states: Vec<FieldState> = calc.inputs.iter().map(FieldState::default_for).collect();
         let n = calc.inputs.iter().position(|i| i.id == "hf").unwrap();
@@ -381,7 +405,12 @@ mod tests {
     }
 
     fn page<'a>(
-        (calc, states, units, outcome): &'a (&'static Calculator, Vec<FieldState>, Vec<&'static str>, Outcome),
+        (calc, states, units, outcome): &'a (
+            &'static Calculator,
+            Vec<FieldState>,
+            Vec<&'static str>,
+            Outcome,
+        ),
     ) -> PageNow<'a> {
         PageNow {
             calc,

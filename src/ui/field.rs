@@ -92,7 +92,7 @@ fn QuantityControl(
                         id=format!("{dom_id}-unit")
                         class="unit"
                         data-unit=id
-                        aria-label=text_with("page.unit", vec![input.symbol.into()])
+                        aria-label=text_with(key::PAGE_UNIT, vec![input.symbol.into()])
                         disabled=is_massive
                         on:change=move |ev| {
                             let symbol = event_target_value(&ev);
@@ -131,7 +131,7 @@ fn QuantityControl(
                                     state.update(|s| s.massive = checked);
                                 }
                             />
-                            {text("page.massive")}
+                            {text(key::PAGE_MASSIVE)}
                         </label>
                     }
                 })}
@@ -143,8 +143,8 @@ fn QuantityControl(
 /// two values cannot pass unnoticed; empty while the list is invalid.
 fn values_read(input: &Input, state: &FieldState) -> String {
     match validate_with(input, state, decimal_mark()) {
-        Ok(Value::List(values)) if values.len() == 1 => text("page.values_one"),
-        Ok(Value::List(values)) => text_with("page.values_many", vec![values.len().into()]),
+        Ok(Value::List(values)) if values.len() == 1 => text(key::PAGE_VALUES_ONE),
+        Ok(Value::List(values)) => text_with(key::PAGE_VALUES_MANY, vec![values.len().into()]),
         _ => String::new(),
     }
 }
@@ -238,5 +238,15 @@ pub fn Field(
                     })
             }}
         </div>
+    }
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys::keys! {
+        PAGE_MASSIVE = "page.massive",
+        PAGE_UNIT = "page.unit",
+        PAGE_VALUES_MANY = "page.values_many",
+        PAGE_VALUES_ONE = "page.values_one",
     }
 }

@@ -2,10 +2,10 @@
 
 use leptos::prelude::*;
 
-use impacts_core::calculators;
 use crate::i18n::latin_lowercase;
-use crate::present::{text, text_with};
+use crate::present::{derived, text, text_with};
 use crate::ui::state::Navigator;
+use impacts_core::calculators;
 
 /// Does every word of the query occur in the calculator's id, title,
 /// summary, chapter title, section or equation numbers (so "4.38" finds
@@ -21,9 +21,9 @@ fn matches(id: &str, query: &str) -> bool {
     let equations: Vec<&str> = calc.equations.iter().map(|e| e.number).collect();
     let haystack = latin_lowercase(&format!(
         "{id} {} {} {} {} {}",
-        text(&format!("{id}.title")),
-        text(&format!("{id}.summary")),
-        text(&format!("chapter.{}", calc.chapter)),
+        derived(&format!("{id}.title")),
+        derived(&format!("{id}.summary")),
+        derived(&format!("chapter.{}", calc.chapter)),
         calc.section,
         equations.join(" ")
     ));
@@ -41,19 +41,19 @@ pub fn Index() -> impl IntoView {
     };
     view! {
         <section class="index" data-index="">
-            <p class="lead">{text("site.subtitle")}</p>
+            <p class="lead">{text(key::SITE_SUBTITLE)}</p>
             <label class="search">
-                <span>{text("site.search")}</span>
+                <span>{text(key::SITE_SEARCH)}</span>
                 <input
                     type="search"
                     data-search=""
-                    placeholder=text("site.search_placeholder")
+                    placeholder=text(key::SITE_SEARCH_PLACEHOLDER)
                     prop:value=move || query.get()
                     on:input=move |ev| query.set(event_target_value(&ev))
                 />
             </label>
             <Show when=move || !any_match()>
-                <p class="empty">{text("site.no_match")}</p>
+                <p class="empty">{text(key::SITE_NO_MATCH)}</p>
             </Show>
             {chapters
                 .into_iter()
@@ -69,8 +69,8 @@ pub fn Index() -> impl IntoView {
                             }
                         >
                             <h2>
-                                <span class="chapter-no">{text_with("site.chapter", vec![usize::from(chapter).into()])}</span>
-                                {text(&format!("chapter.{chapter}"))}
+                                <span class="chapter-no">{text_with(crate::present::key::SITE_CHAPTER, vec![usize::from(chapter).into()])}</span>
+                                {derived(&format!("chapter.{chapter}"))}
                             </h2>
                             <ul class="cards">
                                 {calcs
@@ -91,9 +91,9 @@ pub fn Index() -> impl IntoView {
                                                         }
                                                     }
                                                 >
-                                                    <span class="card-title">{text(&format!("{id}.title"))}</span>
-                                                    <span class="card-section">{text_with("site.section", vec![calc.section.into()])}</span>
-                                                    <span class="card-summary">{text(&format!("{id}.summary"))}</span>
+                                                    <span class="card-title">{derived(&format!("{id}.title"))}</span>
+                                                    <span class="card-section">{text_with(crate::present::key::SITE_SECTION, vec![calc.section.into()])}</span>
+                                                    <span class="card-summary">{derived(&format!("{id}.summary"))}</span>
                                                 </a>
                                             </li>
                                         }
@@ -105,5 +105,15 @@ pub fn Index() -> impl IntoView {
                 })
                 .collect_view()}
         </section>
+    }
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys::keys! {
+        SITE_NO_MATCH = "site.no_match",
+        SITE_SEARCH = "site.search",
+        SITE_SEARCH_PLACEHOLDER = "site.search_placeholder",
+        SITE_SUBTITLE = "site.subtitle",
     }
 }

@@ -7,7 +7,7 @@ use leptos::prelude::*;
 use impacts_core::query::{parse_query, replace, LANGUAGE};
 
 use crate::i18n::{language, set_language, Lang};
-use crate::present::text;
+use crate::present::{derived, text};
 use crate::ui::state::current_search;
 
 /// The language a query string asks for, if it names a known one.
@@ -20,7 +20,11 @@ pub fn language_in_query(search: &str) -> Option<Lang> {
 
 /// `query` with `lang=` set to `lang` (replacing any it had).
 pub fn with_language(query: &str, lang: Lang) -> String {
-    replace(query, |k| k == LANGUAGE, &[format!("{LANGUAGE}={}", lang.code())])
+    replace(
+        query,
+        |k| k == LANGUAGE,
+        &[format!("{LANGUAGE}={}", lang.code())],
+    )
 }
 
 /// The browser's preferred languages, most preferred first.
@@ -57,7 +61,7 @@ pub fn LanguageSwitch() -> impl IntoView {
     let current = language();
     let href = move |lang: Lang| with_language(&current_search(), lang);
     view! {
-        <nav class="language-switch" aria-label=text("site.language")>
+        <nav class="language-switch" aria-label=text(key::SITE_LANGUAGE)>
             {Lang::ALL
                 .into_iter()
                 .enumerate()
@@ -71,7 +75,7 @@ pub fn LanguageSwitch() -> impl IntoView {
                             lang=lang.code()
                             data-lang=lang.code()
                             aria-current=is_current.then_some("true")
-                            title=text(&format!("site.language.{}", lang.code()))
+                            title=derived(&format!("site.language.{}", lang.code()))
                             on:click=move |ev| {
                                 ev.prevent_default();
                                 if !is_current {
@@ -85,6 +89,13 @@ pub fn LanguageSwitch() -> impl IntoView {
                 })
                 .collect_view()}
         </nav>
+    }
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys::keys! {
+        SITE_LANGUAGE = "site.language",
     }
 }
 

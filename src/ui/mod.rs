@@ -6,26 +6,26 @@
 //! pins, export, share, embed, language) → [`state`] (field signals, the
 //! address bar, navigation) → the presenter, the drawing and the core.
 
-mod animation;
-mod app;
+pub(crate) mod animation;
+pub(crate) mod app;
 mod clipboard;
-mod embed;
-mod export;
-mod field;
+pub(crate) mod embed;
+pub(crate) mod export;
+pub(crate) mod field;
 mod frame;
-mod index;
-mod language;
+pub(crate) mod index;
+pub(crate) mod language;
 mod markup;
-mod offline;
-mod page;
-mod pins;
+pub(crate) mod offline;
+pub(crate) mod page;
+pub(crate) mod pins;
 mod plot_view;
 mod plot_worker;
 mod results;
-mod rows;
-mod scrub;
-mod share;
+pub(crate) mod rows;
+pub(crate) mod scrub;
+pub(crate) mod share;
 mod state;
-mod sweep;
+pub(crate) mod sweep;
 
 pub use app::App;

@@ -51,18 +51,27 @@ pub fn OfflineStatus() -> impl IntoView {
         <div class="offline-status" role="status" data-offline=attr>
             {move || match state.get() {
                 OfflineState::Unknown => None,
-                OfflineState::Ready => Some(view! { <span>{text("offline.ready")}</span> }.into_any()),
+                OfflineState::Ready => Some(view! { <span>{text(key::OFFLINE_READY)}</span> }.into_any()),
                 OfflineState::Update => Some(
                     view! {
-                        <span>{text("offline.update")}</span>
+                        <span>{text(key::OFFLINE_UPDATE)}</span>
                         " "
                         <button type="button" class="secondary" data-update="" on:click=|_| take_update()>
-                            {text("offline.reload")}
+                            {text(key::OFFLINE_RELOAD)}
                         </button>
                     }
                     .into_any(),
                 ),
             }}
         </div>
+    }
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys::keys! {
+        OFFLINE_READY = "offline.ready",
+        OFFLINE_RELOAD = "offline.reload",
+        OFFLINE_UPDATE = "offline.update",
     }
 }

@@ -4,8 +4,8 @@
 use leptos::prelude::*;
 
 use impacts_core::form::{evaluate_with, from_preset_value, is_active, FieldState};
-use impacts_core::query::build_query_with;
 use impacts_core::model::{Calculator, Preset};
+use impacts_core::query::build_query_with;
 
 use crate::i18n::{decimal_mark, lookup, math};
 use crate::present::{calc_text, message, text, text_with, title};
@@ -48,9 +48,13 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
     });
 
     // The tab title names the calculator (bookmarks, history).
-    let page_title = format!("{} — {}", title(calc), text("site.title"));
+    let page_title = format!(
+        "{} — {}",
+        title(calc),
+        text(crate::present::key::SITE_TITLE)
+    );
     document().set_title(&page_title);
-    on_cleanup(|| document().set_title(&text("site.title")));
+    on_cleanup(|| document().set_title(&text(crate::present::key::SITE_TITLE)));
 
     let apply_preset = move |preset: &'static Preset| {
         let mut states: Vec<FieldState> = calc.inputs.iter().map(FieldState::default_for).collect();
@@ -77,7 +81,8 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
             } else {
                 // The clipboard exists only on secure pages (https, localhost);
                 // elsewhere the link is offered in a prompt to copy by hand.
-                let _ = window().prompt_with_message_and_default(&text("page.copy_prompt"), &href);
+                let _ =
+                    window().prompt_with_message_and_default(&text(key::PAGE_COPY_PROMPT), &href);
             }
         });
     };
@@ -93,10 +98,10 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
                 <a href="./" on:click=move |ev| {
                     ev.prevent_default();
                     navigate(String::new());
-                }>{"← "}{text("site.back")}</a>
+                }>{"← "}{text(key::SITE_BACK)}</a>
                 <span class="crumb-chapter">
-                    {text_with("site.chapter", vec![usize::from(calc.chapter).into()])} " · "
-                    {text_with("site.section", vec![calc.section.into()])}
+                    {text_with(crate::present::key::SITE_CHAPTER, vec![usize::from(calc.chapter).into()])} " · "
+                    {text_with(crate::present::key::SITE_SECTION, vec![calc.section.into()])}
                 </span>
             </nav>
             <h1>{title(calc)}</h1>
@@ -104,8 +109,8 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
             <div class="layout">
                 <div class="column inputs-column">
                     <Show when=move || !calc.presets.is_empty()>
-                        <div class="presets" role="group" aria-label=text("page.presets")>
-                            <h2>{text("page.presets")}</h2>
+                        <div class="presets" role="group" aria-label=text(key::PAGE_PRESETS)>
+                            <h2>{text(key::PAGE_PRESETS)}</h2>
                             {calc
                                 .presets
                                 .iter()
@@ -124,7 +129,7 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
                         </div>
                     </Show>
                     <form class="inputs" on:submit=|ev| ev.prevent_default()>
-                        <h2>{text("page.inputs")}</h2>
+                        <h2>{text(crate::present::key::PAGE_INPUTS)}</h2>
                         {calc
                             .inputs
                             .iter()
@@ -145,9 +150,9 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
                                 let defaults = calc.inputs.iter().map(FieldState::default_for).collect::<Vec<_>>();
                                 set_url(&build_query_with(calc, &defaults, decimal_mark()), true);
                                 fields.set_all(defaults);
-                            }>{text("page.reset")}</button>
+                            }>{text(key::PAGE_RESET)}</button>
                             <button type="button" class="secondary" data-copy-link="" on:click=copy_link>
-                                {move || if copied.get() { text("page.copied") } else { text("page.copy_link") }}
+                                {move || if copied.get() { text(key::PAGE_COPIED) } else { text(key::PAGE_COPY_LINK) }}
                             </button>
                             <ShareButton calc=calc/>
                         </div>
@@ -171,7 +176,7 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
             <div class="explain">
                 <Show when=move || !calc.equations.is_empty()>
                     <section class="formulas">
-                        <h2>{text("page.formulas")}</h2>
+                        <h2>{text(key::PAGE_FORMULAS)}</h2>
                         {calc
                             .equations
                             .iter()
@@ -186,22 +191,37 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
                                 }
                             })
                             .collect_view()}
-                        <p class="hint">{text("page.formulas_key")}</p>
+                        <p class="hint">{text(key::PAGE_FORMULAS_KEY)}</p>
                     </section>
                 </Show>
                 <section class="notes">
-                    <h2>{text("page.notes")}</h2>
+                    <h2>{text(key::PAGE_NOTES)}</h2>
                     {about.map(|text| view! { <div class="about" inner_html=text></div> })}
                     {move || {
                         notes.get().map(|notes| {
                             notes
                                 .into_iter()
-                                .map(|note| view! { <p class="note" data-note=note.key>{message(&note)}</p> })
+                                .map(|note| view! { <p class="note" data-note=note.key.as_str()>{message(&note)}</p> })
                                 .collect_view()
                         })
                     }}
                 </section>
             </div>
         </section>
+    }
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys::keys! {
+        PAGE_COPIED = "page.copied",
+        PAGE_COPY_LINK = "page.copy_link",
+        PAGE_COPY_PROMPT = "page.copy_prompt",
+        PAGE_FORMULAS = "page.formulas",
+        PAGE_FORMULAS_KEY = "page.formulas_key",
+        PAGE_NOTES = "page.notes",
+        PAGE_PRESETS = "page.presets",
+        PAGE_RESET = "page.reset",
+        SITE_BACK = "site.back",
     }
 }

@@ -63,11 +63,8 @@ pub fn provide(calc: &'static Calculator) {
         .collect();
     let signal = RwSignal::new(pins);
     Effect::new(move |previous: Option<()>| {
-        let params: Vec<String> = signal.with(|p| {
-            p.iter()
-                .map(|pin| pair(PIN, &pin.query))
-                .collect()
-        });
+        let params: Vec<String> =
+            signal.with(|p| p.iter().map(|pin| pair(PIN, &pin.query)).collect());
         if previous.is_some() {
             replace_page_params(is_param, &params);
         }
@@ -110,7 +107,7 @@ fn difference(calc: &'static Calculator, pinned: &[FieldState], current: &[Field
         })
         .collect();
     if parts.is_empty() {
-        text("pin.same")
+        text(key::PIN_SAME)
     } else {
         parts.join(", ")
     }
@@ -170,8 +167,8 @@ pub fn PinControls(
         }
     };
     view! {
-        <div class="pins" role="group" aria-label=text("pin.group")>
-            <button type="button" class="secondary" data-pin=plot_id on:click=pin_now>{text("pin.pin")}</button>
+        <div class="pins" role="group" aria-label=text(key::PIN_GROUP)>
+            <button type="button" class="secondary" data-pin=plot_id on:click=pin_now>{text(key::PIN_PIN)}</button>
             {move || {
                 // The labels follow the fields only while there are pins to label.
                 let current = if pins.with(Vec::is_empty) { Vec::new() } else { fields.states() };
@@ -184,7 +181,7 @@ pub fn PinControls(
                                 <span class="pin" data-pinned=n.to_string()>
                                     {label.clone()}
                                     <button type="button" class="unpin" data-unpin=n.to_string()
-                                        aria-label=text_with("pin.remove", vec![label.clone().into()])
+                                        aria-label=text_with(key::PIN_REMOVE, vec![label.clone().into()])
                                         on:click=move |_| pins.update(|p| { if n < p.len() { p.remove(n); } })>"×"</button>
                                 </span>
                             }
@@ -195,4 +192,14 @@ pub fn PinControls(
         </div>
     }
     .into_any()
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys::keys! {
+        PIN_GROUP = "pin.group",
+        PIN_PIN = "pin.pin",
+        PIN_REMOVE = "pin.remove",
+        PIN_SAME = "pin.same",
+    }
 }

@@ -9,7 +9,6 @@ use leptos::prelude::*;
 use wasm_bindgen::closure::Closure;
 use wasm_bindgen::{JsCast, JsValue};
 
-use impacts_core::form::Outcome;
 use crate::draw::canvas::{Frame, PlotCanvas};
 use crate::present::{plot_title, text};
 use crate::ui::animation::Player;
@@ -18,6 +17,7 @@ use crate::ui::frame::on_next_frame;
 use crate::ui::pins::{use_pins, PinControls};
 use crate::ui::plot_worker::RemotePlot;
 use crate::ui::state::Fields;
+use impacts_core::form::Outcome;
 
 /// What draws a plot's canvas: the plot worker, or the page where there is
 /// none (see [`RemotePlot::attach`]).
@@ -397,7 +397,7 @@ pub fn PlotView(
             ></canvas>
             <Player plot_id=plot_id plot=plot fields=fields/>
             <Show when=move || !has_plot.get()>
-                <div class="plot-empty">{text("page.fix_inputs")}</div>
+                <div class="plot-empty">{text(crate::present::key::PAGE_FIX_INPUTS)}</div>
             </Show>
             <PlotExport calc=calc plot_id=plot_id canvas=canvas_ref plot=plot/>
             <PinControls calc=calc plot_id=plot_id fields=fields/>

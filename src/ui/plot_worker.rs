@@ -15,9 +15,9 @@ use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
-use crate::i18n::{language, set_language, Lang};
 use crate::draw::canvas::PlotCanvas;
 use crate::draw::wire::{decode, encode, Wire};
+use crate::i18n::{language, set_language, Lang};
 use impacts_core::plot::Plot;
 
 #[wasm_bindgen(module = "/src/ui/plot_worker.js")]

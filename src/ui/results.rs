@@ -49,7 +49,7 @@ fn ResultRow(
             // A table is drawn as a table inside the cell.
             Some(OutValue::Table(_)) => String::new(),
             Some(v) => output_value(calc, output, v, u),
-            None => text("page.no_result"),
+            None => text(crate::present::key::PAGE_NO_RESULT),
         })
     });
     // A table result is drawn as a small table inside its cell.
@@ -162,13 +162,13 @@ pub fn Results(calc: &'static Calculator, outcome: Memo<Outcome>, fields: Fields
     let failure = Memo::new(move |_| {
         outcome.with(|o| match o {
             Outcome::Failed(e) => Some((sentence(&e.message), e.input.is_none())),
-            Outcome::Invalid(_) => Some((text("page.fix_inputs"), false)),
+            Outcome::Invalid(_) => Some((text(crate::present::key::PAGE_FIX_INPUTS), false)),
             Outcome::Computed(_) => None,
         })
     });
     view! {
         <section class="results" aria-live="polite">
-            <h2>{text("page.results")}</h2>
+            <h2>{text(crate::present::key::PAGE_RESULTS)}</h2>
             {move || {
                 failure
                     .get()

@@ -6,8 +6,8 @@
 
 use leptos::prelude::*;
 
-use impacts_core::form::FieldState;
 use crate::present::{text, text_with};
+use impacts_core::form::FieldState;
 
 /// The cells of entry `row` of `text`, padded to `width`.
 fn cells(text: &str, row: usize, width: usize) -> Vec<String> {
@@ -66,7 +66,7 @@ pub fn RowEditor(
     let row = move |r: usize| {
         let labels = labels.clone();
         view! {
-            <div class="row" role="group" data-row=r aria-label=text_with("page.row", vec![(r + 1).into()])>
+            <div class="row" role="group" data-row=r aria-label=text_with(key::PAGE_ROW, vec![(r + 1).into()])>
                 {(0..width)
                     .map(|c| {
                         view! {
@@ -93,7 +93,7 @@ pub fn RowEditor(
                     type="button"
                     class="secondary remove-row"
                     data-remove-row=r
-                    aria-label=text_with("page.remove_row", vec![(r + 1).into()])
+                    aria-label=text_with(key::PAGE_REMOVE_ROW, vec![(r + 1).into()])
                     on:click=move |_| state.update(|s| s.text = without_row(&s.text, r))
                 >
                     "×"
@@ -113,9 +113,18 @@ pub fn RowEditor(
                 data-add-row=id
                 on:click=move |_| state.update(|s| s.text = format!("{},", s.text.trim()))
             >
-                {text("page.add_row")}
+                {text(key::PAGE_ADD_ROW)}
             </button>
         </div>
+    }
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys::keys! {
+        PAGE_ADD_ROW = "page.add_row",
+        PAGE_REMOVE_ROW = "page.remove_row",
+        PAGE_ROW = "page.row",
     }
 }
 

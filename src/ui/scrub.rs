@@ -4,8 +4,8 @@
 
 use leptos::prelude::*;
 
-use impacts_core::form::{validate_with, FieldState};
 use crate::present::{field_number, text_with};
+use impacts_core::form::{validate_with, FieldState};
 use impacts_core::model::{Bound, Input, InputKind};
 use impacts_core::units::{parse_quantity_with, round_sig, Quantity};
 
@@ -152,7 +152,7 @@ pub fn Slider(
             min="0"
             max=STEPS.to_string()
             step="1"
-            aria-label=text_with("scrub.label", vec![input.symbol.into()])
+            aria-label=text_with(key::SCRUB_LABEL, vec![input.symbol.into()])
             disabled=move || state.with(|s| s.massive) || current().is_none()
             prop:value=move || {
                 let v = current();
@@ -173,6 +173,13 @@ pub fn Slider(
                 state.update(|_| {});
             }
         />
+    }
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys::keys! {
+        SCRUB_LABEL = "scrub.label",
     }
 }
 

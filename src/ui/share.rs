@@ -7,7 +7,7 @@ use leptos::prelude::*;
 use impacts_core::model::Calculator;
 use impacts_core::query::{without, Scope, PARTS};
 
-use crate::present::{text, title};
+use crate::present::{derived, text, title};
 use crate::ui::clipboard::copy_text;
 use crate::ui::state::current_search;
 
@@ -61,7 +61,12 @@ fn iframe_snippet(link: &str, title: &str, parts: &[&str]) -> String {
 }
 
 #[component]
-fn CopyField(label: String, content: Signal<String>, name: &'static str, rows: u32) -> impl IntoView {
+fn CopyField(
+    label: String,
+    content: Signal<String>,
+    name: &'static str,
+    rows: u32,
+) -> impl IntoView {
     let area = NodeRef::<Textarea>::new();
     let copied = RwSignal::new(false);
     let copy = move |_| {
@@ -87,7 +92,7 @@ fn CopyField(label: String, content: Signal<String>, name: &'static str, rows: u
             <label for=id.clone()>{label}</label>
             <textarea id=id node_ref=area readonly rows=rows data-share=name prop:value=content></textarea>
             <button type="button" class="secondary" data-copy=name on:click=copy>
-                {move || if copied.get() { text("share.copied") } else { text("share.copy") }}
+                {move || if copied.get() { text(crate::present::key::SHARE_COPIED) } else { text(key::SHARE_COPY) }}
             </button>
         </div>
     }
@@ -126,12 +131,12 @@ pub fn ShareButton(calc: &'static Calculator) -> impl IntoView {
         });
     };
     view! {
-        <button type="button" class="secondary" data-share-open="" on:click=open>{text("share.open")}</button>
+        <button type="button" class="secondary" data-share-open="" on:click=open>{text(key::SHARE_OPEN)}</button>
         <dialog class="share-dialog" node_ref=dialog aria-labelledby="share-title">
-            <h2 id="share-title">{text("share.title")}</h2>
-            <CopyField label=text("share.link") content=Signal::derive(move || link.get()) name="link" rows=2/>
+            <h2 id="share-title">{text(key::SHARE_TITLE)}</h2>
+            <CopyField label=text(key::SHARE_LINK) content=Signal::derive(move || link.get()) name="link" rows=2/>
             <fieldset class="share-parts">
-                <legend>{text("share.parts")}</legend>
+                <legend>{text(key::SHARE_PARTS)}</legend>
                 {PARTS
                     .iter()
                     .map(|part| {
@@ -144,17 +149,31 @@ pub fn ShareButton(calc: &'static Calculator) -> impl IntoView {
                                     prop:checked=move || parts.with(|p| p.contains(&part))
                                     on:change=move |ev| toggle(part, event_target_checked(&ev))
                                 />
-                                {text(&format!("share.part.{part}"))}
+                                {derived(&format!("share.part.{part}"))}
                             </label>
                         }
                     })
                     .collect_view()}
             </fieldset>
-            <CopyField label=text("share.snippet") content=snippet name="snippet" rows=4/>
-            <p class="hint">{text("share.autosize")}</p>
+            <CopyField label=text(key::SHARE_SNIPPET) content=snippet name="snippet" rows=4/>
+            <p class="hint">{text(key::SHARE_AUTOSIZE)}</p>
             <div class="form-actions">
-                <button type="button" data-share-close="" on:click=close>{text("share.close")}</button>
+                <button type="button" data-share-close="" on:click=close>{text(key::SHARE_CLOSE)}</button>
             </div>
         </dialog>
+    }
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys::keys! {
+        SHARE_AUTOSIZE = "share.autosize",
+        SHARE_CLOSE = "share.close",
+        SHARE_COPY = "share.copy",
+        SHARE_LINK = "share.link",
+        SHARE_OPEN = "share.open",
+        SHARE_PARTS = "share.parts",
+        SHARE_SNIPPET = "share.snippet",
+        SHARE_TITLE = "share.title",
     }
 }

@@ -12,7 +12,7 @@ use impacts_core::explore::{
 use impacts_core::form::{
     collect_values, from_query_value, is_active, to_query_value, FieldState, Outcome,
 };
-use impacts_core::message::{message, Label, Message, MessageArg};
+use impacts_core::message::{message, Key, Label, Message, MessageArg};
 use impacts_core::model::{Calculator, Input, OutValue, OutputKind};
 use impacts_core::plot::{Axis, Marker, Plot, Series};
 use impacts_core::query::{
@@ -123,10 +123,10 @@ fn sweep_plot(
     states: &[FieldState],
     outcome: &Outcome,
 ) -> Result<(Plot, Vec<Message>), Vec<Message>> {
-    let unknown_input = || vec![message!("sweep.error.input", spec.input.clone())];
+    let unknown_input = || vec![message!(key::SWEEP_ERROR_INPUT, spec.input.clone())];
     let field = input_of(calc, &spec.input).ok_or_else(unknown_input)?;
     if !is_active(calc, field, states) {
-        return Err(vec![Message::key("sweep.error.inactive")]);
+        return Err(vec![Message::key(key::SWEEP_ERROR_INACTIVE)]);
     }
     let n = calc
         .inputs
@@ -135,17 +135,17 @@ fn sweep_plot(
         .unwrap_or(0);
     let quantity = field.quantity().unwrap_or(Quantity::Dimensionless);
     let unit = quantity.unit_or_si(states[n].unit);
-    let end = |typed: &str, key: &'static str| {
+    let end = |typed: &str, key: Key| {
         parse_quantity(typed, quantity, unit).map_err(|e| {
             vec![message!(
-                "sweep.error.end",
+                key::SWEEP_ERROR_END,
                 Message::key(key),
                 MessageArg::sentence(e.message())
             )]
         })
     };
-    let from = end(&spec.from, "sweep.from")?;
-    let to = end(&spec.to, "sweep.to")?;
+    let from = end(&spec.from, key::SWEEP_FROM)?;
+    let to = end(&spec.to, key::SWEEP_TO)?;
     let xs = spacing(from, to, POINTS, spec.scale).map_err(|e| vec![e.message()])?;
     let outputs: Vec<&'static impacts_core::model::Output> = spec
         .outputs
@@ -154,7 +154,7 @@ fn sweep_plot(
         .collect();
     let first = outputs
         .first()
-        .ok_or_else(|| vec![Message::key("sweep.error.no_output")])?;
+        .ok_or_else(|| vec![Message::key(key::SWEEP_ERROR_NO_OUTPUT)])?;
     let (y_quantity, y_unit) = match first.kind {
         OutputKind::Number { quantity, unit } => (quantity, unit),
         _ => (Quantity::Dimensionless, ""),
@@ -169,29 +169,29 @@ fn sweep_plot(
         .collect();
     let mut notes = Vec::new();
     if same.len() < outputs.len() {
-        notes.push(Message::key("sweep.other_quantity"));
+        notes.push(Message::key(key::SWEEP_OTHER_QUANTITY));
     }
-    let values =
-        collect_values(calc, states).map_err(|_| vec![Message::key("page.fix_inputs")])?;
+    let values = collect_values(calc, states)
+        .map_err(|_| vec![Message::key(crate::present::key::PAGE_FIX_INPUTS)])?;
     let result = sweep(calc, &values, field.id, &xs, &same).ok_or_else(unknown_input)?;
     let at = |x: f64| measure(x, quantity, unit.symbol);
     let symbol = field.symbol;
     let why = |m: &Message| MessageArg::sentence(m.clone());
     notes.extend(result.limits.iter().map(|limit| match limit {
         Limit::Below { x, message } => {
-            message!("sweep.limit.below", symbol, at(*x), why(message))
+            message!(key::SWEEP_LIMIT_BELOW, symbol, at(*x), why(message))
         }
         Limit::Above { x, message } => {
-            message!("sweep.limit.above", symbol, at(*x), why(message))
+            message!(key::SWEEP_LIMIT_ABOVE, symbol, at(*x), why(message))
         }
         Limit::Between { from, to, message } => message!(
-            "sweep.limit.between",
+            key::SWEEP_LIMIT_BETWEEN,
             symbol,
             at(*from),
             at(*to),
             why(message)
         ),
-        Limit::Everywhere { message } => message!("sweep.limit.everywhere", why(message)),
+        Limit::Everywhere { message } => message!(key::SWEEP_LIMIT_EVERYWHERE, why(message)),
     }));
     if result.curves.iter().all(|c| c.points.is_empty()) {
         return Err(notes);
@@ -207,7 +207,7 @@ fn sweep_plot(
                 OutValue::Number(y) if y.is_finite() => Some(Marker {
                     x,
                     y: *y,
-                    label: Label::key("sweep.current"),
+                    label: Label::key(key::SWEEP_CURRENT),
                 }),
                 _ => None,
             }
@@ -329,13 +329,13 @@ pub fn SweepPanel(
     view! {
         <Show when=move || offered>
         <section class="sweep" data-sweep="">
-            <h2>{text("sweep.title")}</h2>
+            <h2>{text(key::SWEEP_TITLE)}</h2>
             <div class="sweep-controls">
                 <label>
-                    {text("sweep.input")} " "
+                    {text(key::SWEEP_INPUT)} " "
                     <select data-sweep-input="" prop:value=move || spec.with(|s| s.input.clone())
                         on:change=move |ev| choose_input(event_target_value(&ev))>
-                        <option value="">{text("sweep.none")}</option>
+                        <option value="">{text(key::SWEEP_NONE)}</option>
                         {sweepable_inputs(calc)
                             .map(|i| view! { <option value=i.id>{i.symbol} " — " {input_name(calc, i)}</option> })
                             .collect_view()}
@@ -343,26 +343,26 @@ pub fn SweepPanel(
                 </label>
                 <Show when=has_sweep>
                     <label>
-                        {text("sweep.from")} " "
+                        {text(key::SWEEP_FROM)} " "
                         <input type="text" data-sweep-from="" size="10" prop:value=move || spec.with(|s| s.from.clone())
                             on:input=move |ev| spec.update(|s| s.from = event_target_value(&ev))/>
                     </label>
                     <label>
-                        {text("sweep.to")} " "
+                        {text(key::SWEEP_TO)} " "
                         <input type="text" data-sweep-to="" size="10" prop:value=move || spec.with(|s| s.to.clone())
                             on:input=move |ev| spec.update(|s| s.to = event_target_value(&ev))/>
                         " " {move || unit_label(&spec.with(|s| input_of(calc, &s.input)).and_then(Input::quantity).unwrap_or(Quantity::Dimensionless).unit_or_si(field_unit()))}
                     </label>
                     <label>
-                        {text("sweep.scale")} " "
+                        {text(key::SWEEP_SCALE)} " "
                         <select data-sweep-scale="" prop:value=move || spec.with(|s| s.scale.word())
                             on:change=move |ev| spec.update(|s| s.scale = Scale::from_word(&event_target_value(&ev)).unwrap_or(Scale::Linear))>
-                            <option value="lin">{text("sweep.lin")}</option>
-                            <option value="log">{text("sweep.log")}</option>
+                            <option value="lin">{text(key::SWEEP_LIN)}</option>
+                            <option value="log">{text(key::SWEEP_LOG)}</option>
                         </select>
                     </label>
                     <fieldset class="sweep-outputs">
-                        <legend>{text("sweep.outputs")}</legend>
+                        <legend>{text(key::SWEEP_OUTPUTS)}</legend>
                         {plottable_outputs(calc)
                             .map(|o| {
                                 let id = o.id;
@@ -390,10 +390,10 @@ pub fn SweepPanel(
             {move || messages().into_iter().map(|m| view! { <p class="sweep-message" data-sweep-message="">{m}</p> }).collect_view()}
             <Show when=move || plot.with(Option::is_some)>
                 <figure class="plot">
-                    <figcaption>{text("sweep.title")}</figcaption>
+                    <figcaption>{text(key::SWEEP_TITLE)}</figcaption>
                     <SweepCanvas plot=plot/>
                     <div class="plot-export">
-                        <button type="button" class="secondary" data-export-csv="sweep" on:click=csv>{text("export.csv")}</button>
+                        <button type="button" class="secondary" data-export-csv="sweep" on:click=csv>{text(crate::present::key::EXPORT_CSV)}</button>
                     </div>
                 </figure>
             </Show>
@@ -407,5 +407,30 @@ pub fn SweepPanel(
 #[component]
 fn SweepCanvas(plot: Memo<Option<Plot>>) -> impl IntoView {
     let (canvas_ref, _) = live_canvas("sweep", plot);
-    view! { <canvas node_ref=canvas_ref data-plot="sweep" role="img" aria-label=text("sweep.title")></canvas> }
+    view! { <canvas node_ref=canvas_ref data-plot="sweep" role="img" aria-label=text(key::SWEEP_TITLE)></canvas> }
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys::keys! {
+        SWEEP_CURRENT = "sweep.current",
+        SWEEP_ERROR_END = "sweep.error.end",
+        SWEEP_ERROR_INACTIVE = "sweep.error.inactive",
+        SWEEP_ERROR_INPUT = "sweep.error.input",
+        SWEEP_ERROR_NO_OUTPUT = "sweep.error.no_output",
+        SWEEP_FROM = "sweep.from",
+        SWEEP_INPUT = "sweep.input",
+        SWEEP_LIMIT_ABOVE = "sweep.limit.above",
+        SWEEP_LIMIT_BELOW = "sweep.limit.below",
+        SWEEP_LIMIT_BETWEEN = "sweep.limit.between",
+        SWEEP_LIMIT_EVERYWHERE = "sweep.limit.everywhere",
+        SWEEP_LIN = "sweep.lin",
+        SWEEP_LOG = "sweep.log",
+        SWEEP_NONE = "sweep.none",
+        SWEEP_OTHER_QUANTITY = "sweep.other_quantity",
+        SWEEP_OUTPUTS = "sweep.outputs",
+        SWEEP_SCALE = "sweep.scale",
+        SWEEP_TITLE = "sweep.title",
+        SWEEP_TO = "sweep.to",
+    }
 }

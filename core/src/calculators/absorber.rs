@@ -1,8 +1,8 @@
 //! Sec. 7.11: dynamic absorber of vibrations, undamped (7.61–7.68) and with
 //! a damper tuned after Den Hartog.
 
-use crate::message::Label;
 use crate::calculators::forced_vibration::clipped_series;
+use crate::message::Label;
 use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
 use crate::physics::vibration::Absorber;
 use crate::plot::{Axis, Marker, Plot};
@@ -50,6 +50,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "detuned", values: "m1=1000&k1=1000 kN/m&m2=100&k2=100 kN/m&F0=300&Omega=27 rad/s&b2=0" },
         Preset { id: "den-hartog", values: "m1=1000&k1=1000 kN/m&m2=100&k2=82.64 kN/m&F0=300&Omega=28.75 rad/s&b2=1061 N·s/m" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -75,7 +76,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         out.num("A1", a1).num("A2", a2);
     } else {
         out.note(
-            "absorber.note.resonance",
+            key::NOTE_RESONANCE,
             vec![measure(w, Quantity::AngularFrequency, "rad/s")],
         );
     }
@@ -87,7 +88,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         .num("b2_opt", a.den_hartog_b2())
         .num("A1_peak_opt", a.den_hartog_peak());
     if damped {
-        out.note("absorber.note.signs", vec![]);
+        out.note(key::NOTE_SIGNS, vec![]);
     }
 
     // |A1|, |A2| over 0…1.6 ω₂, clipped where the undamped curves run to infinity.
@@ -108,7 +109,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             .max(a.den_hartog_peak())
             .max(if a1.is_finite() { a1.abs() * 1.2 } else { 0.0 });
     let mut series = clipped_series(
-        Label::key("absorber.legend.a1"),
+        Label::key(key::LEGEND_A1),
         &grid,
         |om| amp(om).0,
         cap,
@@ -116,7 +117,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         true,
     );
     series.extend(clipped_series(
-        Label::key("absorber.legend.a2"),
+        Label::key(key::LEGEND_A2),
         &grid,
         |om| amp(om).1,
         cap,
@@ -128,7 +129,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         markers.push(Marker {
             x: w,
             y: a1.abs(),
-            label: Label::key("legend.current"),
+            label: Label::key(crate::plot::key::LEGEND_CURRENT),
         });
     }
     if !damped {
@@ -143,7 +144,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             markers.push(Marker {
                 x: om,
                 y: amp(om).0,
-                label: Label::key("absorber.legend.fixed"),
+                label: Label::key(key::LEGEND_FIXED),
             });
         }
     }
@@ -157,4 +158,15 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         )
     });
     crate::calculators::forced_vibration::finite_results(out)
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        LEGEND_A1 = "absorber.legend.a1",
+        LEGEND_A2 = "absorber.legend.a2",
+        LEGEND_FIXED = "absorber.legend.fixed",
+        NOTE_RESONANCE = "absorber.note.resonance",
+        NOTE_SIGNS = "absorber.note.signs",
+    }
 }

@@ -82,6 +82,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "example-2", values: "mode=ball-beam&m=2.0943951e-9 kg&v0=1&R_ball=0.01 mm&E_ball=370 GPa&mu_ball=0.25&E_beam=70 GPa&mu_beam=0.25&b=10 mm&t=3 mm&l=100 mm&bending=contact-only" },
         Preset { id: "example-1-compliances", values: "mode=compliances&E_imp=16.067 mJ&C0=0.0132 mm/N&C_cont=0.261 µm/N^(2/3)" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -167,7 +168,7 @@ fn book_notes(out: &mut Computed, beam: &BallBeam, r: &BallBeamImpact) -> Result
     let mpa = |s: f64| measure(s, Quantity::Pressure, "MPa");
     if ((r.e_e - E_E_EXAMPLE_2) / E_E_EXAMPLE_2).abs() < 1e-6 {
         out.note(
-            "ball-on-beam.note.book_e_e",
+            key::NOTE_BOOK_E_E,
             vec![
                 measure(r.e_e, Quantity::Pressure, "GPa"),
                 mpa(r.contact.p0),
@@ -177,7 +178,7 @@ fn book_notes(out: &mut Computed, beam: &BallBeam, r: &BallBeamImpact) -> Result
     }
     if ((r.c_cont - C_CONT_EXAMPLE_1) / C_CONT_EXAMPLE_1).abs() < 1e-4 && beam.bending {
         out.note(
-            "ball-on-beam.note.book_example_1",
+            key::NOTE_BOOK_EXAMPLE_1,
             vec![
                 measure(r.c_cont, Quantity::ContactCompliance, "µm/N^(2/3)"),
                 mpa(r.contact.sigma_cont),
@@ -187,7 +188,7 @@ fn book_notes(out: &mut Computed, beam: &BallBeam, r: &BallBeamImpact) -> Result
     if !beam.bending {
         let with_bending = peak_force(r.e_imp, r.c0_beam, r.c_cont)?;
         out.note(
-            "ball-on-beam.note.contact_only",
+            key::NOTE_CONTACT_ONLY,
             vec![measure(with_bending, Quantity::Force, "N")],
         );
     }
@@ -202,21 +203,21 @@ fn energy_plot(e_imp: f64, c0: f64, c_cont: f64, f: f64) -> Plot {
     let mut series = Vec::new();
     if c0 > 0.0 {
         series.push(Series::new(
-            Label::key("ball-on-beam.legend.bending"),
+            Label::key(key::LEGEND_BENDING),
             sample(0.0, f_max, n, |x| 0.5 * c0 * x * x),
             0,
         ));
     }
     if c_cont > 0.0 {
         series.push(Series::new(
-            Label::key("ball-on-beam.legend.contact"),
+            Label::key(key::LEGEND_CONTACT),
             sample(0.0, f_max, n, |x| 0.4 * c_cont * x.powf(5.0 / 3.0)),
             1,
         ));
     }
     series.push(
         Series::new(
-            Label::key("ball-on-beam.legend.total"),
+            Label::key(key::LEGEND_TOTAL),
             sample(0.0, f_max, n, |x| stored_energy(c0, c_cont, x)),
             2,
         )
@@ -224,7 +225,7 @@ fn energy_plot(e_imp: f64, c0: f64, c_cont: f64, f: f64) -> Plot {
     );
     series.push(
         Series::new(
-            Label::key("ball-on-beam.legend.impact"),
+            Label::key(key::LEGEND_IMPACT),
             vec![(0.0, e_imp), (f_max, e_imp)],
             3,
         )
@@ -235,12 +236,26 @@ fn energy_plot(e_imp: f64, c0: f64, c_cont: f64, f: f64) -> Plot {
         markers: vec![Marker {
             x: f,
             y: e_imp,
-            label: Label::key("ball-on-beam.legend.solution"),
+            label: Label::key(key::LEGEND_SOLUTION),
         }],
         ..Plot::new(
             "energy",
             Axis::new("F", Quantity::Force),
             Axis::new("E", Quantity::Energy),
         )
+    }
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        LEGEND_BENDING = "ball-on-beam.legend.bending",
+        LEGEND_CONTACT = "ball-on-beam.legend.contact",
+        LEGEND_IMPACT = "ball-on-beam.legend.impact",
+        LEGEND_SOLUTION = "ball-on-beam.legend.solution",
+        LEGEND_TOTAL = "ball-on-beam.legend.total",
+        NOTE_BOOK_EXAMPLE_1 = "ball-on-beam.note.book_example_1",
+        NOTE_BOOK_E_E = "ball-on-beam.note.book_e_e",
+        NOTE_CONTACT_ONLY = "ball-on-beam.note.contact_only",
     }
 }

@@ -2,7 +2,7 @@
 //! solution (the staircase of Fig. 3.2 and its finite-mass version), the
 //! stress along the bar, the x–t diagram and the book's criterion.
 
-use crate::message::{Label, message};
+use crate::message::{message, Label};
 use crate::model::{
     Bound, CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values,
 };
@@ -66,6 +66,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "light", values: "E=210 GPa&rho=7850&S=1 cm²&L=1&M=0.3925&v0=1&end=fixed&window=3&t=0.1 ms" },
         Preset { id: "concrete-spall", values: "E=44 GPa&rho=1950&S=100 cm²&L=1&M=10&v0=2&end=free&R_t=3 MPa&window=3&t=0.3 ms" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -110,7 +111,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             CalcError::new(
                 Some("t"),
                 message!(
-                    "error.waves.probe_beyond_window",
+                    key::ERROR_WAVES_PROBE_BEYOND_WINDOW,
                     measure(probe, Quantity::Time, "ms"),
                     measure(MAX_ROUND_TRIPS as f64 * t_round, Quantity::Time, "ms"),
                     MAX_ROUND_TRIPS
@@ -176,7 +177,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     notes(&bar, &mut out);
     if beyond {
         out.note(
-            "bar-impact.note.probe_beyond_window",
+            key::NOTE_PROBE_BEYOND_WINDOW,
             vec![
                 measure(probe, Quantity::Time, "ms"),
                 measure(bar.window, Quantity::Time, "ms"),
@@ -195,7 +196,7 @@ fn notes(bar: &BarImpact, out: &mut Computed) {
         // The printed exponent √(Eρ/m₁), m₁ = M/S, is not dimensionless (errata A4).
         let printed = (bar.modulus * bar.impedance / bar.c * bar.area / m).sqrt();
         out.note(
-            "bar-impact.note.a4",
+            key::NOTE_A4,
             vec![
                 measure(printed, Quantity::Rate, "1/s"),
                 measure(bar.alpha, Quantity::Rate, "1/s"),
@@ -206,24 +207,24 @@ fn notes(bar: &BarImpact, out: &mut Computed) {
         // The heavy-striker limit says nothing of a striker lighter than the bar.
         if bar.end == FarEnd::Fixed && bar.mass_ratio <= 1.0 {
             let heavy = bar.sigma0 * (1.0 + (1.0 / bar.mass_ratio).sqrt());
-            out.note("bar-impact.note.heavy_limit", vec![stress(heavy)]);
+            out.note(key::NOTE_HEAVY_LIMIT, vec![stress(heavy)]);
         }
     }
     match (bar.mass, bar.end, bar.t_contact) {
         (None, FarEnd::Fixed, _) => {
-            out.note("bar-impact.note.unbounded", vec![]);
+            out.note(key::NOTE_UNBOUNDED, vec![]);
         }
         (Some(_), FarEnd::Fixed, None) => {
-            out.note("bar-impact.note.long_contact", vec![]);
+            out.note(key::NOTE_LONG_CONTACT, vec![]);
         }
         (_, FarEnd::Free, _) => {
-            out.note("bar-impact.note.free_end", vec![]);
+            out.note(key::NOTE_FREE_END, vec![]);
         }
         _ => {}
     }
     if let (Some(t_c), true) = (bar.t_contact, bar.t_contact.is_some_and(|t| t > bar.window)) {
         out.note(
-            "bar-impact.note.beyond_window",
+            key::NOTE_BEYOND_WINDOW,
             vec![measure(t_c, Quantity::Time, "ms")],
         );
     }
@@ -264,7 +265,7 @@ fn staircase(bar: &BarImpact, probe: f64) -> Plot {
         exact.push((window, bar.struck_end_stress(window) / s0));
     }
 
-    let mut series = vec![Series::new(Label::key("bar-impact.legend.exact"), exact, 0).strong()];
+    let mut series = vec![Series::new(Label::key(key::LEGEND_EXACT), exact, 0).strong()];
     // The massive striker's staircase and the quasistatic course for comparison.
     let stair = |n: usize| match bar.end {
         FarEnd::Fixed => (2 * n + 1) as f64,
@@ -290,7 +291,7 @@ fn staircase(bar: &BarImpact, probe: f64) -> Plot {
             points.push((t1, stair(n)));
         }
         series.push(
-            Series::new(Label::key("bar-impact.legend.massive"), points, 5)
+            Series::new(Label::key(key::LEGEND_MASSIVE), points, 5)
                 .dashed()
                 .faint(),
         );
@@ -309,7 +310,7 @@ fn staircase(bar: &BarImpact, probe: f64) -> Plot {
             }
             _ => vec![(0.0, 0.0), (window, 2.0 * window / t_round)],
         };
-        series.push(Series::new(Label::key("bar-impact.legend.quasistatic"), course, 2).dashed());
+        series.push(Series::new(Label::key(key::LEGEND_QUASISTATIC), course, 2).dashed());
     }
 
     let mut markers: Vec<Marker> = (1..intervals)
@@ -332,7 +333,7 @@ fn staircase(bar: &BarImpact, probe: f64) -> Plot {
         markers.push(Marker {
             x: t_c,
             y: 0.0,
-            label: Label::key("bar-impact.legend.contact_end"),
+            label: Label::key(key::LEGEND_CONTACT_END),
         });
     }
     markers.push(Marker {
@@ -415,9 +416,9 @@ fn profile(bar: &BarImpact, probe: f64) -> Plot {
             let label = if *seen {
                 Label::default()
             } else if tension {
-                Label::key("bar-impact.legend.tension")
+                Label::key(key::LEGEND_TENSION)
             } else {
-                Label::key("bar-impact.legend.compression")
+                Label::key(key::LEGEND_COMPRESSION)
             };
             *seen = true;
             Series::new(label, run, if tension { 1 } else { 0 }).strong()
@@ -440,7 +441,7 @@ fn profile(bar: &BarImpact, probe: f64) -> Plot {
     let (x1, x0) = (-gap, -gap - width);
     let half = 0.2 * top;
     series.push(Series::new(
-        Label::key("bar-impact.legend.striker"),
+        Label::key(key::LEGEND_STRIKER),
         vec![
             (x0, -half),
             (x1, -half),
@@ -509,16 +510,16 @@ fn lagrange(bar: &BarImpact, probe: f64) -> Plot {
         }
         points
     };
-    let mut series = vec![Series::new(Label::key("bar-impact.legend.front"), zigzag(0.0), 0).strong()];
+    let mut series = vec![Series::new(Label::key(key::LEGEND_FRONT), zigzag(0.0), 0).strong()];
     let mut markers = Vec::new();
     if let Some(t_c) = bar.t_contact.filter(|&t| t < window) {
         if (t_c / bar.t_round).fract() > 1e-9 {
-            series.push(Series::new(Label::key("bar-impact.legend.release"), zigzag(t_c), 1).dashed());
+            series.push(Series::new(Label::key(key::LEGEND_RELEASE), zigzag(t_c), 1).dashed());
         }
         markers.push(Marker {
             x: 0.0,
             y: t_c,
-            label: Label::key("bar-impact.legend.contact_end"),
+            label: Label::key(key::LEGEND_CONTACT_END),
         });
     }
     series.push(Series::new("t", vec![(0.0, probe), (length, probe)], 5).dashed());
@@ -530,5 +531,28 @@ fn lagrange(bar: &BarImpact, probe: f64) -> Plot {
             Axis::new("x", Quantity::Length),
             Axis::new("t", Quantity::Time),
         )
+    }
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        ERROR_WAVES_PROBE_BEYOND_WINDOW = "error.waves.probe_beyond_window",
+        LEGEND_COMPRESSION = "bar-impact.legend.compression",
+        LEGEND_CONTACT_END = "bar-impact.legend.contact_end",
+        LEGEND_EXACT = "bar-impact.legend.exact",
+        LEGEND_FRONT = "bar-impact.legend.front",
+        LEGEND_MASSIVE = "bar-impact.legend.massive",
+        LEGEND_QUASISTATIC = "bar-impact.legend.quasistatic",
+        LEGEND_RELEASE = "bar-impact.legend.release",
+        LEGEND_STRIKER = "bar-impact.legend.striker",
+        LEGEND_TENSION = "bar-impact.legend.tension",
+        NOTE_A4 = "bar-impact.note.a4",
+        NOTE_BEYOND_WINDOW = "bar-impact.note.beyond_window",
+        NOTE_FREE_END = "bar-impact.note.free_end",
+        NOTE_HEAVY_LIMIT = "bar-impact.note.heavy_limit",
+        NOTE_LONG_CONTACT = "bar-impact.note.long_contact",
+        NOTE_PROBE_BEYOND_WINDOW = "bar-impact.note.probe_beyond_window",
+        NOTE_UNBOUNDED = "bar-impact.note.unbounded",
     }
 }

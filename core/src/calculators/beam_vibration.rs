@@ -2,8 +2,8 @@
 
 use std::f64::consts::PI;
 
-use crate::message::Label;
 use crate::calculators::forced_vibration::{amplitude_cap, eta_grid, family};
+use crate::message::Label;
 use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
 use crate::physics::vibration::{beam_stiffness, xi, Forced, Oscillator};
 use crate::plot::{Axis, Marker, Plot};
@@ -40,6 +40,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "motor-on-beam", values: "E=210 GPa&J=1000 cm⁴&l=4&m=500&F0=1 kN&Omega=500 rpm&b=0" },
         Preset { id: "near-resonance", values: "E=210 GPa&J=1000 cm⁴&l=4&m=500&F0=1 kN&Omega=1500 rpm&b=2000" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -54,13 +55,13 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         .num("f_n", w / (2.0 * PI))
         .num("y_st", forced.r_st());
     if forced.unbounded() {
-        out.note("beam-vibration.note.resonance", vec![]);
+        out.note(key::NOTE_RESONANCE, vec![]);
     } else {
         out.num("xi", forced.xi())
             .num("y0", forced.r())
             .num("xi_R", forced.xi_r());
         out.note(
-            "beam-vibration.note.book_amplitude",
+            key::NOTE_BOOK_AMPLITUDE,
             vec![
                 measure(forced.r_st(), Quantity::Length, "mm"),
                 measure(forced.r(), Quantity::Length, "mm"),
@@ -77,7 +78,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             .then(|| Marker {
                 x: eta,
                 y: xi_now,
-                label: Label::key("legend.current"),
+                label: Label::key(crate::plot::key::LEGEND_CURRENT),
             })
             .into_iter()
             .collect(),
@@ -88,4 +89,12 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         )
     });
     crate::calculators::forced_vibration::finite_results(out)
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        NOTE_BOOK_AMPLITUDE = "beam-vibration.note.book_amplitude",
+        NOTE_RESONANCE = "beam-vibration.note.resonance",
+    }
 }

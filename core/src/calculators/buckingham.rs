@@ -1,7 +1,7 @@
 //! Sec. 8.1–8.3: the Buckingham π groups of a set of variables, from the
 //! null space of their dimension matrix (Eq. 8.4 corrected per errata B11).
 
-use crate::message::{MessageArg};
+use crate::message::MessageArg;
 use crate::model::{
     CalcError, Calculator, Computed, Equation, Input, OutValue, Output, Preset, Values,
 };
@@ -38,6 +38,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "brake-wear", values: "vars=w:m/s,v:m/s,p:N/m^2&repeat=v,p" },
         Preset { id: "brake-wear-hardness", values: "vars=w:m/s,v:m/s,p:N/m^2,H:N/m^2&repeat=v,H" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -74,7 +75,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     out.values.push(("matrix", OutValue::Table(table)));
 
     if result.groups.is_empty() {
-        out.note("buckingham.note.no_groups", vec![]);
+        out.note(key::NOTE_NO_GROUPS, vec![]);
     } else {
         let formulas: Vec<String> = result
             .groups
@@ -88,23 +89,23 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
                 )
             })
             .collect();
-        out.note("buckingham.note.formulas", vec![formulas.join(", ").into()]);
+        out.note(key::NOTE_FORMULAS, vec![formulas.join(", ").into()]);
         let repeating: Vec<&str> = result.repeating.iter().map(|&i| names[i]).collect();
         if !repeating.is_empty() {
-            out.note("buckingham.note.repeating", vec![repeating.join(", ").into()]);
+            out.note(key::NOTE_REPEATING, vec![repeating.join(", ").into()]);
         }
-        out.note("buckingham.note.not_unique", vec![]);
+        out.note(key::NOTE_NOT_UNIQUE, vec![]);
         let dropped: Vec<&str> = (0..n)
             .filter(|&i| result.groups.iter().all(|g| g[i] == 0))
             .map(|i| names[i])
             .collect();
         if !dropped.is_empty() {
-            out.note("buckingham.note.falls_out", vec![dropped.join(", ").into()]);
+            out.note(key::NOTE_FALLS_OUT, vec![dropped.join(", ").into()]);
         }
     }
     if result.rank < d {
         out.note(
-            "buckingham.note.rank_below_d",
+            key::NOTE_RANK_BELOW_D,
             vec![
                 result.rank.into(),
                 d.into(),
@@ -114,4 +115,16 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         );
     }
     Ok(out)
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        NOTE_FALLS_OUT = "buckingham.note.falls_out",
+        NOTE_FORMULAS = "buckingham.note.formulas",
+        NOTE_NOT_UNIQUE = "buckingham.note.not_unique",
+        NOTE_NO_GROUPS = "buckingham.note.no_groups",
+        NOTE_RANK_BELOW_D = "buckingham.note.rank_below_d",
+        NOTE_REPEATING = "buckingham.note.repeating",
+    }
 }

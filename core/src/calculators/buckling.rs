@@ -48,6 +48,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "a7-clamped", values: "E=210 GPa&J=10000 mm⁴&S=314.159 mm²&Z=785.398 mm³&l=1 m&ends=clamped-clamped&sigma_Y=0&d=0" },
         Preset { id: "a7-clamped-pinned", values: "E=210 GPa&J=10000 mm⁴&S=314.159 mm²&Z=785.398 mm³&l=1 m&ends=clamped-pinned&sigma_Y=0&d=0" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -80,7 +81,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             .flag("euler_valid", b.sigma_cr < sigma_y);
         if b.sigma_cr >= sigma_y {
             out.note(
-                "buckling.note.yields_first",
+                key::NOTE_YIELDS_FIRST,
                 vec![
                     measure(b.sigma_cr, Quantity::Pressure, "MPa"),
                     measure(sigma_y, Quantity::Pressure, "MPa"),
@@ -94,7 +95,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     if ends == Ends::ClampedClamped {
         // (6.13) with c = 4 gives π² E J/(4 l²), 16 times too low (errata A7).
         out.note(
-            "buckling.note.book_c",
+            key::NOTE_BOOK_C,
             vec![
                 measure(b.f_cr / 16.0, Quantity::Force, "kN"),
                 measure(b.f_cr, Quantity::Force, "kN"),
@@ -109,14 +110,14 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     let lambda_lo = PI * (e / cap).sqrt();
     let euler_curve = |lambda: f64| PI * PI * e / (lambda * lambda);
     let mut series = vec![Series::new(
-        Label::key("buckling.legend.euler"),
+        Label::key(key::LEGEND_EULER),
         sample(lambda_lo, lambda_hi, 160, euler_curve),
         0,
     )];
     if let Some(lim) = lambda_lim {
         series.push(
             Series::new(
-                Label::key("buckling.legend.yield"),
+                Label::key(key::LEGEND_YIELD),
                 vec![(0.0, sigma_y), (lim, sigma_y)],
                 3,
             )
@@ -131,7 +132,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         markers: vec![Marker {
             x: b.slenderness,
             y: b.sigma_cr,
-            label: Label::key("legend.current"),
+            label: Label::key(crate::plot::key::LEGEND_CURRENT),
         }],
         ..Plot::new(
             "sigma-slenderness",
@@ -140,4 +141,14 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         )
     });
     Ok(out)
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        LEGEND_EULER = "buckling.legend.euler",
+        LEGEND_YIELD = "buckling.legend.yield",
+        NOTE_BOOK_C = "buckling.note.book_c",
+        NOTE_YIELDS_FIRST = "buckling.note.yields_first",
+    }
 }

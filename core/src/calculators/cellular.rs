@@ -48,6 +48,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "aluminium-honeycomb", values: "density=relative&rho_rel=0.03&t=0.025 mm&L=6 mm&E=70 GPa&c_end=0.25&sigma_pl=1.5 MPa&E_star=300 MPa&eps_d=0.75&A=100 cm²&E_abs=500 J" },
         Preset { id: "polymer-foam", values: "density=densities&rho_star=50 kg/m³&rho=1050 kg/m³&t=0.05 mm&L=1 mm&E=3 GPa&c_end=0.25&sigma_pl=0.3 MPa&E_star=10 MPa&eps_d=0.7&A=400 cm²&E_abs=200 J" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -87,12 +88,8 @@ fn results(values: &Values) -> Result<Computed, CalcError> {
         .num("thickness", layer.thickness)
         .num("stroke", layer.stroke);
     out.note(
-        "cellular.note.end_factor",
-        vec![measure(
-            sigma_cr_book,
-            Quantity::Pressure,
-            "MPa",
-        )],
+        key::NOTE_END_FACTOR,
+        vec![measure(sigma_cr_book, Quantity::Pressure, "MPa")],
     );
     // σ_pl is a stress on the whole layer, σ_cr one in a wall: walls loaded
     // along their length carry the load on about the fraction r of the area.
@@ -100,7 +97,7 @@ fn results(values: &Values) -> Result<Computed, CalcError> {
     if wall_stress > layer.sigma_cr {
         let mpa = |s: f64| measure(s, Quantity::Pressure, "MPa");
         out.note(
-            "cellular.note.plateau_above_buckling",
+            key::NOTE_PLATEAU_ABOVE_BUCKLING,
             vec![mpa(sigma_pl), mpa(wall_stress), mpa(layer.sigma_cr)],
         );
     }
@@ -127,11 +124,11 @@ fn results(values: &Values) -> Result<Computed, CalcError> {
             Marker {
                 x: eps_d,
                 y: sigma_pl,
-                label: Label::key("cellular.legend.design"),
+                label: Label::key(key::LEGEND_DESIGN),
             },
         ],
         fills: vec![Fill {
-            label: Label::key("cellular.legend.energy"),
+            label: Label::key(key::LEGEND_ENERGY),
             points: area,
             color: 0,
         }],
@@ -142,4 +139,14 @@ fn results(values: &Values) -> Result<Computed, CalcError> {
         )
     });
     Ok(out)
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        LEGEND_DESIGN = "cellular.legend.design",
+        LEGEND_ENERGY = "cellular.legend.energy",
+        NOTE_END_FACTOR = "cellular.note.end_factor",
+        NOTE_PLATEAU_ABOVE_BUCKLING = "cellular.note.plateau_above_buckling",
+    }
 }

@@ -50,6 +50,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "case-d", values: "m1=1&m2=inf&v10=1&v20=-1&e=1" },
         Preset { id: "clay", values: "m1=1&m2=1&v10=1&v20=-1&e=0" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -75,7 +76,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         .num("reduced_mass", r.reduced_mass)
         .num("e", r.e);
     if r.energies_relative_to_body2 {
-        out.note("collision.note.massive", vec![]);
+        out.note(key::NOTE_MASSIVE, vec![]);
     }
 
     // Both bodies meet at x = 0, t = 0; straight lines before and after.
@@ -91,10 +92,10 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         x: Axis::new("t", Quantity::Time).unit("s"),
         y: Axis::new("x", Quantity::Length),
         series: vec![
-            Series::new(Label::key("legend.body1"), line(v10, r.v1f), 0),
-            Series::new(Label::key("legend.body2"), line(v20, r.v2f), 1),
+            Series::new(Label::key(key::LEGEND_BODY1), line(v10, r.v1f), 0),
+            Series::new(Label::key(key::LEGEND_BODY2), line(v20, r.v2f), 1),
             Series::new(
-                Label::key("legend.common"),
+                Label::key(key::LEGEND_COMMON),
                 vec![(-WINDOW, -r.vc * WINDOW), (WINDOW, r.vc * WINDOW)],
                 5,
             )
@@ -103,11 +104,22 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         markers: vec![Marker {
             x: 0.0,
             y: 0.0,
-            label: Label::key("legend.impact"),
+            label: Label::key(key::LEGEND_IMPACT),
         }],
         cursor: None,
         equal_aspect: false,
         ..Plot::default()
     });
     Ok(out)
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        LEGEND_BODY1 = "legend.body1",
+        LEGEND_BODY2 = "legend.body2",
+        LEGEND_COMMON = "legend.common",
+        LEGEND_IMPACT = "legend.impact",
+        NOTE_MASSIVE = "collision.note.massive",
+    }
 }

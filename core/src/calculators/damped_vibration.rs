@@ -39,6 +39,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "critical", values: "m=100&k=19620&b=2801.428207&x0=20 mm&v0=0" },
         Preset { id: "over", values: "m=100&k=19620&b=8000&x0=20 mm&v0=0" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -93,7 +94,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
                 sign * motion.envelope(t).unwrap_or(0.0)
             })
         };
-        series.push(Series::new(Label::key("damped-vibration.legend.envelope"), env(1.0), 1).dashed());
+        series.push(Series::new(Label::key(key::LEGEND_ENVELOPE), env(1.0), 1).dashed());
         series.push(Series::new("", env(-1.0), 1).dashed());
     }
     out.plots.push(Plot {
@@ -105,4 +106,11 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         )
     });
     crate::calculators::forced_vibration::finite_results(out)
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        LEGEND_ENVELOPE = "damped-vibration.legend.envelope",
+    }
 }

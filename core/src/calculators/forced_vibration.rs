@@ -3,7 +3,7 @@
 
 use std::f64::consts::{PI, SQRT_2};
 
-use crate::message::{Label, message};
+use crate::message::{message, Key, Label};
 use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
 use crate::physics::vibration::{eta_peak, phase_lag, xi, xi_max, xi_r, Forced, Oscillator};
 use crate::plot::{on_grid, Axis, Marker, Plot, Series};
@@ -63,6 +63,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "isolation", values: "m=100&k=100 kN/m&b=632.5&F0=1 kN&Omega=94.87 rad/s" },
         Preset { id: "heavy-damping", values: "m=100&k=100 kN/m&b=4473&F0=1 kN&Omega=30 rad/s" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -142,7 +143,7 @@ pub(crate) fn family(
     for (n, &z) in FAMILY.iter().enumerate() {
         let strong = is_member && (z - zeta_now).abs() < 5e-4;
         let label = Label::Text(message!(
-            "legend.equals",
+            crate::plot::key::LEGEND_EQUALS,
             "δ",
             if strong { zeta_now } else { z }
         ));
@@ -156,7 +157,7 @@ pub(crate) fn family(
         ));
     }
     if !is_member {
-        let label = Label::Text(message!("legend.equals", "δ", zeta_now));
+        let label = Label::Text(message!(crate::plot::key::LEGEND_EQUALS, "δ", zeta_now));
         series.extend(clipped_series(
             label,
             grid,
@@ -198,7 +199,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     let phi = forced.phi();
     if forced.unbounded() {
         out.note(
-            "forced-vibration.note.unbounded",
+            key::NOTE_UNBOUNDED,
             vec![measure(
                 forced.resonant_growth(1.0),
                 Quantity::Velocity,
@@ -225,7 +226,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             }
         }
         None => {
-            out.note("forced-vibration.note.no_peak", vec![]);
+            out.note(key::NOTE_NO_PEAK, vec![]);
         }
     }
     if !forced.unbounded() {
@@ -234,7 +235,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     if zeta > 0.0 && eta > 1.0 {
         let printed = (2.0 * zeta * eta / (1.0 - eta * eta)).atan();
         out.note(
-            "forced-vibration.note.book_phase",
+            key::NOTE_BOOK_PHASE,
             vec![
                 measure(printed, Quantity::Angle, "deg"),
                 measure(phi, Quantity::Angle, "deg"),
@@ -244,7 +245,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
 
     let grid = eta_grid(log, eta);
     let unbounded = forced.unbounded();
-    let operating = |y: f64, label: &'static str| -> Vec<Marker> {
+    let operating = |y: f64, label: Key| -> Vec<Marker> {
         (y.is_finite() && !unbounded)
             .then(|| Marker {
                 x: eta,
@@ -257,7 +258,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     let xi_now = xi(eta, zeta);
     out.plots.push(Plot {
         series: family(&grid, zeta, amplitude_cap(zeta, xi_now), xi),
-        markers: operating(xi_now, "legend.current"),
+        markers: operating(xi_now, crate::plot::key::LEGEND_CURRENT),
         x_log: log,
         y_log: log,
         ..Plot::new(
@@ -268,7 +269,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     });
     out.plots.push(Plot {
         series: family(&grid, zeta, f64::INFINITY, phase_lag),
-        markers: operating(phi, "legend.current"),
+        markers: operating(phi, crate::plot::key::LEGEND_CURRENT),
         x_log: log,
         ..Plot::new(
             "phase",
@@ -277,7 +278,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         )
     });
     let xr_now = xi_r(eta, zeta);
-    let mut markers = operating(xr_now, "legend.current");
+    let mut markers = operating(xr_now, crate::plot::key::LEGEND_CURRENT);
     markers.push(Marker {
         x: SQRT_2,
         y: 1.0,
@@ -332,11 +333,11 @@ fn response_plot(forced: &Forced) -> Plot {
     if forced.unbounded() {
         let growth = forced.resonant_growth(1.0);
         let envelope = |sign: f64| [(0.0, 0.0), (t_end, sign * growth * t_end)].to_vec();
-        series.push(Series::new(Label::key("forced-vibration.legend.growth"), envelope(1.0), 1).dashed());
+        series.push(Series::new(Label::key(key::LEGEND_GROWTH), envelope(1.0), 1).dashed());
         series.push(Series::new("", envelope(-1.0), 1).dashed());
     } else {
         series.push(
-            Series::new(Label::key("forced-vibration.legend.steady"), steady, 1)
+            Series::new(Label::key(key::LEGEND_STEADY), steady, 1)
                 .dashed()
                 .faint(),
         );
@@ -378,5 +379,16 @@ pub(crate) fn finite_results(mut out: Computed) -> Result<Computed, CalcError> {
         Ok(out)
     } else {
         Err(crate::physics::vibration::VibrationError::OutOfRange.into())
+    }
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        LEGEND_GROWTH = "forced-vibration.legend.growth",
+        LEGEND_STEADY = "forced-vibration.legend.steady",
+        NOTE_BOOK_PHASE = "forced-vibration.note.book_phase",
+        NOTE_NO_PEAK = "forced-vibration.note.no_peak",
+        NOTE_UNBOUNDED = "forced-vibration.note.unbounded",
     }
 }

@@ -44,6 +44,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "glass", values: "K_C=0.75 MPa·√m&E=70 GPa&nu=0.22&sigma=50 MPa&l=0.05 mm&Y=1.98" },
         Preset { id: "epoxy", values: "K_C=0.5 MPa·√m&E=3 GPa&nu=0.35&sigma=20 MPa&l=0.5 mm&Y=1.98" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -74,9 +75,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         .collect();
     out.plots.push(Plot {
         series: vec![
-            Series::new(Label::key("fracture.legend.critical"), curve, 0).strong(),
+            Series::new(Label::key(key::LEGEND_CRITICAL), curve, 0).strong(),
             Series::new(
-                Label::key("fracture.legend.stress"),
+                Label::key(key::LEGEND_STRESS),
                 vec![(l_lo, sigma), (l_hi, sigma)],
                 1,
             )
@@ -86,7 +87,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             Marker {
                 x: l,
                 y: sigma,
-                label: Label::key("legend.current"),
+                label: Label::key(crate::plot::key::LEGEND_CURRENT),
             },
             Marker {
                 x: c.l_cr,
@@ -103,4 +104,12 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         )
     });
     Ok(out)
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        LEGEND_CRITICAL = "fracture.legend.critical",
+        LEGEND_STRESS = "fracture.legend.stress",
+    }
 }

@@ -37,6 +37,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "heavy-spring", values: "m=100&k=19620&x0=20 mm&v0=0&m_s=30" },
         Preset { id: "kicked", values: "m=1&k=1 kN/m&x0=0&v0=1&m_s=0" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -60,7 +61,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     if amplitude > 0.0 {
         series.push(
             Series::new(
-                Label::key("free-vibration.legend.amplitude"),
+                Label::key(key::LEGEND_AMPLITUDE),
                 vec![(0.0, amplitude), (t_end, amplitude)],
                 1,
             )
@@ -87,4 +88,11 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         )
     });
     crate::calculators::forced_vibration::finite_results(out)
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        LEGEND_AMPLITUDE = "free-vibration.legend.amplitude",
+    }
 }

@@ -46,6 +46,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "half-adiabatic", values: "p0=1 bar&S=100 cm²&H0=100 mm&n=1.4&given=compression&delta=50 mm&ambient=p0" },
         Preset { id: "vacuum-behind", values: "p0=1 bar&S=100 cm²&H0=100 mm&n=1.4&given=energy&E=50 J&ambient=given&p_amb=0" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -86,17 +87,17 @@ fn results(values: &Values) -> Result<Computed, CalcError> {
         Some(e_book) => {
             out.num("E_book", e_book);
             out.note(
-                "gas-cushion.note.book_energy",
+                key::NOTE_BOOK_ENERGY,
                 vec![energy(e_book), energy(state.e_gas)],
             );
         }
         None => {
-            out.note("gas-cushion.note.isothermal", vec![]);
+            out.note(key::NOTE_ISOTHERMAL, vec![]);
         }
     }
     if cushion.p_amb != 0.0 {
         out.note(
-            "gas-cushion.note.ambient",
+            key::NOTE_AMBIENT,
             vec![
                 measure(cushion.p_amb, Quantity::Pressure, "bar"),
                 energy(state.w_body),
@@ -156,4 +157,13 @@ fn plots(out: &mut Computed, cushion: &Cushion, state: &CushionState) {
         markers: vec![point(state.e_gas), point(state.w_body)],
         ..Plot::new("energy", axis(), Axis::new("E", Quantity::Energy))
     });
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        NOTE_AMBIENT = "gas-cushion.note.ambient",
+        NOTE_BOOK_ENERGY = "gas-cushion.note.book_energy",
+        NOTE_ISOTHERMAL = "gas-cushion.note.isothermal",
+    }
 }

@@ -45,6 +45,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "forging", values: "m1=500&m2=10 t&drive=height&h=1.2&e=0" },
         Preset { id: "pile", values: "m1=3 t&m2=1 t&drive=height&h=1&e=0" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -79,14 +80,14 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         x: Axis::new("m₂/m₁", Quantity::Dimensionless),
         y: Axis::new("η", Quantity::Dimensionless).unit(""),
         series: vec![
-            Series::new(Label::key("legend.forging"), curve(true), 0),
-            Series::new(Label::key("legend.pile"), curve(false), 2),
+            Series::new(Label::key(key::LEGEND_FORGING), curve(true), 0),
+            Series::new(Label::key(key::LEGEND_PILE), curve(false), 2),
         ],
         markers: vec![
             Marker {
                 x: ratio,
                 y: r.eta_forging,
-                label: Label::key("legend.current"),
+                label: Label::key(crate::plot::key::LEGEND_CURRENT),
             },
             Marker {
                 x: ratio,
@@ -99,4 +100,12 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         ..Plot::default()
     });
     Ok(out)
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        LEGEND_FORGING = "legend.forging",
+        LEGEND_PILE = "legend.pile",
+    }
 }

@@ -30,6 +30,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "falling-body", values: "formula=y = y0 + v0*t + g*t^2/2&vars=y:m,y0:m,v0:m/s,g:m/s^2,t:s" },
         Preset { id: "wrong-formula", values: "formula=y = y0 + v0*t^2&vars=y:m,y0:m,v0:m/s,t:s" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -45,18 +46,21 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             out.flag("homogeneous", true);
             if let Some(value) = exponent {
                 out.num("exponent", value.to_f64());
-                out.note("homogeneity.note.solved", vec![symbol.into(), value.to_string().into()]);
+                out.note(
+                    key::NOTE_SOLVED,
+                    vec![symbol.into(), value.to_string().into()],
+                );
             }
         }
         Verdict::AnyExponent => {
             out.flag("homogeneous", true);
-            out.note("homogeneity.note.any", vec![symbol.into()]);
+            out.note(key::NOTE_ANY, vec![symbol.into()]);
         }
         Verdict::Not { first, second } => {
             out.flag("homogeneous", false);
             if check.symbol.is_some() {
                 out.note(
-                    "homogeneity.note.none",
+                    key::NOTE_NONE,
                     vec![
                         symbol.clone().into(),
                         first.text(&symbol).into(),
@@ -65,11 +69,21 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
                 );
             } else {
                 out.note(
-                    "homogeneity.note.differ",
+                    key::NOTE_DIFFER,
                     vec![first.text(&symbol).into(), second.text(&symbol).into()],
                 );
             }
         }
     }
     Ok(out)
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        NOTE_ANY = "homogeneity.note.any",
+        NOTE_DIFFER = "homogeneity.note.differ",
+        NOTE_NONE = "homogeneity.note.none",
+        NOTE_SOLVED = "homogeneity.note.solved",
+    }
 }

@@ -59,6 +59,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "lighter", values: "m=500 kg&v0=1.5 m/s&m_real=200 kg&v0_real=1.5 m/s" },
         Preset { id: "faster", values: "m=500 kg&v0=1.5 m/s&m_real=500 kg&v0_real=2 m/s" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -108,20 +109,17 @@ fn results(values: &Values) -> Result<Computed, CalcError> {
 
 fn notes(out: &mut Computed, damper: &Damper, real: &OffDesign) {
     let force = |f: f64| measure(f, Quantity::Force, "kN");
-    out.note("hydraulic-damper.note.sign", vec![]);
+    out.note(key::NOTE_SIGN, vec![]);
     if real.force_unbounded() {
-        out.note(
-            "hydraulic-damper.note.unbounded",
-            vec![force(real.force(0.9))],
-        );
+        out.note(key::NOTE_UNBOUNDED, vec![force(real.force(0.9))]);
     }
     if real.t_b.is_none() {
-        out.note("hydraulic-damper.note.never_reaches", vec![]);
+        out.note(key::NOTE_NEVER_REACHES, vec![]);
     }
     if real.m_real == damper.m && real.v0_real != damper.v0 {
         let ratio = real.v0_real / damper.v0;
         out.note(
-            "hydraulic-damper.note.speed_ratio",
+            key::NOTE_SPEED_RATIO,
             vec![MessageArg::ratio(ratio * ratio)],
         );
     }
@@ -148,12 +146,12 @@ fn plots(out: &mut Computed, damper: &Damper, real: &OffDesign) {
     out.plots.push(Plot {
         series: vec![
             Series::new(
-                Label::key("hydraulic-damper.legend.design"),
+                Label::key(key::LEGEND_DESIGN),
                 sample(0.0, x_b, n, design_v),
                 0,
             ),
             Series::new(
-                Label::key("hydraulic-damper.legend.real"),
+                Label::key(key::LEGEND_REAL),
                 sample(0.0, x_b, n, |x| real.velocity(x / x_b)),
                 1,
             )
@@ -185,12 +183,12 @@ fn plots(out: &mut Computed, damper: &Damper, real: &OffDesign) {
     out.plots.push(Plot {
         series: vec![
             Series::new(
-                Label::key("hydraulic-damper.legend.design"),
+                Label::key(key::LEGEND_DESIGN),
                 vec![(0.0, d.f_b), (x_b, d.f_b)],
                 0,
             ),
             Series::new(
-                Label::key("hydraulic-damper.legend.real"),
+                Label::key(key::LEGEND_REAL),
                 sample(0.0, end * x_b, n, |x| real.force(x / x_b)),
                 1,
             )
@@ -199,4 +197,16 @@ fn plots(out: &mut Computed, damper: &Damper, real: &OffDesign) {
         markers,
         ..Plot::new("force", stroke, Axis::new("F", Quantity::Force))
     });
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        LEGEND_DESIGN = "hydraulic-damper.legend.design",
+        LEGEND_REAL = "hydraulic-damper.legend.real",
+        NOTE_NEVER_REACHES = "hydraulic-damper.note.never_reaches",
+        NOTE_SIGN = "hydraulic-damper.note.sign",
+        NOTE_SPEED_RATIO = "hydraulic-damper.note.speed_ratio",
+        NOTE_UNBOUNDED = "hydraulic-damper.note.unbounded",
+    }
 }

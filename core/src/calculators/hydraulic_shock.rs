@@ -4,7 +4,7 @@ use crate::message::{Label, MessageArg};
 use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
 use crate::physics::waves::hydraulic_shock;
 use crate::plot::{Axis, Marker, Plot, Series};
-use crate::units::{Quantity};
+use crate::units::Quantity;
 
 pub static CALCULATOR: Calculator = Calculator {
     id: "hydraulic-shock",
@@ -36,6 +36,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "water-gradual", values: "K=2.1 GPa&rho=1000&v0=2&L_pipe=500&t_close=3 s" },
         Preset { id: "oil", values: "K=1.5 GPa&rho=870&v0=5&L_pipe=10&t_close=5 ms" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -55,7 +56,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         .num("p_max", h.p_max);
     if !h.sudden {
         out.note(
-            "hydraulic-shock.note.gradual",
+            key::NOTE_GRADUAL,
             vec![MessageArg::ratio(h.t_reflect / h.t_close)],
         );
     }
@@ -83,11 +84,11 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             ]
         })
         .collect();
-    let mut series = vec![Series::new(Label::key("hydraulic-shock.legend.valve"), course, 0).strong()];
+    let mut series = vec![Series::new(Label::key(key::LEGEND_VALVE), course, 0).strong()];
     if !h.sudden {
         series.push(
             Series::new(
-                Label::key("hydraulic-shock.legend.joukowsky"),
+                Label::key(key::LEGEND_JOUKOWSKY),
                 vec![(0.0, h.p_h), (window, h.p_h)],
                 1,
             )
@@ -110,4 +111,13 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         )
     });
     Ok(out)
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        LEGEND_JOUKOWSKY = "hydraulic-shock.legend.joukowsky",
+        LEGEND_VALVE = "hydraulic-shock.legend.valve",
+        NOTE_GRADUAL = "hydraulic-shock.note.gradual",
+    }
 }

@@ -37,6 +37,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "lag-90", values: "F0=1 kN&x0=2 mm&phi=90 deg&omega=10 Hz" },
         Preset { id: "elastic", values: "F0=1 kN&x0=2 mm&phi=0 deg&omega=10 Hz" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -56,7 +57,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     out.plots.push(Plot {
         series: vec![Series::new("F(x)", points.clone(), 0).strong()],
         fills: vec![Fill {
-            label: Label::key("hysteresis.legend.work"),
+            label: Label::key(key::LEGEND_WORK),
             points,
             color: 0,
         }],
@@ -87,4 +88,11 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         )
     });
     crate::calculators::forced_vibration::finite_results(out)
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        LEGEND_WORK = "hysteresis.legend.work",
+    }
 }

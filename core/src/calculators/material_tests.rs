@@ -39,6 +39,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "s235", values: "L0=50 mm&Lu=63 mm&S0=78.54 mm²&Su=35 mm²&K=150 J&S_notch=0.8 cm²&sigma_Y=235 MPa&sigma_p=360 MPa" },
         Preset { id: "brittle", values: "L0=50 mm&Lu=53 mm&S0=78.54 mm²&Su=74 mm²&K=8 J&S_notch=0.8 cm²&sigma_Y=900 MPa&sigma_p=1000 MPa" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -60,7 +61,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     if ratio < 1.0 {
         return Err(CalcError::new(
             Some("sigma_p"),
-            message!("error.materials.ultimate_below_yield"),
+            message!(key::ERROR_MATERIALS_ULTIMATE_BELOW_YIELD),
         ));
     }
     let mut out = Computed::default();
@@ -76,7 +77,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     let proportional = 5.65 * s0.sqrt();
     if (l0 / proportional - 1.0).abs() > 0.02 {
         out.note(
-            "material-tests.note.not_proportional",
+            key::NOTE_NOT_PROPORTIONAL,
             vec![
                 measure(proportional, Quantity::Length, "mm"),
                 measure(l0, Quantity::Length, "mm"),
@@ -84,4 +85,12 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         );
     }
     Ok(out)
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        ERROR_MATERIALS_ULTIMATE_BELOW_YIELD = "error.materials.ultimate_below_yield",
+        NOTE_NOT_PROPORTIONAL = "material-tests.note.not_proportional",
+    }
 }

@@ -2,7 +2,7 @@
 
 use std::f64::consts::PI;
 
-use crate::message::{Label, MessageArg, message};
+use crate::message::{message, Label, MessageArg};
 use crate::model::{
     CalcError, Calculator, Computed, Equation, Input, OutValue, Output, Preset, Values,
 };
@@ -46,6 +46,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "uniform-3", values: "masses=1, 1, 1&springs=1000, 1000, 1000, 1000" },
         Preset { id: "building-5", values: "masses=10 t, 10 t, 10 t, 10 t, 10 t&springs=50 MN/m, 50 MN/m, 50 MN/m, 50 MN/m, 50 MN/m" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -88,21 +89,21 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             .map(|shape| shape.iter().fold(0.0f64, |a, v| a.max(v.abs())))
             .collect();
         for i in 0..n {
-            let row = std::iter::once(MessageArg::Count(i + 1)).chain(shown.iter().zip(&largest).map(
-                |(shape, &max)| {
+            let row = std::iter::once(MessageArg::Count(i + 1)).chain(
+                shown.iter().zip(&largest).map(|(shape, &max)| {
                     let v = if shape[i].abs() < 1e-12 * max {
                         0.0
                     } else {
                         shape[i]
                     };
                     MessageArg::ratio(v)
-                },
-            ));
+                }),
+            );
             table.push(row.collect());
         }
         out.values.push(("shapes", OutValue::Table(table)));
     } else {
-        out.note("modes.note.no_table", vec![MessageArg::Count(TABLE_MASSES)]);
+        out.note(key::NOTE_NO_TABLE, vec![MessageArg::Count(TABLE_MASSES)]);
     }
 
     // Mode shapes with the walls at 0 (and n + 1), scaled to max |component| = 1 (D10).
@@ -115,7 +116,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             points.push(((n + 1) as f64, 0.0));
         }
         let label = Label::Text(message!(
-            "modes.legend.mode",
+            key::LEGEND_MODE,
             j + 1,
             measure(modes.omegas[j], Quantity::AngularFrequency, "rad/s")
         ));
@@ -166,4 +167,12 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         )
     });
     crate::calculators::forced_vibration::finite_results(out)
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        LEGEND_MODE = "modes.legend.mode",
+        NOTE_NO_TABLE = "modes.note.no_table",
+    }
 }

@@ -49,6 +49,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "billiard", values: "m1=0.17&m2=0.17&v1=2&theta1=30&v2=0&theta2=0&e=0.82" },
         Preset { id: "wall", values: "m1=0.45&m2=inf&v1=10&theta1=45&v2=0&e=0.6" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -111,10 +112,28 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         x: Axis::new("v_n", Quantity::Velocity),
         y: Axis::new("v_t", Quantity::Velocity),
         series: vec![
-            Series::new(Label::key("legend.body1_before"), arrow(r.v1n0, r.v1t0, head), 0),
-            Series::new(Label::key("legend.body1_after"), arrow(r.v1n_f, r.v1t_f, head), 0).dashed(),
-            Series::new(Label::key("legend.body2_before"), arrow(r.v2n0, r.v2t0, head), 1),
-            Series::new(Label::key("legend.body2_after"), arrow(r.v2n_f, r.v2t_f, head), 1).dashed(),
+            Series::new(
+                Label::key(key::LEGEND_BODY1_BEFORE),
+                arrow(r.v1n0, r.v1t0, head),
+                0,
+            ),
+            Series::new(
+                Label::key(key::LEGEND_BODY1_AFTER),
+                arrow(r.v1n_f, r.v1t_f, head),
+                0,
+            )
+            .dashed(),
+            Series::new(
+                Label::key(key::LEGEND_BODY2_BEFORE),
+                arrow(r.v2n0, r.v2t0, head),
+                1,
+            ),
+            Series::new(
+                Label::key(key::LEGEND_BODY2_AFTER),
+                arrow(r.v2n_f, r.v2t_f, head),
+                1,
+            )
+            .dashed(),
         ],
         markers: vec![],
         cursor: None,
@@ -122,4 +141,14 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         ..Plot::default()
     });
     Ok(out)
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        LEGEND_BODY1_AFTER = "legend.body1_after",
+        LEGEND_BODY1_BEFORE = "legend.body1_before",
+        LEGEND_BODY2_AFTER = "legend.body2_after",
+        LEGEND_BODY2_BEFORE = "legend.body2_before",
+    }
 }

@@ -49,6 +49,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "state-3", values: "b=20 mm&h=40 mm&sigma_Y=235 MPa&l=1 m&M=1600 N·m" },
         Preset { id: "state-4", values: "b=20 mm&h=40 mm&sigma_Y=235 MPa&l=1 m&M=1880 N·m" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -86,7 +87,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         }
         None => {
             out.note(
-                "plastic-bending.note.hinge",
+                key::NOTE_HINGE,
                 vec![
                     measure(m, Quantity::Moment, "N·m"),
                     measure(beam.m_m, Quantity::Moment, "N·m"),
@@ -123,14 +124,10 @@ fn profile(beam: &PlasticBeam, m: f64, stress: impl Fn(f64) -> f64) -> Vec<(f64,
 /// Fig. 5.8: the stress through the depth in states I–IV and now.
 fn stress_plot(beam: &PlasticBeam, m: f64) -> Plot {
     let states = [
-        ("plastic-bending.legend.state_1", 0.5 * beam.m_k, 0),
-        ("plastic-bending.legend.state_2", beam.m_k, 1),
-        (
-            "plastic-bending.legend.state_3",
-            0.5 * (beam.m_k + beam.m_m),
-            2,
-        ),
-        ("plastic-bending.legend.state_4", beam.m_m, 3),
+        (key::LEGEND_STATE_1, 0.5 * beam.m_k, 0),
+        (key::LEGEND_STATE_2, beam.m_k, 1),
+        (key::LEGEND_STATE_3, 0.5 * (beam.m_k + beam.m_m), 2),
+        (key::LEGEND_STATE_4, beam.m_m, 3),
     ];
     let mut series: Vec<Series> = states
         .iter()
@@ -145,7 +142,7 @@ fn stress_plot(beam: &PlasticBeam, m: f64) -> Plot {
         .collect();
     series.push(
         Series::new(
-            Label::key("plastic-bending.legend.current"),
+            Label::key(key::LEGEND_CURRENT),
             profile(beam, m, |z| beam.stress(m, z)),
             4,
         )
@@ -179,9 +176,9 @@ fn residual_plot(beam: &PlasticBeam, m: f64) -> Plot {
     let residual = profile(beam, m, |z| beam.stress(m, z) - beam.fictive_stress(m, z));
     Plot {
         series: vec![
-            Series::new(Label::key("plastic-bending.legend.el_pl"), el_pl, 0),
-            Series::new(Label::key("plastic-bending.legend.fictive"), fictive, 1).dashed(),
-            Series::new(Label::key("plastic-bending.legend.residual"), residual, 3).strong(),
+            Series::new(Label::key(key::LEGEND_EL_PL), el_pl, 0),
+            Series::new(Label::key(key::LEGEND_FICTIVE), fictive, 1).dashed(),
+            Series::new(Label::key(key::LEGEND_RESIDUAL), residual, 3).strong(),
         ],
         ..Plot::new(
             "residual",
@@ -204,7 +201,7 @@ fn moment_plot(beam: &PlasticBeam, m: f64) -> Plot {
     if m > beam.m_k {
         let x1 = 0.5 * l * beam.m_k / m;
         fills.push(Fill {
-            label: Label::key("plastic-bending.legend.plastic_zone"),
+            label: Label::key(key::LEGEND_PLASTIC_ZONE),
             points: vec![
                 (x1, beam.m_k),
                 (0.5 * l, m),
@@ -215,7 +212,7 @@ fn moment_plot(beam: &PlasticBeam, m: f64) -> Plot {
         });
     }
     if m >= beam.m_m {
-        markers[0].label = Label::key("plastic-bending.legend.hinge");
+        markers[0].label = Label::key(key::LEGEND_HINGE);
     }
     Plot {
         series: vec![
@@ -244,7 +241,7 @@ fn zone_plot(beam: &PlasticBeam, m: f64) -> Plot {
         (0.0, half),
         (0.0, -half),
     ];
-    let mut series = vec![Series::new(Label::key("plastic-bending.legend.beam"), outline, 0)];
+    let mut series = vec![Series::new(Label::key(key::LEGEND_BEAM), outline, 0)];
     let mut fills = Vec::new();
     if m > beam.m_k {
         let x1 = 0.5 * l * beam.m_k / m;
@@ -259,7 +256,7 @@ fn zone_plot(beam: &PlasticBeam, m: f64) -> Plot {
             points.push(points[0]);
             fills.push(Fill {
                 label: if sign > 0.0 {
-                    Label::key("plastic-bending.legend.plastic_zone")
+                    Label::key(key::LEGEND_PLASTIC_ZONE)
                 } else {
                     Label::default()
                 },
@@ -281,5 +278,23 @@ fn zone_plot(beam: &PlasticBeam, m: f64) -> Plot {
             Axis::new("x", Quantity::Length),
             Axis::new("z", Quantity::Length),
         )
+    }
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        LEGEND_BEAM = "plastic-bending.legend.beam",
+        LEGEND_CURRENT = "plastic-bending.legend.current",
+        LEGEND_EL_PL = "plastic-bending.legend.el_pl",
+        LEGEND_FICTIVE = "plastic-bending.legend.fictive",
+        LEGEND_HINGE = "plastic-bending.legend.hinge",
+        LEGEND_PLASTIC_ZONE = "plastic-bending.legend.plastic_zone",
+        LEGEND_RESIDUAL = "plastic-bending.legend.residual",
+        LEGEND_STATE_1 = "plastic-bending.legend.state_1",
+        LEGEND_STATE_2 = "plastic-bending.legend.state_2",
+        LEGEND_STATE_3 = "plastic-bending.legend.state_3",
+        LEGEND_STATE_4 = "plastic-bending.legend.state_4",
+        NOTE_HINGE = "plastic-bending.note.hinge",
     }
 }

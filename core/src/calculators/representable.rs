@@ -32,7 +32,7 @@ pub(crate) fn representable(computed: Computed) -> Result<Computed, CalcError> {
     } else {
         Err(CalcError::new(
             None,
-            Message::key("error.not_representable"),
+            Message::key(crate::physics::key::NOT_REPRESENTABLE),
         ))
     }
 }

@@ -57,6 +57,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "round-wire", values: "n=2&section=round&d=5 mm&R=30 mm&sigma_Y=300 MPa" },
         Preset { id: "tube-slice", values: "n=2&section=rectangle&b=100 mm&h=3 mm&R=50 mm&sigma_Y=250 MPa&plane_strain=on" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -111,7 +112,7 @@ fn results(values: &Values) -> Result<Computed, CalcError> {
             .num("W_flatten_book", ring.w_flatten_book())
             .num("W_const_force_2R", ring.f_collapse() * 2.0 * ring.r);
         out.note(
-            "ring.note.flattening",
+            key::NOTE_FLATTENING,
             vec![
                 joules(ring.w_flatten_book()),
                 joules(ring.w_mechanism()),
@@ -120,13 +121,13 @@ fn results(values: &Values) -> Result<Computed, CalcError> {
         );
     } else {
         out.note(
-            "ring.note.collapse",
+            key::NOTE_COLLAPSE,
             vec![kn(ring.f_collapse_book()), kn(ring.f_collapse())],
         );
     }
     if plane_strain {
         out.note(
-            "ring.note.plane_strain",
+            key::NOTE_PLANE_STRAIN,
             vec![
                 MessageArg::ratio(PLANE_STRAIN_FACTOR),
                 MessageArg::ratio(PLANE_STRAIN_FACTOR_BOOK),
@@ -134,7 +135,7 @@ fn results(values: &Values) -> Result<Computed, CalcError> {
         );
     }
     if force > ring.f_yield() {
-        out.note("ring.note.beyond_yield", vec![kn(ring.f_yield())]);
+        out.note(key::NOTE_BEYOND_YIELD, vec![kn(ring.f_yield())]);
     }
     plots(&mut out, &ring, force);
     Ok(out)
@@ -168,9 +169,9 @@ fn plots(out: &mut Computed, ring: &Ring, force: f64) {
     area.insert(0, (0.0, 0.0));
     out.plots.push(Plot {
         series: vec![
-            Series::new(Label::key("ring.legend.mechanism"), curve, 1).strong(),
+            Series::new(Label::key(key::LEGEND_MECHANISM), curve, 1).strong(),
             Series::new(
-                Label::key("ring.legend.collapse"),
+                Label::key(key::LEGEND_COLLAPSE),
                 vec![(0.0, ring.f_collapse()), (end, ring.f_collapse())],
                 2,
             )
@@ -182,7 +183,7 @@ fn plots(out: &mut Computed, ring: &Ring, force: f64) {
             label: "F_collapse".into(),
         }],
         fills: vec![Fill {
-            label: Label::key("ring.legend.work"),
+            label: Label::key(key::LEGEND_WORK),
             points: area,
             color: 1,
         }],
@@ -192,4 +193,17 @@ fn plots(out: &mut Computed, ring: &Ring, force: f64) {
             Axis::new("F", Quantity::Force),
         )
     });
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        LEGEND_COLLAPSE = "ring.legend.collapse",
+        LEGEND_MECHANISM = "ring.legend.mechanism",
+        LEGEND_WORK = "ring.legend.work",
+        NOTE_BEYOND_YIELD = "ring.note.beyond_yield",
+        NOTE_COLLAPSE = "ring.note.collapse",
+        NOTE_FLATTENING = "ring.note.flattening",
+        NOTE_PLANE_STRAIN = "ring.note.plane_strain",
+    }
 }

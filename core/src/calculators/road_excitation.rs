@@ -48,6 +48,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "book-20", values: "m=100&k=19620&b=0&a=20 mm&L=1&v=20" },
         Preset { id: "damped", values: "m=100&k=19620&b=800&a=20 mm&L=1&v=5" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -72,7 +73,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             .num("acc0", road.acc0());
     } else {
         out.note(
-            "road-excitation.note.resonance",
+            key::NOTE_RESONANCE,
             vec![measure(road.resonant_speed(), Quantity::Velocity, "km/h")],
         );
     }
@@ -98,13 +99,13 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     let mut markers = vec![Marker {
         x: v_res,
         y: cap.min(road.y0_at(v_res)),
-        label: Label::key("road-excitation.legend.resonance"),
+        label: Label::key(key::LEGEND_RESONANCE),
     }];
     if y0.is_finite() {
         markers.push(Marker {
             x: road.v,
             y: y0,
-            label: Label::key("legend.current"),
+            label: Label::key(crate::plot::key::LEGEND_CURRENT),
         });
     }
     let mut series = series;
@@ -123,4 +124,12 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         )
     });
     crate::calculators::forced_vibration::finite_results(out)
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        LEGEND_RESONANCE = "road-excitation.legend.resonance",
+        NOTE_RESONANCE = "road-excitation.note.resonance",
+    }
 }

@@ -34,6 +34,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "building-1-20", values: "L_p=20&L_m=1&law=strain-rate&v_p=10" },
         Preset { id: "ship-froude", values: "L_p=100&L_m=4&law=froude&v_p=10" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -60,7 +61,14 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         .num("v_m", v_m);
     // A full-size "model" (k_L = 1) is the prototype: nothing to warn of.
     if law == Law::StrainRate && k.length != 1.0 {
-        out.note("scaling.note.strain_rate", vec![]);
+        out.note(key::NOTE_STRAIN_RATE, vec![]);
     }
     Ok(out)
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        NOTE_STRAIN_RATE = "scaling.note.strain_rate",
+    }
 }

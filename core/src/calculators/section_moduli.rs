@@ -46,6 +46,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "tube", values: "shape=tube&D=60 mm&d=50 mm" },
         Preset { id: "i-beam", values: "shape=i-beam&B=100 mm&H=200 mm&t_f=8.5 mm&t_w=5.6 mm" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -103,7 +104,7 @@ fn section_plot(s: &Section, z_max: f64) -> Plot {
         .map(|(n, ring)| {
             Series::new(
                 if n == 0 {
-                    Label::key("section-moduli.legend.outline")
+                    Label::key(key::LEGEND_OUTLINE)
                 } else {
                     Label::default()
                 },
@@ -114,7 +115,7 @@ fn section_plot(s: &Section, z_max: f64) -> Plot {
         .collect();
     series.push(
         Series::new(
-            Label::key("section-moduli.legend.neutral_axis"),
+            Label::key(key::LEGEND_NEUTRAL_AXIS),
             vec![
                 (-1.25 * half_width.max(0.5 * z_max), 0.0),
                 (1.25 * half_width.max(0.5 * z_max), 0.0),
@@ -136,5 +137,13 @@ fn section_plot(s: &Section, z_max: f64) -> Plot {
             Axis::new("y", Quantity::Length),
             Axis::new("z", Quantity::Length),
         )
+    }
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        LEGEND_NEUTRAL_AXIS = "section-moduli.legend.neutral_axis",
+        LEGEND_OUTLINE = "section-moduli.legend.outline",
     }
 }

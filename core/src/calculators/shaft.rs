@@ -1,7 +1,7 @@
 //! Secs. 7.7–7.9: critical speed and whirling of a shaft with an eccentric disc.
 
-use crate::message::Label;
 use crate::calculators::forced_vibration::clipped_series;
+use crate::message::Label;
 use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
 use crate::physics::vibration::Shaft;
 use crate::plot::{Axis, Marker, Plot, Series};
@@ -40,6 +40,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "below", values: "m=20&k=2000 kN/m&e=0.1 mm&Omega=2000 rpm" },
         Preset { id: "above", values: "m=20&k=2000 kN/m&e=0.1 mm&Omega=10000 rpm" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -60,11 +61,11 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             .num("y", shaft.centroid())
             .num("F_shaft", shaft.shaft_force());
     } else {
-        out.note("shaft.note.critical", vec![]);
+        out.note(key::NOTE_CRITICAL, vec![]);
     }
     out.num("F_rigid", shaft.rigid_unbalance());
     if eta > 1.0 {
-        out.note("shaft.note.self_centring", vec![]);
+        out.note(key::NOTE_SELF_CENTRING, vec![]);
     }
 
     let top = 4.0f64.max(1.25 * eta);
@@ -73,9 +74,13 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         .collect();
     let mut series = clipped_series("δ/e".into(), &grid, Shaft::delta_ratio, CAP, 0, true);
     series.push(
-        Series::new(Label::key("shaft.legend.centred"), vec![(1.0, -1.0), (top, -1.0)], 1)
-            .dashed()
-            .faint(),
+        Series::new(
+            Label::key(key::LEGEND_CENTRED),
+            vec![(1.0, -1.0), (top, -1.0)],
+            1,
+        )
+        .dashed()
+        .faint(),
     );
     let now = Shaft::delta_ratio(eta);
     let mut markers = vec![Marker {
@@ -87,7 +92,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         markers.push(Marker {
             x: eta,
             y: now,
-            label: Label::key("legend.current"),
+            label: Label::key(crate::plot::key::LEGEND_CURRENT),
         });
     }
     out.plots.push(Plot {
@@ -100,4 +105,13 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         )
     });
     crate::calculators::forced_vibration::finite_results(out)
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        LEGEND_CENTRED = "shaft.legend.centred",
+        NOTE_CRITICAL = "shaft.note.critical",
+        NOTE_SELF_CENTRING = "shaft.note.self_centring",
+    }
 }

@@ -63,6 +63,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "ramp", values: "motion=inclined&m=250 kg&h=500 mm&angle=20 deg&F=0&s=75 mm&cycles=60" },
         Preset { id: "swing-arm", values: "motion=rotating&J=20 kg·m²&omega=2 rad/s&T=50 N·m&R=0.5 m&s=25 mm&cycles=900" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -128,7 +129,7 @@ fn results(values: &Values) -> Result<Computed, CalcError> {
             .num("F_peak_each", sizing.f_peak / count);
     }
     if sizing.f_peak <= sizing.f_drive {
-        out.note("shock-absorber-sizing.note.drive_exceeds", vec![]);
+        out.note(key::NOTE_DRIVE_EXCEEDS, vec![]);
     }
     out.plots.push(energy_plot(&sizing, stroke));
     Ok(out)
@@ -150,12 +151,12 @@ fn energy_plot(sizing: &Sizing, stroke: f64) -> Plot {
         ],
         fills: vec![
             Fill {
-                label: Label::key("shock-absorber-sizing.legend.kinetic"),
+                label: Label::key(key::LEGEND_KINETIC),
                 points: vec![(0.0, 0.0), (stroke, 0.0), (stroke, e_kin), (0.0, e_kin)],
                 color: 2,
             },
             Fill {
-                label: Label::key("shock-absorber-sizing.legend.drive"),
+                label: Label::key(key::LEGEND_DRIVE),
                 points: vec![(0.0, e_kin), (stroke, e_kin), (stroke, e_total)],
                 color: 1,
             },
@@ -165,5 +166,14 @@ fn energy_plot(sizing: &Sizing, stroke: f64) -> Plot {
             Axis::new("x", Quantity::Length),
             Axis::new("E", Quantity::Energy),
         )
+    }
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        LEGEND_DRIVE = "shock-absorber-sizing.legend.drive",
+        LEGEND_KINETIC = "shock-absorber-sizing.legend.kinetic",
+        NOTE_DRIVE_EXCEEDS = "shock-absorber-sizing.note.drive_exceeds",
     }
 }

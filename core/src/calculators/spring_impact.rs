@@ -48,6 +48,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "bumper-50kmh", values: "m=1000&v0=50 km/h&k=500 N/mm" },
         Preset { id: "drop", values: "m=10&v0=0&k=20 N/mm&direction=vertical&h=0.5" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -89,7 +90,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     out.num("t_contact", r.t_contact);
     if let (Some(x), Some(f)) = (r.book_x_b, r.book_f_max) {
         out.note(
-            "spring-impact.note.book_vertical",
+            key::NOTE_BOOK_VERTICAL,
             vec![
                 measure(x, Quantity::Length, "mm"),
                 measure(f, Quantity::Force, "kN"),
@@ -118,14 +119,14 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             .map(|&(t, x, f)| (t, if force { f } else { x }))
             .collect()
     };
-    let stop_label = Label::key("legend.stop");
+    let stop_label = Label::key(crate::plot::key::LEGEND_STOP);
     out.plots.push(Plot {
         id: "displacement",
         x: Axis::new("t", Quantity::Time),
         y: Axis::new("x", Quantity::Length),
         series: vec![
             Series::new("x(t)", pick(&stroke, false), 0),
-            Series::new(Label::key("legend.rebound"), pick(&rebound, false), 0).dashed(),
+            Series::new(Label::key(key::LEGEND_REBOUND), pick(&rebound, false), 0).dashed(),
         ],
         markers: vec![Marker {
             x: r.t_b,
@@ -142,7 +143,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         y: Axis::new("F", Quantity::Force),
         series: vec![
             Series::new("F(t)", pick(&stroke, true), 1),
-            Series::new(Label::key("legend.rebound"), pick(&rebound, true), 1).dashed(),
+            Series::new(Label::key(key::LEGEND_REBOUND), pick(&rebound, true), 1).dashed(),
         ],
         markers: vec![Marker {
             x: r.t_b,
@@ -154,4 +155,12 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         ..Plot::default()
     });
     Ok(out)
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        LEGEND_REBOUND = "legend.rebound",
+        NOTE_BOOK_VERTICAL = "spring-impact.note.book_vertical",
+    }
 }

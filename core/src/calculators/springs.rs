@@ -28,6 +28,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "car-barrier", values: "k_list=500, 200&arrangement=series" },
         Preset { id: "parallel-pair", values: "k_list=500, 200&arrangement=parallel" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -56,7 +57,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             .dashed()
         })
         .collect();
-    series.push(Series::new(Label::key("legend.resultant"), line(r.k), 0));
+    series.push(Series::new(Label::key(key::LEGEND_RESULTANT), line(r.k), 0));
     out.plots.push(Plot {
         id: "characteristics",
         x: Axis::new("x", Quantity::Length),
@@ -68,4 +69,11 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         ..Plot::default()
     });
     Ok(out)
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        LEGEND_RESULTANT = "legend.resultant",
+    }
 }

@@ -42,6 +42,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "a8", values: "k1=2e5 N/m&k2=1.2e6 N/m&delta1=0.04 m&given=compression&x=60" },
         Preset { id: "bumper", values: "k1=200&k2=1200&delta1=40&given=impact&m=1000&v0=10 km/h" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -73,10 +74,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     // spring 2 far stiffer than spring 1 puts the knee at δ₁).
     if differ_as_shown(pair.x_knee, pair.delta1, Quantity::Length, "mm") {
         let mm = |x: f64| measure(x, Quantity::Length, "mm");
-        out.note(
-            "springs-limited.note.book_knee",
-            vec![mm(pair.x_knee), mm(pair.delta1)],
-        );
+        out.note(key::NOTE_BOOK_KNEE, vec![mm(pair.x_knee), mm(pair.delta1)]);
     }
 
     let x_end = (1.5 * pair.x_knee).max(1.15 * state.x);
@@ -90,8 +88,8 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             .unwrap_or(f64::NAN)
         })
     };
-    let knee = Label::key("legend.knee");
-    let current = Label::key("legend.current");
+    let knee = Label::key(key::LEGEND_KNEE);
+    let current = Label::key(crate::plot::key::LEGEND_CURRENT);
     out.plots.push(Plot {
         id: "force",
         x: Axis::new("x", Quantity::Length),
@@ -135,4 +133,12 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         ..Plot::default()
     });
     Ok(out)
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        LEGEND_KNEE = "legend.knee",
+        NOTE_BOOK_KNEE = "springs-limited.note.book_knee",
+    }
 }

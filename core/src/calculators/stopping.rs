@@ -91,6 +91,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "viscous", values: "case=spring-viscous&m=1000&v0=10 km/h&k=500 N/mm&b=30 kN·s/m&t=30 ms" },
         Preset { id: "quadratic", values: "case=spring-quadratic&m=900&v0=4 m/s&k=300 N/mm&R=1.5&t=20 ms" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -208,24 +209,24 @@ fn book_notes(out: &mut Computed, s: &Stopping) {
             if length_differs(x) || differ_as_shown(t, s.t_b, Quantity::Time, "ms") =>
         {
             out.note(
-                "stopping.note.book_friction",
+                key::NOTE_BOOK_FRICTION,
                 vec![len(x), time(t), len(s.x_b), time(s.t_b)],
             );
         }
         (Resistance::SpringQuadratic { .. }, Some(x), _) if length_differs(x) => {
-            out.note("stopping.note.book_quadratic", vec![len(x), len(s.x_b)]);
+            out.note(key::NOTE_BOOK_QUADRATIC, vec![len(x), len(s.x_b)]);
         }
         _ => {}
     }
     match (s.rebounds, s.v_sep, s.t_sep) {
         (true, Some(v), Some(t)) => {
             out.note(
-                "stopping.note.rebound",
+                key::NOTE_REBOUND,
                 vec![measure(-v, Quantity::Velocity, "m/s"), time(t)],
             );
         }
         (false, _, _) if matches!(s.resistance, Resistance::SpringFriction { .. }) => {
-            out.note("stopping.note.sticks", vec![]);
+            out.note(key::NOTE_STICKS, vec![]);
         }
         _ => {}
     }
@@ -256,13 +257,13 @@ fn design(
             design_for_force(m, v0, case, f_allow),
             ["F_t_for_F_allow", "k_for_F_allow", "x_b_for_F_allow"],
             (|d: &Design| d.x_b) as fn(&Design) -> f64,
-            "stopping.note.design_force",
+            key::NOTE_DESIGN_FORCE,
         ),
         (
             design_for_distance(m, v0, case, x_allow),
             ["F_t_for_x_allow", "k_for_x_allow", "F_max_for_x_allow"],
             |d: &Design| d.f_max,
-            "stopping.note.design_distance",
+            key::NOTE_DESIGN_DISTANCE,
         ),
     ];
     for (answer, [force_id, stiffness_id, consequence_id], consequence, note) in questions {
@@ -296,11 +297,11 @@ fn plots(out: &mut Computed, s: &Stopping, probe: f64, at: &State) -> Result<(),
         course.iter().partition(|st| st.t <= s.t_b);
     before.push(stop_state);
     after.insert(0, stop_state);
-    let stop_label = Label::key("legend.stop");
+    let stop_label = Label::key(crate::plot::key::LEGEND_STOP);
     let after_label = Label::key(if s.rebounds {
-        "legend.return"
+        key::LEGEND_RETURN
     } else {
-        "legend.after_stop"
+        key::LEGEND_AFTER_STOP
     });
 
     let time_plot = |id: &'static str,
@@ -362,7 +363,7 @@ fn plots(out: &mut Computed, s: &Stopping, probe: f64, at: &State) -> Result<(),
         |f: &dyn Fn(f64) -> Option<f64>| sample(0.0, s.x_b, 200, |x| f(x).unwrap_or(f64::NAN));
     let return_series = |pick: fn(&State) -> f64, color: usize| {
         Series::new(
-            Label::key("legend.return"),
+            Label::key(key::LEGEND_RETURN),
             contact.iter().map(|st| (st.x, pick(st))).collect(),
             color,
         )
@@ -438,4 +439,18 @@ fn plots(out: &mut Computed, s: &Stopping, probe: f64, at: &State) -> Result<(),
         ..Plot::default()
     });
     Ok(())
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        LEGEND_AFTER_STOP = "legend.after_stop",
+        LEGEND_RETURN = "legend.return",
+        NOTE_BOOK_FRICTION = "stopping.note.book_friction",
+        NOTE_BOOK_QUADRATIC = "stopping.note.book_quadratic",
+        NOTE_DESIGN_DISTANCE = "stopping.note.design_distance",
+        NOTE_DESIGN_FORCE = "stopping.note.design_force",
+        NOTE_REBOUND = "stopping.note.rebound",
+        NOTE_STICKS = "stopping.note.sticks",
+    }
 }

@@ -39,6 +39,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "car-10kmh", values: "m=1000&v0=10 km/h&x_b=124.2 mm" },
         Preset { id: "train", values: "m=400 t&v0=15 km/h&x_b=1.5 m" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -76,10 +77,10 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     let mut velocities = Vec::new();
     for (color, p) in r.profiles.iter().enumerate() {
         let label = Label::key(match p.kind {
-            ProfileKind::Constant => "legend.profile_constant",
-            ProfileKind::Falling => "legend.profile_falling",
-            ProfileKind::Spring => "legend.profile_spring",
-            ProfileKind::Quadratic => "legend.profile_square",
+            ProfileKind::Constant => key::LEGEND_PROFILE_CONSTANT,
+            ProfileKind::Falling => key::LEGEND_PROFILE_FALLING,
+            ProfileKind::Spring => key::LEGEND_PROFILE_SPRING,
+            ProfileKind::Quadratic => key::LEGEND_PROFILE_SQUARE,
         });
         forces.push(Series::new(
             label.clone(),
@@ -115,4 +116,14 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         ..Plot::default()
     });
     Ok(out)
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        LEGEND_PROFILE_CONSTANT = "legend.profile_constant",
+        LEGEND_PROFILE_FALLING = "legend.profile_falling",
+        LEGEND_PROFILE_SPRING = "legend.profile_spring",
+        LEGEND_PROFILE_SQUARE = "legend.profile_square",
+    }
 }

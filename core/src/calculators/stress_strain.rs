@@ -42,6 +42,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "power-steel", values: "model=power&E=210 GPa&sigma_Y=235 MPa&K=2.4e-14&m=4.5&given=stress&sigma=300 MPa" },
         Preset { id: "ideal-steel", values: "model=ideal&E=210 GPa&sigma_Y=235 MPa&given=strain&eps=2 %" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -88,13 +89,13 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         plastic.push((eps_perm, 0.0));
         plastic.push((0.0, 0.0));
         fills.push(Fill {
-            label: Label::key("stress-strain.legend.w_pl"),
+            label: Label::key(key::LEGEND_W_PL),
             points: plastic,
             color: 3,
         });
     }
     fills.push(Fill {
-        label: "stress-strain.legend.w_el".into(),
+        label: key::LEGEND_W_EL.into(),
         points: vec![
             (eps_perm, 0.0),
             (p.eps, p.sigma),
@@ -103,11 +104,11 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         ],
         color: 1,
     });
-    let mut series = vec![Series::new(Label::key("stress-strain.legend.curve"), curve, 0).strong()];
+    let mut series = vec![Series::new(Label::key(key::LEGEND_CURVE), curve, 0).strong()];
     if eps_perm > 0.0 {
         series.push(
             Series::new(
-                Label::key("stress-strain.legend.unloading"),
+                Label::key(key::LEGEND_UNLOADING),
                 vec![(eps_perm, 0.0), (p.eps, p.sigma)],
                 1,
             )
@@ -120,7 +121,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             Marker {
                 x: p.eps,
                 y: p.sigma,
-                label: Label::key("legend.current"),
+                label: Label::key(crate::plot::key::LEGEND_CURRENT),
             },
             Marker {
                 x: p.eps_y,
@@ -136,4 +137,14 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         )
     });
     Ok(out)
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        LEGEND_CURVE = "stress-strain.legend.curve",
+        LEGEND_UNLOADING = "stress-strain.legend.unloading",
+        LEGEND_W_EL = "stress-strain.legend.w_el",
+        LEGEND_W_PL = "stress-strain.legend.w_pl",
+    }
 }

@@ -38,6 +38,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "inversion", values: "F=50 kN&x=200 mm&m_abs=1.2 kg&record=none" },
         Preset { id: "measured", values: "F=50 kN&x=200 mm&m_abs=1.2 kg&record=list&F_list=0, 62, 48, 52, 50, 49, 51, 50, 50 kN" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -51,7 +52,7 @@ fn results(values: &Values) -> Result<Computed, CalcError> {
     let mut out = Computed::default();
     out.num("W", absorber.w).num("SEA", absorber.sea);
     let mean = vec![(0.0, force), (stroke, force)];
-    let mut series = vec![Series::new(Label::key("tube.legend.mean"), mean, 0).dashed()];
+    let mut series = vec![Series::new(Label::key(key::LEGEND_MEAN), mean, 0).dashed()];
     let mut fills = Vec::new();
     if values.choice("record")? == "list" {
         let record = force_record(values.list("F_list")?, stroke)?;
@@ -64,16 +65,16 @@ fn results(values: &Values) -> Result<Computed, CalcError> {
         area.push((stroke, 0.0));
         area.insert(0, (0.0, 0.0));
         fills.push(Fill {
-            label: Label::key("tube.legend.work"),
+            label: Label::key(key::LEGEND_WORK),
             points: area,
             color: 1,
         });
-        series.push(Series::new(Label::key("tube.legend.record"), record.points, 1).strong());
+        series.push(Series::new(Label::key(key::LEGEND_RECORD), record.points, 1).strong());
     } else {
         let mut area = vec![(0.0, 0.0), (0.0, force), (stroke, force), (stroke, 0.0)];
         area.dedup();
         fills.push(Fill {
-            label: Label::key("tube.legend.work"),
+            label: Label::key(key::LEGEND_WORK),
             points: area,
             color: 0,
         });
@@ -88,4 +89,13 @@ fn results(values: &Values) -> Result<Computed, CalcError> {
         )
     });
     Ok(out)
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        LEGEND_MEAN = "tube.legend.mean",
+        LEGEND_RECORD = "tube.legend.record",
+        LEGEND_WORK = "tube.legend.work",
+    }
 }

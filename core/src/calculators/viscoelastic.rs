@@ -50,6 +50,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "sls", values: "model=sls&E=2000 MPa&E2=1000 MPa&eta=500 GPa·s&sigma0=10 MPa&t_hold=1000 s&t_end=3000 s&t=500 s" },
         Preset { id: "prony", values: "model=prony&C0=0.5 GPa⁻¹&C_list=0.3, 0.2&tau_list=10, 1000&sigma0=10 MPa&t_hold=2000 s&t_end=5000 s&t=100 s" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -94,7 +95,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             out.num("eps_inf", sigma0 * j);
         }
         None => {
-            out.note("viscoelastic.note.maxwell_unbounded", vec![]);
+            out.note(key::NOTE_MAXWELL_UNBOUNDED, vec![]);
         }
     }
     // Just before the unloading: the largest strain of the creep phase.
@@ -109,7 +110,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     if !representable {
         return Err(CalcError::new(
             None,
-            crate::message::Message::key("error.not_representable"),
+            crate::message::Message::key(crate::physics::key::NOT_REPRESENTABLE),
         ));
     }
 
@@ -130,9 +131,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         load.push((t_hold, sigma0 * b.compliance(t_hold)));
         recovery.insert(0, (t_hold, eps(t_hold)));
     }
-    let mut series = vec![Series::new(Label::key("viscoelastic.legend.under_load"), load, 0).strong()];
+    let mut series = vec![Series::new(Label::key(key::LEGEND_UNDER_LOAD), load, 0).strong()];
     if recovery.len() > 1 {
-        series.push(Series::new(Label::key("viscoelastic.legend.unloaded"), recovery, 1));
+        series.push(Series::new(Label::key(key::LEGEND_UNLOADED), recovery, 1));
     }
     out.plots.push(Plot {
         series,
@@ -152,4 +153,13 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         )
     });
     Ok(out)
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        LEGEND_UNDER_LOAD = "viscoelastic.legend.under_load",
+        LEGEND_UNLOADED = "viscoelastic.legend.unloaded",
+        NOTE_MAXWELL_UNBOUNDED = "viscoelastic.note.maxwell_unbounded",
+    }
 }

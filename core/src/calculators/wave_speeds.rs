@@ -1,7 +1,7 @@
 //! Secs. 3.1, 3.3, 3.4: speeds of elastic and plastic waves, the stress of
 //! the first instant of an impact and the transit times of a bar.
 
-use crate::message::{Label, message};
+use crate::message::{message, Label};
 use crate::model::{
     Bound, CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values,
 };
@@ -48,6 +48,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "aluminium", values: "E=70 GPa&rho=2700&mu=0.33&E_pl=0.7 GPa&L=1" },
         Preset { id: "mu-0.45", values: "E=210 GPa&rho=7850&mu=0.45&E_pl=2.1 GPa&L=1" },
     ],
+    keys: &[],
     compute,
 };
 
@@ -92,7 +93,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             Marker {
                 x: mu,
                 y: w.c1_over_c,
-                label: Label::Text(message!("legend.equals", "μ", mu)),
+                label: Label::Text(message!(crate::plot::key::LEGEND_EQUALS, "μ", mu)),
             },
             Marker {
                 x: mu,

@@ -40,6 +40,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "strip", values: "section=rectangle&b=10 mm&h=2 mm&a=20 mm&sigma_Y=250 MPa&F=50 N" },
         Preset { id: "wire", values: "section=round&d=3 mm&a=15 mm&sigma_Y=400 MPa&F=50 N" },
     ],
+    keys: key::KEYS,
     compute,
 };
 
@@ -60,7 +61,7 @@ fn results(values: &Values) -> Result<Computed, CalcError> {
         .num("M_final", bar.m_final())
         .num("F_final", bar.m_final() / bar.a);
     if force > bar.f_yield() {
-        out.note("zigzag.note.beyond_yield", vec![]);
+        out.note(key::NOTE_BEYOND_YIELD, vec![]);
     }
     // The moment at the folds as the force rises: elastic M = F a up to the
     // hinges, then the stages the book names (first yield, hinge, M_pl √2).
@@ -86,4 +87,11 @@ fn results(values: &Values) -> Result<Computed, CalcError> {
         )
     });
     Ok(out)
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        NOTE_BEYOND_YIELD = "zigzag.note.beyond_yield",
+    }
 }

@@ -33,14 +33,14 @@ impl Fault for AbsorberError {
         match self {
             AbsorberError::Param(p) => p.message(),
             AbsorberError::DensityOrder { rho_star, rho } => {
-                message!("error.absorber.density_order", *rho_star, *rho)
+                message!(key::DENSITY_ORDER, *rho_star, *rho)
             }
-            AbsorberError::ShortList { count } => message!("error.absorber.short_list", *count),
+            AbsorberError::ShortList { count } => message!(key::SHORT_LIST, *count),
             AbsorberError::DensificationBeforeYield { eps_y, eps_d } => {
-                message!("error.absorber.densification_before_yield", *eps_y, *eps_d)
+                message!(key::DENSIFICATION_BEFORE_YIELD, *eps_y, *eps_d)
             }
-            AbsorberError::NoMotion => Message::key("error.absorber.no_motion"),
-            AbsorberError::NotWholeCount(count) => message!("error.absorber.whole_count", *count),
+            AbsorberError::NoMotion => Message::key(key::NO_MOTION),
+            AbsorberError::NotWholeCount(count) => message!(key::WHOLE_COUNT, *count),
         }
     }
 }
@@ -356,4 +356,15 @@ pub fn absorber_count(count: f64) -> Result<f64, AbsorberError> {
         return Err(AbsorberError::NotWholeCount(count));
     }
     Ok(count)
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        DENSIFICATION_BEFORE_YIELD = "error.absorber.densification_before_yield",
+        DENSITY_ORDER = "error.absorber.density_order",
+        NO_MOTION = "error.absorber.no_motion",
+        SHORT_LIST = "error.absorber.short_list",
+        WHOLE_COUNT = "error.absorber.whole_count",
+    }
 }

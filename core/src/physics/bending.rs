@@ -32,10 +32,10 @@ impl Fault for BendingError {
     fn message(&self) -> Message {
         match self {
             BendingError::Param(p) => p.message(),
-            BendingError::BoreTooLarge { d, outer } => message!("error.bending.bore", *d, *outer),
-            BendingError::WebTooWide { t_w, b } => message!("error.bending.web", *t_w, *b),
-            BendingError::FlangesTooThick { t_f, h } => message!("error.bending.flanges", *t_f, *h),
-            BendingError::NotRepresentable => Message::key("error.not_representable"),
+            BendingError::BoreTooLarge { d, outer } => message!(key::BORE, *d, *outer),
+            BendingError::WebTooWide { t_w, b } => message!(key::WEB, *t_w, *b),
+            BendingError::FlangesTooThick { t_f, h } => message!(key::FLANGES, *t_f, *h),
+            BendingError::NotRepresentable => Message::key(crate::physics::key::NOT_REPRESENTABLE),
         }
     }
 }
@@ -387,5 +387,14 @@ impl PlasticBeam {
                 self.sigma_y - m * z_e / self.section.j
             },
         }))
+    }
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        BORE = "error.bending.bore",
+        FLANGES = "error.bending.flanges",
+        WEB = "error.bending.web",
     }
 }

@@ -42,24 +42,26 @@ impl Fault for CollisionError {
         match self {
             CollisionError::Param(p) => p.message(),
             CollisionError::NotApproaching { v10, v20 } => {
-                message!("error.collision.not_approaching", *v10, *v20)
+                message!(key::NOT_APPROACHING, *v10, *v20)
             }
             CollisionError::TooMuchDissipation { w, available } => {
-                message!("error.collision.too_much_dissipation", *w, *available)
+                message!(key::TOO_MUCH_DISSIPATION, *w, *available)
             }
             CollisionError::ReboundAboveDrop { h0, hf } => {
-                message!("error.collision.rebound_above_drop", *hf, *h0)
+                message!(key::REBOUND_ABOVE_DROP, *hf, *h0)
             }
             CollisionError::SwingTooHigh { h, r } => {
-                message!("error.collision.swing_too_high", *h, *r)
+                message!(key::SWING_TOO_HIGH, *h, *r)
             }
             CollisionError::SwingTooWide { d, r } => {
-                message!("error.collision.swing_too_wide", *d, *r)
+                message!(key::SWING_TOO_WIDE, *d, *r)
             }
             CollisionError::Separating { v1n, v2n } => {
-                message!("error.collision.separating", *v1n, *v2n)
+                message!(key::SEPARATING, *v1n, *v2n)
             }
-            CollisionError::NotRepresentable => Message::key("error.not_representable"),
+            CollisionError::NotRepresentable => {
+                Message::key(crate::physics::key::NOT_REPRESENTABLE)
+            }
         }
     }
 }
@@ -573,5 +575,17 @@ fn representable(values: &[f64]) -> Result<(), CollisionError> {
         Ok(())
     } else {
         Err(CollisionError::NotRepresentable)
+    }
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        NOT_APPROACHING = "error.collision.not_approaching",
+        REBOUND_ABOVE_DROP = "error.collision.rebound_above_drop",
+        SEPARATING = "error.collision.separating",
+        SWING_TOO_HIGH = "error.collision.swing_too_high",
+        SWING_TOO_WIDE = "error.collision.swing_too_wide",
+        TOO_MUCH_DISSIPATION = "error.collision.too_much_dissipation",
     }
 }

@@ -33,9 +33,9 @@ impl Fault for ContactError {
     fn message(&self) -> Message {
         match self {
             ContactError::Param(p) => p.message(),
-            ContactError::NotRepresentable => Message::key("error.not_representable"),
-            ContactError::NoCompliance => Message::key("error.contact.no_compliance"),
-            ContactError::Root(e) => message!("error.contact.root", e.to_string()),
+            ContactError::NotRepresentable => Message::key(crate::physics::key::NOT_REPRESENTABLE),
+            ContactError::NoCompliance => Message::key(key::NO_COMPLIANCE),
+            ContactError::Root(e) => message!(key::ROOT, e.to_string()),
         }
     }
 }
@@ -264,4 +264,12 @@ pub fn allowable(r: &BallBeamImpact, sigma_p: f64) -> Result<(f64, f64), ParamEr
     let f = by_bending.min(by_contact);
     let f = finite("sigma_p", f)?;
     Ok((f, finite("sigma_p", stored_energy(r.c0, r.c_cont, f))?))
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        NO_COMPLIANCE = "error.contact.no_compliance",
+        ROOT = "error.contact.root",
+    }
 }

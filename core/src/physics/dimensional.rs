@@ -10,7 +10,7 @@
 use thiserror::Error;
 
 use super::Fault;
-use crate::message::{display_as_message, message, Message, MessageArg};
+use crate::message::{display_as_message, message, Key, Message, MessageArg};
 
 /// Symbols of the SI base units, in the order of a [`Dimension`].
 pub const BASE_SYMBOLS: [&str; 7] = ["kg", "m", "s", "A", "K", "mol", "cd"];
@@ -63,38 +63,38 @@ impl Fault for DimError {
 
     fn message(&self) -> Message {
         match self {
-            DimError::NoVariables => Message::key("error.dim.no_variables"),
-            DimError::BadEntry { entry } => message!("error.dim.bad_entry", entry.clone()),
-            DimError::BadName { name } => message!("error.dim.bad_name", name.clone()),
-            DimError::DuplicateName { name } => message!("error.dim.duplicate", name.clone()),
+            DimError::NoVariables => Message::key(key::DIM_NO_VARIABLES),
+            DimError::BadEntry { entry } => message!(key::DIM_BAD_ENTRY, entry.clone()),
+            DimError::BadName { name } => message!(key::DIM_BAD_NAME, name.clone()),
+            DimError::DuplicateName { name } => message!(key::DIM_DUPLICATE, name.clone()),
             DimError::Unit { name, message } => {
-                message!("error.dim.unit", name.clone(), message.clone())
+                message!(key::DIM_UNIT, name.clone(), message.clone())
             }
             DimError::UnknownRepeating { name } => {
-                message!("error.dim.unknown_repeating", name.clone())
+                message!(key::DIM_UNKNOWN_REPEATING, name.clone())
             }
             DimError::TooFewRepeating { given, rank } => {
-                message!("error.dim.too_few_repeating", *given, *rank)
+                message!(key::DIM_TOO_FEW_REPEATING, *given, *rank)
             }
             DimError::TooManyRepeating { given, rank } => {
-                message!("error.dim.too_many_repeating", *given, *rank)
+                message!(key::DIM_TOO_MANY_REPEATING, *given, *rank)
             }
             DimError::DependentRepeating { names } => {
-                message!("error.dim.dependent_repeating", names.clone())
+                message!(key::DIM_DEPENDENT_REPEATING, names.clone())
             }
-            DimError::Formula { message } => message!("error.dim.formula", message.clone()),
+            DimError::Formula { message } => message!(key::DIM_FORMULA, message.clone()),
             DimError::UnknownVariable { name } => {
-                message!("error.dim.unknown_variable", name.clone())
+                message!(key::DIM_UNKNOWN_VARIABLE, name.clone())
             }
             DimError::TwoUnknowns { first, second } => {
-                message!("error.dim.two_unknowns", first.clone(), second.clone())
+                message!(key::DIM_TWO_UNKNOWNS, first.clone(), second.clone())
             }
-            DimError::Nonlinear { name } => message!("error.dim.nonlinear", name.clone()),
-            DimError::TooLarge => Message::key("error.dim.too_large"),
-            DimError::FormulaTooLarge => Message::key("error.dim.formula.too_large"),
+            DimError::Nonlinear { name } => message!(key::DIM_NONLINEAR, name.clone()),
+            DimError::TooLarge => Message::key(key::DIM_TOO_LARGE),
+            DimError::FormulaTooLarge => Message::key(key::DIM_FORMULA_TOO_LARGE),
             DimError::UnknownFunction { name } => {
                 message!(
-                    "error.dim.formula.function",
+                    key::DIM_FORMULA_FUNCTION,
                     name.clone(),
                     FUNCTIONS.join(", ")
                 )
@@ -684,7 +684,7 @@ fn tokens(text: &str) -> Result<Vec<Token>, DimError> {
             }
             let number: String = chars[start..i].iter().collect();
             let value = crate::decimal::parse(&number).ok_or_else(|| DimError::Formula {
-                message: message!("error.dim.formula.number", number.clone()),
+                message: message!(key::DIM_FORMULA_NUMBER, number.clone()),
             })?;
             out.push(Token::Number(value));
         } else if "=+-*/^()·×−".contains(c) {
@@ -696,7 +696,7 @@ fn tokens(text: &str) -> Result<Vec<Token>, DimError> {
             i += 1;
         } else {
             return Err(DimError::Formula {
-                message: message!("error.dim.formula.character", c.to_string()),
+                message: message!(key::DIM_FORMULA_CHARACTER, c.to_string()),
             });
         }
     }
@@ -728,15 +728,15 @@ impl Reader<'_> {
     }
 
     /// `what` is the key of the text naming what should come next.
-    fn expected(&self, what: &'static str) -> DimError {
+    fn expected(&self, what: Key) -> DimError {
         let found: MessageArg = match self.peek() {
-            None => Message::key("error.dim.formula.end").into(),
+            None => Message::key(key::DIM_FORMULA_END).into(),
             Some(Token::Name(n)) => n.clone().into(),
             Some(Token::Number(x)) => x.to_string().into(),
             Some(Token::Op(c)) => c.to_string().into(),
         };
         DimError::Formula {
-            message: message!("error.dim.formula.expected", Message::key(what), found),
+            message: message!(key::DIM_FORMULA_EXPECTED, Message::key(what), found),
         }
     }
 
@@ -813,7 +813,7 @@ impl Reader<'_> {
                             self.at += 1;
                             k = k.div(Ratio::int(y as i64));
                         }
-                        _ => return Err(self.expected("error.dim.formula.integer")),
+                        _ => return Err(self.expected(key::DIM_FORMULA_INTEGER)),
                     }
                 }
                 Exponent::Known(if negative { k.neg() } else { k })
@@ -824,10 +824,10 @@ impl Reader<'_> {
                 self.at += 1;
                 Exponent::Unknown(name)
             }
-            _ => return Err(self.expected("error.dim.formula.exponent")),
+            _ => return Err(self.expected(key::DIM_FORMULA_EXPONENT)),
         };
         if parenthesised && !self.eat(')') {
-            return Err(self.expected("error.dim.formula.close"));
+            return Err(self.expected(key::DIM_FORMULA_CLOSE));
         }
         Ok(value)
     }
@@ -855,10 +855,10 @@ impl Reader<'_> {
                 if self.eat(')') {
                     Ok(inner)
                 } else {
-                    Err(self.expected("error.dim.formula.close"))
+                    Err(self.expected(key::DIM_FORMULA_CLOSE))
                 }
             }
-            _ => Err(self.expected("error.dim.formula.operand")),
+            _ => Err(self.expected(key::DIM_FORMULA_OPERAND)),
         }
     }
 }
@@ -879,7 +879,7 @@ impl Reader<'_> {
         }
         let argument = self.sum()?;
         if !self.eat(')') {
-            return Err(self.expected("error.dim.formula.close"));
+            return Err(self.expected(key::DIM_FORMULA_CLOSE));
         }
         if name == "sqrt" {
             return Ok(argument.scale(Ratio::new(1, 2)));
@@ -908,11 +908,11 @@ pub fn check_homogeneity(formula: &str, variables: &[Variable]) -> Result<Homoge
     };
     let left = reader.sum()?;
     if !reader.eat('=') {
-        return Err(reader.expected("error.dim.formula.equals"));
+        return Err(reader.expected(key::DIM_FORMULA_EQUALS));
     }
     let right = reader.sum()?;
     if reader.peek().is_some() {
-        return Err(reader.expected("error.dim.formula.end"));
+        return Err(reader.expected(key::DIM_FORMULA_END));
     }
     let mut equal = reader.equal;
     equal.insert(0, (left, right));
@@ -972,6 +972,37 @@ fn solve(
         (true, false) => Verdict::AnyExponent,
         _ => Verdict::Homogeneous { exponent },
     })
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        DIM_BAD_ENTRY = "error.dim.bad_entry",
+        DIM_BAD_NAME = "error.dim.bad_name",
+        DIM_DEPENDENT_REPEATING = "error.dim.dependent_repeating",
+        DIM_DUPLICATE = "error.dim.duplicate",
+        DIM_FORMULA = "error.dim.formula",
+        DIM_FORMULA_CHARACTER = "error.dim.formula.character",
+        DIM_FORMULA_CLOSE = "error.dim.formula.close",
+        DIM_FORMULA_END = "error.dim.formula.end",
+        DIM_FORMULA_EQUALS = "error.dim.formula.equals",
+        DIM_FORMULA_EXPECTED = "error.dim.formula.expected",
+        DIM_FORMULA_EXPONENT = "error.dim.formula.exponent",
+        DIM_FORMULA_FUNCTION = "error.dim.formula.function",
+        DIM_FORMULA_INTEGER = "error.dim.formula.integer",
+        DIM_FORMULA_NUMBER = "error.dim.formula.number",
+        DIM_FORMULA_OPERAND = "error.dim.formula.operand",
+        DIM_FORMULA_TOO_LARGE = "error.dim.formula.too_large",
+        DIM_NONLINEAR = "error.dim.nonlinear",
+        DIM_NO_VARIABLES = "error.dim.no_variables",
+        DIM_TOO_FEW_REPEATING = "error.dim.too_few_repeating",
+        DIM_TOO_LARGE = "error.dim.too_large",
+        DIM_TOO_MANY_REPEATING = "error.dim.too_many_repeating",
+        DIM_TWO_UNKNOWNS = "error.dim.two_unknowns",
+        DIM_UNIT = "error.dim.unit",
+        DIM_UNKNOWN_REPEATING = "error.dim.unknown_repeating",
+        DIM_UNKNOWN_VARIABLE = "error.dim.unknown_variable",
+    }
 }
 
 #[cfg(test)]

@@ -25,8 +25,8 @@ impl Fault for FractureError {
     fn message(&self) -> Message {
         match self {
             FractureError::Param(p) => p.message(),
-            FractureError::AlphaBelowOne(alpha) => message!("error.fracture.alpha", *alpha),
-            FractureError::NotRepresentable => Message::key("error.not_representable"),
+            FractureError::AlphaBelowOne(alpha) => message!(key::ALPHA, *alpha),
+            FractureError::NotRepresentable => Message::key(crate::physics::key::NOT_REPRESENTABLE),
         }
     }
 }
@@ -115,4 +115,11 @@ pub fn crack(
         }
     }
     Ok(c)
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        ALPHA = "error.fracture.alpha",
+    }
 }

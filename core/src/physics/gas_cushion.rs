@@ -34,10 +34,10 @@ impl Fault for GasCushionError {
         match self {
             GasCushionError::Param(p) => p.message(),
             GasCushionError::CompressionTooLarge { delta, h0 } => {
-                message!("error.gas.compression_too_large", *delta, *h0)
+                message!(key::GAS_COMPRESSION_TOO_LARGE, *delta, *h0)
             }
             GasCushionError::EnergyOutOfReach { energy } => {
-                message!("error.gas.energy_out_of_reach", *energy)
+                message!(key::GAS_ENERGY_OUT_OF_REACH, *energy)
             }
         }
     }
@@ -167,5 +167,13 @@ impl Cushion {
         let delta = brent(|d| self.w_body(d) - energy, rising_from, near_end, 0.0, 200)
             .map_err(|_| out_of_reach)?;
         self.at(delta)
+    }
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        GAS_COMPRESSION_TOO_LARGE = "error.gas.compression_too_large",
+        GAS_ENERGY_OUT_OF_REACH = "error.gas.energy_out_of_reach",
     }
 }

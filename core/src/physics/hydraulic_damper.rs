@@ -36,7 +36,7 @@ impl Fault for DamperError {
         match self {
             DamperError::Param(p) => p.message(),
             DamperError::PositionOutsideStroke { value } => {
-                message!("error.damper.position_outside_stroke", *value)
+                message!(key::DAMPER_POSITION_OUTSIDE_STROKE, *value)
             }
         }
     }
@@ -192,4 +192,11 @@ pub fn check_positions(x_rel: &[f64]) -> Result<(), DamperError> {
 /// Mean power of the damper, energy per cycle over the cycle time, W, Eq. (6.36).
 pub fn mean_power(energy_per_cycle: f64, cycle_time: f64) -> Result<f64, DamperError> {
     Ok(energy_per_cycle / positive("t_cycle", cycle_time)?)
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        DAMPER_POSITION_OUTSIDE_STROKE = "error.damper.position_outside_stroke",
+    }
 }

@@ -39,23 +39,23 @@ impl Fault for MaterialError {
         match self {
             MaterialError::Param(p) => p.message(),
             MaterialError::AboveYield { sigma, sigma_y } => {
-                message!("error.materials.above_yield", *sigma, *sigma_y)
+                message!(key::ABOVE_YIELD, *sigma, *sigma_y)
             }
             MaterialError::PowerBelowElastic { eps_power, eps_y } => {
-                message!("error.materials.power_below_elastic", *eps_power, *eps_y)
+                message!(key::POWER_BELOW_ELASTIC, *eps_power, *eps_y)
             }
             MaterialError::HardeningAboveElastic { e_pl, e } => {
-                message!("error.materials.hardening_above_elastic", *e_pl, *e)
+                message!(key::HARDENING_ABOVE_ELASTIC, *e_pl, *e)
             }
             MaterialError::PowerExponentBelowOne { m } => {
-                message!("error.materials.power_exponent_below_one", *m)
+                message!(key::POWER_EXPONENT_BELOW_ONE, *m)
             }
-            MaterialError::Shorter { lu, l0 } => message!("error.materials.shorter", *lu, *l0),
-            MaterialError::Wider { su, s0 } => message!("error.materials.wider", *su, *s0),
+            MaterialError::Shorter { lu, l0 } => message!(key::SHORTER, *lu, *l0),
+            MaterialError::Wider { su, s0 } => message!(key::WIDER, *su, *s0),
             MaterialError::PronyLengths { c, tau } => {
-                message!("error.materials.prony_lengths", *c, *tau)
+                message!(key::PRONY_LENGTHS, *c, *tau)
             }
-            MaterialError::NotRepresentable => Message::key("error.not_representable"),
+            MaterialError::NotRepresentable => Message::key(crate::physics::key::NOT_REPRESENTABLE),
         }
     }
 }
@@ -410,5 +410,18 @@ impl Viscoelastic {
     /// (Boltzmann superposition): σ0 [J(t) − J(t − t_hold)].
     pub fn creep_recovery(&self, sigma0: f64, t_hold: f64, t: f64) -> f64 {
         sigma0 * (self.compliance(t) - self.compliance(t - t_hold))
+    }
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        ABOVE_YIELD = "error.materials.above_yield",
+        HARDENING_ABOVE_ELASTIC = "error.materials.hardening_above_elastic",
+        POWER_BELOW_ELASTIC = "error.materials.power_below_elastic",
+        POWER_EXPONENT_BELOW_ONE = "error.materials.power_exponent_below_one",
+        PRONY_LENGTHS = "error.materials.prony_lengths",
+        SHORTER = "error.materials.shorter",
+        WIDER = "error.materials.wider",
     }
 }

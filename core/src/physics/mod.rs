@@ -91,17 +91,17 @@ impl Fault for ParamError {
 
     fn message(&self) -> Message {
         match *self {
-            ParamError::NotFinite { name } => message!("error.param.not_finite", name),
+            ParamError::NotFinite { name } => message!(key::PARAM_NOT_FINITE, name),
             ParamError::NotPositive { name, value } => {
-                message!("error.param.not_positive", name, value)
+                message!(key::PARAM_NOT_POSITIVE, name, value)
             }
-            ParamError::Negative { name, value } => message!("error.param.negative", name, value),
+            ParamError::Negative { name, value } => message!(key::PARAM_NEGATIVE, name, value),
             ParamError::OutOfRange {
                 name,
                 value,
                 min,
                 max,
-            } => message!("error.param.out_of_range", name, min, max, value),
+            } => message!(key::PARAM_OUT_OF_RANGE, name, min, max, value),
         }
     }
 }
@@ -161,3 +161,15 @@ pub fn reaches(value: f64, limit: f64) -> bool {
 
 /// Standard gravity used by the book, m/s².
 pub const G_STANDARD: f64 = 9.81;
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        NOT_REPRESENTABLE = "error.not_representable",
+        OUT_OF_RANGE = "error.out_of_range",
+        PARAM_NEGATIVE = "error.param.negative",
+        PARAM_NOT_FINITE = "error.param.not_finite",
+        PARAM_NOT_POSITIVE = "error.param.not_positive",
+        PARAM_OUT_OF_RANGE = "error.param.out_of_range",
+    }
+}

@@ -46,12 +46,12 @@ impl Fault for ModesError {
         match self {
             ModesError::Param(e) => e.message(),
             ModesError::SpringCount { masses, springs } => {
-                message!("error.modes.spring_count", *masses, *springs, masses + 1)
+                message!(key::SPRING_COUNT, *masses, *springs, masses + 1)
             }
-            ModesError::TooMany { masses } => message!("error.modes.too_many", *masses, MAX_DOF),
-            ModesError::BadItem { list, index } => message!("error.modes.bad_item", *list, *index),
-            ModesError::Empty => Message::key("error.modes.empty"),
-            ModesError::OutOfRange => Message::key("error.out_of_range"),
+            ModesError::TooMany { masses } => message!(key::TOO_MANY, *masses, MAX_DOF),
+            ModesError::BadItem { list, index } => message!(key::BAD_ITEM, *list, *index),
+            ModesError::Empty => Message::key(key::EMPTY),
+            ModesError::OutOfRange => Message::key(crate::physics::key::OUT_OF_RANGE),
         }
     }
 }
@@ -185,4 +185,14 @@ pub fn two_mass_closed_form(masses: [f64; 2], springs: &[f64]) -> (f64, f64) {
     let product = a * d - b * c;
     let hi = half + (half * half - product).max(0.0).sqrt();
     ((product / hi).sqrt(), hi.sqrt())
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        BAD_ITEM = "error.modes.bad_item",
+        EMPTY = "error.modes.empty",
+        SPRING_COUNT = "error.modes.spring_count",
+        TOO_MANY = "error.modes.too_many",
+    }
 }

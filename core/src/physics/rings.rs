@@ -38,8 +38,8 @@ impl Fault for RingError {
     fn message(&self) -> Message {
         match self {
             RingError::Param(p) => p.message(),
-            RingError::ModuliOrder { z, z_pl } => message!("error.ring.moduli_order", *z, *z_pl),
-            RingError::NotWholeNumber(n) => message!("error.ring.whole_number", *n),
+            RingError::ModuliOrder { z, z_pl } => message!(key::MODULI_ORDER, *z, *z_pl),
+            RingError::NotWholeNumber(n) => message!(key::WHOLE_NUMBER, *n),
         }
     }
 }
@@ -280,5 +280,13 @@ impl ZigZag {
     /// The moment the hinges reach at large deformation, M_pl √2, N·m.
     pub fn m_final(&self) -> f64 {
         self.m_pl() * std::f64::consts::SQRT_2
+    }
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        MODULI_ORDER = "error.ring.moduli_order",
+        WHOLE_NUMBER = "error.ring.whole_number",
     }
 }

@@ -24,7 +24,7 @@ impl Fault for SimilarityError {
     fn message(&self) -> Message {
         match self {
             SimilarityError::Param(e) => e.message(),
-            SimilarityError::OutOfRange => Message::key("error.out_of_range"),
+            SimilarityError::OutOfRange => Message::key(crate::physics::key::OUT_OF_RANGE),
         }
     }
 }

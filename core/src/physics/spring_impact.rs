@@ -29,7 +29,9 @@ impl Fault for SpringImpactError {
     fn message(&self) -> Message {
         match self {
             SpringImpactError::Param(p) => p.message(),
-            SpringImpactError::NotRepresentable => Message::key("error.not_representable"),
+            SpringImpactError::NotRepresentable => {
+                Message::key(crate::physics::key::NOT_REPRESENTABLE)
+            }
         }
     }
 }

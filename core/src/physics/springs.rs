@@ -31,11 +31,11 @@ impl Fault for SpringsError {
     fn message(&self) -> Message {
         match self {
             SpringsError::Param(e) => e.message(),
-            SpringsError::Empty => Message::key("error.springs.empty"),
+            SpringsError::Empty => Message::key(key::EMPTY),
             SpringsError::BadStiffness { index, value } => {
-                message!("error.springs.bad_stiffness", *index, *value)
+                message!(key::BAD_STIFFNESS, *index, *value)
             }
-            SpringsError::OutOfRange { .. } => Message::key("error.out_of_range"),
+            SpringsError::OutOfRange { .. } => Message::key(crate::physics::key::OUT_OF_RANGE),
         }
     }
 }
@@ -231,5 +231,13 @@ impl LimitedSeries {
         } else {
             Err(SpringsError::OutOfRange { input: Some("x") })
         }
+    }
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        BAD_STIFFNESS = "error.springs.bad_stiffness",
+        EMPTY = "error.springs.empty",
     }
 }

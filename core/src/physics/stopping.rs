@@ -73,33 +73,27 @@ impl Fault for StoppingError {
         match self {
             StoppingError::Param(e) => e.message(),
             StoppingError::ForceNotAboveFriction { f_allow, f_t } => {
-                message!("error.stopping.force_not_above_friction", *f_allow, *f_t)
+                message!(key::FORCE_NOT_ABOVE_FRICTION, *f_allow, *f_t)
             }
-            StoppingError::ForceNotAboveDamperStart { f_allow, f_start } => message!(
-                "error.stopping.force_not_above_damper_start",
-                *f_allow,
-                *f_start
-            ),
+            StoppingError::ForceNotAboveDamperStart { f_allow, f_start } => {
+                message!(key::FORCE_NOT_ABOVE_DAMPER_START, *f_allow, *f_start)
+            }
             StoppingError::FrictionStopsSooner {
                 x_allow,
                 x_friction,
-            } => message!(
-                "error.stopping.friction_stops_sooner",
-                *x_friction,
-                *x_allow
-            ),
+            } => message!(key::FRICTION_STOPS_SOONER, *x_friction, *x_allow),
             StoppingError::DamperStopsSooner { x_allow, x_damper } => {
-                message!("error.stopping.damper_stops_sooner", *x_damper, *x_allow)
+                message!(key::DAMPER_STOPS_SOONER, *x_damper, *x_allow)
             }
-            StoppingError::NoDesign { .. } => Message::key("error.stopping.no_design"),
-            StoppingError::OutOfRange => Message::key("error.out_of_range"),
-            StoppingError::Integration(e) => message!("error.stopping.integration", e.to_string()),
-            StoppingError::NoStop { tau_max } => message!("error.stopping.no_stop", *tau_max),
+            StoppingError::NoDesign { .. } => Message::key(key::NO_DESIGN),
+            StoppingError::OutOfRange => Message::key(crate::physics::key::OUT_OF_RANGE),
+            StoppingError::Integration(e) => message!(key::INTEGRATION, e.to_string()),
+            StoppingError::NoStop { tau_max } => message!(key::NO_STOP, *tau_max),
             StoppingError::DampingTooStrong { rho, max } => {
-                message!("error.stopping.damping_too_strong", *rho, *max)
+                message!(key::DAMPING_TOO_STRONG, *rho, *max)
             }
             StoppingError::TooManySamples { n, max } => {
-                message!("error.stopping.too_many_samples", *n, *max)
+                message!(key::TOO_MANY_SAMPLES, *n, *max)
             }
         }
     }
@@ -1268,4 +1262,19 @@ pub fn compare(m: f64, v0: f64, x_b: f64) -> Result<Comparison, StoppingError> {
             profile(ProfileKind::Quadratic, 3.0),
         ],
     })
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        DAMPER_STOPS_SOONER = "error.stopping.damper_stops_sooner",
+        DAMPING_TOO_STRONG = "error.stopping.damping_too_strong",
+        FORCE_NOT_ABOVE_DAMPER_START = "error.stopping.force_not_above_damper_start",
+        FORCE_NOT_ABOVE_FRICTION = "error.stopping.force_not_above_friction",
+        FRICTION_STOPS_SOONER = "error.stopping.friction_stops_sooner",
+        INTEGRATION = "error.stopping.integration",
+        NO_DESIGN = "error.stopping.no_design",
+        NO_STOP = "error.stopping.no_stop",
+        TOO_MANY_SAMPLES = "error.stopping.too_many_samples",
+    }
 }

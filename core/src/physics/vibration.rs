@@ -32,7 +32,7 @@ impl Fault for VibrationError {
     fn message(&self) -> Message {
         match self {
             VibrationError::Param(e) => e.message(),
-            VibrationError::OutOfRange => Message::key("error.out_of_range"),
+            VibrationError::OutOfRange => Message::key(crate::physics::key::OUT_OF_RANGE),
         }
     }
 }

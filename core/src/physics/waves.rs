@@ -40,8 +40,8 @@ impl Fault for WaveError {
     fn message(&self) -> Message {
         match self {
             WaveError::Param(p) => p.message(),
-            WaveError::WindowTooLong { max } => message!("error.waves.window", *max),
-            WaveError::NotRepresentable => Message::key("error.not_representable"),
+            WaveError::WindowTooLong { max } => message!(key::WINDOW, *max),
+            WaveError::NotRepresentable => Message::key(crate::physics::key::NOT_REPRESENTABLE),
         }
     }
 }
@@ -745,5 +745,12 @@ impl HydraulicShock {
             k += 1.0;
         }
         self.impedance * sum
+    }
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        WINDOW = "error.waves.window",
     }
 }

@@ -234,6 +234,15 @@ pub fn auto_unit(quantity: Quantity, max_abs: f64) -> (&'static str, f64) {
     best.map_or(("", 1.0), |u| (u.symbol, u.factor))
 }
 
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        LEGEND_CURRENT = "legend.current",
+        LEGEND_EQUALS = "legend.equals",
+        LEGEND_STOP = "legend.stop",
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -76,20 +76,20 @@ impl UnitExprError {
     /// What is wrong, as a key of the language tables and the part quoted.
     pub fn message(&self) -> Message {
         match self {
-            UnitExprError::Empty => Message::key("error.unit.empty"),
-            UnitExprError::UnknownUnit(part) => message!("error.unit.unknown", part.clone()),
+            UnitExprError::Empty => Message::key(key::UNIT_EMPTY),
+            UnitExprError::UnknownUnit(part) => message!(key::UNIT_UNKNOWN, part.clone()),
             UnitExprError::MissingExponent(part) => {
-                message!("error.unit.missing_exponent", part.clone())
+                message!(key::UNIT_MISSING_EXPONENT, part.clone())
             }
             UnitExprError::ExponentTooLarge(part) => {
-                message!("error.unit.exponent_too_large", part.clone())
+                message!(key::UNIT_EXPONENT_TOO_LARGE, part.clone())
             }
-            UnitExprError::MissingUnit(part) => message!("error.unit.missing_unit", part.clone()),
+            UnitExprError::MissingUnit(part) => message!(key::UNIT_MISSING_UNIT, part.clone()),
             UnitExprError::AmbiguousDivision(part) => {
-                message!("error.unit.ambiguous_division", part.clone())
+                message!(key::UNIT_AMBIGUOUS_DIVISION, part.clone())
             }
-            UnitExprError::Parenthesis(part) => message!("error.unit.parenthesis", part.clone()),
-            UnitExprError::Unexpected(part) => message!("error.unit.unexpected", part.clone()),
+            UnitExprError::Parenthesis(part) => message!(key::UNIT_PARENTHESIS, part.clone()),
+            UnitExprError::Unexpected(part) => message!(key::UNIT_UNEXPECTED, part.clone()),
         }
     }
 }
@@ -635,6 +635,20 @@ static PREFIXES: &[(&str, i32)] = &[
     ("r", -27),
     ("q", -30),
 ];
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        UNIT_AMBIGUOUS_DIVISION = "error.unit.ambiguous_division",
+        UNIT_EMPTY = "error.unit.empty",
+        UNIT_EXPONENT_TOO_LARGE = "error.unit.exponent_too_large",
+        UNIT_MISSING_EXPONENT = "error.unit.missing_exponent",
+        UNIT_MISSING_UNIT = "error.unit.missing_unit",
+        UNIT_PARENTHESIS = "error.unit.parenthesis",
+        UNIT_UNEXPECTED = "error.unit.unexpected",
+        UNIT_UNKNOWN = "error.unit.unknown",
+    }
+}
 
 #[cfg(test)]
 mod tests {
