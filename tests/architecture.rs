@@ -113,7 +113,7 @@ fn expand_use(tree: &str) -> Vec<String> {
     items
         .into_iter()
         .filter(|item| !item.trim().is_empty())
-        .flat_map(|item| expand_use(item))
+        .flat_map(expand_use)
         .map(|path| format!("{prefix}{path}"))
         .collect()
 }

@@ -131,12 +131,12 @@ fn every_result_kind_is_written_in_both_languages() {
     // Tables: numbers in cells take the decimal mark too.
     let table = OutValue::Table(vec![
         vec![MessageArg::Name("i"), MessageArg::Text("φ₁".into())],
-        vec![MessageArg::Count(1), MessageArg::ratio(0.7071)],
+        vec![MessageArg::Count(1), MessageArg::ratio(0.6124)],
     ]);
     let shapes = output(modes, "shapes");
     assert_eq!(
         both(|| output_value(modes, shapes, &table, "")),
-        ("i φ₁, 1 0.7071".into(), "i φ₁; 1 0,7071".into())
+        ("i φ₁, 1 0.6124".into(), "i φ₁; 1 0,6124".into())
     );
 }
 

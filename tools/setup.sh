@@ -18,6 +18,16 @@ else
   rustup target add wasm32-unknown-unknown
 fi
 
+# 1b. rustfmt and clippy for the style gate of tools/test.sh.
+for component in rustfmt clippy; do
+  if rustup component list --installed | grep -q "^$component"; then
+    say "rust component $component: present"
+  else
+    say "rust component $component: adding"
+    rustup component add "$component"
+  fi
+done
+
 # Another `cargo install trunk` (e.g. started by hand) would make us build it twice: wait for it.
 wait_for_other_install() {
   local what="$1" waited=0

@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Full test run (also what CI runs, via .ci/run):
 #   1. tools/setup.sh          installs/checks the toolchain (idempotent)
-#   2. cargo test              native unit + integration tests (incl. proptest)
-#   3. trunk build --release --offline   -> dist/
-#   4. node --test tests/e2e/*.spec.mjs  Playwright + Debian chromium against dist/ served under
+#   2. the style gate          cargo fmt --all --check; cargo clippy -D warnings, natively over the
+#                              workspace and for wasm32 over the web crate
+#   3. cargo test --workspace  native unit + integration tests of both crates (incl. proptest)
+#   4. trunk build --release --offline   -> dist/
+#   5. node --test tests/e2e/*.spec.mjs  Playwright + Debian chromium against dist/ served under
 #                                        /course/impacts/ by tools/static-server.mjs
 # Ends with a line "N passed, N failed" summing cargo's and node's counts (a failed step that
 # ran no test, e.g. a build error, counts as 1 failed). Exits non-zero on any failure.
@@ -52,6 +54,11 @@ bash tools/setup.sh
 source tools/env.sh
 
 if [ "$SKIP_CARGO" = 0 ]; then
+  step "style gate (rustfmt, clippy)"
+  cargo fmt --all --check
+  cargo clippy --workspace --all-targets -- -D warnings
+  cargo clippy -p impacts --target wasm32-unknown-unknown --all-targets -- -D warnings
+
   step "cargo test"
   t0=$SECONDS
   set +e

@@ -706,7 +706,8 @@ fn bending_moment_of_a_buckled_bar_follows_its_mode_shape() {
 #[test]
 fn flags_at_their_limit_hold() {
     let c = computed("material-tests", &[("L0", "40 mm"), ("Lu", "46 mm")]);
-    assert!((0.046 - 0.04) / 0.04 < 0.15, "the case must round below");
+    let (l0, lu) = (std::hint::black_box(0.04), std::hint::black_box(0.046));
+    assert!((lu - l0) / l0 < 0.15, "the case must round below");
     assert_eq!(c.value("ductility_ok"), Some(&OutValue::Bool(true)));
     let c = computed(
         "notch",

@@ -557,8 +557,8 @@ impl LinearDimension {
 
     fn of(d: &Dimension) -> LinearDimension {
         let mut out = LinearDimension::NONE;
-        for b in 0..7 {
-            out.fixed[b] = Ratio::int(d[b].into());
+        for (fixed, &exponent) in out.fixed.iter_mut().zip(d) {
+            *fixed = Ratio::int(exponent.into());
         }
         out
     }
@@ -649,10 +649,11 @@ pub enum Verdict {
     /// The unknown exponent drops out: any value of it works.
     AnyExponent,
     /// Not homogeneous, and no value of the unknown exponent makes it so;
-    /// the first pair of dimensions that differ.
+    /// the first pair of dimensions that differ (boxed: they are large, and
+    /// the other verdicts small).
     Not {
-        first: LinearDimension,
-        second: LinearDimension,
+        first: Box<LinearDimension>,
+        second: Box<LinearDimension>,
     },
 }
 
@@ -946,8 +947,8 @@ fn solve(
             if u.is_zero() {
                 if !c.is_zero() {
                     return Ok(Verdict::Not {
-                        first: *a,
-                        second: *b,
+                        first: Box::new(*a),
+                        second: Box::new(*b),
                     });
                 }
                 continue;
@@ -960,8 +961,8 @@ fn solve(
             match exponent {
                 Some(e) if e != value => {
                     return Ok(Verdict::Not {
-                        first: *a,
-                        second: *b,
+                        first: Box::new(*a),
+                        second: Box::new(*b),
                     })
                 }
                 _ => exponent = Some(value),
@@ -1027,8 +1028,8 @@ mod tests {
     #[test]
     fn exponents_read_as_text() {
         let d = LinearDimension {
-            fixed: [0, -1, 0, 0, 0, 0, 0].map(|x| Ratio::int(x)),
-            unknown: [0, 1, 0, 0, 0, 0, 0].map(|x| Ratio::int(x)),
+            fixed: [0, -1, 0, 0, 0, 0, 0].map(Ratio::int),
+            unknown: [0, 1, 0, 0, 0, 0, 0].map(Ratio::int),
         };
         assert_eq!(d.text("S"), "m^(S-1)");
         assert_eq!(

@@ -123,7 +123,7 @@ impl Law {
                 }
                 let eps_power = k * (sigma_y / POWER_LAW_STRESS_UNIT).powf(m);
                 let eps_y = sigma_y / e;
-                if !(eps_power >= eps_y * (1.0 - 1e-9)) {
+                if eps_power.is_nan() || eps_power < eps_y * (1.0 - 1e-9) {
                     return Err(MaterialError::PowerBelowElastic { eps_power, eps_y });
                 }
             }

@@ -112,7 +112,7 @@ pub fn linear_ticks(lo: f64, hi: f64) -> (Vec<f64>, f64) {
     let step = [1.0, 2.0, 5.0, 10.0]
         .iter()
         .map(|m| m * magnitude)
-        .find(|step| (span / step).floor() as usize + 1 <= MAX_TICKS)
+        .find(|step| ((span / step).floor() as usize) < MAX_TICKS)
         .unwrap_or(10.0 * magnitude);
     let first = (lo / step - 1e-9).ceil() as i64;
     let last = (hi / step + 1e-9).floor() as i64;
