@@ -2,7 +2,7 @@
 //! over a range while the others stay as they are, and chosen numeric
 //! results are collected from the calculator's pure `compute`. No web types.
 
-use crate::form::{validate, FieldState};
+use crate::form::validate_number;
 use crate::message::Message;
 use crate::model::{Calculator, InputKind, OutValue, OutputKind, Values};
 
@@ -148,15 +148,10 @@ pub fn sweep(
         .collect();
     // Per point: None if it computed, else the reason.
     let mut failures: Vec<Option<Message>> = Vec::with_capacity(xs.len());
-    let mut values = values.clone();
-    let unit = field.quantity().map(|q| q.si_unit().symbol).unwrap_or("");
+    // Only the results: no plot is built at any point.
+    let mut values = values.clone().results_only();
     for &x in xs {
-        let state = FieldState {
-            text: x.to_string(),
-            unit,
-            massive: false,
-        };
-        let outcome = validate(field, &state).and_then(|value| {
+        let outcome = validate_number(field, x).and_then(|value| {
             values.insert(field.id, value);
             (calc.compute)(&values).map_err(|e| e.message.clone())
         });
@@ -185,7 +180,7 @@ pub fn sweep(
 
 /// The ends of the valid ranges: failing points before the first valid one,
 /// after the last one, and failing runs in between.
-fn limits(xs: &[f64], failures: &[Option<Message>]) -> Vec<Limit> {
+pub(crate) fn limits(xs: &[f64], failures: &[Option<Message>]) -> Vec<Limit> {
     let valid: Vec<usize> = (0..xs.len()).filter(|&i| failures[i].is_none()).collect();
     let (Some(&first), Some(&last)) = (valid.first(), valid.last()) else {
         return failures

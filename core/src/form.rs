@@ -237,6 +237,27 @@ fn check_bounds(
     }
 }
 
+/// Validates the SI value `si` of numeric input `input` against its bounds:
+/// what [`validate`] gives for that value typed in the SI unit, without
+/// writing and reading it (a sweep or a search tries hundreds of values).
+pub fn validate_number(input: &Input, si: f64) -> Result<Value, Message> {
+    match &input.kind {
+        InputKind::Number {
+            quantity, min, max, ..
+        } if si.is_finite() => {
+            check_bounds(si, *min, *max, *quantity, quantity.si_unit()).map(Value::Number)
+        }
+        _ => validate(
+            input,
+            &FieldState {
+                text: si.to_string(),
+                unit: input.quantity().map_or("", |q| q.si_unit().symbol),
+                massive: false,
+            },
+        ),
+    }
+}
+
 /// Validates one field: the value, or the message for the field's alert.
 pub fn validate(input: &Input, state: &FieldState) -> Result<Value, Message> {
     validate_with(input, state, DecimalMark::Point)

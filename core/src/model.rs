@@ -228,21 +228,54 @@ pub enum Value {
 }
 
 /// The validated inputs a compute function reads: a handful per calculator,
-/// so a list searched in order (no hash table to ship).
+/// so a list searched in order (no hash table to ship); and whether the
+/// caller wants the plots.
 #[derive(Debug, Clone, Default, PartialEq)]
-pub struct Values(Vec<(&'static str, Value)>);
+pub struct Values {
+    values: Vec<(&'static str, Value)>,
+    /// Only the results are wanted (a sweep, a search): `compute` skips
+    /// building its plots. Off by default: the page wants everything.
+    results_only: bool,
+}
 
 impl Values {
     /// Sets input `id` to `value`, replacing an earlier value.
     pub fn insert(&mut self, id: &'static str, value: Value) {
-        match self.0.iter_mut().find(|(k, _)| *k == id) {
+        match self.values.iter_mut().find(|(k, _)| *k == id) {
             Some((_, v)) => *v = value,
-            None => self.0.push((id, value)),
+            None => self.values.push((id, value)),
+        }
+    }
+
+    /// These values for a caller that reads only the results (and the
+    /// notes): `compute` then leaves [`Computed::plots`] empty, and its
+    /// results and notes are those it gives with the plots.
+    pub fn results_only(mut self) -> Self {
+        self.results_only = true;
+        self
+    }
+
+    /// Does the caller want the plots? Every `compute` asks before it
+    /// builds them.
+    pub fn wants_plots(&self) -> bool {
+        !self.results_only
+    }
+
+    /// The same inputs without input `id` (what a search over `id` depends on).
+    pub fn without(&self, id: &str) -> Values {
+        Values {
+            values: self
+                .values
+                .iter()
+                .filter(|(k, _)| *k != id)
+                .cloned()
+                .collect(),
+            results_only: self.results_only,
         }
     }
 
     fn get(&self, id: &'static str) -> Result<&Value, CalcError> {
-        self.0
+        self.values
             .iter()
             .find(|(k, _)| *k == id)
             .map(|(_, v)| v)

@@ -347,3 +347,32 @@ fn extreme_inputs_never_reach_the_page_as_infinity_or_nan() {
         }
     }
 }
+
+/// A caller that wants only the results (a sweep, a search) gets the same
+/// results and notes as the page, and no plots: every calculator with plots
+/// skips building them.
+#[test]
+fn results_only_are_the_results_without_the_plots() {
+    for calc in ALL {
+        let mut cases = vec![("defaults".to_string(), defaults(calc))];
+        for preset in calc.presets {
+            cases.push((format!("preset {}", preset.id), preset_states(calc, preset)));
+        }
+        for (what, states) in cases {
+            let values = impacts_core::form::collect_values(calc, &states).unwrap();
+            let full =
+                (calc.compute)(&values).unwrap_or_else(|e| panic!("{} {what}: {e:?}", calc.id));
+            let only = (calc.compute)(&values.clone().results_only())
+                .unwrap_or_else(|e| panic!("{} {what}, results only: {e:?}", calc.id));
+            assert_eq!(only.values, full.values, "{} {what}", calc.id);
+            assert_eq!(only.notes, full.notes, "{} {what}", calc.id);
+            assert!(only.plots.is_empty(), "{} {what}: plots built", calc.id);
+            assert_eq!(
+                full.plots.len(),
+                calc.plots.len(),
+                "{} {what}: every plot with them",
+                calc.id
+            );
+        }
+    }
+}

@@ -91,6 +91,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         out.note(key::NOTE_SIGNS, vec![]);
     }
 
+    if !values.wants_plots() {
+        return crate::calculators::forced_vibration::finite_results(out);
+    }
     // |A1|, |A2| over 0…1.6 ω₂, clipped where the undamped curves run to infinity.
     let top = 1.6 * w2.max(w);
     let grid: Vec<f64> = (0..=CURVE_POINTS)

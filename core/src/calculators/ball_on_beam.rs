@@ -103,7 +103,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             .num("y_cont", c_cont * f.powf(2.0 / 3.0))
             .num("C0", c0)
             .num("C_cont", c_cont);
-        out.plots.push(energy_plot(e_imp, c0, c_cont, f));
+        if values.wants_plots() {
+            out.plots.push(energy_plot(e_imp, c0, c_cont, f));
+        }
         return Ok(out);
     }
     let beam = BallBeam {
@@ -146,7 +148,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         .num("sigma_bend_static", r.sigma_bend_static)
         .num("sigma_cont_static", r.sigma_cont_static);
     book_notes(&mut out, &beam, &r)?;
-    out.plots.push(energy_plot(r.e_imp, r.c0, r.c_cont, r.f));
+    if values.wants_plots() {
+        out.plots.push(energy_plot(r.e_imp, r.c0, r.c_cont, r.f));
+    }
     Ok(out)
 }
 

@@ -184,6 +184,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             ],
         );
     }
+    if !values.wants_plots() {
+        return Ok(out);
+    }
     out.plots.push(staircase(&bar, probe));
     out.plots.push(profile(at, probe));
     out.plots.push(lagrange(&bar, probe));

@@ -68,6 +68,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             ],
         );
     }
+    if !values.wants_plots() {
+        return crate::calculators::forced_vibration::finite_results(out);
+    }
     let (eta, zeta) = (forced.eta(), osc.zeta());
     let grid = eta_grid(false, eta);
     let xi_now = xi(eta, zeta);

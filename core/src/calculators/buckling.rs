@@ -103,6 +103,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         );
     }
 
+    if !values.wants_plots() {
+        return Ok(out);
+    }
     // σ_cr(λ) between a quarter of the current slenderness and beyond the
     // yield limit, cut at 1.5 times the larger of σ_Y and σ_cr.
     let lambda_hi = 2.0 * b.slenderness.max(lambda_lim.unwrap_or(0.0));

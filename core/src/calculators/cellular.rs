@@ -102,6 +102,9 @@ fn results(values: &Values) -> Result<Computed, CalcError> {
         );
     }
 
+    if !values.wants_plots() {
+        return Ok(out);
+    }
     let eps_end = 1.0 - (1.0 - eps_d) / 4f64.cbrt();
     let curve = |e: f64| layer.stress(sigma_pl, eps_d, e);
     let mut points = vec![(0.0, 0.0), (layer.eps_y, sigma_pl)];

@@ -79,6 +79,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         out.note(key::NOTE_MASSIVE, vec![]);
     }
 
+    if !values.wants_plots() {
+        return Ok(out);
+    }
     // Both bodies meet at x = 0, t = 0; straight lines before and after.
     let line = |v_before: f64, v_after: f64| {
         vec![

@@ -76,6 +76,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     if !(t_end.is_finite() && t_end > 0.0) {
         return Err(VibrationError::OutOfRange.into());
     }
+    if !values.wants_plots() {
+        return crate::calculators::forced_vibration::finite_results(out);
+    }
     let mut series = vec![Series::new(
         "x(t)",
         on_grid(0.0, t_end, &motion.x_on_grid(t_end, 1000)),

@@ -243,6 +243,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         );
     }
 
+    if !values.wants_plots() {
+        return finite_results(out);
+    }
     let grid = eta_grid(log, eta);
     let unbounded = forced.unbounded();
     let operating = |y: f64, label: Key| -> Vec<Marker> {

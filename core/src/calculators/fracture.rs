@@ -65,6 +65,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         .num("G_I", c.g_i)
         .num("G_C", c.g_c);
 
+    if !values.wants_plots() {
+        return Ok(out);
+    }
     // σ_cr(l) = K_C/(Y √l) is a straight line of slope −1/2 on log–log
     // axes; a decade either side of the crack and of the critical crack.
     let l_lo = 0.1 * l.min(c.l_cr);

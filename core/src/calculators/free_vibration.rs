@@ -55,6 +55,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     if amplitude > 0.0 {
         out.num("phi0", motion.phase().unwrap_or(0.0));
     }
+    if !values.wants_plots() {
+        return crate::calculators::forced_vibration::finite_results(out);
+    }
     let t_end = 4.0 * 2.0 * PI / w;
     let points: Vec<(f64, f64)> = crate::plot::on_grid(0.0, t_end, &motion.x_on_grid(t_end, 800));
     let mut series = vec![Series::new("x(t)", points, 0).strong()];

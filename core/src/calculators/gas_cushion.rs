@@ -105,6 +105,9 @@ fn results(values: &Values) -> Result<Computed, CalcError> {
             ],
         );
     }
+    if !values.wants_plots() {
+        return Ok(out);
+    }
     plots(&mut out, &cushion, &state);
     Ok(out)
 }

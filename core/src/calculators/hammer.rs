@@ -68,6 +68,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         .num("v1f", r.v1f)
         .num("v2f", r.v2f);
 
+    if !values.wants_plots() {
+        return Ok(out);
+    }
     let ratio = m2 / m1;
     let span = (2.5 * ratio).max(10.0);
     let curve = |forging: bool| {

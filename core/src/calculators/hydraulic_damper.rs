@@ -103,6 +103,9 @@ fn results(values: &Values) -> Result<Computed, CalcError> {
         out.num("t_b_real", t);
     }
     notes(&mut out, &damper, &real);
+    if !values.wants_plots() {
+        return Ok(out);
+    }
     plots(&mut out, &damper, &real);
     Ok(out)
 }

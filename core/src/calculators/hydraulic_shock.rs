@@ -61,6 +61,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         );
     }
 
+    if !values.wants_plots() {
+        return Ok(out);
+    }
     // p(t) is piecewise linear with corners at k·2L/c and t_close + k·2L/c:
     // both sides of every corner give the exact polyline.
     let t_r = h.t_reflect;

@@ -49,6 +49,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     let mut out = Computed::default();
     out.num("W", w).num("W_max", PI * f0 * x0).num("T", period);
 
+    if !values.wants_plots() {
+        return crate::calculators::forced_vibration::finite_results(out);
+    }
     // The loop F(x) over one period; its area is W.
     let points: Vec<(f64, f64)> = (0..=LOOP_POINTS)
         .map(|i| 2.0 * PI * i as f64 / LOOP_POINTS as f64)

@@ -106,6 +106,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         out.note(key::NOTE_NO_TABLE, vec![MessageArg::Count(TABLE_MASSES)]);
     }
 
+    if !values.wants_plots() {
+        return crate::calculators::forced_vibration::finite_results(out);
+    }
     // Mode shapes with the walls at 0 (and n + 1), scaled to max |component| = 1 (D10).
     let mut series = Vec::new();
     for j in 0..n.min(PLOTTED_MODES) {

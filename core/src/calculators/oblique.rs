@@ -101,6 +101,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         .num("v2n0", r.v2n0)
         .num("v2t0", r.v2t0);
 
+    if !values.wants_plots() {
+        return Ok(out);
+    }
     let largest = [
         r.v1n0, r.v1t0, r.v2n0, r.v2t0, r.v1n_f, r.v1t_f, r.v2n_f, r.v2t_f,
     ]

@@ -98,6 +98,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     out.num("J", beam.section.j)
         .num("Z", beam.section.z)
         .num("Z_pl", beam.section.z_pl);
+    if !values.wants_plots() {
+        return Ok(out);
+    }
     // Beyond M_M no state exists; the plots then show the limit, the fully
     // plastic section at M_M.
     let m_shown = m.min(beam.m_m);

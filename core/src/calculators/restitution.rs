@@ -61,6 +61,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         .num("v_impact", r.v_impact)
         .num("v_rebound", r.v_rebound)
         .num("hf", hf);
+    if !values.wants_plots() {
+        return Ok(out);
+    }
     out.plots.push(bounces(h0, r.e, values.num("g")?));
     Ok(out)
 }

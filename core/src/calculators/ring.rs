@@ -137,6 +137,9 @@ fn results(values: &Values) -> Result<Computed, CalcError> {
     if force > ring.f_yield() {
         out.note(key::NOTE_BEYOND_YIELD, vec![kn(ring.f_yield())]);
     }
+    if !values.wants_plots() {
+        return Ok(out);
+    }
     plots(&mut out, &ring, force);
     Ok(out)
 }

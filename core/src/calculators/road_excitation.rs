@@ -81,6 +81,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         out.num("y0_signed", road.y0_signed());
     }
 
+    if !values.wants_plots() {
+        return crate::calculators::forced_vibration::finite_results(out);
+    }
     // Body amplitude against speed up to twice the larger of the current and the resonant speed.
     let v_res = road.resonant_speed();
     let v_max = 2.5 * v_res.max(road.v);

@@ -83,6 +83,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         .num("ratio", p.ratio())
         .num("J", p.j)
         .num("S", p.area);
+    if !values.wants_plots() {
+        return Ok(out);
+    }
     out.plots.push(section_plot(&s, p.z_max));
     Ok(out)
 }

@@ -68,6 +68,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         out.note(key::NOTE_SELF_CENTRING, vec![]);
     }
 
+    if !values.wants_plots() {
+        return crate::calculators::forced_vibration::finite_results(out);
+    }
     let top = 4.0f64.max(1.25 * eta);
     let grid: Vec<f64> = (0..=CURVE_POINTS)
         .map(|i| top * i as f64 / CURVE_POINTS as f64)

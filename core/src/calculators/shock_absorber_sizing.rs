@@ -131,6 +131,9 @@ fn results(values: &Values) -> Result<Computed, CalcError> {
     if sizing.f_peak <= sizing.f_drive {
         out.note(key::NOTE_DRIVE_EXCEEDS, vec![]);
     }
+    if !values.wants_plots() {
+        return Ok(out);
+    }
     out.plots.push(energy_plot(&sizing, stroke));
     Ok(out)
 }

@@ -99,6 +99,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         );
     }
 
+    if !values.wants_plots() {
+        return Ok(out);
+    }
     // The course up to the stop (solid) and the rebound until the body leaves the spring (dashed).
     let n = 160;
     let course = |t0: f64, t1: f64| -> Result<Vec<(f64, f64, f64)>, CalcError> {

@@ -42,6 +42,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     let mut out = Computed::default();
     out.num("k", r.k).num("C", r.c);
 
+    if !values.wants_plots() {
+        return Ok(out);
+    }
     // Force–compression lines up to where the resultant carries 1 kN.
     let x_max = 1e3 / r.k;
     let line = |k: f64| vec![(0.0, 0.0), (x_max, k * x_max)];

@@ -77,6 +77,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         out.note(key::NOTE_BOOK_KNEE, vec![mm(pair.x_knee), mm(pair.delta1)]);
     }
 
+    if !values.wants_plots() {
+        return Ok(out);
+    }
     let x_end = (1.5 * pair.x_knee).max(1.15 * state.x);
     let curve = |energy: bool| {
         sample(0.0, x_end, 240, |x| {

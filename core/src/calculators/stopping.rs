@@ -194,6 +194,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         .num("F_at", at.force);
     book_notes(&mut out, &s);
     design(&mut out, values, m, v0, design_case)?;
+    if !values.wants_plots() {
+        return Ok(out);
+    }
     plots(&mut out, &s, probe, &at)?;
     Ok(out)
 }

@@ -73,6 +73,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         }
     }
 
+    if !values.wants_plots() {
+        return Ok(out);
+    }
     let mut forces = Vec::new();
     let mut velocities = Vec::new();
     for (color, p) in r.profiles.iter().enumerate() {

@@ -76,6 +76,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         .num("w_el", p.w_el)
         .num("w_pl", p.w_pl);
 
+    if !values.wants_plots() {
+        return Ok(out);
+    }
     // The curve to well beyond the point and the yield strain; the energy
     // under it up to the point, split by the elastic unloading line.
     let eps_end = (1.4 * p.eps).max(3.0 * p.eps_y);

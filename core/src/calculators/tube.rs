@@ -79,6 +79,9 @@ fn results(values: &Values) -> Result<Computed, CalcError> {
             color: 0,
         });
     }
+    if !values.wants_plots() {
+        return Ok(out);
+    }
     out.plots.push(Plot {
         series,
         fills,

@@ -114,6 +114,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         ));
     }
 
+    if !values.wants_plots() {
+        return Ok(out);
+    }
     // The creep curve, the jump down at unloading and the recovery.
     let n = 240;
     let mut load: Vec<(f64, f64)> = Vec::new();

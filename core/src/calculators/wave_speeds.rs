@@ -78,6 +78,9 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         .num("transit_time", w.transit_time)
         .num("round_trip_time", w.round_trip_time);
 
+    if !values.wants_plots() {
+        return Ok(out);
+    }
     // c₁/c grows without bound at μ → 0.5; the axis stops where it is 3.
     let mu_end = 0.48_f64.max(mu);
     // From 0, or from an auxetic μ < 0 with a margin that stays above −1.

@@ -63,6 +63,9 @@ fn results(values: &Values) -> Result<Computed, CalcError> {
     if force > bar.f_yield() {
         out.note(key::NOTE_BEYOND_YIELD, vec![]);
     }
+    if !values.wants_plots() {
+        return Ok(out);
+    }
     // The moment at the folds as the force rises: elastic M = F a up to the
     // hinges, then the stages the book names (first yield, hinge, M_pl √2).
     let f_end = (1.2 * bar.m_final() / bar.a).max(force);
