@@ -4,13 +4,14 @@
 
 use crate::calculators::ALL;
 use crate::message::Key;
-use crate::{explore, form, model, physics, plot, query, units};
+use crate::{explore, form, goal, model, physics, plot, query, units};
 
 /// The keys the core's modules declare, calculators' included.
 pub fn all_keys() -> impl Iterator<Item = Key> {
-    let modules: [&[Key]; 22] = [
+    let modules: [&[Key]; 23] = [
         explore::key::KEYS,
         form::key::KEYS,
+        goal::key::KEYS,
         model::key::KEYS,
         physics::key::KEYS,
         physics::absorbers::key::KEYS,
