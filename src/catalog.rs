@@ -9,17 +9,19 @@ use crate::{present, ui};
 
 /// The keys this crate's modules declare.
 pub fn all_keys() -> impl Iterator<Item = Key> {
-    let modules: [&[Key]; 15] = [
+    let modules: [&[Key]; 17] = [
         present::key::KEYS,
         ui::animation::key::KEYS,
         ui::app::key::KEYS,
         ui::embed::key::KEYS,
         ui::export::key::KEYS,
         ui::field::key::KEYS,
+        ui::goal::key::KEYS,
         ui::index::key::KEYS,
         ui::language::key::KEYS,
         ui::offline::key::KEYS,
         ui::page::key::KEYS,
+        ui::panel::key::KEYS,
         ui::pins::key::KEYS,
         ui::rows::key::KEYS,
         ui::scrub::key::KEYS,

@@ -159,22 +159,7 @@ pub fn to_query_value_with(input: &Input, state: &FieldState, mark: DecimalMark)
             if state.massive {
                 MASSIVE.to_string()
             } else {
-                // A bare number is written with its display unit; any other
-                // text (with its own unit, or not a number) as typed.
-                let text = state.text.trim();
-                let text = match mark {
-                    DecimalMark::Point => text.to_string(),
-                    DecimalMark::Comma => text.replacen(',', ".", 1),
-                };
-                let bare_number = split_number_text(&text).is_some_and(|(_, rest)| rest.is_empty());
-                if bare_number && state.unit != quantity.si_unit().symbol {
-                    // `3.7` in `1/mm` is written `3.7/mm`: `3.71/mm` would
-                    // read as 3.71 per millimetre.
-                    let unit = state.unit.strip_prefix('1').unwrap_or(state.unit);
-                    format!("{text}{unit}")
-                } else {
-                    text
-                }
+                quantity_query_value(*quantity, &state.text, state.unit, mark)
             }
         }
         InputKind::List { .. } => match validate_with(input, state, mark) {
@@ -187,6 +172,32 @@ pub fn to_query_value_with(input: &Input, state: &FieldState, mark: DecimalMark)
         },
         InputKind::Choice { .. } => state.text.clone(),
         InputKind::Text { .. } => state.text.trim().to_string(),
+    }
+}
+
+/// The URL form of a quantity typed as `text` (with the decimal mark
+/// `mark`), a bare number read in the unit with symbol `unit`: a bare number
+/// is written with that unit (a bare number in a link is SI); any other text
+/// (with its own unit, or not a number) as typed, with a decimal point.
+pub fn quantity_query_value(
+    quantity: Quantity,
+    text: &str,
+    unit: &str,
+    mark: DecimalMark,
+) -> String {
+    let text = text.trim();
+    let text = match mark {
+        DecimalMark::Point => text.to_string(),
+        DecimalMark::Comma => text.replacen(',', ".", 1),
+    };
+    let bare_number = split_number_text(&text).is_some_and(|(_, rest)| rest.is_empty());
+    if bare_number && unit != quantity.si_unit().symbol {
+        // `3.7` in `1/mm` is written `3.7/mm`: `3.71/mm` would
+        // read as 3.71 per millimetre.
+        let unit = unit.strip_prefix('1').unwrap_or(unit);
+        format!("{text}{unit}")
+    } else {
+        text
     }
 }
 
@@ -250,7 +261,7 @@ pub fn validate_number(input: &Input, si: f64) -> Result<Value, Message> {
         _ => validate(
             input,
             &FieldState {
-                text: si.to_string(),
+                text: crate::decimal::shortest_scientific(si),
                 unit: input.quantity().map_or("", |q| q.si_unit().symbol),
                 massive: false,
             },

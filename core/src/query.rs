@@ -47,6 +47,15 @@ pub const SWEEP_SCALE: &str = "sweep_scale";
 pub const SWEEP_OUT: &str = "sweep_out";
 /// A pinned state (the encoded query of its inputs), once per pin.
 pub const PIN: &str = "pin";
+/// Design by target: the result, its target, the requirement (`eq`, `le`,
+/// `ge`), the input varied, its range and spacing.
+pub const GOAL: &str = "goal";
+pub const GOAL_TARGET: &str = "goal_target";
+pub const GOAL_OP: &str = "goal_op";
+pub const GOAL_VARY: &str = "goal_vary";
+pub const GOAL_FROM: &str = "goal_from";
+pub const GOAL_TO: &str = "goal_to";
+pub const GOAL_SCALE: &str = "goal_scale";
 
 /// Every parameter of the page, in the order a link writes them.
 pub const PAGE_PARAMS: &[PageParam] = &[
@@ -58,6 +67,13 @@ pub const PAGE_PARAMS: &[PageParam] = &[
     param(SWEEP_SCALE, Scope::Calculator),
     param(SWEEP_OUT, Scope::Calculator),
     param(PIN, Scope::Calculator),
+    param(GOAL, Scope::Calculator),
+    param(GOAL_TARGET, Scope::Calculator),
+    param(GOAL_OP, Scope::Calculator),
+    param(GOAL_VARY, Scope::Calculator),
+    param(GOAL_FROM, Scope::Calculator),
+    param(GOAL_TO, Scope::Calculator),
+    param(GOAL_SCALE, Scope::Calculator),
     param(LANGUAGE, Scope::Site),
 ];
 
@@ -348,9 +364,16 @@ mod tests {
             keep_page_params("?c=stopping&m=3", "?c=stopping&sweep=m&pin=m%3D2&lang=cs"),
             "?c=stopping&m=3&sweep=m&pin=m%3D2&lang=cs"
         );
-        // Another calculator leaves the sweep and the pins behind.
         assert_eq!(
-            keep_page_params("?c=hammer", "?c=stopping&sweep=m&embed=1"),
+            keep_page_params(
+                "?c=spring-impact&k=600000",
+                "?c=spring-impact&goal=a_max&goal_target=10g&goal_vary=k&goal_op=le&goal_from=50N/mm&goal_to=5000N/mm&goal_scale=log"
+            ),
+            "?c=spring-impact&k=600000&goal=a_max&goal_target=10g&goal_vary=k&goal_op=le&goal_from=50N/mm&goal_to=5000N/mm&goal_scale=log"
+        );
+        // Another calculator leaves the sweep, the pins and the goal behind.
+        assert_eq!(
+            keep_page_params("?c=hammer", "?c=stopping&sweep=m&goal=x_b&embed=1"),
             "?c=hammer&embed=1"
         );
     }

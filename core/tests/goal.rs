@@ -325,7 +325,10 @@ fn a_change_of_side_across_refused_points_is_a_gap_not_a_root() {
     assert!(found.roots.is_empty(), "{found:?}");
     assert_eq!(found.gaps.len(), 1);
     let (a, b) = found.gaps[0];
-    assert!((0.39..=0.4).contains(&a) && (0.6..0.61).contains(&b), "{a} {b}");
+    assert!(
+        (0.39..=0.4).contains(&a) && (0.6..0.61).contains(&b),
+        "{a} {b}"
+    );
     assert!(matches!(found.limits[..], [Limit::Between { .. }]));
     // Elsewhere the roots are found as usual.
     let found = search(&GAPPED, &values, &goal(Requirement::Equals, 0.25), &xs);

@@ -3,8 +3,9 @@
 //!
 //! Layers, each using only those below it: [`app`] (the site) → [`page`]
 //! (one calculator) → the parts of a page (fields, results, plots, sweep,
-//! pins, export, share, embed, language) → [`state`] (field signals, the
-//! address bar, navigation) → the presenter, the drawing and the core.
+//! design by target, pins, export, share, embed, language) → [`state`]
+//! (field signals, the address bar, navigation) → the presenter, the
+//! drawing and the core.
 
 pub(crate) mod animation;
 pub(crate) mod app;
@@ -13,11 +14,13 @@ pub(crate) mod embed;
 pub(crate) mod export;
 pub(crate) mod field;
 mod frame;
+pub(crate) mod goal;
 pub(crate) mod index;
 pub(crate) mod language;
 mod markup;
 pub(crate) mod offline;
 pub(crate) mod page;
+pub(crate) mod panel;
 pub(crate) mod pins;
 mod plot_view;
 mod plot_worker;

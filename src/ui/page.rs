@@ -12,6 +12,7 @@ use crate::present::{calc_text, message, text, text_with, title};
 use crate::ui::clipboard::copy_text;
 use crate::ui::export::ResultsCopy;
 use crate::ui::field::Field;
+use crate::ui::goal::GoalPanel;
 use crate::ui::pins;
 use crate::ui::plot_view::PlotView;
 use crate::ui::results::Results;
@@ -171,6 +172,7 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
                         </div>
                     </Show>
                     <SweepPanel calc=calc outcome=outcome fields=fields/>
+                    <GoalPanel calc=calc outcome=outcome fields=fields states=states/>
                 </div>
             </div>
             <div class="explain">

@@ -6,26 +6,20 @@
 
 use leptos::prelude::*;
 
-use impacts_core::explore::{
-    plottable_outputs, spacing, sweep, sweepable_inputs, Limit, Scale, POINTS,
-};
-use impacts_core::form::{
-    collect_values, from_query_value, is_active, to_query_value, FieldState, Outcome,
-};
+use impacts_core::explore::{plottable_outputs, spacing, sweep, sweepable_inputs, Scale, POINTS};
+use impacts_core::form::{collect_values, is_active, to_query_value, FieldState, Outcome};
 use impacts_core::message::{message, Key, Label, Message, MessageArg};
 use impacts_core::model::{Calculator, Input, OutValue, OutputKind};
 use impacts_core::plot::{Axis, Marker, Plot, Series};
 use impacts_core::query::{
     pair, parse_query, scope_of, Scope, SWEEP, SWEEP_FROM, SWEEP_OUT, SWEEP_SCALE, SWEEP_TO,
 };
-use impacts_core::units::{
-    format_plain, has_explicit_unit, measure, parse_quantity, round_sig, Quantity,
-};
+use impacts_core::units::{format_plain, parse_quantity, round_sig, Quantity};
 
 use crate::present::{input_name, message as message_text, text, unit_label};
 use crate::ui::export::{plot_csv, save_csv};
 use crate::ui::markup::symbol;
-use crate::ui::plot_view::live_canvas;
+use crate::ui::panel::{limit_messages, select_field, text_field, PanelCanvas};
 use crate::ui::state::{replace_page_params, Fields};
 
 /// Is `key` one of the sweep's parameters?
@@ -49,15 +43,9 @@ fn input_of(calc: &'static Calculator, id: &str) -> Option<&'static Input> {
     sweepable_inputs(calc).find(|i| i.id == id)
 }
 
-/// A URL value as panel text: a bare (SI) number gets its SI unit written out.
+/// A URL value as panel text, in the swept field's quantity.
 fn panel_text(input: &Input, raw: &str) -> String {
-    let quantity = input.quantity().unwrap_or(Quantity::Dimensionless);
-    let si = quantity.si_unit().symbol;
-    if has_explicit_unit(raw) || si.is_empty() || from_query_value(input, raw).is_err() {
-        raw.to_string()
-    } else {
-        format!("{raw} {si}")
-    }
+    crate::ui::panel::panel_text(input.quantity().unwrap_or(Quantity::Dimensionless), raw)
 }
 
 fn spec_from_query(calc: &'static Calculator, search: &str) -> Spec {
@@ -174,25 +162,12 @@ fn sweep_plot(
     let values = collect_values(calc, states)
         .map_err(|_| vec![Message::key(crate::present::key::PAGE_FIX_INPUTS)])?;
     let result = sweep(calc, &values, field.id, &xs, &same).ok_or_else(unknown_input)?;
-    let at = |x: f64| measure(x, quantity, unit.symbol);
-    let symbol = field.symbol;
-    let why = |m: &Message| MessageArg::sentence(m.clone());
-    notes.extend(result.limits.iter().map(|limit| match limit {
-        Limit::Below { x, message } => {
-            message!(key::SWEEP_LIMIT_BELOW, symbol, at(*x), why(message))
-        }
-        Limit::Above { x, message } => {
-            message!(key::SWEEP_LIMIT_ABOVE, symbol, at(*x), why(message))
-        }
-        Limit::Between { from, to, message } => message!(
-            key::SWEEP_LIMIT_BETWEEN,
-            symbol,
-            at(*from),
-            at(*to),
-            why(message)
-        ),
-        Limit::Everywhere { message } => message!(key::SWEEP_LIMIT_EVERYWHERE, why(message)),
-    }));
+    notes.extend(limit_messages(
+        &result.limits,
+        field.symbol,
+        quantity,
+        unit.symbol,
+    ));
     if result.curves.iter().all(|c| c.points.is_empty()) {
         return Err(notes);
     }
@@ -326,41 +301,39 @@ pub fn SweepPanel(
     };
     // A calculator without a plain numeric input (only lists, choices) has nothing to sweep.
     let offered = sweepable_inputs(calc).next().is_some();
-    view! {
-        <Show when=move || offered>
+    let inputs = std::iter::once(("", text(key::SWEEP_NONE)))
+        .chain(
+            sweepable_inputs(calc)
+                .map(|i| (i.id, format!("{} — {}", i.symbol, input_name(calc, i)))),
+        )
+        .collect();
+    let scales = vec![("lin", text(key::SWEEP_LIN)), ("log", text(key::SWEEP_LOG))];
+    let range_unit = move || {
+        unit_label(
+            &spec
+                .with(|s| input_of(calc, &s.input))
+                .and_then(Input::quantity)
+                .unwrap_or(Quantity::Dimensionless)
+                .unit_or_si(field_unit()),
+        )
+        .to_string()
+    };
+    offered.then(move || view! {
         <section class="sweep" data-sweep="">
             <h2>{text(key::SWEEP_TITLE)}</h2>
             <div class="sweep-controls">
-                <label>
-                    {text(key::SWEEP_INPUT)} " "
-                    <select data-sweep-input="" prop:value=move || spec.with(|s| s.input.clone())
-                        on:change=move |ev| choose_input(event_target_value(&ev))>
-                        <option value="">{text(key::SWEEP_NONE)}</option>
-                        {sweepable_inputs(calc)
-                            .map(|i| view! { <option value=i.id>{i.symbol} " — " {input_name(calc, i)}</option> })
-                            .collect_view()}
-                    </select>
-                </label>
-                <Show when=has_sweep>
-                    <label>
-                        {text(key::SWEEP_FROM)} " "
-                        <input type="text" data-sweep-from="" size="10" prop:value=move || spec.with(|s| s.from.clone())
-                            on:input=move |ev| spec.update(|s| s.from = event_target_value(&ev))/>
-                    </label>
-                    <label>
-                        {text(key::SWEEP_TO)} " "
-                        <input type="text" data-sweep-to="" size="10" prop:value=move || spec.with(|s| s.to.clone())
-                            on:input=move |ev| spec.update(|s| s.to = event_target_value(&ev))/>
-                        " " {move || unit_label(&spec.with(|s| input_of(calc, &s.input)).and_then(Input::quantity).unwrap_or(Quantity::Dimensionless).unit_or_si(field_unit()))}
-                    </label>
-                    <label>
-                        {text(key::SWEEP_SCALE)} " "
-                        <select data-sweep-scale="" prop:value=move || spec.with(|s| s.scale.word())
-                            on:change=move |ev| spec.update(|s| s.scale = Scale::from_word(&event_target_value(&ev)).unwrap_or(Scale::Linear))>
-                            <option value="lin">{text(key::SWEEP_LIN)}</option>
-                            <option value="log">{text(key::SWEEP_LOG)}</option>
-                        </select>
-                    </label>
+                {select_field(key::SWEEP_INPUT, "data-sweep-input", inputs,
+                    Signal::derive(move || spec.with(|s| s.input.clone())), Callback::new(choose_input))}
+                <span class="panel-more" hidden=move || !has_sweep()>
+                    {text_field(key::SWEEP_FROM, "data-sweep-from",
+                        Signal::derive(move || spec.with(|s| s.from.clone())), None,
+                        Callback::new(move |v| spec.update(|s| s.from = v)))}
+                    {text_field(key::SWEEP_TO, "data-sweep-to",
+                        Signal::derive(move || spec.with(|s| s.to.clone())), Some(Signal::derive(range_unit)),
+                        Callback::new(move |v| spec.update(|s| s.to = v)))}
+                    {select_field(key::SWEEP_SCALE, "data-sweep-scale", scales,
+                        Signal::derive(move || spec.with(|s| s.scale.word().to_string())),
+                        Callback::new(move |v: String| spec.update(|s| s.scale = Scale::from_word(&v).unwrap_or(Scale::Linear))))}
                     <fieldset class="sweep-outputs">
                         <legend>{text(key::SWEEP_OUTPUTS)}</legend>
                         {plottable_outputs(calc)
@@ -385,29 +358,20 @@ pub fn SweepPanel(
                             })
                             .collect_view()}
                     </fieldset>
-                </Show>
+                </span>
             </div>
             {move || messages().into_iter().map(|m| view! { <p class="sweep-message" data-sweep-message="">{m}</p> }).collect_view()}
             <Show when=move || plot.with(Option::is_some)>
                 <figure class="plot">
                     <figcaption>{text(key::SWEEP_TITLE)}</figcaption>
-                    <SweepCanvas plot=plot/>
+                    <PanelCanvas id="sweep" plot=plot label=text(key::SWEEP_TITLE)/>
                     <div class="plot-export">
                         <button type="button" class="secondary" data-export-csv="sweep" on:click=csv>{text(crate::present::key::EXPORT_CSV)}</button>
                     </div>
                 </figure>
             </Show>
         </section>
-        </Show>
-    }
-}
-
-/// The sweep's canvas, redrawn in the next frame whenever the plot or the
-/// canvas size changes (when off screen, once it comes near).
-#[component]
-fn SweepCanvas(plot: Memo<Option<Plot>>) -> impl IntoView {
-    let (canvas_ref, _) = live_canvas("sweep", plot);
-    view! { <canvas node_ref=canvas_ref data-plot="sweep" role="img" aria-label=text(key::SWEEP_TITLE)></canvas> }
+    })
 }
 
 /// The keys of the language tables that this module's texts use.
@@ -420,10 +384,6 @@ pub(crate) mod key {
         SWEEP_ERROR_NO_OUTPUT = "sweep.error.no_output",
         SWEEP_FROM = "sweep.from",
         SWEEP_INPUT = "sweep.input",
-        SWEEP_LIMIT_ABOVE = "sweep.limit.above",
-        SWEEP_LIMIT_BELOW = "sweep.limit.below",
-        SWEEP_LIMIT_BETWEEN = "sweep.limit.between",
-        SWEEP_LIMIT_EVERYWHERE = "sweep.limit.everywhere",
         SWEEP_LIN = "sweep.lin",
         SWEEP_LOG = "sweep.log",
         SWEEP_NONE = "sweep.none",
