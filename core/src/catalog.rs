@@ -1,10 +1,10 @@
 //! Every key of the language tables that the core can emit: the keys each
-//! module declares with [`keys!`](crate::keys), and each calculator's own
-//! (its description's `keys`, and those derived from its ids).
+//! module declares with [`keys!`](crate::keys), calculators' included (the
+//! keys derived from a calculator's ids come from its description). Only
+//! the tests walk this list, so that none of it is shipped.
 
-use crate::calculators::ALL;
 use crate::message::Key;
-use crate::{explore, form, model, physics, plot, query, units};
+use crate::{calculators, explore, form, model, physics, plot, query, units};
 
 /// The keys the core's modules declare, calculators' included.
 pub fn all_keys() -> impl Iterator<Item = Key> {
@@ -32,9 +32,44 @@ pub fn all_keys() -> impl Iterator<Item = Key> {
         units::key::KEYS,
         units::expression::key::KEYS,
     ];
-    modules
-        .into_iter()
-        .chain(ALL.iter().map(|calc| calc.keys))
-        .flatten()
-        .copied()
+    let calculators: [&[Key]; 37] = [
+        calculators::absorber::key::KEYS,
+        calculators::ball_on_beam::key::KEYS,
+        calculators::bar_impact::key::KEYS,
+        calculators::beam_vibration::key::KEYS,
+        calculators::buckingham::key::KEYS,
+        calculators::buckling::key::KEYS,
+        calculators::cellular::key::KEYS,
+        calculators::collision::key::KEYS,
+        calculators::damped_vibration::key::KEYS,
+        calculators::forced_vibration::key::KEYS,
+        calculators::fracture::key::KEYS,
+        calculators::free_vibration::key::KEYS,
+        calculators::gas_cushion::key::KEYS,
+        calculators::hammer::key::KEYS,
+        calculators::homogeneity::key::KEYS,
+        calculators::hydraulic_damper::key::KEYS,
+        calculators::hydraulic_shock::key::KEYS,
+        calculators::hysteresis::key::KEYS,
+        calculators::material_tests::key::KEYS,
+        calculators::modes::key::KEYS,
+        calculators::oblique::key::KEYS,
+        calculators::plastic_bending::key::KEYS,
+        calculators::ring::key::KEYS,
+        calculators::road_excitation::key::KEYS,
+        calculators::scaling::key::KEYS,
+        calculators::section_moduli::key::KEYS,
+        calculators::shaft::key::KEYS,
+        calculators::shock_absorber_sizing::key::KEYS,
+        calculators::spring_impact::key::KEYS,
+        calculators::springs::key::KEYS,
+        calculators::springs_limited::key::KEYS,
+        calculators::stopping::key::KEYS,
+        calculators::stopping_compare::key::KEYS,
+        calculators::stress_strain::key::KEYS,
+        calculators::tube::key::KEYS,
+        calculators::viscoelastic::key::KEYS,
+        calculators::zigzag::key::KEYS,
+    ];
+    modules.into_iter().chain(calculators).flatten().copied()
 }

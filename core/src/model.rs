@@ -28,9 +28,6 @@ pub struct Calculator {
     /// Ids of the plots `compute` draws, in display order.
     pub plots: &'static [&'static str],
     pub presets: &'static [Preset],
-    /// The keys of its notes and labels beside those derived from its ids
-    /// (`key::KEYS` of its module).
-    pub keys: &'static [Key],
     /// Maps valid inputs to results, plots and notes.
     pub compute: fn(&Values) -> Result<Computed, CalcError>,
 }

@@ -50,7 +50,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "detuned", values: "m1=1000&k1=1000 kN/m&m2=100&k2=100 kN/m&F0=300&Omega=27 rad/s&b2=0" },
         Preset { id: "den-hartog", values: "m1=1000&k1=1000 kN/m&m2=100&k2=82.64 kN/m&F0=300&Omega=28.75 rad/s&b2=1061 N·s/m" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

@@ -82,7 +82,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "example-2", values: "mode=ball-beam&m=2.0943951e-9 kg&v0=1&R_ball=0.01 mm&E_ball=370 GPa&mu_ball=0.25&E_beam=70 GPa&mu_beam=0.25&b=10 mm&t=3 mm&l=100 mm&bending=contact-only" },
         Preset { id: "example-1-compliances", values: "mode=compliances&E_imp=16.067 mJ&C0=0.0132 mm/N&C_cont=0.261 µm/N^(2/3)" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

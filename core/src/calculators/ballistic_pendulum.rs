@@ -37,7 +37,6 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &[],
     presets: &[Preset { id: "problem-3", values: "m1=0.01 kg&m2=10&R=3&measure=h&h=5" }],
-    keys: &[],
     compute,
 };
 

@@ -66,7 +66,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "light", values: "E=210 GPa&rho=7850&S=1 cm²&L=1&M=0.3925&v0=1&end=fixed&window=3&t=0.1 ms" },
         Preset { id: "concrete-spall", values: "E=44 GPa&rho=1950&S=100 cm²&L=1&M=10&v0=2&end=free&R_t=3 MPa&window=3&t=0.3 ms" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

@@ -40,7 +40,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "motor-on-beam", values: "E=210 GPa&J=1000 cm⁴&l=4&m=500&F0=1 kN&Omega=500 rpm&b=0" },
         Preset { id: "near-resonance", values: "E=210 GPa&J=1000 cm⁴&l=4&m=500&F0=1 kN&Omega=1500 rpm&b=2000" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

@@ -38,7 +38,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "brake-wear", values: "vars=w:m/s,v:m/s,p:N/m^2&repeat=v,p" },
         Preset { id: "brake-wear-hardness", values: "vars=w:m/s,v:m/s,p:N/m^2,H:N/m^2&repeat=v,H" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

@@ -48,7 +48,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "a7-clamped", values: "E=210 GPa&J=10000 mm⁴&S=314.159 mm²&Z=785.398 mm³&l=1 m&ends=clamped-clamped&sigma_Y=0&d=0" },
         Preset { id: "a7-clamped-pinned", values: "E=210 GPa&J=10000 mm⁴&S=314.159 mm²&Z=785.398 mm³&l=1 m&ends=clamped-pinned&sigma_Y=0&d=0" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

@@ -48,7 +48,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "aluminium-honeycomb", values: "density=relative&rho_rel=0.03&t=0.025 mm&L=6 mm&E=70 GPa&c_end=0.25&sigma_pl=1.5 MPa&E_star=300 MPa&eps_d=0.75&A=100 cm²&E_abs=500 J" },
         Preset { id: "polymer-foam", values: "density=densities&rho_star=50 kg/m³&rho=1050 kg/m³&t=0.05 mm&L=1 mm&E=3 GPa&c_end=0.25&sigma_pl=0.3 MPa&E_star=10 MPa&eps_d=0.7&A=400 cm²&E_abs=200 J" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

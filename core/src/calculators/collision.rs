@@ -50,7 +50,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "case-d", values: "m1=1&m2=inf&v10=1&v20=-1&e=1" },
         Preset { id: "clay", values: "m1=1&m2=1&v10=1&v20=-1&e=0" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

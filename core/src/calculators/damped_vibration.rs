@@ -39,7 +39,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "critical", values: "m=100&k=19620&b=2801.428207&x0=20 mm&v0=0" },
         Preset { id: "over", values: "m=100&k=19620&b=8000&x0=20 mm&v0=0" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

@@ -63,7 +63,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "isolation", values: "m=100&k=100 kN/m&b=632.5&F0=1 kN&Omega=94.87 rad/s" },
         Preset { id: "heavy-damping", values: "m=100&k=100 kN/m&b=4473&F0=1 kN&Omega=30 rad/s" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

@@ -44,7 +44,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "glass", values: "K_C=0.75 MPa·√m&E=70 GPa&nu=0.22&sigma=50 MPa&l=0.05 mm&Y=1.98" },
         Preset { id: "epoxy", values: "K_C=0.5 MPa·√m&E=3 GPa&nu=0.35&sigma=20 MPa&l=0.5 mm&Y=1.98" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

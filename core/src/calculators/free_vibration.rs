@@ -37,7 +37,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "heavy-spring", values: "m=100&k=19620&x0=20 mm&v0=0&m_s=30" },
         Preset { id: "kicked", values: "m=1&k=1 kN/m&x0=0&v0=1&m_s=0" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

@@ -46,7 +46,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "half-adiabatic", values: "p0=1 bar&S=100 cm²&H0=100 mm&n=1.4&given=compression&delta=50 mm&ambient=p0" },
         Preset { id: "vacuum-behind", values: "p0=1 bar&S=100 cm²&H0=100 mm&n=1.4&given=energy&E=50 J&ambient=given&p_amb=0" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

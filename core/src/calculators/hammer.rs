@@ -45,7 +45,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "forging", values: "m1=500&m2=10 t&drive=height&h=1.2&e=0" },
         Preset { id: "pile", values: "m1=3 t&m2=1 t&drive=height&h=1&e=0" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

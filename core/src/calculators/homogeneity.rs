@@ -30,7 +30,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "falling-body", values: "formula=y = y0 + v0*t + g*t^2/2&vars=y:m,y0:m,v0:m/s,g:m/s^2,t:s" },
         Preset { id: "wrong-formula", values: "formula=y = y0 + v0*t^2&vars=y:m,y0:m,v0:m/s,t:s" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

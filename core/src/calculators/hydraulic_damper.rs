@@ -59,7 +59,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "lighter", values: "m=500 kg&v0=1.5 m/s&m_real=200 kg&v0_real=1.5 m/s" },
         Preset { id: "faster", values: "m=500 kg&v0=1.5 m/s&m_real=500 kg&v0_real=2 m/s" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

@@ -36,7 +36,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "water-gradual", values: "K=2.1 GPa&rho=1000&v0=2&L_pipe=500&t_close=3 s" },
         Preset { id: "oil", values: "K=1.5 GPa&rho=870&v0=5&L_pipe=10&t_close=5 ms" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

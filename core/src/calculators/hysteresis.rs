@@ -37,7 +37,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "lag-90", values: "F0=1 kN&x0=2 mm&phi=90 deg&omega=10 Hz" },
         Preset { id: "elastic", values: "F0=1 kN&x0=2 mm&phi=0 deg&omega=10 Hz" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

@@ -39,7 +39,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "s235", values: "L0=50 mm&Lu=63 mm&S0=78.54 mm²&Su=35 mm²&K=150 J&S_notch=0.8 cm²&sigma_Y=235 MPa&sigma_p=360 MPa" },
         Preset { id: "brittle", values: "L0=50 mm&Lu=53 mm&S0=78.54 mm²&Su=74 mm²&K=8 J&S_notch=0.8 cm²&sigma_Y=900 MPa&sigma_p=1000 MPa" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

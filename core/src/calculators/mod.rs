@@ -2,56 +2,56 @@
 //! a declarative description plus a pure compute function.
 
 mod ballistic_pendulum;
-mod collision;
-mod hammer;
-mod oblique;
+pub(crate) mod collision;
+pub(crate) mod hammer;
+pub(crate) mod oblique;
 mod restitution;
-mod spring_impact;
-mod springs;
-mod springs_limited;
-mod stopping;
-mod stopping_compare;
+pub(crate) mod spring_impact;
+pub(crate) mod springs;
+pub(crate) mod springs_limited;
+pub(crate) mod stopping;
+pub(crate) mod stopping_compare;
 // Chapter 3 modules
-mod bar_impact;
-mod hydraulic_shock;
+pub(crate) mod bar_impact;
+pub(crate) mod hydraulic_shock;
 mod wave_speeds;
 
 // Chapter 5 modules
-mod ball_on_beam;
-mod buckling;
-mod fracture;
-mod material_tests;
+pub(crate) mod ball_on_beam;
+pub(crate) mod buckling;
+pub(crate) mod fracture;
+pub(crate) mod material_tests;
 mod notch;
-mod plastic_bending;
-mod section_moduli;
-mod stress_strain;
-mod viscoelastic;
+pub(crate) mod plastic_bending;
+pub(crate) mod section_moduli;
+pub(crate) mod stress_strain;
+pub(crate) mod viscoelastic;
 
 // Chapter 6 modules
-mod cellular;
-mod gas_cushion;
-mod hydraulic_damper;
+pub(crate) mod cellular;
+pub(crate) mod gas_cushion;
+pub(crate) mod hydraulic_damper;
 mod representable;
-mod ring;
-mod shock_absorber_sizing;
-mod tube;
-mod zigzag;
+pub(crate) mod ring;
+pub(crate) mod shock_absorber_sizing;
+pub(crate) mod tube;
+pub(crate) mod zigzag;
 
 // Chapter 7 modules
-mod absorber;
-mod beam_vibration;
-mod damped_vibration;
-mod forced_vibration;
-mod free_vibration;
-mod hysteresis;
-mod modes;
-mod road_excitation;
-mod shaft;
+pub(crate) mod absorber;
+pub(crate) mod beam_vibration;
+pub(crate) mod damped_vibration;
+pub(crate) mod forced_vibration;
+pub(crate) mod free_vibration;
+pub(crate) mod hysteresis;
+pub(crate) mod modes;
+pub(crate) mod road_excitation;
+pub(crate) mod shaft;
 
 // Chapter 8 modules
-mod buckingham;
-mod homogeneity;
-mod scaling;
+pub(crate) mod buckingham;
+pub(crate) mod homogeneity;
+pub(crate) mod scaling;
 mod similarity;
 
 use crate::model::Calculator;

@@ -46,7 +46,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "uniform-3", values: "masses=1, 1, 1&springs=1000, 1000, 1000, 1000" },
         Preset { id: "building-5", values: "masses=10 t, 10 t, 10 t, 10 t, 10 t&springs=50 MN/m, 50 MN/m, 50 MN/m, 50 MN/m, 50 MN/m" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

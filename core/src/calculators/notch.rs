@@ -28,7 +28,6 @@ pub static CALCULATOR: Calculator = Calculator {
     presets: &[
         Preset { id: "hole", values: "alpha=3&sigma_nom=40 MPa&sigma_p=100 MPa" },
     ],
-    keys: &[],
     compute,
 };
 

@@ -49,7 +49,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "billiard", values: "m1=0.17&m2=0.17&v1=2&theta1=30&v2=0&theta2=0&e=0.82" },
         Preset { id: "wall", values: "m1=0.45&m2=inf&v1=10&theta1=45&v2=0&e=0.6" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

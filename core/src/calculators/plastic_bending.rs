@@ -49,7 +49,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "state-3", values: "b=20 mm&h=40 mm&sigma_Y=235 MPa&l=1 m&M=1600 N·m" },
         Preset { id: "state-4", values: "b=20 mm&h=40 mm&sigma_Y=235 MPa&l=1 m&M=1880 N·m" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

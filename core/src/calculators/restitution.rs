@@ -42,7 +42,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "ivory", values: "material=ivory&h0=1" },
         Preset { id: "clay", values: "material=clay&h0=1" },
     ],
-    keys: &[],
     compute,
 };
 

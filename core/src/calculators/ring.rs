@@ -57,7 +57,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "round-wire", values: "n=2&section=round&d=5 mm&R=30 mm&sigma_Y=300 MPa" },
         Preset { id: "tube-slice", values: "n=2&section=rectangle&b=100 mm&h=3 mm&R=50 mm&sigma_Y=250 MPa&plane_strain=on" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

@@ -48,7 +48,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "book-20", values: "m=100&k=19620&b=0&a=20 mm&L=1&v=20" },
         Preset { id: "damped", values: "m=100&k=19620&b=800&a=20 mm&L=1&v=5" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

@@ -34,7 +34,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "building-1-20", values: "L_p=20&L_m=1&law=strain-rate&v_p=10" },
         Preset { id: "ship-froude", values: "L_p=100&L_m=4&law=froude&v_p=10" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

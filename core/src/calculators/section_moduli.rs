@@ -46,7 +46,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "tube", values: "shape=tube&D=60 mm&d=50 mm" },
         Preset { id: "i-beam", values: "shape=i-beam&B=100 mm&H=200 mm&t_f=8.5 mm&t_w=5.6 mm" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

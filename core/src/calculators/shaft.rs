@@ -40,7 +40,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "below", values: "m=20&k=2000 kN/m&e=0.1 mm&Omega=2000 rpm" },
         Preset { id: "above", values: "m=20&k=2000 kN/m&e=0.1 mm&Omega=10000 rpm" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

@@ -63,7 +63,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "ramp", values: "motion=inclined&m=250 kg&h=500 mm&angle=20 deg&F=0&s=75 mm&cycles=60" },
         Preset { id: "swing-arm", values: "motion=rotating&J=20 kg·m²&omega=2 rad/s&T=50 N·m&R=0.5 m&s=25 mm&cycles=900" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

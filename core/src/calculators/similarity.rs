@@ -44,7 +44,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "water-pipe", values: "number=Re&u=1&d=50&nu=1" },
         Preset { id: "water-prandtl", values: "number=Pr&nu=1&a=0.143" },
     ],
-    keys: &[],
     compute,
 };
 

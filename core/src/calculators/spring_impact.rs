@@ -48,7 +48,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "bumper-50kmh", values: "m=1000&v0=50 km/h&k=500 N/mm" },
         Preset { id: "drop", values: "m=10&v0=0&k=20 N/mm&direction=vertical&h=0.5" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

@@ -28,7 +28,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "car-barrier", values: "k_list=500, 200&arrangement=series" },
         Preset { id: "parallel-pair", values: "k_list=500, 200&arrangement=parallel" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

@@ -42,7 +42,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "a8", values: "k1=2e5 N/m&k2=1.2e6 N/m&delta1=0.04 m&given=compression&x=60" },
         Preset { id: "bumper", values: "k1=200&k2=1200&delta1=40&given=impact&m=1000&v0=10 km/h" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

@@ -91,7 +91,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "viscous", values: "case=spring-viscous&m=1000&v0=10 km/h&k=500 N/mm&b=30 kN·s/m&t=30 ms" },
         Preset { id: "quadratic", values: "case=spring-quadratic&m=900&v0=4 m/s&k=300 N/mm&R=1.5&t=20 ms" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

@@ -39,7 +39,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "car-10kmh", values: "m=1000&v0=10 km/h&x_b=124.2 mm" },
         Preset { id: "train", values: "m=400 t&v0=15 km/h&x_b=1.5 m" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

@@ -42,7 +42,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "power-steel", values: "model=power&E=210 GPa&sigma_Y=235 MPa&K=2.4e-14&m=4.5&given=stress&sigma=300 MPa" },
         Preset { id: "ideal-steel", values: "model=ideal&E=210 GPa&sigma_Y=235 MPa&given=strain&eps=2 %" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

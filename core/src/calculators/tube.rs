@@ -38,7 +38,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "inversion", values: "F=50 kN&x=200 mm&m_abs=1.2 kg&record=none" },
         Preset { id: "measured", values: "F=50 kN&x=200 mm&m_abs=1.2 kg&record=list&F_list=0, 62, 48, 52, 50, 49, 51, 50, 50 kN" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

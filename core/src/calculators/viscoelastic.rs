@@ -50,7 +50,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "sls", values: "model=sls&E=2000 MPa&E2=1000 MPa&eta=500 GPa·s&sigma0=10 MPa&t_hold=1000 s&t_end=3000 s&t=500 s" },
         Preset { id: "prony", values: "model=prony&C0=0.5 GPa⁻¹&C_list=0.3, 0.2&tau_list=10, 1000&sigma0=10 MPa&t_hold=2000 s&t_end=5000 s&t=100 s" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

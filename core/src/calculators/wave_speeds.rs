@@ -48,7 +48,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "aluminium", values: "E=70 GPa&rho=2700&mu=0.33&E_pl=0.7 GPa&L=1" },
         Preset { id: "mu-0.45", values: "E=210 GPa&rho=7850&mu=0.45&E_pl=2.1 GPa&L=1" },
     ],
-    keys: &[],
     compute,
 };
 

@@ -40,7 +40,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "strip", values: "section=rectangle&b=10 mm&h=2 mm&a=20 mm&sigma_Y=250 MPa&F=50 N" },
         Preset { id: "wire", values: "section=round&d=3 mm&a=15 mm&sigma_Y=400 MPa&F=50 N" },
     ],
-    keys: key::KEYS,
     compute,
 };
 
