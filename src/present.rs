@@ -161,7 +161,7 @@ pub fn message_number(value: f64) -> String {
         };
         localise(&format!("{sign}{power}"))
     } else if whole {
-        format!("{}", value.round())
+        impacts_core::decimal::fixed(value.round(), 0)
     } else {
         localise(&plain)
     }

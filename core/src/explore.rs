@@ -152,7 +152,7 @@ pub fn sweep(
     let unit = field.quantity().map(|q| q.si_unit().symbol).unwrap_or("");
     for &x in xs {
         let state = FieldState {
-            text: x.to_string(),
+            text: crate::decimal::shortest_scientific(x),
             unit,
             massive: false,
         };

@@ -150,13 +150,14 @@ pub fn Slider(
             class="scrub"
             data-scrub=input.id
             min="0"
-            max=STEPS.to_string()
+            max=impacts_core::decimal::fixed(STEPS, 0)
             step="1"
             aria-label=text_with(key::SCRUB_LABEL, vec![input.symbol.into()])
             disabled=move || state.with(|s| s.massive) || current().is_none()
             prop:value=move || {
                 let v = current();
-                range_now().zip(v).map_or(STEPS / 2.0, |(r, v)| position(v, r, log_now(r))).to_string()
+                let at = range_now().zip(v).map_or(STEPS / 2.0, |(r, v)| position(v, r, log_now(r)));
+                impacts_core::decimal::fixed(at, 0)
             }
             on:input=move |ev| {
                 if dragging.get_value().is_none() {

@@ -15,6 +15,8 @@
 
 use thiserror::Error;
 
+use crate::message::{display_as_message, message, Message};
+
 use super::roots::brent;
 
 /// Tolerances and limits of one integration.
@@ -74,15 +76,35 @@ impl Direction {
 /// Why an integration failed.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum OdeError {
-    #[error("invalid integrator settings: {0}")]
+    /// A setting out of its range (its name).
     InvalidOptions(&'static str),
-    #[error("the step size became too small at t = {t}; the solution may blow up there")]
-    StepTooSmall { t: f64 },
-    #[error("more than {max_steps} steps were needed (stopped at t = {t})")]
-    TooManySteps { t: f64, max_steps: usize },
-    #[error("the right-hand side or the event function is not finite at t = {t}")]
-    NonFinite { t: f64 },
+    StepTooSmall {
+        t: f64,
+    },
+    TooManySteps {
+        t: f64,
+        max_steps: usize,
+    },
+    NonFinite {
+        t: f64,
+    },
 }
+
+impl OdeError {
+    /// What went wrong, as a key of the language tables and its arguments.
+    pub fn message(&self) -> Message {
+        match *self {
+            OdeError::InvalidOptions(setting) => message!(key::INVALID_OPTIONS, setting),
+            OdeError::StepTooSmall { t } => message!(key::STEP_TOO_SMALL, t),
+            OdeError::TooManySteps { t, max_steps } => {
+                message!(key::TOO_MANY_STEPS, max_steps, t)
+            }
+            OdeError::NonFinite { t } => message!(key::NON_FINITE, t),
+        }
+    }
+}
+
+display_as_message!(OdeError);
 
 /// One accepted step [t, t + h] with its dense-output polynomial.
 #[derive(Debug, Clone, PartialEq)]
@@ -498,4 +520,14 @@ fn norm(v: impl Iterator<Item = f64> + Clone) -> f64 {
         return scale;
     }
     scale * v.map(|x| (x / scale).powi(2)).sum::<f64>().sqrt()
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        INVALID_OPTIONS = "error.ode.invalid_options",
+        NON_FINITE = "error.ode.non_finite",
+        STEP_TOO_SMALL = "error.ode.step_too_small",
+        TOO_MANY_STEPS = "error.ode.too_many_steps",
+    }
 }

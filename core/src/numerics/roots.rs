@@ -2,16 +2,30 @@
 
 use thiserror::Error;
 
+use crate::message::{display_as_message, message, Message};
+
 /// Why a root could not be found.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum RootError {
-    #[error("the function has the same sign at both ends of [{a}, {b}], so no root is bracketed")]
     NotBracketed { a: f64, b: f64 },
-    #[error("the function is not finite at x = {x}")]
     NonFinite { x: f64 },
-    #[error("the root search did not converge in {iterations} iterations")]
     NoConvergence { iterations: usize },
 }
+
+impl RootError {
+    /// What went wrong, as a key of the language tables and its arguments.
+    pub fn message(&self) -> Message {
+        match *self {
+            RootError::NotBracketed { a, b } => message!(key::NOT_BRACKETED, a, b),
+            RootError::NonFinite { x } => message!(key::NON_FINITE, x),
+            RootError::NoConvergence { iterations } => {
+                message!(key::NO_CONVERGENCE, iterations)
+            }
+        }
+    }
+}
+
+display_as_message!(RootError);
 
 /// A root of `f` in `[a, b]` by Brent's method (inverse quadratic
 /// interpolation safeguarded by bisection, R. P. Brent 1973).
@@ -106,4 +120,13 @@ pub fn brent<F: FnMut(f64) -> f64>(
     Err(RootError::NoConvergence {
         iterations: max_iter,
     })
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys! {
+        NON_FINITE = "error.root.non_finite",
+        NOT_BRACKETED = "error.root.not_bracketed",
+        NO_CONVERGENCE = "error.root.no_convergence",
+    }
 }

@@ -35,7 +35,7 @@ impl Fault for ContactError {
             ContactError::Param(p) => p.message(),
             ContactError::NotRepresentable => Message::key(crate::physics::key::NOT_REPRESENTABLE),
             ContactError::NoCompliance => Message::key(key::NO_COMPLIANCE),
-            ContactError::Root(e) => message!(key::ROOT, e.to_string()),
+            ContactError::Root(e) => message!(key::ROOT, e.message()),
         }
     }
 }

@@ -733,7 +733,7 @@ impl Reader<'_> {
         let found: MessageArg = match self.peek() {
             None => Message::key(key::DIM_FORMULA_END).into(),
             Some(Token::Name(n)) => n.clone().into(),
-            Some(Token::Number(x)) => x.to_string().into(),
+            Some(Token::Number(x)) => (*x).into(),
             Some(Token::Op(c)) => c.to_string().into(),
         };
         DimError::Formula {

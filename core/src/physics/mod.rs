@@ -75,8 +75,10 @@ impl ParamError {
 
 /// Errors of every physics module implement this, so the UI can place the
 /// message next to the input that caused it (or above the results if none)
-/// and write it in the current language.
-pub trait Fault: std::error::Error {
+/// and write it in the current language. Not a subtrait of `Error`: the
+/// page reaches errors through `&dyn Fault`, whose table then carries
+/// neither `Display` nor `Debug` (nor the float formatting they call).
+pub trait Fault {
     /// The public input id that the error is about, if it is about one.
     fn input(&self) -> Option<&'static str>;
 

@@ -87,7 +87,7 @@ impl Fault for StoppingError {
             }
             StoppingError::NoDesign { .. } => Message::key(key::NO_DESIGN),
             StoppingError::OutOfRange => Message::key(crate::physics::key::OUT_OF_RANGE),
-            StoppingError::Integration(e) => message!(key::INTEGRATION, e.to_string()),
+            StoppingError::Integration(e) => message!(key::INTEGRATION, e.message()),
             StoppingError::NoStop { tau_max } => message!(key::NO_STOP, *tau_max),
             StoppingError::DampingTooStrong { rho, max } => {
                 message!(key::DAMPING_TOO_STRONG, *rho, *max)
