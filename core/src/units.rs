@@ -7,9 +7,13 @@ use thiserror::Error;
 
 use crate::message::{display_as_message, message, Key, Message, MessageArg};
 
+mod dimension;
 pub(crate) mod expression;
+pub mod table;
 
-pub use expression::{parse_unit_expression, UnitExpr, UnitExprError, STANDARD_GRAVITY};
+pub use dimension::Dimension;
+pub use expression::{parse_unit_expression, UnitExpr, UnitExprError};
+pub use table::STANDARD_GRAVITY;
 
 /// A unit of a quantity: `si = value × factor`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -519,11 +523,11 @@ impl Quantity {
         }
     }
 
-    /// Exponents of kg, m, s, A, K, mol, cd (the order of [`UnitExpr::dims`]);
+    /// Exponents of kg, m, s, A, K, mol, cd (the order of a [`Dimension`]);
     /// `None` where they are not whole numbers (Pa·√m, m/N^(2/3)).
-    pub fn dims(self) -> Option<[i32; 7]> {
+    pub fn dims(self) -> Option<Dimension> {
         use Quantity::*;
-        Some(match self {
+        Some(Dimension(match self {
             Dimensionless | Angle => [0; 7],
             Mass => [1, 0, 0, 0, 0, 0, 0],
             Length => [0, 1, 0, 0, 0, 0, 0],
@@ -554,7 +558,7 @@ impl Quantity {
             HeatTransfer => [1, 0, -3, 0, -1, 0, 0],
             Conductivity => [1, 1, -3, 0, -1, 0, 0],
             StressIntensity | ContactCompliance => return None,
-        })
+        }))
     }
 
     /// Does any unit of this quantity's dimension mean the same quantity

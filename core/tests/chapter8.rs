@@ -327,7 +327,7 @@ mod algebra {
             sparse in prop::collection::vec(0usize..7, 0..5),
         ) {
             // Zeroing some base units makes rank deficiencies common.
-            let dims: Vec<Dimension> = dims.into_iter().map(|mut d| { for &b in &sparse { d[b] = 0; } d }).collect();
+            let dims: Vec<Dimension> = dims.into_iter().map(|mut d| { for &b in &sparse { d[b] = 0; } Dimension(d) }).collect();
             let names: Vec<String> = (0..dims.len()).map(|i| format!("x{i}")).collect();
             let names: Vec<&str> = names.iter().map(String::as_str).collect();
             let g = pi_groups(&dims, None, &names).unwrap();

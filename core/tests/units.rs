@@ -4,7 +4,7 @@
 mod common;
 
 use common::neutral;
-use impacts_core::units::{parse_unit_expression, UnitExpr, UnitExprError};
+use impacts_core::units::{parse_unit_expression, Dimension, UnitExpr, UnitExprError};
 
 fn expr(text: &str) -> UnitExpr {
     parse_unit_expression(text).unwrap_or_else(|e| panic!("{text}: {e}"))
@@ -12,7 +12,7 @@ fn expr(text: &str) -> UnitExpr {
 
 fn assert_unit(text: &str, factor: f64, dims: [i32; 7]) {
     let e = expr(text);
-    assert_eq!(e.dims, dims, "{text}");
+    assert_eq!(e.dims, Dimension(dims), "{text}");
     assert!(
         (e.factor - factor).abs() <= 2.0 * f64::EPSILON * factor.abs(),
         "{text}: {} ≠ {factor}",
@@ -66,6 +66,16 @@ fn compound_expressions_reduce_to_base_dimensions() {
     assert_unit("(m/s)^2", 1.0, [0, 2, -2, 0, 0, 0, 0]);
     assert_unit("km / h", 1.0 / 3.6, [0, 1, -1, 0, 0, 0, 0]);
     assert_unit("kWh", 3.6e6, [1, 2, -2, 0, 0, 0, 0]);
+    // Spellings of the table's units, read inside expressions too.
+    assert_unit("kmh", 1.0 / 3.6, [0, 1, -1, 0, 0, 0, 0]);
+    assert_unit("kph/s", 1.0 / 3.6, ACCELERATION);
+    assert_unit("lbm", 0.45359237, [1, 0, 0, 0, 0, 0, 0]);
+    assert_unit("deg", PI / 180.0, NONE);
+    assert_unit("°", PI / 180.0, NONE);
+    assert_unit("ml", 1e-6, [0, 3, 0, 0, 0, 0, 0]);
+    assert_unit("mL", 1e-6, [0, 3, 0, 0, 0, 0, 0]);
+    assert_unit("gn", 9.80665, ACCELERATION);
+    assert_unit("rev/min", 2.0 * PI / 60.0, [0, 0, -1, 0, 0, 0, 0]);
 }
 
 #[test]
@@ -139,7 +149,188 @@ proptest::proptest! {
     }
 }
 
-// ---- The unit table of the fields and results ----
+// ---- The unit table (src/units/table.rs) ----
+
+use impacts_core::units::table::{PREFIXES, UNITS};
+
+const LENGTH: [i32; 7] = [0, 1, 0, 0, 0, 0, 0];
+const MASS: [i32; 7] = [1, 0, 0, 0, 0, 0, 0];
+const TIME: [i32; 7] = [0, 0, 1, 0, 0, 0, 0];
+const PER_TIME: [i32; 7] = [0, 0, -1, 0, 0, 0, 0];
+const VELOCITY: [i32; 7] = [0, 1, -1, 0, 0, 0, 0];
+const ENERGY: [i32; 7] = [1, 2, -2, 0, 0, 0, 0];
+
+/// Every unit of the table by its symbol: its value in SI written out from
+/// its definition (SI Brochure 9th ed. tables 2, 4, 8; NIST SP 811 appendix
+/// B; ISO 80000-3), independently of the table, and its dimension.
+fn table_definition(symbol: &str) -> (f64, [i32; 7]) {
+    match symbol {
+        "m" => (1.0, LENGTH),
+        "g" => (1.0 / 1000.0, MASS),
+        "s" => (1.0, TIME),
+        "A" => (1.0, [0, 0, 0, 1, 0, 0, 0]),
+        "K" => (1.0, [0, 0, 0, 0, 1, 0, 0]),
+        "mol" => (1.0, [0, 0, 0, 0, 0, 1, 0]),
+        "cd" => (1.0, [0, 0, 0, 0, 0, 0, 1]),
+        "rad" | "sr" => (1.0, NONE), // m/m, m²/m²
+        "Hz" => (1.0, PER_TIME),
+        "N" => (1.0, FORCE),                   // kg·m/s²
+        "Pa" => (1.0, PRESSURE),               // N/m²
+        "J" => (1.0, ENERGY),                  // N·m
+        "W" => (1.0, [1, 2, -3, 0, 0, 0, 0]),  // J/s
+        "C" => (1.0, [0, 0, 1, 1, 0, 0, 0]),   // A·s
+        "V" => (1.0, [1, 2, -3, -1, 0, 0, 0]), // W/A
+        "Wh" => (3600.0, ENERGY),              // W × 3600 s
+        "min" => (60.0, TIME),
+        "h" => (60.0 * 60.0, TIME),
+        "d" => (24.0 * 60.0 * 60.0, TIME),
+        "t" => (1000.0, MASS),
+        "L" => (1.0 / 1000.0, [0, 3, 0, 0, 0, 0, 0]), // 1 dm³
+        "bar" => (100_000.0, PRESSURE),
+        "°" => (PI / 180.0, NONE),
+        "rev" => (2.0 * PI, NONE),
+        "rpm" => (2.0 * PI / 60.0, PER_TIME), // rev/min
+        "%" => (1.0 / 100.0, NONE),
+        "kmh" => (1000.0 / 3600.0, VELOCITY), // km/h
+        "g₀" => (G_N, ACCELERATION),
+        "in" => (INCH, LENGTH),
+        "ft" => (FOOT, LENGTH),
+        "yd" => (3.0 * FOOT, LENGTH),
+        "mi" => (5280.0 * FOOT, LENGTH),
+        "mph" => (5280.0 * FOOT / 3600.0, VELOCITY),
+        "lb" => (POUND, MASS),
+        "lbf" => (LBF, FORCE),
+        "kgf" => (G_N, FORCE), // 1 kg × g_n
+        "psi" => (LBF / (INCH * INCH), PRESSURE),
+        "ksi" => (1000.0 * LBF / (INCH * INCH), PRESSURE),
+        _ => panic!("the table has “{symbol}” without a definition in this test"),
+    }
+}
+
+#[test]
+fn every_table_unit_is_its_definition_under_every_spelling() {
+    for unit in UNITS {
+        let (value, dims) = table_definition(unit.symbol);
+        let stored = unit.factor * 10f64.powi(unit.decade);
+        assert!(
+            close(stored, value, 2.0 * f64::EPSILON),
+            "{}: {stored} ≠ {value}",
+            unit.symbol
+        );
+        assert_eq!(unit.dimension, Dimension(dims), "{}", unit.symbol);
+        let read = expr(unit.symbol);
+        assert_eq!(read.dims, Dimension(dims), "{}", unit.symbol);
+        assert!(
+            close(read.factor, value, 2.0 * f64::EPSILON),
+            "{}: reads {} ≠ {value}",
+            unit.symbol,
+            read.factor
+        );
+        for spelling in unit.spellings {
+            assert_eq!(expr(spelling), read, "{spelling} spells {}", unit.symbol);
+        }
+    }
+    // Digit for digit, the exact definitions.
+    for (text, value) in [
+        ("in", 0.0254),
+        ("ft", 0.3048),
+        ("yd", 0.9144),
+        ("mi", 1609.344),
+        ("mph", 0.44704),
+        ("lb", 0.45359237),
+        ("g₀", 9.80665),
+        ("gn", 9.80665),
+        ("g_n", 9.80665),
+        ("kgf", 9.80665),
+        ("lbf", 0.45359237 * 9.80665),
+        ("bar", 1e5),
+        ("d", 86400.0),
+    ] {
+        assert_eq!(expr(text).factor, value, "{text}");
+    }
+    assert_eq!(STANDARD_GRAVITY, 9.80665);
+}
+
+#[test]
+fn every_spelling_of_the_table_names_one_unit() {
+    let spellings: Vec<&str> = UNITS
+        .iter()
+        .flat_map(|u| std::iter::once(u.symbol).chain(u.spellings.iter().copied()))
+        .collect();
+    for (n, s) in spellings.iter().enumerate() {
+        assert!(!spellings[..n].contains(s), "“{s}” is spelled twice");
+        // A symbol is found before any prefixed reading; none may hide one.
+        for &(prefix, _) in PREFIXES {
+            let hidden = s.strip_prefix(prefix).and_then(|rest| {
+                UNITS
+                    .iter()
+                    .find(|u| u.prefixes && (u.symbol == rest || u.spellings.contains(&rest)))
+            });
+            assert!(hidden.is_none(), "“{s}” hides {prefix} + {:?}", hidden);
+        }
+    }
+}
+
+/// A power of ten as the nearest double (Rust's decimal parser rounds correctly).
+fn ten_to(decade: i32) -> f64 {
+    format!("1e{decade}").parse().unwrap()
+}
+
+#[test]
+fn prefixes_and_powers_of_decimal_units_are_exact() {
+    let mut checked = 0;
+    for unit in UNITS.iter().filter(|u| u.prefixes) {
+        for &(prefix, decade) in PREFIXES {
+            for power in [-3, -2, -1, 1, 2, 3] {
+                let total = (unit.decade + decade) * power;
+                if total.abs() > 22 {
+                    continue; // beyond the exact powers of ten of a double
+                }
+                let text = if power == 1 {
+                    format!("{prefix}{}", unit.symbol)
+                } else {
+                    format!("{prefix}{}^{power}", unit.symbol)
+                };
+                let read = expr(&text);
+                let expected = if unit.factor == 1.0 {
+                    ten_to(total)
+                } else if power == 1 {
+                    // The nearest double to e.g. 3600 × 10⁻³ (mWh).
+                    format!("{}e{total}", unit.factor).parse().unwrap()
+                } else {
+                    continue;
+                };
+                assert_eq!(read.factor, expected, "{text}");
+                assert_eq!(read.dims, unit.dimension.powi(power), "{text}");
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked > 1000, "{checked}");
+    // Prefixes and powers across a quotient, one rounding at the end.
+    for (text, value) in [
+        ("J/cm²", 1e4),
+        ("g/cm³", 1e3),
+        ("t/m³", 1e3),
+        ("mm/kN", 1e-6),
+        ("kN/mm²", 1e9),
+        ("N/mm²", 1e6),
+        ("mPa·s", 1e-3),
+        ("cm⁴", 1e-8),
+        ("mm⁴", 1e-12),
+        ("MPa⁻¹", 1e-6),
+        ("kWh", 3.6e6),
+        ("km/h", 1000.0 / 3600.0),
+        ("mm²/s", 1e-6),
+        ("dm³", 1e-3),
+        ("µL", 1e-9),
+        ("mbar", 100.0),
+    ] {
+        assert_eq!(expr(text).factor, value, "{text}");
+    }
+}
+
+// ---- The units of the fields and results ----
 
 use impacts_core::calculators;
 use impacts_core::form::{

@@ -7,7 +7,7 @@ use crate::model::{
 };
 use crate::physics::dimensional::{
     group_formula, group_text, parse_repeating, parse_variables, pi_groups, unit_dimension,
-    BASE_SYMBOLS,
+    Dimension,
 };
 
 pub static CALCULATOR: Calculator = Calculator {
@@ -67,7 +67,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         .collect::<Vec<_>>()];
     for (row, &base) in result.matrix.rows.iter().zip(&result.matrix.bases) {
         table.push(
-            std::iter::once(MessageArg::Name(BASE_SYMBOLS[base]))
+            std::iter::once(MessageArg::Name(Dimension::BASE_SYMBOLS[base]))
                 .chain(row.iter().map(|e| MessageArg::Text(e.to_string())))
                 .collect(),
         );

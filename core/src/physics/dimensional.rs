@@ -12,11 +12,7 @@ use thiserror::Error;
 use super::Fault;
 use crate::message::{display_as_message, message, Key, Message, MessageArg};
 
-/// Symbols of the SI base units, in the order of a [`Dimension`].
-pub const BASE_SYMBOLS: [&str; 7] = ["kg", "m", "s", "A", "K", "mol", "cd"];
-
-/// Exponents of kg, m, s, A, K, mol, cd.
-pub type Dimension = [i32; 7];
+pub use crate::units::Dimension;
 
 /// Why an analysis or a check cannot be done.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -265,7 +261,7 @@ pub fn rank(matrix: &[Vec<i32>]) -> usize {
 }
 
 /// The dimension matrix: one row per base unit that occurs (`bases`, indices
-/// into [`BASE_SYMBOLS`]), one column per variable.
+/// into [`Dimension::BASE_SYMBOLS`]), one column per variable.
 #[derive(Debug, Clone, PartialEq)]
 pub struct DimensionMatrix {
     pub bases: Vec<usize>,
@@ -557,7 +553,7 @@ impl LinearDimension {
 
     fn of(d: &Dimension) -> LinearDimension {
         let mut out = LinearDimension::NONE;
-        for (fixed, &exponent) in out.fixed.iter_mut().zip(d) {
+        for (fixed, &exponent) in out.fixed.iter_mut().zip(&d.0) {
             *fixed = Ratio::int(exponent.into());
         }
         out
@@ -594,7 +590,7 @@ impl LinearDimension {
         let factors: Vec<String> = (0..7)
             .filter(|&b| !self.fixed[b].is_zero() || !self.unknown[b].is_zero())
             .map(|b| {
-                let base = BASE_SYMBOLS[b];
+                let base = Dimension::BASE_SYMBOLS[b];
                 let (c, u) = (self.fixed[b], self.unknown[b]);
                 if u.is_zero() {
                     if c == Ratio::ONE {
@@ -1010,10 +1006,10 @@ pub(crate) mod key {
 mod tests {
     use super::*;
 
-    const M: Dimension = [0, 1, 0, 0, 0, 0, 0];
-    const V: Dimension = [0, 1, -1, 0, 0, 0, 0];
-    const A: Dimension = [0, 1, -2, 0, 0, 0, 0];
-    const S: Dimension = [0, 0, 1, 0, 0, 0, 0];
+    const M: Dimension = Dimension::new(0, 1, 0, 0, 0, 0, 0);
+    const V: Dimension = Dimension::new(0, 1, -1, 0, 0, 0, 0);
+    const A: Dimension = Dimension::new(0, 1, -2, 0, 0, 0, 0);
+    const S: Dimension = Dimension::new(0, 0, 1, 0, 0, 0, 0);
 
     #[test]
     fn falling_body_has_three_groups() {
@@ -1033,7 +1029,7 @@ mod tests {
         };
         assert_eq!(d.text("S"), "m^(S-1)");
         assert_eq!(
-            LinearDimension::of(&[1, -1, -2, 0, 0, 0, 0]).text("S"),
+            LinearDimension::of(&Dimension::new(1, -1, -2, 0, 0, 0, 0)).text("S"),
             "kg*m^-1*s^-2"
         );
     }

@@ -1,7 +1,7 @@
 //! Compound unit expressions such as `kg*m^-1*s^-2`, `N/mm²`, `kN·s/m`,
-//! `1/mm` or `mm⁻¹`: products and quotients of unit symbols (with SI
-//! prefixes) raised to integer powers, reduced to a factor to SI and the
-//! exponents of the seven base dimensions.
+//! `1/mm` or `mm⁻¹`: products and quotients of the units of the unit table
+//! (`table.rs`, with SI prefixes where they apply) raised to integer
+//! powers, reduced to a factor to SI and a [`Dimension`].
 //!
 //! Grammar (spaces around operators are ignored; a space between two units
 //! multiplies, as in `N m`):
@@ -18,30 +18,23 @@
 
 use thiserror::Error;
 
+use super::dimension::Dimension;
+use super::table::{self, UnitDef, PREFIXES};
 use crate::message::{display_as_message, message, Message};
 
-/// A unit reduced to SI: `value in this unit × factor = value in SI`, and the
-/// exponents of kg, m, s, A, K, mol, cd (in that order; see [`UnitExpr::KG`] …).
+/// A unit reduced to SI: `value in this unit × factor = value in SI`, and
+/// its dimension.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct UnitExpr {
     pub factor: f64,
-    pub dims: [i32; 7],
+    pub dims: Dimension,
 }
 
 impl UnitExpr {
-    /// Index of each base dimension in [`UnitExpr::dims`].
-    pub const KG: usize = 0;
-    pub const M: usize = 1;
-    pub const S: usize = 2;
-    pub const A: usize = 3;
-    pub const K: usize = 4;
-    pub const MOL: usize = 5;
-    pub const CD: usize = 6;
-
     /// A pure number (`1`).
     pub const ONE: UnitExpr = UnitExpr {
         factor: 1.0,
-        dims: [0; 7],
+        dims: Dimension::NONE,
     };
 
     /// Has this unit the same dimension as `other`?
@@ -113,9 +106,9 @@ pub fn parse_unit_expression(text: &str) -> Result<UnitExpr, UnitExprError> {
         position: 0,
         text,
     };
-    let expr = parser.expression()?;
+    let term = parser.expression()?;
     match parser.peek() {
-        None => Ok(expr),
+        None => Ok(term.reduce()),
         Some((Token::Close, at)) => Err(UnitExprError::Parenthesis(parser.excerpt(at))),
         Some((Token::Divide | Token::Multiply, at)) => {
             Err(UnitExprError::AmbiguousDivision(parser.excerpt(at)))
@@ -308,9 +301,9 @@ impl Parser<'_> {
         self.text[..end].trim().to_string()
     }
 
-    fn expression(&mut self) -> Result<UnitExpr, UnitExprError> {
+    fn expression(&mut self) -> Result<Term, UnitExprError> {
         let numerator = match self.peek() {
-            Some((Token::Divide, _)) => UnitExpr::ONE,
+            Some((Token::Divide, _)) => Term::ONE,
             _ => self.product()?,
         };
         match self.peek() {
@@ -321,31 +314,31 @@ impl Parser<'_> {
                     Some((Token::Multiply | Token::Divide, at)) => {
                         Err(UnitExprError::AmbiguousDivision(self.excerpt(at)))
                     }
-                    _ => Ok(divide(numerator, denominator)),
+                    _ => Ok(numerator.over(denominator)),
                 }
             }
             _ => Ok(numerator),
         }
     }
 
-    fn product(&mut self) -> Result<UnitExpr, UnitExprError> {
+    fn product(&mut self) -> Result<Term, UnitExprError> {
         let start = self.peek().map_or(self.text.len(), |(_, at)| at);
         let mut result = self.factor(start)?;
         while let Some((Token::Multiply, at)) = self.peek() {
             self.next();
-            result = multiply(result, self.factor(at)?);
+            result = result.times(self.factor(at)?);
         }
         Ok(result)
     }
 
     /// One factor; `operator_at` is where the operator before it stands,
     /// quoted when the factor is missing.
-    fn factor(&mut self, operator_at: usize) -> Result<UnitExpr, UnitExprError> {
+    fn factor(&mut self, operator_at: usize) -> Result<Term, UnitExprError> {
         let base = match self.next() {
             Some((Token::Symbol(symbol), _)) => {
                 lookup(&symbol).ok_or(UnitExprError::UnknownUnit(symbol))?
             }
-            Some((Token::Integer(digits), _)) if digits == "1" => UnitExpr::ONE,
+            Some((Token::Integer(digits), _)) if digits == "1" => Term::ONE,
             Some((Token::Integer(digits), _)) => return Err(UnitExprError::UnknownUnit(digits)),
             Some((Token::Open, at)) => {
                 let inner = self.expression()?;
@@ -372,7 +365,7 @@ impl Parser<'_> {
                     .ok()
                     .filter(|p: &i32| p.abs() <= MAX_EXPONENT)
                     .ok_or(UnitExprError::ExponentTooLarge(digits))?;
-                Ok(power_of(base, power))
+                Ok(base.powi(power))
             }
             Some((Token::MissingExponent, at)) => {
                 Err(UnitExprError::MissingExponent(self.excerpt(at)))
@@ -382,259 +375,93 @@ impl Parser<'_> {
     }
 }
 
-fn multiply(a: UnitExpr, b: UnitExpr) -> UnitExpr {
-    let mut dims = a.dims;
-    for (d, e) in dims.iter_mut().zip(b.dims) {
-        *d += e;
-    }
-    UnitExpr {
-        factor: a.factor * b.factor,
-        dims,
-    }
-}
-
-fn divide(a: UnitExpr, b: UnitExpr) -> UnitExpr {
-    let mut dims = a.dims;
-    for (d, e) in dims.iter_mut().zip(b.dims) {
-        *d -= e;
-    }
-    UnitExpr {
-        factor: a.factor / b.factor,
-        dims,
-    }
-}
-
-fn power_of(base: UnitExpr, power: i32) -> UnitExpr {
-    UnitExpr {
-        factor: base.factor.powi(power),
-        dims: base.dims.map(|d| d * power),
-    }
-}
-
-/// A unit symbol of the table, with an SI prefix if it takes one. The exact
-/// symbol wins over a prefixed reading (`min` is the minute, `cd` the
-/// candela, `Pa` the pascal).
-fn lookup(symbol: &str) -> Option<UnitExpr> {
-    if let Some(atom) = ATOMS.iter().find(|a| a.symbol == symbol) {
-        return Some(atom.expr());
-    }
-    PREFIXES.iter().find_map(|&(prefix, decade)| {
-        let rest = symbol.strip_prefix(prefix)?;
-        let atom = ATOMS.iter().find(|a| a.symbol == rest && a.prefixable)?;
-        Some(UnitExpr {
-            factor: scale_by_decade(atom.mantissa, atom.decade + decade),
-            dims: atom.dims,
-        })
-    })
-}
-
-/// `factor × 10^decade`, dividing by the exact power of ten for negative
-/// decades so that `mm` is the double nearest 10⁻³, not 1 × 0.001 rounded twice.
-fn scale_by_decade(factor: f64, decade: i32) -> f64 {
-    let power = 10f64.powi(decade.abs());
-    if decade >= 0 {
-        factor * power
-    } else {
-        factor / power
-    }
-}
-
-struct Atom {
-    symbol: &'static str,
-    /// Value in SI as written in the definition: `mantissa × 10^decade`.
-    mantissa: f64,
+/// A unit while it is being read: `num / den × 10^decade` SI units of
+/// dimension `dims`. Powers of ten are added up apart from the other
+/// factors, so that prefixes and powers of decimal units take one rounding:
+/// `cm³` is the double nearest 10⁻⁶, not 0.01³ rounded three times.
+#[derive(Debug, Clone, Copy)]
+struct Term {
+    num: f64,
+    den: f64,
     decade: i32,
-    dims: [i32; 7],
-    prefixable: bool,
+    dims: Dimension,
 }
 
-impl Atom {
-    fn expr(&self) -> UnitExpr {
+impl Term {
+    const ONE: Term = Term {
+        num: 1.0,
+        den: 1.0,
+        decade: 0,
+        dims: Dimension::NONE,
+    };
+
+    fn times(self, other: Term) -> Term {
+        Term {
+            num: self.num * other.num,
+            den: self.den * other.den,
+            decade: self.decade + other.decade,
+            dims: self.dims.times(other.dims),
+        }
+    }
+
+    fn over(self, other: Term) -> Term {
+        Term {
+            num: self.num * other.den,
+            den: self.den * other.num,
+            decade: self.decade - other.decade,
+            dims: self.dims.over(other.dims),
+        }
+    }
+
+    fn powi(self, power: i32) -> Term {
+        let (num, den) = if power < 0 {
+            (self.den, self.num)
+        } else {
+            (self.num, self.den)
+        };
+        Term {
+            num: num.powi(power.abs()),
+            den: den.powi(power.abs()),
+            decade: self.decade * power,
+            dims: self.dims.powi(power),
+        }
+    }
+
+    /// The factor to SI, dividing by an exact power of ten for negative
+    /// decades, so that `mm` is the double nearest 10⁻³, not 1 × 0.001
+    /// rounded twice.
+    fn reduce(self) -> UnitExpr {
+        let power = 10f64.powi(self.decade.abs());
+        let factor = if self.decade >= 0 {
+            self.num * power / self.den
+        } else {
+            self.num / (self.den * power)
+        };
         UnitExpr {
-            factor: scale_by_decade(self.mantissa, self.decade),
+            factor,
             dims: self.dims,
         }
     }
 }
 
-const fn dims(kg: i32, m: i32, s: i32, a: i32, k: i32, mol: i32, cd: i32) -> [i32; 7] {
-    [kg, m, s, a, k, mol, cd]
-}
-
-const fn si(symbol: &'static str, dims: [i32; 7]) -> Atom {
-    Atom {
-        symbol,
-        mantissa: 1.0,
-        decade: 0,
-        dims,
-        prefixable: true,
+/// A unit of the table, with an SI prefix if it takes one. The exact
+/// symbol wins over a prefixed reading (`min` is the minute, `cd` the
+/// candela, `Pa` the pascal).
+fn lookup(symbol: &str) -> Option<Term> {
+    let term = |unit: &UnitDef, prefix: i32| Term {
+        num: unit.factor,
+        den: 1.0,
+        decade: unit.decade + prefix,
+        dims: unit.dimension,
+    };
+    if let Some(unit) = table::find(symbol) {
+        return Some(term(unit, 0));
     }
+    PREFIXES.iter().find_map(|&(prefix, decade)| {
+        let unit = table::find(symbol.strip_prefix(prefix)?).filter(|u| u.prefixes)?;
+        Some(term(unit, decade))
+    })
 }
-
-const fn other(symbol: &'static str, mantissa: f64, decade: i32, dims: [i32; 7]) -> Atom {
-    Atom {
-        symbol,
-        mantissa,
-        decade,
-        dims,
-        prefixable: false,
-    }
-}
-
-const NONE: [i32; 7] = dims(0, 0, 0, 0, 0, 0, 0);
-const LENGTH: [i32; 7] = dims(0, 1, 0, 0, 0, 0, 0);
-const MASS: [i32; 7] = dims(1, 0, 0, 0, 0, 0, 0);
-const TIME: [i32; 7] = dims(0, 0, 1, 0, 0, 0, 0);
-const FREQUENCY: [i32; 7] = dims(0, 0, -1, 0, 0, 0, 0);
-const VELOCITY: [i32; 7] = dims(0, 1, -1, 0, 0, 0, 0);
-const ACCELERATION: [i32; 7] = dims(0, 1, -2, 0, 0, 0, 0);
-const FORCE: [i32; 7] = dims(1, 1, -2, 0, 0, 0, 0);
-const PRESSURE: [i32; 7] = dims(1, -1, -2, 0, 0, 0, 0);
-const ENERGY: [i32; 7] = dims(1, 2, -2, 0, 0, 0, 0);
-const POWER: [i32; 7] = dims(1, 2, -3, 0, 0, 0, 0);
-const VOLUME: [i32; 7] = dims(0, 3, 0, 0, 0, 0, 0);
-
-/// Standard acceleration of gravity g_n = 9.806 65 m/s², exact by definition
-/// (3rd CGPM 1901; ISO 80000-3:2019, item 3-9.1 remark; NIST SP 811 B.8).
-/// This is the UNIT `g`; the default value of the gravity inputs is the
-/// book's 9.81 m/s² (`physics::G_STANDARD`, decision D13), a different thing.
-pub const STANDARD_GRAVITY: f64 = 9.806_65;
-
-/// The international pound, 0.453 592 37 kg exactly (NIST SP 811 B.8).
-const POUND: f64 = 0.453_592_37;
-
-/// The unit table. Sources: SI Brochure, 9th ed. (BIPM 2019), tables 2, 4,
-/// 5 (base and coherent derived units), 7 (prefixes) and 8 (non-SI units
-/// accepted for use with the SI: min, h, d, t, L, °, bar is in NIST's
-/// table 6); NIST SP 811 (2008), appendix B.8/B.9 for the customary units
-/// (inch, foot, yard, mile, pound, pound-force, psi, mile per hour,
-/// kilogram-force); ISO 80000-3 for g_n. All factors below are exact
-/// definitions except those involving π (exact in radians, rounded once).
-static ATOMS: &[Atom] = &[
-    // SI base units (the kilogram is the prefixed gram).
-    si("m", LENGTH),
-    Atom {
-        symbol: "g",
-        mantissa: 1.0,
-        decade: -3,
-        dims: MASS,
-        prefixable: true,
-    },
-    si("s", TIME),
-    si("A", dims(0, 0, 0, 1, 0, 0, 0)),
-    si("K", dims(0, 0, 0, 0, 1, 0, 0)),
-    si("mol", dims(0, 0, 0, 0, 0, 1, 0)),
-    si("cd", dims(0, 0, 0, 0, 0, 0, 1)),
-    // Coherent derived units with special names.
-    si("rad", NONE),
-    si("sr", NONE),
-    si("Hz", FREQUENCY),
-    si("N", FORCE),
-    si("Pa", PRESSURE),
-    si("J", ENERGY),
-    si("W", POWER),
-    si("C", dims(0, 0, 1, 1, 0, 0, 0)),
-    si("V", dims(1, 2, -3, -1, 0, 0, 0)),
-    // The watt hour, 3600 J: an atom of its own so that kWh reads.
-    Atom {
-        symbol: "Wh",
-        mantissa: 3600.0,
-        decade: 0,
-        dims: ENERGY,
-        prefixable: true,
-    },
-    // Non-SI units accepted for use with the SI (SI Brochure table 8).
-    other("min", 60.0, 0, TIME),
-    other("h", 3600.0, 0, TIME),
-    other("d", 86400.0, 0, TIME),
-    other("t", 1.0, 3, MASS),
-    Atom {
-        symbol: "L",
-        mantissa: 1.0,
-        decade: -3,
-        dims: VOLUME,
-        prefixable: true,
-    },
-    Atom {
-        symbol: "l",
-        mantissa: 1.0,
-        decade: -3,
-        dims: VOLUME,
-        prefixable: true,
-    },
-    Atom {
-        symbol: "bar",
-        mantissa: 1.0,
-        decade: 5,
-        dims: PRESSURE,
-        prefixable: true,
-    },
-    other("°", std::f64::consts::PI / 180.0, 0, NONE),
-    other("deg", std::f64::consts::PI / 180.0, 0, NONE),
-    // One revolution, 2π rad, and the revolution per minute (NIST SP 811 B.8).
-    other("rev", 2.0 * std::f64::consts::PI, 0, NONE),
-    other("rpm", 2.0 * std::f64::consts::PI / 60.0, 0, FREQUENCY),
-    other("%", 1.0, -2, NONE),
-    other("kmh", 1.0 / 3.6, 0, VELOCITY),
-    other("kph", 1.0 / 3.6, 0, VELOCITY),
-    // Standard gravity as a unit of acceleration.
-    other("g₀", STANDARD_GRAVITY, 0, ACCELERATION),
-    other("gn", STANDARD_GRAVITY, 0, ACCELERATION),
-    other("g_n", STANDARD_GRAVITY, 0, ACCELERATION),
-    // Customary units, exact by the 1959 international yard and pound.
-    other("in", 0.0254, 0, LENGTH),
-    other("ft", 0.3048, 0, LENGTH),
-    other("yd", 0.9144, 0, LENGTH),
-    other("mi", 1609.344, 0, LENGTH),
-    other("mph", 0.44704, 0, VELOCITY),
-    other("lb", POUND, 0, MASS),
-    other("lbm", POUND, 0, MASS),
-    other("lbf", POUND * STANDARD_GRAVITY, 0, FORCE),
-    other("kgf", STANDARD_GRAVITY, 0, FORCE),
-    other(
-        "psi",
-        POUND * STANDARD_GRAVITY / (0.0254 * 0.0254),
-        0,
-        PRESSURE,
-    ),
-    other(
-        "ksi",
-        POUND * STANDARD_GRAVITY / (0.0254 * 0.0254),
-        3,
-        PRESSURE,
-    ),
-];
-
-/// SI prefixes (SI Brochure table 7), two-letter `da` before `d`; `u` is
-/// accepted for µ where the micro sign is hard to type.
-static PREFIXES: &[(&str, i32)] = &[
-    ("Q", 30),
-    ("R", 27),
-    ("Y", 24),
-    ("Z", 21),
-    ("E", 18),
-    ("P", 15),
-    ("T", 12),
-    ("G", 9),
-    ("M", 6),
-    ("k", 3),
-    ("h", 2),
-    ("da", 1),
-    ("d", -1),
-    ("c", -2),
-    ("m", -3),
-    ("µ", -6),
-    ("μ", -6),
-    ("u", -6),
-    ("n", -9),
-    ("p", -12),
-    ("f", -15),
-    ("a", -18),
-    ("z", -21),
-    ("y", -24),
-    ("r", -27),
-    ("q", -30),
-];
 
 /// The keys of the language tables that this module's texts use.
 pub(crate) mod key {
