@@ -1,7 +1,12 @@
 //! Physical quantities, their units, parsing of typed values such as
 //! `10 km/h` or `500N/mm`, and formatting of results.
 //!
-//! The core works in SI `f64`; units live only at this edge.
+//! The core works in SI `f64`; units live only at this edge. Every unit is
+//! declared once, in the unit table (`units/table.rs`). A quantity offers
+//! units written as unit expressions over that table (`QUANTITIES`):
+//! their factors, and the quantity's dimension, come from reading them.
+
+use std::sync::OnceLock;
 
 use thiserror::Error;
 
@@ -18,15 +23,21 @@ pub use table::STANDARD_GRAVITY;
 /// A unit of a quantity: `si = value × factor`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Unit {
-    /// Canonical symbol, shown in unit pickers and written into URLs.
+    /// Canonical symbol, shown in unit pickers and written into URLs: a
+    /// unit expression (`N/mm`, `kN·s/m`), or a convention of its quantity
+    /// (see `QUANTITIES`).
     pub symbol: &'static str,
-    /// Other spellings accepted when typed.
-    pub aliases: &'static [&'static str],
-    /// Multiply a value in this unit by `factor` to get SI.
-    pub factor: f64,
     /// How the unit is shown in pickers and results (the symbol, except
     /// where a symbol alone could be misread: `g₀` for standard gravity).
     pub label: &'static str,
+    /// Other spellings accepted when typed that are no unit expression of
+    /// this unit (`Nmm`, `Pas`, `cSt`); every unit expression that reads as
+    /// it is accepted anyway (`N*mm`, `N mm`, `mm^-1`, `mm⁻¹`).
+    pub shorthands: &'static [&'static str],
+    /// Multiply a value in this unit by `factor` to get SI.
+    pub factor: f64,
+    /// What the unit reads as, where typed unit expressions may name it.
+    expression: Option<UnitExpr>,
 }
 
 impl Unit {
@@ -44,18 +55,12 @@ impl Unit {
         }
     }
 
-    /// The unit as a unit expression, if one of its spellings reads as
-    /// exactly this unit of quantity `q` (not so for `Hz` as an angular
-    /// frequency, which stands for 2π rad/s by convention).
-    pub fn expression(&self, q: Quantity) -> Option<UnitExpr> {
-        let reading = UnitExpr {
-            factor: self.factor,
-            dims: q.dims()?,
-        };
-        std::iter::once(&self.symbol)
-            .chain(self.aliases)
-            .filter_map(|spelling| parse_unit_expression(spelling).ok())
-            .find(|e| e.same_unit(&reading))
+    /// The unit expression that typed text must read as to name this unit
+    /// (`N/mm` for `N·mm⁻¹`); `None` for the pure number, written as
+    /// nothing, and for units whose dimension has exponents that are not
+    /// whole numbers (Pa·√m), which are named only by their spellings.
+    pub fn expression(&self) -> Option<UnitExpr> {
+        self.expression
     }
 }
 
@@ -76,24 +81,6 @@ fn exact_inverse(factor: f64) -> Option<f64> {
     let inverse = 1.0 / factor;
     let rounded = (inverse * 1e6).round() / 1e6;
     ((inverse - rounded).abs() < 1e-9 * inverse).then_some(rounded)
-}
-
-const fn unit(symbol: &'static str, factor: f64) -> Unit {
-    Unit {
-        symbol,
-        aliases: &[],
-        factor,
-        label: symbol,
-    }
-}
-
-const fn unit_aka(symbol: &'static str, aliases: &'static [&'static str], factor: f64) -> Unit {
-    Unit {
-        symbol,
-        aliases,
-        factor,
-        label: symbol,
-    }
 }
 
 /// The kinds of value a calculator field or result can hold.
@@ -154,432 +141,462 @@ pub enum Quantity {
     Conductivity,
 }
 
-impl Quantity {
-    /// Every quantity, in the order of declaration: `ALL[q as usize] == q`.
-    pub const ALL: &'static [Quantity] = &[
-        Quantity::Dimensionless,
-        Quantity::Mass,
-        Quantity::Length,
-        Quantity::Time,
-        Quantity::Velocity,
-        Quantity::Acceleration,
-        Quantity::Force,
-        Quantity::Stiffness,
-        Quantity::Compliance,
-        Quantity::Damping,
-        Quantity::InverseLength,
-        Quantity::Pressure,
-        Quantity::Energy,
-        Quantity::Angle,
-        Quantity::AngularFrequency,
-        Quantity::Rate,
-        Quantity::Area,
-        Quantity::SecondMoment,
-        Quantity::SectionModulus,
-        Quantity::Moment,
-        Quantity::StressIntensity,
-        Quantity::EnergyPerArea,
-        Quantity::EnergyDensity,
-        Quantity::Viscosity,
-        Quantity::CreepCompliance,
-        Quantity::ContactCompliance,
-        Quantity::Density,
-        Quantity::Volume,
-        Quantity::Power,
-        Quantity::MomentOfInertia,
-        Quantity::SpecificEnergy,
-        Quantity::Frequency,
-        Quantity::Diffusivity,
-        Quantity::HeatTransfer,
-        Quantity::Conductivity,
-    ];
+/// One unit that a quantity offers.
+#[derive(Debug, Clone, Copy)]
+struct Offer {
+    /// The symbol, a unit expression over the unit table.
+    symbol: &'static str,
+    /// How it is shown, where not as its symbol.
+    label: &'static str,
+    /// The unit expression it stands for, where that is not its symbol (a
+    /// convention of the quantity).
+    reads: &'static str,
+    /// Spellings that are no unit expression of it.
+    shorthands: &'static [&'static str],
 }
 
-const PI: f64 = std::f64::consts::PI;
+/// The unit `symbol`, a unit expression; `""` is the pure number.
+const fn offer(symbol: &'static str) -> Offer {
+    Offer {
+        symbol,
+        label: symbol,
+        reads: symbol,
+        shorthands: &[],
+    }
+}
 
-/// Customary units, exact by definition (NIST SP 811, 2008 ed., appendix
-/// B.8/B.9; the international yard and pound of 1959).
-const INCH: f64 = 0.0254;
-const FOOT: f64 = 0.3048;
-const POUND: f64 = 0.453_592_37;
-/// Pound-force = pound × g_n.
-const POUND_FORCE: f64 = POUND * STANDARD_GRAVITY;
+impl Offer {
+    /// Also typed as `shorthands`.
+    const fn or(self, shorthands: &'static [&'static str]) -> Offer {
+        Offer { shorthands, ..self }
+    }
+
+    /// Shown as `label`.
+    const fn shown(self, label: &'static str) -> Offer {
+        Offer { label, ..self }
+    }
+
+    /// Stands for the unit expression `reads`.
+    const fn reads(self, reads: &'static str) -> Offer {
+        Offer { reads, ..self }
+    }
+}
+
+/// What a field of a quantity reads, beyond the spellings of its units.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Typed {
+    /// Any unit expression of its dimension, offered or not (`2 yd`,
+    /// `1 kWh`, `10 ksi`).
+    AnyUnit,
+    /// Only unit expressions equal to one of its units: where one dimension
+    /// holds other quantities (ratios and angles are both of dimension one,
+    /// `5 %` is no angle), or where a unit is a convention (`Hz` counts
+    /// cycles as an angular frequency, so `kHz` would be ambiguous).
+    ItsUnits,
+    /// Only the spellings of its units: their dimension has exponents that
+    /// are not whole numbers (Pa·√m, m/N^(2/3)), which unit expressions do
+    /// not write. Each unit `reads` as its factor's part (`MPa` of `MPa·√m`);
+    /// the rest is in SI base units (√m, N^(-2/3)), of factor 1.
+    Spelled,
+}
+
+/// All that is declared of one quantity.
+#[derive(Debug, Clone, Copy)]
+struct Declaration {
+    quantity: Quantity,
+    /// The language-table key of its name, used in messages.
+    name: Key,
+    /// The units it offers, in the order of the pickers.
+    units: &'static [Offer],
+    /// Which of `units` is its SI unit (the first, but for angles).
+    si: usize,
+    typed: Typed,
+}
+
+const fn declare(quantity: Quantity, name: Key, units: &'static [Offer]) -> Declaration {
+    Declaration {
+        quantity,
+        name,
+        units,
+        si: 0,
+        typed: Typed::AnyUnit,
+    }
+}
+
+impl Declaration {
+    const fn typed(self, typed: Typed) -> Declaration {
+        Declaration { typed, ..self }
+    }
+
+    const fn si_unit(self, si: usize) -> Declaration {
+        Declaration { si, ..self }
+    }
+}
+
+/// Every quantity, in the order of [`Quantity`]'s variants (checked when
+/// compiling): its name, its units, what its fields read.
+///
+/// The units are unit expressions over the unit table (`units/table.rs`),
+/// so each factor is read from its expression and checked by
+/// `tests/units.rs` against its defining value (SI Brochure, 9th ed.;
+/// NIST SP 811 appendix B; ISO 80000-3). The conventions that are not the
+/// SI's own are written out:
+/// - a pure number is written as nothing (`""`, also `-`), and `%` is 0.01;
+/// - angles are shown in degrees by default (listed first; radians are SI);
+/// - `Hz` as an angular frequency is one cycle per second, `rev/s` =
+///   2π rad/s (the SI's Hz is 1/s, which is 1 rad/s), and `1/min` counts
+///   revolutions as `rpm` does;
+/// - `g` as an acceleration is standard gravity g₀ (elsewhere the gram).
+const QUANTITIES: &[Declaration] = {
+    use key::*;
+    use Quantity::*;
+    use Typed::*;
+    &[
+        declare(
+            Dimensionless,
+            QUANTITY_DIMENSIONLESS,
+            &[offer("").or(&["-"]), offer("%")],
+        )
+        .typed(ItsUnits),
+        declare(
+            Mass,
+            QUANTITY_MASS,
+            &[offer("kg"), offer("g"), offer("t"), offer("lb")],
+        ),
+        declare(
+            Length,
+            QUANTITY_LENGTH,
+            &[
+                offer("m"),
+                offer("µm"),
+                offer("mm"),
+                offer("cm"),
+                offer("km"),
+                offer("in"),
+                offer("ft"),
+            ],
+        ),
+        declare(
+            Time,
+            QUANTITY_TIME,
+            &[
+                offer("s"),
+                offer("µs"),
+                offer("ms"),
+                offer("min"),
+                offer("h"),
+            ],
+        ),
+        declare(
+            Velocity,
+            QUANTITY_VELOCITY,
+            &[
+                offer("m/s"),
+                offer("mm/s"),
+                offer("km/h").or(&["km/hr"]),
+                offer("mph"),
+                offer("ft/s"),
+            ],
+        ),
+        declare(
+            Acceleration,
+            QUANTITY_ACCELERATION,
+            &[
+                offer("m/s²"),
+                // The unit g is standard gravity g_n, not the gravity
+                // input's default 9.81 m/s² (physics::G_STANDARD).
+                offer("g").reads("g₀").shown("g₀").or(&["g0"]),
+            ],
+        ),
+        declare(
+            Force,
+            QUANTITY_FORCE,
+            &[offer("N"), offer("kN"), offer("MN"), offer("lbf")],
+        ),
+        declare(
+            Stiffness,
+            QUANTITY_STIFFNESS,
+            &[
+                offer("N/m"),
+                offer("N/mm"),
+                offer("kN/m"),
+                offer("kN/mm"),
+                offer("MN/m"),
+                offer("lbf/in"),
+            ],
+        ),
+        declare(
+            Compliance,
+            QUANTITY_COMPLIANCE,
+            &[offer("m/N"), offer("mm/N"), offer("mm/kN")],
+        ),
+        declare(
+            Damping,
+            QUANTITY_DAMPING,
+            &[offer("N·s/m").or(&["Ns/m"]), offer("kN·s/m").or(&["kNs/m"])],
+        ),
+        declare(
+            InverseLength,
+            QUANTITY_INVERSE_LENGTH,
+            &[offer("1/m"), offer("1/mm")],
+        ),
+        declare(
+            Pressure,
+            QUANTITY_PRESSURE,
+            &[
+                offer("Pa"),
+                offer("kPa"),
+                offer("MPa"),
+                offer("GPa"),
+                offer("bar"),
+                offer("psi"),
+            ],
+        ),
+        declare(
+            Energy,
+            QUANTITY_ENERGY,
+            &[
+                offer("J"),
+                offer("mJ"),
+                offer("kJ"),
+                offer("ft·lbf").or(&["ftlbf"]),
+            ],
+        ),
+        declare(
+            Angle,
+            QUANTITY_ANGLE,
+            &[offer("deg").or(&["degrees"]), offer("rad")],
+        )
+        .si_unit(1)
+        .typed(ItsUnits),
+        declare(
+            AngularFrequency,
+            QUANTITY_ANGULAR_FREQUENCY,
+            &[
+                offer("rad/s"),
+                offer("Hz").reads("rev/s"),
+                offer("rpm").or(&["1/min"]),
+            ],
+        )
+        .typed(ItsUnits),
+        declare(Rate, QUANTITY_RATE, &[offer("1/s"), offer("1/h")]),
+        declare(
+            Area,
+            QUANTITY_AREA,
+            &[offer("m²"), offer("mm²"), offer("cm²")],
+        ),
+        declare(
+            SecondMoment,
+            QUANTITY_SECOND_MOMENT,
+            &[offer("m⁴"), offer("mm⁴"), offer("cm⁴")],
+        ),
+        declare(
+            SectionModulus,
+            QUANTITY_SECTION_MODULUS,
+            &[offer("m³"), offer("mm³"), offer("cm³")],
+        ),
+        declare(
+            Moment,
+            QUANTITY_MOMENT,
+            &[
+                offer("N·m").or(&["Nm"]),
+                offer("N·mm").or(&["Nmm"]),
+                offer("kN·m").or(&["kNm"]),
+            ],
+        ),
+        declare(
+            StressIntensity,
+            QUANTITY_STRESS_INTENSITY,
+            &[
+                offer("Pa·√m")
+                    .reads("Pa")
+                    .or(&["Pa*m^0.5", "Pa m^0.5", "Pa√m", "Pa*sqrt(m)"]),
+                offer("MPa·√m").reads("MPa").or(&[
+                    "MPa*m^0.5",
+                    "MPa m^0.5",
+                    "MPa√m",
+                    "MPa*sqrt(m)",
+                    "MPa m^1/2",
+                ]),
+            ],
+        )
+        .typed(Spelled),
+        declare(
+            EnergyPerArea,
+            QUANTITY_ENERGY_PER_AREA,
+            &[offer("J/m²"), offer("J/cm²"), offer("kJ/m²")],
+        ),
+        declare(
+            EnergyDensity,
+            QUANTITY_ENERGY_DENSITY,
+            &[offer("J/m³"), offer("kJ/m³"), offer("MJ/m³")],
+        ),
+        declare(
+            Viscosity,
+            QUANTITY_VISCOSITY,
+            &[
+                offer("Pa·s").or(&["Pas"]),
+                offer("mPa·s").or(&["mPas", "cP"]),
+                offer("MPa·s").or(&["MPas"]),
+                offer("GPa·s").or(&["GPas"]),
+            ],
+        ),
+        declare(
+            CreepCompliance,
+            QUANTITY_CREEP_COMPLIANCE,
+            &[offer("Pa⁻¹"), offer("MPa⁻¹"), offer("GPa⁻¹")],
+        ),
+        declare(
+            ContactCompliance,
+            QUANTITY_CONTACT_COMPLIANCE,
+            &[
+                offer("m/N^(2/3)")
+                    .reads("m")
+                    .or(&["m/N^2/3", "m·N^-2/3", "m N^-2/3", "m*N^-2/3"]),
+                offer("µm/N^(2/3)").reads("µm").or(&[
+                    "um/N^(2/3)",
+                    "μm/N^(2/3)",
+                    "um/N^2/3",
+                    "µm/N^2/3",
+                ]),
+            ],
+        )
+        .typed(Spelled),
+        declare(
+            Density,
+            QUANTITY_DENSITY,
+            &[offer("kg/m³"), offer("g/cm³"), offer("t/m³")],
+        ),
+        declare(
+            Volume,
+            QUANTITY_VOLUME,
+            &[offer("m³"), offer("mm³"), offer("cm³"), offer("L")],
+        ),
+        declare(Power, QUANTITY_POWER, &[offer("W"), offer("kW")]),
+        declare(
+            MomentOfInertia,
+            QUANTITY_MOMENT_OF_INERTIA,
+            &[offer("kg·m²").or(&["kgm^2", "kgm2"])],
+        ),
+        declare(
+            SpecificEnergy,
+            QUANTITY_SPECIFIC_ENERGY,
+            &[offer("J/kg"), offer("kJ/kg")],
+        ),
+        declare(Frequency, QUANTITY_FREQUENCY, &[offer("Hz"), offer("kHz")]),
+        declare(
+            Diffusivity,
+            QUANTITY_DIFFUSIVITY,
+            &[offer("m²/s"), offer("mm²/s").or(&["cSt"])],
+        ),
+        declare(
+            HeatTransfer,
+            QUANTITY_HEAT_TRANSFER,
+            &[offer("W/(m²·K)").or(&["W/m^2K", "W/m2K"])],
+        ),
+        declare(
+            Conductivity,
+            QUANTITY_CONDUCTIVITY,
+            &[offer("W/(m·K)").or(&["W/mK"])],
+        ),
+    ]
+};
+
+// `QUANTITIES[q as usize]` declares `q`.
+const _: () = {
+    let mut i = 0;
+    while i < QUANTITIES.len() {
+        assert!(QUANTITIES[i].quantity as usize == i);
+        i += 1;
+    }
+};
 
 impl Quantity {
-    /// The units this quantity accepts; the first is SI.
-    ///
-    /// Checked against the SI Brochure, 9th ed. (BIPM 2019: prefixes table 7,
-    /// non-SI units accepted for use with the SI table 8: min, h, t, °),
-    /// NIST SP 811 (2008), appendix B.8/B.9 (bar, km/h, rpm, inch, foot,
-    /// pound, pound-force, psi, mile per hour, foot pound-force) and
-    /// ISO 80000-3:2019 (g_n = 9.806 65 m/s² exactly). Every factor is the
-    /// definition itself, or a product or quotient of definitions, so it is
-    /// exact to the rounding of one `f64` operation; `tests/units.rs` checks
-    /// each against its defining value and against the unit-expression parser.
-    pub fn units(self) -> &'static [Unit] {
-        use Quantity::*;
-        match self {
-            Dimensionless => const { &[unit_aka("", &["-"], 1.0), unit("%", 0.01)] },
-            Mass => {
-                const {
-                    &[
-                        unit("kg", 1.0),
-                        unit("g", 1e-3),
-                        unit("t", 1e3),
-                        unit("lb", POUND),
-                    ]
-                }
-            }
-            Length => {
-                const {
-                    &[
-                        unit("m", 1.0),
-                        unit_aka("µm", &["um", "μm"], 1e-6),
-                        unit("mm", 1e-3),
-                        unit("cm", 1e-2),
-                        unit("km", 1e3),
-                        unit("in", INCH),
-                        unit("ft", FOOT),
-                    ]
-                }
-            }
-            Time => {
-                const {
-                    &[
-                        unit("s", 1.0),
-                        unit_aka("µs", &["us", "μs"], 1e-6),
-                        unit("ms", 1e-3),
-                        unit("min", 60.0),
-                        unit("h", 3600.0),
-                    ]
-                }
-            }
-            Velocity => {
-                const {
-                    &[
-                        unit("m/s", 1.0),
-                        unit("mm/s", 1e-3),
-                        unit_aka("km/h", &["kmh", "kph", "km/hr"], 1.0 / 3.6),
-                        unit("mph", 0.44704),
-                        unit("ft/s", FOOT),
-                    ]
-                }
-            }
-            Acceleration => {
-                const {
-                    &[
-                        unit_aka("m/s²", &["m/s^2", "m/s2"], 1.0),
-                        // The unit g is standard gravity g_n, not the gravity
-                        // input's default 9.81 m/s² (physics::G_STANDARD).
-                        Unit {
-                            symbol: "g",
-                            aliases: &["g₀", "gn", "g_n", "g0"],
-                            factor: STANDARD_GRAVITY,
-                            label: "g₀",
-                        },
-                    ]
-                }
-            }
-            Force => {
-                const {
-                    &[
-                        unit("N", 1.0),
-                        unit("kN", 1e3),
-                        unit("MN", 1e6),
-                        unit("lbf", POUND_FORCE),
-                    ]
-                }
-            }
-            Stiffness => {
-                const {
-                    &[
-                        unit("N/m", 1.0),
-                        unit("N/mm", 1e3),
-                        unit("kN/m", 1e3),
-                        unit("kN/mm", 1e6),
-                        unit("MN/m", 1e6),
-                        unit("lbf/in", POUND_FORCE / INCH),
-                    ]
-                }
-            }
-            Compliance => const { &[unit("m/N", 1.0), unit("mm/N", 1e-3), unit("mm/kN", 1e-6)] },
-            Damping => {
-                const {
-                    &[
-                        unit_aka("N·s/m", &["Ns/m", "N*s/m", "N s/m", "kg/s"], 1.0),
-                        unit_aka("kN·s/m", &["kNs/m", "kN*s/m", "kN s/m"], 1e3),
-                    ]
-                }
-            }
-            InverseLength => {
-                const {
-                    &[
-                        unit_aka("1/m", &["/m", "m^-1", "m⁻¹"], 1.0),
-                        unit_aka("1/mm", &["/mm", "mm^-1", "mm⁻¹"], 1e3),
-                    ]
-                }
-            }
-            Pressure => {
-                const {
-                    &[
-                        unit("Pa", 1.0),
-                        unit("kPa", 1e3),
-                        unit("MPa", 1e6),
-                        unit("GPa", 1e9),
-                        unit("bar", 1e5),
-                        unit("psi", POUND_FORCE / (INCH * INCH)),
-                    ]
-                }
-            }
-            Energy => {
-                const {
-                    &[
-                        unit("J", 1.0),
-                        unit("mJ", 1e-3),
-                        unit("kJ", 1e3),
-                        unit_aka("ft·lbf", &["ft*lbf", "ft lbf", "ftlbf"], FOOT * POUND_FORCE),
-                    ]
-                }
-            }
-            Angle => {
-                const {
-                    &[
-                        unit_aka("deg", &["°", "degrees"], PI / 180.0),
-                        unit("rad", 1.0),
-                    ]
-                }
-            }
-            AngularFrequency => {
-                const {
-                    &[
-                        unit_aka("rad/s", &["1/s", "/s", "s^-1"], 1.0),
-                        unit("Hz", 2.0 * PI),
-                        unit_aka("rpm", &["1/min"], 2.0 * PI / 60.0),
-                    ]
-                }
-            }
-            Rate => {
-                const {
-                    &[
-                        unit_aka("1/s", &["/s", "s^-1", "s⁻¹"], 1.0),
-                        unit_aka("1/h", &["/h", "h^-1", "h⁻¹"], 1.0 / 3600.0),
-                    ]
-                }
-            }
-            Area => {
-                const {
-                    &[
-                        unit_aka("m²", &["m^2", "m2"], 1.0),
-                        unit_aka("mm²", &["mm^2", "mm2"], 1e-6),
-                        unit_aka("cm²", &["cm^2", "cm2"], 1e-4),
-                    ]
-                }
-            }
-            SecondMoment => {
-                const {
-                    &[
-                        unit_aka("m⁴", &["m^4", "m4"], 1.0),
-                        unit_aka("mm⁴", &["mm^4", "mm4"], 1e-12),
-                        unit_aka("cm⁴", &["cm^4", "cm4"], 1e-8),
-                    ]
-                }
-            }
-            SectionModulus => {
-                const {
-                    &[
-                        unit_aka("m³", &["m^3", "m3"], 1.0),
-                        unit_aka("mm³", &["mm^3", "mm3"], 1e-9),
-                        unit_aka("cm³", &["cm^3", "cm3"], 1e-6),
-                    ]
-                }
-            }
-            Moment => {
-                const {
-                    &[
-                        unit_aka("N·m", &["Nm", "N*m", "N m"], 1.0),
-                        unit_aka("N·mm", &["Nmm", "N*mm", "N mm"], 1e-3),
-                        unit_aka("kN·m", &["kNm", "kN*m", "kN m"], 1e3),
-                    ]
-                }
-            }
-            StressIntensity => {
-                const {
-                    &[
-                        unit_aka(
-                            "Pa·√m",
-                            &["Pa*m^0.5", "Pa m^0.5", "Pa√m", "Pa*sqrt(m)"],
-                            1.0,
-                        ),
-                        unit_aka(
-                            "MPa·√m",
-                            &[
-                                "MPa*m^0.5",
-                                "MPa m^0.5",
-                                "MPa√m",
-                                "MPa*sqrt(m)",
-                                "MPa m^1/2",
-                            ],
-                            1e6,
-                        ),
-                    ]
-                }
-            }
-            EnergyPerArea => {
-                const {
-                    &[
-                        unit_aka("J/m²", &["J/m^2", "J/m2"], 1.0),
-                        unit_aka("J/cm²", &["J/cm^2", "J/cm2"], 1e4),
-                        unit_aka("kJ/m²", &["kJ/m^2", "kJ/m2"], 1e3),
-                    ]
-                }
-            }
-            EnergyDensity => {
-                const {
-                    &[
-                        unit_aka("J/m³", &["J/m^3", "J/m3"], 1.0),
-                        unit_aka("kJ/m³", &["kJ/m^3", "kJ/m3"], 1e3),
-                        unit_aka("MJ/m³", &["MJ/m^3", "MJ/m3"], 1e6),
-                    ]
-                }
-            }
-            Viscosity => {
-                const {
-                    &[
-                        unit_aka("Pa·s", &["Pa*s", "Pas", "Pa s"], 1.0),
-                        unit_aka("mPa·s", &["mPa*s", "mPas", "mPa s", "cP"], 1e-3),
-                        unit_aka("MPa·s", &["MPa*s", "MPas", "MPa s"], 1e6),
-                        unit_aka("GPa·s", &["GPa*s", "GPas", "GPa s"], 1e9),
-                    ]
-                }
-            }
-            CreepCompliance => {
-                const {
-                    &[
-                        unit_aka("Pa⁻¹", &["/Pa", "Pa^-1"], 1.0),
-                        unit_aka("MPa⁻¹", &["/MPa", "MPa^-1"], 1e-6),
-                        unit_aka("GPa⁻¹", &["/GPa", "GPa^-1"], 1e-9),
-                    ]
-                }
-            }
-            ContactCompliance => {
-                const {
-                    &[
-                        unit_aka(
-                            "m/N^(2/3)",
-                            &["m/N^2/3", "m·N^-2/3", "m N^-2/3", "m*N^-2/3"],
-                            1.0,
-                        ),
-                        unit_aka(
-                            "µm/N^(2/3)",
-                            &["um/N^(2/3)", "μm/N^(2/3)", "um/N^2/3", "µm/N^2/3"],
-                            1e-6,
-                        ),
-                    ]
-                }
-            }
-            Density => {
-                const {
-                    &[
-                        unit_aka("kg/m³", &["kg/m^3", "kg/m3"], 1.0),
-                        unit_aka("g/cm³", &["g/cm^3", "g/cm3"], 1e3),
-                        unit_aka("t/m³", &["t/m^3", "t/m3"], 1e3),
-                    ]
-                }
-            }
-            Volume => {
-                const {
-                    &[
-                        unit_aka("m³", &["m^3", "m3"], 1.0),
-                        unit_aka("mm³", &["mm^3", "mm3"], 1e-9),
-                        unit_aka("cm³", &["cm^3", "cm3"], 1e-6),
-                        unit_aka("L", &["l", "dm³", "dm^3", "dm3"], 1e-3),
-                    ]
-                }
-            }
-            Power => const { &[unit("W", 1.0), unit("kW", 1e3)] },
-            MomentOfInertia => {
-                const {
-                    &[unit_aka(
-                        "kg·m²",
-                        &["kgm^2", "kg*m^2", "kg m^2", "kgm2"],
-                        1.0,
-                    )]
-                }
-            }
-            SpecificEnergy => const { &[unit("J/kg", 1.0), unit("kJ/kg", 1e3)] },
-            Frequency => const { &[unit("Hz", 1.0), unit("kHz", 1e3)] },
-            Diffusivity => {
-                const {
-                    &[
-                        unit_aka("m²/s", &["m^2/s", "m2/s"], 1.0),
-                        unit_aka("mm²/s", &["mm^2/s", "mm2/s", "cSt"], 1e-6),
-                    ]
-                }
-            }
-            HeatTransfer => {
-                const { &[unit_aka("W/(m²·K)", &["W/(m^2*K)", "W/m^2K", "W/m2K"], 1.0)] }
-            }
-            Conductivity => const { &[unit_aka("W/(m·K)", &["W/(m*K)", "W/mK"], 1.0)] },
+    /// Every quantity, in the order of declaration: `ALL[q as usize] == q`.
+    pub const ALL: &'static [Quantity] = &{
+        let mut all = [Quantity::Dimensionless; QUANTITIES.len()];
+        let mut i = 0;
+        while i < all.len() {
+            all[i] = QUANTITIES[i].quantity;
+            i += 1;
         }
+        all
+    };
+}
+
+/// A quantity's units and dimension, read from its declaration.
+struct Built {
+    units: Vec<Unit>,
+    dimension: Option<Dimension>,
+}
+
+impl Declaration {
+    fn build(&self) -> Built {
+        let spelled = self.typed == Typed::Spelled;
+        let units: Vec<Unit> = self
+            .units
+            .iter()
+            .map(|offer| {
+                let reading = match offer.reads {
+                    "" => UnitExpr::ONE,
+                    reads => parse_unit_expression(reads).expect("an offered unit reads"),
+                };
+                Unit {
+                    symbol: offer.symbol,
+                    label: offer.label,
+                    shorthands: offer.shorthands,
+                    factor: reading.factor,
+                    expression: (!spelled && !offer.reads.is_empty()).then_some(reading),
+                }
+            })
+            .collect();
+        let dimension = if spelled {
+            None
+        } else {
+            Some(
+                units[self.si]
+                    .expression
+                    .map_or(Dimension::NONE, |e| e.dims),
+            )
+        };
+        Built { units, dimension }
+    }
+}
+
+impl Quantity {
+    fn declaration(self) -> &'static Declaration {
+        &QUANTITIES[self as usize]
     }
 
-    /// Exponents of kg, m, s, A, K, mol, cd (the order of a [`Dimension`]);
-    /// `None` where they are not whole numbers (Pa·√m, m/N^(2/3)).
+    /// The units and dimension of this quantity, read from [`QUANTITIES`]
+    /// at first use: about 100 short unit expressions, 0.1–0.2 ms natively.
+    fn built(self) -> &'static Built {
+        static BUILT: OnceLock<Vec<Built>> = OnceLock::new();
+        &BUILT.get_or_init(|| QUANTITIES.iter().map(Declaration::build).collect())[self as usize]
+    }
+
+    /// The units this quantity offers, in the order of the pickers; the first
+    /// is SI, but for angles, which are shown in degrees unless chosen
+    /// otherwise ([`Quantity::si_unit`] is the radian).
+    pub fn units(self) -> &'static [Unit] {
+        &self.built().units
+    }
+
+    /// The dimension of this quantity, that of its SI unit; `None` where its
+    /// exponents are not whole numbers (Pa·√m, m/N^(2/3)).
     pub fn dims(self) -> Option<Dimension> {
-        use Quantity::*;
-        Some(Dimension(match self {
-            Dimensionless | Angle => [0; 7],
-            Mass => [1, 0, 0, 0, 0, 0, 0],
-            Length => [0, 1, 0, 0, 0, 0, 0],
-            Time => [0, 0, 1, 0, 0, 0, 0],
-            Velocity => [0, 1, -1, 0, 0, 0, 0],
-            Acceleration => [0, 1, -2, 0, 0, 0, 0],
-            Force => [1, 1, -2, 0, 0, 0, 0],
-            Stiffness => [1, 0, -2, 0, 0, 0, 0],
-            Compliance => [-1, 0, 2, 0, 0, 0, 0],
-            Damping => [1, 0, -1, 0, 0, 0, 0],
-            InverseLength => [0, -1, 0, 0, 0, 0, 0],
-            Pressure => [1, -1, -2, 0, 0, 0, 0],
-            Energy => [1, 2, -2, 0, 0, 0, 0],
-            AngularFrequency | Rate | Frequency => [0, 0, -1, 0, 0, 0, 0],
-            Area => [0, 2, 0, 0, 0, 0, 0],
-            Volume | SectionModulus => [0, 3, 0, 0, 0, 0, 0],
-            SecondMoment => [0, 4, 0, 0, 0, 0, 0],
-            Moment => [1, 2, -2, 0, 0, 0, 0],
-            EnergyPerArea => [1, 0, -2, 0, 0, 0, 0],
-            EnergyDensity => [1, -1, -2, 0, 0, 0, 0],
-            Viscosity => [1, -1, -1, 0, 0, 0, 0],
-            CreepCompliance => [-1, 1, 2, 0, 0, 0, 0],
-            Density => [1, -3, 0, 0, 0, 0, 0],
-            Power => [1, 2, -3, 0, 0, 0, 0],
-            MomentOfInertia => [1, 2, 0, 0, 0, 0, 0],
-            SpecificEnergy => [0, 2, -2, 0, 0, 0, 0],
-            Diffusivity => [0, 2, -1, 0, 0, 0, 0],
-            HeatTransfer => [1, 0, -3, 0, -1, 0, 0],
-            Conductivity => [1, 1, -3, 0, -1, 0, 0],
-            StressIntensity | ContactCompliance => return None,
-        }))
+        self.built().dimension
     }
 
-    /// Does any unit of this quantity's dimension mean the same quantity
-    /// here, so that units the picker does not offer (`3 yd`, `2 kWh`) can
-    /// be typed? Not for ratios and angles, which share the dimension one
-    /// (`5 %` is no angle), and not for angular frequency, where `Hz`
-    /// counts cycles (1 Hz = 2π rad/s) while the SI's Hz is 1/s.
-    fn accepts_any_unit_of_its_dimension(self) -> bool {
-        !matches!(
-            self,
-            Quantity::Dimensionless | Quantity::Angle | Quantity::AngularFrequency
-        )
+    /// The language-table key of the quantity's name, used in messages.
+    pub fn name_key(self) -> Key {
+        self.declaration().name
     }
 
     /// The SI unit of this quantity (angles: the first listed, degrees, are
     /// the display default; radians are SI).
     pub fn si_unit(self) -> Unit {
-        if self == Quantity::Angle {
-            return self.units()[1];
-        }
-        self.units()[0]
+        self.units()[self.declaration().si]
     }
 
     /// The unit with this symbol, or SI if there is none (a display unit
@@ -588,7 +605,7 @@ impl Quantity {
         self.find_unit(symbol).unwrap_or_else(|| self.si_unit())
     }
 
-    /// Finds one of this quantity's units by its symbol, an alias, or any
+    /// Finds one of this quantity's units by its symbol, a shorthand, or any
     /// spelling that reads as the same unit expression (`/mm`, `mm⁻¹`,
     /// `N·mm^-1`, `km / h`).
     pub fn find_unit(self, symbol: &str) -> Option<Unit> {
@@ -596,7 +613,7 @@ impl Quantity {
         let spelled = |text: &str| {
             self.units()
                 .iter()
-                .find(|u| u.symbol == text || u.aliases.contains(&text))
+                .find(|u| u.symbol == text || u.shorthands.contains(&text))
                 .copied()
         };
         if let Some(unit) = spelled(s) {
@@ -607,21 +624,27 @@ impl Quantity {
             return Some(unit);
         }
         let typed = parse_unit_expression(s).ok()?;
-        self.units()
-            .iter()
-            .find(|u| u.expression(self).is_some_and(|e| e.same_unit(&typed)))
+        let same = || {
+            self.units()
+                .iter()
+                .filter(move |u| u.expression.is_some_and(|e| e.same_unit(&typed)))
+        };
+        // Of two equal units (N/mm and kN/m), the one spelled as typed.
+        same()
+            .find(|u| expression::same_spelling(u.symbol, s))
+            .or_else(|| same().next())
             .copied()
     }
 
     /// The factor to SI of a typed unit: one of [`Quantity::units`], or any
     /// unit expression of this quantity's dimension where that is
-    /// unambiguous (see `accepts_any_unit_of_its_dimension`).
+    /// unambiguous ([`Typed::AnyUnit`]).
     fn factor_of(self, symbol: &str) -> Option<f64> {
         if let Some(unit) = self.find_unit(symbol) {
             return Some(unit.factor);
         }
         let typed = parse_unit_expression(symbol).ok()?;
-        (self.accepts_any_unit_of_its_dimension() && Some(typed.dims) == self.dims())
+        (self.declaration().typed == Typed::AnyUnit && Some(typed.dims) == self.dims())
             .then_some(typed.factor)
     }
 
@@ -710,50 +733,6 @@ impl ParseError {
 }
 
 display_as_message!(ParseError);
-
-impl Quantity {
-    /// The language-table key of the quantity's name, used in messages.
-    pub fn name_key(self) -> Key {
-        use Quantity::*;
-        match self {
-            Dimensionless => key::QUANTITY_DIMENSIONLESS,
-            Mass => key::QUANTITY_MASS,
-            Length => key::QUANTITY_LENGTH,
-            Time => key::QUANTITY_TIME,
-            Velocity => key::QUANTITY_VELOCITY,
-            Acceleration => key::QUANTITY_ACCELERATION,
-            Force => key::QUANTITY_FORCE,
-            Stiffness => key::QUANTITY_STIFFNESS,
-            Compliance => key::QUANTITY_COMPLIANCE,
-            Damping => key::QUANTITY_DAMPING,
-            InverseLength => key::QUANTITY_INVERSE_LENGTH,
-            Pressure => key::QUANTITY_PRESSURE,
-            Energy => key::QUANTITY_ENERGY,
-            Angle => key::QUANTITY_ANGLE,
-            AngularFrequency => key::QUANTITY_ANGULAR_FREQUENCY,
-            Rate => key::QUANTITY_RATE,
-            Area => key::QUANTITY_AREA,
-            SecondMoment => key::QUANTITY_SECOND_MOMENT,
-            SectionModulus => key::QUANTITY_SECTION_MODULUS,
-            Moment => key::QUANTITY_MOMENT,
-            StressIntensity => key::QUANTITY_STRESS_INTENSITY,
-            EnergyPerArea => key::QUANTITY_ENERGY_PER_AREA,
-            EnergyDensity => key::QUANTITY_ENERGY_DENSITY,
-            Viscosity => key::QUANTITY_VISCOSITY,
-            CreepCompliance => key::QUANTITY_CREEP_COMPLIANCE,
-            ContactCompliance => key::QUANTITY_CONTACT_COMPLIANCE,
-            Density => key::QUANTITY_DENSITY,
-            Volume => key::QUANTITY_VOLUME,
-            Power => key::QUANTITY_POWER,
-            MomentOfInertia => key::QUANTITY_MOMENT_OF_INERTIA,
-            SpecificEnergy => key::QUANTITY_SPECIFIC_ENERGY,
-            Frequency => key::QUANTITY_FREQUENCY,
-            Diffusivity => key::QUANTITY_DIFFUSIVITY,
-            HeatTransfer => key::QUANTITY_HEAT_TRANSFER,
-            Conductivity => key::QUANTITY_CONDUCTIVITY,
-        }
-    }
-}
 
 /// Splits typed text into its leading number and the rest (the unit).
 fn split_number(text: &str) -> Option<(f64, &str)> {
@@ -1021,6 +1000,7 @@ pub(crate) mod key {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::f64::consts::PI;
 
     fn si(text: &str, q: Quantity) -> Result<f64, ParseError> {
         parse_quantity(text, q, q.si_unit())

@@ -496,22 +496,235 @@ fn every_factor_is_its_defining_value() {
     assert_eq!(Quantity::Velocity.find_unit("mph").unwrap().factor, 0.44704);
 }
 
+/// The dimension of every quantity, written out (exponents of kg, m, s, A,
+/// K, mol, cd); `None` where they are not whole numbers.
+fn dimension_of(q: Quantity) -> Option<[i32; 7]> {
+    use Quantity::*;
+    Some(match q {
+        Dimensionless | Angle => NONE,
+        Mass => MASS,
+        Length => LENGTH,
+        Time => TIME,
+        Velocity => VELOCITY,
+        Acceleration => ACCELERATION,
+        Force => FORCE,
+        Stiffness => [1, 0, -2, 0, 0, 0, 0],
+        Compliance => [-1, 0, 2, 0, 0, 0, 0],
+        Damping => [1, 0, -1, 0, 0, 0, 0],
+        InverseLength => [0, -1, 0, 0, 0, 0, 0],
+        Pressure | EnergyDensity => PRESSURE,
+        Energy | Moment => ENERGY,
+        AngularFrequency | Rate | Frequency => PER_TIME,
+        Area => [0, 2, 0, 0, 0, 0, 0],
+        Volume | SectionModulus => [0, 3, 0, 0, 0, 0, 0],
+        SecondMoment => [0, 4, 0, 0, 0, 0, 0],
+        EnergyPerArea => [1, 0, -2, 0, 0, 0, 0],
+        Viscosity => [1, -1, -1, 0, 0, 0, 0],
+        CreepCompliance => [-1, 1, 2, 0, 0, 0, 0],
+        Density => [1, -3, 0, 0, 0, 0, 0],
+        Power => [1, 2, -3, 0, 0, 0, 0],
+        MomentOfInertia => [1, 2, 0, 0, 0, 0, 0],
+        SpecificEnergy => [0, 2, -2, 0, 0, 0, 0],
+        Diffusivity => [0, 2, -1, 0, 0, 0, 0],
+        HeatTransfer => [1, 0, -3, 0, -1, 0, 0],
+        Conductivity => [1, 1, -3, 0, -1, 0, 0],
+        StressIntensity | ContactCompliance => return None,
+    })
+}
+
 #[test]
-fn every_unit_reads_as_its_unit_expression() {
+fn every_quantity_has_its_dimension() {
+    for &q in Quantity::ALL {
+        assert_eq!(q.dims(), dimension_of(q).map(Dimension), "{q:?}");
+        assert_eq!(Quantity::ALL[q as usize], q);
+    }
+    assert_eq!(Quantity::Angle.si_unit().symbol, "rad");
+    assert_eq!(
+        Quantity::Angle.units()[0].symbol,
+        "deg",
+        "degrees by default"
+    );
+}
+
+/// The units whose symbol stands for another unit expression, by a
+/// convention of their quantity.
+fn convention(q: Quantity, symbol: &str) -> Option<&'static str> {
+    match (q, symbol) {
+        // One cycle per second as an angular frequency (the SI's Hz is 1/s).
+        (Quantity::AngularFrequency, "Hz") => Some("rev/s"),
+        // Standard gravity as an acceleration (elsewhere the gram).
+        (Quantity::Acceleration, "g") => Some("g₀"),
+        _ => None,
+    }
+}
+
+#[test]
+fn every_offered_unit_reads_as_its_expression_over_the_table() {
     for (q, u) in all_units() {
-        // Hz as an angular frequency means 2π rad/s, not the SI's 1/s; the
-        // ratio's empty symbol is no expression.
-        // Pa·√m and m/N^(2/3) have no whole-number exponents to read.
-        if (q, u.symbol) == (Quantity::AngularFrequency, "Hz")
-            || u.symbol.is_empty()
-            || q.dims().is_none()
-        {
+        if u.symbol.is_empty() {
+            // The pure number, written as nothing: no expression names it.
+            assert_eq!(
+                (q, u.factor, u.expression()),
+                (Quantity::Dimensionless, 1.0, None)
+            );
             continue;
         }
-        let e = u
-            .expression(q)
-            .unwrap_or_else(|| panic!("{q:?} {}: no spelling reads as this unit", u.symbol));
+        if q.dims().is_none() {
+            // Pa·√m, m/N^(2/3): named by their spellings only; the factor is
+            // that of the prefixed part, the rest is in SI base units.
+            assert_eq!(u.expression(), None, "{q:?} {}", u.symbol);
+            let part = u.symbol.split(['·', '/']).next().unwrap();
+            assert_eq!(u.factor, expr(part).factor, "{q:?} {}", u.symbol);
+            continue;
+        }
+        let reads = convention(q, u.symbol).unwrap_or(u.symbol);
+        let e = expr(reads);
+        assert_eq!(u.expression(), Some(e), "{q:?} {}", u.symbol);
+        assert_eq!(u.factor.to_bits(), e.factor.to_bits(), "{q:?} {}", u.symbol);
         assert_eq!(Some(e.dims), q.dims(), "{q:?} {}", u.symbol);
+        if convention(q, u.symbol).is_none() {
+            assert_eq!(u.label, u.symbol, "{q:?}");
+        }
+    }
+    assert_eq!(Quantity::Acceleration.find_unit("g").unwrap().label, "g₀");
+}
+
+/// Every unit the pickers offer, in their order, and the spellings of each
+/// that were accepted before the unit table (issue #25, item 3): the
+/// pickers must stay as they are and every spelling must still name its unit.
+#[rustfmt::skip]
+const OFFERED: &[(Quantity, &str, &[&str])] = {
+    use Quantity::*;
+    &[
+        (Dimensionless, "", &["-"]),
+        (Dimensionless, "%", &[]),
+        (Mass, "kg", &[]),
+        (Mass, "g", &[]),
+        (Mass, "t", &[]),
+        (Mass, "lb", &[]),
+        (Length, "m", &[]),
+        (Length, "µm", &["um", "μm"]),
+        (Length, "mm", &[]),
+        (Length, "cm", &[]),
+        (Length, "km", &[]),
+        (Length, "in", &[]),
+        (Length, "ft", &[]),
+        (Time, "s", &[]),
+        (Time, "µs", &["us", "μs"]),
+        (Time, "ms", &[]),
+        (Time, "min", &[]),
+        (Time, "h", &[]),
+        (Velocity, "m/s", &[]),
+        (Velocity, "mm/s", &[]),
+        (Velocity, "km/h", &["kmh", "kph", "km/hr"]),
+        (Velocity, "mph", &[]),
+        (Velocity, "ft/s", &[]),
+        (Acceleration, "m/s²", &["m/s^2", "m/s2"]),
+        (Acceleration, "g", &["g₀", "gn", "g_n", "g0"]),
+        (Force, "N", &[]),
+        (Force, "kN", &[]),
+        (Force, "MN", &[]),
+        (Force, "lbf", &[]),
+        (Stiffness, "N/m", &[]),
+        (Stiffness, "N/mm", &[]),
+        (Stiffness, "kN/m", &[]),
+        (Stiffness, "kN/mm", &[]),
+        (Stiffness, "MN/m", &[]),
+        (Stiffness, "lbf/in", &[]),
+        (Compliance, "m/N", &[]),
+        (Compliance, "mm/N", &[]),
+        (Compliance, "mm/kN", &[]),
+        (Damping, "N·s/m", &["Ns/m", "N*s/m", "N s/m", "kg/s"]),
+        (Damping, "kN·s/m", &["kNs/m", "kN*s/m", "kN s/m"]),
+        (InverseLength, "1/m", &["/m", "m^-1", "m⁻¹"]),
+        (InverseLength, "1/mm", &["/mm", "mm^-1", "mm⁻¹"]),
+        (Pressure, "Pa", &[]),
+        (Pressure, "kPa", &[]),
+        (Pressure, "MPa", &[]),
+        (Pressure, "GPa", &[]),
+        (Pressure, "bar", &[]),
+        (Pressure, "psi", &[]),
+        (Energy, "J", &[]),
+        (Energy, "mJ", &[]),
+        (Energy, "kJ", &[]),
+        (Energy, "ft·lbf", &["ft*lbf", "ft lbf", "ftlbf"]),
+        (Angle, "deg", &["°", "degrees"]),
+        (Angle, "rad", &[]),
+        (AngularFrequency, "rad/s", &["1/s", "/s", "s^-1"]),
+        (AngularFrequency, "Hz", &[]),
+        (AngularFrequency, "rpm", &["1/min"]),
+        (Rate, "1/s", &["/s", "s^-1", "s⁻¹"]),
+        (Rate, "1/h", &["/h", "h^-1", "h⁻¹"]),
+        (Area, "m²", &["m^2", "m2"]),
+        (Area, "mm²", &["mm^2", "mm2"]),
+        (Area, "cm²", &["cm^2", "cm2"]),
+        (SecondMoment, "m⁴", &["m^4", "m4"]),
+        (SecondMoment, "mm⁴", &["mm^4", "mm4"]),
+        (SecondMoment, "cm⁴", &["cm^4", "cm4"]),
+        (SectionModulus, "m³", &["m^3", "m3"]),
+        (SectionModulus, "mm³", &["mm^3", "mm3"]),
+        (SectionModulus, "cm³", &["cm^3", "cm3"]),
+        (Moment, "N·m", &["Nm", "N*m", "N m"]),
+        (Moment, "N·mm", &["Nmm", "N*mm", "N mm"]),
+        (Moment, "kN·m", &["kNm", "kN*m", "kN m"]),
+        (StressIntensity, "Pa·√m", &["Pa*m^0.5", "Pa m^0.5", "Pa√m", "Pa*sqrt(m)"]),
+        (StressIntensity, "MPa·√m", &["MPa*m^0.5", "MPa m^0.5", "MPa√m", "MPa*sqrt(m)", "MPa m^1/2"]),
+        (EnergyPerArea, "J/m²", &["J/m^2", "J/m2"]),
+        (EnergyPerArea, "J/cm²", &["J/cm^2", "J/cm2"]),
+        (EnergyPerArea, "kJ/m²", &["kJ/m^2", "kJ/m2"]),
+        (EnergyDensity, "J/m³", &["J/m^3", "J/m3"]),
+        (EnergyDensity, "kJ/m³", &["kJ/m^3", "kJ/m3"]),
+        (EnergyDensity, "MJ/m³", &["MJ/m^3", "MJ/m3"]),
+        (Viscosity, "Pa·s", &["Pa*s", "Pas", "Pa s"]),
+        (Viscosity, "mPa·s", &["mPa*s", "mPas", "mPa s", "cP"]),
+        (Viscosity, "MPa·s", &["MPa*s", "MPas", "MPa s"]),
+        (Viscosity, "GPa·s", &["GPa*s", "GPas", "GPa s"]),
+        (CreepCompliance, "Pa⁻¹", &["/Pa", "Pa^-1"]),
+        (CreepCompliance, "MPa⁻¹", &["/MPa", "MPa^-1"]),
+        (CreepCompliance, "GPa⁻¹", &["/GPa", "GPa^-1"]),
+        (ContactCompliance, "m/N^(2/3)", &["m/N^2/3", "m·N^-2/3", "m N^-2/3", "m*N^-2/3"]),
+        (ContactCompliance, "µm/N^(2/3)", &["um/N^(2/3)", "μm/N^(2/3)", "um/N^2/3", "µm/N^2/3"]),
+        (Density, "kg/m³", &["kg/m^3", "kg/m3"]),
+        (Density, "g/cm³", &["g/cm^3", "g/cm3"]),
+        (Density, "t/m³", &["t/m^3", "t/m3"]),
+        (Volume, "m³", &["m^3", "m3"]),
+        (Volume, "mm³", &["mm^3", "mm3"]),
+        (Volume, "cm³", &["cm^3", "cm3"]),
+        (Volume, "L", &["l", "dm³", "dm^3", "dm3"]),
+        (Power, "W", &[]),
+        (Power, "kW", &[]),
+        (MomentOfInertia, "kg·m²", &["kgm^2", "kg*m^2", "kg m^2", "kgm2"]),
+        (SpecificEnergy, "J/kg", &[]),
+        (SpecificEnergy, "kJ/kg", &[]),
+        (Frequency, "Hz", &[]),
+        (Frequency, "kHz", &[]),
+        (Diffusivity, "m²/s", &["m^2/s", "m2/s"]),
+        (Diffusivity, "mm²/s", &["mm^2/s", "mm2/s", "cSt"]),
+        (HeatTransfer, "W/(m²·K)", &["W/(m^2*K)", "W/m^2K", "W/m2K"]),
+        (Conductivity, "W/(m·K)", &["W/(m*K)", "W/mK"]),
+    ]
+};
+
+#[test]
+fn the_pickers_and_every_spelling_are_as_before() {
+    for &q in Quantity::ALL {
+        let listed: Vec<&str> = OFFERED
+            .iter()
+            .filter(|(o, ..)| *o == q)
+            .map(|&(_, symbol, _)| symbol)
+            .collect();
+        let offered: Vec<&str> = q.units().iter().map(|u| u.symbol).collect();
+        assert_eq!(offered, listed, "{q:?}");
+    }
+    for &(q, symbol, spellings) in OFFERED {
+        let unit = q.find_unit(symbol).unwrap();
+        assert_eq!(unit.symbol, symbol);
+        for &spelling in spellings {
+            assert_eq!(q.find_unit(spelling), Some(unit), "{q:?} “{spelling}”");
+            let si = parse_quantity(&format!("3.7 {spelling}"), q, q.si_unit())
+                .unwrap_or_else(|e| panic!("{q:?} “{spelling}”: {e}"));
+            assert_eq!(si, unit.to_si(3.7), "{q:?} “{spelling}”");
+        }
     }
 }
 
@@ -537,7 +750,7 @@ fn values_round_trip_through_every_unit() {
 /// picker shows.
 fn spellings(u: &Unit) -> Vec<&'static str> {
     let mut all = vec![u.symbol, u.label];
-    all.extend(u.aliases);
+    all.extend(u.shorthands);
     all.retain(|s| !s.is_empty());
     all
 }

@@ -463,6 +463,17 @@ fn lookup(symbol: &str) -> Option<Term> {
     })
 }
 
+/// Are `a` and `b` the same unit expression written the same way, but for
+/// spaces and how products and powers are marked (`t/m³`, `t/m^3`, `t/m3`;
+/// `N·s/m`, `N*s/m`, `N s/m`)? Two units of a quantity can be equal
+/// (`N/mm` and `kN/m`): a typed spelling then names the one it spells.
+pub(crate) fn same_spelling(a: &str, b: &str) -> bool {
+    let tokens = |text: &str| -> Option<Vec<Token>> {
+        Some(tokenize(text).ok()?.into_iter().map(|(t, _)| t).collect())
+    };
+    tokens(a).is_some_and(|a| tokens(b) == Some(a))
+}
+
 /// The keys of the language tables that this module's texts use.
 pub(crate) mod key {
     crate::keys! {
