@@ -539,7 +539,10 @@ impl Declaration {
             .map(|offer| {
                 let reading = match offer.reads {
                     "" => UnitExpr::ONE,
-                    reads => parse_unit_expression(reads).expect("an offered unit reads"),
+                    reads => match parse_unit_expression(reads) {
+                        Ok(reading) => reading,
+                        Err(_) => panic!("an offered unit is no unit expression"),
+                    },
                 };
                 Unit {
                     symbol: offer.symbol,
