@@ -294,7 +294,6 @@ static GAPPED: Calculator = Calculator {
     outputs: &[Output::number("y", "y", Quantity::Dimensionless, "")],
     plots: &[],
     presets: &[],
-    keys: &[],
     compute: gapped,
 };
 

@@ -4,7 +4,7 @@
 mod common;
 
 use common::neutral;
-use impacts_core::units::{parse_unit_expression, UnitExpr, UnitExprError};
+use impacts_core::units::{parse_unit_expression, Dimension, UnitExpr, UnitExprError};
 
 fn expr(text: &str) -> UnitExpr {
     parse_unit_expression(text).unwrap_or_else(|e| panic!("{text}: {e}"))
@@ -12,7 +12,7 @@ fn expr(text: &str) -> UnitExpr {
 
 fn assert_unit(text: &str, factor: f64, dims: [i32; 7]) {
     let e = expr(text);
-    assert_eq!(e.dims, dims, "{text}");
+    assert_eq!(e.dims, Dimension(dims), "{text}");
     assert!(
         (e.factor - factor).abs() <= 2.0 * f64::EPSILON * factor.abs(),
         "{text}: {} ≠ {factor}",
@@ -66,6 +66,16 @@ fn compound_expressions_reduce_to_base_dimensions() {
     assert_unit("(m/s)^2", 1.0, [0, 2, -2, 0, 0, 0, 0]);
     assert_unit("km / h", 1.0 / 3.6, [0, 1, -1, 0, 0, 0, 0]);
     assert_unit("kWh", 3.6e6, [1, 2, -2, 0, 0, 0, 0]);
+    // Spellings of the table's units, read inside expressions too.
+    assert_unit("kmh", 1.0 / 3.6, [0, 1, -1, 0, 0, 0, 0]);
+    assert_unit("kph/s", 1.0 / 3.6, ACCELERATION);
+    assert_unit("lbm", 0.45359237, [1, 0, 0, 0, 0, 0, 0]);
+    assert_unit("deg", PI / 180.0, NONE);
+    assert_unit("°", PI / 180.0, NONE);
+    assert_unit("ml", 1e-6, [0, 3, 0, 0, 0, 0, 0]);
+    assert_unit("mL", 1e-6, [0, 3, 0, 0, 0, 0, 0]);
+    assert_unit("gn", 9.80665, ACCELERATION);
+    assert_unit("rev/min", 2.0 * PI / 60.0, [0, 0, -1, 0, 0, 0, 0]);
 }
 
 #[test]
@@ -139,7 +149,188 @@ proptest::proptest! {
     }
 }
 
-// ---- The unit table of the fields and results ----
+// ---- The unit table (src/units/table.rs) ----
+
+use impacts_core::units::table::{PREFIXES, UNITS};
+
+const LENGTH: [i32; 7] = [0, 1, 0, 0, 0, 0, 0];
+const MASS: [i32; 7] = [1, 0, 0, 0, 0, 0, 0];
+const TIME: [i32; 7] = [0, 0, 1, 0, 0, 0, 0];
+const PER_TIME: [i32; 7] = [0, 0, -1, 0, 0, 0, 0];
+const VELOCITY: [i32; 7] = [0, 1, -1, 0, 0, 0, 0];
+const ENERGY: [i32; 7] = [1, 2, -2, 0, 0, 0, 0];
+
+/// Every unit of the table by its symbol: its value in SI written out from
+/// its definition (SI Brochure 9th ed. tables 2, 4, 8; NIST SP 811 appendix
+/// B; ISO 80000-3), independently of the table, and its dimension.
+fn table_definition(symbol: &str) -> (f64, [i32; 7]) {
+    match symbol {
+        "m" => (1.0, LENGTH),
+        "g" => (1.0 / 1000.0, MASS),
+        "s" => (1.0, TIME),
+        "A" => (1.0, [0, 0, 0, 1, 0, 0, 0]),
+        "K" => (1.0, [0, 0, 0, 0, 1, 0, 0]),
+        "mol" => (1.0, [0, 0, 0, 0, 0, 1, 0]),
+        "cd" => (1.0, [0, 0, 0, 0, 0, 0, 1]),
+        "rad" | "sr" => (1.0, NONE), // m/m, m²/m²
+        "Hz" => (1.0, PER_TIME),
+        "N" => (1.0, FORCE),                   // kg·m/s²
+        "Pa" => (1.0, PRESSURE),               // N/m²
+        "J" => (1.0, ENERGY),                  // N·m
+        "W" => (1.0, [1, 2, -3, 0, 0, 0, 0]),  // J/s
+        "C" => (1.0, [0, 0, 1, 1, 0, 0, 0]),   // A·s
+        "V" => (1.0, [1, 2, -3, -1, 0, 0, 0]), // W/A
+        "Wh" => (3600.0, ENERGY),              // W × 3600 s
+        "min" => (60.0, TIME),
+        "h" => (60.0 * 60.0, TIME),
+        "d" => (24.0 * 60.0 * 60.0, TIME),
+        "t" => (1000.0, MASS),
+        "L" => (1.0 / 1000.0, [0, 3, 0, 0, 0, 0, 0]), // 1 dm³
+        "bar" => (100_000.0, PRESSURE),
+        "°" => (PI / 180.0, NONE),
+        "rev" => (2.0 * PI, NONE),
+        "rpm" => (2.0 * PI / 60.0, PER_TIME), // rev/min
+        "%" => (1.0 / 100.0, NONE),
+        "kmh" => (1000.0 / 3600.0, VELOCITY), // km/h
+        "g₀" => (G_N, ACCELERATION),
+        "in" => (INCH, LENGTH),
+        "ft" => (FOOT, LENGTH),
+        "yd" => (3.0 * FOOT, LENGTH),
+        "mi" => (5280.0 * FOOT, LENGTH),
+        "mph" => (5280.0 * FOOT / 3600.0, VELOCITY),
+        "lb" => (POUND, MASS),
+        "lbf" => (LBF, FORCE),
+        "kgf" => (G_N, FORCE), // 1 kg × g_n
+        "psi" => (LBF / (INCH * INCH), PRESSURE),
+        "ksi" => (1000.0 * LBF / (INCH * INCH), PRESSURE),
+        _ => panic!("the table has “{symbol}” without a definition in this test"),
+    }
+}
+
+#[test]
+fn every_table_unit_is_its_definition_under_every_spelling() {
+    for unit in UNITS {
+        let (value, dims) = table_definition(unit.symbol);
+        let stored = unit.factor * 10f64.powi(unit.decade);
+        assert!(
+            close(stored, value, 2.0 * f64::EPSILON),
+            "{}: {stored} ≠ {value}",
+            unit.symbol
+        );
+        assert_eq!(unit.dimension, Dimension(dims), "{}", unit.symbol);
+        let read = expr(unit.symbol);
+        assert_eq!(read.dims, Dimension(dims), "{}", unit.symbol);
+        assert!(
+            close(read.factor, value, 2.0 * f64::EPSILON),
+            "{}: reads {} ≠ {value}",
+            unit.symbol,
+            read.factor
+        );
+        for spelling in unit.spellings {
+            assert_eq!(expr(spelling), read, "{spelling} spells {}", unit.symbol);
+        }
+    }
+    // Digit for digit, the exact definitions.
+    for (text, value) in [
+        ("in", 0.0254),
+        ("ft", 0.3048),
+        ("yd", 0.9144),
+        ("mi", 1609.344),
+        ("mph", 0.44704),
+        ("lb", 0.45359237),
+        ("g₀", 9.80665),
+        ("gn", 9.80665),
+        ("g_n", 9.80665),
+        ("kgf", 9.80665),
+        ("lbf", 0.45359237 * 9.80665),
+        ("bar", 1e5),
+        ("d", 86400.0),
+    ] {
+        assert_eq!(expr(text).factor, value, "{text}");
+    }
+    assert_eq!(STANDARD_GRAVITY, 9.80665);
+}
+
+#[test]
+fn every_spelling_of_the_table_names_one_unit() {
+    let spellings: Vec<&str> = UNITS
+        .iter()
+        .flat_map(|u| std::iter::once(u.symbol).chain(u.spellings.iter().copied()))
+        .collect();
+    for (n, s) in spellings.iter().enumerate() {
+        assert!(!spellings[..n].contains(s), "“{s}” is spelled twice");
+        // A symbol is found before any prefixed reading; none may hide one.
+        for &(prefix, _) in PREFIXES {
+            let hidden = s.strip_prefix(prefix).and_then(|rest| {
+                UNITS
+                    .iter()
+                    .find(|u| u.prefixes && (u.symbol == rest || u.spellings.contains(&rest)))
+            });
+            assert!(hidden.is_none(), "“{s}” hides {prefix} + {:?}", hidden);
+        }
+    }
+}
+
+/// A power of ten as the nearest double (Rust's decimal parser rounds correctly).
+fn ten_to(decade: i32) -> f64 {
+    format!("1e{decade}").parse().unwrap()
+}
+
+#[test]
+fn prefixes_and_powers_of_decimal_units_are_exact() {
+    let mut checked = 0;
+    for unit in UNITS.iter().filter(|u| u.prefixes) {
+        for &(prefix, decade) in PREFIXES {
+            for power in [-3, -2, -1, 1, 2, 3] {
+                let total = (unit.decade + decade) * power;
+                if total.abs() > 22 {
+                    continue; // beyond the exact powers of ten of a double
+                }
+                let text = if power == 1 {
+                    format!("{prefix}{}", unit.symbol)
+                } else {
+                    format!("{prefix}{}^{power}", unit.symbol)
+                };
+                let read = expr(&text);
+                let expected = if unit.factor == 1.0 {
+                    ten_to(total)
+                } else if power == 1 {
+                    // The nearest double to e.g. 3600 × 10⁻³ (mWh).
+                    format!("{}e{total}", unit.factor).parse().unwrap()
+                } else {
+                    continue;
+                };
+                assert_eq!(read.factor, expected, "{text}");
+                assert_eq!(read.dims, unit.dimension.powi(power), "{text}");
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked > 1000, "{checked}");
+    // Prefixes and powers across a quotient, one rounding at the end.
+    for (text, value) in [
+        ("J/cm²", 1e4),
+        ("g/cm³", 1e3),
+        ("t/m³", 1e3),
+        ("mm/kN", 1e-6),
+        ("kN/mm²", 1e9),
+        ("N/mm²", 1e6),
+        ("mPa·s", 1e-3),
+        ("cm⁴", 1e-8),
+        ("mm⁴", 1e-12),
+        ("MPa⁻¹", 1e-6),
+        ("kWh", 3.6e6),
+        ("km/h", 1000.0 / 3600.0),
+        ("mm²/s", 1e-6),
+        ("dm³", 1e-3),
+        ("µL", 1e-9),
+        ("mbar", 100.0),
+    ] {
+        assert_eq!(expr(text).factor, value, "{text}");
+    }
+}
+
+// ---- The units of the fields and results ----
 
 use impacts_core::calculators;
 use impacts_core::form::{
@@ -305,22 +496,235 @@ fn every_factor_is_its_defining_value() {
     assert_eq!(Quantity::Velocity.find_unit("mph").unwrap().factor, 0.44704);
 }
 
+/// The dimension of every quantity, written out (exponents of kg, m, s, A,
+/// K, mol, cd); `None` where they are not whole numbers.
+fn dimension_of(q: Quantity) -> Option<[i32; 7]> {
+    use Quantity::*;
+    Some(match q {
+        Dimensionless | Angle => NONE,
+        Mass => MASS,
+        Length => LENGTH,
+        Time => TIME,
+        Velocity => VELOCITY,
+        Acceleration => ACCELERATION,
+        Force => FORCE,
+        Stiffness => [1, 0, -2, 0, 0, 0, 0],
+        Compliance => [-1, 0, 2, 0, 0, 0, 0],
+        Damping => [1, 0, -1, 0, 0, 0, 0],
+        InverseLength => [0, -1, 0, 0, 0, 0, 0],
+        Pressure | EnergyDensity => PRESSURE,
+        Energy | Moment => ENERGY,
+        AngularFrequency | Rate | Frequency => PER_TIME,
+        Area => [0, 2, 0, 0, 0, 0, 0],
+        Volume | SectionModulus => [0, 3, 0, 0, 0, 0, 0],
+        SecondMoment => [0, 4, 0, 0, 0, 0, 0],
+        EnergyPerArea => [1, 0, -2, 0, 0, 0, 0],
+        Viscosity => [1, -1, -1, 0, 0, 0, 0],
+        CreepCompliance => [-1, 1, 2, 0, 0, 0, 0],
+        Density => [1, -3, 0, 0, 0, 0, 0],
+        Power => [1, 2, -3, 0, 0, 0, 0],
+        MomentOfInertia => [1, 2, 0, 0, 0, 0, 0],
+        SpecificEnergy => [0, 2, -2, 0, 0, 0, 0],
+        Diffusivity => [0, 2, -1, 0, 0, 0, 0],
+        HeatTransfer => [1, 0, -3, 0, -1, 0, 0],
+        Conductivity => [1, 1, -3, 0, -1, 0, 0],
+        StressIntensity | ContactCompliance => return None,
+    })
+}
+
 #[test]
-fn every_unit_reads_as_its_unit_expression() {
+fn every_quantity_has_its_dimension() {
+    for &q in Quantity::ALL {
+        assert_eq!(q.dims(), dimension_of(q).map(Dimension), "{q:?}");
+        assert_eq!(Quantity::ALL[q as usize], q);
+    }
+    assert_eq!(Quantity::Angle.si_unit().symbol, "rad");
+    assert_eq!(
+        Quantity::Angle.units()[0].symbol,
+        "deg",
+        "degrees by default"
+    );
+}
+
+/// The units whose symbol stands for another unit expression, by a
+/// convention of their quantity.
+fn convention(q: Quantity, symbol: &str) -> Option<&'static str> {
+    match (q, symbol) {
+        // One cycle per second as an angular frequency (the SI's Hz is 1/s).
+        (Quantity::AngularFrequency, "Hz") => Some("rev/s"),
+        // Standard gravity as an acceleration (elsewhere the gram).
+        (Quantity::Acceleration, "g") => Some("g₀"),
+        _ => None,
+    }
+}
+
+#[test]
+fn every_offered_unit_reads_as_its_expression_over_the_table() {
     for (q, u) in all_units() {
-        // Hz as an angular frequency means 2π rad/s, not the SI's 1/s; the
-        // ratio's empty symbol is no expression.
-        // Pa·√m and m/N^(2/3) have no whole-number exponents to read.
-        if (q, u.symbol) == (Quantity::AngularFrequency, "Hz")
-            || u.symbol.is_empty()
-            || q.dims().is_none()
-        {
+        if u.symbol.is_empty() {
+            // The pure number, written as nothing: no expression names it.
+            assert_eq!(
+                (q, u.factor, u.expression()),
+                (Quantity::Dimensionless, 1.0, None)
+            );
             continue;
         }
-        let e = u
-            .expression(q)
-            .unwrap_or_else(|| panic!("{q:?} {}: no spelling reads as this unit", u.symbol));
+        if q.dims().is_none() {
+            // Pa·√m, m/N^(2/3): named by their spellings only; the factor is
+            // that of the prefixed part, the rest is in SI base units.
+            assert_eq!(u.expression(), None, "{q:?} {}", u.symbol);
+            let part = u.symbol.split(['·', '/']).next().unwrap();
+            assert_eq!(u.factor, expr(part).factor, "{q:?} {}", u.symbol);
+            continue;
+        }
+        let reads = convention(q, u.symbol).unwrap_or(u.symbol);
+        let e = expr(reads);
+        assert_eq!(u.expression(), Some(e), "{q:?} {}", u.symbol);
+        assert_eq!(u.factor.to_bits(), e.factor.to_bits(), "{q:?} {}", u.symbol);
         assert_eq!(Some(e.dims), q.dims(), "{q:?} {}", u.symbol);
+        if convention(q, u.symbol).is_none() {
+            assert_eq!(u.label, u.symbol, "{q:?}");
+        }
+    }
+    assert_eq!(Quantity::Acceleration.find_unit("g").unwrap().label, "g₀");
+}
+
+/// Every unit the pickers offer, in their order, and the spellings of each
+/// that were accepted before the unit table (issue #25, item 3): the
+/// pickers must stay as they are and every spelling must still name its unit.
+#[rustfmt::skip]
+const OFFERED: &[(Quantity, &str, &[&str])] = {
+    use Quantity::*;
+    &[
+        (Dimensionless, "", &["-"]),
+        (Dimensionless, "%", &[]),
+        (Mass, "kg", &[]),
+        (Mass, "g", &[]),
+        (Mass, "t", &[]),
+        (Mass, "lb", &[]),
+        (Length, "m", &[]),
+        (Length, "µm", &["um", "μm"]),
+        (Length, "mm", &[]),
+        (Length, "cm", &[]),
+        (Length, "km", &[]),
+        (Length, "in", &[]),
+        (Length, "ft", &[]),
+        (Time, "s", &[]),
+        (Time, "µs", &["us", "μs"]),
+        (Time, "ms", &[]),
+        (Time, "min", &[]),
+        (Time, "h", &[]),
+        (Velocity, "m/s", &[]),
+        (Velocity, "mm/s", &[]),
+        (Velocity, "km/h", &["kmh", "kph", "km/hr"]),
+        (Velocity, "mph", &[]),
+        (Velocity, "ft/s", &[]),
+        (Acceleration, "m/s²", &["m/s^2", "m/s2"]),
+        (Acceleration, "g", &["g₀", "gn", "g_n", "g0"]),
+        (Force, "N", &[]),
+        (Force, "kN", &[]),
+        (Force, "MN", &[]),
+        (Force, "lbf", &[]),
+        (Stiffness, "N/m", &[]),
+        (Stiffness, "N/mm", &[]),
+        (Stiffness, "kN/m", &[]),
+        (Stiffness, "kN/mm", &[]),
+        (Stiffness, "MN/m", &[]),
+        (Stiffness, "lbf/in", &[]),
+        (Compliance, "m/N", &[]),
+        (Compliance, "mm/N", &[]),
+        (Compliance, "mm/kN", &[]),
+        (Damping, "N·s/m", &["Ns/m", "N*s/m", "N s/m", "kg/s"]),
+        (Damping, "kN·s/m", &["kNs/m", "kN*s/m", "kN s/m"]),
+        (InverseLength, "1/m", &["/m", "m^-1", "m⁻¹"]),
+        (InverseLength, "1/mm", &["/mm", "mm^-1", "mm⁻¹"]),
+        (Pressure, "Pa", &[]),
+        (Pressure, "kPa", &[]),
+        (Pressure, "MPa", &[]),
+        (Pressure, "GPa", &[]),
+        (Pressure, "bar", &[]),
+        (Pressure, "psi", &[]),
+        (Energy, "J", &[]),
+        (Energy, "mJ", &[]),
+        (Energy, "kJ", &[]),
+        (Energy, "ft·lbf", &["ft*lbf", "ft lbf", "ftlbf"]),
+        (Angle, "deg", &["°", "degrees"]),
+        (Angle, "rad", &[]),
+        (AngularFrequency, "rad/s", &["1/s", "/s", "s^-1"]),
+        (AngularFrequency, "Hz", &[]),
+        (AngularFrequency, "rpm", &["1/min"]),
+        (Rate, "1/s", &["/s", "s^-1", "s⁻¹"]),
+        (Rate, "1/h", &["/h", "h^-1", "h⁻¹"]),
+        (Area, "m²", &["m^2", "m2"]),
+        (Area, "mm²", &["mm^2", "mm2"]),
+        (Area, "cm²", &["cm^2", "cm2"]),
+        (SecondMoment, "m⁴", &["m^4", "m4"]),
+        (SecondMoment, "mm⁴", &["mm^4", "mm4"]),
+        (SecondMoment, "cm⁴", &["cm^4", "cm4"]),
+        (SectionModulus, "m³", &["m^3", "m3"]),
+        (SectionModulus, "mm³", &["mm^3", "mm3"]),
+        (SectionModulus, "cm³", &["cm^3", "cm3"]),
+        (Moment, "N·m", &["Nm", "N*m", "N m"]),
+        (Moment, "N·mm", &["Nmm", "N*mm", "N mm"]),
+        (Moment, "kN·m", &["kNm", "kN*m", "kN m"]),
+        (StressIntensity, "Pa·√m", &["Pa*m^0.5", "Pa m^0.5", "Pa√m", "Pa*sqrt(m)"]),
+        (StressIntensity, "MPa·√m", &["MPa*m^0.5", "MPa m^0.5", "MPa√m", "MPa*sqrt(m)", "MPa m^1/2"]),
+        (EnergyPerArea, "J/m²", &["J/m^2", "J/m2"]),
+        (EnergyPerArea, "J/cm²", &["J/cm^2", "J/cm2"]),
+        (EnergyPerArea, "kJ/m²", &["kJ/m^2", "kJ/m2"]),
+        (EnergyDensity, "J/m³", &["J/m^3", "J/m3"]),
+        (EnergyDensity, "kJ/m³", &["kJ/m^3", "kJ/m3"]),
+        (EnergyDensity, "MJ/m³", &["MJ/m^3", "MJ/m3"]),
+        (Viscosity, "Pa·s", &["Pa*s", "Pas", "Pa s"]),
+        (Viscosity, "mPa·s", &["mPa*s", "mPas", "mPa s", "cP"]),
+        (Viscosity, "MPa·s", &["MPa*s", "MPas", "MPa s"]),
+        (Viscosity, "GPa·s", &["GPa*s", "GPas", "GPa s"]),
+        (CreepCompliance, "Pa⁻¹", &["/Pa", "Pa^-1"]),
+        (CreepCompliance, "MPa⁻¹", &["/MPa", "MPa^-1"]),
+        (CreepCompliance, "GPa⁻¹", &["/GPa", "GPa^-1"]),
+        (ContactCompliance, "m/N^(2/3)", &["m/N^2/3", "m·N^-2/3", "m N^-2/3", "m*N^-2/3"]),
+        (ContactCompliance, "µm/N^(2/3)", &["um/N^(2/3)", "μm/N^(2/3)", "um/N^2/3", "µm/N^2/3"]),
+        (Density, "kg/m³", &["kg/m^3", "kg/m3"]),
+        (Density, "g/cm³", &["g/cm^3", "g/cm3"]),
+        (Density, "t/m³", &["t/m^3", "t/m3"]),
+        (Volume, "m³", &["m^3", "m3"]),
+        (Volume, "mm³", &["mm^3", "mm3"]),
+        (Volume, "cm³", &["cm^3", "cm3"]),
+        (Volume, "L", &["l", "dm³", "dm^3", "dm3"]),
+        (Power, "W", &[]),
+        (Power, "kW", &[]),
+        (MomentOfInertia, "kg·m²", &["kgm^2", "kg*m^2", "kg m^2", "kgm2"]),
+        (SpecificEnergy, "J/kg", &[]),
+        (SpecificEnergy, "kJ/kg", &[]),
+        (Frequency, "Hz", &[]),
+        (Frequency, "kHz", &[]),
+        (Diffusivity, "m²/s", &["m^2/s", "m2/s"]),
+        (Diffusivity, "mm²/s", &["mm^2/s", "mm2/s", "cSt"]),
+        (HeatTransfer, "W/(m²·K)", &["W/(m^2*K)", "W/m^2K", "W/m2K"]),
+        (Conductivity, "W/(m·K)", &["W/(m*K)", "W/mK"]),
+    ]
+};
+
+#[test]
+fn the_pickers_and_every_spelling_are_as_before() {
+    for &q in Quantity::ALL {
+        let listed: Vec<&str> = OFFERED
+            .iter()
+            .filter(|(o, ..)| *o == q)
+            .map(|&(_, symbol, _)| symbol)
+            .collect();
+        let offered: Vec<&str> = q.units().iter().map(|u| u.symbol).collect();
+        assert_eq!(offered, listed, "{q:?}");
+    }
+    for &(q, symbol, spellings) in OFFERED {
+        let unit = q.find_unit(symbol).unwrap();
+        assert_eq!(unit.symbol, symbol);
+        for &spelling in spellings {
+            assert_eq!(q.find_unit(spelling), Some(unit), "{q:?} “{spelling}”");
+            let si = parse_quantity(&format!("3.7 {spelling}"), q, q.si_unit())
+                .unwrap_or_else(|e| panic!("{q:?} “{spelling}”: {e}"));
+            assert_eq!(si, unit.to_si(3.7), "{q:?} “{spelling}”");
+        }
     }
 }
 
@@ -346,7 +750,7 @@ fn values_round_trip_through_every_unit() {
 /// picker shows.
 fn spellings(u: &Unit) -> Vec<&'static str> {
     let mut all = vec![u.symbol, u.label];
-    all.extend(u.aliases);
+    all.extend(u.shorthands);
     all.retain(|s| !s.is_empty());
     all
 }
