@@ -121,10 +121,30 @@ const CASES = [
     query: 'c=stopping&case=spring-quadratic&sweep=R&sweep_from=0.1&sweep_to=10&sweep_scale=log&sweep_out=F_max',
     input: 'k',
     values: ['480', '520'],
-    // "Updates within 50 ms of an input change": the wall time, wait for the frame included.
-    target: { wall: 50 },
+    // "Updates within 50 ms of an input change": the wall time, wait for the frame included; the
+    // 200 points computed without their plots (issue 27): at most 20 ms of work.
+    target: { wall: 50, latency: 20 },
+  },
+  // Design by target (issue 27): a new target is a new search over 200 points of the range plus
+  // the Brent refinement of each crossing (results only), and the goal plot redrawn.
+  {
+    name: 'stopping/quadratic design',
+    query: 'c=stopping&case=spring-quadratic&goal=F_max&goal_vary=R&goal_target=60kN',
+    field: '[data-goal-target]',
+    values: ['55 kN', '65 kN'],
+    target: { latency: 30 },
+  },
+  {
+    name: 'spring-impact/design',
+    query: 'c=spring-impact&goal=a_max&goal_vary=k&goal_target=10g',
+    field: '[data-goal-target]',
+    values: ['9 g', '11 g'],
+    target: { latency: 10 },
   },
 ];
+
+/** The field a case types into: its `field` selector, or the input `[data-in=<input>]`. */
+const fieldOf = (c) => c.field ?? `[data-in="${c.input}"]`;
 
 const kb = (n) => (n / 1024).toFixed(1);
 const pad = (s, n) => String(s).padEnd(n);
@@ -170,7 +190,7 @@ async function openCase(c, dpr) {
   page.on('pageerror', (e) => errors.push(String(e)));
   page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
   await page.goto(`${server.url}?${c.query}`);
-  await page.waitForSelector(`[data-in="${c.input}"]`, { timeout: 15000 });
+  await page.waitForSelector(fieldOf(c), { timeout: 15000 });
   await page.waitForFunction(allPlotsDrawn, null, { timeout: 15000 });
   return { context, page, errors };
 }
@@ -185,7 +205,7 @@ function allPlotsDrawn() {
 async function computeAndDraw(page, c) {
   return page.evaluate(
     async ({ input, values, iter, warmup }) => {
-      const el = document.querySelector(`[data-in="${input}"]`);
+      const el = document.querySelector(input);
       // The plots on or near the screen: one off screen is redrawn only when it comes near.
       const canvases = [...document.querySelectorAll('canvas[data-plot]:not([data-offscreen])')];
       const all = document.querySelectorAll('canvas[data-plot]').length;
@@ -257,7 +277,7 @@ async function computeAndDraw(page, c) {
       }
       return { times: work, wall, worker, plots: `${canvases.length} of ${all} plots`, sizes: canvases.map((c) => `${c.width}x${c.height}`) };
     },
-    { input: c.input, values: c.values, iter: ITER, warmup: WARMUP },
+    { input: fieldOf(c), values: c.values, iter: ITER, warmup: WARMUP },
   );
 }
 
@@ -289,7 +309,7 @@ async function busyPerInput(page, cdp, c) {
     page.evaluate(
       ({ input, values, events, gap }) =>
         new Promise((resolve) => {
-          const el = document.querySelector(`[data-in="${input}"]`);
+          const el = document.querySelector(input);
           const off = el.value.trim() === values[0] ? 1 : 0;
           let i = 0;
           const step = () => {
@@ -301,7 +321,7 @@ async function busyPerInput(page, cdp, c) {
           };
           setTimeout(step, gap);
         }),
-      { input: c.input, values: c.values, events: EVENTS, gap: INPUT_GAP_MS },
+      { input: fieldOf(c), values: c.values, events: EVENTS, gap: INPUT_GAP_MS },
     ),
   );
   return { task: ms.task / EVENTS, cpu: ms.cpu / EVENTS };
@@ -405,7 +425,7 @@ async function floorBusy(dpr) {
       await sleep(500);
       const cdp = await context.newCDPSession(page);
       await cdp.send('Performance.enable');
-      runs.push((await busyPerInput(page, cdp, { input: 'k', values: ['480', '520'] })).task);
+      runs.push((await busyPerInput(page, cdp, { field: '[data-in="k"]', values: ['480', '520'] })).task);
     } finally {
       await context.close();
     }
