@@ -131,6 +131,7 @@ const CASES = [
     name: 'stopping/quadratic design',
     query: 'c=stopping&case=spring-quadratic&goal=F_max&goal_vary=R&goal_target=60kN',
     field: '[data-goal-target]',
+    plots: 'canvas[data-plot="goal"]',
     values: ['55 kN', '65 kN'],
     target: { latency: 30 },
   },
@@ -138,6 +139,7 @@ const CASES = [
     name: 'spring-impact/design',
     query: 'c=spring-impact&goal=a_max&goal_vary=k&goal_target=10g',
     field: '[data-goal-target]',
+    plots: 'canvas[data-plot="goal"]',
     values: ['9 g', '11 g'],
     target: { latency: 10 },
   },
@@ -145,6 +147,8 @@ const CASES = [
 
 /** The field a case types into: its `field` selector, or the input `[data-in=<input>]`. */
 const fieldOf = (c) => c.field ?? `[data-in="${c.input}"]`;
+/** The plots a case's input redraws: its `plots` selector, or every plot. */
+const plotsOf = (c) => c.plots ?? 'canvas[data-plot]';
 
 const kb = (n) => (n / 1024).toFixed(1);
 const pad = (s, n) => String(s).padEnd(n);
@@ -204,11 +208,11 @@ function allPlotsDrawn() {
 // The work of an input event until every plot has redrawn, and its wall time (inside the page).
 async function computeAndDraw(page, c) {
   return page.evaluate(
-    async ({ input, values, iter, warmup }) => {
+    async ({ input, values, iter, warmup, plots }) => {
       const el = document.querySelector(input);
       // The plots on or near the screen: one off screen is redrawn only when it comes near.
-      const canvases = [...document.querySelectorAll('canvas[data-plot]:not([data-offscreen])')];
-      const all = document.querySelectorAll('canvas[data-plot]').length;
+      const canvases = [...document.querySelectorAll(`${plots}:not([data-offscreen])`)];
+      const all = document.querySelectorAll(plots).length;
       const counts = () => canvases.map((x) => Number(x.dataset.drawn ?? 0));
       const idle = () => new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
       const channel = new MessageChannel();
@@ -277,7 +281,7 @@ async function computeAndDraw(page, c) {
       }
       return { times: work, wall, worker, plots: `${canvases.length} of ${all} plots`, sizes: canvases.map((c) => `${c.width}x${c.height}`) };
     },
-    { input: fieldOf(c), values: c.values, iter: ITER, warmup: WARMUP },
+    { input: fieldOf(c), values: c.values, iter: ITER, warmup: WARMUP, plots: plotsOf(c) },
   );
 }
 
@@ -350,16 +354,16 @@ async function busyPerDragFrame(page, cdp, c) {
 }
 
 /**
- * Scrolls the page so that its first plot is at the top of the window and as many plots as fit
+ * Scrolls the page so that its first plot (of those matching `plots`) is at the top of the window and as many plots as fit
  * are in view, and waits until those that came near the screen are drawn.
  */
-async function scrollToPlots(page) {
-  await page.evaluate(async () => {
-    document.querySelector('canvas[data-plot]').closest('figure').scrollIntoView({ block: 'start' });
+async function scrollToPlots(page, plots) {
+  await page.evaluate(async (plots) => {
+    document.querySelector(plots).closest('figure').scrollIntoView({ block: 'start' });
     const frames = (n) => new Promise((r) => (n ? requestAnimationFrame(() => frames(n - 1).then(r)) : r()));
     await frames(3);
     await new Promise((r) => setTimeout(r, 200));
-  });
+  }, plots);
 }
 
 async function measure(c, dpr, view) {
@@ -368,7 +372,7 @@ async function measure(c, dpr, view) {
   for (let run = 0; run < REPEAT; run++) {
     const { context, page, errors } = await openCase(c, dpr);
     try {
-      if (view === 'plots') await scrollToPlots(page);
+      if (view === 'plots') await scrollToPlots(page, plotsOf(c));
       const r = await computeAndDraw(page, c);
       const t = [...r.times].sort((a, b) => a - b);
       runs.latency.push(median(t));
