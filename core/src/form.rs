@@ -186,8 +186,24 @@ pub fn to_query_value_with(input: &Input, state: &FieldState, mark: DecimalMark)
             _ => state.text.trim().to_string(),
         },
         InputKind::Choice { .. } => state.text.clone(),
+        InputKind::Text { numbers: true, .. } => link_form(&state.text, mark)
+            .filter(|entry| !entry.is_empty())
+            .collect::<Vec<_>>()
+            .join(","),
         InputKind::Text { .. } => state.text.trim().to_string(),
     }
+}
+
+/// The entries of a text of numbers typed with `mark`, trimmed, each with
+/// a decimal point (the form of a link and of `compute`).
+fn link_form(text: &str, mark: DecimalMark) -> impl Iterator<Item = String> + '_ {
+    text.split(mark.list_separators()).map(move |entry| {
+        let entry = entry.trim();
+        match mark {
+            DecimalMark::Point => entry.to_string(),
+            DecimalMark::Comma => entry.replace(',', "."),
+        }
+    })
 }
 
 /// Is the URL form of `state` the default one (so it can be left out)?
@@ -296,10 +312,18 @@ pub fn validate_with(
             .find(|o| **o == state.text)
             .map(|o| Value::Choice(o))
             .ok_or_else(|| Message::key(key::ERROR_CHOICE)),
-        InputKind::Text { optional, .. } => {
+        InputKind::Text {
+            optional, numbers, ..
+        } => {
             let text = state.text.trim();
             if text.is_empty() && !optional {
                 Err(Message::key(key::ERROR_EMPTY_TEXT))
+            } else if *numbers {
+                // Empty entries stay, so that entries keep the numbers of
+                // their rows in messages.
+                Ok(Value::Text(
+                    link_form(text, mark).collect::<Vec<_>>().join(","),
+                ))
             } else {
                 Ok(Value::Text(text.to_string()))
             }

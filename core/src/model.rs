@@ -90,6 +90,10 @@ pub enum InputKind {
         rows: &'static [&'static str],
         /// May be left empty.
         optional: bool,
+        /// Holds numbers typed in the page's number format: with a decimal
+        /// comma, entries are separated by `;`. `compute` and the link get
+        /// the text with a decimal point and `,` between entries.
+        numbers: bool,
     },
 }
 
@@ -480,6 +484,7 @@ impl Input {
                 default,
                 rows: &[],
                 optional: false,
+                numbers: false,
             },
             when: None,
         }
@@ -489,12 +494,16 @@ impl Input {
     pub const fn as_rows(self, columns: &'static [&'static str]) -> Self {
         match self.kind {
             InputKind::Text {
-                default, optional, ..
+                default,
+                optional,
+                numbers,
+                ..
             } => Input {
                 kind: InputKind::Text {
                     default,
                     rows: columns,
                     optional,
+                    numbers,
                 },
                 ..self
             },
@@ -505,11 +514,39 @@ impl Input {
     /// A text input that may be left empty.
     pub const fn optional(self) -> Self {
         match self.kind {
-            InputKind::Text { default, rows, .. } => Input {
+            InputKind::Text {
+                default,
+                rows,
+                numbers,
+                ..
+            } => Input {
                 kind: InputKind::Text {
                     default,
                     rows,
                     optional: true,
+                    numbers,
+                },
+                ..self
+            },
+            kind => Input { kind, ..self },
+        }
+    }
+
+    /// A text input of numbers in the page's number format (see
+    /// [`InputKind::Text`]).
+    pub const fn with_numbers(self) -> Self {
+        match self.kind {
+            InputKind::Text {
+                default,
+                rows,
+                optional,
+                ..
+            } => Input {
+                kind: InputKind::Text {
+                    default,
+                    rows,
+                    optional,
+                    numbers: true,
                 },
                 ..self
             },

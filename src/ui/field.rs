@@ -194,13 +194,13 @@ pub fn Field(
             <span class="count" data-count=id>{move || values_read(input, &state.get())}</span>
         }
         .into_any(),
-        InputKind::Text { rows, .. } => {
+        InputKind::Text { rows, numbers, .. } => {
             let labels: Vec<String> = rows
                 .iter()
                 .map(|column| calc_text(calc, &format!("col.{id}.{column}")))
                 .collect();
             view! {
-                {(!rows.is_empty()).then(|| view! { <RowEditor id=id labels=labels state=state/> })}
+                {(!rows.is_empty()).then(|| view! { <RowEditor id=id labels=labels state=state numbers=*numbers/> })}
                 <span class="control">
                     <input
                         id=dom_id.clone()

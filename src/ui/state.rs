@@ -94,7 +94,9 @@ impl Fields {
 
 /// A field state read from a link, a preset or a default (decimal points,
 /// comma-separated lists) as it is typed in the current language: with a
-/// decimal comma, `0.5` becomes `0,5` and `1.5,2` becomes `1,5; 2`.
+/// decimal comma, `0.5` becomes `0,5` and `1.5,2` becomes `1,5; 2` (in a
+/// list of numbers, and in a text of numbers: `0-1:1.5,1-2:2` becomes
+/// `0-1:1,5; 1-2:2`).
 pub fn typed_in_language(input: &Input, state: FieldState) -> FieldState {
     if decimal_mark() == DecimalMark::Point {
         return state;
@@ -102,6 +104,10 @@ pub fn typed_in_language(input: &Input, state: FieldState) -> FieldState {
     let text = match input.kind {
         InputKind::Number { .. } => localise(&state.text),
         InputKind::List { .. } => list_items(&state.text, DecimalMark::Point)
+            .map(localise)
+            .collect::<Vec<_>>()
+            .join("; "),
+        InputKind::Text { numbers: true, .. } => list_items(&state.text, DecimalMark::Point)
             .map(localise)
             .collect::<Vec<_>>()
             .join("; "),
