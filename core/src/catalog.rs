@@ -8,7 +8,7 @@ use crate::{explore, form, model, physics, plot, query, units};
 
 /// The keys the core's modules declare, calculators' included.
 pub fn all_keys() -> impl Iterator<Item = Key> {
-    let modules: [&[Key]; 22] = [
+    let modules: [&[Key]; 23] = [
         explore::key::KEYS,
         form::key::KEYS,
         model::key::KEYS,
@@ -23,6 +23,7 @@ pub fn all_keys() -> impl Iterator<Item = Key> {
         physics::hydraulic_damper::key::KEYS,
         physics::materials::key::KEYS,
         physics::modes::key::KEYS,
+        physics::network::key::KEYS,
         physics::rings::key::KEYS,
         physics::springs::key::KEYS,
         physics::stopping::key::KEYS,

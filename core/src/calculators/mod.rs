@@ -45,6 +45,7 @@ mod forced_vibration;
 mod free_vibration;
 mod hysteresis;
 mod modes;
+mod network;
 mod road_excitation;
 mod shaft;
 
@@ -100,6 +101,7 @@ pub static ALL: &[&Calculator] = &[
     &hysteresis::CALCULATOR,
     &absorber::CALCULATOR,
     &modes::CALCULATOR,
+    &network::CALCULATOR,
     // Chapter 8
     &buckingham::CALCULATOR,
     &homogeneity::CALCULATOR,

@@ -26,6 +26,7 @@ pub mod rings;
 
 // Chapter 7
 pub mod modes;
+pub mod network;
 pub mod vibration;
 
 // Chapter 8

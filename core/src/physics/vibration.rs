@@ -8,6 +8,7 @@
 
 use std::f64::consts::{FRAC_1_SQRT_2, PI};
 
+use nalgebra::Complex;
 use thiserror::Error;
 
 pub use super::stopping::Regime;
@@ -701,16 +702,29 @@ impl Absorber {
 
     /// Amplitudes |A1|, |A2| at Ω with the damper b2 (complex steady state).
     pub fn damped(&self, w: f64) -> (f64, f64) {
+        let (x1, x2) = self.complex(w);
+        (x1.norm(), x2.norm())
+    }
+
+    /// The complex amplitudes X1, X2 of x = Im(X e^{iΩt}) under F0 sin Ωt on
+    /// body 1: (7.64)–(7.65) with the damper, Z2 = k2 − m2Ω² + iΩb2,
+    /// det = (k1 + k2 − m1Ω² + iΩb2)·Z2 − (k2 + iΩb2)², X1 = F0 Z2/det,
+    /// X2 = F0 (k2 + iΩb2)/det (real and (7.66)–(7.67) for b2 = 0).
+    pub fn complex(&self, w: f64) -> (Complex<f64>, Complex<f64>) {
         let w2 = w * w;
-        // Z2 = k2 − m2Ω² + iΩb2; det = (k1 + k2 − m1Ω² + iΩb2)·Z2 − (k2 + iΩb2)².
-        let c = w * self.b2;
-        let (z2r, z2i) = (self.k2 - self.m2 * w2, c);
-        let (z1r, z1i) = (self.k1 + self.k2 - self.m1 * w2, c);
-        let (cr, ci) = (self.k2, c);
-        let det_r = z1r * z2r - z1i * z2i - (cr * cr - ci * ci);
-        let det_i = z1r * z2i + z1i * z2r - 2.0 * cr * ci;
-        let det = det_r.hypot(det_i);
-        (self.f0 * z2r.hypot(z2i) / det, self.f0 * cr.hypot(ci) / det)
+        let coupling = Complex::new(self.k2, w * self.b2);
+        let z2 = Complex::new(self.k2 - self.m2 * w2, w * self.b2);
+        let z1 = Complex::new(self.k1 + self.k2 - self.m1 * w2, w * self.b2);
+        let det = z1 * z2 - coupling * coupling;
+        (z2 * self.f0 / det, coupling * self.f0 / det)
+    }
+
+    /// The lags φ1, φ2 of the bodies behind the force, −arg X in [0, 2π)
+    /// (as the network calculator's): without damping 0 or π, the sign of
+    /// (7.66)–(7.67); body 2 lags by more than π above the second resonance.
+    pub fn phases(&self, w: f64) -> (f64, f64) {
+        let (x1, x2) = self.complex(w);
+        (super::network::lag(x1), super::network::lag(x2))
     }
 
     /// Mass ratio μ = m2/m1.
