@@ -18,6 +18,7 @@ pub static CALCULATOR: Calculator = Calculator {
     equations: &[
         Equation { number: "7.61–7.62", mathml: "<msub><mi>m</mi><mn>1</mn></msub><msub><mover><mi>x</mi><mo>¨</mo></mover><mn>1</mn></msub><mo>+</mo><msub><mi>k</mi><mn>1</mn></msub><msub><mi>x</mi><mn>1</mn></msub><mo>+</mo><msub><mi>k</mi><mn>2</mn></msub><mo>(</mo><msub><mi>x</mi><mn>1</mn></msub><mo>−</mo><msub><mi>x</mi><mn>2</mn></msub><mo>)</mo><mo>=</mo><msub><mi>F</mi><mn>0</mn></msub><mi>sin</mi><mi>Ω</mi><mi>t</mi><mo>,</mo><mspace width=\"1em\"/><msub><mi>m</mi><mn>2</mn></msub><msub><mover><mi>x</mi><mo>¨</mo></mover><mn>2</mn></msub><mo>+</mo><msub><mi>k</mi><mn>2</mn></msub><mo>(</mo><msub><mi>x</mi><mn>2</mn></msub><mo>−</mo><msub><mi>x</mi><mn>1</mn></msub><mo>)</mo><mo>=</mo><mn>0</mn>" },
         Equation { number: "7.66–7.67", mathml: "<msub><mi>A</mi><mn>1</mn></msub><mo>=</mo><mfrac><mrow><msub><mi>F</mi><mn>0</mn></msub><mo>(</mo><msub><mi>k</mi><mn>2</mn></msub><mo>−</mo><msub><mi>m</mi><mn>2</mn></msub><msup><mi>Ω</mi><mn>2</mn></msup><mo>)</mo></mrow><mi>D</mi></mfrac><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>A</mi><mn>2</mn></msub><mo>=</mo><mfrac><mrow><msub><mi>F</mi><mn>0</mn></msub><msub><mi>k</mi><mn>2</mn></msub></mrow><mi>D</mi></mfrac><mo>,</mo><mspace width=\"0.5em\"/><mi>D</mi><mo>=</mo><mo>(</mo><msub><mi>k</mi><mn>1</mn></msub><mo>−</mo><msub><mi>m</mi><mn>1</mn></msub><msup><mi>Ω</mi><mn>2</mn></msup><mo>)</mo><mo>(</mo><msub><mi>k</mi><mn>2</mn></msub><mo>−</mo><msub><mi>m</mi><mn>2</mn></msub><msup><mi>Ω</mi><mn>2</mn></msup><mo>)</mo><mo>−</mo><msub><mi>k</mi><mn>2</mn></msub><msub><mi>m</mi><mn>2</mn></msub><msup><mi>Ω</mi><mn>2</mn></msup>" },
+        Equation { number: "", mathml: "<msub><mi>x</mi><mi>i</mi></msub><mo>=</mo><mo>|</mo><msub><mi>X</mi><mi>i</mi></msub><mo>|</mo><mi>sin</mi><mo>(</mo><mi>Ω</mi><mi>t</mi><mo>−</mo><msub><mi>φ</mi><mi>i</mi></msub><mo>)</mo><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>X</mi><mn>1</mn></msub><mo>=</mo><mfrac><mrow><msub><mi>F</mi><mn>0</mn></msub><msub><mi>Z</mi><mn>2</mn></msub></mrow><mi>D</mi></mfrac><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>X</mi><mn>2</mn></msub><mo>=</mo><mfrac><mrow><msub><mi>F</mi><mn>0</mn></msub><mo>(</mo><msub><mi>k</mi><mn>2</mn></msub><mo>+</mo><mi>i</mi><mi>Ω</mi><msub><mi>b</mi><mn>2</mn></msub><mo>)</mo></mrow><mi>D</mi></mfrac><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>Z</mi><mn>2</mn></msub><mo>=</mo><msub><mi>k</mi><mn>2</mn></msub><mo>−</mo><msub><mi>m</mi><mn>2</mn></msub><msup><mi>Ω</mi><mn>2</mn></msup><mo>+</mo><mi>i</mi><mi>Ω</mi><msub><mi>b</mi><mn>2</mn></msub><mo>,</mo><mspace width=\"0.5em\"/><mi>D</mi><mo>=</mo><mo>(</mo><msub><mi>k</mi><mn>1</mn></msub><mo>+</mo><msub><mi>k</mi><mn>2</mn></msub><mo>−</mo><msub><mi>m</mi><mn>1</mn></msub><msup><mi>Ω</mi><mn>2</mn></msup><mo>+</mo><mi>i</mi><mi>Ω</mi><msub><mi>b</mi><mn>2</mn></msub><mo>)</mo><msub><mi>Z</mi><mn>2</mn></msub><mo>−</mo><msup><mrow><mo>(</mo><msub><mi>k</mi><mn>2</mn></msub><mo>+</mo><mi>i</mi><mi>Ω</mi><msub><mi>b</mi><mn>2</mn></msub><mo>)</mo></mrow><mn>2</mn></msup><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>φ</mi><mi>i</mi></msub><mo>=</mo><mo>−</mo><mi>arg</mi><msub><mi>X</mi><mi>i</mi></msub><mo>∈</mo><mo>[</mo><mn>0</mn><mo>,</mo><mn>2</mn><mi>π</mi><mo>)</mo>" },
         Equation { number: "7.68", mathml: "<msub><mi>A</mi><mn>1</mn></msub><mo>=</mo><mn>0</mn><mspace width=\"0.5em\"/><mtext>at</mtext><mspace width=\"0.5em\"/><mi>Ω</mi><mo>=</mo><msqrt><msub><mi>k</mi><mn>2</mn></msub><mo>/</mo><msub><mi>m</mi><mn>2</mn></msub></msqrt><mo>,</mo><mspace width=\"1em\"/><msub><mi>A</mi><mn>2</mn></msub><mo>=</mo><mo>−</mo><msub><mi>F</mi><mn>0</mn></msub><mo>/</mo><msub><mi>k</mi><mn>2</mn></msub>" },
         Equation { number: "", mathml: "<mtext>Den Hartog:</mtext><mspace width=\"0.5em\"/><msqrt><msub><mi>k</mi><mn>2</mn></msub><mo>/</mo><msub><mi>m</mi><mn>2</mn></msub></msqrt><mo>=</mo><mfrac><msqrt><msub><mi>k</mi><mn>1</mn></msub><mo>/</mo><msub><mi>m</mi><mn>1</mn></msub></msqrt><mrow><mn>1</mn><mo>+</mo><mi>μ</mi></mrow></mfrac><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>ζ</mi><mtext>opt</mtext></msub><mo>=</mo><msqrt><mfrac><mrow><mn>3</mn><mi>μ</mi></mrow><mrow><mn>8</mn><msup><mrow><mo>(</mo><mn>1</mn><mo>+</mo><mi>μ</mi><mo>)</mo></mrow><mn>3</mn></msup></mrow></mfrac></msqrt><mo>,</mo><mspace width=\"0.5em\"/><msub><mrow><mo>|</mo><msub><mi>A</mi><mn>1</mn></msub><mo>|</mo></mrow><mtext>max</mtext></msub><mo>=</mo><mfrac><msub><mi>F</mi><mn>0</mn></msub><msub><mi>k</mi><mn>1</mn></msub></mfrac><msqrt><mn>1</mn><mo>+</mo><mn>2</mn><mo>/</mo><mi>μ</mi></msqrt><mo>,</mo><mspace width=\"0.5em\"/><mi>μ</mi><mo>=</mo><msub><mi>m</mi><mn>2</mn></msub><mo>/</mo><msub><mi>m</mi><mn>1</mn></msub>" },
     ],
@@ -37,6 +38,8 @@ pub static CALCULATOR: Calculator = Calculator {
         Output::number("A1_static", "F₀/k₁", Quantity::Length, "mm"),
         Output::number("A1", "A₁", Quantity::Length, "mm"),
         Output::number("A2", "A₂", Quantity::Length, "mm"),
+        Output::number("ph1", "φ₁", Quantity::Angle, "deg"),
+        Output::number("ph2", "φ₂", Quantity::Angle, "deg"),
         Output::number("mu", "μ", Quantity::Dimensionless, ""),
         Output::number("Omega_opt", "√(k₂/m₂)_opt", Quantity::AngularFrequency, "rad/s"),
         Output::number("k2_opt", "k₂,opt", Quantity::Stiffness, "kN/m"),
@@ -73,7 +76,11 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         .num("A1_static", a.a1_static());
     let (a1, a2) = if damped { a.damped(w) } else { a.undamped(w) };
     if a1.is_finite() && a2.is_finite() {
-        out.num("A1", a1).num("A2", a2);
+        let (ph1, ph2) = a.phases(w);
+        out.num("A1", a1)
+            .num("A2", a2)
+            .num("ph1", ph1)
+            .num("ph2", ph2);
     } else {
         out.note(
             key::NOTE_RESONANCE,
