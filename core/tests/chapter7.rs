@@ -877,3 +877,142 @@ fn hysteresis_loop_closes_without_lag() {
         assert_eq!(num(&r, "W"), 0.0, "φ = {phi}");
     }
 }
+
+// ---------------------------------------------------------------------------
+// Absorber phases, forced vibration from any start
+// ---------------------------------------------------------------------------
+
+/// The lags of both bodies: without damping the signs of (7.66)–(7.67) in
+/// each band of frequency; with damping the same as the network calculator's
+/// for the same two masses, and the absorber lags by more than π above the
+/// second resonance.
+#[test]
+fn absorber_phases_follow_the_signs_and_agree_with_the_network() {
+    use impacts_core::physics::vibration::Absorber;
+    let a = Absorber::new(1000.0, 1e6, 100.0, 1e5, 0.0, 300.0).unwrap();
+    let (w1, w2) = a.natural();
+    let tuned = a.tuned();
+    for (w, expected) in [
+        (0.5 * w1, (0.0, 0.0)),
+        (0.5 * (w1 + tuned), (PI, PI)),
+        (0.5 * (tuned + w2), (0.0, PI)),
+        (1.5 * w2, (PI, 0.0)),
+    ] {
+        let v = results("absorber", &[("Omega", &format!("{w}"))]);
+        assert_eq!((num(&v, "ph1"), num(&v, "ph2")), expected, "Ω = {w}");
+        // The lag says what the sign of the undamped amplitude says.
+        assert_eq!(num(&v, "A1") < 0.0, expected.0 == PI);
+    }
+    let b2 = "1061";
+    for w in ["20", "28.75", "35", "120"] {
+        let v = results(
+            "absorber",
+            &[("k2", "82.64 kN/m"), ("b2", b2), ("Omega", w)],
+        );
+        let n = results(
+            "network",
+            &[
+                ("masses", "1000, 100"),
+                ("springs", "0-1:1000 kN/m, 1-2:82.64 kN/m"),
+                ("dampers", "1-2:1061"),
+                ("Omega", w),
+            ],
+        );
+        let Some((_, OutValue::List(phase))) = n.iter().find(|(k, _)| *k == "phase") else {
+            panic!("network phase")
+        };
+        assert!(
+            (num(&v, "ph1") - phase[0]).abs() < 1e-9 && (num(&v, "ph2") - phase[1]).abs() < 1e-9,
+            "Ω = {w}"
+        );
+        assert!((0.0..2.0 * PI).contains(&num(&v, "ph2")));
+    }
+    let high = results(
+        "absorber",
+        &[("k2", "82.64 kN/m"), ("b2", b2), ("Omega", "120")],
+    );
+    assert!(num(&high, "ph2") > PI, "{}", num(&high, "ph2"));
+    assert!((num(&high, "ph1") - PI).abs() < 0.2);
+}
+
+/// (7.15), (7.21): from x(0) = x₀, ẋ(0) = v₀ the motion is the steady state
+/// plus the free motion that makes up the difference; it matches an
+/// integration from that start, in every regime, and x₀ = v₀ = 0 is the
+/// motion from rest of the links made before.
+#[test]
+fn forced_motion_from_any_start_matches_the_integration() {
+    for (b, w, x0, v0) in [
+        (632.5, 30.0, 0.01, 0.0),
+        (632.5, 94.87, -0.005, 0.4),
+        (6324.6, 10.0, 0.002, -0.1),
+        (20000.0, 50.0, 0.0, 1.0),
+        (0.0, 20.0, 0.003, 0.2),
+        (0.0, 31.6227766, 0.001, 0.0),
+    ] {
+        let osc = Oscillator::new(100.0, 1e5, b).unwrap();
+        let f = Forced::new(osc, 1000.0, w).unwrap();
+        let motion = f.from_start(x0, v0);
+        assert!((motion.x(0.0) - x0).abs() < 1e-15);
+        let options = Options {
+            rtol: 1e-11,
+            atol: 1e-14,
+            max_steps: 2_000_000,
+            ..Options::default()
+        };
+        let sol = solve(
+            |t, y| {
+                [
+                    y[1],
+                    (1000.0 * (w * t).sin() - b * y[1] - 1e5 * y[0]) / 100.0,
+                ]
+            },
+            0.0,
+            [x0, v0],
+            2.0,
+            &options,
+        )
+        .unwrap();
+        for k in 1..=40 {
+            let t = 0.05 * k as f64;
+            let y = sol.sample(t).unwrap()[0];
+            assert!(
+                (motion.x(t) - y).abs() < 1e-8,
+                "b = {b}, Ω = {w}, t = {t}: {} vs {y}",
+                motion.x(t)
+            );
+        }
+    }
+    // From rest, as before.
+    let f = Forced::new(Oscillator::new(100.0, 1e5, 632.5).unwrap(), 1000.0, 30.0).unwrap();
+    assert_eq!(f.from_start(0.0, 0.0), f.from_rest());
+}
+
+#[test]
+fn forced_calculator_starts_its_time_response_at_x0_v0() {
+    let v = results("forced-vibration", &[("x0", "8 mm"), ("v0", "0.3")]);
+    let (r, phi) = (num(&v, "r"), num(&v, "phi"));
+    // x_h(0) = C sin φ₀ = x₀ + r sin φ (7.21).
+    let (c, phi0) = (num(&v, "C"), num(&v, "phi0"));
+    assert!((c * phi0.sin() - (0.008 + r * phi.sin())).abs() < 1e-12);
+    let calc = find("forced-vibration").unwrap();
+    let states: Vec<FieldState> = calc
+        .inputs
+        .iter()
+        .map(|input| match input.id {
+            "x0" => impacts_core::form::from_preset_value(input, "8 mm"),
+            "v0" => impacts_core::form::from_preset_value(input, "0.3"),
+            _ => FieldState::default_for(input),
+        })
+        .collect();
+    let Outcome::Computed(c) = evaluate(calc, &states) else {
+        panic!()
+    };
+    let response = c.plots.iter().find(|p| p.id == "response").unwrap();
+    let x = &response.series[0].points;
+    assert!((x[0].1 - 0.008).abs() < 1e-15);
+    let slope = (x[1].1 - x[0].1) / (x[1].0 - x[0].0);
+    assert!((slope - 0.3).abs() < 0.01, "ẋ(0) ≈ {slope}");
+    // No start given: the motion from rest, as the links before x₀, v₀ had it.
+    let rest = results("forced-vibration", &[]);
+    assert!(has(&rest, "C"));
+}

@@ -5,7 +5,9 @@ use std::f64::consts::{PI, SQRT_2};
 
 use crate::message::{message, Key, Label};
 use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
-use crate::physics::vibration::{eta_peak, phase_lag, xi, xi_max, xi_r, Forced, Oscillator};
+use crate::physics::vibration::{
+    eta_peak, phase_lag, xi, xi_max, xi_r, Forced, ForcedMotion, Oscillator,
+};
 use crate::plot::{on_grid, Axis, Marker, Plot, Series};
 use crate::units::{measure, Quantity};
 
@@ -27,6 +29,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "7.30–7.31", mathml: "<msub><mi>η</mi><mi>p</mi></msub><mo>=</mo><msqrt><mn>1</mn><mo>−</mo><mn>2</mn><msup><mi>δ</mi><mn>2</mn></msup></msqrt><mo>,</mo><mspace width=\"1em\"/><msub><mi>ξ</mi><mtext>max</mtext></msub><mo>=</mo><mfrac><mn>1</mn><mrow><mn>2</mn><mi>δ</mi><msqrt><mn>1</mn><mo>−</mo><msup><mi>δ</mi><mn>2</mn></msup></msqrt></mrow></mfrac><mspace width=\"1em\"/><mtext>(δ &lt; 1/√2)</mtext>" },
         Equation { number: "7.37–7.39", mathml: "<msub><mi>ξ</mi><mi>R</mi></msub><mo>=</mo><mfrac><msub><mi>R</mi><mn>0</mn></msub><msub><mi>F</mi><mn>0</mn></msub></mfrac><mo>=</mo><mfrac><msqrt><mn>1</mn><mo>+</mo><msup><mrow><mo>(</mo><mn>2</mn><mi>η</mi><mi>δ</mi><mo>)</mo></mrow><mn>2</mn></msup></msqrt><msqrt><msup><mrow><mo>(</mo><mn>1</mn><mo>−</mo><msup><mi>η</mi><mn>2</mn></msup><mo>)</mo></mrow><mn>2</mn></msup><mo>+</mo><msup><mrow><mo>(</mo><mn>2</mn><mi>η</mi><mi>δ</mi><mo>)</mo></mrow><mn>2</mn></msup></msqrt></mfrac>" },
         Equation { number: "7.28–7.29", mathml: "<mtext>δ = 0, Ω = ω:</mtext><mspace width=\"0.5em\"/><msub><mi>x</mi><mi>p</mi></msub><mo>=</mo><mo>−</mo><mfrac><msub><mi>a</mi><mi>p</mi></msub><mrow><mn>2</mn><mi>ω</mi></mrow></mfrac><mi>t</mi><mi>cos</mi><mi>ω</mi><mi>t</mi><mo>,</mo><mspace width=\"1em\"/><msub><mi>a</mi><mi>p</mi></msub><mo>=</mo><msub><mi>F</mi><mn>0</mn></msub><mo>/</mo><mi>m</mi>" },
+        Equation { number: "7.15, 7.21", mathml: "<mi>x</mi><mo>=</mo><msub><mi>x</mi><mi>h</mi></msub><mo>+</mo><msub><mi>x</mi><mi>p</mi></msub><mo>=</mo><mi>C</mi><msup><mi>e</mi><mrow><mo>−</mo><mi>N</mi><mi>t</mi></mrow></msup><mi>sin</mi><mo>(</mo><msub><mi>ω</mi><mn>1</mn></msub><mi>t</mi><mo>+</mo><msub><mi>φ</mi><mn>0</mn></msub><mo>)</mo><mo>+</mo><mi>r</mi><mi>sin</mi><mo>(</mo><mi>Ω</mi><mi>t</mi><mo>−</mo><mi>φ</mi><mo>)</mo><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>x</mi><mi>h</mi></msub><mo>(</mo><mn>0</mn><mo>)</mo><mo>=</mo><msub><mi>x</mi><mn>0</mn></msub><mo>+</mo><mi>r</mi><mi>sin</mi><mi>φ</mi><mo>,</mo><mspace width=\"0.5em\"/><msub><mover><mi>x</mi><mo>˙</mo></mover><mi>h</mi></msub><mo>(</mo><mn>0</mn><mo>)</mo><mo>=</mo><msub><mi>v</mi><mn>0</mn></msub><mo>−</mo><mi>r</mi><mi>Ω</mi><mi>cos</mi><mi>φ</mi>" },
         Equation { number: "7.60", mathml: "<mi>W</mi><mo>=</mo><mi>π</mi><msub><mi>F</mi><mn>0</mn></msub><mi>r</mi><mi>sin</mi><mi>φ</mi>" },
     ],
     inputs: &[
@@ -35,6 +38,8 @@ pub static CALCULATOR: Calculator = Calculator {
         Input::number("b", "b", Quantity::Damping, "632.5", "N·s/m").non_negative(),
         Input::number("F0", "F₀", Quantity::Force, "1", "kN").positive(),
         Input::number("Omega", "Ω", Quantity::AngularFrequency, "30", "rad/s").positive(),
+        Input::number("x0", "x₀", Quantity::Length, "0", "mm"),
+        Input::number("v0", "v₀", Quantity::Velocity, "0", "m/s"),
         Input::choice("axes", &["lin", "log"], "lin"),
     ],
     outputs: &[
@@ -55,6 +60,8 @@ pub static CALCULATOR: Calculator = Calculator {
         Output::number("eta_peak", "η_p", Quantity::Dimensionless, ""),
         Output::number("xi_max", "ξ_max", Quantity::Dimensionless, ""),
         Output::number("dissipated_per_cycle", "W", Quantity::Energy, "J"),
+        Output::number("C", "C", Quantity::Length, "mm"),
+        Output::number("phi0", "φ₀", Quantity::Angle, "deg"),
     ],
     plots: &["resonance", "phase", "transmissibility", "response"],
     presets: &[
@@ -232,6 +239,11 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
     if !forced.unbounded() {
         out.num("dissipated_per_cycle", forced.dissipated_per_cycle());
     }
+    let (x0, v0) = (values.num("x0")?, values.num("v0")?);
+    let motion = forced.from_start(x0, v0);
+    if let (Some(c), Some(phi0)) = (motion.transient.amplitude(), motion.transient.phase()) {
+        out.num("C", c).num("phi0", phi0);
+    }
     if zeta > 0.0 && eta > 1.0 {
         let printed = (2.0 * zeta * eta / (1.0 - eta * eta)).atan();
         out.note(
@@ -295,7 +307,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
             Axis::new("ξ_R", Quantity::Dimensionless),
         )
     });
-    out.plots.push(response_plot(&forced));
+    out.plots.push(response_plot(&forced, &motion));
     finite_results(out)
 }
 
@@ -305,8 +317,9 @@ const RESPONSE_POINTS: usize = 1500;
 const POINTS_PER_FORCE_PERIOD: f64 = 12.0;
 const MAX_RESPONSE_POINTS: usize = 6_000;
 
-/// x(t) from rest with the steady state, or the linear growth at undamped resonance (Figs. 7.4, 7.7).
-fn response_plot(forced: &Forced) -> Plot {
+/// x(t) from x0, v0 with the steady state, or the linear growth at undamped
+/// resonance (Figs. 7.4, 7.7; (7.21)).
+fn response_plot(forced: &Forced, motion: &ForcedMotion) -> Plot {
     let osc = forced.osc;
     let slow = osc.omega().min(forced.big_omega);
     let period = 2.0 * PI / slow;
@@ -319,7 +332,6 @@ fn response_plot(forced: &Forced) -> Plot {
     let force_periods = t_end * forced.big_omega / (2.0 * PI);
     let points = ((POINTS_PER_FORCE_PERIOD * force_periods) as usize)
         .clamp(RESPONSE_POINTS, MAX_RESPONSE_POINTS);
-    let motion = forced.from_rest();
     let steady = motion.steady.x_on_grid(t_end, points);
     let x: Vec<f64> = motion
         .transient

@@ -417,14 +417,21 @@ impl Forced {
         self.f0 / self.osc.m / (2.0 * self.osc.omega()) * t
     }
 
-    /// The motion from rest, x(0) = ẋ(0) = 0: the steady state plus the free
-    /// motion that cancels its initial displacement and velocity (7.21), exact.
-    pub fn from_rest(&self) -> FromRest {
+    /// The motion from rest, x(0) = ẋ(0) = 0 ([`Forced::from_start`]).
+    pub fn from_rest(&self) -> ForcedMotion {
+        self.from_start(0.0, 0.0)
+    }
+
+    /// The motion from x(0) = x0, ẋ(0) = v0, Eqs. (7.15) and (7.21): the
+    /// steady state x_p plus the free motion x_h of (7.16) that makes up the
+    /// difference at the start, x_h(0) = x0 − x_p(0), ẋ_h(0) = v0 − ẋ_p(0);
+    /// exact in every regime of damping.
+    pub fn from_start(&self, x0: f64, v0: f64) -> ForcedMotion {
         let steady = self.steady_state();
         let (x_p0, v_p0) = steady.start();
-        FromRest {
+        ForcedMotion {
             steady,
-            transient: self.osc.free(-x_p0, -v_p0),
+            transient: self.osc.free(x0 - x_p0, v0 - v_p0),
         }
     }
 }
@@ -474,15 +481,15 @@ impl SteadyState {
     }
 }
 
-/// Motion of a forced oscillator from rest: steady state plus transient.
+/// Motion of a forced oscillator from a start: steady state plus transient.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct FromRest {
+pub struct ForcedMotion {
     pub steady: SteadyState,
-    /// The free motion that starts at −x_p(0), −ẋ_p(0).
+    /// The free motion that starts at x0 − x_p(0), v0 − ẋ_p(0).
     pub transient: FreeMotion,
 }
 
-impl FromRest {
+impl ForcedMotion {
     /// Displacement x(t), m.
     pub fn x(&self, t: f64) -> f64 {
         self.steady.x(t) + self.transient.x(t)
