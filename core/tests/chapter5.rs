@@ -756,3 +756,88 @@ fn ductility_demand_is_on_the_proportional_bar_and_strength_above_yield() {
     let weaker = run("material-tests", &[("sigma_p", "200 MPa")]);
     assert!(weaker.error_for("sigma_p").is_some(), "{weaker:?}");
 }
+
+// ------------------------------------ 5.8 the energy criterion and Γ·S
+
+/// Table 5.2 against (5.27) (book-examples #79): glass, E = 70 GPa, ν = 0.22,
+/// K_IC 0.6–1.0 MPa√m gives G_C 4.894–13.59 J/m²; the fracture energy as
+/// the input gives the toughness back.
+#[test]
+fn fracture_energy_and_toughness_are_one_criterion() {
+    for (k_c, g_c) in [("0.6", "4.894"), ("1.0", "13.59")] {
+        let by_toughness = computed(
+            "fracture",
+            &[
+                ("K_C", &format!("{k_c} MPa·√m")),
+                ("E", "70 GPa"),
+                ("nu", "0.22"),
+            ],
+        );
+        let g = num(&by_toughness, "G_C");
+        assert_rounds(g, g_c);
+        let by_energy = computed(
+            "fracture",
+            &[
+                ("toughness", "Gamma"),
+                ("Gamma", &format!("{g}")),
+                ("E", "70 GPa"),
+                ("nu", "0.22"),
+            ],
+        );
+        assert_rel(
+            num(&by_energy, "K_C_of_Gamma"),
+            k_c.parse::<f64>().unwrap() * 1e6,
+            1e-12,
+        );
+        assert_rel(num(&by_energy, "G_C"), g, 1e-15);
+        // The same verdict from K (5.23) and from G (5.26), in both modes.
+        for c in [&by_toughness, &by_energy] {
+            assert_eq!(word(c, "fails"), word(c, "fails_energy"));
+        }
+    }
+    // Γ below G_I: the crack runs by (5.26); above: it does not.
+    let g_i = num(&computed("fracture", &[]), "G_I");
+    for (gamma, fails) in [(0.9 * g_i, "true"), (1.1 * g_i, "false")] {
+        let c = computed(
+            "fracture",
+            &[("toughness", "Gamma"), ("Gamma", &format!("{gamma}"))],
+        );
+        assert_eq!(word(&c, "fails_energy"), fails, "Γ = {gamma}");
+    }
+}
+
+/// Sec. 5.8: complete fracture needs W > Γ·S; the energy makes at most W/Γ
+/// of crack area.
+#[test]
+fn an_impact_breaks_a_brittle_body_through_only_above_gamma_s() {
+    let glass = preset("fracture", "glass-pane");
+    assert_rel(num(&glass, "W_fracture"), 8.0 * 4e-4, 1e-12);
+    assert_eq!(word(&glass, "breaks_through"), "energy-suffices");
+    assert_rel(num(&glass, "A_max"), 0.25 / 8.0, 1e-12);
+    let bar = preset("fracture", "steel-bar");
+    assert_rel(num(&bar, "W_fracture"), 20_000.0 * 50e-4, 1e-12);
+    assert_eq!(word(&bar, "breaks_through"), "energy-short");
+    // The bound is sharp: just above and just below Γ·S.
+    for (w, verdict) in [
+        ("100.001 J", "energy-suffices"),
+        ("99.999 J", "energy-short"),
+    ] {
+        let c = computed(
+            "fracture",
+            &[
+                ("toughness", "Gamma"),
+                ("Gamma", "20000"),
+                ("S", "50 cm²"),
+                ("W_imp", w),
+            ],
+        );
+        assert_eq!(word(&c, "breaks_through"), verdict, "{w}");
+    }
+    // With K_C given, Γ is its G_C of (5.27).
+    let c = computed("fracture", &[("S", "10 cm²")]);
+    assert_rel(num(&c, "W_fracture"), num(&c, "G_C") * 1e-3, 1e-12);
+    assert!(matches!(
+        run("fracture", &[("toughness", "Gamma"), ("Gamma", "-3")]),
+        Outcome::Invalid(_)
+    ));
+}

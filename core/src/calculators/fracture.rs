@@ -5,7 +5,7 @@ use crate::message::Label;
 use crate::model::{
     Bound, CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values,
 };
-use crate::physics::fracture::crack;
+use crate::physics::fracture::{breakage, crack, toughness_of_energy};
 use crate::plot::{Axis, Marker, Plot, Series};
 use crate::units::Quantity;
 
@@ -17,15 +17,21 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "5.22–5.23", mathml: "<msub><mi>K</mi><mi>I</mi></msub><mo>=</mo><msub><mi>σ</mi><mtext>nom</mtext></msub><mi>Y</mi><msqrt><mi>l</mi></msqrt><mo>,</mo><mspace width=\"1em\"/><mtext>fracture if</mtext><mspace width=\"0.5em\"/><mi>K</mi><mo>≥</mo><msub><mi>K</mi><mi>C</mi></msub>" },
         Equation { number: "5.24*", mathml: "<msub><mi>σ</mi><mi>cr</mi></msub><mo>=</mo><mfrac><msub><mi>K</mi><mi>C</mi></msub><mrow><mi>Y</mi><msqrt><mi>l</mi></msqrt></mrow></mfrac>" },
         Equation { number: "5.25", mathml: "<msub><mi>l</mi><mi>cr</mi></msub><mo>=</mo><msup><mrow><mo>(</mo><mfrac><msub><mi>K</mi><mi>C</mi></msub><mrow><mi>Y</mi><msub><mi>σ</mi><mtext>nom</mtext></msub></mrow></mfrac><mo>)</mo></mrow><mn>2</mn></msup>" },
+        Equation { number: "5.26", mathml: "<mi>G</mi><mo>≥</mo><mi>Γ</mi><mo>=</mo><msub><mi>G</mi><mi>C</mi></msub><mo>,</mo><mspace width=\"1em\"/><msub><mi>K</mi><mi>C</mi></msub><mo>=</mo><msqrt><mfrac><mrow><mi>Γ</mi><mi>E</mi></mrow><mrow><mn>1</mn><mo>−</mo><msup><mi>ν</mi><mn>2</mn></msup></mrow></mfrac></msqrt>" },
+        Equation { number: "", mathml: "<mtext>complete fracture only if</mtext><mspace width=\"0.5em\"/><msub><mi>W</mi><mtext>imp</mtext></msub><mo>&gt;</mo><mi>Γ</mi><mi>S</mi><mo>,</mo><mspace width=\"1em\"/><msub><mi>A</mi><mtext>max</mtext></msub><mo>=</mo><msub><mi>W</mi><mtext>imp</mtext></msub><mo>/</mo><mi>Γ</mi>" },
         Equation { number: "5.27", mathml: "<msub><mi>G</mi><mi>I</mi></msub><mo>=</mo><mfrac><msubsup><mi>K</mi><mi>I</mi><mn>2</mn></msubsup><mrow><mi>E</mi><mo>/</mo><mo>(</mo><mn>1</mn><mo>−</mo><msup><mi>ν</mi><mn>2</mn></msup><mo>)</mo></mrow></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>G</mi><mi>C</mi></msub><mo>=</mo><mfrac><msubsup><mi>K</mi><mi>C</mi><mn>2</mn></msubsup><mrow><mi>E</mi><mo>/</mo><mo>(</mo><mn>1</mn><mo>−</mo><msup><mi>ν</mi><mn>2</mn></msup><mo>)</mo></mrow></mfrac>" },
     ],
     inputs: &[
-        Input::number("K_C", "K_C", Quantity::StressIntensity, "30", "MPa·√m").positive(),
+        Input::choice("toughness", &["K_C", "Gamma"], "K_C"),
+        Input::number("K_C", "K_C", Quantity::StressIntensity, "30", "MPa·√m").positive().when("toughness", &["K_C"]),
+        Input::number("Gamma", "Γ", Quantity::EnergyPerArea, "3900", "J/m²").positive().when("toughness", &["Gamma"]),
         Input::number("Y", "Y", Quantity::Dimensionless, "1.98", "").positive(),
         Input::number("sigma", "σ", Quantity::Pressure, "200", "MPa").positive(),
         Input::number("l", "l", Quantity::Length, "5", "mm").positive(),
         Input::number("E", "E", Quantity::Pressure, "210", "GPa").positive(),
         Input::number("nu", "ν", Quantity::Dimensionless, "0.3", "").bounds(Bound::Inclusive(0.0), Bound::Inclusive(0.5)),
+        Input::number("W_imp", "W_imp", Quantity::Energy, "10", "J").positive(),
+        Input::number("S", "S", Quantity::Area, "10", "cm²").positive(),
     ],
     outputs: &[
         Output::number("K_I", "K_I", Quantity::StressIntensity, "MPa·√m"),
@@ -35,6 +41,11 @@ pub static CALCULATOR: Calculator = Calculator {
         Output::number("l_cr", "l_cr", Quantity::Length, "mm"),
         Output::number("G_I", "G_I", Quantity::EnergyPerArea, "J/m²"),
         Output::number("G_C", "G_C", Quantity::EnergyPerArea, "J/m²"),
+        Output::number("K_C_of_Gamma", "K_C", Quantity::StressIntensity, "MPa·√m"),
+        Output::text("fails_energy", "G_I ≥ Γ"),
+        Output::number("W_fracture", "Γ·S", Quantity::Energy, "J"),
+        Output::text("breaks_through", "W_imp > Γ·S"),
+        Output::number("A_max", "W_imp/Γ", Quantity::Area, "mm²"),
     ],
     plots: &["critical"],
     presets: &[
@@ -43,19 +54,35 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "ceramics", values: "K_C=4 MPa·√m&E=380 GPa&nu=0.22&sigma=200 MPa&l=0.1 mm&Y=1.98" },
         Preset { id: "glass", values: "K_C=0.75 MPa·√m&E=70 GPa&nu=0.22&sigma=50 MPa&l=0.05 mm&Y=1.98" },
         Preset { id: "epoxy", values: "K_C=0.5 MPa·√m&E=3 GPa&nu=0.35&sigma=20 MPa&l=0.5 mm&Y=1.98" },
+        Preset { id: "glass-pane", values: "toughness=Gamma&Gamma=8 J/m²&E=70 GPa&nu=0.22&sigma=50 MPa&l=0.05 mm&Y=1.98&W_imp=0.25 J&S=4 cm²" },
+        Preset { id: "steel-bar", values: "toughness=Gamma&Gamma=20000 J/m²&E=210 GPa&nu=0.3&sigma=200 MPa&l=5 mm&Y=1.98&W_imp=50 J&S=50 cm²" },
     ],
     keys: key::KEYS,
     compute,
 };
 
 fn compute(values: &Values) -> Result<Computed, CalcError> {
-    let (k_c, y, sigma, l) = (
-        values.num("K_C")?,
+    let (y, sigma, l, e, nu) = (
         values.num("Y")?,
         values.num("sigma")?,
         values.num("l")?,
+        values.num("E")?,
+        values.num("nu")?,
     );
-    let c = crack(k_c, y, sigma, l, values.num("E")?, values.num("nu")?)?;
+    // The toughness as given, or from the fracture energy by (5.27).
+    let by_energy = values.choice("toughness")? == "Gamma";
+    let k_c = if by_energy {
+        toughness_of_energy(values.num("Gamma")?, e, nu)?
+    } else {
+        values.num("K_C")?
+    };
+    let c = crack(k_c, y, sigma, l, e, nu)?;
+    let gamma = if by_energy {
+        values.num("Gamma")?
+    } else {
+        c.g_c
+    };
+    let b = breakage(gamma, values.num("S")?, values.num("W_imp")?)?;
     let mut out = Computed::default();
     out.num("K_I", c.k_i)
         .flag("fails", c.fails)
@@ -63,7 +90,22 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         .num("sigma_cr", c.sigma_cr)
         .num("l_cr", c.l_cr)
         .num("G_I", c.g_i)
-        .num("G_C", c.g_c);
+        .num("G_C", gamma);
+    if by_energy {
+        out.num("K_C_of_Gamma", k_c);
+    }
+    // (5.26): G_I ≥ Γ, the same verdict as K_I ≥ K_C by (5.27).
+    out.flag("fails_energy", c.fails)
+        .num("W_fracture", b.w_fracture)
+        .word(
+            "breaks_through",
+            if b.through {
+                "energy-suffices"
+            } else {
+                "energy-short"
+            },
+        )
+        .num("A_max", b.area_max);
 
     // σ_cr(l) = K_C/(Y √l) is a straight line of slope −1/2 on log–log
     // axes; a decade either side of the crack and of the critical crack.

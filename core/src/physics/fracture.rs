@@ -117,6 +117,50 @@ pub fn crack(
     Ok(c)
 }
 
+/// The fracture toughness of a fracture energy Γ = G_C (J/m²), by (5.27)
+/// solved for K: K_C = √(Γ E/(1 − ν²)) (plane strain), Pa·√m.
+pub fn toughness_of_energy(gamma: f64, e: f64, nu: f64) -> Result<f64, FractureError> {
+    let gamma = positive("Gamma", gamma)?;
+    let e = positive("E", e)?;
+    let nu = in_range("nu", nu, 0.0, 0.5)?;
+    let k_c = (gamma * e / (1.0 - nu * nu)).sqrt();
+    finite("Gamma", k_c)?;
+    Ok(k_c)
+}
+
+/// The energy balance of a brittle body hit with the energy W (Sec. 5.8
+/// after (5.27)): it can break through the cross-section S left at the
+/// crack only if W exceeds the work Γ·S of making that much crack; the
+/// energy makes at most W/Γ of new crack area.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Breakage {
+    /// Γ S, J.
+    pub w_fracture: f64,
+    /// W > Γ S: the energy suffices to break the body through (necessary,
+    /// not sufficient: the crack must also run, (5.26)).
+    pub through: bool,
+    /// W/Γ, the largest crack area the impact can make, m².
+    pub area_max: f64,
+}
+
+/// The check of Sec. 5.8 for fracture energy Γ (J/m²), remaining area S
+/// (m²) and impact energy W (J).
+pub fn breakage(gamma: f64, area: f64, energy: f64) -> Result<Breakage, FractureError> {
+    let gamma = positive("Gamma", gamma)?;
+    let area = positive("S", area)?;
+    let energy = positive("W_imp", energy)?;
+    let w_fracture = gamma * area;
+    let area_max = energy / gamma;
+    if !(w_fracture.is_finite() && area_max.is_finite()) || w_fracture <= 0.0 {
+        return Err(FractureError::NotRepresentable);
+    }
+    Ok(Breakage {
+        w_fracture,
+        through: energy > w_fracture,
+        area_max,
+    })
+}
+
 /// The keys of the language tables that this module's texts use.
 pub(crate) mod key {
     crate::keys! {
