@@ -737,3 +737,44 @@ fn damper_positions_from_the_start_of_the_stroke() {
     let end = run("hydraulic-damper", &[("x_rel", "0, 1")]);
     assert!(end.error_for("x_rel").is_some(), "{end:?}");
 }
+
+/// The oil's velocity in the orifice, (6.27): constant along the designed
+/// stroke and giving the design pressure by (6.26); for a real body v S_p/S
+/// at each position, from its own velocity and the profile (6.32).
+#[test]
+fn orifice_velocity_of_6_27_gives_the_pressure_of_6_26() {
+    let design = computed(
+        "hydraulic-damper",
+        &[("m_real", "500 kg"), ("x_rel", "0, 0.3, 0.9")],
+    );
+    let (xi, rho, s_p) = (2.0, 870.0, 10e-4);
+    let v_k = num(&design, "v_k");
+    assert_relative_eq!(
+        xi * rho * v_k * v_k / 2.0,
+        num(&design, "p"),
+        max_relative = 1e-12
+    );
+    assert_relative_eq!(v_k, 1.5 * s_p / num(&design, "S0"), max_relative = 1e-12);
+    // The designed body keeps v_k at every position.
+    for v in list(&design, "vk_at") {
+        assert_relative_eq!(v, v_k, max_relative = 1e-12);
+    }
+    // A heavier body: v′ S_p / S(x) from the listed v′ and S, rising to the end.
+    let heavy = computed(
+        "hydraulic-damper",
+        &[("m_real", "750 kg"), ("x_rel", "0, 0.5, 0.9")],
+    );
+    let (v, s, vk) = (
+        list(&heavy, "v_at"),
+        list(&heavy, "S_at"),
+        list(&heavy, "vk_at"),
+    );
+    for k in 0..3 {
+        assert_relative_eq!(vk[k], v[k] * s_p / s[k], max_relative = 1e-12);
+    }
+    assert!(vk[0] < vk[1] && vk[1] < vk[2], "{vk:?}");
+    // The force on it is p S_p with p = ξ ρ v_k²/2 at each position (6.26–6.31).
+    for (vk, f) in vk.iter().zip(list(&heavy, "F_at")) {
+        assert_relative_eq!(xi * rho * vk * vk / 2.0 * s_p, f, max_relative = 1e-12);
+    }
+}

@@ -14,6 +14,7 @@ pub static CALCULATOR: Calculator = Calculator {
     chapter: 6,
     section: "6.8",
     equations: &[
+        Equation { number: "6.26–6.27", mathml: "<mi>p</mi><mo>=</mo><mfrac><mrow><mi>ξ</mi><mi>ρ</mi><msubsup><mi>v</mi><mi>k</mi><mn>2</mn></msubsup></mrow><mn>2</mn></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>v</mi><mi>k</mi></msub><mo>=</mo><mfrac><mrow><mi>v</mi><msub><mi>S</mi><mi>p</mi></msub></mrow><mi>S</mi></mfrac><mo>=</mo><mfrac><mrow><msub><mi>v</mi><mn>0</mn></msub><msub><mi>S</mi><mi>p</mi></msub></mrow><msub><mi>S</mi><mn>0</mn></msub></mfrac><mo>=</mo><msqrt><mfrac><mrow><mn>2</mn><mi>p</mi></mrow><mrow><mi>ξ</mi><mi>ρ</mi></mrow></mfrac></msqrt>" },
         Equation { number: "6.28", mathml: "<mi>p</mi><mo>=</mo><mfrac><mrow><mi>ξ</mi><mi>ρ</mi><msubsup><mi>S</mi><mi>p</mi><mn>2</mn></msubsup></mrow><mn>2</mn></mfrac><msup><mrow><mo>(</mo><mfrac><mrow><mi>v</mi><mo>(</mo><mi>x</mi><mo>)</mo></mrow><mrow><mi>S</mi><mo>(</mo><mi>x</mi><mo>)</mo></mrow></mfrac><mo>)</mo></mrow><mn>2</mn></msup>" },
         Equation { number: "6.30, 6.34", mathml: "<mi>v</mi><mo>(</mo><mi>x</mi><mo>)</mo><mo>=</mo><msub><mi>v</mi><mn>0</mn></msub><msqrt><mn>1</mn><mo>−</mo><mi>x</mi><mo>/</mo><msub><mi>x</mi><mi>b</mi></msub></msqrt><mo>,</mo><mspace width=\"1em\"/><msub><mi>a</mi><mi>b</mi></msub><mo>=</mo><mfrac><msubsup><mi>v</mi><mn>0</mn><mn>2</mn></msubsup><mrow><mn>2</mn><msub><mi>x</mi><mi>b</mi></msub></mrow></mfrac>" },
         Equation { number: "6.31*", mathml: "<msub><mi>F</mi><mi>b</mi></msub><mo>=</mo><mi>m</mi><msub><mi>a</mi><mi>b</mi></msub><mo>=</mo><mi>p</mi><msub><mi>S</mi><mi>p</mi></msub>" },
@@ -39,12 +40,14 @@ pub static CALCULATOR: Calculator = Calculator {
         Output::number("F_b", "F_b", Quantity::Force, "kN"),
         Output::number("p", "p", Quantity::Pressure, "bar"),
         Output::number("S0", "S₀", Quantity::Area, "mm²"),
+        Output::number("v_k", "v_k", Quantity::Velocity, "m/s"),
         Output::number("t_b", "t_b", Quantity::Time, "ms"),
         Output::number("W", "W", Quantity::Energy, "J"),
         Output::number("P_mean", "P_mean", Quantity::Power, "W"),
         Output::list("S_at", "S(x)", Quantity::Area, "mm²"),
         Output::list("v_at", "v′(x)", Quantity::Velocity, "m/s"),
         Output::list("F_at", "F′(x)", Quantity::Force, "kN"),
+        Output::list("vk_at", "v′_k(x)", Quantity::Velocity, "m/s"),
         Output::number("velocity_exponent", "m/(2m′)", Quantity::Dimensionless, ""),
         Output::number("F_initial_real", "F′₀", Quantity::Force, "kN"),
         Output::number("F_0p9_real", "F′(0.9 x_b)", Quantity::Force, "kN"),
@@ -86,6 +89,7 @@ fn results(values: &Values) -> Result<Computed, CalcError> {
         .num("F_b", d.f_b)
         .num("p", d.p)
         .num("S0", d.s0)
+        .num("v_k", damper.orifice_velocity())
         .num("t_b", d.t_b)
         .num("W", d.w)
         .num("P_mean", mean_power(d.w, values.num("t_cycle")?)?);
@@ -94,6 +98,8 @@ fn results(values: &Values) -> Result<Computed, CalcError> {
         .push(("S_at", at(&|u| damper.orifice(u * damper.x_b))));
     out.values.push(("v_at", at(&|u| real.velocity(u))));
     out.values.push(("F_at", at(&|u| real.force(u))));
+    out.values
+        .push(("vk_at", at(&|u| real.orifice_velocity(&damper, u))));
     out.num("velocity_exponent", real.exponent)
         .num("F_initial_real", real.f_initial)
         .num("F_0p9_real", real.force(0.9))

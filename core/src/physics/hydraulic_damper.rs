@@ -129,6 +129,14 @@ impl Damper {
         self.s0() * (1.0 - x / self.x_b).max(0.0).sqrt()
     }
 
+    /// The velocity of the oil in the orifice, v_k = v S_p/S (6.27), of the
+    /// designed body: v and S both fall as √(1 − x/x_b), so v_k = v0 S_p/S0
+    /// all along the stroke, and (6.26) gives the constant pressure
+    /// p = ξ ρ v_k²/2.
+    pub fn orifice_velocity(&self) -> f64 {
+        self.v0 * self.s_p / self.s0()
+    }
+
     /// The force the oil exerts on a piston moving at v where the orifice is S,
     /// Eqs. (6.26)–(6.28) and (6.31).
     pub fn force(&self, v: f64, s: f64) -> f64 {
@@ -153,6 +161,13 @@ impl OffDesign {
     /// Velocity at the relative position u = x/x_b (0 ≤ u ≤ 1).
     pub fn velocity(&self, u: f64) -> f64 {
         self.v0_real * (1.0 - u).max(0.0).powf(self.exponent)
+    }
+
+    /// The oil's velocity in the orifice at u, v_k = v S_p/S (6.27) with
+    /// v = v0′ (1 − u)^k and S = S0 √(1 − u): (v0′ S_p/S0)(1 − u)^(k − 1/2),
+    /// growing towards the end of the stroke when m′ > m.
+    pub fn orifice_velocity(&self, damper: &Damper, u: f64) -> f64 {
+        self.v0_real * damper.s_p / damper.s0() * (1.0 - u).powf(self.exponent - 0.5)
     }
 
     /// Braking force at u: m v²/(2 x_b (1 − u)) = F_initial (1 − u)^(2k − 1);
