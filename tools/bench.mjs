@@ -66,6 +66,40 @@ const INPUT_GAP_MS = 40;
 const DRAG_GAP_MS = 20;
 const SIZE_TARGET_KB = 400;
 
+/** A network of n masses with arbitrary connections: a chain 0-1-…-n, n/2 springs
+ * between masses far apart in the numbering (so that K is not banded), springs
+ * to the ground, and with `damped` dampers on some links (not proportional).
+ * Deterministic. The two values differ in the stiffness of the first spring. */
+function networkCase(n, damped) {
+  let state = 12345;
+  const random = () => {
+    state = (state * 1103515245 + 12345) % 2147483648;
+    return state / 2147483648;
+  };
+  const pick = () => 1 + Math.floor(random() * n);
+  const masses = Array.from({ length: n }, () => 10 * (1 + Math.floor(random() * 9)));
+  // The first spring, 0-1, is the one the case edits.
+  const links = new Set(['s0-1']);
+  const springs = [];
+  const add = (list, i, j, value) => {
+    const key = `${list === springs ? 's' : 'd'}${Math.min(i, j)}-${Math.max(i, j)}`;
+    if (i === j || links.has(key)) return;
+    links.add(key);
+    list.push(`${i}-${j}:${value}`);
+  };
+  for (let i = 1; i < n; i++) add(springs, i, i + 1, 10000 + Math.floor(random() * 10000));
+  for (let k = 0; k < n / 2; k++) add(springs, pick(), pick(), 2000 + Math.floor(random() * 5000));
+  for (let k = 0; k < 5; k++) add(springs, 0, pick(), 30000);
+  const dampers = [];
+  if (damped) for (let k = 0; k < n / 5; k++) add(dampers, pick(), pick(), 20 + Math.floor(random() * 80));
+  const text = (first) => [`0-1:${first}`, ...springs].join(',');
+  return {
+    query: `c=network&masses=${masses.join(',')}&springs=${encodeURIComponent(text(20000))}&dampers=${encodeURIComponent(dampers.join(','))}&Omega=20`,
+    input: 'springs',
+    values: [text(20000), text(21000)],
+  };
+}
+
 // One entry per benchmarked page: the query, the input typed into (two values alternated, in the
 // field's display unit), targets at dpr 2, and optionally the plot whose probe cursor is dragged.
 const CASES = [
@@ -114,6 +148,25 @@ const CASES = [
     input: 'springs',
     values: [Array(201).fill(1000).join(','), Array(201).fill(1200).join(',')],
     target: { latency: 50 },
+  },
+  // Networks of masses, springs and dampers with arbitrary connections (network()
+  // below): an edit of a spring recomputes the modes and the 400-point response.
+  // 50 masses, dampers not proportional (the state-space solver), every mass drawn.
+  {
+    name: 'network/50 masses',
+    ...networkCase(50, true),
+    target: { latency: 50 },
+  },
+  // 200 masses: the modes (dense eigensolver); the response of the forced mass.
+  {
+    name: 'network/200 masses',
+    ...networkCase(200, false),
+    target: { latency: 100 },
+  },
+  {
+    name: 'network/200 masses, dampers',
+    ...networkCase(200, true),
+    target: { latency: 100 },
   },
   // A 200-point sweep of the quadratic stopping case (one ODE per point) after an input change.
   {

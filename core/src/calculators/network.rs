@@ -9,13 +9,24 @@ use crate::model::{
 };
 use crate::numerics::shifted::C64;
 use crate::physics::network::{
-    drives, force_mass, lag, parse_plotted, Damping, Network, NetworkModes,
+    drives, force_mass, lag, parse_plotted, Damping, Method, Network, NetworkModes,
 };
 use crate::plot::{Axis, Cursor, Marker, Plot, Series};
 use crate::units::{measure, subscript, Quantity};
 
 /// Frequencies of the response curves, beside the natural frequencies in range.
 const GRID_POINTS: usize = 400;
+/// Natural frequencies added to the grid, at most (the lowest in range).
+const GRID_NATURAL: usize = 50;
+/// The state-space solver costs (2n)² per frequency: above this many masses
+/// its curves take fewer frequencies, GRID_POINTS (STATE_SPACE_FULL/n)²,
+/// at least STATE_SPACE_MIN_POINTS (measured: README).
+const STATE_SPACE_FULL: usize = 60;
+const STATE_SPACE_MIN_POINTS: usize = 100;
+/// On logarithmic axes, amplitudes are drawn down to this fraction of the
+/// largest: a deep antiresonance would otherwise stretch the axis over
+/// many decades.
+const LOG_FLOOR: f64 = 1e-5;
 /// Networks up to this many masses have every mass drawn by default.
 const SHOWN_MAX: usize = 50;
 /// Curves of this many masses at most carry a legend entry each.
@@ -75,7 +86,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "den-hartog", values: "masses=1000, 100&springs=0-1:1000 kN/m, 1-2:82.64 kN/m&dampers=1-2:1061&F0=300&at=1&Omega=28.75&axes=lin" },
         Preset { id: "uniform-3", values: "masses=1, 1, 1&springs=0-1:1000, 1-2:1000, 2-3:1000, 3-0:1000&dampers=&F0=1&at=1&Omega=30&axes=lin" },
         Preset { id: "car", values: "masses=1200, 90, 80&springs=0-2:400 kN/m, 0-3:400 kN/m, 1-2:44 kN/m, 1-3:40 kN/m&dampers=1-2:2.8 kN·s/m, 1-3:2.6 kN·s/m&F0=4 kN&at=2&Omega=8&axes=log" },
-        Preset { id: "machine-absorber", values: "masses=400, 1500, 150&springs=0-1:20 MN/m, 1-2:4 MN/m, 2-3:262 kN/m&dampers=2-3:2316&F0=2 kN&at=2&Omega=47.1&axes=lin" },
+        Preset { id: "machine-absorber", values: "masses=400, 1500, 150&springs=0-1:20 MN/m, 1-2:4 MN/m, 2-3:273 kN/m&dampers=1-2:7.7 kN·s/m, 2-3:2.36 kN·s/m&F0=2 kN&at=2&Omega=47&axes=lin" },
         Preset { id: "floor-machines", values: "masses=5000, 800, 1200, 200&springs=0-1:50 MN/m, 1-2:2 MN/m, 1-3:3 MN/m, 3-4:1 MN/m&dampers=1-2:4 kN·s/m, 1-3:6 kN·s/m&F0=1 kN&at=2&Omega=50&axes=log" },
         Preset { id: "two-wagons", values: "masses=20 t, 30 t&springs=1-2:2 MN/m&dampers=&F0=10 kN&at=1&Omega=10&axes=lin" },
     ],
@@ -188,7 +199,16 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         }
     };
     let (lo, hi) = plot_range(values, &modes, omega, log)?;
-    let grid = frequency_grid(lo, hi, log, &modes.omegas);
+    let points = if response.method() == Method::StateSpace && n > STATE_SPACE_FULL {
+        let share = (STATE_SPACE_FULL as f64 / n as f64).powi(2);
+        ((GRID_POINTS as f64 * share) as usize).max(STATE_SPACE_MIN_POINTS)
+    } else {
+        GRID_POINTS
+    };
+    if points < GRID_POINTS {
+        out.note(key::NOTE_FEWER, vec![MessageArg::Count(points)]);
+    }
+    let grid = frequency_grid(lo, hi, log, &modes.omegas, points);
     let curves: Vec<Option<Vec<C64>>> = grid.iter().map(|&w| response.at(w, &shown)).collect();
     let now = match out.value("X") {
         Some(OutValue::List(x)) => Some(x.clone()),
@@ -281,11 +301,11 @@ fn plot_range(
     }
 }
 
-/// `GRID_POINTS` frequencies over [lo, hi] (geometric on log axes) and the
-/// natural frequencies inside, where the damped peaks lie; ascending.
-fn frequency_grid(lo: f64, hi: f64, log: bool, omegas: &[f64]) -> Vec<f64> {
-    let last = (GRID_POINTS - 1) as f64;
-    let mut grid: Vec<f64> = (0..GRID_POINTS)
+/// `points` frequencies over [lo, hi] (geometric on log axes) and the
+/// lowest natural frequencies inside, where the damped peaks lie; ascending.
+fn frequency_grid(lo: f64, hi: f64, log: bool, omegas: &[f64], points: usize) -> Vec<f64> {
+    let last = (points - 1) as f64;
+    let mut grid: Vec<f64> = (0..points)
         .map(|k| {
             let t = k as f64 / last;
             if log {
@@ -295,7 +315,13 @@ fn frequency_grid(lo: f64, hi: f64, log: bool, omegas: &[f64]) -> Vec<f64> {
             }
         })
         .collect();
-    grid.extend(omegas.iter().copied().filter(|w| *w > lo && *w < hi));
+    grid.extend(
+        omegas
+            .iter()
+            .copied()
+            .filter(|w| *w > lo && *w < hi)
+            .take(GRID_NATURAL),
+    );
     grid.sort_by(f64::total_cmp);
     grid.dedup();
     grid
@@ -444,7 +470,15 @@ fn response_plots(
             s.faint()
         }
     };
-    // Amplitudes, cut where they pass the cap (an undamped resonance).
+    // Amplitudes, cut where they pass the cap (an undamped resonance); on
+    // log axes raised to a floor below the largest.
+    let largest = curves
+        .iter()
+        .flatten()
+        .flat_map(|x| x.iter().map(|v| v.norm()))
+        .filter(|v| *v <= cap)
+        .fold(0.0f64, f64::max);
+    let floor = if log { LOG_FLOOR * largest } else { 0.0 };
     let mut amplitude = Vec::new();
     let mut phase = Vec::new();
     let (mut low, mut high) = (f64::INFINITY, 0.0f64);
@@ -454,7 +488,7 @@ fn response_plots(
             .iter()
             .zip(curves)
             .map(|(&w, x)| {
-                let v = x.as_ref()?[k].norm();
+                let v = x.as_ref()?[k].norm().max(floor);
                 (v.is_finite() && v <= cap && (!log || (v > 0.0 && w > 0.0))).then_some((w, v))
             })
             .collect();
@@ -609,6 +643,7 @@ pub(crate) mod key {
         LEGEND_MASS = "network.legend.mass",
         LEGEND_MODE = "network.legend.mode",
         LEGEND_NATURAL = "network.legend.natural",
+        NOTE_FEWER = "network.note.fewer",
         NOTE_NOT_PROPORTIONAL = "network.note.not_proportional",
         NOTE_NO_TABLE = "network.note.no_table",
         NOTE_RESONANCE = "network.note.resonance",

@@ -11,6 +11,12 @@
 //! partial pivoting between neighbouring rows in O(m²) per shift. The
 //! reduction is backward stable; the elimination is the one LAPACK's
 //! Hessenberg solvers use (as stable as partial pivoting in practice).
+//!
+//! A symmetric matrix reduces to tridiagonal form the same way
+//! ([`tridiagonal`], with the symmetric rank-2 update), which the network
+//! calculator hands to the tridiagonal eigensolver. These Householder
+//! reductions replace nalgebra's `Hessenberg` and `SymmetricEigen`, which
+//! shipped 2 KB (gzip) more, past the size budget of issue #28.
 
 use nalgebra::{Complex, DMatrix};
 
@@ -32,11 +38,133 @@ pub struct ShiftedHessenberg {
     q: DMatrix<f64>,
 }
 
+/// The Householder vector v (‖v‖ = 1) of I − 2vvᵀ that maps `x` onto
+/// α e₁, and α; `None` when `x` is zero already.
+fn reflection(x: &[f64]) -> Option<(Vec<f64>, f64)> {
+    let norm = x.iter().map(|v| v * v).sum::<f64>().sqrt();
+    if norm == 0.0 {
+        return None;
+    }
+    let alpha = if x[0] > 0.0 { -norm } else { norm };
+    let mut v = x.to_vec();
+    v[0] -= alpha;
+    let length = v.iter().map(|v| v * v).sum::<f64>().sqrt();
+    if length == 0.0 {
+        return None;
+    }
+    v.iter_mut().for_each(|e| *e /= length);
+    Some((v, alpha))
+}
+
+/// x −= 2 (v·x) v, on slices.
+fn reflect(x: &mut [f64], v: &[f64]) {
+    let dot: f64 = v.iter().zip(x.iter()).map(|(v, x)| v * x).sum();
+    for (x, v) in x.iter_mut().zip(v) {
+        *x -= 2.0 * dot * v;
+    }
+}
+
+/// Q = H₀ H₁ … of the reflections (k, v), each acting on rows k + 1…, built
+/// from the last one back (column-major, m × m).
+fn accumulate(m: usize, reflections: &[(usize, Vec<f64>)]) -> DMatrix<f64> {
+    let mut q = DMatrix::identity(m, m);
+    let data = q.as_mut_slice();
+    for (k, v) in reflections.iter().rev() {
+        for column in data.chunks_exact_mut(m).skip(k + 1) {
+            reflect(&mut column[k + 1..], v);
+        }
+    }
+    q
+}
+
+/// Householder reduction of a square `a` to upper Hessenberg form H with
+/// A = Q H Qᵀ, Q orthogonal (Golub & Van Loan, Alg. 7.4.2): for each column
+/// k the reflection I − 2vvᵀ that zeroes it below the subdiagonal, applied
+/// from both sides. Returns (Q, H); entries below the subdiagonal of H are
+/// exactly zero. (10/3) m³ + (4/3) m³ operations.
+pub fn hessenberg(mut a: DMatrix<f64>) -> (DMatrix<f64>, DMatrix<f64>) {
+    let m = a.nrows();
+    let mut reflections: Vec<(usize, Vec<f64>)> = Vec::new();
+    let data = a.as_mut_slice();
+    let mut w = vec![0.0; m];
+    for k in 0..m.saturating_sub(2) {
+        let Some((v, alpha)) = reflection(&data[k * m + k + 1..(k + 1) * m]) else {
+            continue;
+        };
+        // From the left, on rows k + 1…: each column less 2 (v·column) v.
+        for column in data.chunks_exact_mut(m).skip(k) {
+            reflect(&mut column[k + 1..], &v);
+        }
+        // From the right, on columns k + 1…: A −= 2 (A v) vᵀ.
+        w.iter_mut().for_each(|e| *e = 0.0);
+        for (column, v) in data.chunks_exact(m).skip(k + 1).zip(&v) {
+            for (w, a) in w.iter_mut().zip(column) {
+                *w += a * v;
+            }
+        }
+        for (column, v) in data.chunks_exact_mut(m).skip(k + 1).zip(&v) {
+            for (a, w) in column.iter_mut().zip(&w) {
+                *a -= 2.0 * w * v;
+            }
+        }
+        let column = &mut data[k * m..(k + 1) * m];
+        column[k + 1] = alpha;
+        column[k + 2..].iter_mut().for_each(|e| *e = 0.0);
+        reflections.push((k, v));
+    }
+    (accumulate(m, &reflections), a)
+}
+
+/// Householder reduction of a symmetric `a` to tridiagonal form,
+/// A = Q T Qᵀ (Golub & Van Loan, Alg. 8.3.1): each reflection applied as
+/// the symmetric rank-2 update A −= v wᵀ + w vᵀ, (4/3) n³ operations.
+/// Returns Q, the diagonal of T and its off-diagonal.
+pub fn tridiagonal(mut a: DMatrix<f64>) -> (DMatrix<f64>, Vec<f64>, Vec<f64>) {
+    let n = a.nrows();
+    let mut reflections: Vec<(usize, Vec<f64>)> = Vec::new();
+    let data = a.as_mut_slice();
+    let mut off = vec![0.0; n.saturating_sub(1)];
+    for k in 0..n.saturating_sub(1) {
+        let x = &data[k * n + k + 1..(k + 1) * n];
+        if k + 2 == n {
+            off[k] = x[0];
+            break;
+        }
+        let Some((v, alpha)) = reflection(x) else {
+            off[k] = 0.0;
+            continue;
+        };
+        off[k] = alpha;
+        // On the trailing block B (rows and columns k + 1…): p = 2 B v,
+        // w = p − (vᵀp) v, B −= v wᵀ + w vᵀ.
+        let size = n - k - 1;
+        let mut p = vec![0.0; size];
+        for (c, v) in v.iter().enumerate() {
+            let column = &data[(k + 1 + c) * n + k + 1..(k + 2 + c) * n];
+            for (p, b) in p.iter_mut().zip(column) {
+                *p += 2.0 * b * v;
+            }
+        }
+        let vp: f64 = v.iter().zip(&p).map(|(v, p)| v * p).sum();
+        let w: Vec<f64> = p.iter().zip(&v).map(|(p, v)| p - vp * v).collect();
+        for c in 0..size {
+            let column = &mut data[(k + 1 + c) * n + k + 1..(k + 2 + c) * n];
+            let (vc, wc) = (v[c], w[c]);
+            for ((b, v), w) in column.iter_mut().zip(&v).zip(&w) {
+                *b -= v * wc + w * vc;
+            }
+        }
+        reflections.push((k, v));
+    }
+    let diag = (0..n).map(|i| data[i * n + i]).collect();
+    (accumulate(n, &reflections), diag, off)
+}
+
 impl ShiftedHessenberg {
     /// Reduces `a` (square).
     pub fn new(a: DMatrix<f64>) -> ShiftedHessenberg {
         let m = a.nrows();
-        let (q, h) = a.hessenberg().unpack();
+        let (q, h) = hessenberg(a);
         let mut rows = Vec::with_capacity(m * (m + 3) / 2);
         let mut starts = Vec::with_capacity(m);
         for i in 0..m {
@@ -231,6 +359,33 @@ mod tests {
                     );
                 }
             }
+        }
+    }
+
+    #[test]
+    fn the_reduction_is_an_orthogonal_similarity() {
+        for m in [1, 2, 3, 8, 30] {
+            let a = DMatrix::from_vec(m, m, pseudo_random(m * m, 5 + m as u64));
+            let (q, h) = hessenberg(a.clone());
+            let scale = a.norm();
+            assert!((&q * q.transpose() - DMatrix::identity(m, m)).norm() < 1e-13 * m as f64);
+            assert!((&q * &h * q.transpose() - &a).norm() < 1e-13 * scale);
+            for j in 0..m {
+                for i in j + 2..m {
+                    assert_eq!(h[(i, j)], 0.0);
+                }
+            }
+            // A symmetric matrix to tridiagonal form.
+            let s = &a + a.transpose();
+            let (q, diag, off) = tridiagonal(s.clone());
+            let t = DMatrix::from_fn(m, m, |i, j| match j as isize - i as isize {
+                0 => diag[i],
+                1 => off[i],
+                -1 => off[j],
+                _ => 0.0,
+            });
+            assert!((&q * q.transpose() - DMatrix::identity(m, m)).norm() < 1e-13 * m as f64);
+            assert!((&q * &t * q.transpose() - &s).norm() < 1e-13 * s.norm(), "m = {m}");
         }
     }
 
