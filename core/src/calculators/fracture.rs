@@ -57,7 +57,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "glass-pane", values: "toughness=Gamma&Gamma=8 J/m²&E=70 GPa&nu=0.22&sigma=50 MPa&l=0.05 mm&Y=1.98&W_imp=0.25 J&S=4 cm²" },
         Preset { id: "steel-bar", values: "toughness=Gamma&Gamma=20000 J/m²&E=210 GPa&nu=0.3&sigma=200 MPa&l=5 mm&Y=1.98&W_imp=50 J&S=50 cm²" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

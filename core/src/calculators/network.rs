@@ -90,7 +90,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "floor-machines", values: "masses=5000, 800, 1200, 200&springs=0-1:50 MN/m, 1-2:2 MN/m, 1-3:3 MN/m, 3-4:1 MN/m&dampers=1-2:4 kN·s/m, 1-3:6 kN·s/m&F0=1 kN&at=2&Omega=50&axes=log" },
         Preset { id: "two-wagons", values: "masses=20 t, 30 t&springs=1-2:2 MN/m&dampers=&F0=10 kN&at=1&Omega=10&axes=lin" },
     ],
-    keys: key::KEYS,
     compute,
 };
 

@@ -385,7 +385,10 @@ mod tests {
                 _ => 0.0,
             });
             assert!((&q * q.transpose() - DMatrix::identity(m, m)).norm() < 1e-13 * m as f64);
-            assert!((&q * &t * q.transpose() - &s).norm() < 1e-13 * s.norm(), "m = {m}");
+            assert!(
+                (&q * &t * q.transpose() - &s).norm() < 1e-13 * s.norm(),
+                "m = {m}"
+            );
         }
     }
 

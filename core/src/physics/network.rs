@@ -430,7 +430,8 @@ impl Network {
             // Householder to tridiagonal, A = Q T Qᵀ, then the same solver:
             // the eigenvectors of A are Q times those of T.
             let (q, diag, off) = shifted::tridiagonal(a);
-            let eig = symmetric_tridiagonal_eigen(&diag, &off).map_err(|_| NetworkError::OutOfRange)?;
+            let eig =
+                symmetric_tridiagonal_eigen(&diag, &off).map_err(|_| NetworkError::OutOfRange)?;
             (eig.values, q * eig.vectors)
         };
         // The rigid-body modes, exactly: one per group of masses held to the
