@@ -20,7 +20,8 @@ const GRID_POINTS: usize = 400;
 const GRID_NATURAL: usize = 50;
 /// The state-space solver costs (2n)² per frequency: above this many masses
 /// its curves take fewer frequencies, GRID_POINTS (STATE_SPACE_FULL/n)²,
-/// at least STATE_SPACE_MIN_POINTS (measured: README).
+/// at least STATE_SPACE_MIN_POINTS: a constant cost per edit (the case
+/// `network/200 masses, dampers` of tools/bench.mjs).
 const STATE_SPACE_FULL: usize = 60;
 const STATE_SPACE_MIN_POINTS: usize = 100;
 /// On logarithmic axes, amplitudes are drawn down to this fraction of the
