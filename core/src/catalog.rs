@@ -8,7 +8,7 @@ use crate::{calculators, explore, form, goal, model, numerics, physics, plot, qu
 
 /// The keys the core's modules declare, calculators' included.
 pub fn all_keys() -> impl Iterator<Item = Key> {
-    let modules: [&[Key]; 25] = [
+    let modules: [&[Key]; 26] = [
         explore::key::KEYS,
         form::key::KEYS,
         goal::key::KEYS,
@@ -26,6 +26,7 @@ pub fn all_keys() -> impl Iterator<Item = Key> {
         physics::hydraulic_damper::key::KEYS,
         physics::materials::key::KEYS,
         physics::modes::key::KEYS,
+        physics::network::key::KEYS,
         physics::rings::key::KEYS,
         physics::springs::key::KEYS,
         physics::stopping::key::KEYS,
@@ -35,7 +36,7 @@ pub fn all_keys() -> impl Iterator<Item = Key> {
         units::key::KEYS,
         units::expression::key::KEYS,
     ];
-    let calculators: [&[Key]; 37] = [
+    let calculators: [&[Key]; 38] = [
         calculators::absorber::key::KEYS,
         calculators::ball_on_beam::key::KEYS,
         calculators::bar_impact::key::KEYS,
@@ -56,6 +57,7 @@ pub fn all_keys() -> impl Iterator<Item = Key> {
         calculators::hysteresis::key::KEYS,
         calculators::material_tests::key::KEYS,
         calculators::modes::key::KEYS,
+        calculators::network::key::KEYS,
         calculators::oblique::key::KEYS,
         calculators::plastic_bending::key::KEYS,
         calculators::ring::key::KEYS,

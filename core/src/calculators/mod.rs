@@ -45,6 +45,7 @@ pub(crate) mod forced_vibration;
 pub(crate) mod free_vibration;
 pub(crate) mod hysteresis;
 pub(crate) mod modes;
+pub(crate) mod network;
 pub(crate) mod road_excitation;
 pub(crate) mod shaft;
 
@@ -100,6 +101,7 @@ pub static ALL: &[&Calculator] = &[
     &hysteresis::CALCULATOR,
     &absorber::CALCULATOR,
     &modes::CALCULATOR,
+    &network::CALCULATOR,
     // Chapter 8
     &buckingham::CALCULATOR,
     &homogeneity::CALCULATOR,

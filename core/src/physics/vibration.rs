@@ -8,6 +8,7 @@
 
 use std::f64::consts::{FRAC_1_SQRT_2, PI};
 
+use nalgebra::Complex;
 use thiserror::Error;
 
 pub use super::stopping::Regime;
@@ -416,14 +417,21 @@ impl Forced {
         self.f0 / self.osc.m / (2.0 * self.osc.omega()) * t
     }
 
-    /// The motion from rest, x(0) = ẋ(0) = 0: the steady state plus the free
-    /// motion that cancels its initial displacement and velocity (7.21), exact.
-    pub fn from_rest(&self) -> FromRest {
+    /// The motion from rest, x(0) = ẋ(0) = 0 ([`Forced::from_start`]).
+    pub fn from_rest(&self) -> ForcedMotion {
+        self.from_start(0.0, 0.0)
+    }
+
+    /// The motion from x(0) = x0, ẋ(0) = v0, Eqs. (7.15) and (7.21): the
+    /// steady state x_p plus the free motion x_h of (7.16) that makes up the
+    /// difference at the start, x_h(0) = x0 − x_p(0), ẋ_h(0) = v0 − ẋ_p(0);
+    /// exact in every regime of damping.
+    pub fn from_start(&self, x0: f64, v0: f64) -> ForcedMotion {
         let steady = self.steady_state();
         let (x_p0, v_p0) = steady.start();
-        FromRest {
+        ForcedMotion {
             steady,
-            transient: self.osc.free(-x_p0, -v_p0),
+            transient: self.osc.free(x0 - x_p0, v0 - v_p0),
         }
     }
 }
@@ -473,15 +481,15 @@ impl SteadyState {
     }
 }
 
-/// Motion of a forced oscillator from rest: steady state plus transient.
+/// Motion of a forced oscillator from a start: steady state plus transient.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct FromRest {
+pub struct ForcedMotion {
     pub steady: SteadyState,
-    /// The free motion that starts at −x_p(0), −ẋ_p(0).
+    /// The free motion that starts at x0 − x_p(0), v0 − ẋ_p(0).
     pub transient: FreeMotion,
 }
 
-impl FromRest {
+impl ForcedMotion {
     /// Displacement x(t), m.
     pub fn x(&self, t: f64) -> f64 {
         self.steady.x(t) + self.transient.x(t)
@@ -701,16 +709,29 @@ impl Absorber {
 
     /// Amplitudes |A1|, |A2| at Ω with the damper b2 (complex steady state).
     pub fn damped(&self, w: f64) -> (f64, f64) {
+        let (x1, x2) = self.complex(w);
+        (x1.norm(), x2.norm())
+    }
+
+    /// The complex amplitudes X1, X2 of x = Im(X e^{iΩt}) under F0 sin Ωt on
+    /// body 1: (7.64)–(7.65) with the damper, Z2 = k2 − m2Ω² + iΩb2,
+    /// det = (k1 + k2 − m1Ω² + iΩb2)·Z2 − (k2 + iΩb2)², X1 = F0 Z2/det,
+    /// X2 = F0 (k2 + iΩb2)/det (real and (7.66)–(7.67) for b2 = 0).
+    pub fn complex(&self, w: f64) -> (Complex<f64>, Complex<f64>) {
         let w2 = w * w;
-        // Z2 = k2 − m2Ω² + iΩb2; det = (k1 + k2 − m1Ω² + iΩb2)·Z2 − (k2 + iΩb2)².
-        let c = w * self.b2;
-        let (z2r, z2i) = (self.k2 - self.m2 * w2, c);
-        let (z1r, z1i) = (self.k1 + self.k2 - self.m1 * w2, c);
-        let (cr, ci) = (self.k2, c);
-        let det_r = z1r * z2r - z1i * z2i - (cr * cr - ci * ci);
-        let det_i = z1r * z2i + z1i * z2r - 2.0 * cr * ci;
-        let det = det_r.hypot(det_i);
-        (self.f0 * z2r.hypot(z2i) / det, self.f0 * cr.hypot(ci) / det)
+        let coupling = Complex::new(self.k2, w * self.b2);
+        let z2 = Complex::new(self.k2 - self.m2 * w2, w * self.b2);
+        let z1 = Complex::new(self.k1 + self.k2 - self.m1 * w2, w * self.b2);
+        let det = z1 * z2 - coupling * coupling;
+        (z2 * self.f0 / det, coupling * self.f0 / det)
+    }
+
+    /// The lags φ1, φ2 of the bodies behind the force, −arg X in [0, 2π)
+    /// (as the network calculator's): without damping 0 or π, the sign of
+    /// (7.66)–(7.67); body 2 lags by more than π above the second resonance.
+    pub fn phases(&self, w: f64) -> (f64, f64) {
+        let (x1, x2) = self.complex(w);
+        (super::network::lag(x1), super::network::lag(x2))
     }
 
     /// Mass ratio μ = m2/m1.
