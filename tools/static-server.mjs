@@ -1,13 +1,17 @@
 // Tiny dependency-free static file server for the built site (dist/), mounted under a sub-path
 // (default /course/impacts/) to prove the site works from any path. Binds 127.0.0.1 only.
+// With `gzip` (--gzip) it compresses as a static host does: text files (html, js, css, json,
+// txt, svg …) are sent gzip-encoded to a client that accepts it, everything else (the packed
+// wasm, images) as it is.
 //
-//   node tools/static-server.mjs [--root dist] [--base /course/impacts/] [--port 0]
+//   node tools/static-server.mjs [--root dist] [--base /course/impacts/] [--port 0] [--gzip]
 //   import { startServer } from './static-server.mjs'; const s = await startServer({ root, base });
 //   s.url -> 'http://127.0.0.1:<port>/course/impacts/'; await s.close();
 import http from 'node:http';
 import fs from 'node:fs';
 import fsp from 'node:fs/promises';
 import path from 'node:path';
+import zlib from 'node:zlib';
 import { fileURLToPath } from 'node:url';
 
 export const DEFAULT_BASE = '/course/impacts/';
@@ -35,6 +39,9 @@ const MIME = {
   '.xml': 'application/xml; charset=utf-8',
 };
 
+/** Content types a static host compresses (text); the rest is sent as it is. */
+const COMPRESSIBLE = /^(text\/|application\/(json|javascript|manifest\+json|xml)|image\/svg\+xml)/;
+
 export function mimeType(file) {
   return MIME[path.extname(file).toLowerCase()] ?? 'application/octet-stream';
 }
@@ -51,12 +58,19 @@ function normaliseBase(base) {
  * Resolves to { url, origin, base, port, root, close(), requests } where `requests` logs
  * "<status> <METHOD> <path>" for every request (useful in test diagnostics).
  */
-export async function startServer({ root = 'dist', base = DEFAULT_BASE, port = 0, host = '127.0.0.1', log = false } = {}) {
+export async function startServer({ root = 'dist', base = DEFAULT_BASE, port = 0, host = '127.0.0.1', log = false, gzip = false } = {}) {
   const rootDir = path.resolve(root);
   const mount = normaliseBase(base);
   const st = await fsp.stat(rootDir).catch(() => null);
   if (!st?.isDirectory()) throw new Error(`static-server: root directory ${rootDir} does not exist (build first)`);
   const requests = [];
+  // Compressed once per file and version (gzip -9, as a host that precompresses would).
+  const gzipped = new Map();
+  const gzipOf = async (file, fst) => {
+    const key = `${file}\0${fst.mtimeMs}\0${fst.size}`;
+    if (!gzipped.has(key)) gzipped.set(key, zlib.gzipSync(await fsp.readFile(file), { level: 9 }));
+    return gzipped.get(key);
+  };
 
   const server = http.createServer(async (req, res) => {
     const done = (status, headers = {}, body = '') => {
@@ -83,9 +97,18 @@ export async function startServer({ root = 'dist', base = DEFAULT_BASE, port = 0
         fst = await fsp.stat(file).catch(() => null);
       }
       if (!fst?.isFile()) return done(404, { 'content-type': 'text/plain; charset=utf-8' }, 'not found');
-      const headers = { 'content-type': mimeType(file), 'content-length': fst.size };
+      const type = mimeType(file);
+      const headers = { 'content-type': type, 'content-length': fst.size };
       requests.push(`200 ${req.method} ${req.url}`);
       if (log) console.log(`200 ${req.method} ${req.url}`);
+      if (gzip && COMPRESSIBLE.test(type)) {
+        headers.vary = 'accept-encoding';
+        if (/\bgzip\b/.test(req.headers['accept-encoding'] ?? '')) {
+          const body = await gzipOf(file, fst);
+          res.writeHead(200, { 'cache-control': 'no-cache', 'x-content-type-options': 'nosniff', ...headers, 'content-encoding': 'gzip', 'content-length': body.length });
+          return res.end(req.method === 'HEAD' ? undefined : body);
+        }
+      }
       res.writeHead(200, { 'cache-control': 'no-cache', 'x-content-type-options': 'nosniff', ...headers });
       if (req.method === 'HEAD') return res.end();
       fs.createReadStream(file).on('error', () => res.destroy()).pipe(res);
@@ -128,6 +151,7 @@ if (process.argv[1] && path.resolve(process.argv[1]) === fileURLToPath(import.me
     base: opt('base', DEFAULT_BASE),
     port: Number(opt('port', process.env.PORT ?? 0)),
     log: args.includes('--log'),
+    gzip: args.includes('--gzip'),
   });
   console.log(`serving ${s.root} at ${s.url}  (Ctrl-C to stop)`);
   const stop = async () => { await s.close(); process.exit(0); };
