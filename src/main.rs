@@ -5,4 +5,9 @@ fn main() {
         return;
     }
     leptos::mount::mount_to_body(impacts::ui::App);
+    // The page shell painted before the wasm ran (tools/shell.mjs, id "shell") goes in the task
+    // that mounted the app: no frame shows both.
+    if let Some(shell) = leptos::prelude::document().get_element_by_id("shell") {
+        shell.remove();
+    }
 }

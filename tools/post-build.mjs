@@ -1,12 +1,13 @@
 // Trunk's post-build hook (see Trunk.toml), on the staging dist:
-//  1. in release builds, minifies the JavaScript with terser and writes the new integrity
+//  1. puts the page shell painted before the wasm runs into index.html (tools/shell.mjs);
+//  2. in release builds, minifies the JavaScript with terser and writes the new integrity
 //     hashes into index.html (Trunk 0.21's own minifier gives up on wasm-bindgen's module and
 //     ships it as it is: 9.7 KB gzip instead of 7.4);
-//  2. in release builds, packs the wasm with LZMA (`xz`): 335 KB instead of the 426 KB gzip
+//  3. in release builds, packs the wasm with LZMA (`xz`): 335 KB instead of the 426 KB gzip
 //     makes of it. The page's module script gets it from `unpackedWasm` (src/unpack/unpack.js,
 //     shipped minified beside it, with the decoder module built from src/unpack/lib.rs inside),
 //     which unpacks it once per build;
-//  3. writes the service worker (tools/sw-gen.mjs), last, so that it lists the final files, and
+//  4. writes the service worker (tools/sw-gen.mjs), last, so that it lists the final files, and
 //     in release builds minifies it too.
 //
 //   node tools/post-build.mjs [dir]   dir defaults to $TRUNK_STAGING_DIR; minifies and packs
@@ -17,6 +18,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { minify } from 'terser';
+import { shellScript } from './shell.mjs';
 import { siteFiles, WORKER, writeWorker } from './sw-gen.mjs';
 
 const integrity = (bytes) => `sha384-${crypto.createHash('sha384').update(bytes).digest('base64')}`;
@@ -109,12 +111,23 @@ async function packWasm(dir) {
   console.log(`post-build: ${wasm} ${bytes.length} → ${packedName} ${packed.length} bytes, unpacked by ${unpacker}`);
 }
 
+/** Puts the page shell's script (tools/shell.mjs) first in index.html's body; minified in release builds. */
+async function writeShell(dir, release) {
+  const indexPath = path.join(dir, 'index.html');
+  const script = shellScript(ROOT);
+  const code = release ? await minified(script, false) : script;
+  const index = replaceOnce(fs.readFileSync(indexPath, 'utf8'), '<body>', `<body><script>${code}</script>`, '<body>');
+  fs.writeFileSync(indexPath, index);
+  console.log(`post-build: page shell ${Buffer.byteLength(code)} bytes in index.html`);
+}
+
 const dir = process.argv[2] ?? process.env.TRUNK_STAGING_DIR;
 if (!dir) {
   console.error('usage: node tools/post-build.mjs <dir>   (or run as a Trunk post_build hook)');
   process.exit(2);
 }
 const release = process.env.TRUNK_PROFILE === 'release';
+await writeShell(dir, release);
 if (release) {
   await minifyScripts(dir);
   await packWasm(dir);
