@@ -1,13 +1,14 @@
 // Trunk's post-build hook (see Trunk.toml), on the staging dist:
 //  1. puts the page shell painted before the wasm runs into index.html (tools/shell.mjs);
-//  2. in release builds, minifies the JavaScript with terser and writes the new integrity
+//  2. moves the stylesheets into index.html;
+//  3. in release builds, minifies the JavaScript with terser and writes the new integrity
 //     hashes into index.html (Trunk 0.21's own minifier gives up on wasm-bindgen's module and
 //     ships it as it is: 9.7 KB gzip instead of 7.4);
-//  3. in release builds, packs the wasm with LZMA (`xz`): 335 KB instead of the 426 KB gzip
+//  4. in release builds, packs the wasm with LZMA (`xz`): 335 KB instead of the 426 KB gzip
 //     makes of it. The page's module script gets it from `unpackedWasm` (src/unpack/unpack.js,
 //     shipped minified beside it, with the decoder module built from src/unpack/lib.rs inside),
 //     which unpacks it once per build;
-//  4. writes the service worker (tools/sw-gen.mjs), last, so that it lists the final files, and
+//  5. writes the service worker (tools/sw-gen.mjs), last, so that it lists the final files, and
 //     in release builds minifies it too.
 //
 //   node tools/post-build.mjs [dir]   dir defaults to $TRUNK_STAGING_DIR; minifies and packs
@@ -121,6 +122,26 @@ async function writeShell(dir, release) {
   console.log(`post-build: page shell ${Buffer.byteLength(code)} bytes in index.html`);
 }
 
+/**
+ * Moves the stylesheets into index.html (<style>, in their order) and drops their files: the
+ * first paint waits for no request but the page's own (on a slow phone link a stylesheet costs a
+ * round trip before anything shows; the three are 3.7 KB gzip).
+ */
+function inlineStyles(dir) {
+  const indexPath = path.join(dir, 'index.html');
+  let index = fs.readFileSync(indexPath, 'utf8');
+  const links = [...index.matchAll(/<link\b[^>]*\brel="?stylesheet"?[^>]*>/g)].map(([link]) => [link, link.match(/\bhref="?\.\/([\w.-]+\.css)/)?.[1]]);
+  if (!links.length || links.some(([, rel]) => !rel)) throw new Error('post-build: index.html links no stylesheet of its own');
+  for (const [link, rel] of links) {
+    const css = fs.readFileSync(path.join(dir, rel), 'utf8');
+    if (css.includes('</style')) throw new Error(`post-build: ${rel} holds </style`);
+    index = replaceOnce(index, link, `<style>${css}</style>`, `link to ${rel}`);
+    fs.rmSync(path.join(dir, rel));
+  }
+  fs.writeFileSync(indexPath, index);
+  console.log(`post-build: ${links.length} stylesheets inlined into index.html`);
+}
+
 const dir = process.argv[2] ?? process.env.TRUNK_STAGING_DIR;
 if (!dir) {
   console.error('usage: node tools/post-build.mjs <dir>   (or run as a Trunk post_build hook)');
@@ -128,6 +149,7 @@ if (!dir) {
 }
 const release = process.env.TRUNK_PROFILE === 'release';
 await writeShell(dir, release);
+inlineStyles(dir);
 if (release) {
   await minifyScripts(dir);
   await packWasm(dir);
