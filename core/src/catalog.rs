@@ -4,13 +4,14 @@
 //! the tests walk this list, so that none of it is shipped.
 
 use crate::message::Key;
-use crate::{calculators, explore, form, model, physics, plot, query, units};
+use crate::{calculators, explore, form, formula, model, physics, plot, query, units};
 
 /// The keys the core's modules declare, calculators' included.
 pub fn all_keys() -> impl Iterator<Item = Key> {
-    let modules: [&[Key]; 22] = [
+    let modules: [&[Key]; 23] = [
         explore::key::KEYS,
         form::key::KEYS,
+        formula::key::KEYS,
         model::key::KEYS,
         physics::key::KEYS,
         physics::absorbers::key::KEYS,

@@ -11,6 +11,7 @@ pub mod catalog;
 pub mod decimal;
 pub mod explore;
 pub mod form;
+pub mod formula;
 pub mod message;
 pub mod model;
 pub mod numerics;

@@ -21,8 +21,12 @@ pub struct Calculator {
     pub chapter: u8,
     /// Book section(s), e.g. `"2.5–2.6"`.
     pub section: &'static str,
-    /// Key formulas with the book's equation numbers.
+    /// Key formulas with the book's equation numbers, as MathML (the
+    /// calculators whose formulas are not yet [`formulas`](Self::formulas)).
     pub equations: &'static [Equation],
+    /// The formula panel in the notation of [`crate::formula`]: shown, worked
+    /// out with the current values and checked against `compute` by the tests.
+    pub formulas: &'static str,
     pub inputs: &'static [Input],
     pub outputs: &'static [Output],
     /// Ids of the plots `compute` draws, in display order.
@@ -236,6 +240,11 @@ impl Values {
             Some((_, v)) => *v = value,
             None => self.0.push((id, value)),
         }
+    }
+
+    /// The value of input `id`, if it is active.
+    pub fn get_value(&self, id: &str) -> Option<&Value> {
+        self.0.iter().find(|(k, _)| *k == id).map(|(_, v)| v)
     }
 
     fn get(&self, id: &'static str) -> Result<&Value, CalcError> {

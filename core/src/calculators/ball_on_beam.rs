@@ -33,6 +33,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "5.33–5.34", mathml: "<msub><mi>σ</mi><mtext>cont</mtext></msub><mo>=</mo><mfrac><mrow><mn>1</mn><mo>−</mo><mn>2</mn><mi>μ</mi></mrow><mn>3</mn></mfrac><msub><mi>p</mi><mn>0</mn></msub><mo>,</mo><mspace width=\"1em\"/><msub><mi>p</mi><mn>0</mn></msub><mo>=</mo><mfrac><mrow><mn>3</mn><mi>F</mi></mrow><mrow><mn>2</mn><mi>π</mi><msup><mi>a</mi><mn>2</mn></msup></mrow></mfrac><mo>=</mo><mfrac><mn>1</mn><mi>π</mi></mfrac><msup><mrow><mo>(</mo><mfrac><mrow><mn>6</mn><mi>F</mi><msubsup><mi>E</mi><mi>e</mi><mn>2</mn></msubsup></mrow><msubsup><mi>R</mi><mi>e</mi><mn>2</mn></msubsup></mfrac><mo>)</mo></mrow><mrow><mn>1</mn><mo>/</mo><mn>3</mn></mrow></msup>" },
         Equation { number: "5.36–5.38", mathml: "<msub><mi>E</mi><mtext>imp</mtext></msub><mo>=</mo><mfrac><mn>1</mn><mn>2</mn></mfrac><mi>m</mi><msubsup><mi>v</mi><mn>0</mn><mn>2</mn></msubsup><mo>=</mo><mfrac><mn>1</mn><mn>2</mn></mfrac><msub><mi>C</mi><mn>0</mn></msub><msup><mi>F</mi><mn>2</mn></msup><mo>+</mo><mfrac><mn>2</mn><mn>5</mn></mfrac><msub><mi>C</mi><mtext>cont</mtext></msub><msup><mi>F</mi><mrow><mn>5</mn><mo>/</mo><mn>3</mn></mrow></msup>" },
     ],
+    formulas: "",
     inputs: &[
         Input::choice("mode", &["ball-beam", "compliances"], "ball-beam"),
         Input::number("m", "m", Quantity::Mass, "32.7563", "g").positive().when("mode", BALL),

@@ -13,6 +13,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "2.25", mathml: "<msub><mi>v</mi><mn>10</mn></msub><mo>=</mo><mfrac><mrow><msub><mi>m</mi><mn>1</mn></msub><mo>+</mo><msub><mi>m</mi><mn>2</mn></msub></mrow><msub><mi>m</mi><mn>1</mn></msub></mfrac><msqrt><mn>2</mn><mi>g</mi><mi>h</mi></msqrt>" },
         Equation { number: "", mathml: "<mi>d</mi><mo>=</mo><msqrt><msup><mi>R</mi><mn>2</mn></msup><mo>−</mo><msup><mrow><mo>(</mo><mi>R</mi><mo>−</mo><mi>h</mi><mo>)</mo></mrow><mn>2</mn></msup></msqrt><mo>,</mo><mspace width=\"1em\"/><mi>T</mi><mo>=</mo><mn>2</mn><mi>π</mi><msqrt><mi>R</mi><mo>/</mo><mi>g</mi></msqrt>" },
     ],
+    formulas: "",
     inputs: &[
         Input::number("m1", "m₁", Quantity::Mass, "10", "g").positive(),
         Input::number("m2", "m₂", Quantity::Mass, "10", "kg").positive(),

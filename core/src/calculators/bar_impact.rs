@@ -25,6 +25,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "", mathml: "<mi>M</mi><mo>=</mo><mi>∞</mi><mo>,</mo><mspace width=\"0.3em\"/><mtext>fixed end:</mtext><mspace width=\"0.5em\"/><mi>σ</mi><mo>(</mo><mn>0</mn><mo>,</mo><mi>t</mi><mo>)</mo><mo>=</mo><mo>(</mo><mn>2</mn><mi>n</mi><mo>+</mo><mn>1</mn><mo>)</mo><msub><mi>σ</mi><mn>0</mn></msub><mo>,</mo><mspace width=\"0.5em\"/><mi>n</mi><mi>T</mi><mo>≤</mo><mi>t</mi><mo>&lt;</mo><mo>(</mo><mi>n</mi><mo>+</mo><mn>1</mn><mo>)</mo><mi>T</mi>" },
         Equation { number: "", mathml: "<mtext>quasistatic:</mtext><mspace width=\"0.5em\"/><msub><mi>σ</mi><mtext>qs</mtext></msub><mo>=</mo><msub><mi>v</mi><mn>0</mn></msub><msqrt><mfrac><mrow><mi>E</mi><mi>M</mi></mrow><mrow><mi>S</mi><mi>L</mi></mrow></mfrac></msqrt><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>t</mi><mtext>qs</mtext></msub><mo>=</mo><mi>π</mi><msqrt><mfrac><mrow><mi>M</mi><mi>L</mi></mrow><mrow><mi>E</mi><mi>S</mi></mrow></mfrac></msqrt>" },
     ],
+    formulas: "",
     inputs: &[
         Input::number("E", "E", Quantity::Pressure, "210", "GPa").positive(),
         Input::number("rho", "ρ", Quantity::Density, "7850", "kg/m³").positive(),

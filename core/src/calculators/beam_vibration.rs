@@ -17,6 +17,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "7.46–7.47", mathml: "<mi>y</mi><mo>=</mo><mfrac><mrow><mi>F</mi><msup><mi>l</mi><mn>3</mn></msup></mrow><mrow><mn>48</mn><mi>E</mi><mi>J</mi></mrow></mfrac><mo>,</mo><mspace width=\"1em\"/><mi>k</mi><mo>=</mo><mfrac><mrow><mn>48</mn><mi>E</mi><mi>J</mi></mrow><msup><mi>l</mi><mn>3</mn></msup></mfrac><mo>,</mo><mspace width=\"1em\"/><mi>ω</mi><mo>=</mo><msqrt><mi>k</mi><mo>/</mo><mi>m</mi></msqrt>" },
         Equation { number: "7.49*", mathml: "<msub><mi>y</mi><mn>0</mn></msub><mo>=</mo><mi>ξ</mi><mo>·</mo><msub><mi>y</mi><mtext>st</mtext></msub><mo>,</mo><mspace width=\"1em\"/><msub><mi>y</mi><mtext>st</mtext></msub><mo>=</mo><mfrac><mrow><msub><mi>F</mi><mn>0</mn></msub><msup><mi>l</mi><mn>3</mn></msup></mrow><mrow><mn>48</mn><mi>E</mi><mi>J</mi></mrow></mfrac><mspace width=\"1em\"/><mtext>(ξ from 7.24)</mtext>" },
     ],
+    formulas: "",
     inputs: &[
         Input::number("E", "E", Quantity::Pressure, "210", "GPa").positive(),
         Input::number("J", "J", Quantity::SecondMoment, "1000", "cm⁴").positive(),

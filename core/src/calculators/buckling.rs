@@ -19,6 +19,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "5.19", mathml: "<msub><mi>σ</mi><mi>cr</mi></msub><mo>=</mo><mfrac><mrow><msup><mi>π</mi><mn>2</mn></msup><mi>E</mi></mrow><msup><mi>λ</mi><mn>2</mn></msup></mfrac><mo>,</mo><mspace width=\"1em\"/><mi>λ</mi><mo>=</mo><mfrac><msub><mi>l</mi><mn>0</mn></msub><mi>i</mi></mfrac><mo>,</mo><mspace width=\"1em\"/><mi>i</mi><mo>=</mo><msqrt><mi>J</mi><mo>/</mo><mi>S</mi></msqrt>" },
         Equation { number: "", mathml: "<mi>K</mi><mo>=</mo><mn>1</mn><mo>,</mo><mspace width=\"0.3em\"/><mn>0.5</mn><mo>,</mo><mspace width=\"0.3em\"/><mn>2</mn><mo>,</mo><mspace width=\"0.3em\"/><mfrac><mi>π</mi><mrow><mi>β</mi><mi>l</mi></mrow></mfrac><mo>=</mo><mn>0.6992</mn><mspace width=\"0.5em\"/><mtext>with</mtext><mspace width=\"0.5em\"/><mi>tan</mi><mi>β</mi><mi>l</mi><mo>=</mo><mi>β</mi><mi>l</mi>" },
     ],
+    formulas: "",
     inputs: &[
         Input::number("E", "E", Quantity::Pressure, "210", "GPa").positive(),
         Input::number("J", "J", Quantity::SecondMoment, "7853.98", "mm⁴").positive(),

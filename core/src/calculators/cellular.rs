@@ -16,6 +16,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "6.14", mathml: "<msub><mi>σ</mi><mtext>cr</mtext></msub><mo>=</mo><mi>k</mi><mi>E</mi><msup><mrow><mo>(</mo><mi>t</mi><mo>/</mo><mi>L</mi><mo>)</mo></mrow><mn>2</mn></msup><mo>,</mo><mspace width=\"1em\"/><mi>k</mi><mo>=</mo><mfrac><msup><mi>π</mi><mn>2</mn></msup><mrow><mn>12</mn><mi>c</mi></mrow></mfrac>" },
         Equation { number: "", mathml: "<msub><mi>w</mi><mi>V</mi></msub><mo>=</mo><msub><mi>σ</mi><mtext>pl</mtext></msub><mo>(</mo><msub><mi>ε</mi><mi>d</mi></msub><mo>−</mo><msub><mi>ε</mi><mi>y</mi></msub><mo>/</mo><mn>2</mn><mo>)</mo><mo>,</mo><mspace width=\"1em\"/><mi>H</mi><mo>=</mo><mfrac><mi>E</mi><mrow><mi>A</mi><msub><mi>w</mi><mi>V</mi></msub></mrow></mfrac>" },
     ],
+    formulas: "",
     inputs: &[
         Input::choice("density", &["relative", "densities"], "relative"),
         Input::number("rho_rel", "r", Quantity::Dimensionless, "0.03", "").bounds(crate::model::Bound::Exclusive(0.0), crate::model::Bound::Inclusive(1.0)).when("density", &["relative"]),

@@ -21,6 +21,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "2.18", mathml: "<mi>W</mi><mo>=</mo><mfrac><mn>1</mn><mn>2</mn></mfrac><mfrac><mrow><msub><mi>m</mi><mn>1</mn></msub><msub><mi>m</mi><mn>2</mn></msub></mrow><mrow><msub><mi>m</mi><mn>1</mn></msub><mo>+</mo><msub><mi>m</mi><mn>2</mn></msub></mrow></mfrac><msup><mrow><mo>(</mo><msub><mi>v</mi><mn>10</mn></msub><mo>−</mo><msub><mi>v</mi><mn>20</mn></msub><mo>)</mo></mrow><mn>2</mn></msup><mo>(</mo><mn>1</mn><mo>−</mo><msup><mi>e</mi><mn>2</mn></msup><mo>)</mo>" },
         Equation { number: "2.17", mathml: "<mi>e</mi><mo>=</mo><mfrac><msqrt><msup><mrow><mo>(</mo><msub><mi>v</mi><mn>10</mn></msub><mo>−</mo><msub><mi>v</mi><mn>20</mn></msub><mo>)</mo></mrow><mn>2</mn></msup><mo>−</mo><mn>2</mn><mfrac><mrow><msub><mi>m</mi><mn>1</mn></msub><mo>+</mo><msub><mi>m</mi><mn>2</mn></msub></mrow><mrow><msub><mi>m</mi><mn>1</mn></msub><msub><mi>m</mi><mn>2</mn></msub></mrow></mfrac><mi>W</mi></msqrt><mrow><msub><mi>v</mi><mn>10</mn></msub><mo>−</mo><msub><mi>v</mi><mn>20</mn></msub></mrow></mfrac>" },
     ],
+    formulas: "",
     inputs: &[
         Input::number("m1", "m₁", Quantity::Mass, "1", "kg").positive(),
         Input::number("m2", "m₂", Quantity::Mass, "1", "kg").positive().or_massive(),

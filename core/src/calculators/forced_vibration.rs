@@ -29,6 +29,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "7.28–7.29", mathml: "<mtext>δ = 0, Ω = ω:</mtext><mspace width=\"0.5em\"/><msub><mi>x</mi><mi>p</mi></msub><mo>=</mo><mo>−</mo><mfrac><msub><mi>a</mi><mi>p</mi></msub><mrow><mn>2</mn><mi>ω</mi></mrow></mfrac><mi>t</mi><mi>cos</mi><mi>ω</mi><mi>t</mi><mo>,</mo><mspace width=\"1em\"/><msub><mi>a</mi><mi>p</mi></msub><mo>=</mo><msub><mi>F</mi><mn>0</mn></msub><mo>/</mo><mi>m</mi>" },
         Equation { number: "7.60", mathml: "<mi>W</mi><mo>=</mo><mi>π</mi><msub><mi>F</mi><mn>0</mn></msub><mi>r</mi><mi>sin</mi><mi>φ</mi>" },
     ],
+    formulas: "",
     inputs: &[
         Input::number("m", "m", Quantity::Mass, "100", "kg").positive(),
         Input::number("k", "k", Quantity::Stiffness, "100", "kN/m").positive(),

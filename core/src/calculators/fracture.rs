@@ -19,6 +19,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "5.25", mathml: "<msub><mi>l</mi><mi>cr</mi></msub><mo>=</mo><msup><mrow><mo>(</mo><mfrac><msub><mi>K</mi><mi>C</mi></msub><mrow><mi>Y</mi><msub><mi>σ</mi><mtext>nom</mtext></msub></mrow></mfrac><mo>)</mo></mrow><mn>2</mn></msup>" },
         Equation { number: "5.27", mathml: "<msub><mi>G</mi><mi>I</mi></msub><mo>=</mo><mfrac><msubsup><mi>K</mi><mi>I</mi><mn>2</mn></msubsup><mrow><mi>E</mi><mo>/</mo><mo>(</mo><mn>1</mn><mo>−</mo><msup><mi>ν</mi><mn>2</mn></msup><mo>)</mo></mrow></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>G</mi><mi>C</mi></msub><mo>=</mo><mfrac><msubsup><mi>K</mi><mi>C</mi><mn>2</mn></msubsup><mrow><mi>E</mi><mo>/</mo><mo>(</mo><mn>1</mn><mo>−</mo><msup><mi>ν</mi><mn>2</mn></msup><mo>)</mo></mrow></mfrac>" },
     ],
+    formulas: "",
     inputs: &[
         Input::number("K_C", "K_C", Quantity::StressIntensity, "30", "MPa·√m").positive(),
         Input::number("Y", "Y", Quantity::Dimensionless, "1.98", "").positive(),

@@ -17,6 +17,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "7.3–7.4", mathml: "<mi>ω</mi><mo>=</mo><msqrt><mfrac><mi>k</mi><mrow><mi>m</mi><mo>+</mo><msub><mi>m</mi><mi>s</mi></msub><mo>/</mo><mn>3</mn></mrow></mfrac></msqrt><mo>=</mo><mn>2</mn><mi>π</mi><mi>f</mi><mo>,</mo><mspace width=\"1em\"/><mi>T</mi><mo>=</mo><mn>1</mn><mo>/</mo><mi>f</mi>" },
         Equation { number: "7.5", mathml: "<mi>x</mi><mo>(</mo><mi>t</mi><mo>)</mo><mo>=</mo><mi>C</mi><mi>sin</mi><mo>(</mo><mi>ω</mi><mi>t</mi><mo>+</mo><msub><mi>φ</mi><mn>0</mn></msub><mo>)</mo><mo>,</mo><mspace width=\"1em\"/><mi>C</mi><mo>=</mo><msqrt><msubsup><mi>x</mi><mn>0</mn><mn>2</mn></msubsup><mo>+</mo><msup><mrow><mo>(</mo><msub><mi>v</mi><mn>0</mn></msub><mo>/</mo><mi>ω</mi><mo>)</mo></mrow><mn>2</mn></msup></msqrt><mo>,</mo><mspace width=\"1em\"/><msub><mi>φ</mi><mn>0</mn></msub><mo>=</mo><mi>atan2</mi><mo>(</mo><msub><mi>x</mi><mn>0</mn></msub><mo>,</mo><msub><mi>v</mi><mn>0</mn></msub><mo>/</mo><mi>ω</mi><mo>)</mo>" },
     ],
+    formulas: "",
     inputs: &[
         Input::number("m", "m", Quantity::Mass, "100", "kg").positive(),
         Input::number("k", "k", Quantity::Stiffness, "19620", "N/m").positive(),

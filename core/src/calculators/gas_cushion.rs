@@ -15,6 +15,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "6.24*", mathml: "<msub><mi>E</mi><mtext>gas</mtext></msub><mo>=</mo><mo>−</mo><msubsup><mo>∫</mo><msub><mi>V</mi><mn>0</mn></msub><mi>V</mi></msubsup><mi>p</mi><mspace width=\"0.2em\"/><mi>d</mi><mi>V</mi><mo>=</mo><mfrac><mrow><msub><mi>p</mi><mn>0</mn></msub><msub><mi>V</mi><mn>0</mn></msub></mrow><mrow><mi>n</mi><mo>−</mo><mn>1</mn></mrow></mfrac><mrow><mo>[</mo><msup><mrow><mo>(</mo><mfrac><mi>p</mi><msub><mi>p</mi><mn>0</mn></msub></mfrac><mo>)</mo></mrow><mfrac><mrow><mi>n</mi><mo>−</mo><mn>1</mn></mrow><mi>n</mi></mfrac></msup><mo>−</mo><mn>1</mn><mo>]</mo></mrow>" },
         Equation { number: "6.24*, n = 1", mathml: "<msub><mi>E</mi><mtext>gas</mtext></msub><mo>=</mo><msub><mi>p</mi><mn>0</mn></msub><msub><mi>V</mi><mn>0</mn></msub><mi>ln</mi><mfrac><msub><mi>V</mi><mn>0</mn></msub><mi>V</mi></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>W</mi><mtext>body</mtext></msub><mo>=</mo><msub><mi>E</mi><mtext>gas</mtext></msub><mo>−</mo><msub><mi>p</mi><mtext>amb</mtext></msub><mi>S</mi><mi>δ</mi>" },
     ],
+    formulas: "",
     inputs: &[
         Input::number("p0", "p₀", Quantity::Pressure, "1", "bar").positive(),
         Input::number("H0", "H₀", Quantity::Length, "100", "mm").positive(),

@@ -19,6 +19,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "2.18", mathml: "<msub><mi>η</mi><mtext>forging</mtext></msub><mo>=</mo><mfrac><mi>W</mi><msub><mi>E</mi><mtext>kin</mtext></msub></mfrac><mo>=</mo><mfrac><msub><mi>m</mi><mn>2</mn></msub><mrow><msub><mi>m</mi><mn>1</mn></msub><mo>+</mo><msub><mi>m</mi><mn>2</mn></msub></mrow></mfrac><mo>(</mo><mn>1</mn><mo>−</mo><msup><mi>e</mi><mn>2</mn></msup><mo>)</mo>" },
         Equation { number: "", mathml: "<msub><mi>η</mi><mtext>pile</mtext></msub><mo>=</mo><mfrac><mrow><msub><mi>m</mi><mn>2</mn></msub><msubsup><mi>v</mi><mrow><mn>2</mn><mi>f</mi></mrow><mn>2</mn></msubsup><mo>+</mo><msub><mi>m</mi><mn>1</mn></msub><mo>max</mo><msup><mrow><mo>(</mo><msub><mi>v</mi><mrow><mn>1</mn><mi>f</mi></mrow></msub><mo>,</mo><mn>0</mn><mo>)</mo></mrow><mn>2</mn></msup></mrow><mrow><msub><mi>m</mi><mn>1</mn></msub><msubsup><mi>v</mi><mn>10</mn><mn>2</mn></msubsup></mrow></mfrac><mo>,</mo><mspace width=\"1em\"/><mi>e</mi><mo>=</mo><mn>0</mn><mo>:</mo><mspace width=\"0.5em\"/><msub><mi>η</mi><mtext>pile</mtext></msub><mo>=</mo><mfrac><msub><mi>m</mi><mn>1</mn></msub><mrow><msub><mi>m</mi><mn>1</mn></msub><mo>+</mo><msub><mi>m</mi><mn>2</mn></msub></mrow></mfrac>" },
     ],
+    formulas: "",
     inputs: &[
         Input::number("m1", "m₁", Quantity::Mass, "500", "kg").positive(),
         Input::number("m2", "m₂", Quantity::Mass, "10", "t").positive(),

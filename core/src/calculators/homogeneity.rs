@@ -14,6 +14,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "", mathml: "<mi mathvariant=\"normal\">m</mi><mo>=</mo><mn>1</mn><mo>×</mo><mi mathvariant=\"normal\">N</mi><mo>×</mo><msup><mi mathvariant=\"normal\">m</mi><mi>S</mi></msup><mo>/</mo><mo>(</mo><mi mathvariant=\"normal\">N</mi><msup><mi mathvariant=\"normal\">m</mi><mrow><mo>−</mo><mn>2</mn></mrow></msup><mo>×</mo><msup><mi mathvariant=\"normal\">m</mi><mn>4</mn></msup><mo>)</mo><mspace width=\"1em\"/><mo>⇒</mo><mspace width=\"1em\"/><mn>1</mn><mo>=</mo><mi>S</mi><mo>−</mo><mn>2</mn>" },
         Equation { number: "8.2", mathml: "<mi>y</mi><mo>=</mo><msub><mi>y</mi><mn>0</mn></msub><mo>+</mo><msub><mi>v</mi><mn>0</mn></msub><mi>t</mi><mo>+</mo><mfrac><mn>1</mn><mn>2</mn></mfrac><mi>g</mi><msup><mi>t</mi><mn>2</mn></msup>" },
     ],
+    formulas: "",
     inputs: &[
         Input::text("formula", "", "y = C*F*L^S/(E*J)"),
         Input::text("vars", "x_i", "y:m,C:1,F:N,L:m,E:Pa,J:m^4").as_rows(&["name", "unit"]),

@@ -21,6 +21,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "6.35–6.36", mathml: "<mi>W</mi><mo>=</mo><mfrac><mrow><mi>m</mi><msubsup><mi>v</mi><mn>0</mn><mn>2</mn></msubsup></mrow><mn>2</mn></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>P</mi><mtext>mean</mtext></msub><mo>=</mo><mfrac><mi>W</mi><msub><mi>t</mi><mtext>cycle</mtext></msub></mfrac>" },
         Equation { number: "", mathml: "<mtext>real body:</mtext><mspace width=\"0.5em\"/><mi>v</mi><mo>=</mo><msubsup><mi>v</mi><mn>0</mn><mo>′</mo></msubsup><msup><mrow><mo>(</mo><mn>1</mn><mo>−</mo><mi>x</mi><mo>/</mo><msub><mi>x</mi><mi>b</mi></msub><mo>)</mo></mrow><mrow><mi>m</mi><mo>/</mo><mo>(</mo><mn>2</mn><msup><mi>m</mi><mo>′</mo></msup><mo>)</mo></mrow></msup><mo>,</mo><mspace width=\"1em\"/><mi>F</mi><mo>=</mo><mfrac><mrow><mi>m</mi><msup><mi>v</mi><mn>2</mn></msup></mrow><mrow><mn>2</mn><msub><mi>x</mi><mi>b</mi></msub><mo>(</mo><mn>1</mn><mo>−</mo><mi>x</mi><mo>/</mo><msub><mi>x</mi><mi>b</mi></msub><mo>)</mo></mrow></mfrac>" },
     ],
+    formulas: "",
     inputs: &[
         Input::number("xi", "ξ", Quantity::Dimensionless, "2", "").positive(),
         Input::number("rho", "ρ", Quantity::Density, "870", "kg/m³").positive(),

@@ -16,6 +16,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "", mathml: "<msub><mi>p</mi><mtext>max</mtext></msub><mo>=</mo><msub><mi>p</mi><mi>h</mi></msub><mo>·</mo><mo>min</mo><mo>(</mo><mn>1</mn><mo>,</mo><mfrac><mrow><mn>2</mn><mi>L</mi></mrow><mrow><msub><mi>c</mi><mi>h</mi></msub><msub><mi>t</mi><mtext>close</mtext></msub></mrow></mfrac><mo>)</mo>" },
         Equation { number: "", mathml: "<mi>p</mi><mo>(</mo><mi>t</mi><mo>)</mo><mo>=</mo><mi>ρ</mi><msub><mi>c</mi><mi>h</mi></msub><mo>[</mo><mi>Δ</mi><mi>v</mi><mo>(</mo><mi>t</mi><mo>)</mo><mo>+</mo><mn>2</mn><munder><mo>∑</mo><mrow><mi>k</mi><mo>≥</mo><mn>1</mn></mrow></munder><msup><mrow><mo>(</mo><mo>−</mo><mn>1</mn><mo>)</mo></mrow><mi>k</mi></msup><mi>Δ</mi><mi>v</mi><mo>(</mo><mi>t</mi><mo>−</mo><mi>k</mi><mo>·</mo><mn>2</mn><mi>L</mi><mo>/</mo><msub><mi>c</mi><mi>h</mi></msub><mo>)</mo><mo>]</mo>" },
     ],
+    formulas: "",
     inputs: &[
         Input::number("K", "K", Quantity::Pressure, "2.1", "GPa").positive(),
         Input::number("rho", "ρ", Quantity::Density, "1000", "kg/m³").positive(),

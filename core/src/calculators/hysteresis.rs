@@ -20,6 +20,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "7.57–7.58", mathml: "<mi>F</mi><mo>=</mo><msub><mi>F</mi><mn>0</mn></msub><mi>sin</mi><mi>ω</mi><mi>t</mi><mo>,</mo><mspace width=\"1em\"/><mi>x</mi><mo>=</mo><msub><mi>x</mi><mn>0</mn></msub><mi>sin</mi><mo>(</mo><mi>ω</mi><mi>t</mi><mo>−</mo><mi>φ</mi><mo>)</mo>" },
         Equation { number: "7.60", mathml: "<mi>W</mi><mo>=</mo><mo>∮</mo><mi>F</mi><mi>d</mi><mi>x</mi><mo>=</mo><mi>π</mi><msub><mi>F</mi><mn>0</mn></msub><msub><mi>x</mi><mn>0</mn></msub><mi>sin</mi><mi>φ</mi>" },
     ],
+    formulas: "",
     inputs: &[
         Input::number("F0", "F₀", Quantity::Force, "1", "kN").positive(),
         Input::number("x0", "x₀", Quantity::Length, "2", "mm").positive(),

@@ -16,6 +16,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "5.6", mathml: "<mi>Z</mi><mo>=</mo><mfrac><mrow><msub><mi>S</mi><mn>0</mn></msub><mo>−</mo><msub><mi>S</mi><mi>u</mi></msub></mrow><msub><mi>S</mi><mn>0</mn></msub></mfrac>" },
         Equation { number: "5.7", mathml: "<mi>K</mi><mi>C</mi><mo>=</mo><mfrac><mi>K</mi><msub><mi>S</mi><mn>0</mn></msub></mfrac><mspace width=\"0.5em\"/><mo>(</mo><mtext>J/cm²</mtext><mo>)</mo>" },
     ],
+    formulas: "",
     inputs: &[
         Input::number("L0", "L_0", Quantity::Length, "50", "mm").positive(),
         Input::number("Lu", "L_u", Quantity::Length, "63", "mm").positive(),

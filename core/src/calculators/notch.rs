@@ -14,6 +14,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "5.20", mathml: "<msub><mi>σ</mi><mtext>max</mtext></msub><mo>=</mo><mi>α</mi><msub><mi>σ</mi><mtext>nom</mtext></msub>" },
         Equation { number: "5.21", mathml: "<msub><mi>σ</mi><mtext>nom</mtext></msub><mo>=</mo><mfrac><msub><mi>σ</mi><mi>p</mi></msub><mi>α</mi></mfrac>" },
     ],
+    formulas: "",
     inputs: &[
         Input::number("alpha", "α", Quantity::Dimensionless, "3", "").positive(),
         Input::number("sigma_nom", "σ_nom", Quantity::Pressure, "40", "MPa").non_negative(),

@@ -20,6 +20,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "2.20", mathml: "<msub><mi>v</mi><mrow><mn>1</mn><mi>n</mi><mo>,</mo><mi>f</mi></mrow></msub><mo>=</mo><msub><mi>v</mi><mi>c</mi></msub><mo>−</mo><mfrac><msub><mi>m</mi><mn>2</mn></msub><mrow><msub><mi>m</mi><mn>1</mn></msub><mo>+</mo><msub><mi>m</mi><mn>2</mn></msub></mrow></mfrac><mo>(</mo><msub><mi>v</mi><mrow><mn>1</mn><mi>n</mi></mrow></msub><mo>−</mo><msub><mi>v</mi><mrow><mn>2</mn><mi>n</mi></mrow></msub><mo>)</mo><mi>e</mi>" },
         Equation { number: "", mathml: "<msub><mi>v</mi><mrow><mi>i</mi><mi>t</mi><mo>,</mo><mi>f</mi></mrow></msub><mo>=</mo><msub><mi>v</mi><mrow><mi>i</mi><mi>t</mi></mrow></msub><mspace width=\"1em\"/><mtext>(smooth bodies: the tangential components do not change)</mtext>" },
     ],
+    formulas: "",
     inputs: &[
         Input::number("m1", "m₁", Quantity::Mass, "0.17", "kg").positive(),
         Input::number("m2", "m₂", Quantity::Mass, "0.17", "kg").positive().or_massive(),

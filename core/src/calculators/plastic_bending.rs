@@ -19,6 +19,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "5.14", mathml: "<msub><mi>σ</mi><mi>res</mi></msub><mo>=</mo><msub><mi>σ</mi><mrow><mi>el</mi><mo>−</mo><mi>pl</mi></mrow></msub><mo>−</mo><msub><mi>σ</mi><mrow><mi>f</mi><mo>−</mo><mi>el</mi></mrow></msub><mo>,</mo><mspace width=\"1em\"/><msub><mi>σ</mi><mrow><mi>f</mi><mo>−</mo><mi>el</mi></mrow></msub><mo>=</mo><mfrac><mi>M</mi><mi>J</mi></mfrac><mi>z</mi>" },
         Equation { number: "", mathml: "<mfrac><mi>κ</mi><msub><mi>κ</mi><mi>K</mi></msub></mfrac><mo>=</mo><mfrac><mrow><mi>h</mi><mo>/</mo><mn>2</mn></mrow><msub><mi>z</mi><mi>e</mi></msub></mfrac>" },
     ],
+    formulas: "",
     inputs: &[
         Input::number("b", "b", Quantity::Length, "20", "mm").positive(),
         Input::number("h", "h", Quantity::Length, "40", "mm").positive(),

@@ -19,6 +19,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "2.19", mathml: "<mi>W</mi><mo>/</mo><msub><mi>E</mi><mrow><mtext>kin</mtext><mo>,</mo><mn>0</mn></mrow></msub><mo>=</mo><mn>1</mn><mo>−</mo><msup><mi>e</mi><mn>2</mn></msup>" },
         Equation { number: "", mathml: "<msub><mi>v</mi><mtext>impact</mtext></msub><mo>=</mo><msqrt><mn>2</mn><mi>g</mi><msub><mi>h</mi><mn>0</mn></msub></msqrt><mo>,</mo><mspace width=\"1em\"/><msub><mi>v</mi><mtext>rebound</mtext></msub><mo>=</mo><msqrt><mn>2</mn><mi>g</mi><msub><mi>h</mi><mi>f</mi></msub></msqrt>" },
     ],
+    formulas: "",
     inputs: &[
         Input::choice(
             "material",

@@ -20,6 +20,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "6.11*", mathml: "<msub><mi>F</mi><mtext>collapse</mtext></msub><mo>=</mo><mfrac><mrow><mn>4</mn><msub><mi>M</mi><mrow><mi>p</mi><mi>l</mi></mrow></msub></mrow><mi>R</mi></mfrac><mi>cot</mi><mfrac><mi>π</mi><mrow><mn>2</mn><mi>n</mi></mrow></mfrac><mspace width=\"1em\"/><mtext>(book: </mtext><mfrac><mrow><mn>4</mn><msub><mi>M</mi><mrow><mi>p</mi><mi>l</mi></mrow></msub></mrow><mrow><mi>R</mi><mi>sin</mi><mo>(</mo><mi>π</mi><mo>/</mo><mi>n</mi><mo>)</mo></mrow></mfrac><mtext>)</mtext>" },
         Equation { number: "6.9*", mathml: "<msub><mi>W</mi><mtext>mechanism</mtext></msub><mo>=</mo><mn>2</mn><mi>π</mi><msub><mi>M</mi><mrow><mi>p</mi><mi>l</mi></mrow></msub><mo>,</mo><mspace width=\"1em\"/><msub><mi>F</mi><mtext>collapse</mtext></msub><mo>·</mo><mn>2</mn><mi>R</mi><mo>=</mo><mn>8</mn><msub><mi>M</mi><mrow><mi>p</mi><mi>l</mi></mrow></msub><mspace width=\"1em\"/><mtext>(book: 4</mtext><msub><mi>M</mi><mrow><mi>p</mi><mi>l</mi></mrow></msub><mtext>)</mtext>" },
     ],
+    formulas: "",
     inputs: &[
         Input::number("F", "F", Quantity::Force, "0.3", "kN").non_negative(),
         Input::number("R", "R", Quantity::Length, "50", "mm").positive(),

@@ -20,6 +20,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "7.42–7.44*", mathml: "<mi>m</mi><mover><mi>y</mi><mo>¨</mo></mover><mo>+</mo><mi>k</mi><mo>(</mo><mi>y</mi><mo>−</mo><msub><mi>y</mi><mn>1</mn></msub><mo>)</mo><mo>=</mo><mn>0</mn><mspace width=\"0.5em\"/><mo>⇒</mo><mspace width=\"0.5em\"/><mi>y</mi><mo>=</mo><mfrac><mi>a</mi><mrow><mn>1</mn><mo>−</mo><msup><mi>η</mi><mn>2</mn></msup></mrow></mfrac><mi>sin</mi><mi>Ω</mi><mi>t</mi>" },
         Equation { number: "", mathml: "<mtext>with damper b:</mtext><mspace width=\"0.5em\"/><mfrac><msub><mi>y</mi><mn>0</mn></msub><mi>a</mi></mfrac><mo>=</mo><mfrac><msqrt><mn>1</mn><mo>+</mo><msup><mrow><mo>(</mo><mn>2</mn><mi>δ</mi><mi>η</mi><mo>)</mo></mrow><mn>2</mn></msup></msqrt><msqrt><msup><mrow><mo>(</mo><mn>1</mn><mo>−</mo><msup><mi>η</mi><mn>2</mn></msup><mo>)</mo></mrow><mn>2</mn></msup><mo>+</mo><msup><mrow><mo>(</mo><mn>2</mn><mi>δ</mi><mi>η</mi><mo>)</mo></mrow><mn>2</mn></msup></msqrt></mfrac><mo>,</mo><mspace width=\"1em\"/><mfrac><msub><mi>z</mi><mn>0</mn></msub><mi>a</mi></mfrac><mo>=</mo><msup><mi>η</mi><mn>2</mn></msup><mi>ξ</mi>" },
     ],
+    formulas: "",
     inputs: &[
         Input::number("m", "m", Quantity::Mass, "100", "kg").positive(),
         Input::number("k", "k", Quantity::Stiffness, "19620", "N/m").positive(),

@@ -14,6 +14,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "", mathml: "<msub><mi>k</mi><mi>L</mi></msub><mo>=</mo><mfrac><msub><mi>L</mi><mi>m</mi></msub><msub><mi>L</mi><mi>p</mi></msub></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>k</mi><mi>t</mi></msub><mo>=</mo><mfrac><msub><mi>k</mi><mi>L</mi></msub><msub><mi>k</mi><mi>v</mi></msub></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>k</mi><mi>a</mi></msub><mo>=</mo><mfrac><msub><mi>k</mi><mi>v</mi></msub><msub><mi>k</mi><mi>t</mi></msub></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>k</mi><mi>F</mi></msub><mo>=</mo><msubsup><mi>k</mi><mi>L</mi><mn>2</mn></msubsup><msubsup><mi>k</mi><mi>v</mi><mn>2</mn></msubsup><mo>,</mo><mspace width=\"1em\"/><msub><mi>k</mi><mi>E</mi></msub><mo>=</mo><msubsup><mi>k</mi><mi>L</mi><mn>3</mn></msubsup><msubsup><mi>k</mi><mi>v</mi><mn>2</mn></msubsup>" },
         Equation { number: "", mathml: "<mtext>Froude:</mtext><mspace width=\"0.5em\"/><msub><mi>k</mi><mi>v</mi></msub><mo>=</mo><msqrt><msub><mi>k</mi><mi>L</mi></msub></msqrt><mo>,</mo><mspace width=\"1em\"/><mtext>Reynolds:</mtext><mspace width=\"0.5em\"/><msub><mi>k</mi><mi>v</mi></msub><mo>=</mo><mn>1</mn><mo>/</mo><msub><mi>k</mi><mi>L</mi></msub><mo>,</mo><mspace width=\"1em\"/><mtext>geometric:</mtext><mspace width=\"0.5em\"/><msub><mi>k</mi><mi>v</mi></msub><mo>=</mo><mn>1</mn>" },
     ],
+    formulas: "",
     inputs: &[
         Input::number("L_p", "L_p", Quantity::Length, "20", "m").positive(),
         Input::number("L_m", "L_m", Quantity::Length, "1", "m").positive(),

@@ -21,6 +21,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "", mathml: "<mtext>tube:</mtext><mspace width=\"0.5em\"/><mi>Z</mi><mo>=</mo><mfrac><mrow><mi>π</mi><mo>(</mo><msup><mi>D</mi><mn>4</mn></msup><mo>−</mo><msup><mi>d</mi><mn>4</mn></msup><mo>)</mo></mrow><mrow><mn>32</mn><mi>D</mi></mrow></mfrac><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>Z</mi><mi>pl</mi></msub><mo>=</mo><mfrac><mrow><msup><mi>D</mi><mn>3</mn></msup><mo>−</mo><msup><mi>d</mi><mn>3</mn></msup></mrow><mn>6</mn></mfrac>" },
         Equation { number: "", mathml: "<mtext>I:</mtext><mspace width=\"0.5em\"/><mi>J</mi><mo>=</mo><mfrac><mrow><mi>B</mi><msup><mi>H</mi><mn>3</mn></msup><mo>−</mo><mo>(</mo><mi>B</mi><mo>−</mo><msub><mi>t</mi><mi>w</mi></msub><mo>)</mo><msup><mrow><mo>(</mo><mi>H</mi><mo>−</mo><mn>2</mn><msub><mi>t</mi><mi>f</mi></msub><mo>)</mo></mrow><mn>3</mn></msup></mrow><mn>12</mn></mfrac><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>Z</mi><mi>pl</mi></msub><mo>=</mo><mi>B</mi><msub><mi>t</mi><mi>f</mi></msub><mo>(</mo><mi>H</mi><mo>−</mo><msub><mi>t</mi><mi>f</mi></msub><mo>)</mo><mo>+</mo><mfrac><mrow><msub><mi>t</mi><mi>w</mi></msub><msup><mrow><mo>(</mo><mi>H</mi><mo>−</mo><mn>2</mn><msub><mi>t</mi><mi>f</mi></msub><mo>)</mo></mrow><mn>2</mn></msup></mrow><mn>4</mn></mfrac>" },
     ],
+    formulas: "",
     inputs: &[
         Input::choice("shape", &["rectangle", "circle", "tube", "i-beam"], "rectangle"),
         Input::number("b", "b", Quantity::Length, "20", "mm").positive().when("shape", RECT),

@@ -21,6 +21,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "7.54–7.56", mathml: "<mi>m</mi><mo>(</mo><mi>e</mi><mo>+</mo><mi>δ</mi><mo>)</mo><msup><mi>Ω</mi><mn>2</mn></msup><mo>=</mo><mi>k</mi><mi>δ</mi><mspace width=\"0.5em\"/><mo>⇒</mo><mspace width=\"0.5em\"/><mi>δ</mi><mo>=</mo><mfrac><mi>e</mi><mrow><msup><mi>ω</mi><mn>2</mn></msup><mo>/</mo><msup><mi>Ω</mi><mn>2</mn></msup><mo>−</mo><mn>1</mn></mrow></mfrac><mo>,</mo><mspace width=\"1em\"/><mi>y</mi><mo>=</mo><mi>e</mi><mo>+</mo><mi>δ</mi>" },
         Equation { number: "", mathml: "<mtext>rigid rotor:</mtext><mspace width=\"0.5em\"/><mi>F</mi><mo>=</mo><mi>m</mi><mi>e</mi><msup><mi>Ω</mi><mn>2</mn></msup>" },
     ],
+    formulas: "",
     inputs: &[
         Input::number("m", "m", Quantity::Mass, "20", "kg").positive(),
         Input::number("k", "k", Quantity::Stiffness, "2000", "kN/m").positive(),

@@ -21,6 +21,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "", mathml: "<msub><mi>E</mi><mtext>total</mtext></msub><mo>=</mo><msub><mi>E</mi><mtext>kin</mtext></msub><mo>+</mo><msub><mi>E</mi><mtext>drive</mtext></msub><mo>,</mo><mspace width=\"1em\"/><msub><mi>E</mi><mtext>hour</mtext></msub><mo>=</mo><msub><mi>E</mi><mtext>total</mtext></msub><mo>·</mo><mi>c</mi><mo>,</mo><mspace width=\"1em\"/><msub><mi>m</mi><mtext>eff</mtext></msub><mo>=</mo><mfrac><mrow><mn>2</mn><msub><mi>E</mi><mtext>total</mtext></msub></mrow><msup><mi>v</mi><mn>2</mn></msup></mfrac>" },
         Equation { number: "4.11", mathml: "<msub><mi>F</mi><mtext>peak</mtext></msub><mo>=</mo><mfrac><msub><mi>E</mi><mtext>total</mtext></msub><mrow><mi>η</mi><mi>s</mi></mrow></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>a</mi><mtext>max</mtext></msub><mo>=</mo><mfrac><mrow><msub><mi>F</mi><mtext>peak</mtext></msub><mo>−</mo><msub><mi>F</mi><mtext>drive</mtext></msub></mrow><mi>m</mi></mfrac>" },
     ],
+    formulas: "",
     inputs: &[
         Input::choice("motion", &["horizontal", "free-fall", "inclined", "rotating"], "horizontal"),
         Input::number("m", "m", Quantity::Mass, "100", "kg").positive().when("motion", LINEAR),

@@ -20,6 +20,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "", mathml: "<mi>Ga</mi><mo>=</mo><mfrac><mrow><mi>g</mi><msup><mi>d</mi><mn>3</mn></msup></mrow><msup><mi>ν</mi><mn>2</mn></msup></mfrac><mo>,</mo><mspace width=\"1em\"/><mi>Nu</mi><mo>=</mo><mfrac><mrow><mi>α</mi><mi>d</mi></mrow><mi>λ</mi></mfrac><mo>,</mo><mspace width=\"1em\"/><mi>Pe</mi><mo>=</mo><mfrac><mrow><mi>u</mi><mi>d</mi></mrow><mi>a</mi></mfrac>" },
         Equation { number: "", mathml: "<mi>Pr</mi><mo>=</mo><mfrac><mi>ν</mi><mi>a</mi></mfrac><mo>,</mo><mspace width=\"1em\"/><mi>Stk</mi><mo>=</mo><mfrac><mrow><mi>u</mi><mi>t</mi></mrow><mi>d</mi></mfrac><mo>,</mo><mspace width=\"1em\"/><mi>Fo</mi><mo>=</mo><mfrac><mrow><mi>a</mi><mi>τ</mi></mrow><msup><mi>d</mi><mn>2</mn></msup></mfrac>" },
     ],
+    formulas: "",
     inputs: &[
         Input::choice("number", &["Re", "Fr", "Eu", "Ga", "Nu", "Pe", "Pr", "St", "Fo"], "Re"),
         Input::number("u", "u", Quantity::Velocity, "1", "m/s").positive().when("number", WITH_U),

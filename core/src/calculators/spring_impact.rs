@@ -20,6 +20,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "", mathml: "<mtext>falling:</mtext><mspace width=\"0.5em\"/><msub><mi>x</mi><mi>b</mi></msub><mo>=</mo><msub><mi>x</mi><mi>s</mi></msub><mo>+</mo><msqrt><msubsup><mi>x</mi><mi>s</mi><mn>2</mn></msubsup><mo>+</mo><msup><mrow><mo>(</mo><mi>v</mi><mo>/</mo><mi>ω</mi><mo>)</mo></mrow><mn>2</mn></msup></msqrt><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>x</mi><mi>s</mi></msub><mo>=</mo><mi>m</mi><mi>g</mi><mo>/</mo><mi>k</mi><mo>,</mo><mspace width=\"0.5em\"/><mi>v</mi><mo>=</mo><msqrt><msubsup><mi>v</mi><mn>0</mn><mn>2</mn></msubsup><mo>+</mo><mn>2</mn><mi>g</mi><mi>h</mi></msqrt>" },
         Equation { number: "", mathml: "<mtext>falling:</mtext><mspace width=\"0.5em\"/><msub><mi>a</mi><mtext>max</mtext></msub><mo>=</mo><mi>k</mi><msub><mi>x</mi><mi>b</mi></msub><mo>/</mo><mi>m</mi><mo>−</mo><mi>g</mi><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>n</mi><mtext>max</mtext></msub><mo>=</mo><msub><mi>F</mi><mtext>max</mtext></msub><mo>/</mo><mo>(</mo><mi>m</mi><msub><mi>g</mi><mn>0</mn></msub><mo>)</mo>" },
     ],
+    formulas: "",
     inputs: &[
         Input::number("m", "m", Quantity::Mass, "1000", "kg").positive(),
         Input::number("v0", "v₀", Quantity::Velocity, "10", "km/h").non_negative(),

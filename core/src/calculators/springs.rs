@@ -15,6 +15,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "4.25", mathml: "<mi>k</mi><mo>=</mo><mfrac><mrow><msub><mi>k</mi><mn>1</mn></msub><msub><mi>k</mi><mn>2</mn></msub></mrow><mrow><msub><mi>k</mi><mn>1</mn></msub><mo>+</mo><msub><mi>k</mi><mn>2</mn></msub></mrow></mfrac>" },
         Equation { number: "4.30", mathml: "<mtext>parallel:</mtext><mspace width=\"0.5em\"/><mi>k</mi><mo>=</mo><mo>∑</mo><msub><mi>k</mi><mi>j</mi></msub>" },
     ],
+    formulas: "",
     inputs: &[
         Input::positive_list("k_list", "k_j", Quantity::Stiffness, "500, 200", "N/mm"),
         Input::choice("arrangement", &["series", "parallel"], "series"),

@@ -17,6 +17,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "4.28", mathml: "<mi>F</mi><mo>=</mo><msub><mi>F</mi><mrow><mi>δ</mi><mn>1</mn></mrow></msub><mo>+</mo><mo>(</mo><mi>x</mi><mo>−</mo><msub><mi>x</mi><mtext>knee</mtext></msub><mo>)</mo><msub><mi>k</mi><mn>2</mn></msub>" },
         Equation { number: "4.29", mathml: "<mi>E</mi><mo>=</mo><mfrac><mn>1</mn><mn>2</mn></mfrac><msub><mi>F</mi><mrow><mi>δ</mi><mn>1</mn></mrow></msub><msub><mi>x</mi><mtext>knee</mtext></msub><mo>+</mo><mfrac><mn>1</mn><mn>2</mn></mfrac><mo>(</mo><mi>x</mi><mo>−</mo><msub><mi>x</mi><mtext>knee</mtext></msub><mo>)</mo><mo>(</mo><mi>F</mi><mo>+</mo><msub><mi>F</mi><mrow><mi>δ</mi><mn>1</mn></mrow></msub><mo>)</mo>" },
     ],
+    formulas: "",
     inputs: &[
         Input::number("k1", "k₁", Quantity::Stiffness, "200", "N/mm").positive(),
         Input::number("k2", "k₂", Quantity::Stiffness, "1200", "N/mm").positive(),

@@ -15,6 +15,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "4.11", mathml: "<msub><mi>η</mi><mi>F</mi></msub><mo>=</mo><mtext>CFE</mtext><mo>=</mo><mfrac><msub><mi>F</mi><mtext>mean</mtext></msub><msub><mi>F</mi><mtext>max</mtext></msub></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>F</mi><mtext>mean</mtext></msub><mo>=</mo><mfrac><msub><mi>E</mi><mtext>kin</mtext></msub><msub><mi>x</mi><mi>b</mi></msub></mfrac>" },
         Equation { number: "", mathml: "<munderover><mo>∫</mo><mn>0</mn><msub><mi>x</mi><mi>b</mi></msub></munderover><mi>F</mi><mo>(</mo><mi>x</mi><mo>)</mo><mi>d</mi><mi>x</mi><mo>=</mo><mfrac><mn>1</mn><mn>2</mn></mfrac><mi>m</mi><msubsup><mi>v</mi><mn>0</mn><mn>2</mn></msubsup><mo>,</mo><mspace width=\"1em\"/><mfrac><mrow><mi>v</mi><mo>(</mo><mi>x</mi><mo>)</mo></mrow><msub><mi>v</mi><mn>0</mn></msub></mfrac><mo>=</mo><msqrt><mn>1</mn><mo>−</mo><mfrac><mrow><msubsup><mo>∫</mo><mn>0</mn><mi>x</mi></msubsup><mi>F</mi><mi>d</mi><mi>x</mi></mrow><msub><mi>E</mi><mtext>kin</mtext></msub></mfrac></msqrt>" },
     ],
+    formulas: "",
     inputs: &[
         Input::number("m", "m", Quantity::Mass, "1000", "kg").positive(),
         Input::number("v0", "v₀", Quantity::Velocity, "10", "km/h").positive(),

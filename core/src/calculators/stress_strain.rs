@@ -17,6 +17,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "5.4", mathml: "<mi>ε</mi><mo>&gt;</mo><msub><mi>ε</mi><mi>Y</mi></msub><mo>:</mo><mspace width=\"0.3em\"/><mi>σ</mi><mo>=</mo><msub><mi>σ</mi><mi>Y</mi></msub><mo>,</mo><mspace width=\"1em\"/><msub><mi>ε</mi><mi>Y</mi></msub><mo>=</mo><mfrac><msub><mi>σ</mi><mi>Y</mi></msub><mi>E</mi></mfrac>" },
         Equation { number: "", mathml: "<mi>w</mi><mo>=</mo><msubsup><mo>∫</mo><mn>0</mn><mi>ε</mi></msubsup><mi>σ</mi><mspace width=\"0.2em\"/><mi>d</mi><mi>ε</mi><mo>,</mo><mspace width=\"1em\"/><msub><mi>w</mi><mi>el</mi></msub><mo>=</mo><mfrac><msup><mi>σ</mi><mn>2</mn></msup><mrow><mn>2</mn><mi>E</mi></mrow></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>w</mi><mi>pl</mi></msub><mo>=</mo><mi>w</mi><mo>−</mo><msub><mi>w</mi><mi>el</mi></msub>" },
     ],
+    formulas: "",
     inputs: &[
         Input::choice("model", &["bilinear", "power", "ideal"], "bilinear"),
         Input::number("E", "E", Quantity::Pressure, "210", "GPa").positive(),

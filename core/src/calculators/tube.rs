@@ -16,6 +16,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "6.16", mathml: "<mi>W</mi><mo>=</mo><mi>F</mi><mi>x</mi><mo>=</mo><msub><mi>W</mi><mrow><mtext>bend</mtext><mo>,</mo><mn>1</mn></mrow></msub><mo>+</mo><msub><mi>W</mi><mrow><mtext>bend</mtext><mo>,</mo><mn>2</mn></mrow></msub><mo>+</mo><msub><mi>W</mi><mtext>membr</mtext></msub><mo>+</mo><msub><mi>W</mi><mi>f</mi></msub>" },
         Equation { number: "4.11", mathml: "<mtext>SEA</mtext><mo>=</mo><mfrac><mi>W</mi><msub><mi>m</mi><mtext>abs</mtext></msub></mfrac><mo>,</mo><mspace width=\"1em\"/><mtext>CFE</mtext><mo>=</mo><mfrac><msub><mi>F</mi><mtext>mean</mtext></msub><msub><mi>F</mi><mtext>peak</mtext></msub></mfrac>" },
     ],
+    formulas: "",
     inputs: &[
         Input::number("F", "F", Quantity::Force, "50", "kN").positive(),
         Input::number("x", "x", Quantity::Length, "200", "mm").positive(),

@@ -22,6 +22,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "5.8*", mathml: "<mi>ε</mi><mo>(</mo><mi>t</mi><mo>)</mo><mo>=</mo><msub><mi>σ</mi><mn>0</mn></msub><mrow><mo>[</mo><msub><mi>C</mi><mn>0</mn></msub><mo>+</mo><munder><mo>∑</mo><mi>j</mi></munder><msub><mi>C</mi><mi>j</mi></msub><mo>(</mo><mn>1</mn><mo>−</mo><msup><mi>e</mi><mrow><mo>−</mo><mi>t</mi><mo>/</mo><msub><mi>τ</mi><mi>j</mi></msub></mrow></msup><mo>)</mo><mo>]</mo></mrow>" },
         Equation { number: "", mathml: "<mtext>unloaded at</mtext><mspace width=\"0.3em\"/><msub><mi>t</mi><mi>h</mi></msub><mo>:</mo><mspace width=\"0.5em\"/><mi>ε</mi><mo>(</mo><mi>t</mi><mo>)</mo><mo>=</mo><msub><mi>σ</mi><mn>0</mn></msub><mo>[</mo><mi>J</mi><mo>(</mo><mi>t</mi><mo>)</mo><mo>−</mo><mi>J</mi><mo>(</mo><mi>t</mi><mo>−</mo><msub><mi>t</mi><mi>h</mi></msub><mo>)</mo><mo>]</mo>" },
     ],
+    formulas: "",
     inputs: &[
         Input::choice("model", &["maxwell", "kelvin-voigt", "sls", "prony"], "sls"),
         Input::number("E", "E", Quantity::Pressure, "2000", "MPa").positive().when("model", SPRING_DASHPOT),

@@ -21,6 +21,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "3.11", mathml: "<msub><mi>c</mi><mn>2</mn></msub><mo>=</mo><msqrt><mfrac><mi>G</mi><mi>ρ</mi></mfrac></msqrt><mo>,</mo><mspace width=\"1em\"/><mi>G</mi><mo>=</mo><mfrac><mi>E</mi><mrow><mn>2</mn><mo>(</mo><mn>1</mn><mo>+</mo><mi>μ</mi><mo>)</mo></mrow></mfrac>" },
         Equation { number: "3.12", mathml: "<msub><mi>c</mi><mtext>pl</mtext></msub><mo>=</mo><msqrt><mfrac><msub><mi>E</mi><mtext>pl</mtext></msub><mi>ρ</mi></mfrac></msqrt>" },
     ],
+    formulas: "",
     inputs: &[
         Input::number("E", "E", Quantity::Pressure, "210", "GPa").positive(),
         Input::number("rho", "ρ", Quantity::Density, "7850", "kg/m³").positive(),

@@ -14,6 +14,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "6.12", mathml: "<mi>M</mi><mo>=</mo><mi>F</mi><mi>a</mi>" },
         Equation { number: "6.4, 6.7", mathml: "<msub><mi>M</mi><mi>Y</mi></msub><mo>=</mo><msub><mi>σ</mi><mi>Y</mi></msub><mi>Z</mi><mo>,</mo><mspace width=\"1em\"/><msub><mi>M</mi><mrow><mi>p</mi><mi>l</mi></mrow></msub><mo>=</mo><msub><mi>σ</mi><mi>Y</mi></msub><msub><mi>Z</mi><mrow><mi>p</mi><mi>l</mi></mrow></msub><mo>,</mo><mspace width=\"1em\"/><msub><mi>M</mi><mtext>final</mtext></msub><mo>=</mo><msub><mi>M</mi><mrow><mi>p</mi><mi>l</mi></mrow></msub><msqrt><mn>2</mn></msqrt>" },
     ],
+    formulas: "",
     inputs: &[
         Input::number("F", "F", Quantity::Force, "50", "N").non_negative(),
         Input::number("a", "a", Quantity::Length, "20", "mm").positive(),
