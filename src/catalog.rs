@@ -9,13 +9,15 @@ use crate::{present, ui};
 
 /// The keys this crate's modules declare.
 pub fn all_keys() -> impl Iterator<Item = Key> {
-    let modules: [&[Key]; 15] = [
+    let modules: [&[Key]; 17] = [
         present::key::KEYS,
+        present::formula::key::KEYS,
         ui::animation::key::KEYS,
         ui::app::key::KEYS,
         ui::embed::key::KEYS,
         ui::export::key::KEYS,
         ui::field::key::KEYS,
+        ui::formulas::key::KEYS,
         ui::index::key::KEYS,
         ui::language::key::KEYS,
         ui::offline::key::KEYS,

@@ -14,6 +14,8 @@ use impacts_core::units::{
 
 use crate::i18n::{decimal_mark, latin_case_pair, latin_upper, lookup};
 
+pub mod formula;
+
 /// Significant digits of results wherever they are shown or copied.
 pub const DIGITS: usize = 4;
 

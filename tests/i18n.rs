@@ -232,7 +232,8 @@ fn errors_display_without_the_language_table() {
     assert_eq!(error.to_string(), "error.param.out_of_range(e, 0, 1, 1.5)");
 }
 
-/// The contents of the `<mtext>` elements of every calculator's formulas.
+/// The words of every calculator's formulas: the contents of the `<mtext>`
+/// elements of its MathML ones, and the words in quotes of its sources.
 fn formula_texts() -> BTreeSet<&'static str> {
     let mut texts = BTreeSet::new();
     for calc in impacts_core::calculators::ALL {
@@ -243,6 +244,13 @@ fn formula_texts() -> BTreeSet<&'static str> {
                 let end = after.find("</mtext>").expect("an <mtext> is closed");
                 texts.insert(&after[..end]);
                 rest = &after[end..];
+            }
+        }
+        for entry in impacts::present::formula::entries(calc) {
+            for item in entry.items {
+                if let impacts_core::formula::ItemKind::Text(word) = item.kind {
+                    texts.insert(word);
+                }
             }
         }
     }

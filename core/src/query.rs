@@ -47,6 +47,9 @@ pub const SWEEP_SCALE: &str = "sweep_scale";
 pub const SWEEP_OUT: &str = "sweep_out";
 /// A pinned state (the encoded query of its inputs), once per pin.
 pub const PIN: &str = "pin";
+/// `work=1`: the formulas show their working. A preference of the reader, so
+/// kept everywhere like the language (and in the full-page link of an embed).
+pub const WORK: &str = "work";
 
 /// Every parameter of the page, in the order a link writes them.
 pub const PAGE_PARAMS: &[PageParam] = &[
@@ -58,6 +61,7 @@ pub const PAGE_PARAMS: &[PageParam] = &[
     param(SWEEP_SCALE, Scope::Calculator),
     param(SWEEP_OUT, Scope::Calculator),
     param(PIN, Scope::Calculator),
+    param(WORK, Scope::Site),
     param(LANGUAGE, Scope::Site),
 ];
 
@@ -273,6 +277,8 @@ pub struct View {
     pub embedded: bool,
     /// The parts to show (`PARTS` order); all of them unless `show=` names some.
     pub parts: Vec<&'static str>,
+    /// `work=1`: the formulas show their working.
+    pub working: bool,
 }
 
 impl View {
@@ -280,9 +286,12 @@ impl View {
     /// parts of `show=` that do not exist.
     pub fn from_query(search: &str) -> (View, Vec<Message>) {
         let pairs = parse_query(search);
-        let embedded = pairs
-            .iter()
-            .any(|(k, v)| k == EMBED && matches!(v.as_str(), "1" | "true" | "yes" | ""));
+        let on = |key: &str| {
+            pairs
+                .iter()
+                .any(|(k, v)| k == key && matches!(v.as_str(), "1" | "true" | "yes" | ""))
+        };
+        let embedded = on(EMBED);
         let mut notices = Vec::new();
         let mut parts = Vec::new();
         for (_, list) in pairs.iter().filter(|(k, _)| k == SHOW) {
@@ -306,7 +315,14 @@ impl View {
                 .filter(|p| parts.contains(p))
                 .collect()
         };
-        (View { embedded, parts }, notices)
+        (
+            View {
+                embedded,
+                parts,
+                working: on(WORK),
+            },
+            notices,
+        )
     }
 
     /// The `data-show` attribute: the shown parts, space-separated (for `[data-show~=…]`).
@@ -352,6 +368,21 @@ mod tests {
         assert_eq!(
             keep_page_params("?c=hammer", "?c=stopping&sweep=m&embed=1"),
             "?c=hammer&embed=1"
+        );
+    }
+
+    #[test]
+    fn the_working_is_kept_everywhere_and_in_the_full_page_link() {
+        assert!(View::from_query("?c=hammer&work=1").0.working);
+        assert!(!View::from_query("?c=hammer&work=0").0.working);
+        assert_eq!(
+            keep_page_params("?c=stopping&m=2", "?c=hammer&work=1&embed=1"),
+            "?c=stopping&m=2&embed=1&work=1"
+        );
+        assert_eq!(keep_page_params("", "?work=1"), "?work=1");
+        assert_eq!(
+            without("?c=hammer&embed=1&show=formulas&work=1", Scope::View),
+            "?c=hammer&work=1"
         );
     }
 

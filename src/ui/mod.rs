@@ -3,7 +3,7 @@
 //!
 //! Layers, each using only those below it: [`app`] (the site) → [`page`]
 //! (one calculator) → the parts of a page (fields, results, plots, sweep,
-//! pins, export, share, embed, language) → [`state`] (field signals, the
+//! pins, export, share, embed, language, formulas) → [`state`] (field signals, the
 //! address bar, navigation) → the presenter, the drawing and the core.
 
 pub(crate) mod animation;
@@ -12,6 +12,7 @@ mod clipboard;
 pub(crate) mod embed;
 pub(crate) mod export;
 pub(crate) mod field;
+pub(crate) mod formulas;
 mod frame;
 pub(crate) mod index;
 pub(crate) mod language;

@@ -7,11 +7,12 @@ use impacts_core::form::{evaluate_with, from_preset_value, is_active, FieldState
 use impacts_core::model::{Calculator, Preset};
 use impacts_core::query::build_query_with;
 
-use crate::i18n::{decimal_mark, lookup, math};
+use crate::i18n::{decimal_mark, lookup};
 use crate::present::{calc_text, message, text, text_with, title};
 use crate::ui::clipboard::copy_text;
 use crate::ui::export::ResultsCopy;
 use crate::ui::field::Field;
+use crate::ui::formulas::FormulaPanel;
 use crate::ui::pins;
 use crate::ui::plot_view::PlotView;
 use crate::ui::results::Results;
@@ -174,26 +175,7 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
                 </div>
             </div>
             <div class="explain">
-                <Show when=move || !calc.equations.is_empty()>
-                    <section class="formulas">
-                        <h2>{text(key::PAGE_FORMULAS)}</h2>
-                        {calc
-                            .equations
-                            .iter()
-                            .map(|eq| {
-                                let math = format!("<math display=\"block\">{}</math>", math(eq.mathml));
-                                let number = if eq.number.is_empty() { String::new() } else { format!("({})", eq.number) };
-                                view! {
-                                    <div class="equation">
-                                        <div class="math" inner_html=math></div>
-                                        <span class="eq-number">{number}</span>
-                                    </div>
-                                }
-                            })
-                            .collect_view()}
-                        <p class="hint">{text(key::PAGE_FORMULAS_KEY)}</p>
-                    </section>
-                </Show>
+                <FormulaPanel calc=calc outcome=outcome fields=fields/>
                 <section class="notes">
                     <h2>{text(key::PAGE_NOTES)}</h2>
                     {about.map(|text| view! { <div class="about" inner_html=text></div> })}
@@ -217,8 +199,6 @@ pub(crate) mod key {
         PAGE_COPIED = "page.copied",
         PAGE_COPY_LINK = "page.copy_link",
         PAGE_COPY_PROMPT = "page.copy_prompt",
-        PAGE_FORMULAS = "page.formulas",
-        PAGE_FORMULAS_KEY = "page.formulas_key",
         PAGE_NOTES = "page.notes",
         PAGE_PRESETS = "page.presets",
         PAGE_RESET = "page.reset",

@@ -1,0 +1,137 @@
+//! The formula panel: each entry of the calculator's formulas with the
+//! book's equation number and, with *Show the working* on (`work=1`), the
+//! same formulas with the current values put in, under each entry. Every
+//! line of the working that gives a result is `[data-working="<result id>"]`
+//! and ends with that result's value and unit as the results show it.
+//! Calculators whose formulas are still MathML ([`Calculator::equations`])
+//! show those, without working.
+
+use leptos::prelude::*;
+
+use impacts_core::form::{collect_values_with, Outcome};
+use impacts_core::formula::eval::Context;
+use impacts_core::model::Calculator;
+use impacts_core::query::{View, WORK};
+
+use crate::i18n::{decimal_mark, math};
+use crate::present::formula::{entries, mathml, working, Units};
+use crate::present::text;
+use crate::ui::state::{current_search, replace_page_params, Fields};
+
+/// The inside of each entry's working, one string of HTML per entry (empty
+/// where it shows none).
+fn workings(
+    calc: &'static Calculator,
+    entries: &[impacts_core::formula::Entry],
+    outcome: &Outcome,
+    fields: Fields,
+) -> Vec<String> {
+    let Some(computed) = outcome.computed() else {
+        return Vec::new();
+    };
+    let states = fields.states();
+    let Ok(values) = collect_values_with(calc, &states, decimal_mark()) else {
+        return Vec::new();
+    };
+    let inputs: Vec<&'static str> = states.iter().map(|s| s.unit).collect();
+    let outputs: Vec<&'static str> = fields
+        .output_units
+        .with_value(|u| u.iter().map(|s| s.get()).collect());
+    let units = Units {
+        inputs: &inputs,
+        outputs: &outputs,
+    };
+    let mut cx = Context::new(calc, &values, computed);
+    entries
+        .iter()
+        .map(|entry| working(&mut cx, entry, &units).html())
+        .collect()
+}
+
+#[component]
+pub fn FormulaPanel(
+    calc: &'static Calculator,
+    outcome: Memo<Outcome>,
+    fields: Fields,
+) -> impl IntoView {
+    let entries = StoredValue::new(entries(calc));
+    let work = RwSignal::new(View::from_query(&current_search()).0.working);
+    // Nothing is worked out while the working is hidden.
+    let all = Memo::new(move |_| {
+        if !work.get() {
+            return Vec::new();
+        }
+        entries.with_value(|e| outcome.with(|o| workings(calc, e, o, fields)))
+    });
+    let toggle = move |ev| {
+        let on = event_target_checked(&ev);
+        work.set(on);
+        let param = if on {
+            vec![format!("{WORK}=1")]
+        } else {
+            Vec::new()
+        };
+        replace_page_params(|k| k == WORK, &param);
+    };
+    let shown = entries.with_value(Vec::len);
+    let new_entries = (0..shown)
+        .map(|n| {
+            let (symbolic, number) =
+                entries.with_value(|e| (mathml(calc, &e[n]), e[n].number));
+            let lines = Memo::new(move |_| all.with(|w| w.get(n).cloned().unwrap_or_default()));
+            view! {
+                <div class="equation">
+                    <div class="math" inner_html=format!("<math display=\"block\">{symbolic}</math>")></div>
+                    <span class="eq-number">{equation_number(number)}</span>
+                </div>
+                <div class="working" inner_html=move || lines.get()></div>
+            }
+        })
+        .collect_view();
+    let old_entries = calc
+        .equations
+        .iter()
+        .map(|eq| {
+            let math = format!("<math display=\"block\">{}</math>", math(eq.mathml));
+            view! {
+                <div class="equation">
+                    <div class="math" inner_html=math></div>
+                    <span class="eq-number">{equation_number(eq.number)}</span>
+                </div>
+            }
+        })
+        .collect_view();
+    (shown > 0 || !calc.equations.is_empty()).then(|| {
+        view! {
+            <section class="formulas">
+                <h2>{text(key::PAGE_FORMULAS)}</h2>
+                {(shown > 0).then(|| view! {
+                    <label class="work-switch">
+                        <input type="checkbox" data-work="" prop:checked=move || work.get() on:change=toggle/>
+                        {text(key::PAGE_SHOW_WORKING)}
+                    </label>
+                })}
+                {new_entries}
+                {old_entries}
+                <p class="hint">{text(key::PAGE_FORMULAS_KEY)}</p>
+            </section>
+        }
+    })
+}
+
+fn equation_number(number: &str) -> String {
+    if number.is_empty() {
+        String::new()
+    } else {
+        format!("({number})")
+    }
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys::keys! {
+        PAGE_FORMULAS = "page.formulas",
+        PAGE_FORMULAS_KEY = "page.formulas_key",
+        PAGE_SHOW_WORKING = "page.show_working",
+    }
+}
