@@ -1,6 +1,6 @@
 //! Sec. 2.6, Problem 3: the ballistic pendulum.
 
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::collision::{ballistic_pendulum, Swing};
 use crate::units::Quantity;
 
@@ -8,19 +8,23 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "ballistic-pendulum",
     chapter: 2,
     section: "2.6",
-    equations: &[
-        Equation { number: "2.24", mathml: "<msub><mi>m</mi><mn>1</mn></msub><msub><mi>v</mi><mn>10</mn></msub><mo>=</mo><mo>(</mo><msub><mi>m</mi><mn>1</mn></msub><mo>+</mo><msub><mi>m</mi><mn>2</mn></msub><mo>)</mo><msub><mi>v</mi><mi>c</mi></msub>" },
-        Equation { number: "2.25", mathml: "<msub><mi>v</mi><mn>10</mn></msub><mo>=</mo><mfrac><mrow><msub><mi>m</mi><mn>1</mn></msub><mo>+</mo><msub><mi>m</mi><mn>2</mn></msub></mrow><msub><mi>m</mi><mn>1</mn></msub></mfrac><msqrt><mn>2</mn><mi>g</mi><mi>h</mi></msqrt>" },
-        Equation { number: "", mathml: "<mi>d</mi><mo>=</mo><msqrt><msup><mi>R</mi><mn>2</mn></msup><mo>−</mo><msup><mrow><mo>(</mo><mi>R</mi><mo>−</mo><mi>h</mi><mo>)</mo></mrow><mn>2</mn></msup></msqrt><mo>,</mo><mspace width=\"1em\"/><mi>T</mi><mo>=</mo><mn>2</mn><mi>π</mi><msqrt><mi>R</mi><mo>/</mo><mi>g</mi></msqrt>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+(2.24) m1*v10 = (m1 + m2)*vc
+(2.25) v10 = (m1 + m2)/m1*sqrt(2*g*h)
+()     d = sqrt(R^2 - (R - h)^2); T = 2*pi*sqrt(R//g)
+"#,
     inputs: &[
         Input::number("m1", "m₁", Quantity::Mass, "10", "g").positive(),
         Input::number("m2", "m₂", Quantity::Mass, "10", "kg").positive(),
         Input::number("R", "R", Quantity::Length, "3", "m").positive(),
         Input::choice("measure", &["h", "d"], "h"),
-        Input::number("h", "h", Quantity::Length, "5", "mm").positive().when("measure", &["h"]),
-        Input::number("d", "d", Quantity::Length, "173", "mm").positive().when("measure", &["d"]),
+        Input::number("h", "h", Quantity::Length, "5", "mm")
+            .positive()
+            .when("measure", &["h"]),
+        Input::number("d", "d", Quantity::Length, "173", "mm")
+            .positive()
+            .when("measure", &["d"]),
         Input::number("g", "g", Quantity::Acceleration, "9.81", "m/s²").positive(),
     ],
     outputs: &[
@@ -32,12 +36,20 @@ pub static CALCULATOR: Calculator = Calculator {
         Output::number("Ekin_bullet", "E_kin", Quantity::Energy, "J"),
         Output::number("Epot", "E_pot", Quantity::Energy, "J"),
         Output::number("W_dissipated", "W", Quantity::Energy, "J"),
-        Output::number("dissipated_fraction", "W/E_kin", Quantity::Dimensionless, "%"),
+        Output::number(
+            "dissipated_fraction",
+            "W/E_kin",
+            Quantity::Dimensionless,
+            "%",
+        ),
         Output::number("h_if_no_dissipation", "h′", Quantity::Length, "m"),
         Output::number("t_b", "t_b", Quantity::Time, "ms"),
     ],
     plots: &[],
-    presets: &[Preset { id: "problem-3", values: "m1=0.01 kg&m2=10&R=3&measure=h&h=5" }],
+    presets: &[Preset {
+        id: "problem-3",
+        values: "m1=0.01 kg&m2=10&R=3&measure=h&h=5",
+    }],
     compute,
 };
 

@@ -1,7 +1,7 @@
 //! Secs. 2.2–2.5: direct central collision of two bodies.
 
 use crate::message::Label;
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::collision::{collide, Loss, Partner};
 use crate::plot::{Axis, Marker, Plot, Series};
 use crate::units::Quantity;
@@ -13,25 +13,32 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "collision",
     chapter: 2,
     section: "2.2–2.5",
-    equations: &[
-        Equation { number: "2.2", mathml: "<msub><mi>v</mi><mi>c</mi></msub><mo>=</mo><mfrac><mrow><msub><mi>m</mi><mn>1</mn></msub><msub><mi>v</mi><mn>10</mn></msub><mo>+</mo><msub><mi>m</mi><mn>2</mn></msub><msub><mi>v</mi><mn>20</mn></msub></mrow><mrow><msub><mi>m</mi><mn>1</mn></msub><mo>+</mo><msub><mi>m</mi><mn>2</mn></msub></mrow></mfrac>" },
-        Equation { number: "2.13", mathml: "<mi>e</mi><mo>=</mo><mrow><mo>|</mo><mfrac><mrow><msub><mi>v</mi><mrow><mn>1</mn><mi>f</mi></mrow></msub><mo>−</mo><msub><mi>v</mi><mrow><mn>2</mn><mi>f</mi></mrow></msub></mrow><mrow><msub><mi>v</mi><mn>10</mn></msub><mo>−</mo><msub><mi>v</mi><mn>20</mn></msub></mrow></mfrac><mo>|</mo></mrow>" },
-        Equation { number: "2.20", mathml: "<msub><mi>v</mi><mrow><mn>1</mn><mi>f</mi></mrow></msub><mo>=</mo><msub><mi>v</mi><mi>c</mi></msub><mo>−</mo><mfrac><msub><mi>m</mi><mn>2</mn></msub><mrow><msub><mi>m</mi><mn>1</mn></msub><mo>+</mo><msub><mi>m</mi><mn>2</mn></msub></mrow></mfrac><mo>(</mo><msub><mi>v</mi><mn>10</mn></msub><mo>−</mo><msub><mi>v</mi><mn>20</mn></msub><mo>)</mo><mi>e</mi>" },
-        Equation { number: "2.21", mathml: "<msub><mi>v</mi><mrow><mn>2</mn><mi>f</mi></mrow></msub><mo>=</mo><msub><mi>v</mi><mi>c</mi></msub><mo>+</mo><mfrac><msub><mi>m</mi><mn>1</mn></msub><mrow><msub><mi>m</mi><mn>1</mn></msub><mo>+</mo><msub><mi>m</mi><mn>2</mn></msub></mrow></mfrac><mo>(</mo><msub><mi>v</mi><mn>10</mn></msub><mo>−</mo><msub><mi>v</mi><mn>20</mn></msub><mo>)</mo><mi>e</mi>" },
-        Equation { number: "2.18", mathml: "<mi>W</mi><mo>=</mo><mfrac><mn>1</mn><mn>2</mn></mfrac><mfrac><mrow><msub><mi>m</mi><mn>1</mn></msub><msub><mi>m</mi><mn>2</mn></msub></mrow><mrow><msub><mi>m</mi><mn>1</mn></msub><mo>+</mo><msub><mi>m</mi><mn>2</mn></msub></mrow></mfrac><msup><mrow><mo>(</mo><msub><mi>v</mi><mn>10</mn></msub><mo>−</mo><msub><mi>v</mi><mn>20</mn></msub><mo>)</mo></mrow><mn>2</mn></msup><mo>(</mo><mn>1</mn><mo>−</mo><msup><mi>e</mi><mn>2</mn></msup><mo>)</mo>" },
-        Equation { number: "2.17", mathml: "<mi>e</mi><mo>=</mo><mfrac><msqrt><msup><mrow><mo>(</mo><msub><mi>v</mi><mn>10</mn></msub><mo>−</mo><msub><mi>v</mi><mn>20</mn></msub><mo>)</mo></mrow><mn>2</mn></msup><mo>−</mo><mn>2</mn><mfrac><mrow><msub><mi>m</mi><mn>1</mn></msub><mo>+</mo><msub><mi>m</mi><mn>2</mn></msub></mrow><mrow><msub><mi>m</mi><mn>1</mn></msub><msub><mi>m</mi><mn>2</mn></msub></mrow></mfrac><mi>W</mi></msqrt><mrow><msub><mi>v</mi><mn>10</mn></msub><mo>−</mo><msub><mi>v</mi><mn>20</mn></msub></mrow></mfrac>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+(2.2)  vc = (m1*v10 + m2*v20)/(m1 + m2) when m2 != inf
+(2.13) e = abs((v1f - v2f)/(v10 - v20))
+(2.20) v1f = vc - m2/(m1 + m2)*(v10 - v20)*e when m2 != inf
+(2.21) v2f = vc + m1/(m1 + m2)*(v10 - v20)*e when m2 != inf
+(2.18) W = 1/2*(m1*m2/(m1 + m2))*(v10 - v20)^2*(1 - e^2) when m2 != inf
+(2.17) e = sqrt((v10 - v20)^2 - 2*((m1 + m2)/(m1*m2))*W)/(v10 - v20) when m2 != inf
+"#,
     inputs: &[
         Input::number("m1", "m₁", Quantity::Mass, "1", "kg").positive(),
-        Input::number("m2", "m₂", Quantity::Mass, "1", "kg").positive().or_massive(),
+        Input::number("m2", "m₂", Quantity::Mass, "1", "kg")
+            .positive()
+            .or_massive(),
         Input::number("v10", "v₁₀", Quantity::Velocity, "1", "m/s"),
         Input::number("v20", "v₂₀", Quantity::Velocity, "0", "m/s"),
         Input::choice("loss", &["restitution", "dissipated"], "restitution"),
         Input::number("e", "e", Quantity::Dimensionless, "1", "")
-            .bounds(crate::model::Bound::Inclusive(0.0), crate::model::Bound::Inclusive(1.0))
+            .bounds(
+                crate::model::Bound::Inclusive(0.0),
+                crate::model::Bound::Inclusive(1.0),
+            )
             .when("loss", &["restitution"]),
-        Input::number("W", "W", Quantity::Energy, "0", "J").non_negative().when("loss", &["dissipated"]),
+        Input::number("W", "W", Quantity::Energy, "0", "J")
+            .non_negative()
+            .when("loss", &["dissipated"]),
     ],
     outputs: &[
         Output::number("vc", "v_c", Quantity::Velocity, "m/s"),
@@ -45,11 +52,26 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["positions"],
     presets: &[
-        Preset { id: "case-a", values: "m1=1&m2=1&v10=1&v20=-1&e=1" },
-        Preset { id: "case-b", values: "m1=1&m2=1&v10=1&v20=0&e=1" },
-        Preset { id: "case-c", values: "m1=1&m2=inf&v10=1&v20=0&e=1" },
-        Preset { id: "case-d", values: "m1=1&m2=inf&v10=1&v20=-1&e=1" },
-        Preset { id: "clay", values: "m1=1&m2=1&v10=1&v20=-1&e=0" },
+        Preset {
+            id: "case-a",
+            values: "m1=1&m2=1&v10=1&v20=-1&e=1",
+        },
+        Preset {
+            id: "case-b",
+            values: "m1=1&m2=1&v10=1&v20=0&e=1",
+        },
+        Preset {
+            id: "case-c",
+            values: "m1=1&m2=inf&v10=1&v20=0&e=1",
+        },
+        Preset {
+            id: "case-d",
+            values: "m1=1&m2=inf&v10=1&v20=-1&e=1",
+        },
+        Preset {
+            id: "clay",
+            values: "m1=1&m2=1&v10=1&v20=-1&e=0",
+        },
     ],
     compute,
 };

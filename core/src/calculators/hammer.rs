@@ -1,9 +1,7 @@
 //! Sec. 2.6, Problems 1 and 2: efficiency of forging and of pile driving.
 
 use crate::message::Label;
-use crate::model::{
-    Bound, CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values,
-};
+use crate::model::{Bound, CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::collision::{hammer, hammer_efficiencies, hammer_fall_velocity};
 use crate::plot::{sample, Axis, Marker, Plot, Series};
 use crate::units::Quantity;
@@ -14,20 +12,27 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "hammer",
     chapter: 2,
     section: "2.6",
-    equations: &[
-        Equation { number: "2.22", mathml: "<mi>Δ</mi><msub><mi>E</mi><mtext>kin</mtext></msub><mo>=</mo><mfrac><mn>1</mn><mn>2</mn></mfrac><msub><mi>m</mi><mn>1</mn></msub><msubsup><mi>v</mi><mn>10</mn><mn>2</mn></msubsup><mfrac><msub><mi>m</mi><mn>2</mn></msub><mrow><msub><mi>m</mi><mn>1</mn></msub><mo>+</mo><msub><mi>m</mi><mn>2</mn></msub></mrow></mfrac>" },
-        Equation { number: "2.18", mathml: "<msub><mi>η</mi><mtext>forging</mtext></msub><mo>=</mo><mfrac><mi>W</mi><msub><mi>E</mi><mtext>kin</mtext></msub></mfrac><mo>=</mo><mfrac><msub><mi>m</mi><mn>2</mn></msub><mrow><msub><mi>m</mi><mn>1</mn></msub><mo>+</mo><msub><mi>m</mi><mn>2</mn></msub></mrow></mfrac><mo>(</mo><mn>1</mn><mo>−</mo><msup><mi>e</mi><mn>2</mn></msup><mo>)</mo>" },
-        Equation { number: "", mathml: "<msub><mi>η</mi><mtext>pile</mtext></msub><mo>=</mo><mfrac><mrow><msub><mi>m</mi><mn>2</mn></msub><msubsup><mi>v</mi><mrow><mn>2</mn><mi>f</mi></mrow><mn>2</mn></msubsup><mo>+</mo><msub><mi>m</mi><mn>1</mn></msub><mo>max</mo><msup><mrow><mo>(</mo><msub><mi>v</mi><mrow><mn>1</mn><mi>f</mi></mrow></msub><mo>,</mo><mn>0</mn><mo>)</mo></mrow><mn>2</mn></msup></mrow><mrow><msub><mi>m</mi><mn>1</mn></msub><msubsup><mi>v</mi><mn>10</mn><mn>2</mn></msubsup></mrow></mfrac><mo>,</mo><mspace width=\"1em\"/><mi>e</mi><mo>=</mo><mn>0</mn><mo>:</mo><mspace width=\"0.5em\"/><msub><mi>η</mi><mtext>pile</mtext></msub><mo>=</mo><mfrac><msub><mi>m</mi><mn>1</mn></msub><mrow><msub><mi>m</mi><mn>1</mn></msub><mo>+</mo><msub><mi>m</mi><mn>2</mn></msub></mrow></mfrac>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+(2.22) `ΔE_kin`[kJ] = W_deformation = 1/2*m1*v10^2*(m2/(m1 + m2)) when e = 0
+(2.18) eta_forging = W_deformation/E_kin = m2/(m1 + m2)*(1 - e^2)
+()     eta_pile = (m2*v2f^2 + m1*max(v1f, 0)^2)/(m1*v10^2); eta_pile = m1/(m1 + m2) if e = 0
+"#,
     inputs: &[
         Input::number("m1", "m₁", Quantity::Mass, "500", "kg").positive(),
         Input::number("m2", "m₂", Quantity::Mass, "10", "t").positive(),
         Input::choice("drive", &["velocity", "height"], "velocity"),
-        Input::number("v10", "v₁₀", Quantity::Velocity, "5", "m/s").positive().when("drive", &["velocity"]),
-        Input::number("h", "h₀", Quantity::Length, "1.2", "m").positive().when("drive", FROM_HEIGHT),
-        Input::number("g", "g", Quantity::Acceleration, "9.81", "m/s²").positive().when("drive", FROM_HEIGHT),
-        Input::number("e", "e", Quantity::Dimensionless, "0", "").bounds(Bound::Inclusive(0.0), Bound::Inclusive(1.0)),
+        Input::number("v10", "v₁₀", Quantity::Velocity, "5", "m/s")
+            .positive()
+            .when("drive", &["velocity"]),
+        Input::number("h", "h₀", Quantity::Length, "1.2", "m")
+            .positive()
+            .when("drive", FROM_HEIGHT),
+        Input::number("g", "g", Quantity::Acceleration, "9.81", "m/s²")
+            .positive()
+            .when("drive", FROM_HEIGHT),
+        Input::number("e", "e", Quantity::Dimensionless, "0", "")
+            .bounds(Bound::Inclusive(0.0), Bound::Inclusive(1.0)),
     ],
     outputs: &[
         Output::number("eta_forging", "η_forging", Quantity::Dimensionless, "%"),
@@ -43,8 +48,14 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["efficiency"],
     presets: &[
-        Preset { id: "forging", values: "m1=500&m2=10 t&drive=height&h=1.2&e=0" },
-        Preset { id: "pile", values: "m1=3 t&m2=1 t&drive=height&h=1&e=0" },
+        Preset {
+            id: "forging",
+            values: "m1=500&m2=10 t&drive=height&h=1.2&e=0",
+        },
+        Preset {
+            id: "pile",
+            values: "m1=3 t&m2=1 t&drive=height&h=1&e=0",
+        },
     ],
     compute,
 };

@@ -1,9 +1,7 @@
 //! Sec. 2.6: oblique impact of two smooth bodies.
 
 use crate::message::Label;
-use crate::model::{
-    Bound, CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values,
-};
+use crate::model::{Bound, CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::collision::{oblique, Partner};
 use crate::plot::{Axis, Plot, Series};
 use crate::units::Quantity;
@@ -15,20 +13,25 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "oblique",
     chapter: 2,
     section: "2.6",
-    equations: &[
-        Equation { number: "", mathml: "<msub><mi>v</mi><mrow><mi>i</mi><mi>n</mi></mrow></msub><mo>=</mo><msub><mi>v</mi><mi>i</mi></msub><mi>cos</mi><msub><mi>θ</mi><mi>i</mi></msub><mo>,</mo><mspace width=\"1em\"/><msub><mi>v</mi><mrow><mi>i</mi><mi>t</mi></mrow></msub><mo>=</mo><msub><mi>v</mi><mi>i</mi></msub><mi>sin</mi><msub><mi>θ</mi><mi>i</mi></msub>" },
-        Equation { number: "2.20", mathml: "<msub><mi>v</mi><mrow><mn>1</mn><mi>n</mi><mo>,</mo><mi>f</mi></mrow></msub><mo>=</mo><msub><mi>v</mi><mi>c</mi></msub><mo>−</mo><mfrac><msub><mi>m</mi><mn>2</mn></msub><mrow><msub><mi>m</mi><mn>1</mn></msub><mo>+</mo><msub><mi>m</mi><mn>2</mn></msub></mrow></mfrac><mo>(</mo><msub><mi>v</mi><mrow><mn>1</mn><mi>n</mi></mrow></msub><mo>−</mo><msub><mi>v</mi><mrow><mn>2</mn><mi>n</mi></mrow></msub><mo>)</mo><mi>e</mi>" },
-        Equation { number: "", mathml: "<msub><mi>v</mi><mrow><mi>i</mi><mi>t</mi><mo>,</mo><mi>f</mi></mrow></msub><mo>=</mo><msub><mi>v</mi><mrow><mi>i</mi><mi>t</mi></mrow></msub><mspace width=\"1em\"/><mtext>(smooth bodies: the tangential components do not change)</mtext>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+()     v1n0 = v1*cos(theta1); v1t0 = v1*sin(theta1); v2n0 = v2*cos(theta2); v2t0 = v2*sin(theta2)
+(2.20) [m2 != inf] v1n_f = v_c - m2/(m1 + m2)*(v1n0 - v2n0)*e; v_c[m/s] = (m1*v1n0 + m2*v2n0)/(m1 + m2)
+()     v1t_f = v1t0; v2t_f = v2t0 "(smooth bodies: the tangential components do not change)"
+"#,
     inputs: &[
         Input::number("m1", "m₁", Quantity::Mass, "0.17", "kg").positive(),
-        Input::number("m2", "m₂", Quantity::Mass, "0.17", "kg").positive().or_massive(),
+        Input::number("m2", "m₂", Quantity::Mass, "0.17", "kg")
+            .positive()
+            .or_massive(),
         Input::number("v1", "v₁", Quantity::Velocity, "2", "m/s").non_negative(),
-        Input::number("theta1", "θ₁", Quantity::Angle, "30", "deg").bounds(MINUS_HALF_TURN, HALF_TURN),
+        Input::number("theta1", "θ₁", Quantity::Angle, "30", "deg")
+            .bounds(MINUS_HALF_TURN, HALF_TURN),
         Input::number("v2", "v₂", Quantity::Velocity, "0", "m/s").non_negative(),
-        Input::number("theta2", "θ₂", Quantity::Angle, "0", "deg").bounds(MINUS_HALF_TURN, HALF_TURN),
-        Input::number("e", "e", Quantity::Dimensionless, "0.82", "").bounds(Bound::Inclusive(0.0), Bound::Inclusive(1.0)),
+        Input::number("theta2", "θ₂", Quantity::Angle, "0", "deg")
+            .bounds(MINUS_HALF_TURN, HALF_TURN),
+        Input::number("e", "e", Quantity::Dimensionless, "0.82", "")
+            .bounds(Bound::Inclusive(0.0), Bound::Inclusive(1.0)),
     ],
     outputs: &[
         Output::number("v1n_f", "v_1n,f", Quantity::Velocity, "m/s"),
@@ -47,8 +50,14 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["vectors"],
     presets: &[
-        Preset { id: "billiard", values: "m1=0.17&m2=0.17&v1=2&theta1=30&v2=0&theta2=0&e=0.82" },
-        Preset { id: "wall", values: "m1=0.45&m2=inf&v1=10&theta1=45&v2=0&e=0.6" },
+        Preset {
+            id: "billiard",
+            values: "m1=0.17&m2=0.17&v1=2&theta1=30&v2=0&theta2=0&e=0.82",
+        },
+        Preset {
+            id: "wall",
+            values: "m1=0.45&m2=inf&v1=10&theta1=45&v2=0&e=0.6",
+        },
     ],
     compute,
 };

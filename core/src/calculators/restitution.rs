@@ -1,6 +1,6 @@
 //! Sec. 2.5: the coefficient of restitution from a drop test, and Table 2.1.
 
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::collision::{restitution_from_drop, RESTITUTION_TABLE};
 use crate::plot::{Axis, Marker, Plot, Series};
 use crate::units::Quantity;
@@ -14,34 +14,62 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "restitution",
     chapter: 2,
     section: "2.5",
-    equations: &[
-        Equation { number: "2.14", mathml: "<mi>e</mi><mo>=</mo><msqrt><mfrac><msub><mi>h</mi><mi>f</mi></msub><msub><mi>h</mi><mn>0</mn></msub></mfrac></msqrt>" },
-        Equation { number: "2.19", mathml: "<mi>W</mi><mo>/</mo><msub><mi>E</mi><mrow><mtext>kin</mtext><mo>,</mo><mn>0</mn></mrow></msub><mo>=</mo><mn>1</mn><mo>−</mo><msup><mi>e</mi><mn>2</mn></msup>" },
-        Equation { number: "", mathml: "<msub><mi>v</mi><mtext>impact</mtext></msub><mo>=</mo><msqrt><mn>2</mn><mi>g</mi><msub><mi>h</mi><mn>0</mn></msub></msqrt><mo>,</mo><mspace width=\"1em\"/><msub><mi>v</mi><mtext>rebound</mtext></msub><mo>=</mo><msqrt><mn>2</mn><mi>g</mi><msub><mi>h</mi><mi>f</mi></msub></msqrt>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+(2.14) e = sqrt(hf/h0)
+(2.19) dissipated_fraction = 1 - e^2
+()     v_impact = sqrt(2*g*h0); v_rebound = sqrt(2*g*hf)
+"#,
     inputs: &[
         Input::choice(
             "material",
-            &["measured", "quenched-steel", "glass-glass", "structural-steel", "ivory", "rubber-marble", "cast-iron", "wood-elm", "bell-bronze", "lead", "clay"],
+            &[
+                "measured",
+                "quenched-steel",
+                "glass-glass",
+                "structural-steel",
+                "ivory",
+                "rubber-marble",
+                "cast-iron",
+                "wood-elm",
+                "bell-bronze",
+                "lead",
+                "clay",
+            ],
             "measured",
         ),
         Input::number("h0", "h₀", Quantity::Length, "1", "m").positive(),
-        Input::number("hf", "h_f", Quantity::Length, "0.5", "m").non_negative().when("material", MEASURED),
+        Input::number("hf", "h_f", Quantity::Length, "0.5", "m")
+            .non_negative()
+            .when("material", MEASURED),
         Input::number("g", "g", Quantity::Acceleration, "9.81", "m/s²").positive(),
     ],
     outputs: &[
         Output::number("e", "e", Quantity::Dimensionless, ""),
-        Output::number("dissipated_fraction", "W/E_kin,0", Quantity::Dimensionless, "%"),
+        Output::number(
+            "dissipated_fraction",
+            "W/E_kin,0",
+            Quantity::Dimensionless,
+            "%",
+        ),
         Output::number("v_impact", "v_10", Quantity::Velocity, "m/s"),
         Output::number("v_rebound", "v_1f", Quantity::Velocity, "m/s"),
         Output::number("hf", "h_f", Quantity::Length, "m"),
     ],
     plots: &["bounces"],
     presets: &[
-        Preset { id: "quarter-height", values: "h0=1&hf=0.25" },
-        Preset { id: "ivory", values: "material=ivory&h0=1" },
-        Preset { id: "clay", values: "material=clay&h0=1" },
+        Preset {
+            id: "quarter-height",
+            values: "h0=1&hf=0.25",
+        },
+        Preset {
+            id: "ivory",
+            values: "material=ivory&h0=1",
+        },
+        Preset {
+            id: "clay",
+            values: "material=clay&h0=1",
+        },
     ],
     compute,
 };

@@ -1,7 +1,7 @@
 //! Sec. 2.7: impact of a rigid body on a linear spring.
 
 use crate::message::Label;
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::spring_impact::spring_impact;
 use crate::plot::{Axis, Marker, Plot, Series};
 use crate::units::{measure, Quantity, STANDARD_GRAVITY};
@@ -12,22 +12,27 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "spring-impact",
     chapter: 2,
     section: "2.7",
-    equations: &[
-        Equation { number: "2.30", mathml: "<msub><mi>F</mi><mtext>max</mtext></msub><mo>=</mo><msqrt><mn>2</mn><msub><mi>E</mi><mtext>kin</mtext></msub><mi>k</mi></msqrt><mo>=</mo><msub><mi>v</mi><mn>0</mn></msub><msqrt><mi>m</mi><mi>k</mi></msqrt>" },
-        Equation { number: "2.32", mathml: "<msub><mi>a</mi><mtext>max</mtext></msub><mo>=</mo><msub><mi>F</mi><mtext>max</mtext></msub><mo>/</mo><mi>m</mi><mo>=</mo><msub><mi>v</mi><mn>0</mn></msub><msqrt><mi>k</mi><mo>/</mo><mi>m</mi></msqrt>" },
-        Equation { number: "4.20", mathml: "<msub><mi>x</mi><mi>b</mi></msub><mo>=</mo><msub><mi>v</mi><mn>0</mn></msub><mo>/</mo><mi>ω</mi><mo>,</mo><mspace width=\"1em\"/><mi>ω</mi><mo>=</mo><msqrt><mi>k</mi><mo>/</mo><mi>m</mi></msqrt>" },
-        Equation { number: "4.19", mathml: "<msub><mi>t</mi><mi>b</mi></msub><mo>=</mo><mfrac><mi>π</mi><mrow><mn>2</mn><mi>ω</mi></mrow></mfrac>" },
-        Equation { number: "", mathml: "<mtext>falling:</mtext><mspace width=\"0.5em\"/><msub><mi>x</mi><mi>b</mi></msub><mo>=</mo><msub><mi>x</mi><mi>s</mi></msub><mo>+</mo><msqrt><msubsup><mi>x</mi><mi>s</mi><mn>2</mn></msubsup><mo>+</mo><msup><mrow><mo>(</mo><mi>v</mi><mo>/</mo><mi>ω</mi><mo>)</mo></mrow><mn>2</mn></msup></msqrt><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>x</mi><mi>s</mi></msub><mo>=</mo><mi>m</mi><mi>g</mi><mo>/</mo><mi>k</mi><mo>,</mo><mspace width=\"0.5em\"/><mi>v</mi><mo>=</mo><msqrt><msubsup><mi>v</mi><mn>0</mn><mn>2</mn></msubsup><mo>+</mo><mn>2</mn><mi>g</mi><mi>h</mi></msqrt>" },
-        Equation { number: "", mathml: "<mtext>falling:</mtext><mspace width=\"0.5em\"/><msub><mi>a</mi><mtext>max</mtext></msub><mo>=</mo><mi>k</mi><msub><mi>x</mi><mi>b</mi></msub><mo>/</mo><mi>m</mi><mo>−</mo><mi>g</mi><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>n</mi><mtext>max</mtext></msub><mo>=</mo><msub><mi>F</mi><mtext>max</mtext></msub><mo>/</mo><mo>(</mo><mi>m</mi><msub><mi>g</mi><mn>0</mn></msub><mo>)</mo>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+(2.30) F_max = sqrt(2*E_kin*k) = v0*sqrt(m*k) when direction = horizontal
+(2.32) a_max = F_max//m = v0*sqrt(k//m) when direction = horizontal
+(4.20) x_b = v0//omega when direction = horizontal; omega = sqrt(k//m)
+(4.19) t_b = pi/(2*omega) when direction = horizontal
+()     [direction = vertical] "falling:" x_b = x_s + sqrt(x_s^2 + (v_contact//omega)^2); x_s[mm] = m*g//k
+       ; v_contact = sqrt(v0^2 + 2*g*h)
+()     [direction = vertical] "falling:" a_max = k*x_b//m - g; n_max = F_max//(m*g_n)
+"#,
     inputs: &[
         Input::number("m", "m", Quantity::Mass, "1000", "kg").positive(),
         Input::number("v0", "v₀", Quantity::Velocity, "10", "km/h").non_negative(),
         Input::number("k", "k", Quantity::Stiffness, "500", "N/mm").positive(),
         Input::choice("direction", &["horizontal", "vertical"], "horizontal"),
-        Input::number("h", "h", Quantity::Length, "0", "m").non_negative().when("direction", VERTICAL),
-        Input::number("g", "g", Quantity::Acceleration, "9.81", "m/s²").positive().when("direction", VERTICAL),
+        Input::number("h", "h", Quantity::Length, "0", "m")
+            .non_negative()
+            .when("direction", VERTICAL),
+        Input::number("g", "g", Quantity::Acceleration, "9.81", "m/s²")
+            .positive()
+            .when("direction", VERTICAL),
     ],
     outputs: &[
         Output::number("F_max", "F_max", Quantity::Force, "kN"),
@@ -44,10 +49,22 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["displacement", "force"],
     presets: &[
-        Preset { id: "bumper-10kmh", values: "m=1000&v0=10 km/h&k=500 N/mm" },
-        Preset { id: "bumper-soft", values: "m=1000&v0=10 km/h&k=50 N/mm" },
-        Preset { id: "bumper-50kmh", values: "m=1000&v0=50 km/h&k=500 N/mm" },
-        Preset { id: "drop", values: "m=10&v0=0&k=20 N/mm&direction=vertical&h=0.5" },
+        Preset {
+            id: "bumper-10kmh",
+            values: "m=1000&v0=10 km/h&k=500 N/mm",
+        },
+        Preset {
+            id: "bumper-soft",
+            values: "m=1000&v0=10 km/h&k=50 N/mm",
+        },
+        Preset {
+            id: "bumper-50kmh",
+            values: "m=1000&v0=50 km/h&k=500 N/mm",
+        },
+        Preset {
+            id: "drop",
+            values: "m=10&v0=0&k=20 N/mm&direction=vertical&h=0.5",
+        },
     ],
     compute,
 };

@@ -1,7 +1,7 @@
 //! Sec. 4.2 "Several springs in series" and the REMARK on parallel springs.
 
 use crate::message::Label;
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::springs::{combine, Arrangement};
 use crate::plot::{Axis, Plot, Series};
 use crate::units::Quantity;
@@ -10,12 +10,12 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "springs",
     chapter: 4,
     section: "4.2",
-    equations: &[
-        Equation { number: "4.24", mathml: "<mtext>series:</mtext><mspace width=\"0.5em\"/><mi>C</mi><mo>=</mo><munderover><mo>∑</mo><mrow><mi>j</mi><mo>=</mo><mn>1</mn></mrow><mi>n</mi></munderover><msub><mi>C</mi><mi>j</mi></msub><mo>,</mo><mspace width=\"1em\"/><mi>k</mi><mo>=</mo><mfrac><mn>1</mn><mi>C</mi></mfrac><mo>=</mo><mfrac><mn>1</mn><mrow><mo>∑</mo><mn>1</mn><mo>/</mo><msub><mi>k</mi><mi>j</mi></msub></mrow></mfrac>" },
-        Equation { number: "4.25", mathml: "<mi>k</mi><mo>=</mo><mfrac><mrow><msub><mi>k</mi><mn>1</mn></msub><msub><mi>k</mi><mn>2</mn></msub></mrow><mrow><msub><mi>k</mi><mn>1</mn></msub><mo>+</mo><msub><mi>k</mi><mn>2</mn></msub></mrow></mfrac>" },
-        Equation { number: "4.30", mathml: "<mtext>parallel:</mtext><mspace width=\"0.5em\"/><mi>k</mi><mo>=</mo><mo>∑</mo><msub><mi>k</mi><mi>j</mi></msub>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+(4.24) [arrangement = series] "series:" C = sum(1/k_list); k = 1/C = 1/sum(1/k_list)
+(4.25) k = k_list(1)*k_list(2)/(k_list(1) + k_list(2)) when arrangement = series and len(k_list) = 2
+(4.30) [arrangement = parallel] "parallel:" k = sum(k_list)
+"#,
     inputs: &[
         Input::positive_list("k_list", "k_j", Quantity::Stiffness, "500, 200", "N/mm"),
         Input::choice("arrangement", &["series", "parallel"], "series"),
@@ -26,8 +26,14 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["characteristics"],
     presets: &[
-        Preset { id: "car-barrier", values: "k_list=500, 200&arrangement=series" },
-        Preset { id: "parallel-pair", values: "k_list=500, 200&arrangement=parallel" },
+        Preset {
+            id: "car-barrier",
+            values: "k_list=500, 200&arrangement=series",
+        },
+        Preset {
+            id: "parallel-pair",
+            values: "k_list=500, 200&arrangement=parallel",
+        },
     ],
     compute,
 };

@@ -2,7 +2,7 @@
 //! a limited stroke.
 
 use crate::message::Label;
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::springs::LimitedSeries;
 use crate::plot::{sample, Axis, Marker, Plot, Series};
 use crate::units::{differ_as_shown, measure, Quantity};
@@ -11,22 +11,30 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "springs-limited",
     chapter: 4,
     section: "4.2",
-    equations: &[
-        Equation { number: "4.26", mathml: "<msub><mi>F</mi><mrow><mi>δ</mi><mn>1</mn></mrow></msub><mo>=</mo><msub><mi>k</mi><mn>1</mn></msub><msub><mi>δ</mi><mn>1</mn></msub>" },
-        Equation { number: "4.27*", mathml: "<msub><mi>x</mi><mtext>knee</mtext></msub><mo>=</mo><msub><mi>F</mi><mrow><mi>δ</mi><mn>1</mn></mrow></msub><mi>C</mi><mo>=</mo><msub><mi>δ</mi><mn>1</mn></msub><mo>(</mo><mn>1</mn><mo>+</mo><msub><mi>k</mi><mn>1</mn></msub><mo>/</mo><msub><mi>k</mi><mn>2</mn></msub><mo>)</mo>" },
-        Equation { number: "4.28", mathml: "<mi>F</mi><mo>=</mo><msub><mi>F</mi><mrow><mi>δ</mi><mn>1</mn></mrow></msub><mo>+</mo><mo>(</mo><mi>x</mi><mo>−</mo><msub><mi>x</mi><mtext>knee</mtext></msub><mo>)</mo><msub><mi>k</mi><mn>2</mn></msub>" },
-        Equation { number: "4.29", mathml: "<mi>E</mi><mo>=</mo><mfrac><mn>1</mn><mn>2</mn></mfrac><msub><mi>F</mi><mrow><mi>δ</mi><mn>1</mn></mrow></msub><msub><mi>x</mi><mtext>knee</mtext></msub><mo>+</mo><mfrac><mn>1</mn><mn>2</mn></mfrac><mo>(</mo><mi>x</mi><mo>−</mo><msub><mi>x</mi><mtext>knee</mtext></msub><mo>)</mo><mo>(</mo><mi>F</mi><mo>+</mo><msub><mi>F</mi><mrow><mi>δ</mi><mn>1</mn></mrow></msub><mo>)</mo>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+(4.26)  F_knee = k1*delta1
+(4.27*) x_knee = F_knee*C = delta1*(1 + k1//k2); C[mm/kN] = 1/k1 + 1/k2
+(4.28)  F = F_knee + (x - x_knee)*k2 when x > x_knee
+(4.29)  E = 1/2*F_knee*x_knee + 1/2*(x - x_knee)*(F + F_knee) when x > x_knee
+"#,
     inputs: &[
         Input::number("k1", "k₁", Quantity::Stiffness, "200", "N/mm").positive(),
         Input::number("k2", "k₂", Quantity::Stiffness, "1200", "N/mm").positive(),
         Input::number("delta1", "δ₁", Quantity::Length, "40", "mm").positive(),
         Input::choice("given", &["compression", "energy", "impact"], "compression"),
-        Input::number("x", "x", Quantity::Length, "60", "mm").non_negative().when("given", &["compression"]),
-        Input::number("E", "E", Quantity::Energy, "1", "kJ").non_negative().when("given", &["energy"]),
-        Input::number("m", "m", Quantity::Mass, "1000", "kg").positive().when("given", &["impact"]),
-        Input::number("v0", "v₀", Quantity::Velocity, "10", "km/h").non_negative().when("given", &["impact"]),
+        Input::number("x", "x", Quantity::Length, "60", "mm")
+            .non_negative()
+            .when("given", &["compression"]),
+        Input::number("E", "E", Quantity::Energy, "1", "kJ")
+            .non_negative()
+            .when("given", &["energy"]),
+        Input::number("m", "m", Quantity::Mass, "1000", "kg")
+            .positive()
+            .when("given", &["impact"]),
+        Input::number("v0", "v₀", Quantity::Velocity, "10", "km/h")
+            .non_negative()
+            .when("given", &["impact"]),
     ],
     outputs: &[
         Output::number("k_series", "k", Quantity::Stiffness, "N/mm"),
@@ -40,8 +48,14 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["force", "energy"],
     presets: &[
-        Preset { id: "a8", values: "k1=2e5 N/m&k2=1.2e6 N/m&delta1=0.04 m&given=compression&x=60" },
-        Preset { id: "bumper", values: "k1=200&k2=1200&delta1=40&given=impact&m=1000&v0=10 km/h" },
+        Preset {
+            id: "a8",
+            values: "k1=2e5 N/m&k2=1.2e6 N/m&delta1=0.04 m&given=compression&x=60",
+        },
+        Preset {
+            id: "bumper",
+            values: "k1=200&k2=1200&delta1=40&given=impact&m=1000&v0=10 km/h",
+        },
     ],
     compute,
 };

@@ -1,7 +1,7 @@
 //! Secs. 4.1–4.6: courses of stopping for every kind of resistance.
 
 use crate::message::{Label, MessageArg};
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::stopping::{
     design_for_distance, design_for_force, stop, Design, DesignCase, Resistance, State, Stopping,
 };
@@ -21,28 +21,51 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "stopping",
     chapter: 4,
     section: "4.1–4.6",
-    equations: &[
-        Equation { number: "4.7–4.8", mathml: "<mtext>constant force:</mtext><mspace width=\"0.5em\"/><msub><mi>t</mi><mi>b</mi></msub><mo>=</mo><mfrac><mrow><mi>m</mi><msub><mi>v</mi><mn>0</mn></msub></mrow><msub><mi>F</mi><mi>t</mi></msub></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>x</mi><mi>b</mi></msub><mo>=</mo><mfrac><mrow><mi>m</mi><msubsup><mi>v</mi><mn>0</mn><mn>2</mn></msubsup></mrow><mrow><mn>2</mn><msub><mi>F</mi><mi>t</mi></msub></mrow></mfrac>" },
-        Equation { number: "4.19–4.22", mathml: "<mtext>spring:</mtext><mspace width=\"0.5em\"/><msub><mi>t</mi><mi>b</mi></msub><mo>=</mo><mfrac><mi>π</mi><mrow><mn>2</mn><mi>ω</mi></mrow></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>x</mi><mi>b</mi></msub><mo>=</mo><mfrac><msub><mi>v</mi><mn>0</mn></msub><mi>ω</mi></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>F</mi><mtext>max</mtext></msub><mo>=</mo><msub><mi>v</mi><mn>0</mn></msub><msqrt><mi>m</mi><mi>k</mi></msqrt>" },
-        Equation { number: "4.35*", mathml: "<mtext>spring + friction:</mtext><mspace width=\"0.5em\"/><mi>x</mi><mo>(</mo><mi>t</mi><mo>)</mo><mo>=</mo><mfrac><msub><mi>v</mi><mn>0</mn></msub><mi>ω</mi></mfrac><mi>sin</mi><mi>ω</mi><mi>t</mi><mo>−</mo><mfrac><msub><mi>F</mi><mi>t</mi></msub><mi>k</mi></mfrac><mo>(</mo><mn>1</mn><mo>−</mo><mi>cos</mi><mi>ω</mi><mi>t</mi><mo>)</mo>" },
-        Equation { number: "4.37*–4.38*", mathml: "<msub><mi>t</mi><mi>b</mi></msub><mo>=</mo><mfrac><mn>1</mn><mi>ω</mi></mfrac><mi>arctan</mi><mfrac><mrow><mi>m</mi><mi>ω</mi><msub><mi>v</mi><mn>0</mn></msub></mrow><msub><mi>F</mi><mi>t</mi></msub></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>x</mi><mi>b</mi></msub><mo>=</mo><mfrac><mrow><msqrt><msubsup><mi>F</mi><mi>t</mi><mn>2</mn></msubsup><mo>+</mo><mi>k</mi><mi>m</mi><msubsup><mi>v</mi><mn>0</mn><mn>2</mn></msubsup></msqrt><mo>−</mo><msub><mi>F</mi><mi>t</mi></msub></mrow><mi>k</mi></mfrac>" },
-        Equation { number: "4.42", mathml: "<mtext>viscous:</mtext><mspace width=\"0.5em\"/><mover><mi>x</mi><mo>¨</mo></mover><mo>+</mo><mn>2</mn><mi>N</mi><mover><mi>x</mi><mo>˙</mo></mover><mo>+</mo><msup><mi>ω</mi><mn>2</mn></msup><mi>x</mi><mo>=</mo><mn>0</mn><mo>,</mo><mspace width=\"1em\"/><mi>N</mi><mo>=</mo><mfrac><mi>b</mi><mrow><mn>2</mn><mi>m</mi></mrow></mfrac><mo>,</mo><mspace width=\"1em\"/><mi>δ</mi><mo>=</mo><mfrac><mi>N</mi><mi>ω</mi></mfrac>" },
-        Equation { number: "4.45, t_b*", mathml: "<mi>x</mi><mo>(</mo><mi>t</mi><mo>)</mo><mo>=</mo><mfrac><msub><mi>v</mi><mn>0</mn></msub><msub><mi>ω</mi><mn>1</mn></msub></mfrac><msup><mi>e</mi><mrow><mo>−</mo><mi>N</mi><mi>t</mi></mrow></msup><mi>sin</mi><msub><mi>ω</mi><mn>1</mn></msub><mi>t</mi><mo>,</mo><mspace width=\"1em\"/><msub><mi>t</mi><mi>b</mi></msub><mo>=</mo><mfrac><mrow><mi>arctan</mi><mo>(</mo><msub><mi>ω</mi><mn>1</mn></msub><mo>/</mo><mi>N</mi><mo>)</mo></mrow><msub><mi>ω</mi><mn>1</mn></msub></mfrac>" },
-        Equation { number: "4.54*", mathml: "<mtext>quadratic:</mtext><mspace width=\"0.5em\"/><mover><mi>x</mi><mo>¨</mo></mover><mo>+</mo><mfrac><mn>1</mn><mn>2</mn></mfrac><mi>R</mi><mover><mi>x</mi><mo>˙</mo></mover><mo>|</mo><mover><mi>x</mi><mo>˙</mo></mover><mo>|</mo><mo>+</mo><msup><mi>ω</mi><mn>2</mn></msup><mi>x</mi><mo>=</mo><mn>0</mn>" },
-        Equation { number: "4.57*–4.60*", mathml: "<msup><mover><mi>x</mi><mo>˙</mo></mover><mn>2</mn></msup><mo>=</mo><mrow><mo>(</mo><msubsup><mi>v</mi><mn>0</mn><mn>2</mn></msubsup><mo>−</mo><mfrac><mrow><mn>2</mn><msup><mi>ω</mi><mn>2</mn></msup></mrow><msup><mi>R</mi><mn>2</mn></msup></mfrac><mo>)</mo></mrow><msup><mi>e</mi><mrow><mo>−</mo><mi>R</mi><mi>x</mi></mrow></msup><mo>+</mo><mfrac><mrow><mn>2</mn><msup><mi>ω</mi><mn>2</mn></msup></mrow><msup><mi>R</mi><mn>2</mn></msup></mfrac><mo>(</mo><mn>1</mn><mo>−</mo><mi>R</mi><mi>x</mi><mo>)</mo><mo>,</mo><mspace width=\"1em\"/><msub><mi>x</mi><mi>b</mi></msub><mo>=</mo><mfrac><mrow><mn>1</mn><mo>+</mo><msub><mi>W</mi><mn>0</mn></msub><mo>(</mo><mo>(</mo><mi>β</mi><mo>−</mo><mn>1</mn><mo>)</mo><mo>/</mo><mi>e</mi><mo>)</mo></mrow><mi>R</mi></mfrac><mo>,</mo><mspace width=\"0.5em\"/><mi>β</mi><mo>=</mo><mfrac><mrow><msup><mi>R</mi><mn>2</mn></msup><msubsup><mi>v</mi><mn>0</mn><mn>2</mn></msubsup></mrow><mrow><mn>2</mn><msup><mi>ω</mi><mn>2</mn></msup></mrow></mfrac>" },
-        Equation { number: "4.11", mathml: "<mtext>CFE</mtext><mo>=</mo><mfrac><mrow><msub><mi>E</mi><mtext>kin</mtext></msub><mo>/</mo><msub><mi>x</mi><mi>b</mi></msub></mrow><msub><mi>F</mi><mtext>max</mtext></msub></mfrac><mo>,</mo><mspace width=\"1em\"/><mfrac><msub><mi>E</mi><mrow><mtext>kin</mtext><mo>,</mo><mi>v</mi></mrow></msub><msub><mi>E</mi><mrow><mtext>kin</mtext><mo>,</mo><mn>0</mn></mrow></msub></mfrac><mo>=</mo><msup><mrow><mo>(</mo><mfrac><mi>v</mi><msub><mi>v</mi><mn>0</mn></msub></mfrac><mo>)</mo></mrow><mn>2</mn></msup><mspace width=\"0.5em\"/><mtext>(4.62)</mtext>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+(4.7–4.8)   [case = constant-force] "constant force:" t_b = m*v0/F_t; x_b = m*v0^2/(2*F_t)
+(4.19–4.22) [case = spring] "spring:" t_b = pi/(2*omega); x_b = v0/omega; F_max = v0*sqrt(m*k)
+(4.35*)     [case = spring-friction] "spring + friction:" x_at = v0/omega*sin(omega*t) - F_t/k*(1 - cos(omega*t))
+            when t <= t_b
+(4.37*–4.38*) [case = spring-friction] t_b = 1/omega*atan(m*omega*v0/F_t); x_b = (sqrt(F_t^2 + k*m*v0^2) - F_t)/k
+(4.42)      [case = spring-viscous] "viscous:" x'' + 2*N*x' + omega^2*x = 0 ! implicit
+            ; N = b/(2*m); zeta = N/omega
+(4.45, t_b*) [case = spring-viscous] x_at = v0/omega_d*exp(-N*t)*sin(omega_d*t) when regime = under and t <= t_b
+            ; t_b = atan(omega_d//N)/omega_d when regime = under
+(4.54*)     [case = spring-quadratic] "quadratic:" x'' + 1/2*R*x'*abs(x') + omega^2*x = 0 ! ode -> t_b
+(4.57*–4.60*) [case = spring-quadratic] x'^2 = (v0^2 - 2*omega^2/R^2)*exp(-R*x) + 2*omega^2/R^2*(1 - R*x) ! plot
+            ; x_b = (1 + W0((beta - 1)//exp(1)))/R; beta = R^2*v0^2/(2*omega^2)
+(4.11)      CFE = (E_kin//x_b)/F_max
+(4.62)      `E_kin,v`/`E_kin,0` = (v//v0)^2 ! plot
+"#,
     inputs: &[
-        Input::choice("case", &["constant-force", "spring", "spring-friction", "spring-viscous", "spring-quadratic"], "spring"),
+        Input::choice(
+            "case",
+            &[
+                "constant-force",
+                "spring",
+                "spring-friction",
+                "spring-viscous",
+                "spring-quadratic",
+            ],
+            "spring",
+        ),
         Input::number("m", "m", Quantity::Mass, "1000", "kg").positive(),
         Input::number("v0", "v₀", Quantity::Velocity, "10", "km/h").positive(),
         // F_t = 0 is the spring alone in the spring-friction case; the constant-force
         // case's physics rejects it at this field.
-        Input::number("F_t", "F_t", Quantity::Force, "20", "kN").non_negative().when("case", WITH_FORCE),
-        Input::number("k", "k", Quantity::Stiffness, "500", "N/mm").positive().when("case", WITH_SPRING),
-        Input::number("b", "b", Quantity::Damping, "20", "kN·s/m").non_negative().when("case", &["spring-viscous"]),
-        Input::number("R", "R", Quantity::InverseLength, "1.5", "1/m").non_negative().when("case", &["spring-quadratic"]),
+        Input::number("F_t", "F_t", Quantity::Force, "20", "kN")
+            .non_negative()
+            .when("case", WITH_FORCE),
+        Input::number("k", "k", Quantity::Stiffness, "500", "N/mm")
+            .positive()
+            .when("case", WITH_SPRING),
+        Input::number("b", "b", Quantity::Damping, "20", "kN·s/m")
+            .non_negative()
+            .when("case", &["spring-viscous"]),
+        Input::number("R", "R", Quantity::InverseLength, "1.5", "1/m")
+            .non_negative()
+            .when("case", &["spring-quadratic"]),
         Input::number("t", "t", Quantity::Time, "30", "ms").non_negative(),
         Input::choice("limit", &["force", "deceleration"], "force"),
         Input::number("F_allow", "F_allow", Quantity::Force, "50", "kN")
@@ -86,11 +109,27 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["x-t", "v-t", "a-t", "F-t", "F-x", "v-x", "energy"],
     presets: &[
-        Preset { id: "buffer-stop", values: "case=constant-force&m=400 t&v0=10 km/h&F_t=1 MN&t=1 s&F_allow=1.5 MN&x_allow=1 m" },
-        Preset { id: "bumper", values: "case=spring&m=1000&v0=10 km/h&k=500 N/mm&t=30 ms" },
-        Preset { id: "friction", values: "case=spring-friction&m=1000&v0=10 km/h&k=500 N/mm&F_t=20 kN&t=30 ms" },
-        Preset { id: "viscous", values: "case=spring-viscous&m=1000&v0=10 km/h&k=500 N/mm&b=30 kN·s/m&t=30 ms" },
-        Preset { id: "quadratic", values: "case=spring-quadratic&m=900&v0=4 m/s&k=300 N/mm&R=1.5&t=20 ms" },
+        Preset {
+            id: "buffer-stop",
+            values:
+                "case=constant-force&m=400 t&v0=10 km/h&F_t=1 MN&t=1 s&F_allow=1.5 MN&x_allow=1 m",
+        },
+        Preset {
+            id: "bumper",
+            values: "case=spring&m=1000&v0=10 km/h&k=500 N/mm&t=30 ms",
+        },
+        Preset {
+            id: "friction",
+            values: "case=spring-friction&m=1000&v0=10 km/h&k=500 N/mm&F_t=20 kN&t=30 ms",
+        },
+        Preset {
+            id: "viscous",
+            values: "case=spring-viscous&m=1000&v0=10 km/h&k=500 N/mm&b=30 kN·s/m&t=30 ms",
+        },
+        Preset {
+            id: "quadratic",
+            values: "case=spring-quadratic&m=900&v0=4 m/s&k=300 N/mm&R=1.5&t=20 ms",
+        },
     ],
     compute,
 };

@@ -2,7 +2,7 @@
 //! given distance with the lowest peak force.
 
 use crate::message::Label;
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::stopping::{compare, ProfileKind};
 use crate::plot::{sample, Axis, Plot, Series};
 use crate::units::Quantity;
@@ -11,11 +11,11 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "stopping-compare",
     chapter: 4,
     section: "4.1",
-    equations: &[
-        Equation { number: "4.11", mathml: "<msub><mi>η</mi><mi>F</mi></msub><mo>=</mo><mtext>CFE</mtext><mo>=</mo><mfrac><msub><mi>F</mi><mtext>mean</mtext></msub><msub><mi>F</mi><mtext>max</mtext></msub></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>F</mi><mtext>mean</mtext></msub><mo>=</mo><mfrac><msub><mi>E</mi><mtext>kin</mtext></msub><msub><mi>x</mi><mi>b</mi></msub></mfrac>" },
-        Equation { number: "", mathml: "<munderover><mo>∫</mo><mn>0</mn><msub><mi>x</mi><mi>b</mi></msub></munderover><mi>F</mi><mo>(</mo><mi>x</mi><mo>)</mo><mi>d</mi><mi>x</mi><mo>=</mo><mfrac><mn>1</mn><mn>2</mn></mfrac><mi>m</mi><msubsup><mi>v</mi><mn>0</mn><mn>2</mn></msubsup><mo>,</mo><mspace width=\"1em\"/><mfrac><mrow><mi>v</mi><mo>(</mo><mi>x</mi><mo>)</mo></mrow><msub><mi>v</mi><mn>0</mn></msub></mfrac><mo>=</mo><msqrt><mn>1</mn><mo>−</mo><mfrac><mrow><msubsup><mo>∫</mo><mn>0</mn><mi>x</mi></msubsup><mi>F</mi><mi>d</mi><mi>x</mi></mrow><msub><mi>E</mi><mtext>kin</mtext></msub></mfrac></msqrt>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+(4.11) `η_F` = CFE_$ = F_mean/F_max_$ for $ = constant|falling|spring|square; F_mean[kN] = E_kin/x_b
+()     int(F(x), x, 0, x_b) = 1/2*m*v0^2 ! plot; v(x)/v0 = sqrt(1 - int(F, x, 0, x)/E_kin) ! plot
+"#,
     inputs: &[
         Input::number("m", "m", Quantity::Mass, "1000", "kg").positive(),
         Input::number("v0", "v₀", Quantity::Velocity, "10", "km/h").positive(),
@@ -37,8 +37,14 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["forces", "velocities"],
     presets: &[
-        Preset { id: "car-10kmh", values: "m=1000&v0=10 km/h&x_b=124.2 mm" },
-        Preset { id: "train", values: "m=400 t&v0=15 km/h&x_b=1.5 m" },
+        Preset {
+            id: "car-10kmh",
+            values: "m=1000&v0=10 km/h&x_b=124.2 mm",
+        },
+        Preset {
+            id: "train",
+            values: "m=400 t&v0=15 km/h&x_b=1.5 m",
+        },
     ],
     compute,
 };
