@@ -107,6 +107,21 @@ const CASES = [
     values: ['29', '31'],
     target: { latency: 8 },
   },
+  // The same pages with the formulas' working shown (work=1, #26): what it adds per input.
+  {
+    name: 'spring-impact/work',
+    query: 'c=spring-impact&work=1',
+    input: 'k',
+    values: ['480', '520'],
+    target: { latency: 8, busy: 4 },
+  },
+  {
+    name: 'forced-vibration/work',
+    query: 'c=forced-vibration&work=1',
+    input: 'Omega',
+    values: ['29', '31'],
+    target: { latency: 8 },
+  },
   // A 200-DOF chain: edit → eigen-solve → redraw.
   {
     name: 'modes/200-dof',

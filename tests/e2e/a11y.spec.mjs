@@ -176,6 +176,7 @@ describe('contrast', () => {
     ['index', ''],
     ['calculator with notes and an invalid input', 'c=spring-impact&k=-1'],
     ['link notice', 'c=restitution&nonsense=1'],
+    ['formulas with their working', 'c=stopping&case=spring-quadratic&work=1'],
   ]) {
     test(`all visible text passes WCAG AA: ${what}`, async () => {
       await h.open(query);
