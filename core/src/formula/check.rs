@@ -16,7 +16,7 @@ const ONE: Dims = [0.0; 7];
 /// The dimension of a quantity.
 pub fn dims_of(q: Quantity) -> Dims {
     match q.dims() {
-        Some(d) => d.map(f64::from),
+        Some(d) => d.0.map(f64::from),
         // Pa·√m and m/N^(2/3), the two with fractional exponents.
         None if q == Quantity::StressIntensity => [1.0, -0.5, -2.0, 0.0, 0.0, 0.0, 0.0],
         None => [-2.0 / 3.0, 1.0 / 3.0, 4.0 / 3.0, 0.0, 0.0, 0.0, 0.0],
