@@ -3,9 +3,7 @@
 //! stress along the bar, the x–t diagram and the book's criterion.
 
 use crate::message::{message, Label};
-use crate::model::{
-    Bound, CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values,
-};
+use crate::model::{Bound, CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::waves::{bar_impact, BarImpact, FarEnd, MAX_ROUND_TRIPS};
 use crate::plot::{Animation, Axis, Cursor, Marker, Plot, Series};
 use crate::units::{measure, Quantity};
@@ -16,26 +14,33 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "bar-impact",
     chapter: 3,
     section: "3.1–3.2",
-    equations: &[
-        Equation { number: "3.4", mathml: "<msub><mi>σ</mi><mn>0</mn></msub><mo>=</mo><msub><mi>v</mi><mn>0</mn></msub><msqrt><mi>E</mi><mi>ρ</mi></msqrt><mo>=</mo><mi>ρ</mi><mi>c</mi><msub><mi>v</mi><mn>0</mn></msub>" },
-        Equation { number: "3.6", mathml: "<mi>M</mi><mfrac><mrow><mi>d</mi><mi>V</mi></mrow><mrow><mi>d</mi><mi>t</mi></mrow></mfrac><mo>=</mo><mo>−</mo><mi>S</mi><mi>σ</mi><mo>(</mo><mn>0</mn><mo>,</mo><mi>t</mi><mo>)</mo>" },
-        Equation { number: "3.9", mathml: "<mi>σ</mi><mo>(</mo><mn>0</mn><mo>,</mo><mi>t</mi><mo>)</mo><mo>=</mo><msub><mi>σ</mi><mn>0</mn></msub><msup><mi>e</mi><mrow><mo>−</mo><mi>α</mi><mi>t</mi></mrow></msup><mo>,</mo><mspace width=\"0.5em\"/><mi>α</mi><mo>=</mo><mfrac><mrow><mi>S</mi><mi>ρ</mi><mi>c</mi></mrow><mi>M</mi></mfrac><mo>,</mo><mspace width=\"0.5em\"/><mn>0</mn><mo>≤</mo><mi>t</mi><mo>&lt;</mo><mn>2</mn><mi>L</mi><mo>/</mo><mi>c</mi>" },
-        Equation { number: "", mathml: "<mi>σ</mi><mo>(</mo><mi>x</mi><mo>,</mo><mi>t</mi><mo>)</mo><mo>=</mo><mi>f</mi><mo>(</mo><mi>t</mi><mo>−</mo><mi>x</mi><mo>/</mo><mi>c</mi><mo>)</mo><mo>+</mo><mi>r</mi><mspace width=\"0.2em\"/><mi>f</mi><mo>(</mo><mi>t</mi><mo>+</mo><mi>x</mi><mo>/</mo><mi>c</mi><mo>−</mo><mi>T</mi><mo>)</mo><mo>,</mo><mspace width=\"0.5em\"/><mi>T</mi><mo>=</mo><mn>2</mn><mi>L</mi><mo>/</mo><mi>c</mi><mo>,</mo><mspace width=\"0.5em\"/><mi>r</mi><mo>=</mo><mo>±</mo><mn>1</mn>" },
-        Equation { number: "", mathml: "<mi>f</mi><mo>(</mo><mi>n</mi><mi>T</mi><mo>+</mo><mi>τ</mi><mo>)</mo><mo>=</mo><msup><mi>e</mi><mrow><mo>−</mo><mi>α</mi><mi>τ</mi></mrow></msup><msub><mi>P</mi><mi>n</mi></msub><mo>(</mo><mi>τ</mi><mo>)</mo><mo>,</mo><mspace width=\"0.5em\"/><msubsup><mi>P</mi><mi>n</mi><mo>′</mo></msubsup><mo>=</mo><mi>r</mi><mo>(</mo><msubsup><mi>P</mi><mrow><mi>n</mi><mo>−</mo><mn>1</mn></mrow><mo>′</mo></msubsup><mo>−</mo><mn>2</mn><mi>α</mi><msub><mi>P</mi><mrow><mi>n</mi><mo>−</mo><mn>1</mn></mrow></msub><mo>)</mo>" },
-        Equation { number: "", mathml: "<mi>M</mi><mo>=</mo><mi>∞</mi><mo>,</mo><mspace width=\"0.3em\"/><mtext>fixed end:</mtext><mspace width=\"0.5em\"/><mi>σ</mi><mo>(</mo><mn>0</mn><mo>,</mo><mi>t</mi><mo>)</mo><mo>=</mo><mo>(</mo><mn>2</mn><mi>n</mi><mo>+</mo><mn>1</mn><mo>)</mo><msub><mi>σ</mi><mn>0</mn></msub><mo>,</mo><mspace width=\"0.5em\"/><mi>n</mi><mi>T</mi><mo>≤</mo><mi>t</mi><mo>&lt;</mo><mo>(</mo><mi>n</mi><mo>+</mo><mn>1</mn><mo>)</mo><mi>T</mi>" },
-        Equation { number: "", mathml: "<mtext>quasistatic:</mtext><mspace width=\"0.5em\"/><msub><mi>σ</mi><mtext>qs</mtext></msub><mo>=</mo><msub><mi>v</mi><mn>0</mn></msub><msqrt><mfrac><mrow><mi>E</mi><mi>M</mi></mrow><mrow><mi>S</mi><mi>L</mi></mrow></mfrac></msqrt><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>t</mi><mtext>qs</mtext></msub><mo>=</mo><mi>π</mi><msqrt><mfrac><mrow><mi>M</mi><mi>L</mi></mrow><mrow><mi>E</mi><mi>S</mi></mrow></mfrac></msqrt>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+(3.4)  sigma0 = v0*sqrt(E*rho) = rho*c*v0
+(3.6)  M*V' = -S*sigma(0, t) ! implicit
+(3.9)  sigma_at = sigma0*exp(-alpha*t) if t < T; alpha = S*rho*c/M
+()     sigma(x, t) = f(t - x//c) + r*f(t + x//c - T) ! plot; T = 2*L//c
+       ; r = 1 when end = fixed; r = -1 when end = free
+()     f(n*T + tau) = exp(-alpha*tau)*P_n(tau) ! plot; `P′_n` = r*(`P′_n−1` - 2*alpha*`P_n−1`) ! plot
+()     [M = inf and end = fixed] "fixed end:" sigma(0, t) = (2*n + 1)*sigma0 ! plot
+()     [end = fixed and M != inf] "quasistatic:" sigma_quasistatic = v0*sqrt(E*M/(S*L))
+       ; t_quasistatic = pi*sqrt(M*L/(E*S))
+"#,
     inputs: &[
         Input::number("E", "E", Quantity::Pressure, "210", "GPa").positive(),
         Input::number("rho", "ρ", Quantity::Density, "7850", "kg/m³").positive(),
         Input::number("S", "S", Quantity::Area, "1", "cm²").positive(),
         Input::number("L", "L", Quantity::Length, "1", "m").positive(),
-        Input::number("M", "M", Quantity::Mass, "3.925", "kg").positive().or_massive(),
+        Input::number("M", "M", Quantity::Mass, "3.925", "kg")
+            .positive()
+            .or_massive(),
         Input::number("v0", "v₀", Quantity::Velocity, "1", "m/s").positive(),
         Input::choice("end", &["fixed", "free"], "fixed"),
-        Input::number("R_t", "R_t", Quantity::Pressure, "20", "MPa").positive().when("end", FREE),
-        Input::number("window", "n", Quantity::Dimensionless, "6", "").bounds(Bound::Inclusive(1.0), Bound::Inclusive(400.0)),
+        Input::number("R_t", "R_t", Quantity::Pressure, "20", "MPa")
+            .positive()
+            .when("end", FREE),
+        Input::number("window", "n", Quantity::Dimensionless, "6", "")
+            .bounds(Bound::Inclusive(1.0), Bound::Inclusive(400.0)),
         Input::number("t", "t", Quantity::Time, "0.25", "ms").non_negative(),
     ],
     outputs: &[
@@ -61,11 +66,27 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["staircase", "profile", "x-t"],
     presets: &[
-        Preset { id: "a4-example", values: "E=210 GPa&rho=7850&S=1 cm²&L=1&M=3.925&v0=1&end=fixed&window=6&t=0.25 ms" },
-        Preset { id: "massive", values: "E=210 GPa&rho=7850&S=1 cm²&L=1&M=inf&v0=1&end=fixed&window=5&t=0.5 ms" },
-        Preset { id: "heavy", values: "E=210 GPa&rho=7850&S=1 cm²&L=1&M=39.25&v0=1&end=fixed&window=14&t=2 ms" },
-        Preset { id: "light", values: "E=210 GPa&rho=7850&S=1 cm²&L=1&M=0.3925&v0=1&end=fixed&window=3&t=0.1 ms" },
-        Preset { id: "concrete-spall", values: "E=44 GPa&rho=1950&S=100 cm²&L=1&M=10&v0=2&end=free&R_t=3 MPa&window=3&t=0.3 ms" },
+        Preset {
+            id: "a4-example",
+            values: "E=210 GPa&rho=7850&S=1 cm²&L=1&M=3.925&v0=1&end=fixed&window=6&t=0.25 ms",
+        },
+        Preset {
+            id: "massive",
+            values: "E=210 GPa&rho=7850&S=1 cm²&L=1&M=inf&v0=1&end=fixed&window=5&t=0.5 ms",
+        },
+        Preset {
+            id: "heavy",
+            values: "E=210 GPa&rho=7850&S=1 cm²&L=1&M=39.25&v0=1&end=fixed&window=14&t=2 ms",
+        },
+        Preset {
+            id: "light",
+            values: "E=210 GPa&rho=7850&S=1 cm²&L=1&M=0.3925&v0=1&end=fixed&window=3&t=0.1 ms",
+        },
+        Preset {
+            id: "concrete-spall",
+            values:
+                "E=44 GPa&rho=1950&S=100 cm²&L=1&M=10&v0=2&end=free&R_t=3 MPa&window=3&t=0.3 ms",
+        },
     ],
     compute,
 };

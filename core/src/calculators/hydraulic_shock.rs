@@ -1,7 +1,7 @@
 //! Sec. 3.5: hydraulic shock at a valve closing the end of a pipe.
 
 use crate::message::{Label, MessageArg};
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::waves::hydraulic_shock;
 use crate::plot::{Axis, Marker, Plot, Series};
 use crate::units::Quantity;
@@ -10,13 +10,13 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "hydraulic-shock",
     chapter: 3,
     section: "3.5",
-    equations: &[
-        Equation { number: "3.13", mathml: "<msub><mi>c</mi><mi>h</mi></msub><mo>=</mo><msqrt><mfrac><mi>K</mi><mi>ρ</mi></mfrac></msqrt>" },
-        Equation { number: "3.14", mathml: "<msub><mi>p</mi><mi>h</mi></msub><mo>=</mo><msub><mi>v</mi><mn>0</mn></msub><msqrt><mi>ρ</mi><mi>K</mi></msqrt>" },
-        Equation { number: "", mathml: "<msub><mi>p</mi><mtext>max</mtext></msub><mo>=</mo><msub><mi>p</mi><mi>h</mi></msub><mo>·</mo><mo>min</mo><mo>(</mo><mn>1</mn><mo>,</mo><mfrac><mrow><mn>2</mn><mi>L</mi></mrow><mrow><msub><mi>c</mi><mi>h</mi></msub><msub><mi>t</mi><mtext>close</mtext></msub></mrow></mfrac><mo>)</mo>" },
-        Equation { number: "", mathml: "<mi>p</mi><mo>(</mo><mi>t</mi><mo>)</mo><mo>=</mo><mi>ρ</mi><msub><mi>c</mi><mi>h</mi></msub><mo>[</mo><mi>Δ</mi><mi>v</mi><mo>(</mo><mi>t</mi><mo>)</mo><mo>+</mo><mn>2</mn><munder><mo>∑</mo><mrow><mi>k</mi><mo>≥</mo><mn>1</mn></mrow></munder><msup><mrow><mo>(</mo><mo>−</mo><mn>1</mn><mo>)</mo></mrow><mi>k</mi></msup><mi>Δ</mi><mi>v</mi><mo>(</mo><mi>t</mi><mo>−</mo><mi>k</mi><mo>·</mo><mn>2</mn><mi>L</mi><mo>/</mo><msub><mi>c</mi><mi>h</mi></msub><mo>)</mo><mo>]</mo>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+(3.13) c_h = sqrt(K/rho)
+(3.14) p_h = v0*sqrt(rho*K)
+()     p_max = p_h*min(1, 2*L_pipe/(c_h*t_close))
+()     p(t) = rho*c_h*(Δv(t) + 2*Σ_k((-1)^k*Δv(t - k*t_reflect))) ! plot
+"#,
     inputs: &[
         Input::number("K", "K", Quantity::Pressure, "2.1", "GPa").positive(),
         Input::number("rho", "ρ", Quantity::Density, "1000", "kg/m³").positive(),
@@ -33,9 +33,18 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["valve-pressure"],
     presets: &[
-        Preset { id: "water-sudden", values: "K=2.1 GPa&rho=1000&v0=2&L_pipe=500&t_close=0" },
-        Preset { id: "water-gradual", values: "K=2.1 GPa&rho=1000&v0=2&L_pipe=500&t_close=3 s" },
-        Preset { id: "oil", values: "K=1.5 GPa&rho=870&v0=5&L_pipe=10&t_close=5 ms" },
+        Preset {
+            id: "water-sudden",
+            values: "K=2.1 GPa&rho=1000&v0=2&L_pipe=500&t_close=0",
+        },
+        Preset {
+            id: "water-gradual",
+            values: "K=2.1 GPa&rho=1000&v0=2&L_pipe=500&t_close=3 s",
+        },
+        Preset {
+            id: "oil",
+            values: "K=1.5 GPa&rho=870&v0=5&L_pipe=10&t_close=5 ms",
+        },
     ],
     compute,
 };

@@ -2,7 +2,7 @@
 //! the pendulum impact test (Eqs. (5.5)–(5.7)), with the demands quoted there.
 
 use crate::message::message;
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::materials::{material_tests, DUCTILITY_DEMANDED, STRENGTH_RATIO_DEMANDED};
 use crate::physics::{positive, reaches};
 use crate::units::{measure, Quantity};
@@ -11,12 +11,12 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "material-tests",
     chapter: 5,
     section: "5.2",
-    equations: &[
-        Equation { number: "5.5", mathml: "<mi>A</mi><mo>=</mo><mfrac><mrow><msub><mi>L</mi><mi>u</mi></msub><mo>−</mo><msub><mi>L</mi><mn>0</mn></msub></mrow><msub><mi>L</mi><mn>0</mn></msub></mfrac>" },
-        Equation { number: "5.6", mathml: "<mi>Z</mi><mo>=</mo><mfrac><mrow><msub><mi>S</mi><mn>0</mn></msub><mo>−</mo><msub><mi>S</mi><mi>u</mi></msub></mrow><msub><mi>S</mi><mn>0</mn></msub></mfrac>" },
-        Equation { number: "5.7", mathml: "<mi>K</mi><mi>C</mi><mo>=</mo><mfrac><mi>K</mi><msub><mi>S</mi><mn>0</mn></msub></mfrac><mspace width=\"0.5em\"/><mo>(</mo><mtext>J/cm²</mtext><mo>)</mo>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+(5.5) A = (Lu - L0)/L0
+(5.6) Z = (S0 - Su)/S0
+(5.7) KC = K/S_notch
+"#,
     inputs: &[
         Input::number("L0", "L_0", Quantity::Length, "50", "mm").positive(),
         Input::number("Lu", "L_u", Quantity::Length, "63", "mm").positive(),

@@ -1,7 +1,7 @@
 //! Sec. 5.7: a notch raises the stress α times and lowers the nominal
 //! strength of a brittle part α times (Eqs. (5.20)–(5.21)).
 
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::fracture::notch;
 use crate::physics::reaches;
 use crate::units::Quantity;
@@ -10,11 +10,11 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "notch",
     chapter: 5,
     section: "5.7",
-    equations: &[
-        Equation { number: "5.20", mathml: "<msub><mi>σ</mi><mtext>max</mtext></msub><mo>=</mo><mi>α</mi><msub><mi>σ</mi><mtext>nom</mtext></msub>" },
-        Equation { number: "5.21", mathml: "<msub><mi>σ</mi><mtext>nom</mtext></msub><mo>=</mo><mfrac><msub><mi>σ</mi><mi>p</mi></msub><mi>α</mi></mfrac>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+(5.20) sigma_max = alpha*sigma_nom
+(5.21) sigma_nom_fail = sigma_p/alpha
+"#,
     inputs: &[
         Input::number("alpha", "α", Quantity::Dimensionless, "3", "").positive(),
         Input::number("sigma_nom", "σ_nom", Quantity::Pressure, "40", "MPa").non_negative(),
@@ -26,9 +26,10 @@ pub static CALCULATOR: Calculator = Calculator {
         Output::text("fails", "σ_max ≥ σ_p"),
     ],
     plots: &[],
-    presets: &[
-        Preset { id: "hole", values: "alpha=3&sigma_nom=40 MPa&sigma_p=100 MPa" },
-    ],
+    presets: &[Preset {
+        id: "hole",
+        values: "alpha=3&sigma_nom=40 MPa&sigma_p=100 MPa",
+    }],
     compute,
 };
 

@@ -2,9 +2,7 @@
 //! the first instant of an impact and the transit times of a bar.
 
 use crate::message::{message, Label};
-use crate::model::{
-    Bound, CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values,
-};
+use crate::model::{Bound, CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::waves::{c1_over_c, wave_speeds};
 use crate::plot::{sample, Axis, Marker, Plot, Series};
 use crate::units::Quantity;
@@ -13,21 +11,24 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "wave-speeds",
     chapter: 3,
     section: "3.1, 3.3–3.4",
-    equations: &[
-        Equation { number: "3.3", mathml: "<mi>c</mi><mo>=</mo><msqrt><mfrac><mi>E</mi><mi>ρ</mi></mfrac></msqrt>" },
-        Equation { number: "3.4", mathml: "<msub><mi>σ</mi><mn>0</mn></msub><mo>=</mo><mi>E</mi><mfrac><msub><mi>v</mi><mn>0</mn></msub><mi>c</mi></mfrac><mo>=</mo><msub><mi>v</mi><mn>0</mn></msub><msqrt><mi>E</mi><mi>ρ</mi></msqrt>" },
-        Equation { number: "3.5", mathml: "<mi>Δ</mi><mi>t</mi><mo>=</mo><mi>L</mi><mo>/</mo><mi>c</mi>" },
-        Equation { number: "3.10", mathml: "<msub><mi>c</mi><mn>1</mn></msub><mo>=</mo><msqrt><mfrac><mrow><mi>E</mi><mo>(</mo><mn>1</mn><mo>−</mo><mi>μ</mi><mo>)</mo></mrow><mrow><mo>(</mo><mn>1</mn><mo>+</mo><mi>μ</mi><mo>)</mo><mo>(</mo><mn>1</mn><mo>−</mo><mn>2</mn><mi>μ</mi><mo>)</mo><mi>ρ</mi></mrow></mfrac></msqrt>" },
-        Equation { number: "3.11", mathml: "<msub><mi>c</mi><mn>2</mn></msub><mo>=</mo><msqrt><mfrac><mi>G</mi><mi>ρ</mi></mfrac></msqrt><mo>,</mo><mspace width=\"1em\"/><mi>G</mi><mo>=</mo><mfrac><mi>E</mi><mrow><mn>2</mn><mo>(</mo><mn>1</mn><mo>+</mo><mi>μ</mi><mo>)</mo></mrow></mfrac>" },
-        Equation { number: "3.12", mathml: "<msub><mi>c</mi><mtext>pl</mtext></msub><mo>=</mo><msqrt><mfrac><msub><mi>E</mi><mtext>pl</mtext></msub><mi>ρ</mi></mfrac></msqrt>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+(3.3)  c = sqrt(E/rho)
+(3.4)  sigma0 = E*v0/c = v0*sqrt(E*rho)
+(3.5)  Delta_t[µs] = L//c
+(3.10) c1 = sqrt(E*(1 - mu)/((1 + mu)*(1 - 2*mu)*rho))
+(3.11) c2 = sqrt(G/rho) when shear = given; c2 = sqrt(E/(2*(1 + mu)*rho)) when shear = from-mu
+(3.12) c_pl = sqrt(E_pl/rho)
+"#,
     inputs: &[
         Input::number("E", "E", Quantity::Pressure, "210", "GPa").positive(),
         Input::number("rho", "ρ", Quantity::Density, "7850", "kg/m³").positive(),
-        Input::number("mu", "μ", Quantity::Dimensionless, "0.3", "").bounds(Bound::Exclusive(-1.0), Bound::Exclusive(0.5)),
+        Input::number("mu", "μ", Quantity::Dimensionless, "0.3", "")
+            .bounds(Bound::Exclusive(-1.0), Bound::Exclusive(0.5)),
         Input::choice("shear", &["from-mu", "given"], "from-mu"),
-        Input::number("G", "G", Quantity::Pressure, "80", "GPa").positive().when("shear", &["given"]),
+        Input::number("G", "G", Quantity::Pressure, "80", "GPa")
+            .positive()
+            .when("shear", &["given"]),
         Input::number("E_pl", "E_pl", Quantity::Pressure, "2.1", "GPa").non_negative(),
         Input::number("v0", "v₀", Quantity::Velocity, "1", "m/s").non_negative(),
         Input::number("L", "L", Quantity::Length, "1", "m").positive(),
@@ -44,10 +45,26 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["c1-over-c"],
     presets: &[
-        Preset { id: "steel", values: "E=210 GPa&rho=7850&mu=0.3&E_pl=2.1 GPa&L=1" },
-        Preset { id: "concrete", values: "E=44 GPa&rho=1950&mu=0.2&E_pl=0&L=1" },
-        Preset { id: "aluminium", values: "E=70 GPa&rho=2700&mu=0.33&E_pl=0.7 GPa&L=1" },
-        Preset { id: "mu-0.45", values: "E=210 GPa&rho=7850&mu=0.45&E_pl=2.1 GPa&L=1" },
+        Preset {
+            id: "steel",
+            values: "E=210 GPa&rho=7850&mu=0.3&E_pl=2.1 GPa&L=1",
+        },
+        Preset {
+            id: "concrete",
+            values: "E=44 GPa&rho=1950&mu=0.2&E_pl=0&L=1",
+        },
+        Preset {
+            id: "aluminium",
+            values: "E=70 GPa&rho=2700&mu=0.33&E_pl=0.7 GPa&L=1",
+        },
+        Preset {
+            id: "mu-0.45",
+            values: "E=210 GPa&rho=7850&mu=0.45&E_pl=2.1 GPa&L=1",
+        },
+        Preset {
+            id: "steel-g",
+            values: "E=210 GPa&rho=7850&mu=0.3&shear=given&G=81 GPa&E_pl=2.1 GPa&L=1",
+        },
     ],
     compute,
 };
