@@ -159,7 +159,7 @@ fn not_evaluable(cx: &Context, formula: &Formula, units: &Units, working: &mut W
             if let Some(name) = e.as_name() {
                 let has_value = !matches!(cx.source(name), Source::Constant(..) | Source::Unknown)
                     && cx.value(name).is_some();
-                if has_value && !taken.contains(&name) {
+                if has_value && !taken.contains(&name) && !reason.gives.contains(&name) {
                     taken.push(name);
                 }
             }
@@ -981,7 +981,14 @@ impl<'c, 'v> Writer<'c, 'v> {
         });
         let target = result
             .or_else(|| bare(&f.sides[0]).filter(|n| matches!(cx.source(n), Source::Local(_))));
-        for (n, side) in f.sides.iter().enumerate() {
+        // A value stated as a number (K = 0.5) is not repeated as the result.
+        let stated = |e: &Expr| bare(e).is_some() || matches!(e, Expr::Number(_));
+        let sides: Vec<&Expr> = if target.is_some() && f.sides.iter().all(stated) {
+            f.sides.iter().filter(|e| bare(e).is_some()).collect()
+        } else {
+            f.sides.iter().collect()
+        };
+        for (n, side) in sides.into_iter().enumerate() {
             if n > 0 {
                 self.push("<mo>=</mo>");
             }

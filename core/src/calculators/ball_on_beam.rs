@@ -2,9 +2,7 @@
 //! impact energy (Eqs. (5.28)–(5.38), Fig. 5.15).
 
 use crate::message::Label;
-use crate::model::{
-    Bound, CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values,
-};
+use crate::model::{Bound, CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::contact::{
     allowable, ball_on_beam, peak_force, stored_energy, BallBeam, BallBeamImpact,
 };
@@ -25,15 +23,18 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "ball-on-beam",
     chapter: 5,
     section: "5.9",
-    equations: &[
-        Equation { number: "5.28", mathml: "<mi>y</mi><mo>=</mo><mi>F</mi><msub><mi>C</mi><mn>0</mn></msub><mo>=</mo><mfrac><mrow><mi>F</mi><msup><mi>l</mi><mn>3</mn></msup></mrow><mrow><mn>48</mn><mi>E</mi><msub><mi>J</mi><mn>0</mn></msub></mrow></mfrac>" },
-        Equation { number: "5.29", mathml: "<msub><mi>σ</mi><mn>0</mn></msub><mo>=</mo><mfrac><mrow><mi>F</mi><mi>l</mi></mrow><mrow><mn>4</mn><mi>Z</mi></mrow></mfrac>" },
-        Equation { number: "5.31", mathml: "<mi>y</mi><mo>=</mo><msub><mi>C</mi><mtext>cont</mtext></msub><msup><mi>F</mi><mrow><mn>2</mn><mo>/</mo><mn>3</mn></mrow></msup><mo>=</mo><msup><mrow><mo>[</mo><mfrac><mrow><mn>9</mn><msup><mi>F</mi><mn>2</mn></msup></mrow><mrow><mn>16</mn><msub><mi>R</mi><mi>e</mi></msub><msubsup><mi>E</mi><mi>e</mi><mn>2</mn></msubsup></mrow></mfrac><mo>]</mo></mrow><mrow><mn>1</mn><mo>/</mo><mn>3</mn></mrow></msup>" },
-        Equation { number: "5.32", mathml: "<mfrac><mn>1</mn><msub><mi>R</mi><mi>e</mi></msub></mfrac><mo>=</mo><mfrac><mn>1</mn><msub><mi>R</mi><mn>1</mn></msub></mfrac><mo>+</mo><mfrac><mn>1</mn><msub><mi>R</mi><mn>2</mn></msub></mfrac><mo>,</mo><mspace width=\"1em\"/><mfrac><mn>1</mn><msub><mi>E</mi><mi>e</mi></msub></mfrac><mo>=</mo><mfrac><mrow><mn>1</mn><mo>−</mo><msubsup><mi>μ</mi><mn>1</mn><mn>2</mn></msubsup></mrow><msub><mi>E</mi><mn>1</mn></msub></mfrac><mo>+</mo><mfrac><mrow><mn>1</mn><mo>−</mo><msubsup><mi>μ</mi><mn>2</mn><mn>2</mn></msubsup></mrow><msub><mi>E</mi><mn>2</mn></msub></mfrac>" },
-        Equation { number: "5.33–5.34", mathml: "<msub><mi>σ</mi><mtext>cont</mtext></msub><mo>=</mo><mfrac><mrow><mn>1</mn><mo>−</mo><mn>2</mn><mi>μ</mi></mrow><mn>3</mn></mfrac><msub><mi>p</mi><mn>0</mn></msub><mo>,</mo><mspace width=\"1em\"/><msub><mi>p</mi><mn>0</mn></msub><mo>=</mo><mfrac><mrow><mn>3</mn><mi>F</mi></mrow><mrow><mn>2</mn><mi>π</mi><msup><mi>a</mi><mn>2</mn></msup></mrow></mfrac><mo>=</mo><mfrac><mn>1</mn><mi>π</mi></mfrac><msup><mrow><mo>(</mo><mfrac><mrow><mn>6</mn><mi>F</mi><msubsup><mi>E</mi><mi>e</mi><mn>2</mn></msubsup></mrow><msubsup><mi>R</mi><mi>e</mi><mn>2</mn></msubsup></mfrac><mo>)</mo></mrow><mrow><mn>1</mn><mo>/</mo><mn>3</mn></mrow></msup>" },
-        Equation { number: "5.36–5.38", mathml: "<msub><mi>E</mi><mtext>imp</mtext></msub><mo>=</mo><mfrac><mn>1</mn><mn>2</mn></mfrac><mi>m</mi><msubsup><mi>v</mi><mn>0</mn><mn>2</mn></msubsup><mo>=</mo><mfrac><mn>1</mn><mn>2</mn></mfrac><msub><mi>C</mi><mn>0</mn></msub><msup><mi>F</mi><mn>2</mn></msup><mo>+</mo><mfrac><mn>2</mn><mn>5</mn></mfrac><msub><mi>C</mi><mtext>cont</mtext></msub><msup><mi>F</mi><mrow><mn>5</mn><mo>/</mo><mn>3</mn></mrow></msup>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+(5.28) y_bend = F*C0; C0 = l^3/(48*E_beam*J_0) when mode = ball-beam and bending = quasi-static
+       ; J_0[mm⁴] = b*t^3/12 when mode = ball-beam
+(5.29) [mode = ball-beam] sigma_bend = F*l/(4*Z)
+(5.31) y_cont = C_cont*F^(2/3); C_cont = (9/(16*R_e*E_e^2))^(1/3) when mode = ball-beam
+(5.32) [mode = ball-beam] R_e = R_ball "(flat beam)"
+       ; E_e = 1/((1 - mu_beam^2)/E_beam + (1 - mu_ball^2)/E_ball)
+(5.33–5.34) [mode = ball-beam] sigma_cont = (1 - 2*mu_beam)/3*p0
+       ; p0 = 3*F/(2*pi*a^2) = 1/pi*(6*F*E_e^2/R_e^2)^(1/3)
+(5.36–5.38) E_imp = 1/2*m*v0^2 when mode = ball-beam; E_imp = 1/2*C0*F^2 + 2/5*C_cont*F^(5/3)
+"#,
     inputs: &[
         Input::choice("mode", &["ball-beam", "compliances"], "ball-beam"),
         Input::number("m", "m", Quantity::Mass, "32.7563", "g").positive().when("mode", BALL),

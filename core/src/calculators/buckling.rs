@@ -2,7 +2,7 @@
 //! (Eqs. (5.15)–(5.19), end factors of errata A7).
 
 use crate::message::Label;
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::buckling::{deflected_stress, euler, limit_slenderness, Ends};
 use crate::plot::{sample, Axis, Marker, Plot, Series};
 use crate::units::{measure, Quantity};
@@ -12,14 +12,21 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "buckling",
     chapter: 5,
     section: "5.6",
-    equations: &[
-        Equation { number: "5.15–5.16", mathml: "<msub><mi>σ</mi><mi>tl</mi></msub><mo>=</mo><mfrac><mi>F</mi><mi>S</mi></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>σ</mi><mtext>max</mtext></msub><mo>=</mo><msub><mi>σ</mi><mi>tl</mi></msub><mo>+</mo><mfrac><mrow><mi>c</mi><mi>F</mi><mi>d</mi></mrow><mi>Z</mi></mfrac><mo>,</mo><mspace width=\"0.5em\"/><mi>c</mi><mo>=</mo><mn>1</mn><mo>,</mo><mspace width=\"0.3em\"/><mn>0.5</mn><mo>,</mo><mspace width=\"0.3em\"/><mn>1</mn><mo>,</mo><mspace width=\"0.3em\"/><mn>0.7326</mn>" },
-        Equation { number: "5.17", mathml: "<msub><mi>σ</mi><mtext>max</mtext></msub><mo>=</mo><msub><mi>σ</mi><mi>tl</mi></msub><mo>[</mo><mn>1</mn><mo>+</mo><mn>8</mn><mo>(</mo><mi>d</mi><mo>/</mo><mi>D</mi><mo>)</mo><mo>]</mo><mspace width=\"0.5em\"/><mtext>(round bar)</mtext>" },
-        Equation { number: "5.18", mathml: "<msub><mi>F</mi><mi>cr</mi></msub><mo>=</mo><mfrac><mrow><msup><mi>π</mi><mn>2</mn></msup><mi>E</mi><mi>J</mi></mrow><msubsup><mi>l</mi><mn>0</mn><mn>2</mn></msubsup></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>l</mi><mn>0</mn></msub><mo>=</mo><mi>K</mi><mi>l</mi>" },
-        Equation { number: "5.19", mathml: "<msub><mi>σ</mi><mi>cr</mi></msub><mo>=</mo><mfrac><mrow><msup><mi>π</mi><mn>2</mn></msup><mi>E</mi></mrow><msup><mi>λ</mi><mn>2</mn></msup></mfrac><mo>,</mo><mspace width=\"1em\"/><mi>λ</mi><mo>=</mo><mfrac><msub><mi>l</mi><mn>0</mn></msub><mi>i</mi></mfrac><mo>,</mo><mspace width=\"1em\"/><mi>i</mi><mo>=</mo><msqrt><mi>J</mi><mo>/</mo><mi>S</mi></msqrt>" },
-        Equation { number: "", mathml: "<mi>K</mi><mo>=</mo><mn>1</mn><mo>,</mo><mspace width=\"0.3em\"/><mn>0.5</mn><mo>,</mo><mspace width=\"0.3em\"/><mn>2</mn><mo>,</mo><mspace width=\"0.3em\"/><mfrac><mi>π</mi><mrow><mi>β</mi><mi>l</mi></mrow></mfrac><mo>=</mo><mn>0.6992</mn><mspace width=\"0.5em\"/><mtext>with</mtext><mspace width=\"0.5em\"/><mi>tan</mi><mi>β</mi><mi>l</mi><mo>=</mo><mi>β</mi><mi>l</mi>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+(5.15–5.16) sigma_tl[MPa] = F_cr/S; sigma_max = sigma_tl + moment_factor*F_cr*d/Z
+            ; moment_factor = 1 when ends = pinned-pinned|clamped-free
+            ; moment_factor = 0.5 when ends = clamped-clamped
+            ; moment_factor = sqrt(1 + (pi/K)^2)/(2*pi) when ends = clamped-pinned
+(5.17)      sigma_max = sigma_tl*(1 + 8*(d//D)) when ends = pinned-pinned "(round bar)"
+            ; sigma_tl[MPa] = F_cr/S; D[mm] = 8*Z/S
+(5.18)      F_cr = pi^2*E*J/l0^2; l0 = K*l
+(5.19)      sigma_cr = pi^2*E/slenderness^2; slenderness = l0/i; i = sqrt(J//S)
+()          K = 1 when ends = pinned-pinned; K = 0.5 when ends = clamped-clamped
+            ; K = 2 when ends = clamped-free
+            ; K = pi/(beta*l) when ends = clamped-pinned ! root -> K
+            "with" tan(beta*l) = beta*l when ends = clamped-pinned ! root
+"#,
     inputs: &[
         Input::number("E", "E", Quantity::Pressure, "210", "GPa").positive(),
         Input::number("J", "J", Quantity::SecondMoment, "7853.98", "mm⁴").positive(),
@@ -48,6 +55,10 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "round-bar", values: "E=210 GPa&J=7853.98 mm⁴&S=314.159 mm²&Z=785.398 mm³&l=1 m&ends=pinned-pinned&sigma_Y=235 MPa&d=20 mm" },
         Preset { id: "a7-clamped", values: "E=210 GPa&J=10000 mm⁴&S=314.159 mm²&Z=785.398 mm³&l=1 m&ends=clamped-clamped&sigma_Y=0&d=0" },
         Preset { id: "a7-clamped-pinned", values: "E=210 GPa&J=10000 mm⁴&S=314.159 mm²&Z=785.398 mm³&l=1 m&ends=clamped-pinned&sigma_Y=0&d=0" },
+        Preset {
+            id: "cantilever",
+            values: "E=210 GPa&J=7853.98 mm⁴&S=314.159 mm²&Z=785.398 mm³&l=1 m&ends=clamped-free&sigma_Y=235 MPa&d=20 mm",
+        },
     ],
     compute,
 };
