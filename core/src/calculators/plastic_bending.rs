@@ -2,7 +2,7 @@
 //! loaded by a central force (Figs. 5.7–5.9, Eqs. (5.9)–(5.14)).
 
 use crate::message::Label;
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::bending::{BendingState, PlasticBeam};
 use crate::plot::{Axis, Fill, Marker, Plot, Series};
 use crate::units::{measure, Quantity};
@@ -11,15 +11,17 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "plastic-bending",
     chapter: 5,
     section: "5.5",
-    equations: &[
-        Equation { number: "5.9", mathml: "<mi>σ</mi><mo>(</mo><mi>z</mi><mo>)</mo><mo>=</mo><mfrac><mi>M</mi><mi>J</mi></mfrac><mi>z</mi><mo>,</mo><mspace width=\"1em\"/><mi>J</mi><mo>=</mo><mfrac><mrow><mi>b</mi><msup><mi>h</mi><mn>3</mn></msup></mrow><mn>12</mn></mfrac>" },
-        Equation { number: "5.10", mathml: "<msub><mi>M</mi><mi>K</mi></msub><mo>=</mo><msub><mi>σ</mi><mi>Y</mi></msub><mi>Z</mi><mo>=</mo><msub><mi>σ</mi><mi>Y</mi></msub><mfrac><mrow><mi>b</mi><msup><mi>h</mi><mn>2</mn></msup></mrow><mn>6</mn></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>F</mi><mi>K</mi></msub><mo>=</mo><mfrac><mrow><mn>4</mn><msub><mi>M</mi><mi>K</mi></msub></mrow><mi>l</mi></mfrac>" },
-        Equation { number: "5.11", mathml: "<msub><mi>z</mi><mi>e</mi></msub><mo>=</mo><msqrt><mn>3</mn><mrow><mo>(</mo><mfrac><msup><mi>h</mi><mn>2</mn></msup><mn>4</mn></mfrac><mo>−</mo><mfrac><msub><mi>M</mi><mrow><mi>el</mi><mo>−</mo><mi>pl</mi></mrow></msub><mrow><msub><mi>σ</mi><mi>Y</mi></msub><mi>b</mi></mrow></mfrac><mo>)</mo></mrow></msqrt>" },
-        Equation { number: "5.12–5.13", mathml: "<msub><mi>M</mi><mi>M</mi></msub><mo>=</mo><msub><mi>σ</mi><mi>Y</mi></msub><mfrac><mrow><mi>b</mi><msup><mi>h</mi><mn>2</mn></msup></mrow><mn>4</mn></mfrac><mo>=</mo><msub><mi>σ</mi><mi>Y</mi></msub><msub><mi>Z</mi><mi>pl</mi></msub>" },
-        Equation { number: "5.14", mathml: "<msub><mi>σ</mi><mi>res</mi></msub><mo>=</mo><msub><mi>σ</mi><mrow><mi>el</mi><mo>−</mo><mi>pl</mi></mrow></msub><mo>−</mo><msub><mi>σ</mi><mrow><mi>f</mi><mo>−</mo><mi>el</mi></mrow></msub><mo>,</mo><mspace width=\"1em\"/><msub><mi>σ</mi><mrow><mi>f</mi><mo>−</mo><mi>el</mi></mrow></msub><mo>=</mo><mfrac><mi>M</mi><mi>J</mi></mfrac><mi>z</mi>" },
-        Equation { number: "", mathml: "<mfrac><mi>κ</mi><msub><mi>κ</mi><mi>K</mi></msub></mfrac><mo>=</mo><mfrac><mrow><mi>h</mi><mo>/</mo><mn>2</mn></mrow><msub><mi>z</mi><mi>e</mi></msub></mfrac>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+(5.9)  sigma(z) = M/J*z ! plot; J = b*h^3/12
+(5.10) M_K = sigma_Y*Z = sigma_Y*b*h^2/6; F_K = 4*M_K/l
+(5.11) z_e = sqrt(3*(h^2/4 - M/(sigma_Y*b))) when state = elastic-plastic
+(5.12–5.13) M_M = sigma_Y*b*h^2/4 = sigma_Y*Z_pl
+(5.14) `σ_res` = `σ_el−pl` - `σ_f−el` ! plot; `σ_f−el` = M/J*z ! plot
+       ; sigma_res_surface = sigma_Y - M/Z when state = elastic-plastic
+       ; sigma_res_at_ze = sigma_Y - M*z_e/J when state = elastic-plastic
+()     curvature_ratio = (h/2)/z_e when state = elastic-plastic
+"#,
     inputs: &[
         Input::number("b", "b", Quantity::Length, "20", "mm").positive(),
         Input::number("h", "h", Quantity::Length, "40", "mm").positive(),
@@ -45,10 +47,22 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["stress", "residual", "moment", "zone"],
     presets: &[
-        Preset { id: "state-1", values: "b=20 mm&h=40 mm&sigma_Y=235 MPa&l=1 m&M=800 N·m" },
-        Preset { id: "state-2", values: "b=20 mm&h=40 mm&sigma_Y=235 MPa&l=1 m&M=1253.3333333 N·m" },
-        Preset { id: "state-3", values: "b=20 mm&h=40 mm&sigma_Y=235 MPa&l=1 m&M=1600 N·m" },
-        Preset { id: "state-4", values: "b=20 mm&h=40 mm&sigma_Y=235 MPa&l=1 m&M=1880 N·m" },
+        Preset {
+            id: "state-1",
+            values: "b=20 mm&h=40 mm&sigma_Y=235 MPa&l=1 m&M=800 N·m",
+        },
+        Preset {
+            id: "state-2",
+            values: "b=20 mm&h=40 mm&sigma_Y=235 MPa&l=1 m&M=1253.3333333 N·m",
+        },
+        Preset {
+            id: "state-3",
+            values: "b=20 mm&h=40 mm&sigma_Y=235 MPa&l=1 m&M=1600 N·m",
+        },
+        Preset {
+            id: "state-4",
+            values: "b=20 mm&h=40 mm&sigma_Y=235 MPa&l=1 m&M=1880 N·m",
+        },
     ],
     compute,
 };

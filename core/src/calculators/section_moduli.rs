@@ -1,7 +1,7 @@
 //! Sec. 5.5, Table 5.1 (extended): elastic and plastic section moduli.
 
 use crate::message::Label;
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::bending::Section;
 use crate::plot::{Axis, Fill, Plot, Series};
 use crate::units::Quantity;
@@ -15,23 +15,47 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "section-moduli",
     chapter: 5,
     section: "5.5",
-    equations: &[
-        Equation { number: "5.13", mathml: "<msub><mi>M</mi><mi>M</mi></msub><mo>=</mo><msub><mi>σ</mi><mi>Y</mi></msub><msub><mi>Z</mi><mi>pl</mi></msub><mo>,</mo><mspace width=\"1em\"/><msub><mi>Z</mi><mi>pl</mi></msub><mo>=</mo><mo>∫</mo><mo>|</mo><mi>z</mi><mo>|</mo><mi>d</mi><mi>S</mi><mo>,</mo><mspace width=\"1em\"/><mi>Z</mi><mo>=</mo><mfrac><mi>J</mi><msub><mi>z</mi><mtext>max</mtext></msub></mfrac>" },
-        Equation { number: "Table 5.1", mathml: "<mtext>rectangle:</mtext><mspace width=\"0.5em\"/><mi>Z</mi><mo>=</mo><mfrac><mrow><mi>b</mi><msup><mi>h</mi><mn>2</mn></msup></mrow><mn>6</mn></mfrac><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>Z</mi><mi>pl</mi></msub><mo>=</mo><mfrac><mrow><mi>b</mi><msup><mi>h</mi><mn>2</mn></msup></mrow><mn>4</mn></mfrac><mo>;</mo><mspace width=\"1em\"/><mtext>circle:</mtext><mspace width=\"0.5em\"/><mi>Z</mi><mo>=</mo><mfrac><mrow><mi>π</mi><msup><mi>D</mi><mn>3</mn></msup></mrow><mn>32</mn></mfrac><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>Z</mi><mi>pl</mi></msub><mo>=</mo><mfrac><msup><mi>D</mi><mn>3</mn></msup><mn>6</mn></mfrac>" },
-        Equation { number: "", mathml: "<mtext>tube:</mtext><mspace width=\"0.5em\"/><mi>Z</mi><mo>=</mo><mfrac><mrow><mi>π</mi><mo>(</mo><msup><mi>D</mi><mn>4</mn></msup><mo>−</mo><msup><mi>d</mi><mn>4</mn></msup><mo>)</mo></mrow><mrow><mn>32</mn><mi>D</mi></mrow></mfrac><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>Z</mi><mi>pl</mi></msub><mo>=</mo><mfrac><mrow><msup><mi>D</mi><mn>3</mn></msup><mo>−</mo><msup><mi>d</mi><mn>3</mn></msup></mrow><mn>6</mn></mfrac>" },
-        Equation { number: "", mathml: "<mtext>I:</mtext><mspace width=\"0.5em\"/><mi>J</mi><mo>=</mo><mfrac><mrow><mi>B</mi><msup><mi>H</mi><mn>3</mn></msup><mo>−</mo><mo>(</mo><mi>B</mi><mo>−</mo><msub><mi>t</mi><mi>w</mi></msub><mo>)</mo><msup><mrow><mo>(</mo><mi>H</mi><mo>−</mo><mn>2</mn><msub><mi>t</mi><mi>f</mi></msub><mo>)</mo></mrow><mn>3</mn></msup></mrow><mn>12</mn></mfrac><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>Z</mi><mi>pl</mi></msub><mo>=</mo><mi>B</mi><msub><mi>t</mi><mi>f</mi></msub><mo>(</mo><mi>H</mi><mo>−</mo><msub><mi>t</mi><mi>f</mi></msub><mo>)</mo><mo>+</mo><mfrac><mrow><msub><mi>t</mi><mi>w</mi></msub><msup><mrow><mo>(</mo><mi>H</mi><mo>−</mo><mn>2</mn><msub><mi>t</mi><mi>f</mi></msub><mo>)</mo></mrow><mn>2</mn></msup></mrow><mn>4</mn></mfrac>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+(5.13) `M_M` = `σ_Y`*Z_pl ! implicit; Z_pl = int(abs(z), S, 0, S) ! implicit; Z = J/z_max
+       ; z_max[mm] = h/2 when shape = rectangle; z_max[mm] = D/2 when shape = circle|tube
+       ; z_max[mm] = H/2 when shape = i-beam
+(Table 5.1) "rectangle:" Z = b*h^2/6 when shape = rectangle; Z_pl = b*h^2/4 when shape = rectangle
+       ; "circle:" Z = pi*D^3/32 when shape = circle; Z_pl = D^3/6 when shape = circle
+()     [shape = tube] "tube:" Z = pi*(D^4 - d^4)/(32*D); Z_pl = (D^3 - d^3)/6
+()     [shape = i-beam] "I:" J = (B*H^3 - (B - t_w)*(H - 2*t_f)^3)/12
+       ; Z_pl = B*t_f*(H - t_f) + t_w*(H - 2*t_f)^2/4
+"#,
     inputs: &[
-        Input::choice("shape", &["rectangle", "circle", "tube", "i-beam"], "rectangle"),
-        Input::number("b", "b", Quantity::Length, "20", "mm").positive().when("shape", RECT),
-        Input::number("h", "h", Quantity::Length, "40", "mm").positive().when("shape", RECT),
-        Input::number("D", "D", Quantity::Length, "40", "mm").positive().when("shape", ROUND),
-        Input::number("d", "d", Quantity::Length, "30", "mm").non_negative().when("shape", TUBE),
-        Input::number("B", "B", Quantity::Length, "100", "mm").positive().when("shape", I_BEAM),
-        Input::number("H", "H", Quantity::Length, "200", "mm").positive().when("shape", I_BEAM),
-        Input::number("t_f", "t_f", Quantity::Length, "8.5", "mm").positive().when("shape", I_BEAM),
-        Input::number("t_w", "t_w", Quantity::Length, "5.6", "mm").positive().when("shape", I_BEAM),
+        Input::choice(
+            "shape",
+            &["rectangle", "circle", "tube", "i-beam"],
+            "rectangle",
+        ),
+        Input::number("b", "b", Quantity::Length, "20", "mm")
+            .positive()
+            .when("shape", RECT),
+        Input::number("h", "h", Quantity::Length, "40", "mm")
+            .positive()
+            .when("shape", RECT),
+        Input::number("D", "D", Quantity::Length, "40", "mm")
+            .positive()
+            .when("shape", ROUND),
+        Input::number("d", "d", Quantity::Length, "30", "mm")
+            .non_negative()
+            .when("shape", TUBE),
+        Input::number("B", "B", Quantity::Length, "100", "mm")
+            .positive()
+            .when("shape", I_BEAM),
+        Input::number("H", "H", Quantity::Length, "200", "mm")
+            .positive()
+            .when("shape", I_BEAM),
+        Input::number("t_f", "t_f", Quantity::Length, "8.5", "mm")
+            .positive()
+            .when("shape", I_BEAM),
+        Input::number("t_w", "t_w", Quantity::Length, "5.6", "mm")
+            .positive()
+            .when("shape", I_BEAM),
     ],
     outputs: &[
         Output::number("Z", "Z", Quantity::SectionModulus, "mm³"),
@@ -42,10 +66,22 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["section"],
     presets: &[
-        Preset { id: "rectangle", values: "shape=rectangle&b=20 mm&h=40 mm" },
-        Preset { id: "circle", values: "shape=circle&D=40 mm" },
-        Preset { id: "tube", values: "shape=tube&D=60 mm&d=50 mm" },
-        Preset { id: "i-beam", values: "shape=i-beam&B=100 mm&H=200 mm&t_f=8.5 mm&t_w=5.6 mm" },
+        Preset {
+            id: "rectangle",
+            values: "shape=rectangle&b=20 mm&h=40 mm",
+        },
+        Preset {
+            id: "circle",
+            values: "shape=circle&D=40 mm",
+        },
+        Preset {
+            id: "tube",
+            values: "shape=tube&D=60 mm&d=50 mm",
+        },
+        Preset {
+            id: "i-beam",
+            values: "shape=i-beam&B=100 mm&H=200 mm&t_f=8.5 mm&t_w=5.6 mm",
+        },
     ],
     compute,
 };

@@ -2,7 +2,7 @@
 //! and the strain energy absorbed up to a point.
 
 use crate::message::Label;
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::materials::Law;
 use crate::plot::{sample, Axis, Fill, Marker, Plot, Series};
 use crate::units::Quantity;
@@ -11,23 +11,34 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "stress-strain",
     chapter: 5,
     section: "5.2",
-    equations: &[
-        Equation { number: "5.2", mathml: "<mi>σ</mi><mo>≤</mo><msub><mi>σ</mi><mi>Y</mi></msub><mo>:</mo><mspace width=\"0.3em\"/><mi>ε</mi><mo>=</mo><mfrac><mi>σ</mi><mi>E</mi></mfrac><mo>;</mo><mspace width=\"1em\"/><mi>σ</mi><mo>&gt;</mo><msub><mi>σ</mi><mi>Y</mi></msub><mo>:</mo><mspace width=\"0.3em\"/><mi>ε</mi><mo>=</mo><msub><mi>ε</mi><mi>Y</mi></msub><mo>+</mo><mfrac><mrow><mi>σ</mi><mo>−</mo><msub><mi>σ</mi><mi>Y</mi></msub></mrow><msup><mi>E</mi><mo>′</mo></msup></mfrac>" },
-        Equation { number: "5.3", mathml: "<mi>σ</mi><mo>&gt;</mo><msub><mi>σ</mi><mi>Y</mi></msub><mo>:</mo><mspace width=\"0.3em\"/><mi>ε</mi><mo>=</mo><mi>K</mi><msup><mi>σ</mi><mi>m</mi></msup><mspace width=\"0.5em\"/><mtext>(σ in MPa)</mtext>" },
-        Equation { number: "5.4", mathml: "<mi>ε</mi><mo>&gt;</mo><msub><mi>ε</mi><mi>Y</mi></msub><mo>:</mo><mspace width=\"0.3em\"/><mi>σ</mi><mo>=</mo><msub><mi>σ</mi><mi>Y</mi></msub><mo>,</mo><mspace width=\"1em\"/><msub><mi>ε</mi><mi>Y</mi></msub><mo>=</mo><mfrac><msub><mi>σ</mi><mi>Y</mi></msub><mi>E</mi></mfrac>" },
-        Equation { number: "", mathml: "<mi>w</mi><mo>=</mo><msubsup><mo>∫</mo><mn>0</mn><mi>ε</mi></msubsup><mi>σ</mi><mspace width=\"0.2em\"/><mi>d</mi><mi>ε</mi><mo>,</mo><mspace width=\"1em\"/><msub><mi>w</mi><mi>el</mi></msub><mo>=</mo><mfrac><msup><mi>σ</mi><mn>2</mn></msup><mrow><mn>2</mn><mi>E</mi></mrow></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>w</mi><mi>pl</mi></msub><mo>=</mo><mi>w</mi><mo>−</mo><msub><mi>w</mi><mi>el</mi></msub>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+(5.2)  [model = bilinear] eps = sigma/E if sigma <= sigma_Y
+       ; eps = eps_Y + (sigma - sigma_Y)/E_pl if sigma > sigma_Y
+(5.3)  [model = power] eps = K*(sigma//MPa)^m if sigma > sigma_Y
+(5.4)  [model = ideal] sigma = sigma_Y if eps > eps_Y; eps_Y = sigma_Y/E
+()     w = int(sigma(epsilon), epsilon, 0, eps) ! plot; w_el = sigma^2/(2*E); w_pl = w - w_el
+"#,
     inputs: &[
         Input::choice("model", &["bilinear", "power", "ideal"], "bilinear"),
         Input::number("E", "E", Quantity::Pressure, "210", "GPa").positive(),
         Input::number("sigma_Y", "σ_Y", Quantity::Pressure, "235", "MPa").positive(),
-        Input::number("E_pl", "E′", Quantity::Pressure, "2", "GPa").positive().when("model", &["bilinear"]),
-        Input::number("K", "K", Quantity::Dimensionless, "2.4e-14", "").positive().when("model", &["power"]),
-        Input::number("m", "m", Quantity::Dimensionless, "4.5", "").positive().when("model", &["power"]),
+        Input::number("E_pl", "E′", Quantity::Pressure, "2", "GPa")
+            .positive()
+            .when("model", &["bilinear"]),
+        Input::number("K", "K", Quantity::Dimensionless, "2.4e-14", "")
+            .positive()
+            .when("model", &["power"]),
+        Input::number("m", "m", Quantity::Dimensionless, "4.5", "")
+            .positive()
+            .when("model", &["power"]),
         Input::choice("given", &["strain", "stress"], "strain"),
-        Input::number("eps", "ε", Quantity::Dimensionless, "1", "%").non_negative().when("given", &["strain"]),
-        Input::number("sigma", "σ", Quantity::Pressure, "250", "MPa").non_negative().when("given", &["stress"]),
+        Input::number("eps", "ε", Quantity::Dimensionless, "1", "%")
+            .non_negative()
+            .when("given", &["strain"]),
+        Input::number("sigma", "σ", Quantity::Pressure, "250", "MPa")
+            .non_negative()
+            .when("given", &["stress"]),
     ],
     outputs: &[
         Output::number("sigma", "σ", Quantity::Pressure, "MPa"),
@@ -39,9 +50,24 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["diagram"],
     presets: &[
-        Preset { id: "bilinear-steel", values: "model=bilinear&E=210 GPa&sigma_Y=235 MPa&E_pl=2 GPa&given=strain&eps=1 %" },
-        Preset { id: "power-steel", values: "model=power&E=210 GPa&sigma_Y=235 MPa&K=2.4e-14&m=4.5&given=stress&sigma=300 MPa" },
-        Preset { id: "ideal-steel", values: "model=ideal&E=210 GPa&sigma_Y=235 MPa&given=strain&eps=2 %" },
+        Preset {
+            id: "bilinear-steel",
+            values: "model=bilinear&E=210 GPa&sigma_Y=235 MPa&E_pl=2 GPa&given=strain&eps=1 %",
+        },
+        Preset {
+            id: "power-steel",
+            values:
+                "model=power&E=210 GPa&sigma_Y=235 MPa&K=2.4e-14&m=4.5&given=stress&sigma=300 MPa",
+        },
+        Preset {
+            id: "ideal-steel",
+            values: "model=ideal&E=210 GPa&sigma_Y=235 MPa&given=strain&eps=2 %",
+        },
+        Preset {
+            id: "elastic-steel",
+            values:
+                "model=bilinear&E=210 GPa&sigma_Y=235 MPa&E_pl=2 GPa&given=stress&sigma=200 MPa",
+        },
     ],
     compute,
 };

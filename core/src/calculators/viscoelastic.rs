@@ -2,9 +2,7 @@
 //! that is held and then removed (Fig. 5.5, Eq. (5.8)).
 
 use crate::message::Label;
-use crate::model::{
-    CalcError, Calculator, Computed, Equation, Input, OutValue, Output, Preset, Values,
-};
+use crate::model::{CalcError, Calculator, Computed, Input, OutValue, Output, Preset, Values};
 use crate::physics::materials::Viscoelastic;
 use crate::plot::{Axis, Cursor, Marker, Plot, Series};
 use crate::units::Quantity;
@@ -16,13 +14,16 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "viscoelastic",
     chapter: 5,
     section: "5.3",
-    equations: &[
-        Equation { number: "", mathml: "<mtext>Maxwell:</mtext><mspace width=\"0.5em\"/><mi>J</mi><mo>(</mo><mi>t</mi><mo>)</mo><mo>=</mo><mfrac><mn>1</mn><mi>E</mi></mfrac><mo>+</mo><mfrac><mi>t</mi><mi>η</mi></mfrac><mo>;</mo><mspace width=\"1em\"/><mtext>Kelvin–Voigt:</mtext><mspace width=\"0.5em\"/><mi>J</mi><mo>(</mo><mi>t</mi><mo>)</mo><mo>=</mo><mfrac><mn>1</mn><mi>E</mi></mfrac><mo>(</mo><mn>1</mn><mo>−</mo><msup><mi>e</mi><mrow><mo>−</mo><mi>t</mi><mo>/</mo><mi>τ</mi></mrow></msup><mo>)</mo><mo>,</mo><mspace width=\"0.5em\"/><mi>τ</mi><mo>=</mo><mfrac><mi>η</mi><mi>E</mi></mfrac>" },
-        Equation { number: "", mathml: "<mtext>SLS:</mtext><mspace width=\"0.5em\"/><mi>J</mi><mo>(</mo><mi>t</mi><mo>)</mo><mo>=</mo><mfrac><mn>1</mn><mi>E</mi></mfrac><mo>+</mo><mfrac><mn>1</mn><msub><mi>E</mi><mn>2</mn></msub></mfrac><mo>(</mo><mn>1</mn><mo>−</mo><msup><mi>e</mi><mrow><mo>−</mo><mi>t</mi><mo>/</mo><mi>τ</mi></mrow></msup><mo>)</mo><mo>,</mo><mspace width=\"0.5em\"/><mi>τ</mi><mo>=</mo><mfrac><mi>η</mi><msub><mi>E</mi><mn>2</mn></msub></mfrac>" },
-        Equation { number: "5.8*", mathml: "<mi>ε</mi><mo>(</mo><mi>t</mi><mo>)</mo><mo>=</mo><msub><mi>σ</mi><mn>0</mn></msub><mrow><mo>[</mo><msub><mi>C</mi><mn>0</mn></msub><mo>+</mo><munder><mo>∑</mo><mi>j</mi></munder><msub><mi>C</mi><mi>j</mi></msub><mo>(</mo><mn>1</mn><mo>−</mo><msup><mi>e</mi><mrow><mo>−</mo><mi>t</mi><mo>/</mo><msub><mi>τ</mi><mi>j</mi></msub></mrow></msup><mo>)</mo><mo>]</mo></mrow>" },
-        Equation { number: "", mathml: "<mtext>unloaded at</mtext><mspace width=\"0.3em\"/><msub><mi>t</mi><mi>h</mi></msub><mo>:</mo><mspace width=\"0.5em\"/><mi>ε</mi><mo>(</mo><mi>t</mi><mo>)</mo><mo>=</mo><msub><mi>σ</mi><mn>0</mn></msub><mo>[</mo><mi>J</mi><mo>(</mo><mi>t</mi><mo>)</mo><mo>−</mo><mi>J</mi><mo>(</mo><mi>t</mi><mo>−</mo><msub><mi>t</mi><mi>h</mi></msub><mo>)</mo><mo>]</mo>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+()     [model = maxwell|kelvin-voigt] "Maxwell:" `J(t)`[GPa⁻¹] = 1/E + t/eta when model = maxwell
+       ; "Kelvin–Voigt:" `J(t)`[GPa⁻¹] = 1/E*(1 - exp(-t/`τ`)) when model = kelvin-voigt
+       ; `τ`[s] = eta/E; eps_at = sigma0*`J(t)` if t < t_hold
+()     [model = sls] "SLS:" `J(t)`[GPa⁻¹] = 1/E + 1/E2*(1 - exp(-t/`τ`)); `τ`[s] = eta/E2
+       ; eps_at = sigma0*`J(t)` if t < t_hold
+(5.8*) [model = prony] eps_at = sigma0*(C0 + sum(C_list*(1 - exp(-t/tau_list)))) if t < t_hold
+()     "unloaded at tₕ:" epsilon(t) = sigma0*(J(t) - J(t - t_hold)) ! plot
+"#,
     inputs: &[
         Input::choice("model", &["maxwell", "kelvin-voigt", "sls", "prony"], "sls"),
         Input::number("E", "E", Quantity::Pressure, "2000", "MPa").positive().when("model", SPRING_DASHPOT),

@@ -39,7 +39,8 @@
 //!   `omega`): the panel shows their symbols from the description (`v₀`,
 //!   F_max, ω), the working their values in the units the reader chose. A
 //!   name that is both an input and a result (`e`, `W`) takes the result.
-//!   Constants: `pi` (π) and `g_n` (standard gravity, shown g₀).
+//!   Constants: `pi` (π), `g_n` (standard gravity, shown g₀) and `MPa`
+//!   (10⁶ Pa, for a law written for σ in MPa: `K*(sigma//MPa)^m`).
 //! - **Locals.** A formula whose first side is a name that is neither an id
 //!   nor a constant defines a local of the entry (`x_s[mm] = m*g//k`), usable
 //!   by the entry's other formulas before or after it. A local with a
@@ -325,8 +326,10 @@ impl Func {
 }
 
 /// The constants of the notation: name, value (SI), symbol as shown, quantity.
-pub const CONSTANTS: [(&str, f64, &str, Quantity); 2] = [
+pub const CONSTANTS: [(&str, f64, &str, Quantity); 3] = [
     ("pi", std::f64::consts::PI, "π", Quantity::Dimensionless),
+    // The unit of a stress in an empirical law written for σ in MPa (5.3).
+    ("MPa", 1e6, "MPa", Quantity::Pressure),
     (
         "g_n",
         crate::units::STANDARD_GRAVITY,
