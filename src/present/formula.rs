@@ -581,7 +581,8 @@ impl<'c, 'v> Writer<'c, 'v> {
                 OutputKind::Number { quantity, .. } | OutputKind::List { quantity, .. } => {
                     super::quantity(si, quantity, units.output(self.calc, o.id))
                 }
-                OutputKind::Text | OutputKind::Count => number(si, DIGITS),
+                OutputKind::Count => field_number(si),
+                OutputKind::Text => number(si, DIGITS),
             },
             // An input as the reader gave it, in the field's unit.
             Source::Input(i) => match i.quantity() {
@@ -977,7 +978,7 @@ impl<'c, 'v> Writer<'c, 'v> {
         let (cx, units) = self.values?;
         let bare = |e: &Expr| e.as_name();
         let result = f.sides.iter().filter_map(bare).find(|n| {
-            matches!(cx.source(n), Source::Output(o) if matches!(o.kind, OutputKind::Number { .. }))
+            matches!(cx.source(n), Source::Output(o) if matches!(o.kind, OutputKind::Number { .. } | OutputKind::Count))
         });
         let target = result
             .or_else(|| bare(&f.sides[0]).filter(|n| matches!(cx.source(n), Source::Local(_))));

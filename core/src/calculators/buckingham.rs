@@ -2,9 +2,7 @@
 //! null space of their dimension matrix (Eq. 8.4 corrected per errata B11).
 
 use crate::message::MessageArg;
-use crate::model::{
-    CalcError, Calculator, Computed, Equation, Input, OutValue, Output, Preset, Values,
-};
+use crate::model::{CalcError, Calculator, Computed, Input, OutValue, Output, Preset, Values};
 use crate::physics::dimensional::{
     group_formula, group_text, parse_repeating, parse_variables, pi_groups, unit_dimension,
     Dimension,
@@ -14,12 +12,13 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "buckingham",
     chapter: 8,
     section: "8.1–8.3",
-    equations: &[
-        Equation { number: "8.4", mathml: "<mi>P</mi><mo>=</mo><mi>N</mi><mo>−</mo><mi>D</mi>" },
-        Equation { number: "", mathml: "<mi>P</mi><mo>=</mo><mi>N</mi><mo>−</mo><mi>rank</mi><mo>(</mo><mi mathvariant=\"bold\">A</mi><mo>)</mo><mspace width=\"0.5em\"/><mtext>*</mtext>" },
-        Equation { number: "8.7", mathml: "<mi>Π</mi><mo>=</mo><msup><mi>w</mi><msub><mi>x</mi><mn>1</mn></msub></msup><msup><mi>v</mi><msub><mi>x</mi><mn>2</mn></msub></msup><msup><mi>p</mi><msub><mi>x</mi><mn>3</mn></msub></msup><mo>,</mo><mspace width=\"1em\"/><mtext>in general</mtext><mspace width=\"0.5em\"/><mi>Π</mi><mo>=</mo><munderover><mo>∏</mo><mrow><mi>i</mi><mo>=</mo><mn>1</mn></mrow><mi>N</mi></munderover><msubsup><mi>x</mi><mi>i</mi><msub><mi>a</mi><mi>i</mi></msub></msubsup><mo>,</mo><mspace width=\"0.5em\"/><mi mathvariant=\"bold\">A</mi><mi mathvariant=\"bold\">a</mi><mo>=</mo><mn>0</mn>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+(8.4)  n_groups = N - D when rank >= D
+(8.4*) n_groups = N - rank
+(8.7)  Π = w^x_1*v^x_2*p^x_3 ! linear -> n_groups; "in general" Π = `∏_i`*x_i^a_i ! linear
+       ; `A`*`a` = 0 ! linear
+"#,
     inputs: &[
         Input::text("vars", "x_i", "y:m,y0:m,v0:m/s,g:m/s^2,t:s").as_rows(&["name", "unit"]),
         Input::text("repeat", "", "").optional(),
@@ -34,10 +33,22 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &[],
     presets: &[
-        Preset { id: "falling-body", values: "vars=y:m,y0:m,v0:m/s,g:m/s^2,t:s&repeat=y0,t" },
-        Preset { id: "beam-deflection", values: "vars=y:m,w:m,h:m,L:m,F:N,E:N/m^2&repeat=h,E" },
-        Preset { id: "brake-wear", values: "vars=w:m/s,v:m/s,p:N/m^2&repeat=v,p" },
-        Preset { id: "brake-wear-hardness", values: "vars=w:m/s,v:m/s,p:N/m^2,H:N/m^2&repeat=v,H" },
+        Preset {
+            id: "falling-body",
+            values: "vars=y:m,y0:m,v0:m/s,g:m/s^2,t:s&repeat=y0,t",
+        },
+        Preset {
+            id: "beam-deflection",
+            values: "vars=y:m,w:m,h:m,L:m,F:N,E:N/m^2&repeat=h,E",
+        },
+        Preset {
+            id: "brake-wear",
+            values: "vars=w:m/s,v:m/s,p:N/m^2&repeat=v,p",
+        },
+        Preset {
+            id: "brake-wear-hardness",
+            values: "vars=w:m/s,v:m/s,p:N/m^2,H:N/m^2&repeat=v,H",
+        },
     ],
     compute,
 };

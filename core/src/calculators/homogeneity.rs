@@ -1,7 +1,7 @@
 //! Sec. 8.1: the check of dimensional homogeneity of a formula, and the
 //! unknown exponent that makes it homogeneous (8.1: S = 3).
 
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::dimensional::{check_homogeneity, parse_variables, unit_dimension, Verdict};
 use crate::units::Quantity;
 
@@ -9,12 +9,12 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "homogeneity",
     chapter: 8,
     section: "8.1",
-    equations: &[
-        Equation { number: "8.1", mathml: "<mi>y</mi><mo>=</mo><mi>C</mi><mo>×</mo><mi>F</mi><mo>×</mo><msup><mi>L</mi><mi>S</mi></msup><mo>/</mo><mo>(</mo><mi>E</mi><mo>×</mo><mi>J</mi><mo>)</mo>" },
-        Equation { number: "", mathml: "<mi mathvariant=\"normal\">m</mi><mo>=</mo><mn>1</mn><mo>×</mo><mi mathvariant=\"normal\">N</mi><mo>×</mo><msup><mi mathvariant=\"normal\">m</mi><mi>S</mi></msup><mo>/</mo><mo>(</mo><mi mathvariant=\"normal\">N</mi><msup><mi mathvariant=\"normal\">m</mi><mrow><mo>−</mo><mn>2</mn></mrow></msup><mo>×</mo><msup><mi mathvariant=\"normal\">m</mi><mn>4</mn></msup><mo>)</mo><mspace width=\"1em\"/><mo>⇒</mo><mspace width=\"1em\"/><mn>1</mn><mo>=</mo><mi>S</mi><mo>−</mo><mn>2</mn>" },
-        Equation { number: "8.2", mathml: "<mi>y</mi><mo>=</mo><msub><mi>y</mi><mn>0</mn></msub><mo>+</mo><msub><mi>v</mi><mn>0</mn></msub><mi>t</mi><mo>+</mo><mfrac><mn>1</mn><mn>2</mn></mfrac><mi>g</mi><msup><mi>t</mi><mn>2</mn></msup>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+(8.1) y = C*F*L^`S`/(E*J) ! linear -> exponent
+()    `m` = 1*`N`*`m`^`S`/(`N`*`m`^(-2)*`m`^4) ! linear; "⇒" 1 = `S` - 2 ! linear
+(8.2) y = y_0 + v_0*t + 1/2*g*t^2 ! linear
+"#,
     inputs: &[
         Input::text("formula", "", "y = C*F*L^S/(E*J)"),
         Input::text("vars", "x_i", "y:m,C:1,F:N,L:m,E:Pa,J:m^4").as_rows(&["name", "unit"]),
@@ -27,9 +27,18 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &[],
     presets: &[
-        Preset { id: "beam-deflection", values: "formula=y = C*F*L^S/(E*J)&vars=y:m,C:1,F:N,L:m,E:N*m^-2,J:m^4" },
-        Preset { id: "falling-body", values: "formula=y = y0 + v0*t + g*t^2/2&vars=y:m,y0:m,v0:m/s,g:m/s^2,t:s" },
-        Preset { id: "wrong-formula", values: "formula=y = y0 + v0*t^2&vars=y:m,y0:m,v0:m/s,t:s" },
+        Preset {
+            id: "beam-deflection",
+            values: "formula=y = C*F*L^S/(E*J)&vars=y:m,C:1,F:N,L:m,E:N*m^-2,J:m^4",
+        },
+        Preset {
+            id: "falling-body",
+            values: "formula=y = y0 + v0*t + g*t^2/2&vars=y:m,y0:m,v0:m/s,g:m/s^2,t:s",
+        },
+        Preset {
+            id: "wrong-formula",
+            values: "formula=y = y0 + v0*t^2&vars=y:m,y0:m,v0:m/s,t:s",
+        },
     ],
     compute,
 };

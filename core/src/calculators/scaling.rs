@@ -1,7 +1,7 @@
 //! Sec. 8.2 and 8.4: scale factors between a model and its prototype for the
 //! similarity law that is kept (Eq. 8.10 for the strain rate).
 
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::similarity::{scale, Law};
 use crate::units::Quantity;
 
@@ -9,16 +9,21 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "scaling",
     chapter: 8,
     section: "8.2, 8.4",
-    equations: &[
-        Equation { number: "8.10", mathml: "<mfrac><msub><mi>v</mi><mrow><mn>0</mn><mi>m</mi></mrow></msub><msub><mi>v</mi><mrow><mn>0</mn><mi>p</mi></mrow></msub></mfrac><mo>=</mo><mfrac><msub><mi>L</mi><mi>m</mi></msub><msub><mi>L</mi><mi>p</mi></msub></mfrac>" },
-        Equation { number: "", mathml: "<msub><mi>k</mi><mi>L</mi></msub><mo>=</mo><mfrac><msub><mi>L</mi><mi>m</mi></msub><msub><mi>L</mi><mi>p</mi></msub></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>k</mi><mi>t</mi></msub><mo>=</mo><mfrac><msub><mi>k</mi><mi>L</mi></msub><msub><mi>k</mi><mi>v</mi></msub></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>k</mi><mi>a</mi></msub><mo>=</mo><mfrac><msub><mi>k</mi><mi>v</mi></msub><msub><mi>k</mi><mi>t</mi></msub></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>k</mi><mi>F</mi></msub><mo>=</mo><msubsup><mi>k</mi><mi>L</mi><mn>2</mn></msubsup><msubsup><mi>k</mi><mi>v</mi><mn>2</mn></msubsup><mo>,</mo><mspace width=\"1em\"/><msub><mi>k</mi><mi>E</mi></msub><mo>=</mo><msubsup><mi>k</mi><mi>L</mi><mn>3</mn></msubsup><msubsup><mi>k</mi><mi>v</mi><mn>2</mn></msubsup>" },
-        Equation { number: "", mathml: "<mtext>Froude:</mtext><mspace width=\"0.5em\"/><msub><mi>k</mi><mi>v</mi></msub><mo>=</mo><msqrt><msub><mi>k</mi><mi>L</mi></msub></msqrt><mo>,</mo><mspace width=\"1em\"/><mtext>Reynolds:</mtext><mspace width=\"0.5em\"/><msub><mi>k</mi><mi>v</mi></msub><mo>=</mo><mn>1</mn><mo>/</mo><msub><mi>k</mi><mi>L</mi></msub><mo>,</mo><mspace width=\"1em\"/><mtext>geometric:</mtext><mspace width=\"0.5em\"/><msub><mi>k</mi><mi>v</mi></msub><mo>=</mo><mn>1</mn>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+(8.10) v_m/v_p = L_m/L_p when law = strain-rate
+()     k_L = L_m/L_p; k_t = k_L/k_v; k_a = k_v/k_t; k_F = k_L^2*k_v^2; k_E = k_L^3*k_v^2
+()     "Froude:" k_v = sqrt(k_L) when law = froude; "Reynolds:" k_v = 1/k_L when law = reynolds
+       ; "geometric:" k_v = 1 when law = geometric
+"#,
     inputs: &[
         Input::number("L_p", "L_p", Quantity::Length, "20", "m").positive(),
         Input::number("L_m", "L_m", Quantity::Length, "1", "m").positive(),
-        Input::choice("law", &["strain-rate", "froude", "reynolds", "geometric"], "strain-rate"),
+        Input::choice(
+            "law",
+            &["strain-rate", "froude", "reynolds", "geometric"],
+            "strain-rate",
+        ),
         Input::number("v_p", "v_0p", Quantity::Velocity, "10", "m/s").non_negative(),
     ],
     outputs: &[
@@ -32,8 +37,22 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &[],
     presets: &[
-        Preset { id: "building-1-20", values: "L_p=20&L_m=1&law=strain-rate&v_p=10" },
-        Preset { id: "ship-froude", values: "L_p=100&L_m=4&law=froude&v_p=10" },
+        Preset {
+            id: "building-1-20",
+            values: "L_p=20&L_m=1&law=strain-rate&v_p=10",
+        },
+        Preset {
+            id: "ship-froude",
+            values: "L_p=100&L_m=4&law=froude&v_p=10",
+        },
+        Preset {
+            id: "reynolds-1-20",
+            values: "L_p=20&L_m=1&law=reynolds&v_p=10",
+        },
+        Preset {
+            id: "geometric-1-20",
+            values: "L_p=20&L_m=1&law=geometric&v_p=10",
+        },
     ],
     compute,
 };

@@ -1,7 +1,7 @@
 //! Sec. 8.6 "Examples of similarity numbers": the value of one number from
 //! its quantities, with the regime it usually indicates.
 
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::similarity::{regime, value, Number, Quantities};
 use crate::units::Quantity;
 
@@ -15,25 +15,52 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "similarity",
     chapter: 8,
     section: "8.6",
-    equations: &[
-        Equation { number: "", mathml: "<mi>Re</mi><mo>=</mo><mfrac><mrow><mi>u</mi><mi>d</mi><mi>ρ</mi></mrow><mi>η</mi></mfrac><mo>=</mo><mfrac><mrow><mi>u</mi><mi>d</mi></mrow><mi>ν</mi></mfrac><mo>,</mo><mspace width=\"1em\"/><mi>Fr</mi><mo>=</mo><mfrac><msup><mi>u</mi><mn>2</mn></msup><mrow><mi>g</mi><mi>d</mi></mrow></mfrac><mo>,</mo><mspace width=\"1em\"/><mi>Eu</mi><mo>=</mo><mfrac><mrow><mi>Δ</mi><mi>p</mi></mrow><mrow><mi>ρ</mi><msup><mi>u</mi><mn>2</mn></msup></mrow></mfrac>" },
-        Equation { number: "", mathml: "<mi>Ga</mi><mo>=</mo><mfrac><mrow><mi>g</mi><msup><mi>d</mi><mn>3</mn></msup></mrow><msup><mi>ν</mi><mn>2</mn></msup></mfrac><mo>,</mo><mspace width=\"1em\"/><mi>Nu</mi><mo>=</mo><mfrac><mrow><mi>α</mi><mi>d</mi></mrow><mi>λ</mi></mfrac><mo>,</mo><mspace width=\"1em\"/><mi>Pe</mi><mo>=</mo><mfrac><mrow><mi>u</mi><mi>d</mi></mrow><mi>a</mi></mfrac>" },
-        Equation { number: "", mathml: "<mi>Pr</mi><mo>=</mo><mfrac><mi>ν</mi><mi>a</mi></mfrac><mo>,</mo><mspace width=\"1em\"/><mi>Stk</mi><mo>=</mo><mfrac><mrow><mi>u</mi><mi>t</mi></mrow><mi>d</mi></mfrac><mo>,</mo><mspace width=\"1em\"/><mi>Fo</mi><mo>=</mo><mfrac><mrow><mi>a</mi><mi>τ</mi></mrow><msup><mi>d</mi><mn>2</mn></msup></mfrac>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+()     Re = value = u*d/nu when number = Re; Fr = value = u^2/(g*d) when number = Fr
+       ; Eu = value = dp/(rho*u^2) when number = Eu
+()     Ga = value = g*d^3/nu^2 when number = Ga; Nu = value = alpha*d/lambda when number = Nu
+       ; Pe = value = u*d/a when number = Pe
+()     Pr = value = nu/a when number = Pr; Stk = value = u*t/d when number = St
+       ; Fo = value = a*tau/d^2 when number = Fo
+"#,
     inputs: &[
-        Input::choice("number", &["Re", "Fr", "Eu", "Ga", "Nu", "Pe", "Pr", "St", "Fo"], "Re"),
-        Input::number("u", "u", Quantity::Velocity, "1", "m/s").positive().when("number", WITH_U),
-        Input::number("d", "d", Quantity::Length, "50", "mm").positive().when("number", WITH_D),
-        Input::number("nu", "ν", Quantity::Diffusivity, "1", "mm²/s").positive().when("number", WITH_NU),
-        Input::number("g", "g", Quantity::Acceleration, "9.81", "m/s²").positive().when("number", WITH_G),
+        Input::choice(
+            "number",
+            &["Re", "Fr", "Eu", "Ga", "Nu", "Pe", "Pr", "St", "Fo"],
+            "Re",
+        ),
+        Input::number("u", "u", Quantity::Velocity, "1", "m/s")
+            .positive()
+            .when("number", WITH_U),
+        Input::number("d", "d", Quantity::Length, "50", "mm")
+            .positive()
+            .when("number", WITH_D),
+        Input::number("nu", "ν", Quantity::Diffusivity, "1", "mm²/s")
+            .positive()
+            .when("number", WITH_NU),
+        Input::number("g", "g", Quantity::Acceleration, "9.81", "m/s²")
+            .positive()
+            .when("number", WITH_G),
         Input::number("dp", "Δp", Quantity::Pressure, "10", "kPa").when("number", &["Eu"]),
-        Input::number("rho", "ρ", Quantity::Density, "1000", "kg/m³").positive().when("number", &["Eu"]),
-        Input::number("alpha", "α", Quantity::HeatTransfer, "100", "W/(m²·K)").positive().when("number", &["Nu"]),
-        Input::number("lambda", "λ", Quantity::Conductivity, "0.6", "W/(m·K)").positive().when("number", &["Nu"]),
-        Input::number("a", "a", Quantity::Diffusivity, "0.143", "mm²/s").positive().when("number", WITH_A),
-        Input::number("tau", "τ", Quantity::Time, "60", "s").positive().when("number", &["Fo"]),
-        Input::number("t", "t", Quantity::Time, "1", "ms").positive().when("number", &["St"]),
+        Input::number("rho", "ρ", Quantity::Density, "1000", "kg/m³")
+            .positive()
+            .when("number", &["Eu"]),
+        Input::number("alpha", "α", Quantity::HeatTransfer, "100", "W/(m²·K)")
+            .positive()
+            .when("number", &["Nu"]),
+        Input::number("lambda", "λ", Quantity::Conductivity, "0.6", "W/(m·K)")
+            .positive()
+            .when("number", &["Nu"]),
+        Input::number("a", "a", Quantity::Diffusivity, "0.143", "mm²/s")
+            .positive()
+            .when("number", WITH_A),
+        Input::number("tau", "τ", Quantity::Time, "60", "s")
+            .positive()
+            .when("number", &["Fo"]),
+        Input::number("t", "t", Quantity::Time, "1", "ms")
+            .positive()
+            .when("number", &["St"]),
     ],
     outputs: &[
         Output::number("value", "Π", Quantity::Dimensionless, ""),
@@ -42,8 +69,42 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &[],
     presets: &[
-        Preset { id: "water-pipe", values: "number=Re&u=1&d=50&nu=1" },
-        Preset { id: "water-prandtl", values: "number=Pr&nu=1&a=0.143" },
+        Preset {
+            id: "water-pipe",
+            values: "number=Re&u=1&d=50&nu=1",
+        },
+        Preset {
+            id: "water-prandtl",
+            values: "number=Pr&nu=1&a=0.143",
+        },
+        Preset {
+            id: "water-froude",
+            values: "number=Fr&u=1&d=50&g=9.81",
+        },
+        Preset {
+            id: "water-euler",
+            values: "number=Eu&dp=10 kPa&rho=1000&u=1",
+        },
+        Preset {
+            id: "water-galilei",
+            values: "number=Ga&g=9.81&d=50&nu=1",
+        },
+        Preset {
+            id: "water-nusselt",
+            values: "number=Nu&alpha=100&d=50&lambda=0.6",
+        },
+        Preset {
+            id: "water-peclet",
+            values: "number=Pe&u=1&d=50&a=0.143",
+        },
+        Preset {
+            id: "stokes",
+            values: "number=St&u=1&t=1 ms&d=50",
+        },
+        Preset {
+            id: "water-fourier",
+            values: "number=Fo&a=0.143&tau=60&d=50",
+        },
     ],
     compute,
 };

@@ -73,8 +73,9 @@
 //!   after a `!`: `! plot` (a relation along the course, drawn in the
 //!   plots), `! implicit` (an equation the calculator solves by the formulas
 //!   beside it), `! ode` (integrated numerically), `! root` (solved by root
-//!   finding), `! eigen` (an eigenvalue problem); then, after `->`, the
-//!   results it gives (`! ode -> t_b`). Its working shows the values it
+//!   finding), `! eigen` (an eigenvalue problem), `! linear` (linear
+//!   equations in the exponents of the base units: dimensional analysis);
+//!   then, after `->`, the results it gives (`! ode -> t_b`). Its working shows the values it
 //!   takes and the results it gives, never a substitution. Only a formula
 //!   with a name that has no value (a curve's variable, a derivative) may
 //!   say so: anything else is evaluated.
@@ -160,16 +161,20 @@ pub enum Method {
     Root,
     /// `eigen`: an eigenvalue problem.
     Eigen,
+    /// `linear`: linear equations in the exponents of the base units
+    /// (dimensional analysis, chapter 8).
+    Linear,
 }
 
 impl Method {
     /// The word of the notation.
-    pub const WORDS: [(&'static str, Method); 5] = [
+    pub const WORDS: [(&'static str, Method); 6] = [
         ("plot", Method::Plot),
         ("implicit", Method::Implicit),
         ("ode", Method::Ode),
         ("root", Method::Root),
         ("eigen", Method::Eigen),
+        ("linear", Method::Linear),
     ];
 
     /// The text that says how the results are obtained.
@@ -180,6 +185,7 @@ impl Method {
             Method::Ode => key::METHOD_ODE,
             Method::Root => key::METHOD_ROOT,
             Method::Eigen => key::METHOD_EIGEN,
+            Method::Linear => key::METHOD_LINEAR,
         }
     }
 }
@@ -396,6 +402,7 @@ pub(crate) mod key {
     crate::keys! {
         METHOD_EIGEN = "formula.method.eigen",
         METHOD_IMPLICIT = "formula.method.implicit",
+        METHOD_LINEAR = "formula.method.linear",
         METHOD_ODE = "formula.method.ode",
         METHOD_PLOT = "formula.method.plot",
         METHOD_ROOT = "formula.method.root",
