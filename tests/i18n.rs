@@ -327,7 +327,7 @@ fn every_word_in_a_formula_has_a_translation() {
         .into_iter()
         .filter(|text| is_word(text) && !FORMULA_SYMBOLS.contains(text))
         .collect();
-    assert!(words.contains(&"unloaded at") && words.contains(&"tear"));
+    assert!(words.contains(&"unloaded at tₕ:") && words.contains(&"tear"));
     for lang in Lang::ALL {
         let table = keys(lang);
         let missing: Vec<_> = words
