@@ -4,13 +4,16 @@
 //! the tests walk this list, so that none of it is shipped.
 
 use crate::message::Key;
-use crate::{calculators, explore, form, goal, model, numerics, physics, plot, query, units};
+use crate::{
+    calculators, explore, form, formula, goal, model, numerics, physics, plot, query, units,
+};
 
 /// The keys the core's modules declare, calculators' included.
 pub fn all_keys() -> impl Iterator<Item = Key> {
-    let modules: [&[Key]; 26] = [
+    let modules: [&[Key]; 27] = [
         explore::key::KEYS,
         form::key::KEYS,
+        formula::key::KEYS,
         goal::key::KEYS,
         model::key::KEYS,
         numerics::ode::key::KEYS,

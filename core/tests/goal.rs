@@ -289,6 +289,7 @@ static GAPPED: Calculator = Calculator {
     id: "gapped",
     chapter: 2,
     section: "",
+    formulas: "",
     equations: &[],
     inputs: &[Input::number("x", "x", Quantity::Dimensionless, "0.5", "")],
     outputs: &[Output::number("y", "y", Quantity::Dimensionless, "")],

@@ -32,6 +32,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "7.15, 7.21", mathml: "<mi>x</mi><mo>=</mo><msub><mi>x</mi><mi>h</mi></msub><mo>+</mo><msub><mi>x</mi><mi>p</mi></msub><mo>=</mo><mi>C</mi><msup><mi>e</mi><mrow><mo>−</mo><mi>N</mi><mi>t</mi></mrow></msup><mi>sin</mi><mo>(</mo><msub><mi>ω</mi><mn>1</mn></msub><mi>t</mi><mo>+</mo><msub><mi>φ</mi><mn>0</mn></msub><mo>)</mo><mo>+</mo><mi>r</mi><mi>sin</mi><mo>(</mo><mi>Ω</mi><mi>t</mi><mo>−</mo><mi>φ</mi><mo>)</mo><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>x</mi><mi>h</mi></msub><mo>(</mo><mn>0</mn><mo>)</mo><mo>=</mo><msub><mi>x</mi><mn>0</mn></msub><mo>+</mo><mi>r</mi><mi>sin</mi><mi>φ</mi><mo>,</mo><mspace width=\"0.5em\"/><msub><mover><mi>x</mi><mo>˙</mo></mover><mi>h</mi></msub><mo>(</mo><mn>0</mn><mo>)</mo><mo>=</mo><msub><mi>v</mi><mn>0</mn></msub><mo>−</mo><mi>r</mi><mi>Ω</mi><mi>cos</mi><mi>φ</mi>" },
         Equation { number: "7.60", mathml: "<mi>W</mi><mo>=</mo><mi>π</mi><msub><mi>F</mi><mn>0</mn></msub><mi>r</mi><mi>sin</mi><mi>φ</mi>" },
     ],
+    formulas: "",
     inputs: &[
         Input::number("m", "m", Quantity::Mass, "100", "kg").positive(),
         Input::number("k", "k", Quantity::Stiffness, "100", "kN/m").positive(),

@@ -21,6 +21,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Equation { number: "", mathml: "<mtext>complete fracture only if</mtext><mspace width=\"0.5em\"/><msub><mi>W</mi><mtext>imp</mtext></msub><mo>&gt;</mo><mi>Γ</mi><mi>S</mi><mo>,</mo><mspace width=\"1em\"/><msub><mi>A</mi><mtext>max</mtext></msub><mo>=</mo><msub><mi>W</mi><mtext>imp</mtext></msub><mo>/</mo><mi>Γ</mi>" },
         Equation { number: "5.27", mathml: "<msub><mi>G</mi><mi>I</mi></msub><mo>=</mo><mfrac><msubsup><mi>K</mi><mi>I</mi><mn>2</mn></msubsup><mrow><mi>E</mi><mo>/</mo><mo>(</mo><mn>1</mn><mo>−</mo><msup><mi>ν</mi><mn>2</mn></msup><mo>)</mo></mrow></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>G</mi><mi>C</mi></msub><mo>=</mo><mfrac><msubsup><mi>K</mi><mi>C</mi><mn>2</mn></msubsup><mrow><mi>E</mi><mo>/</mo><mo>(</mo><mn>1</mn><mo>−</mo><msup><mi>ν</mi><mn>2</mn></msup><mo>)</mo></mrow></mfrac>" },
     ],
+    formulas: "",
     inputs: &[
         Input::choice("toughness", &["K_C", "Gamma"], "K_C"),
         Input::number("K_C", "K_C", Quantity::StressIntensity, "30", "MPa·√m").positive().when("toughness", &["K_C"]),
