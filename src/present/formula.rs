@@ -842,6 +842,7 @@ impl<'c, 'v> Writer<'c, 'v> {
                     Func::Sin => "sin",
                     Func::Cos => "cos",
                     Func::Tan => "tan",
+                    Func::Cot => "cot",
                     Func::Asin => "arcsin",
                     Func::Acos => "arccos",
                     Func::Atan => "arctan",
@@ -876,34 +877,49 @@ impl<'c, 'v> Writer<'c, 'v> {
     }
 
     fn apply(&mut self, name: &'static str, args: &[Expr]) {
+        let output = self.calc.outputs.iter().find(|o| o.id == name);
         let list = self.values.and_then(|(cx, _)| cx.list(name)).is_some()
             || self.calc.inputs.iter().any(|i| {
                 i.id == name && matches!(i.kind, impacts_core::model::InputKind::List { .. })
-            });
+            })
+            || output.is_some_and(|o| matches!(o.kind, OutputKind::List { .. }));
         if list {
             // An item of a list: its index as the subscript (k₂).
-            if let Some((cx, _)) = self.values {
+            if let Some((cx, units)) = self.values {
                 if let Some(v) = cx.eval(&Expr::Apply(name, args.to_vec())) {
-                    let quantity = self
-                        .calc
-                        .inputs
-                        .iter()
-                        .find(|i| i.id == name)
-                        .and_then(|i| i.quantity());
-                    let unit = self.values.map_or("", |(_, u)| u.input(self.calc, name));
-                    let shown = match quantity {
-                        Some(q) => {
-                            let unit = q.unit_or_si(unit);
-                            super::with_unit(as_given(unit.from_si(v)), unit)
+                    let shown = match (cx.source(name), output.map(|o| &o.kind)) {
+                        (Source::Output(_), Some(OutputKind::List { quantity, .. })) => {
+                            super::quantity(v, *quantity, units.output(self.calc, name))
                         }
-                        None => as_given(v),
+                        _ => {
+                            let quantity = self
+                                .calc
+                                .inputs
+                                .iter()
+                                .find(|i| i.id == name)
+                                .and_then(|i| i.quantity());
+                            match quantity {
+                                Some(q) => {
+                                    let unit = q.unit_or_si(units.input(self.calc, name));
+                                    super::with_unit(as_given(unit.from_si(v)), unit)
+                                }
+                                None => as_given(v),
+                            }
+                        }
                     };
                     self.quantity_text(&shown);
                     return;
                 }
             }
+            // The letters of the symbol before its subscript or a list's
+            // items (`k_i`, `m₁, m₂, …`, `ω (7.79)`).
             let symbol = self.symbol_name(name);
-            let base = symbol.split('_').next().unwrap_or(&symbol).to_string();
+            let letters: String = symbol.chars().take_while(|c| c.is_alphabetic()).collect();
+            let base = if letters.is_empty() {
+                symbol.to_string()
+            } else {
+                letters
+            };
             self.push("<msub>");
             symbol_mathml(&mut self.out, &base, None);
             let mut index = Writer::new(self.calc, None);

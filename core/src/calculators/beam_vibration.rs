@@ -4,7 +4,7 @@ use std::f64::consts::PI;
 
 use crate::calculators::forced_vibration::{amplitude_cap, eta_grid, family};
 use crate::message::Label;
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::vibration::{beam_stiffness, xi, Forced, Oscillator};
 use crate::plot::{Axis, Marker, Plot};
 use crate::units::{measure, Quantity};
@@ -13,11 +13,11 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "beam-vibration",
     chapter: 7,
     section: "7.6",
-    equations: &[
-        Equation { number: "7.46–7.47", mathml: "<mi>y</mi><mo>=</mo><mfrac><mrow><mi>F</mi><msup><mi>l</mi><mn>3</mn></msup></mrow><mrow><mn>48</mn><mi>E</mi><mi>J</mi></mrow></mfrac><mo>,</mo><mspace width=\"1em\"/><mi>k</mi><mo>=</mo><mfrac><mrow><mn>48</mn><mi>E</mi><mi>J</mi></mrow><msup><mi>l</mi><mn>3</mn></msup></mfrac><mo>,</mo><mspace width=\"1em\"/><mi>ω</mi><mo>=</mo><msqrt><mi>k</mi><mo>/</mo><mi>m</mi></msqrt>" },
-        Equation { number: "7.49*", mathml: "<msub><mi>y</mi><mn>0</mn></msub><mo>=</mo><mi>ξ</mi><mo>·</mo><msub><mi>y</mi><mtext>st</mtext></msub><mo>,</mo><mspace width=\"1em\"/><msub><mi>y</mi><mtext>st</mtext></msub><mo>=</mo><mfrac><mrow><msub><mi>F</mi><mn>0</mn></msub><msup><mi>l</mi><mn>3</mn></msup></mrow><mrow><mn>48</mn><mi>E</mi><mi>J</mi></mrow></mfrac><mspace width=\"1em\"/><mtext>(ξ from 7.24)</mtext>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+(7.46–7.47) y = F*l^3/(48*E*J) ! implicit; k = 48*E*J/l^3; omega = sqrt(k//m)
+(7.49*)     y0 = xi*y_st; y_st = F0*l^3/(48*E*J) "(ξ from 7.24)"
+"#,
     inputs: &[
         Input::number("E", "E", Quantity::Pressure, "210", "GPa").positive(),
         Input::number("J", "J", Quantity::SecondMoment, "1000", "cm⁴").positive(),
@@ -38,8 +38,14 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["resonance"],
     presets: &[
-        Preset { id: "motor-on-beam", values: "E=210 GPa&J=1000 cm⁴&l=4&m=500&F0=1 kN&Omega=500 rpm&b=0" },
-        Preset { id: "near-resonance", values: "E=210 GPa&J=1000 cm⁴&l=4&m=500&F0=1 kN&Omega=1500 rpm&b=2000" },
+        Preset {
+            id: "motor-on-beam",
+            values: "E=210 GPa&J=1000 cm⁴&l=4&m=500&F0=1 kN&Omega=500 rpm&b=0",
+        },
+        Preset {
+            id: "near-resonance",
+            values: "E=210 GPa&J=1000 cm⁴&l=4&m=500&F0=1 kN&Omega=1500 rpm&b=2000",
+        },
     ],
     compute,
 };

@@ -1,7 +1,7 @@
 //! Sec. 6.4: honeycombs and foams, with the corrected buckling end factor (A7).
 
 use crate::message::Label;
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::absorbers::{cellular, relative_density, CellularInputs};
 use crate::plot::{sample, Axis, Fill, Marker, Plot, Series};
 use crate::units::{measure, Quantity};
@@ -10,13 +10,13 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "cellular",
     chapter: 6,
     section: "6.4",
-    equations: &[
-        Equation { number: "", mathml: "<mi>r</mi><mo>=</mo><msup><mi>ρ</mi><mo>*</mo></msup><mo>/</mo><mi>ρ</mi><mo>,</mo><mspace width=\"1em\"/><mi>η</mi><mo>=</mo><mn>1</mn><mo>−</mo><mi>r</mi>" },
-        Equation { number: "6.13*", mathml: "<msub><mi>F</mi><mtext>cr</mtext></msub><mo>=</mo><mfrac><mrow><msup><mi>π</mi><mn>2</mn></msup><mi>E</mi><mi>J</mi></mrow><mrow><mi>c</mi><msup><mi>L</mi><mn>2</mn></msup></mrow></mfrac><mo>,</mo><mspace width=\"0.5em\"/><mi>c</mi><mo>=</mo><msup><mi>K</mi><mn>2</mn></msup><mo>:</mo><mspace width=\"0.3em\"/><mtext>1 pinned, 1/4 clamped, 4 cantilever</mtext>" },
-        Equation { number: "6.14", mathml: "<msub><mi>σ</mi><mtext>cr</mtext></msub><mo>=</mo><mi>k</mi><mi>E</mi><msup><mrow><mo>(</mo><mi>t</mi><mo>/</mo><mi>L</mi><mo>)</mo></mrow><mn>2</mn></msup><mo>,</mo><mspace width=\"1em\"/><mi>k</mi><mo>=</mo><mfrac><msup><mi>π</mi><mn>2</mn></msup><mrow><mn>12</mn><mi>c</mi></mrow></mfrac>" },
-        Equation { number: "", mathml: "<msub><mi>w</mi><mi>V</mi></msub><mo>=</mo><msub><mi>σ</mi><mtext>pl</mtext></msub><mo>(</mo><msub><mi>ε</mi><mi>d</mi></msub><mo>−</mo><msub><mi>ε</mi><mi>y</mi></msub><mo>/</mo><mn>2</mn><mo>)</mo><mo>,</mo><mspace width=\"1em\"/><mi>H</mi><mo>=</mo><mfrac><mi>E</mi><mrow><mi>A</mi><msub><mi>w</mi><mi>V</mi></msub></mrow></mfrac>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+()      r = rho_star//rho when density = densities; porosity = 1 - r
+(6.13*) F_cr = pi^2*E*J/(c_end*L^2) ! implicit; c_end = K^2 ! parts "1 pinned, 1/4 clamped, 4 cantilever"
+(6.14)  sigma_cr = k*E*(t//L)^2; k = pi^2/(12*c_end)
+()      w_volume = sigma_pl*(eps_d - eps_y//2); thickness = E_abs/(A*w_volume)
+"#,
     inputs: &[
         Input::choice("density", &["relative", "densities"], "relative"),
         Input::number("rho_rel", "r", Quantity::Dimensionless, "0.03", "").bounds(crate::model::Bound::Exclusive(0.0), crate::model::Bound::Inclusive(1.0)).when("density", &["relative"]),

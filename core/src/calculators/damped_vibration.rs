@@ -1,7 +1,7 @@
 //! Sec. 7.2: free vibration with viscous damping, all three regimes.
 
 use crate::message::Label;
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::vibration::{Oscillator, Regime, VibrationError};
 use crate::plot::{on_grid, sample, Axis, Plot, Series};
 use crate::units::Quantity;
@@ -10,13 +10,16 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "damped-vibration",
     chapter: 7,
     section: "7.2",
-    equations: &[
-        Equation { number: "7.6–7.8", mathml: "<mi>m</mi><mover><mi>x</mi><mo>¨</mo></mover><mo>+</mo><mi>b</mi><mover><mi>x</mi><mo>˙</mo></mover><mo>+</mo><mi>k</mi><mi>x</mi><mo>=</mo><mn>0</mn><mo>,</mo><mspace width=\"1em\"/><mi>N</mi><mo>=</mo><mi>b</mi><mo>/</mo><mo>(</mo><mn>2</mn><mi>m</mi><mo>)</mo>" },
-        Equation { number: "7.9–7.11", mathml: "<mi>x</mi><mo>=</mo><mi>C</mi><msup><mi>e</mi><mrow><mo>−</mo><mi>N</mi><mi>t</mi></mrow></msup><mi>sin</mi><mo>(</mo><msub><mi>ω</mi><mn>1</mn></msub><mi>t</mi><mo>+</mo><msub><mi>φ</mi><mn>0</mn></msub><mo>)</mo><mo>,</mo><mspace width=\"1em\"/><msub><mi>ω</mi><mn>1</mn></msub><mo>=</mo><mi>ω</mi><msqrt><mn>1</mn><mo>−</mo><msup><mi>δ</mi><mn>2</mn></msup></msqrt><mo>,</mo><mspace width=\"1em\"/><mi>δ</mi><mo>=</mo><mi>N</mi><mo>/</mo><mi>ω</mi>" },
-        Equation { number: "", mathml: "<mtext>δ = 1:</mtext><mspace width=\"0.5em\"/><mi>x</mi><mo>=</mo><msup><mi>e</mi><mrow><mo>−</mo><mi>N</mi><mi>t</mi></mrow></msup><mo>(</mo><msub><mi>x</mi><mn>0</mn></msub><mo>+</mo><mo>(</mo><msub><mi>v</mi><mn>0</mn></msub><mo>+</mo><mi>N</mi><msub><mi>x</mi><mn>0</mn></msub><mo>)</mo><mi>t</mi><mo>)</mo><mo>;</mo><mspace width=\"1em\"/><mtext>δ &gt; 1:</mtext><mspace width=\"0.5em\"/><mi>x</mi><mo>=</mo><mi>A</mi><msup><mi>e</mi><mrow><msub><mi>r</mi><mn>1</mn></msub><mi>t</mi></mrow></msup><mo>+</mo><mi>B</mi><msup><mi>e</mi><mrow><msub><mi>r</mi><mn>2</mn></msub><mi>t</mi></mrow></msup><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>r</mi><mrow><mn>1</mn><mo>,</mo><mn>2</mn></mrow></msub><mo>=</mo><mo>−</mo><mi>N</mi><mo>±</mo><msqrt><msup><mi>N</mi><mn>2</mn></msup><mo>−</mo><msup><mi>ω</mi><mn>2</mn></msup></msqrt>" },
-        Equation { number: "", mathml: "<mi>Λ</mi><mo>=</mo><mi>ln</mi><mfrac><msub><mi>x</mi><mi>i</mi></msub><msub><mi>x</mi><mrow><mi>i</mi><mo>+</mo><mn>1</mn></mrow></msub></mfrac><mo>=</mo><mfrac><mrow><mn>2</mn><mi>π</mi><mi>N</mi></mrow><msub><mi>ω</mi><mn>1</mn></msub></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>t</mi><mrow><mn>1</mn><mo>/</mo><mn>2</mn></mrow></msub><mo>=</mo><mfrac><mrow><mi>ln</mi><mn>2</mn></mrow><mi>N</mi></mfrac>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+(7.6–7.8)  m*x'' + b*x' + k*x = 0 ! implicit; N = b//(2*m)
+(7.9–7.11) x = C*exp(-N*t)*sin(omega_d*t + phi_0) ! plot; omega_d = omega*sqrt(1 - zeta^2) when regime = under
+           ; zeta = N//omega
+()         "δ = 1:" x = exp(-N*t)*(x0 + (v0 + N*x0)*t) ! plot; "δ > 1:" x = A*exp(r_1*t) + B*exp(r_2*t) ! plot
+           ; r_1[1/s] = -N - sqrt(N^2 - omega^2) when regime = over; r_2[1/s] = -N + sqrt(N^2 - omega^2) when regime = over
+()         log_dec = ln(`x_i`/`x_i+1`) ! plot; log_dec = 2*pi*N/omega_d when regime = under
+           ; t_half = ln(2)/N when regime = under and N > 0
+"#,
     inputs: &[
         Input::number("m", "m", Quantity::Mass, "100", "kg").positive(),
         Input::number("k", "k", Quantity::Stiffness, "19620", "N/m").positive(),
@@ -36,9 +39,18 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["displacement"],
     presets: &[
-        Preset { id: "light", values: "m=100&k=19620&b=200&x0=20 mm&v0=0" },
-        Preset { id: "critical", values: "m=100&k=19620&b=2801.428207&x0=20 mm&v0=0" },
-        Preset { id: "over", values: "m=100&k=19620&b=8000&x0=20 mm&v0=0" },
+        Preset {
+            id: "light",
+            values: "m=100&k=19620&b=200&x0=20 mm&v0=0",
+        },
+        Preset {
+            id: "critical",
+            values: "m=100&k=19620&b=2801.428207&x0=20 mm&v0=0",
+        },
+        Preset {
+            id: "over",
+            values: "m=100&k=19620&b=8000&x0=20 mm&v0=0",
+        },
     ],
     compute,
 };

@@ -3,7 +3,7 @@
 use std::f64::consts::PI;
 
 use crate::message::Label;
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::vibration::with_spring_mass;
 use crate::plot::{Axis, Marker, Plot, Series};
 use crate::units::Quantity;
@@ -12,12 +12,12 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "free-vibration",
     chapter: 7,
     section: "7.1",
-    equations: &[
-        Equation { number: "7.1", mathml: "<mi>m</mi><mover><mi>x</mi><mo>¨</mo></mover><mo>+</mo><mi>k</mi><mi>x</mi><mo>=</mo><mn>0</mn>" },
-        Equation { number: "7.3–7.4", mathml: "<mi>ω</mi><mo>=</mo><msqrt><mfrac><mi>k</mi><mrow><mi>m</mi><mo>+</mo><msub><mi>m</mi><mi>s</mi></msub><mo>/</mo><mn>3</mn></mrow></mfrac></msqrt><mo>=</mo><mn>2</mn><mi>π</mi><mi>f</mi><mo>,</mo><mspace width=\"1em\"/><mi>T</mi><mo>=</mo><mn>1</mn><mo>/</mo><mi>f</mi>" },
-        Equation { number: "7.5", mathml: "<mi>x</mi><mo>(</mo><mi>t</mi><mo>)</mo><mo>=</mo><mi>C</mi><mi>sin</mi><mo>(</mo><mi>ω</mi><mi>t</mi><mo>+</mo><msub><mi>φ</mi><mn>0</mn></msub><mo>)</mo><mo>,</mo><mspace width=\"1em\"/><mi>C</mi><mo>=</mo><msqrt><msubsup><mi>x</mi><mn>0</mn><mn>2</mn></msubsup><mo>+</mo><msup><mrow><mo>(</mo><msub><mi>v</mi><mn>0</mn></msub><mo>/</mo><mi>ω</mi><mo>)</mo></mrow><mn>2</mn></msup></msqrt><mo>,</mo><mspace width=\"1em\"/><msub><mi>φ</mi><mn>0</mn></msub><mo>=</mo><mi>atan2</mi><mo>(</mo><msub><mi>x</mi><mn>0</mn></msub><mo>,</mo><msub><mi>v</mi><mn>0</mn></msub><mo>/</mo><mi>ω</mi><mo>)</mo>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+(7.1)     m*x'' + k*x = 0 ! implicit
+(7.3–7.4) omega = sqrt(k/(m + m_s//3)) = 2*pi*f; T = 1//f
+(7.5)     x(t) = C*sin(omega*t + phi0) ! plot; C = sqrt(x0^2 + (v0//omega)^2); phi0 = atan2(x0, v0//omega)
+"#,
     inputs: &[
         Input::number("m", "m", Quantity::Mass, "100", "kg").positive(),
         Input::number("k", "k", Quantity::Stiffness, "19620", "N/m").positive(),
@@ -34,9 +34,18 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["displacement"],
     presets: &[
-        Preset { id: "road-body", values: "m=100&k=19620&x0=20 mm&v0=0&m_s=0" },
-        Preset { id: "heavy-spring", values: "m=100&k=19620&x0=20 mm&v0=0&m_s=30" },
-        Preset { id: "kicked", values: "m=1&k=1 kN/m&x0=0&v0=1&m_s=0" },
+        Preset {
+            id: "road-body",
+            values: "m=100&k=19620&x0=20 mm&v0=0&m_s=0",
+        },
+        Preset {
+            id: "heavy-spring",
+            values: "m=100&k=19620&x0=20 mm&v0=0&m_s=30",
+        },
+        Preset {
+            id: "kicked",
+            values: "m=1&k=1 kN/m&x0=0&v0=1&m_s=0",
+        },
     ],
     compute,
 };

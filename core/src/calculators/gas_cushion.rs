@@ -1,6 +1,6 @@
 //! Sec. 6.7: air or gas cushion, with the corrected energy (errata A5, D5).
 
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::gas_cushion::{Cushion, CushionState};
 use crate::plot::{sample, Axis, Fill, Marker, Plot, Series};
 use crate::units::{measure, Quantity};
@@ -9,23 +9,32 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "gas-cushion",
     chapter: 6,
     section: "6.7",
-    equations: &[
-        Equation { number: "6.19", mathml: "<mi>p</mi><mo>=</mo><msub><mi>p</mi><mn>0</mn></msub><msup><mrow><mo>[</mo><mn>1</mn><mo>−</mo><mi>δ</mi><mo>/</mo><msub><mi>H</mi><mn>0</mn></msub><mo>]</mo></mrow><mrow><mo>−</mo><mi>n</mi></mrow></msup>" },
-        Equation { number: "6.20*", mathml: "<mi>F</mi><mo>=</mo><mo>(</mo><mi>p</mi><mo>−</mo><msub><mi>p</mi><mtext>amb</mtext></msub><mo>)</mo><mi>S</mi><mo>,</mo><mspace width=\"1em\"/><msub><mi>V</mi><mn>0</mn></msub><mo>=</mo><mi>S</mi><msub><mi>H</mi><mn>0</mn></msub><mspace width=\"0.5em\"/><mtext>(6.25)</mtext>" },
-        Equation { number: "6.24*", mathml: "<msub><mi>E</mi><mtext>gas</mtext></msub><mo>=</mo><mo>−</mo><msubsup><mo>∫</mo><msub><mi>V</mi><mn>0</mn></msub><mi>V</mi></msubsup><mi>p</mi><mspace width=\"0.2em\"/><mi>d</mi><mi>V</mi><mo>=</mo><mfrac><mrow><msub><mi>p</mi><mn>0</mn></msub><msub><mi>V</mi><mn>0</mn></msub></mrow><mrow><mi>n</mi><mo>−</mo><mn>1</mn></mrow></mfrac><mrow><mo>[</mo><msup><mrow><mo>(</mo><mfrac><mi>p</mi><msub><mi>p</mi><mn>0</mn></msub></mfrac><mo>)</mo></mrow><mfrac><mrow><mi>n</mi><mo>−</mo><mn>1</mn></mrow><mi>n</mi></mfrac></msup><mo>−</mo><mn>1</mn><mo>]</mo></mrow>" },
-        Equation { number: "6.24*, n = 1", mathml: "<msub><mi>E</mi><mtext>gas</mtext></msub><mo>=</mo><msub><mi>p</mi><mn>0</mn></msub><msub><mi>V</mi><mn>0</mn></msub><mi>ln</mi><mfrac><msub><mi>V</mi><mn>0</mn></msub><mi>V</mi></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>W</mi><mtext>body</mtext></msub><mo>=</mo><msub><mi>E</mi><mtext>gas</mtext></msub><mo>−</mo><msub><mi>p</mi><mtext>amb</mtext></msub><mi>S</mi><mi>δ</mi>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+(6.19)  p = p0*(1 - delta//H0)^(-n)
+(6.20*) F = (p - p_amb)*S when ambient = given; V0 = S*H0 "(6.25)"
+(6.24*) E_gas = -int(p, V, V0, V) ! plot; E_gas = p0*V0/(n - 1)*((p/p0)^((n - 1)/n) - 1) when n != 1
+(6.24*, n = 1) E_gas = p0*V0*ln(V0/V) when n = 1; W_body = E_gas - p_amb*S*delta when ambient = given
+"#,
     inputs: &[
         Input::number("p0", "p₀", Quantity::Pressure, "1", "bar").positive(),
         Input::number("H0", "H₀", Quantity::Length, "100", "mm").positive(),
         Input::number("S", "S", Quantity::Area, "100", "cm²").positive(),
-        Input::number("n", "n", Quantity::Dimensionless, "1.4", "").bounds(crate::model::Bound::Inclusive(1.0), crate::model::Bound::Inclusive(1.67)),
+        Input::number("n", "n", Quantity::Dimensionless, "1.4", "").bounds(
+            crate::model::Bound::Inclusive(1.0),
+            crate::model::Bound::Inclusive(1.67),
+        ),
         Input::choice("ambient", &["p0", "given"], "p0"),
-        Input::number("p_amb", "p_amb", Quantity::Pressure, "1", "bar").non_negative().when("ambient", &["given"]),
+        Input::number("p_amb", "p_amb", Quantity::Pressure, "1", "bar")
+            .non_negative()
+            .when("ambient", &["given"]),
         Input::choice("given", &["compression", "energy"], "compression"),
-        Input::number("delta", "δ", Quantity::Length, "20", "mm").non_negative().when("given", &["compression"]),
-        Input::number("E", "E", Quantity::Energy, "20", "J").positive().when("given", &["energy"]),
+        Input::number("delta", "δ", Quantity::Length, "20", "mm")
+            .non_negative()
+            .when("given", &["compression"]),
+        Input::number("E", "E", Quantity::Energy, "20", "J")
+            .positive()
+            .when("given", &["energy"]),
     ],
     outputs: &[
         Output::number("delta", "δ", Quantity::Length, "mm"),
@@ -41,11 +50,26 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["pressure", "force", "energy"],
     presets: &[
-        Preset { id: "ten-percent", values: "n=1.4&H0=100 mm&given=compression&delta=10 mm&ambient=p0" },
-        Preset { id: "twenty-percent", values: "n=1.4&H0=100 mm&given=compression&delta=20 mm&ambient=p0" },
-        Preset { id: "half-isothermal", values: "p0=1 bar&S=100 cm²&H0=100 mm&n=1&given=compression&delta=50 mm&ambient=p0" },
-        Preset { id: "half-adiabatic", values: "p0=1 bar&S=100 cm²&H0=100 mm&n=1.4&given=compression&delta=50 mm&ambient=p0" },
-        Preset { id: "vacuum-behind", values: "p0=1 bar&S=100 cm²&H0=100 mm&n=1.4&given=energy&E=50 J&ambient=given&p_amb=0" },
+        Preset {
+            id: "ten-percent",
+            values: "n=1.4&H0=100 mm&given=compression&delta=10 mm&ambient=p0",
+        },
+        Preset {
+            id: "twenty-percent",
+            values: "n=1.4&H0=100 mm&given=compression&delta=20 mm&ambient=p0",
+        },
+        Preset {
+            id: "half-isothermal",
+            values: "p0=1 bar&S=100 cm²&H0=100 mm&n=1&given=compression&delta=50 mm&ambient=p0",
+        },
+        Preset {
+            id: "half-adiabatic",
+            values: "p0=1 bar&S=100 cm²&H0=100 mm&n=1.4&given=compression&delta=50 mm&ambient=p0",
+        },
+        Preset {
+            id: "vacuum-behind",
+            values: "p0=1 bar&S=100 cm²&H0=100 mm&n=1.4&given=energy&E=50 J&ambient=given&p_amb=0",
+        },
     ],
     compute,
 };

@@ -3,7 +3,7 @@
 use std::f64::consts::PI;
 
 use crate::message::Label;
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::positive;
 use crate::physics::vibration::hysteresis_work;
 use crate::plot::{sample, Axis, Fill, Plot, Series};
@@ -16,15 +16,18 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "hysteresis",
     chapter: 7,
     section: "7.10",
-    equations: &[
-        Equation { number: "7.57–7.58", mathml: "<mi>F</mi><mo>=</mo><msub><mi>F</mi><mn>0</mn></msub><mi>sin</mi><mi>ω</mi><mi>t</mi><mo>,</mo><mspace width=\"1em\"/><mi>x</mi><mo>=</mo><msub><mi>x</mi><mn>0</mn></msub><mi>sin</mi><mo>(</mo><mi>ω</mi><mi>t</mi><mo>−</mo><mi>φ</mi><mo>)</mo>" },
-        Equation { number: "7.60", mathml: "<mi>W</mi><mo>=</mo><mo>∮</mo><mi>F</mi><mi>d</mi><mi>x</mi><mo>=</mo><mi>π</mi><msub><mi>F</mi><mn>0</mn></msub><msub><mi>x</mi><mn>0</mn></msub><mi>sin</mi><mi>φ</mi>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+(7.57–7.58) F = F0*sin(omega*t) ! plot; x = x0*sin(omega*t - phi) ! plot
+(7.60)      W = pi*F0*x0*sin(phi)
+"#,
     inputs: &[
         Input::number("F0", "F₀", Quantity::Force, "1", "kN").positive(),
         Input::number("x0", "x₀", Quantity::Length, "2", "mm").positive(),
-        Input::number("phi", "φ", Quantity::Angle, "30", "deg").bounds(crate::model::Bound::Inclusive(0.0), crate::model::Bound::Inclusive(PI)),
+        Input::number("phi", "φ", Quantity::Angle, "30", "deg").bounds(
+            crate::model::Bound::Inclusive(0.0),
+            crate::model::Bound::Inclusive(PI),
+        ),
         Input::number("omega", "ω", Quantity::AngularFrequency, "10", "Hz").positive(),
     ],
     outputs: &[
@@ -34,9 +37,18 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["loop", "time"],
     presets: &[
-        Preset { id: "lag-30", values: "F0=1 kN&x0=2 mm&phi=30 deg&omega=10 Hz" },
-        Preset { id: "lag-90", values: "F0=1 kN&x0=2 mm&phi=90 deg&omega=10 Hz" },
-        Preset { id: "elastic", values: "F0=1 kN&x0=2 mm&phi=0 deg&omega=10 Hz" },
+        Preset {
+            id: "lag-30",
+            values: "F0=1 kN&x0=2 mm&phi=30 deg&omega=10 Hz",
+        },
+        Preset {
+            id: "lag-90",
+            values: "F0=1 kN&x0=2 mm&phi=90 deg&omega=10 Hz",
+        },
+        Preset {
+            id: "elastic",
+            values: "F0=1 kN&x0=2 mm&phi=0 deg&omega=10 Hz",
+        },
     ],
     compute,
 };

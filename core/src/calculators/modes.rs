@@ -3,9 +3,7 @@
 use std::f64::consts::PI;
 
 use crate::message::{message, Label, MessageArg};
-use crate::model::{
-    CalcError, Calculator, Computed, Equation, Input, OutValue, Output, Preset, Values,
-};
+use crate::model::{CalcError, Calculator, Computed, Input, OutValue, Output, Preset, Values};
 use crate::physics::modes::{chain_modes, two_mass_closed_form, Ends};
 use crate::plot::{Axis, Marker, Plot, Series};
 use crate::units::{measure, Quantity};
@@ -23,12 +21,15 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "modes",
     chapter: 7,
     section: "7.12",
-    equations: &[
-        Equation { number: "7.80", mathml: "<mi mathvariant=\"bold\">M</mi><mover><mi mathvariant=\"bold\">y</mi><mo>¨</mo></mover><mo>+</mo><mi mathvariant=\"bold\">K</mi><mi mathvariant=\"bold\">y</mi><mo>=</mo><mn>0</mn><mspace width=\"1em\"/><mo>⇒</mo><mspace width=\"1em\"/><mi mathvariant=\"bold\">K</mi><mi mathvariant=\"bold\">φ</mi><mo>=</mo><msup><mi>ω</mi><mn>2</mn></msup><mi mathvariant=\"bold\">M</mi><mi mathvariant=\"bold\">φ</mi>" },
-        Equation { number: "", mathml: "<mi mathvariant=\"bold\">M</mi><mo>=</mo><mi mathvariant=\"bold\">L</mi><msup><mi mathvariant=\"bold\">L</mi><mi>T</mi></msup><mo>,</mo><mspace width=\"0.5em\"/><mo>(</mo><msup><mi mathvariant=\"bold\">L</mi><mrow><mo>−</mo><mn>1</mn></mrow></msup><mi mathvariant=\"bold\">K</mi><msup><mi mathvariant=\"bold\">L</mi><mrow><mo>−</mo><mi>T</mi></mrow></msup><mo>)</mo><mi mathvariant=\"bold\">u</mi><mo>=</mo><msup><mi>ω</mi><mn>2</mn></msup><mi mathvariant=\"bold\">u</mi><mo>,</mo><mspace width=\"0.5em\"/><mi mathvariant=\"bold\">φ</mi><mo>=</mo><msup><mi mathvariant=\"bold\">L</mi><mrow><mo>−</mo><mi>T</mi></mrow></msup><mi mathvariant=\"bold\">u</mi><mo>,</mo><mspace width=\"0.5em\"/><msup><mi mathvariant=\"bold\">φ</mi><mi>T</mi></msup><mi mathvariant=\"bold\">M</mi><mi mathvariant=\"bold\">φ</mi><mo>=</mo><mn>1</mn>" },
-        Equation { number: "7.79", mathml: "<msubsup><mi>ω</mi><mrow><mn>1</mn><mo>,</mo><mn>2</mn></mrow><mn>2</mn></msubsup><mo>=</mo><mfrac><mrow><mi>a</mi><mo>+</mo><mi>c</mi></mrow><mn>2</mn></mfrac><mo>∓</mo><msqrt><msup><mrow><mo>(</mo><mfrac><mrow><mi>a</mi><mo>+</mo><mi>c</mi></mrow><mn>2</mn></mfrac><mo>)</mo></mrow><mn>2</mn></msup><mo>−</mo><mi>c</mi><mo>(</mo><mi>a</mi><mo>−</mo><mi>b</mi><mo>)</mo></msqrt><mo>,</mo><mspace width=\"0.5em\"/><mi>a</mi><mo>=</mo><mfrac><mrow><msub><mi>k</mi><mn>1</mn></msub><mo>+</mo><msub><mi>k</mi><mn>2</mn></msub></mrow><msub><mi>m</mi><mn>1</mn></msub></mfrac><mo>,</mo><mspace width=\"0.3em\"/><mi>b</mi><mo>=</mo><mfrac><msub><mi>k</mi><mn>2</mn></msub><msub><mi>m</mi><mn>1</mn></msub></mfrac><mo>,</mo><mspace width=\"0.3em\"/><mi>c</mi><mo>=</mo><mfrac><msub><mi>k</mi><mn>2</mn></msub><msub><mi>m</mi><mn>2</mn></msub></mfrac>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+(7.80) M*y'' + K*y = 0 ! eigen; K*phi = omega^2*M*phi ! eigen -> omegas
+()     M = L*L^T ! eigen; (L^(-1)*K*L^(-T))*u = omega^2*u ! eigen -> omegas; phi = L^(-T)*u ! eigen -> shapes
+       ; phi^T*M*phi = 1 ! eigen
+(7.79) [n = 2 and ends = fixed-free] omegas_closed(1)^2 = (a + c)/2 - sqrt(((a + c)/2)^2 - c*(a - b))
+       ; omegas_closed(2)^2 = (a + c)/2 + sqrt(((a + c)/2)^2 - c*(a - b))
+       ; a = (springs(1) + springs(2))/masses(1); b = springs(2)/masses(1); c = springs(2)/masses(2)
+"#,
     inputs: &[
         Input::positive_list("masses", "m₁, m₂, …", Quantity::Mass, "1, 1, 1", "kg"),
         Input::positive_list("springs", "k₁, k₂, …", Quantity::Stiffness, "1000, 1000, 1000, 1000", "N/m"),

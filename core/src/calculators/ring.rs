@@ -2,7 +2,7 @@
 //! collapse load and flattening work (errata A6, A10, decision D9).
 
 use crate::message::{Label, MessageArg};
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::rings::{Ring, Section, PLANE_STRAIN_FACTOR, PLANE_STRAIN_FACTOR_BOOK};
 use crate::plot::{sample, Axis, Fill, Marker, Plot, Series};
 use crate::units::{measure, Quantity};
@@ -13,25 +13,40 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "ring",
     chapter: 6,
     section: "6.1",
-    equations: &[
-        Equation { number: "6.1", mathml: "<mi>M</mi><mo>(</mo><mi>φ</mi><mo>)</mo><mo>=</mo><mfrac><mn>1</mn><mn>2</mn></mfrac><mi>F</mi><mi>R</mi><mo>(</mo><mn>2</mn><mo>/</mo><mi>π</mi><mo>−</mo><mi>sin</mi><mi>φ</mi><mo>)</mo><mspace width=\"0.5em\"/><mtext>(n = 2)</mtext>" },
-        Equation { number: "6.10", mathml: "<msub><mi>M</mi><mi>A</mi></msub><mo>=</mo><mfrac><mn>1</mn><mn>2</mn></mfrac><mi>F</mi><mi>R</mi><mo>(</mo><mfrac><mn>1</mn><mi>φ</mi></mfrac><mo>−</mo><mi>cot</mi><mi>φ</mi><mo>)</mo><mo>,</mo><mspace width=\"1em\"/><msub><mi>M</mi><mi>B</mi></msub><mo>=</mo><mfrac><mn>1</mn><mn>2</mn></mfrac><mi>F</mi><mi>R</mi><mo>(</mo><mfrac><mn>1</mn><mi>φ</mi></mfrac><mo>−</mo><mfrac><mn>1</mn><mrow><mi>sin</mi><mi>φ</mi></mrow></mfrac><mo>)</mo><mo>,</mo><mspace width=\"0.5em\"/><mi>φ</mi><mo>=</mo><mi>π</mi><mo>/</mo><mi>n</mi>" },
-        Equation { number: "6.4–6.7", mathml: "<msub><mi>F</mi><mi>Y</mi></msub><mo>=</mo><mfrac><mrow><msub><mi>σ</mi><mi>Y</mi></msub><mi>Z</mi></mrow><mrow><msub><mi>c</mi><mi>A</mi></msub><mi>R</mi></mrow></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>F</mi><mrow><mi>p</mi><mi>l</mi><mo>,</mo><mn>1</mn></mrow></msub><mo>=</mo><mfrac><msub><mi>M</mi><mrow><mi>p</mi><mi>l</mi></mrow></msub><mrow><msub><mi>c</mi><mi>A</mi></msub><mi>R</mi></mrow></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>M</mi><mrow><mi>p</mi><mi>l</mi></mrow></msub><mo>=</mo><msub><mi>σ</mi><mi>Y</mi></msub><msub><mi>Z</mi><mrow><mi>p</mi><mi>l</mi></mrow></msub>" },
-        Equation { number: "6.11*", mathml: "<msub><mi>F</mi><mtext>collapse</mtext></msub><mo>=</mo><mfrac><mrow><mn>4</mn><msub><mi>M</mi><mrow><mi>p</mi><mi>l</mi></mrow></msub></mrow><mi>R</mi></mfrac><mi>cot</mi><mfrac><mi>π</mi><mrow><mn>2</mn><mi>n</mi></mrow></mfrac><mspace width=\"1em\"/><mtext>(book: </mtext><mfrac><mrow><mn>4</mn><msub><mi>M</mi><mrow><mi>p</mi><mi>l</mi></mrow></msub></mrow><mrow><mi>R</mi><mi>sin</mi><mo>(</mo><mi>π</mi><mo>/</mo><mi>n</mi><mo>)</mo></mrow></mfrac><mtext>)</mtext>" },
-        Equation { number: "6.9*", mathml: "<msub><mi>W</mi><mtext>mechanism</mtext></msub><mo>=</mo><mn>2</mn><mi>π</mi><msub><mi>M</mi><mrow><mi>p</mi><mi>l</mi></mrow></msub><mo>,</mo><mspace width=\"1em\"/><msub><mi>F</mi><mtext>collapse</mtext></msub><mo>·</mo><mn>2</mn><mi>R</mi><mo>=</mo><mn>8</mn><msub><mi>M</mi><mrow><mi>p</mi><mi>l</mi></mrow></msub><mspace width=\"1em\"/><mtext>(book: 4</mtext><msub><mi>M</mi><mrow><mi>p</mi><mi>l</mi></mrow></msub><mtext>)</mtext>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+(6.1)   M(phi) = 1/2*F*R*(2/pi - sin(phi)) ! plot "(n = 2)"
+(6.10)  M_A = 1/2*F*R*(1/phi - cot(phi)); M_B = 1/2*F*R*(1/phi - 1/sin(phi)); phi = pi//n
+(6.4–6.7) F_Y = sigma_Y*Z/(cA*R); F_pl1 = M_pl/(cA*R); M_pl = sigma_Y*Z_pl when plane_strain = off
+(6.11*) F_collapse = (4*M_pl/R)*cot(pi/(2*n)) "(book: " F_collapse_book = 4*M_pl/(R*sin(pi//n))
+        when plane_strain = off ")"
+(6.9*)  [n = 2] W_flatten_mechanism = 2*pi*M_pl; F_collapse*2*R = 8*M_pl "(book: " W_flatten_book = 4*M_pl
+        when plane_strain = off ")"
+"#,
     inputs: &[
         Input::number("F", "F", Quantity::Force, "0.3", "kN").non_negative(),
         Input::number("R", "R", Quantity::Length, "50", "mm").positive(),
-        Input::number("n", "n", Quantity::Dimensionless, "2", "").bounds(crate::model::Bound::Inclusive(2.0), crate::model::Bound::Inclusive(12.0)),
+        Input::number("n", "n", Quantity::Dimensionless, "2", "").bounds(
+            crate::model::Bound::Inclusive(2.0),
+            crate::model::Bound::Inclusive(12.0),
+        ),
         Input::number("sigma_Y", "σ_Y", Quantity::Pressure, "250", "MPa").positive(),
         Input::choice("section", SECTIONS, "rectangle"),
-        Input::number("b", "b", Quantity::Length, "20", "mm").positive().when("section", &["rectangle"]),
-        Input::number("h", "h", Quantity::Length, "3", "mm").positive().when("section", &["rectangle"]),
-        Input::number("d", "d", Quantity::Length, "5", "mm").positive().when("section", &["round"]),
-        Input::number("Z", "Z", Quantity::Volume, "30", "mm³").positive().when("section", &["moduli"]),
-        Input::number("Z_pl", "Z_pl", Quantity::Volume, "45", "mm³").positive().when("section", &["moduli"]),
+        Input::number("b", "b", Quantity::Length, "20", "mm")
+            .positive()
+            .when("section", &["rectangle"]),
+        Input::number("h", "h", Quantity::Length, "3", "mm")
+            .positive()
+            .when("section", &["rectangle"]),
+        Input::number("d", "d", Quantity::Length, "5", "mm")
+            .positive()
+            .when("section", &["round"]),
+        Input::number("Z", "Z", Quantity::Volume, "30", "mm³")
+            .positive()
+            .when("section", &["moduli"]),
+        Input::number("Z_pl", "Z_pl", Quantity::Volume, "45", "mm³")
+            .positive()
+            .when("section", &["moduli"]),
         Input::choice("plane_strain", &["off", "on"], "off"),
     ],
     outputs: &[
@@ -53,10 +68,22 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["moment", "flattening"],
     presets: &[
-        Preset { id: "two-forces", values: "n=2&section=rectangle&b=20 mm&h=3 mm&R=50 mm&sigma_Y=250 MPa" },
-        Preset { id: "four-forces", values: "n=4&section=rectangle&b=20 mm&h=3 mm&R=50 mm&sigma_Y=250 MPa" },
-        Preset { id: "round-wire", values: "n=2&section=round&d=5 mm&R=30 mm&sigma_Y=300 MPa" },
-        Preset { id: "tube-slice", values: "n=2&section=rectangle&b=100 mm&h=3 mm&R=50 mm&sigma_Y=250 MPa&plane_strain=on" },
+        Preset {
+            id: "two-forces",
+            values: "n=2&section=rectangle&b=20 mm&h=3 mm&R=50 mm&sigma_Y=250 MPa",
+        },
+        Preset {
+            id: "four-forces",
+            values: "n=4&section=rectangle&b=20 mm&h=3 mm&R=50 mm&sigma_Y=250 MPa",
+        },
+        Preset {
+            id: "round-wire",
+            values: "n=2&section=round&d=5 mm&R=30 mm&sigma_Y=300 MPa",
+        },
+        Preset {
+            id: "tube-slice",
+            values: "n=2&section=rectangle&b=100 mm&h=3 mm&R=50 mm&sigma_Y=250 MPa&plane_strain=on",
+        },
     ],
     compute,
 };

@@ -3,7 +3,7 @@
 use std::f64::consts::PI;
 
 use crate::message::Label;
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::vibration::{Oscillator, Road};
 use crate::plot::{Axis, Marker, Plot, Series};
 use crate::units::{measure, Quantity};
@@ -15,12 +15,13 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "road-excitation",
     chapter: 7,
     section: "7.5",
-    equations: &[
-        Equation { number: "7.40–7.41", mathml: "<msub><mi>y</mi><mn>1</mn></msub><mo>=</mo><mi>a</mi><mi>sin</mi><mi>Ω</mi><mi>t</mi><mo>,</mo><mspace width=\"1em\"/><mi>Ω</mi><mo>=</mo><mi>π</mi><mi>v</mi><mo>/</mo><mi>L</mi>" },
-        Equation { number: "7.42–7.44*", mathml: "<mi>m</mi><mover><mi>y</mi><mo>¨</mo></mover><mo>+</mo><mi>k</mi><mo>(</mo><mi>y</mi><mo>−</mo><msub><mi>y</mi><mn>1</mn></msub><mo>)</mo><mo>=</mo><mn>0</mn><mspace width=\"0.5em\"/><mo>⇒</mo><mspace width=\"0.5em\"/><mi>y</mi><mo>=</mo><mfrac><mi>a</mi><mrow><mn>1</mn><mo>−</mo><msup><mi>η</mi><mn>2</mn></msup></mrow></mfrac><mi>sin</mi><mi>Ω</mi><mi>t</mi>" },
-        Equation { number: "", mathml: "<mtext>with damper b:</mtext><mspace width=\"0.5em\"/><mfrac><msub><mi>y</mi><mn>0</mn></msub><mi>a</mi></mfrac><mo>=</mo><mfrac><msqrt><mn>1</mn><mo>+</mo><msup><mrow><mo>(</mo><mn>2</mn><mi>δ</mi><mi>η</mi><mo>)</mo></mrow><mn>2</mn></msup></msqrt><msqrt><msup><mrow><mo>(</mo><mn>1</mn><mo>−</mo><msup><mi>η</mi><mn>2</mn></msup><mo>)</mo></mrow><mn>2</mn></msup><mo>+</mo><msup><mrow><mo>(</mo><mn>2</mn><mi>δ</mi><mi>η</mi><mo>)</mo></mrow><mn>2</mn></msup></msqrt></mfrac><mo>,</mo><mspace width=\"1em\"/><mfrac><msub><mi>z</mi><mn>0</mn></msub><mi>a</mi></mfrac><mo>=</mo><msup><mi>η</mi><mn>2</mn></msup><mi>ξ</mi>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+(7.40–7.41)  y_1 = a*sin(Omega*t) ! plot; Omega = pi*v//L
+(7.42–7.44*) m*y'' + k*(y - y_1) = 0 ! implicit; y = a/(1 - eta^2)*sin(Omega*t) ! plot
+()           "with damper b:" T_abs = sqrt(1 + (2*zeta*eta)^2)/sqrt((1 - eta^2)^2 + (2*zeta*eta)^2); z0/a = eta^2*xi
+             ; xi = 1/sqrt((1 - eta^2)^2 + (2*zeta*eta)^2)
+"#,
     inputs: &[
         Input::number("m", "m", Quantity::Mass, "100", "kg").positive(),
         Input::number("k", "k", Quantity::Stiffness, "19620", "N/m").positive(),
@@ -45,9 +46,18 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["amplitude-speed"],
     presets: &[
-        Preset { id: "book-5", values: "m=100&k=19620&b=0&a=20 mm&L=1&v=5" },
-        Preset { id: "book-20", values: "m=100&k=19620&b=0&a=20 mm&L=1&v=20" },
-        Preset { id: "damped", values: "m=100&k=19620&b=800&a=20 mm&L=1&v=5" },
+        Preset {
+            id: "book-5",
+            values: "m=100&k=19620&b=0&a=20 mm&L=1&v=5",
+        },
+        Preset {
+            id: "book-20",
+            values: "m=100&k=19620&b=0&a=20 mm&L=1&v=20",
+        },
+        Preset {
+            id: "damped",
+            values: "m=100&k=19620&b=800&a=20 mm&L=1&v=5",
+        },
     ],
     compute,
 };

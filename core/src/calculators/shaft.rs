@@ -2,7 +2,7 @@
 
 use crate::calculators::forced_vibration::clipped_series;
 use crate::message::Label;
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::vibration::Shaft;
 use crate::plot::{Axis, Marker, Plot, Series};
 use crate::units::Quantity;
@@ -16,12 +16,12 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "shaft",
     chapter: 7,
     section: "7.7–7.9",
-    equations: &[
-        Equation { number: "7.53", mathml: "<msub><mi>Ω</mi><mi>c</mi></msub><mo>=</mo><msqrt><mi>k</mi><mo>/</mo><mi>m</mi></msqrt>" },
-        Equation { number: "7.54–7.56", mathml: "<mi>m</mi><mo>(</mo><mi>e</mi><mo>+</mo><mi>δ</mi><mo>)</mo><msup><mi>Ω</mi><mn>2</mn></msup><mo>=</mo><mi>k</mi><mi>δ</mi><mspace width=\"0.5em\"/><mo>⇒</mo><mspace width=\"0.5em\"/><mi>δ</mi><mo>=</mo><mfrac><mi>e</mi><mrow><msup><mi>ω</mi><mn>2</mn></msup><mo>/</mo><msup><mi>Ω</mi><mn>2</mn></msup><mo>−</mo><mn>1</mn></mrow></mfrac><mo>,</mo><mspace width=\"1em\"/><mi>y</mi><mo>=</mo><mi>e</mi><mo>+</mo><mi>δ</mi>" },
-        Equation { number: "", mathml: "<mtext>rigid rotor:</mtext><mspace width=\"0.5em\"/><mi>F</mi><mo>=</mo><mi>m</mi><mi>e</mi><msup><mi>Ω</mi><mn>2</mn></msup>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+(7.53)      Omega_c = sqrt(k//m)
+(7.54–7.56) m*(e + delta)*Omega^2 = k*delta; delta = e/(Omega_c^2//Omega^2 - 1); y = e + delta
+()          "rigid rotor:" F_rigid = m*e*Omega^2
+"#,
     inputs: &[
         Input::number("m", "m", Quantity::Mass, "20", "kg").positive(),
         Input::number("k", "k", Quantity::Stiffness, "2000", "kN/m").positive(),
@@ -38,8 +38,14 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["deflection"],
     presets: &[
-        Preset { id: "below", values: "m=20&k=2000 kN/m&e=0.1 mm&Omega=2000 rpm" },
-        Preset { id: "above", values: "m=20&k=2000 kN/m&e=0.1 mm&Omega=10000 rpm" },
+        Preset {
+            id: "below",
+            values: "m=20&k=2000 kN/m&e=0.1 mm&Omega=2000 rpm",
+        },
+        Preset {
+            id: "above",
+            values: "m=20&k=2000 kN/m&e=0.1 mm&Omega=10000 rpm",
+        },
     ],
     compute,
 };

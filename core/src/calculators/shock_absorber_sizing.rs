@@ -2,7 +2,7 @@
 //! per hour, effective mass, peak force and deceleration (after Sec. 6.8).
 
 use crate::message::Label;
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::absorbers::{absorber_count, size, Motion, Sizing};
 use crate::plot::{Axis, Fill, Plot, Series};
 use crate::units::{Quantity, STANDARD_GRAVITY};
@@ -15,29 +15,65 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "shock-absorber-sizing",
     chapter: 6,
     section: "6.8",
-    equations: &[
-        Equation { number: "", mathml: "<msub><mi>E</mi><mtext>kin</mtext></msub><mo>=</mo><mfrac><mn>1</mn><mn>2</mn></mfrac><mi>m</mi><msup><mi>v</mi><mn>2</mn></msup><mspace width=\"0.5em\"/><mtext>or</mtext><mspace width=\"0.5em\"/><mfrac><mn>1</mn><mn>2</mn></mfrac><mi>J</mi><msup><mi>ω</mi><mn>2</mn></msup><mo>,</mo><mspace width=\"1em\"/><msub><mi>E</mi><mtext>drive</mtext></msub><mo>=</mo><msub><mi>F</mi><mtext>drive</mtext></msub><mi>s</mi>" },
-        Equation { number: "", mathml: "<msub><mi>F</mi><mtext>drive</mtext></msub><mo>=</mo><mi>F</mi><mo>,</mo><mspace width=\"0.5em\"/><mi>F</mi><mo>+</mo><mi>m</mi><mi>g</mi><mo>,</mo><mspace width=\"0.5em\"/><mi>F</mi><mo>+</mo><mi>m</mi><mi>g</mi><mi>sin</mi><mi>α</mi><mo>,</mo><mspace width=\"0.5em\"/><mi>T</mi><mo>/</mo><mi>R</mi><mo>;</mo><mspace width=\"1em\"/><mi>v</mi><mo>=</mo><msqrt><mn>2</mn><mi>g</mi><mi>h</mi></msqrt><mspace width=\"0.5em\"/><mtext>or</mtext><mspace width=\"0.5em\"/><mi>ω</mi><mi>R</mi>" },
-        Equation { number: "", mathml: "<msub><mi>E</mi><mtext>total</mtext></msub><mo>=</mo><msub><mi>E</mi><mtext>kin</mtext></msub><mo>+</mo><msub><mi>E</mi><mtext>drive</mtext></msub><mo>,</mo><mspace width=\"1em\"/><msub><mi>E</mi><mtext>hour</mtext></msub><mo>=</mo><msub><mi>E</mi><mtext>total</mtext></msub><mo>·</mo><mi>c</mi><mo>,</mo><mspace width=\"1em\"/><msub><mi>m</mi><mtext>eff</mtext></msub><mo>=</mo><mfrac><mrow><mn>2</mn><msub><mi>E</mi><mtext>total</mtext></msub></mrow><msup><mi>v</mi><mn>2</mn></msup></mfrac>" },
-        Equation { number: "4.11", mathml: "<msub><mi>F</mi><mtext>peak</mtext></msub><mo>=</mo><mfrac><msub><mi>E</mi><mtext>total</mtext></msub><mrow><mi>η</mi><mi>s</mi></mrow></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>a</mi><mtext>max</mtext></msub><mo>=</mo><mfrac><mrow><msub><mi>F</mi><mtext>peak</mtext></msub><mo>−</mo><msub><mi>F</mi><mtext>drive</mtext></msub></mrow><mi>m</mi></mfrac>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+()     E_kin = 1/2*m*v_impact^2 when motion != rotating "or" E_kin = 1/2*J*omega^2 when motion = rotating
+       ; E_drive = F_drive*s
+()     F_drive = F when motion = horizontal; F_drive = F + m*g when motion = free-fall
+       ; F_drive = F + m*g*sin(angle) when motion = inclined; F_drive = T//R when motion = rotating
+       ; v_impact = sqrt(2*g*h) when motion = free-fall|inclined "or" v_impact = omega*R when motion = rotating
+()     E_total = E_kin + E_drive; P_mean = E_total*cycles; m_eff = 2*E_total/v_impact^2
+(4.11) F_peak = E_total/(eta*s); a_max = (F_peak - F_drive)/m when motion != rotating
+"#,
     inputs: &[
-        Input::choice("motion", &["horizontal", "free-fall", "inclined", "rotating"], "horizontal"),
-        Input::number("m", "m", Quantity::Mass, "100", "kg").positive().when("motion", LINEAR),
-        Input::number("v", "v", Quantity::Velocity, "1.5", "m/s").positive().when("motion", &["horizontal"]),
-        Input::number("h", "h", Quantity::Length, "100", "mm").positive().when("motion", FALLING),
-        Input::number("angle", "α", Quantity::Angle, "30", "deg").bounds(crate::model::Bound::Inclusive(0.0), crate::model::Bound::Inclusive(std::f64::consts::FRAC_PI_2)).when("motion", &["inclined"]),
-        Input::number("F", "F", Quantity::Force, "400", "N").non_negative().when("motion", LINEAR),
-        Input::number("g", "g", Quantity::Acceleration, "9.81", "m/s²").positive().when("motion", FALLING),
-        Input::number("J", "J", Quantity::MomentOfInertia, "20", "kg·m²").positive().when("motion", ROTATING),
-        Input::number("omega", "ω", Quantity::AngularFrequency, "2", "rad/s").positive().when("motion", ROTATING),
-        Input::number("T", "T", Quantity::Moment, "50", "N·m").non_negative().when("motion", ROTATING),
-        Input::number("R", "R", Quantity::Length, "0.5", "m").positive().when("motion", ROTATING),
+        Input::choice(
+            "motion",
+            &["horizontal", "free-fall", "inclined", "rotating"],
+            "horizontal",
+        ),
+        Input::number("m", "m", Quantity::Mass, "100", "kg")
+            .positive()
+            .when("motion", LINEAR),
+        Input::number("v", "v", Quantity::Velocity, "1.5", "m/s")
+            .positive()
+            .when("motion", &["horizontal"]),
+        Input::number("h", "h", Quantity::Length, "100", "mm")
+            .positive()
+            .when("motion", FALLING),
+        Input::number("angle", "α", Quantity::Angle, "30", "deg")
+            .bounds(
+                crate::model::Bound::Inclusive(0.0),
+                crate::model::Bound::Inclusive(std::f64::consts::FRAC_PI_2),
+            )
+            .when("motion", &["inclined"]),
+        Input::number("F", "F", Quantity::Force, "400", "N")
+            .non_negative()
+            .when("motion", LINEAR),
+        Input::number("g", "g", Quantity::Acceleration, "9.81", "m/s²")
+            .positive()
+            .when("motion", FALLING),
+        Input::number("J", "J", Quantity::MomentOfInertia, "20", "kg·m²")
+            .positive()
+            .when("motion", ROTATING),
+        Input::number("omega", "ω", Quantity::AngularFrequency, "2", "rad/s")
+            .positive()
+            .when("motion", ROTATING),
+        Input::number("T", "T", Quantity::Moment, "50", "N·m")
+            .non_negative()
+            .when("motion", ROTATING),
+        Input::number("R", "R", Quantity::Length, "0.5", "m")
+            .positive()
+            .when("motion", ROTATING),
         Input::number("s", "s", Quantity::Length, "50", "mm").positive(),
         Input::number("cycles", "c", Quantity::Rate, "500", "1/h").non_negative(),
-        Input::number("count", "N", Quantity::Dimensionless, "1", "").bounds(crate::model::Bound::Inclusive(1.0), crate::model::Bound::Inclusive(100.0)),
-        Input::number("eta", "η", Quantity::Dimensionless, "0.85", "").bounds(crate::model::Bound::Exclusive(0.0), crate::model::Bound::Inclusive(1.0)),
+        Input::number("count", "N", Quantity::Dimensionless, "1", "").bounds(
+            crate::model::Bound::Inclusive(1.0),
+            crate::model::Bound::Inclusive(100.0),
+        ),
+        Input::number("eta", "η", Quantity::Dimensionless, "0.85", "").bounds(
+            crate::model::Bound::Exclusive(0.0),
+            crate::model::Bound::Inclusive(1.0),
+        ),
     ],
     outputs: &[
         Output::number("v_impact", "v", Quantity::Velocity, "m/s"),
@@ -59,10 +95,23 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["energy"],
     presets: &[
-        Preset { id: "conveyor", values: "motion=horizontal&m=100 kg&v=1.5 m/s&F=400 N&s=50 mm&cycles=500&count=1&eta=0.85" },
-        Preset { id: "drop", values: "motion=free-fall&m=50 kg&h=300 mm&F=0&s=25 mm&cycles=120&count=2" },
-        Preset { id: "ramp", values: "motion=inclined&m=250 kg&h=500 mm&angle=20 deg&F=0&s=75 mm&cycles=60" },
-        Preset { id: "swing-arm", values: "motion=rotating&J=20 kg·m²&omega=2 rad/s&T=50 N·m&R=0.5 m&s=25 mm&cycles=900" },
+        Preset {
+            id: "conveyor",
+            values:
+                "motion=horizontal&m=100 kg&v=1.5 m/s&F=400 N&s=50 mm&cycles=500&count=1&eta=0.85",
+        },
+        Preset {
+            id: "drop",
+            values: "motion=free-fall&m=50 kg&h=300 mm&F=0&s=25 mm&cycles=120&count=2",
+        },
+        Preset {
+            id: "ramp",
+            values: "motion=inclined&m=250 kg&h=500 mm&angle=20 deg&F=0&s=75 mm&cycles=60",
+        },
+        Preset {
+            id: "swing-arm",
+            values: "motion=rotating&J=20 kg·m²&omega=2 rad/s&T=50 N·m&R=0.5 m&s=25 mm&cycles=900",
+        },
     ],
     compute,
 };

@@ -2,7 +2,7 @@
 //! constant force.
 
 use crate::message::Label;
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::absorbers::{force_record, tube};
 use crate::plot::{Axis, Fill, Plot, Series};
 use crate::units::Quantity;
@@ -11,12 +11,12 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "tube",
     chapter: 6,
     section: "6.5",
-    equations: &[
-        Equation { number: "6.15", mathml: "<mi>W</mi><mo>=</mo><mi>F</mi><mi>x</mi><mo>=</mo><msub><mi>W</mi><mtext>tear</mtext></msub><mo>+</mo><msub><mi>W</mi><mtext>plast</mtext></msub><mo>+</mo><msub><mi>W</mi><mi>f</mi></msub>" },
-        Equation { number: "6.16", mathml: "<mi>W</mi><mo>=</mo><mi>F</mi><mi>x</mi><mo>=</mo><msub><mi>W</mi><mrow><mtext>bend</mtext><mo>,</mo><mn>1</mn></mrow></msub><mo>+</mo><msub><mi>W</mi><mrow><mtext>bend</mtext><mo>,</mo><mn>2</mn></mrow></msub><mo>+</mo><msub><mi>W</mi><mtext>membr</mtext></msub><mo>+</mo><msub><mi>W</mi><mi>f</mi></msub>" },
-        Equation { number: "4.11", mathml: "<mtext>SEA</mtext><mo>=</mo><mfrac><mi>W</mi><msub><mi>m</mi><mtext>abs</mtext></msub></mfrac><mo>,</mo><mspace width=\"1em\"/><mtext>CFE</mtext><mo>=</mo><mfrac><msub><mi>F</mi><mtext>mean</mtext></msub><msub><mi>F</mi><mtext>peak</mtext></msub></mfrac>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+(6.15) W = F*x; W = W_tear + W_plast + W_f ! parts
+(6.16) W = F*x; W = `W_bend,1` + `W_bend,2` + W_membr + W_f ! parts
+(4.11) SEA = W/m_abs; CFE = F_mean_list/F_peak_list when record = list
+"#,
     inputs: &[
         Input::number("F", "F", Quantity::Force, "50", "kN").positive(),
         Input::number("x", "x", Quantity::Length, "200", "mm").positive(),

@@ -1,7 +1,7 @@
 //! Sec. 6.2: a zig-zag bar loaded along its length, bent at the folds.
 
 use crate::calculators::ring::{section, SECTIONS};
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::rings::ZigZag;
 use crate::plot::{Axis, Marker, Plot, Series};
 use crate::units::Quantity;
@@ -10,25 +10,37 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "zigzag",
     chapter: 6,
     section: "6.2",
-    equations: &[
-        Equation { number: "6.12", mathml: "<mi>M</mi><mo>=</mo><mi>F</mi><mi>a</mi>" },
-        Equation { number: "6.4, 6.7", mathml: "<msub><mi>M</mi><mi>Y</mi></msub><mo>=</mo><msub><mi>σ</mi><mi>Y</mi></msub><mi>Z</mi><mo>,</mo><mspace width=\"1em\"/><msub><mi>M</mi><mrow><mi>p</mi><mi>l</mi></mrow></msub><mo>=</mo><msub><mi>σ</mi><mi>Y</mi></msub><msub><mi>Z</mi><mrow><mi>p</mi><mi>l</mi></mrow></msub><mo>,</mo><mspace width=\"1em\"/><msub><mi>M</mi><mtext>final</mtext></msub><mo>=</mo><msub><mi>M</mi><mrow><mi>p</mi><mi>l</mi></mrow></msub><msqrt><mn>2</mn></msqrt>" },
-    ],
-    formulas: "",
+    equations: &[],
+    formulas: r#"
+(6.12)     M = F*a
+(6.4, 6.7) M_Y = sigma_Y*Z; M_pl = sigma_Y*Z_pl; M_final = M_pl*sqrt(2)
+"#,
     inputs: &[
         Input::number("F", "F", Quantity::Force, "50", "N").non_negative(),
         Input::number("a", "a", Quantity::Length, "20", "mm").positive(),
         Input::number("sigma_Y", "σ_Y", Quantity::Pressure, "250", "MPa").positive(),
         Input::choice("section", SECTIONS, "rectangle"),
-        Input::number("b", "b", Quantity::Length, "10", "mm").positive().when("section", &["rectangle"]),
-        Input::number("h", "h", Quantity::Length, "2", "mm").positive().when("section", &["rectangle"]),
-        Input::number("d", "d", Quantity::Length, "3", "mm").positive().when("section", &["round"]),
-        Input::number("Z", "Z", Quantity::Volume, "6.67", "mm³").positive().when("section", &["moduli"]),
-        Input::number("Z_pl", "Z_pl", Quantity::Volume, "10", "mm³").positive().when("section", &["moduli"]),
+        Input::number("b", "b", Quantity::Length, "10", "mm")
+            .positive()
+            .when("section", &["rectangle"]),
+        Input::number("h", "h", Quantity::Length, "2", "mm")
+            .positive()
+            .when("section", &["rectangle"]),
+        Input::number("d", "d", Quantity::Length, "3", "mm")
+            .positive()
+            .when("section", &["round"]),
+        Input::number("Z", "Z", Quantity::Volume, "6.67", "mm³")
+            .positive()
+            .when("section", &["moduli"]),
+        Input::number("Z_pl", "Z_pl", Quantity::Volume, "10", "mm³")
+            .positive()
+            .when("section", &["moduli"]),
     ],
     outputs: &[
         Output::number("M", "M", Quantity::Moment, "N·m"),
         Output::number("sigma", "σ = M/Z", Quantity::Pressure, "MPa"),
+        Output::number("Z", "Z", Quantity::Volume, "mm³"),
+        Output::number("Z_pl", "Z_pl", Quantity::Volume, "mm³"),
         Output::number("M_Y", "M_Y", Quantity::Moment, "N·m"),
         Output::number("F_Y", "F_Y", Quantity::Force, "N"),
         Output::number("M_pl", "M_pl", Quantity::Moment, "N·m"),
@@ -38,8 +50,14 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["moment"],
     presets: &[
-        Preset { id: "strip", values: "section=rectangle&b=10 mm&h=2 mm&a=20 mm&sigma_Y=250 MPa&F=50 N" },
-        Preset { id: "wire", values: "section=round&d=3 mm&a=15 mm&sigma_Y=400 MPa&F=50 N" },
+        Preset {
+            id: "strip",
+            values: "section=rectangle&b=10 mm&h=2 mm&a=20 mm&sigma_Y=250 MPa&F=50 N",
+        },
+        Preset {
+            id: "wire",
+            values: "section=round&d=3 mm&a=15 mm&sigma_Y=400 MPa&F=50 N",
+        },
     ],
     compute,
 };
@@ -54,6 +72,8 @@ fn results(values: &Values) -> Result<Computed, CalcError> {
     let mut out = Computed::default();
     out.num("M", bar.moment(force))
         .num("sigma", bar.moment(force) / bar.z)
+        .num("Z", bar.z)
+        .num("Z_pl", bar.z_pl)
         .num("M_Y", bar.sigma_y * bar.z)
         .num("F_Y", bar.f_yield())
         .num("M_pl", bar.m_pl())

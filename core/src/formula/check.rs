@@ -448,9 +448,15 @@ fn check_formula(names: &Names, f: &Formula, say: &mut impl FnMut(String)) {
                     }
                 }
             },
-            (None, Some(d)) if !same(&d, &ONE) => say(format!(
-                "the local {name} has a dimension: say the unit it is shown in ({name}[unit] = …)"
-            )),
+            // Of a dimension that no unit of the table has (s⁻²), its value
+            // is shown in SI units, without a symbol.
+            (None, Some(d))
+                if !same(&d, &ONE) && Quantity::ALL.iter().any(|q| same(&dims_of(*q), &d)) =>
+            {
+                say(format!(
+                    "the local {name} has a dimension: say the unit it is shown in ({name}[unit] = …)"
+                ))
+            }
             _ => {}
         }
     } else if f.unit.is_some() {

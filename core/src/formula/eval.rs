@@ -207,6 +207,7 @@ impl<'a> Context<'a> {
             Func::Sin => x.sin(),
             Func::Cos => x.cos(),
             Func::Tan => x.tan(),
+            Func::Cot => 1.0 / x.tan(),
             Func::Asin => x.asin(),
             Func::Acos => x.acos(),
             Func::Atan => x.atan(),

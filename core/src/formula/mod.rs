@@ -44,11 +44,13 @@
 //!   nor a constant defines a local of the entry (`x_s[mm] = m*g//k`), usable
 //!   by the entry's other formulas before or after it. A local with a
 //!   dimension states the unit its value is shown in, in brackets right
-//!   after its name; a pure number needs none. A local's name is shown with
+//!   after its name; a pure number needs none, nor a local of a dimension
+//!   that no unit of the table has (`a = (k_1 + k_2)/m_1`, in s⁻²: shown in
+//!   SI units). A local's name is shown with
 //!   Greek letters for their names (`beta` → β, `omega_1` → ω₁) and `_`
 //!   starting a subscript; a symbol in backquotes (`` `E_kin,v` ``) is shown
 //!   as written, the way descriptions write symbols.
-//! - **Functions:** `sqrt exp ln sin cos tan asin acos atan atan2 sinh cosh
+//! - **Functions:** `sqrt exp ln sin cos tan cot asin acos atan atan2 sinh cosh
 //!   tanh abs min max`, `W0` (principal branch of Lambert W), `sum(x)` (the
 //!   sum over a list input, shown ∑), `len(x)` (its number of items),
 //!   `int(f, x, a, b)` (the integral of f over x from a to b, shown ∫).
@@ -72,7 +74,9 @@
 //!   after a `!`: `! plot` (a relation along the course, drawn in the
 //!   plots), `! implicit` (an equation the calculator solves by the formulas
 //!   beside it), `! ode` (integrated numerically), `! root` (solved by root
-//!   finding), `! eigen` (an eigenvalue problem); then, after `->`, the
+//!   finding), `! eigen` (an eigenvalue problem), `! parts` (what a
+//!   quantity is made of, where the calculator takes the whole and not its
+//!   parts: `W = W_tear + W_plast + W_f`); then, after `->`, the
 //!   results it gives (`! ode -> t_b`). Its working shows the values it
 //!   takes and the results it gives, never a substitution. Only a formula
 //!   with a name that has no value (a curve's variable, a derivative) may
@@ -159,16 +163,20 @@ pub enum Method {
     Root,
     /// `eigen`: an eigenvalue problem.
     Eigen,
+    /// `parts`: what a quantity is made of, where the calculator takes the
+    /// whole (from its inputs) and not its parts.
+    Parts,
 }
 
 impl Method {
     /// The word of the notation.
-    pub const WORDS: [(&'static str, Method); 5] = [
+    pub const WORDS: [(&'static str, Method); 6] = [
         ("plot", Method::Plot),
         ("implicit", Method::Implicit),
         ("ode", Method::Ode),
         ("root", Method::Root),
         ("eigen", Method::Eigen),
+        ("parts", Method::Parts),
     ];
 
     /// The text that says how the results are obtained.
@@ -179,6 +187,7 @@ impl Method {
             Method::Ode => key::METHOD_ODE,
             Method::Root => key::METHOD_ROOT,
             Method::Eigen => key::METHOD_EIGEN,
+            Method::Parts => key::METHOD_PARTS,
         }
     }
 }
@@ -261,6 +270,7 @@ pub enum Func {
     Sin,
     Cos,
     Tan,
+    Cot,
     Asin,
     Acos,
     Atan,
@@ -279,13 +289,14 @@ pub enum Func {
 
 impl Func {
     /// Every function, by its name in the notation.
-    pub const ALL: [(&'static str, Func); 20] = [
+    pub const ALL: [(&'static str, Func); 21] = [
         ("sqrt", Func::Sqrt),
         ("exp", Func::Exp),
         ("ln", Func::Ln),
         ("sin", Func::Sin),
         ("cos", Func::Cos),
         ("tan", Func::Tan),
+        ("cot", Func::Cot),
         ("asin", Func::Asin),
         ("acos", Func::Acos),
         ("atan", Func::Atan),
@@ -394,6 +405,7 @@ pub(crate) mod key {
         METHOD_EIGEN = "formula.method.eigen",
         METHOD_IMPLICIT = "formula.method.implicit",
         METHOD_ODE = "formula.method.ode",
+        METHOD_PARTS = "formula.method.parts",
         METHOD_PLOT = "formula.method.plot",
         METHOD_ROOT = "formula.method.root",
     }

@@ -269,7 +269,7 @@ impl Parser {
                 self.skip_spaces();
                 let word = self.word().unwrap_or("");
                 let Some((_, method)) = Method::WORDS.iter().find(|(w, _)| *w == word) else {
-                    return self.error("a reason: plot, implicit, ode, root or eigen");
+                    return self.error("a reason: plot, implicit, ode, root, eigen or parts");
                 };
                 let mut gives = Vec::new();
                 self.skip_spaces();
