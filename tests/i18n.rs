@@ -327,7 +327,7 @@ fn every_word_in_a_formula_has_a_translation() {
         .into_iter()
         .filter(|text| is_word(text) && !FORMULA_SYMBOLS.contains(text))
         .collect();
-    assert!(words.contains(&"unloaded at") && words.contains(&"tear"));
+    assert!(words.contains(&"unloaded at") && words.contains(&"rigid rotor:"));
     for lang in Lang::ALL {
         let table = keys(lang);
         let missing: Vec<_> = words
@@ -350,11 +350,11 @@ fn every_word_in_a_formula_has_a_translation() {
 #[test]
 fn formulas_are_written_in_the_current_language() {
     use impacts::i18n::math;
-    let mathml = "<mtext>E</mtext><mtext>or</mtext><msub><mi>W</mi><mtext>tear</mtext></msub><msub><mi>a</mi><mtext>max</mtext></msub>";
+    let mathml = "<mtext>E</mtext><mtext>or</mtext><mtext>fracture if</mtext><msub><mi>a</mi><mtext>max</mtext></msub>";
     set_language(Lang::Cs);
     assert_eq!(
         math(mathml),
-        "<mtext>E</mtext><mtext>nebo</mtext><msub><mi>W</mi><mtext>trh</mtext></msub><msub><mi>a</mi><mtext>max</mtext></msub>"
+        "<mtext>E</mtext><mtext>nebo</mtext><mtext>lom, pokud</mtext><msub><mi>a</mi><mtext>max</mtext></msub>"
     );
     set_language(Lang::En);
     assert_eq!(math(mathml), mathml);
