@@ -196,3 +196,31 @@ describe('cellular, tube, zigzag', () => {
     await expectInvalid('a', ['M', 'F_Y']);
   });
 });
+
+describe('the working of chapter 6 (#26)', () => {
+  /** The text of the [data-working=id] line, whitespace collapsed. */
+  const working = (id) =>
+    h.page.evaluate((id) => {
+      const e = document.querySelector(`[data-working="${CSS.escape(id)}"]`);
+      return e && e.checkVisibility() ? e.textContent.replace(/\s+/g, ' ').trim() : null;
+    }, id);
+  const shown = (id) => h.page.evaluate((id) => document.querySelector(`[data-out="${CSS.escape(id)}"]`).textContent.trim(), id);
+
+  test('ring with work=1: the corrected collapse load (6.11*) with cot, worked out to the result shown', async () => {
+    await h.openCalc('ring', 'n=4&section=rectangle&b=20mm&h=3mm&R=50mm&sigma_Y=250MPa&show=formulas&work=1');
+    await h.waitSi('F_collapse');
+    const line = await waitUntil(() => working('F_collapse'), (t) => t !== null, { message: 'a working line for F_collapse' });
+    assert.ok(line.includes('cot') && line.includes('50 mm'), line);
+    assert.ok(line.endsWith(`${await shown('F_collapse')} kN`), line);
+    // The book's form beside it, worked out too.
+    assert.ok((await working('F_collapse_book')).endsWith(`${await shown('F_collapse_book')} kN`));
+  });
+
+  test('shock-absorber-sizing in Czech: the working of F_peak with decimal commas', async () => {
+    await h.openCalc('shock-absorber-sizing', 'lang=cs&work=1&show=formulas');
+    await h.waitSi('F_peak');
+    const line = await waitUntil(() => working('F_peak'), (t) => t !== null, { message: 'a working line for F_peak' });
+    assert.ok(line.includes('0,85'), line);
+    assert.ok(line.endsWith(`${await shown('F_peak')} kN`), line);
+  });
+});

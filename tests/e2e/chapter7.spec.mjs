@@ -248,3 +248,30 @@ test('index lists the nine chapter-7 calculators', async () => {
     assert.ok(n >= 1, `index links ${id}`);
   }
 });
+
+describe('the working of chapter 7 (#26)', () => {
+  const working = (id) =>
+    h.page.evaluate((id) => {
+      const e = document.querySelector(`[data-working="${CSS.escape(id)}"]`);
+      return e && e.checkVisibility() ? e.textContent.replace(/\s+/g, ' ').trim() : null;
+    }, id);
+  const shown = (id) => h.page.evaluate((id) => document.querySelector(`[data-out="${CSS.escape(id)}"]`).textContent.trim(), id);
+
+  test('damped-vibration with work=1: ω₁ (7.11) worked out to the result shown', async () => {
+    await h.openCalc('damped-vibration', 'show=formulas&work=1');
+    await h.waitSi('omega_d');
+    const line = await waitUntil(() => working('omega_d'), (t) => t !== null, { message: 'a working line for omega_d' });
+    assert.ok(line.endsWith(`${await shown('omega_d')} rad/s`), line);
+  });
+
+  test('modes with work=1: the frequencies say they come from an eigenvalue problem', async () => {
+    await h.openCalc('modes', 'masses=1000,100&springs=1000kN/m,100kN/m&show=formulas&work=1');
+    await h.waitSi('omegas');
+    const notes = await waitUntil(
+      () => h.page.evaluate(() => [...document.querySelectorAll('.working-note')].map((n) => n.textContent)),
+      (n) => n.length > 0,
+      { message: 'working notes' },
+    );
+    assert.ok(notes.some((n) => /eigenvalue/.test(n) && /Cholesky/.test(n)), JSON.stringify(notes));
+  });
+});
