@@ -24,7 +24,7 @@ pub static CALCULATOR: Calculator = Calculator {
     equations: &[],
     formulas: r#"
 (7.80) M*y'' + K*y = 0 ! eigen; K*phi = omega^2*M*phi ! eigen -> omegas
-()     M = L*L^T ! eigen; (L^(-1)*K*L^(-T))*u = omega^2*u ! eigen -> omegas; phi = L^(-T)*u ! eigen -> shapes
+()     M = L*L^T ! eigen; (L^(-1)*K*L^(-T))*u = omega^2*u ! eigen -> omegas; phi = L^(-T)*u ! eigen
        ; phi^T*M*phi = 1 ! eigen
 (7.79) [n = 2 and ends = fixed-free] omegas_closed(1)^2 = (a + c)/2 - sqrt(((a + c)/2)^2 - c*(a - b))
        ; omegas_closed(2)^2 = (a + c)/2 + sqrt(((a + c)/2)^2 - c*(a - b))
