@@ -269,7 +269,8 @@ impl Parser {
                 self.skip_spaces();
                 let word = self.word().unwrap_or("");
                 let Some((_, method)) = Method::WORDS.iter().find(|(w, _)| *w == word) else {
-                    return self.error("a reason: plot, implicit, ode, root, eigen or linear");
+                    return self
+                        .error("a reason: plot, implicit, ode, root, eigen, linear or parts");
                 };
                 let mut gives = Vec::new();
                 self.skip_spaces();
