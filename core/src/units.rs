@@ -148,6 +148,9 @@ pub enum Quantity {
     HeatTransfer,
     /// Thermal conductivity, W/(m·K).
     Conductivity,
+    /// A number of things (forces, absorbers, round trips): a pure number
+    /// with no unit to choose, not even `%`.
+    Count,
 }
 
 impl Quantity {
@@ -188,6 +191,7 @@ impl Quantity {
         Quantity::Diffusivity,
         Quantity::HeatTransfer,
         Quantity::Conductivity,
+        Quantity::Count,
     ];
 }
 
@@ -516,6 +520,7 @@ impl Quantity {
                 const { &[unit_aka("W/(m²·K)", &["W/(m^2*K)", "W/m^2K", "W/m2K"], 1.0)] }
             }
             Conductivity => const { &[unit_aka("W/(m·K)", &["W/(m*K)", "W/mK"], 1.0)] },
+            Count => const { &[unit("", 1.0)] },
         }
     }
 
@@ -524,7 +529,7 @@ impl Quantity {
     pub fn dims(self) -> Option<[i32; 7]> {
         use Quantity::*;
         Some(match self {
-            Dimensionless | Angle => [0; 7],
+            Dimensionless | Angle | Count => [0; 7],
             Mass => [1, 0, 0, 0, 0, 0, 0],
             Length => [0, 1, 0, 0, 0, 0, 0],
             Time => [0, 0, 1, 0, 0, 0, 0],
@@ -565,7 +570,10 @@ impl Quantity {
     fn accepts_any_unit_of_its_dimension(self) -> bool {
         !matches!(
             self,
-            Quantity::Dimensionless | Quantity::Angle | Quantity::AngularFrequency
+            Quantity::Dimensionless
+                | Quantity::Count
+                | Quantity::Angle
+                | Quantity::AngularFrequency
         )
     }
 
@@ -747,6 +755,7 @@ impl Quantity {
             Diffusivity => key::QUANTITY_DIFFUSIVITY,
             HeatTransfer => key::QUANTITY_HEAT_TRANSFER,
             Conductivity => key::QUANTITY_CONDUCTIVITY,
+            Count => key::QUANTITY_COUNT,
         }
     }
 }
@@ -981,6 +990,7 @@ pub(crate) mod key {
         QUANTITY_AREA = "quantity.area",
         QUANTITY_COMPLIANCE = "quantity.compliance",
         QUANTITY_CONDUCTIVITY = "quantity.conductivity",
+        QUANTITY_COUNT = "quantity.count",
         QUANTITY_CONTACT_COMPLIANCE = "quantity.contact_compliance",
         QUANTITY_CREEP_COMPLIANCE = "quantity.creep_compliance",
         QUANTITY_DAMPING = "quantity.damping",

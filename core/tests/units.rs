@@ -168,6 +168,7 @@ fn defining_value(q: Quantity, symbol: &str) -> f64 {
     match (q, symbol) {
         (Dimensionless, "") => 1.0,
         (Dimensionless, "%") => 1.0 / 100.0,
+        (Count, "") => 1.0,
         (Mass, "kg") => 1.0,
         (Mass, "g") => 1.0 / 1000.0,
         (Mass, "t") => 1000.0,
@@ -413,6 +414,9 @@ fn usual_alternative_spellings_are_understood() {
     assert!(parse_quantity("5 kHz", AngularFrequency, AngularFrequency.si_unit()).is_err());
     assert!(parse_quantity("5 %", Angle, Angle.si_unit()).is_err());
     assert!(parse_quantity("5 deg", Dimensionless, Dimensionless.si_unit()).is_err());
+    // A count has no unit, not even a percentage.
+    assert!(parse_quantity("200 %", Count, Count.si_unit()).is_err());
+    assert!(Count.units().iter().all(|u| u.symbol.is_empty()));
     // A digit after the number that is no unit is still a separator.
     assert!(matches!(
         parse_quantity("1 000", Mass, Mass.si_unit()),

@@ -300,7 +300,7 @@ mod tests {
         for (i, &q) in Quantity::ALL.iter().enumerate() {
             assert_eq!(q as usize, i, "{q:?}");
         }
-        assert_eq!(Quantity::ALL.len(), Quantity::Conductivity as usize + 1);
+        assert_eq!(Quantity::ALL.len(), Quantity::Count as usize + 1);
         for &q in Quantity::ALL {
             let plot = Plot::new("q", Axis::new("a", q), Axis::new("b", q));
             assert_eq!(

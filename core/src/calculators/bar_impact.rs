@@ -34,7 +34,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Input::number("v0", "v₀", Quantity::Velocity, "1", "m/s").positive(),
         Input::choice("end", &["fixed", "free"], "fixed"),
         Input::number("R_t", "R_t", Quantity::Pressure, "20", "MPa").positive().when("end", FREE),
-        Input::number("window", "n", Quantity::Dimensionless, "6", "").bounds(Bound::Inclusive(1.0), Bound::Inclusive(400.0)),
+        Input::number("window", "n", Quantity::Count, "6", "").bounds(Bound::Inclusive(1.0), Bound::Inclusive(400.0)),
         Input::number("t", "t", Quantity::Time, "0.25", "ms").non_negative(),
     ],
     outputs: &[

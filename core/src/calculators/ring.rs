@@ -23,7 +23,7 @@ pub static CALCULATOR: Calculator = Calculator {
     inputs: &[
         Input::number("F", "F", Quantity::Force, "0.3", "kN").non_negative(),
         Input::number("R", "R", Quantity::Length, "50", "mm").positive(),
-        Input::number("n", "n", Quantity::Dimensionless, "2", "").bounds(crate::model::Bound::Inclusive(2.0), crate::model::Bound::Inclusive(12.0)),
+        Input::number("n", "n", Quantity::Count, "2", "").bounds(crate::model::Bound::Inclusive(2.0), crate::model::Bound::Inclusive(12.0)),
         Input::number("sigma_Y", "σ_Y", Quantity::Pressure, "250", "MPa").positive(),
         Input::choice("section", SECTIONS, "rectangle"),
         Input::number("b", "b", Quantity::Length, "20", "mm").positive().when("section", &["rectangle"]),

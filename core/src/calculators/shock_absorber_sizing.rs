@@ -35,7 +35,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Input::number("R", "R", Quantity::Length, "0.5", "m").positive().when("motion", ROTATING),
         Input::number("s", "s", Quantity::Length, "50", "mm").positive(),
         Input::number("cycles", "c", Quantity::Rate, "500", "1/h").non_negative(),
-        Input::number("count", "N", Quantity::Dimensionless, "1", "").bounds(crate::model::Bound::Inclusive(1.0), crate::model::Bound::Inclusive(100.0)),
+        Input::number("count", "N", Quantity::Count, "1", "").bounds(crate::model::Bound::Inclusive(1.0), crate::model::Bound::Inclusive(100.0)),
         Input::number("eta", "η", Quantity::Dimensionless, "0.85", "").bounds(crate::model::Bound::Exclusive(0.0), crate::model::Bound::Inclusive(1.0)),
     ],
     outputs: &[

@@ -73,7 +73,7 @@ pub struct Modes {
     pub ends: Ends,
     /// ωⱼ, rad/s, ascending.
     pub omegas: Vec<f64>,
-    /// φⱼ with φⱼᵀ M φⱼ = 1 (kg^−½), largest component positive; `shapes[j][i]` is mass i in mode j.
+    /// φⱼ with φⱼᵀ M φⱼ = 1 (kg^(−1/2)), largest component positive; `shapes[j][i]` is mass i in mode j.
     pub shapes: Vec<Vec<f64>>,
 }
 
