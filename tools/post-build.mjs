@@ -6,7 +6,10 @@
 //     makes of it. The page's module script gets it from `unpackedWasm` (src/unpack/unpack.js,
 //     shipped minified beside it, with the decoder module built from src/unpack/lib.rs inside),
 //     which unpacks it once per build;
-//  3. writes the service worker (tools/sw-gen.mjs), last, so that it lists the final files, and
+//  3. in release builds, writes the page's Content-Security-Policy into index.html as a <meta>
+//     (tools/csp.mjs): everything from the page's own origin only, the one inline module
+//     script by its hash;
+//  4. writes the service worker (tools/sw-gen.mjs), last, so that it lists the final files, and
 //     in release builds minifies it too.
 //
 //   node tools/post-build.mjs [dir]   dir defaults to $TRUNK_STAGING_DIR; minifies and packs
@@ -17,6 +20,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { minify } from 'terser';
+import { writePolicy } from './csp.mjs';
 import { siteFiles, WORKER, writeWorker } from './sw-gen.mjs';
 
 const integrity = (bytes) => `sha384-${crypto.createHash('sha384').update(bytes).digest('base64')}`;
@@ -118,6 +122,8 @@ const release = process.env.TRUNK_PROFILE === 'release';
 if (release) {
   await minifyScripts(dir);
   await packWasm(dir);
+  const { inline } = writePolicy(dir);
+  console.log(`post-build: Content-Security-Policy for ${inline} inline script`);
 }
 const { version, assets } = writeWorker(dir);
 if (release) {

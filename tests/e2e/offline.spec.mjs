@@ -10,6 +10,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { harness, BASE_PATH, DIST, waitUntil, assertClose } from './harness.mjs';
 import { startServer } from '../../tools/static-server.mjs';
+import { writePolicy } from '../../tools/csp.mjs';
 import { writeWorker } from '../../tools/sw-gen.mjs';
 
 const h = harness();
@@ -25,7 +26,8 @@ async function restartServer(root) {
 
 /**
  * A second build as a release would make it: the JS glue under a new hashed name (index.html
- * refers to the new name), a marker in index.html, and sw.js regenerated for these files.
+ * refers to the new name), a marker in index.html, its Content-Security-Policy and sw.js
+ * regenerated for these files.
  */
 function changedBuild() {
   const dir = path.join(scratch, 'second');
@@ -42,6 +44,8 @@ function changedBuild() {
     path.join(dir, 'index.html'),
     index.split(js).join(renamed).replace('<title>', '<meta name="impacts-build" content="second"><title>'),
   );
+  // The inline script names the JS glue: its hash in the policy changes as a release writes it.
+  writePolicy(dir);
   const { version } = writeWorker(dir);
   return { dir, version, renamed };
 }
