@@ -9,19 +9,23 @@ use crate::{present, ui};
 
 /// The keys this crate's modules declare.
 pub fn all_keys() -> impl Iterator<Item = Key> {
-    let modules: [&[Key]; 15] = [
+    let modules: [&[Key]; 19] = [
         present::key::KEYS,
         ui::animation::key::KEYS,
         ui::app::key::KEYS,
+        ui::corrections::key::KEYS,
         ui::embed::key::KEYS,
         ui::export::key::KEYS,
         ui::field::key::KEYS,
         ui::index::key::KEYS,
         ui::language::key::KEYS,
+        ui::markup::key::KEYS,
         ui::offline::key::KEYS,
         ui::page::key::KEYS,
         ui::pins::key::KEYS,
+        ui::results::key::KEYS,
         ui::rows::key::KEYS,
+        ui::scrollable::key::KEYS,
         ui::scrub::key::KEYS,
         ui::share::key::KEYS,
         ui::sweep::key::KEYS,

@@ -8,6 +8,7 @@
 
 pub mod calculators;
 pub mod catalog;
+pub mod corrections;
 pub mod decimal;
 pub mod explore;
 pub mod form;

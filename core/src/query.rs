@@ -33,6 +33,10 @@ const fn param(name: &'static str, scope: Scope) -> PageParam {
 
 /// The calculator a query opens.
 pub const CALCULATOR: &str = "c";
+/// A page of the site that is not a calculator (`page=corrections`).
+pub const PAGE: &str = "page";
+/// `page=corrections`: the corrections to the book.
+pub const CORRECTIONS: &str = "corrections";
 /// The interface language (`en`, `cs`).
 pub const LANGUAGE: &str = "lang";
 /// `embed=1`: the calculator alone, for an iframe.
@@ -157,8 +161,7 @@ pub fn value_of(search: &str, key: &str) -> Option<String> {
 /// calculator while it stays the same one, and the language always.
 pub fn keep_page_params(query: &str, current: &str) -> String {
     let current_pairs = parse_query(current);
-    let same_calculator =
-        !query.is_empty() && value_of(query, CALCULATOR) == value_of(current, CALCULATOR);
+    let same_calculator = value_of(query, CALCULATOR) == value_of(current, CALCULATOR);
     let kept = |scope: Scope| {
         current_pairs
             .iter()
@@ -166,7 +169,7 @@ pub fn keep_page_params(query: &str, current: &str) -> String {
             .map(|(k, v)| pair(k, v))
     };
     let mut out = query.to_string();
-    if !query.is_empty() {
+    if value_of(query, CALCULATOR).is_some() {
         let calculator = kept(Scope::Calculator).filter(|_| same_calculator);
         for kept_pair in kept(Scope::View).chain(calculator) {
             out.push('&');
@@ -229,6 +232,8 @@ pub fn build_query_with(calc: &Calculator, states: &[FieldState], mark: DecimalM
 #[derive(Clone)]
 pub enum Route {
     Index,
+    /// The corrections to the book (`page=corrections`).
+    Corrections,
     Calculator {
         calc: &'static Calculator,
         states: Vec<FieldState>,
@@ -240,6 +245,13 @@ pub enum Route {
 pub fn route(search: &str) -> (Route, Vec<Message>) {
     let pairs = parse_query(search);
     let mut notices = Vec::new();
+    if let Some((_, page)) = pairs.iter().find(|(k, _)| k == PAGE) {
+        if page == CORRECTIONS {
+            return (Route::Corrections, notices);
+        }
+        notices.push(message!(key::NOTICE_UNKNOWN_PAGE, page.clone()));
+        return (Route::Index, notices);
+    }
     let Some((_, id)) = pairs.iter().find(|(k, _)| k == CALCULATOR) else {
         return (Route::Index, notices);
     };
@@ -320,6 +332,7 @@ pub(crate) mod key {
     crate::keys! {
         NOTICE_UNKNOWN_CALCULATOR = "notice.unknown_calculator",
         NOTICE_UNKNOWN_KEY = "notice.unknown_key",
+        NOTICE_UNKNOWN_PAGE = "notice.unknown_page",
         NOTICE_UNKNOWN_PART = "notice.unknown_part",
     }
 }
@@ -348,11 +361,27 @@ mod tests {
             keep_page_params("?c=stopping&m=3", "?c=stopping&sweep=m&pin=m%3D2&lang=cs"),
             "?c=stopping&m=3&sweep=m&pin=m%3D2&lang=cs"
         );
+        // A page that is not a calculator keeps the language only.
+        assert_eq!(
+            keep_page_params("?page=corrections", "?c=hammer&embed=1&sweep=m&lang=cs"),
+            "?page=corrections&lang=cs"
+        );
         // Another calculator leaves the sweep and the pins behind.
         assert_eq!(
             keep_page_params("?c=hammer", "?c=stopping&sweep=m&embed=1"),
             "?c=hammer&embed=1"
         );
+    }
+
+    #[test]
+    fn page_opens_the_corrections_or_says_it_is_unknown() {
+        assert!(matches!(
+            route("?page=corrections&lang=cs"),
+            (Route::Corrections, ref n) if n.is_empty()
+        ));
+        let (r, notices) = route("?page=errata");
+        assert!(matches!(r, Route::Index));
+        assert_eq!(notices[0].key, "notice.unknown_page");
     }
 
     #[test]

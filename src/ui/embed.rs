@@ -1,17 +1,13 @@
 //! Embedding in course material. `?c=<id>&…&embed=1` shows the calculator
-//! alone (no site navigation, one link to the full page), `&show=` picks its
-//! parts, and the page posts its height to the parent window whenever it
-//! changes, so the parent can size the iframe to the content:
+//! alone (no site navigation; the calculator page ends with one link to the
+//! full page, with its state), `&show=` picks its parts, and the page posts
+//! its height to the parent window whenever it changes, so the parent can
+//! size the iframe to the content:
 //! `{ type: "impacts:height", calculator: "<id>", height: <CSS pixels> }`.
 
 use leptos::prelude::*;
 use wasm_bindgen::closure::Closure;
 use wasm_bindgen::{JsCast, JsValue};
-
-use impacts_core::query::{without, Scope};
-
-use crate::present::text;
-use crate::ui::state::current_search;
 
 /// The `type` of the height message posted to the parent window.
 pub const HEIGHT_MESSAGE: &str = "impacts:height";
@@ -40,8 +36,7 @@ fn post_height(calculator: &str) {
     let _ = parent.post_message(&message, "*");
 }
 
-/// In an embedded page: the link to the full calculator, and the height
-/// messages to the parent window.
+/// In an embedded page: the height messages to the parent window.
 #[component]
 pub fn EmbedChrome(calculator: Option<&'static str>) -> impl IntoView {
     let calculator = calculator.unwrap_or("");
@@ -59,25 +54,6 @@ pub fn EmbedChrome(calculator: Option<&'static str>) -> impl IntoView {
             watch.disconnect();
         }
     });
-    // The link follows the state the reader has reached when they click it.
-    let full_page = move |ev: leptos::ev::MouseEvent| {
-        let Some(link) = ev
-            .current_target()
-            .and_then(|t| t.dyn_into::<web_sys::HtmlAnchorElement>().ok())
-        else {
-            return;
-        };
-        let query = without(&current_search(), Scope::View);
-        let path = window().location().pathname().unwrap_or_default();
-        link.set_href(&format!("{path}{query}"));
-    };
-    view! {
-        <p class="embed-full">
-            <a href="./" target="_blank" rel="noopener" data-full-link="" on:click=full_page>
-                {text(key::EMBED_OPEN_FULL)}
-            </a>
-        </p>
-    }
 }
 
 /// The keys of the language tables that this module's texts use.

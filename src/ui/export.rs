@@ -208,6 +208,9 @@ pub fn PlotExport(
     let missing = move || plot.with(Option::is_none);
     let table_shown = RwSignal::new(false);
     let table_id = format!("table-{name}");
+    // Longer than its box, the table scrolls, and is then a stop of the Tab key.
+    let table_box = NodeRef::<leptos::html::Div>::new();
+    crate::ui::scrollable::keyboard_scrollable(table_box, Some(plot_title(calc, plot_id)));
     view! {
         <div class="plot-export" role="group" aria-label=format!("{}: {}", text(key::EXPORT_PLOT_GROUP), plot_title(calc, plot_id))>
             <button
@@ -227,7 +230,7 @@ pub fn PlotExport(
                 {text(crate::present::key::EXPORT_CSV)}
             </button>
         </div>
-        <div id=table_id class="plot-table" hidden=move || !table_shown.get()>
+        <div id=table_id class="plot-table" node_ref=table_box hidden=move || !table_shown.get()>
             {move || table_shown.get().then(|| plot.with(|p| p.as_ref().map(|p| data_table(plot_title(calc, plot_id), p))))}
         </div>
     }

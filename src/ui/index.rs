@@ -4,8 +4,10 @@ use leptos::prelude::*;
 
 use crate::i18n::latin_lowercase;
 use crate::present::{derived, text, text_with};
+use crate::ui::markup::site_link;
 use crate::ui::state::Navigator;
 use impacts_core::calculators;
+use impacts_core::query::{CORRECTIONS, PAGE};
 
 /// Does every word of the query occur in the calculator's id, title,
 /// summary, chapter title, section or equation numbers (so "4.38" finds
@@ -41,7 +43,14 @@ pub fn Index() -> impl IntoView {
     };
     view! {
         <section class="index" data-index="">
+            <h1>{text(key::SITE_INDEX_TITLE)}</h1>
             <p class="lead">{text(key::SITE_SUBTITLE)}</p>
+            <p class="lead">
+                {text(key::SITE_INDEX_CORRECTIONS)} " "
+                <a href=site_link(&format!("?{PAGE}={CORRECTIONS}")) data-nav="" data-corrections-link="">
+                    {text(crate::ui::markup::key::SITE_CORRECTIONS)}
+                </a>
+            </p>
             <label class="search">
                 <span>{text(key::SITE_SEARCH)}</span>
                 <input
@@ -111,6 +120,8 @@ pub fn Index() -> impl IntoView {
 /// The keys of the language tables that this module's texts use.
 pub(crate) mod key {
     crate::keys::keys! {
+        SITE_INDEX_CORRECTIONS = "site.index_corrections",
+        SITE_INDEX_TITLE = "site.index_title",
         SITE_NO_MATCH = "site.no_match",
         SITE_SEARCH = "site.search",
         SITE_SEARCH_PLACEHOLDER = "site.search_placeholder",

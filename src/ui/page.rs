@@ -3,23 +3,87 @@
 
 use leptos::prelude::*;
 
+use impacts_core::corrections::for_mark;
 use impacts_core::form::{evaluate_with, from_preset_value, is_active, FieldState};
-use impacts_core::model::{Calculator, Preset};
-use impacts_core::query::build_query_with;
+use impacts_core::model::{Calculator, Equation, Preset};
+use impacts_core::query::{build_query_with, keep_page_params, without, Scope};
 
 use crate::i18n::{decimal_mark, lookup, math};
 use crate::present::{calc_text, message, text, text_with, title};
 use crate::ui::clipboard::copy_text;
 use crate::ui::export::ResultsCopy;
 use crate::ui::field::Field;
+use crate::ui::markup::{cited_html, correction_refs, escaped, without_citations};
 use crate::ui::pins;
 use crate::ui::plot_view::PlotView;
 use crate::ui::results::Results;
+use crate::ui::scrollable::keyboard_scrollable;
 use crate::ui::share::ShareButton;
 use crate::ui::state::{
-    cancel_url, current_href, navigate, set_url, set_url_after_pause, Fields, Notices,
+    cancel_url, current_href, current_search, links_allowed, navigate, set_url,
+    set_url_after_pause, Fields, Notices,
 };
 use crate::ui::sweep::SweepPanel;
+
+/// One formula with the book's number, and beside a starred (corrected)
+/// number the links to its corrections. A formula wider than its column
+/// scrolls, and can then be reached by keyboard.
+#[component]
+fn Formula(calc: &'static Calculator, equation: &'static Equation, links: bool) -> impl IntoView {
+    let math = format!("<math display=\"block\">{}</math>", math(equation.mathml));
+    let number = if equation.number.is_empty() {
+        String::new()
+    } else {
+        format!("({})", equation.number)
+    };
+    let node = NodeRef::<leptos::html::Div>::new();
+    let name = format!("{} {number}", text(key::PAGE_FORMULA));
+    keyboard_scrollable(node, Some(name.trim().to_string()));
+    let corrections: Vec<_> = for_mark(calc.id, equation.number).collect();
+    view! {
+        <div class="equation">
+            <div class="math" node_ref=node inner_html=math></div>
+            <span class="eq-number">{number}</span>
+            {(!corrections.is_empty()).then(|| view! { <span class="cite-refs" inner_html=correction_refs(&corrections, links)></span> })}
+        </div>
+    }
+}
+
+/// In an embedded page, the link to the full calculator: the state of the
+/// moment, without the parameters of the embed (`embed`, `show`).
+#[component]
+fn FullLink(calc: &'static Calculator, states: Memo<Vec<FieldState>>) -> impl IntoView {
+    let href = move || {
+        let query = states.with(|s| build_query_with(calc, s, decimal_mark()));
+        let search = window().location().search().unwrap_or_default();
+        let path = window().location().pathname().unwrap_or_default();
+        format!(
+            "{path}{}",
+            without(&keep_page_params(&query, &search), Scope::View)
+        )
+    };
+    // A click takes the link of this very moment, with the last edit in it.
+    let follow = move |ev: leptos::ev::MouseEvent| {
+        use wasm_bindgen::JsCast;
+        if let Some(link) = ev
+            .current_target()
+            .and_then(|t| t.dyn_into::<web_sys::HtmlAnchorElement>().ok())
+        {
+            let path = window().location().pathname().unwrap_or_default();
+            link.set_href(&format!(
+                "{path}{}",
+                without(&current_search(), Scope::View)
+            ));
+        }
+    };
+    view! {
+        <p class="embed-full">
+            <a href=href target="_blank" rel="noopener" data-full-link="" on:click=follow>
+                {text(crate::ui::embed::key::EMBED_OPEN_FULL)}
+            </a>
+        </p>
+    }
+}
 
 #[component]
 pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> impl IntoView {
@@ -91,7 +155,9 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
     let notes = Memo::new(move |_| outcome.with(|o| o.computed().map(|c| c.notes.clone())));
 
     let id = calc.id;
-    let about = lookup(&format!("{id}.about"));
+    let links = links_allowed();
+    let embedded = !links;
+    let about = lookup(&format!("{id}.about")).map(|html| cited_html(html, links));
     view! {
         <section class="calculator" data-calculator=id>
             <nav class="crumbs">
@@ -115,14 +181,19 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
                                 .presets
                                 .iter()
                                 .map(|preset| {
+                                    let (label, corrections) = without_citations(&calc_text(calc, &format!("preset.{}", preset.id)));
+                                    let refs = (!corrections.is_empty()).then(|| view! { <span class="cite-refs" inner_html=correction_refs(&corrections, links)></span> });
                                     view! {
-                                        <button
-                                            type="button"
-                                            data-preset=preset.id
-                                            on:click=move |_| apply_preset(preset)
-                                        >
-                                            {calc_text(calc, &format!("preset.{}", preset.id))}
-                                        </button>
+                                        <span class="preset">
+                                            <button
+                                                type="button"
+                                                data-preset=preset.id
+                                                on:click=move |_| apply_preset(preset)
+                                            >
+                                                {label}
+                                            </button>
+                                            {refs}
+                                        </span>
                                     }
                                 })
                                 .collect_view()}
@@ -180,16 +251,7 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
                         {calc
                             .equations
                             .iter()
-                            .map(|eq| {
-                                let math = format!("<math display=\"block\">{}</math>", math(eq.mathml));
-                                let number = if eq.number.is_empty() { String::new() } else { format!("({})", eq.number) };
-                                view! {
-                                    <div class="equation">
-                                        <div class="math" inner_html=math></div>
-                                        <span class="eq-number">{number}</span>
-                                    </div>
-                                }
-                            })
+                            .map(|eq| view! { <Formula calc=calc equation=eq links=links/> })
                             .collect_view()}
                         <p class="hint">{text(key::PAGE_FORMULAS_KEY)}</p>
                     </section>
@@ -201,12 +263,13 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
                         notes.get().map(|notes| {
                             notes
                                 .into_iter()
-                                .map(|note| view! { <p class="note" data-note=note.key.as_str()>{message(&note)}</p> })
+                                .map(|note| view! { <p class="note" data-note=note.key.as_str() inner_html=cited_html(&escaped(&message(&note)), links)></p> })
                                 .collect_view()
                         })
                     }}
                 </section>
             </div>
+            {embedded.then(|| view! { <FullLink calc=calc states=states/> })}
         </section>
     }
 }
@@ -217,6 +280,7 @@ pub(crate) mod key {
         PAGE_COPIED = "page.copied",
         PAGE_COPY_LINK = "page.copy_link",
         PAGE_COPY_PROMPT = "page.copy_prompt",
+        PAGE_FORMULA = "page.formula",
         PAGE_FORMULAS = "page.formulas",
         PAGE_FORMULAS_KEY = "page.formulas_key",
         PAGE_NOTES = "page.notes",

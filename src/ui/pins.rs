@@ -38,7 +38,7 @@ fn pin_of(calc: &'static Calculator, query: &str) -> Option<Pin> {
             outcome: evaluate(calc, &states),
             states,
         }),
-        Route::Index => None,
+        Route::Index | Route::Corrections => None,
     }
 }
 

@@ -1,16 +1,19 @@
 //! The results table: value, unit picker and machine-readable attributes
-//! (`data-out`, `data-si`, `data-value`) for every result.
+//! (`data-out`, `data-si`, `data-value`) for every result. On a narrow
+//! screen the table stays at the bottom of the window while the inputs
+//! above it are edited (style/main.css), with a button to the plots.
 
 use leptos::prelude::*;
 
 use impacts_core::decimal::shortest_scientific;
-use impacts_core::form::Outcome;
+use impacts_core::form::{is_active, Outcome};
 use impacts_core::message::MessageArg;
 use impacts_core::model::{Calculator, OutValue, Output, OutputKind};
 
 use crate::i18n::{in_language, Lang};
 use crate::present::{arg, output_name, output_value, sentence, text, unit_label};
 use crate::ui::markup::symbol;
+use crate::ui::scrollable::keyboard_scrollable;
 use crate::ui::state::Fields;
 
 /// The machine-readable form of a table (`data-value`): cells as the
@@ -67,7 +70,10 @@ fn ResultRow(
                                     .enumerate()
                                     .map(|(c, cell)| {
                                         let cell = arg(&cell);
-                                        if r == 0 || c == 0 {
+                                        // The empty corner is named, for screen readers, by the result.
+                                        if r == 0 && c == 0 && cell.is_empty() {
+                                            view! { <th scope="col"><span class="sr-only">{output_name(calc, output)}</span></th> }.into_any()
+                                        } else if r == 0 || c == 0 {
                                             view! { <th scope=if r == 0 { "col" } else { "row" }>{cell}</th> }.into_any()
                                         } else {
                                             view! { <td>{cell}</td> }.into_any()
@@ -104,10 +110,23 @@ fn ResultRow(
         })
     });
     let units = quantity.map(|q| q.units()).unwrap_or(&[]);
-    view! {
-        <tr hidden=move || !shown.get()>
+    // The symbol heads its row; a result without one is headed by its name.
+    let head = if output.symbol.is_empty() {
+        view! {
+            <td class="symbol"></td>
+            <th scope="row" class="name">{output_name(calc, output)}</th>
+        }
+        .into_any()
+    } else {
+        view! {
             <th scope="row" class="symbol">{symbol(output.symbol)}</th>
             <td class="name">{output_name(calc, output)}</td>
+        }
+        .into_any()
+    };
+    view! {
+        <tr hidden=move || !shown.get()>
+            {head}
             <td class="value">
                 <output data-out=id data-si=move || data_si.get() data-value=move || data_value.get()>{move || value_text.get()}{table}</output>
             </td>
@@ -159,16 +178,39 @@ pub fn Results(calc: &'static Calculator, outcome: Memo<Outcome>, fields: Fields
     });
     // The message above the table, and whether the physics rejected the inputs;
     // a memo, so the paragraph is rebuilt only when the message changes.
+    // A message about one input shown beside it is not repeated here.
+    let beside_its_input = move |input: Option<&str>| {
+        input
+            .and_then(|id| calc.inputs.iter().find(|i| i.id == id))
+            .is_some_and(|input| is_active(calc, input, &fields.states()))
+    };
     let failure = Memo::new(move |_| {
         outcome.with(|o| match o {
+            Outcome::Failed(e) if beside_its_input(e.input) => {
+                Some((text(crate::present::key::PAGE_FIX_INPUTS), false))
+            }
             Outcome::Failed(e) => Some((sentence(&e.message), e.input.is_none())),
             Outcome::Invalid(_) => Some((text(crate::present::key::PAGE_FIX_INPUTS), false)),
             Outcome::Computed(_) => None,
         })
     });
+    let node = NodeRef::<leptos::html::Section>::new();
+    keyboard_scrollable(node, None);
+    let to_plots = move |_| {
+        if let Ok(Some(plots)) = document().query_selector("[data-calculator] .plots") {
+            plots.scroll_into_view();
+        }
+    };
     view! {
-        <section class="results" aria-live="polite">
-            <h2>{text(crate::present::key::PAGE_RESULTS)}</h2>
+        <section class="results" aria-live="polite" aria-labelledby="results-title" node_ref=node>
+            <div class="results-head">
+                <h2 id="results-title">{text(crate::present::key::PAGE_RESULTS)}</h2>
+                {(!calc.plots.is_empty()).then(|| view! {
+                    <button type="button" class="secondary to-plots" data-to-plots="" on:click=to_plots>
+                        {text(key::PAGE_TO_PLOTS)}
+                    </button>
+                })}
+            </div>
             {move || {
                 failure
                     .get()
@@ -198,5 +240,12 @@ pub fn Results(calc: &'static Calculator, outcome: Memo<Outcome>, fields: Fields
                 </tbody>
             </table>
         </section>
+    }
+}
+
+/// The keys of the language tables that this module's texts use.
+pub(crate) mod key {
+    crate::keys::keys! {
+        PAGE_TO_PLOTS = "page.to_plots",
     }
 }

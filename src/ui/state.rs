@@ -224,6 +224,27 @@ pub struct Notices(pub RwSignal<Vec<Message>>);
 #[derive(Clone, Copy)]
 pub struct Navigator(pub Callback<String>);
 
+/// Whether the page is embedded (`embed=1`), for its parts that link
+/// elsewhere: an embedded page links only to its full calculator.
+#[derive(Clone, Copy)]
+pub struct Embedded(pub bool);
+
+/// May this page link to other pages of the site (not embedded)?
+pub fn links_allowed() -> bool {
+    !use_context::<Embedded>().is_some_and(|Embedded(e)| e)
+}
+
+/// Puts `#fragment` on the address bar's link, in place.
+pub fn set_fragment(fragment: &str) {
+    let location = window().location();
+    let path = location.pathname().unwrap_or_default();
+    let search = location.search().unwrap_or_default();
+    if let Ok(history) = window().history() {
+        let url = format!("{path}{search}#{fragment}");
+        let _ = history.replace_state_with_url(&wasm_bindgen::JsValue::NULL, "", Some(&url));
+    }
+}
+
 /// Opens the page of `query` as a new history entry.
 pub fn navigate(query: String) {
     if let Some(Navigator(callback)) = use_context::<Navigator>() {

@@ -387,7 +387,10 @@ pub fn SweepPanel(
                     </fieldset>
                 </Show>
             </div>
-            {move || messages().into_iter().map(|m| view! { <p class="sweep-message" data-sweep-message="">{m}</p> }).collect_view()}
+            // A live region, there from the start, so that a new message is announced.
+            <div class="sweep-messages" role="status">
+                {move || messages().into_iter().map(|m| view! { <p class="sweep-message" data-sweep-message="">{m}</p> }).collect_view()}
+            </div>
             <Show when=move || plot.with(Option::is_some)>
                 <figure class="plot">
                     <figcaption>{text(key::SWEEP_TITLE)}</figcaption>

@@ -12,6 +12,9 @@
 //   E2E_BASE      sub-path to mount it under (default /course/impacts/)
 //   E2E_HEADED=1  show the browser (needs a display)
 //   E2E_SHOTS=0   do not save a screenshot of the last page of each test in tools/out/e2e/
+// h.axe() runs axe-core (npm axe-core, injected into the page through the DevTools protocol, which
+// the page's Content-Security-Policy does not govern) with the rules of WCAG 2.1 A and AA and the
+// best practices, and returns its violations.
 import { before, after, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
@@ -27,7 +30,10 @@ export const BASE_PATH = process.env.E2E_BASE ?? '/course/impacts/';
 export const SHOT_DIR = path.join(REPO, 'tools', 'out', 'e2e');
 export { CHROMIUM, CHROMIUM_ARGS, launchBrowser };
 
-const ROOT_SELECTOR = '[data-calculator], [data-index]';
+const ROOT_SELECTOR = '[data-calculator], [data-index], [data-corrections]';
+const AXE_SOURCE = fs.readFileSync(path.join(REPO, 'node_modules', 'axe-core', 'axe.min.js'), 'utf8');
+/** The rules axe runs: WCAG 2.0 and 2.1, levels A and AA, and its best practices. */
+export const AXE_TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'best-practice'];
 const css = (s) => String(s).replace(/["\\]/g, '\\$&');
 
 /** Relative closeness: |a-b| <= rel*max(|a|,|b|) (or <= abs near zero). */
@@ -60,6 +66,8 @@ export function harness({ rootTimeout = 15000 } = {}) {
     problems: [],
     /** every request URL of the current page */
     requests: [],
+    /** requests to another origin that reached the network (the context's route), blocked there */
+    routedForeign: [],
     /** every response of the current page: { url, status, type } */
     responses: [],
     /** console messages of the current page: { type, text } */
@@ -104,6 +112,7 @@ export function harness({ rootTimeout = 15000 } = {}) {
     await h.context?.close().catch(() => {});
     h.problems = [];
     h.requests = [];
+    h.routedForeign = [];
     h.responses = [];
     h.console = [];
     h.allowed = [];
@@ -118,6 +127,7 @@ export function harness({ rootTimeout = 15000 } = {}) {
     await context.route('**/*', (route) => {
       const u = route.request().url();
       if (u.startsWith(origin + '/')) return route.continue();
+      h.routedForeign.push(u);
       foreign(u);
       return route.abort('blockedbyclient');
     });
@@ -176,9 +186,9 @@ export function harness({ rootTimeout = 15000 } = {}) {
   };
 
   /** Open `?c=<id>&<rest>` and assert that calculator (not the index fallback) is shown. */
-  h.openCalc = async (id, rest = '') => {
+  h.openCalc = async (id, rest = '', opts = {}) => {
     const q = `c=${encodeURIComponent(id)}${rest ? '&' + String(rest).replace(/^[?&]/, '') : ''}`;
-    await h.open(q);
+    await h.open(q, opts);
     const n = await h.page.locator(`section[data-calculator="${css(id)}"]`).count();
     if (n !== 1) {
       const notices = await h.notices().catch(() => []);
@@ -387,6 +397,23 @@ export function harness({ rootTimeout = 15000 } = {}) {
 
   /** True when there is no NaN / undefined / Infinity on the page (see findNaN). */
   h.noNaN = async () => (await h.findNaN()).length === 0;
+
+  /**
+   * axe-core's violations on the current page (or inside `frame`): [{ id, impact, help, nodes:
+   * [{ target, summary }] }], every rule of AXE_TAGS, none left out.
+   */
+  h.axe = async (frame = h.page) => {
+    if (!(await frame.evaluate(() => typeof window.axe === 'object'))) await frame.evaluate(AXE_SOURCE);
+    return frame.evaluate(async (tags) => {
+      const result = await window.axe.run(document, { runOnly: { type: 'tag', values: tags }, resultTypes: ['violations'] });
+      return result.violations.map((v) => ({
+        id: v.id,
+        impact: v.impact,
+        help: v.help,
+        nodes: v.nodes.map((n) => ({ target: n.target.join(' '), summary: n.failureSummary })),
+      }));
+    }, AXE_TAGS);
+  };
 
   /** The current page's query as URLSearchParams. */
   h.query = () => new URL(h.page.url()).searchParams;

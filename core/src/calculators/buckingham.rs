@@ -16,7 +16,7 @@ pub static CALCULATOR: Calculator = Calculator {
     section: "8.1–8.3",
     equations: &[
         Equation { number: "8.4", mathml: "<mi>P</mi><mo>=</mo><mi>N</mi><mo>−</mo><mi>D</mi>" },
-        Equation { number: "", mathml: "<mi>P</mi><mo>=</mo><mi>N</mi><mo>−</mo><mi>rank</mi><mo>(</mo><mi mathvariant=\"bold\">A</mi><mo>)</mo><mspace width=\"0.5em\"/><mtext>*</mtext>" },
+        Equation { number: "8.4*", mathml: "<mi>P</mi><mo>=</mo><mi>N</mi><mo>−</mo><mi>rank</mi><mo>(</mo><mi mathvariant=\"bold\">A</mi><mo>)</mo>" },
         Equation { number: "8.7", mathml: "<mi>Π</mi><mo>=</mo><msup><mi>w</mi><msub><mi>x</mi><mn>1</mn></msub></msup><msup><mi>v</mi><msub><mi>x</mi><mn>2</mn></msub></msup><msup><mi>p</mi><msub><mi>x</mi><mn>3</mn></msub></msup><mo>,</mo><mspace width=\"1em\"/><mtext>in general</mtext><mspace width=\"0.5em\"/><mi>Π</mi><mo>=</mo><munderover><mo>∏</mo><mrow><mi>i</mi><mo>=</mo><mn>1</mn></mrow><mi>N</mi></munderover><msubsup><mi>x</mi><mi>i</mi><msub><mi>a</mi><mi>i</mi></msub></msubsup><mo>,</mo><mspace width=\"0.5em\"/><mi mathvariant=\"bold\">A</mi><mi mathvariant=\"bold\">a</mi><mo>=</mo><mn>0</mn>" },
     ],
     inputs: &[
