@@ -7,7 +7,7 @@ use crate::model::{
 };
 use crate::physics::dimensional::{
     group_formula, group_text, parse_repeating, parse_variables, pi_groups, unit_dimension,
-    BASE_SYMBOLS,
+    Dimension,
 };
 
 pub static CALCULATOR: Calculator = Calculator {
@@ -38,7 +38,6 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "brake-wear", values: "vars=w:m/s,v:m/s,p:N/m^2&repeat=v,p" },
         Preset { id: "brake-wear-hardness", values: "vars=w:m/s,v:m/s,p:N/m^2,H:N/m^2&repeat=v,H" },
     ],
-    keys: key::KEYS,
     compute,
 };
 
@@ -67,7 +66,7 @@ fn compute(values: &Values) -> Result<Computed, CalcError> {
         .collect::<Vec<_>>()];
     for (row, &base) in result.matrix.rows.iter().zip(&result.matrix.bases) {
         table.push(
-            std::iter::once(MessageArg::Name(BASE_SYMBOLS[base]))
+            std::iter::once(MessageArg::Name(Dimension::BASE_SYMBOLS[base]))
                 .chain(row.iter().map(|e| MessageArg::Text(e.to_string())))
                 .collect(),
         );
