@@ -13,10 +13,21 @@ const h = harness();
 const report = (violations) =>
   violations.map((v) => `${v.id} (${v.impact}): ${v.help} — ${v.nodes.slice(0, 4).map((n) => n.target).join('; ')}`);
 
-/** Loads `query` in the page already open (or a new one) and returns axe's report of it. */
-async function check(query, { fresh = false, viewport } = {}) {
+/**
+ * Loads `query` in the page already open (or a new one) and returns axe's report of it. `root`:
+ * the app goes there itself (a step of its history, as Back does), without loading the page, its
+ * module and axe anew; the selector of the page it shows then.
+ */
+async function check(query, { fresh = false, viewport, root } = {}) {
   if (fresh || !h.page) await h.open(query, viewport ? { viewport } : {});
-  else {
+  else if (root) {
+    await h.page.evaluate((url) => {
+      history.pushState(null, '', url);
+      dispatchEvent(new PopStateEvent('popstate'));
+    }, h.url(query));
+    await h.page.waitForSelector(root, { state: 'attached' });
+    await h.settle();
+  } else {
     await h.page.goto(h.url(query), { waitUntil: 'load' });
     await h.waitForRoot();
   }
@@ -29,6 +40,10 @@ for (const lang of ['en', 'cs']) {
   describe(`axe-core, ${lang}`, () => {
     test(`the index and the corrections page (${lang})`, async () => {
       const found = { index: await check(`lang=${lang}`, { fresh: true }) };
+      // The engine is live: an image without a text alternative, put on the page, is found.
+      await h.page.evaluate(() => document.querySelector('main').append(Object.assign(document.createElement('img'), { id: 'axe-probe', src: 'data:,' })));
+      assert.ok((await h.axe()).some((v) => v.id === 'image-alt' && v.nodes.some((n) => n.target === '#axe-probe')), 'axe finds a planted violation');
+      await h.page.evaluate(() => document.getElementById('axe-probe').remove());
       calculators = await h.page.evaluate(() => [...document.querySelectorAll('a[data-calc]')].map((a) => a.dataset.calc));
       assert.ok(calculators.length >= 40, `calculators on the index: ${calculators.length}`);
       found.corrections = await check(`page=corrections&lang=${lang}`);
@@ -40,7 +55,7 @@ for (const lang of ['en', 'cs']) {
       assert.ok(calculators.length >= 40, 'the index test ran first');
       const found = {};
       for (const id of calculators) {
-        const violations = await check(`c=${id}&lang=${lang}`, { fresh: id === calculators[0] });
+        const violations = await check(`c=${id}&lang=${lang}`, { fresh: id === calculators[0], root: `section[data-calculator="${id}"]` });
         if (violations.length) found[id] = violations;
       }
       assert.deepEqual(found, {});
