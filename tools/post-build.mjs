@@ -8,7 +8,10 @@
 //     makes of it. The page's module script gets it from `unpackedWasm` (src/unpack/unpack.js,
 //     shipped minified beside it, with the decoder module built from src/unpack/lib.rs inside),
 //     which unpacks it once per build;
-//  5. writes the service worker (tools/sw-gen.mjs), last, so that it lists the final files, and
+//  5. in release builds, writes the page's Content-Security-Policy into index.html as a <meta>
+//     (tools/csp.mjs): everything from the page's own origin only, the inline scripts and
+//     styles by their hashes;
+//  6. writes the service worker (tools/sw-gen.mjs), last, so that it lists the final files, and
 //     in release builds minifies it too.
 //
 //   node tools/post-build.mjs [dir]   dir defaults to $TRUNK_STAGING_DIR; minifies and packs
@@ -20,6 +23,7 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { minify } from 'terser';
 import { shellScript } from './shell.mjs';
+import { writePolicy } from './csp.mjs';
 import { siteFiles, WORKER, writeWorker } from './sw-gen.mjs';
 
 const integrity = (bytes) => `sha384-${crypto.createHash('sha384').update(bytes).digest('base64')}`;
@@ -153,6 +157,8 @@ inlineStyles(dir);
 if (release) {
   await minifyScripts(dir);
   await packWasm(dir);
+  const { scripts, styles } = writePolicy(dir);
+  console.log(`post-build: Content-Security-Policy for ${scripts} inline scripts and ${styles} stylesheets`);
 }
 const { version, assets } = writeWorker(dir);
 if (release) {

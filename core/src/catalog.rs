@@ -10,7 +10,7 @@ use crate::{
 
 /// The keys the core's modules declare, calculators' included.
 pub fn all_keys() -> impl Iterator<Item = Key> {
-    let modules: [&[Key]; 27] = [
+    let modules: &[&[Key]] = &[
         explore::key::KEYS,
         form::key::KEYS,
         formula::key::KEYS,
@@ -39,7 +39,7 @@ pub fn all_keys() -> impl Iterator<Item = Key> {
         units::key::KEYS,
         units::expression::key::KEYS,
     ];
-    let calculators: [&[Key]; 38] = [
+    let calculators: &[&[Key]] = &[
         calculators::absorber::key::KEYS,
         calculators::ball_on_beam::key::KEYS,
         calculators::bar_impact::key::KEYS,
@@ -79,5 +79,10 @@ pub fn all_keys() -> impl Iterator<Item = Key> {
         calculators::viscoelastic::key::KEYS,
         calculators::zigzag::key::KEYS,
     ];
-    modules.into_iter().chain(calculators).flatten().copied()
+    modules
+        .iter()
+        .chain(calculators)
+        .copied()
+        .flatten()
+        .copied()
 }

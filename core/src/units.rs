@@ -139,6 +139,9 @@ pub enum Quantity {
     HeatTransfer,
     /// Thermal conductivity, W/(m·K).
     Conductivity,
+    /// A number of things (forces, absorbers, round trips): a pure number
+    /// with no unit to choose, not even `%`.
+    Count,
 }
 
 /// One unit that a quantity offers.
@@ -499,6 +502,7 @@ const QUANTITIES: &[Declaration] = {
             QUANTITY_CONDUCTIVITY,
             &[offer("W/(m·K)").or(&["W/mK"])],
         ),
+        declare(Count, QUANTITY_COUNT, &[offer("")]).typed(ItsUnits),
     ]
 };
 
@@ -967,6 +971,7 @@ pub(crate) mod key {
         QUANTITY_AREA = "quantity.area",
         QUANTITY_COMPLIANCE = "quantity.compliance",
         QUANTITY_CONDUCTIVITY = "quantity.conductivity",
+        QUANTITY_COUNT = "quantity.count",
         QUANTITY_CONTACT_COMPLIANCE = "quantity.contact_compliance",
         QUANTITY_CREEP_COMPLIANCE = "quantity.creep_compliance",
         QUANTITY_DAMPING = "quantity.damping",

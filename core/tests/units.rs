@@ -359,6 +359,7 @@ fn defining_value(q: Quantity, symbol: &str) -> f64 {
     match (q, symbol) {
         (Dimensionless, "") => 1.0,
         (Dimensionless, "%") => 1.0 / 100.0,
+        (Count, "") => 1.0,
         (Mass, "kg") => 1.0,
         (Mass, "g") => 1.0 / 1000.0,
         (Mass, "t") => 1000.0,
@@ -501,7 +502,7 @@ fn every_factor_is_its_defining_value() {
 fn dimension_of(q: Quantity) -> Option<[i32; 7]> {
     use Quantity::*;
     Some(match q {
-        Dimensionless | Angle => NONE,
+        Dimensionless | Angle | Count => NONE,
         Mass => MASS,
         Length => LENGTH,
         Time => TIME,
@@ -562,11 +563,13 @@ fn convention(q: Quantity, symbol: &str) -> Option<&'static str> {
 fn every_offered_unit_reads_as_its_expression_over_the_table() {
     for (q, u) in all_units() {
         if u.symbol.is_empty() {
-            // The pure number, written as nothing: no expression names it.
-            assert_eq!(
-                (q, u.factor, u.expression()),
-                (Quantity::Dimensionless, 1.0, None)
+            // The pure number (a ratio or a count), written as nothing: no
+            // expression names it.
+            assert!(
+                matches!(q, Quantity::Dimensionless | Quantity::Count),
+                "{q:?}"
             );
+            assert_eq!((u.factor, u.expression()), (1.0, None), "{q:?}");
             continue;
         }
         if q.dims().is_none() {
@@ -702,6 +705,7 @@ const OFFERED: &[(Quantity, &str, &[&str])] = {
         (Diffusivity, "mm²/s", &["mm^2/s", "mm2/s", "cSt"]),
         (HeatTransfer, "W/(m²·K)", &["W/(m^2*K)", "W/m^2K", "W/m2K"]),
         (Conductivity, "W/(m·K)", &["W/(m*K)", "W/mK"]),
+        (Count, "", &[]),
     ]
 };
 
@@ -817,6 +821,9 @@ fn usual_alternative_spellings_are_understood() {
     assert!(parse_quantity("5 kHz", AngularFrequency, AngularFrequency.si_unit()).is_err());
     assert!(parse_quantity("5 %", Angle, Angle.si_unit()).is_err());
     assert!(parse_quantity("5 deg", Dimensionless, Dimensionless.si_unit()).is_err());
+    // A count has no unit, not even a percentage.
+    assert!(parse_quantity("200 %", Count, Count.si_unit()).is_err());
+    assert!(Count.units().iter().all(|u| u.symbol.is_empty()));
     // A digit after the number that is no unit is still a separator.
     assert!(matches!(
         parse_quantity("1 000", Mass, Mass.si_unit()),

@@ -8,6 +8,7 @@
 
 use leptos::prelude::*;
 
+use impacts_core::corrections::for_mark;
 use impacts_core::form::{collect_values_with, Outcome};
 use impacts_core::formula::eval::Context;
 use impacts_core::model::Calculator;
@@ -16,6 +17,8 @@ use impacts_core::query::{View, WORK};
 use crate::i18n::{decimal_mark, math};
 use crate::present::formula::{entries, mathml, working, Units};
 use crate::present::text;
+use crate::ui::markup::correction_refs;
+use crate::ui::scrollable::keyboard_scrollable;
 use crate::ui::state::{current_search, replace_page_params, Fields};
 
 /// The inside of each entry's working, one string of HTML per entry (empty
@@ -53,6 +56,7 @@ pub fn FormulaPanel(
     calc: &'static Calculator,
     outcome: Memo<Outcome>,
     fields: Fields,
+    links: bool,
 ) -> impl IntoView {
     let entries = StoredValue::new(entries(calc));
     let work = RwSignal::new(View::from_query(&current_search()).0.working);
@@ -76,14 +80,10 @@ pub fn FormulaPanel(
     let shown = entries.with_value(Vec::len);
     let new_entries = (0..shown)
         .map(|n| {
-            let (symbolic, number) =
-                entries.with_value(|e| (mathml(calc, &e[n]), e[n].number));
+            let (symbolic, number) = entries.with_value(|e| (mathml(calc, &e[n]), e[n].number));
             let lines = Memo::new(move |_| all.with(|w| w.get(n).cloned().unwrap_or_default()));
             view! {
-                <div class="equation">
-                    <div class="math" inner_html=format!("<math display=\"block\">{symbolic}</math>")></div>
-                    <span class="eq-number">{equation_number(number)}</span>
-                </div>
+                <Equation calc=calc math=symbolic number=number links=links/>
                 <div class="working" inner_html=move || lines.get()></div>
             }
         })
@@ -91,15 +91,7 @@ pub fn FormulaPanel(
     let old_entries = calc
         .equations
         .iter()
-        .map(|eq| {
-            let math = format!("<math display=\"block\">{}</math>", math(eq.mathml));
-            view! {
-                <div class="equation">
-                    <div class="math" inner_html=math></div>
-                    <span class="eq-number">{equation_number(eq.number)}</span>
-                </div>
-            }
-        })
+        .map(|eq| view! { <Equation calc=calc math=math(eq.mathml) number=eq.number links=links/> })
         .collect_view();
     (shown > 0 || !calc.equations.is_empty()).then(|| {
         view! {
@@ -119,6 +111,31 @@ pub fn FormulaPanel(
     })
 }
 
+/// One formula (`math`, MathML inside `<math>`) with the book's number, and
+/// beside a starred (corrected) number the links to its corrections. A
+/// formula wider than its column scrolls, and can then be reached by
+/// keyboard.
+#[component]
+fn Equation(
+    calc: &'static Calculator,
+    math: String,
+    number: &'static str,
+    links: bool,
+) -> impl IntoView {
+    let node = NodeRef::<leptos::html::Div>::new();
+    let shown = equation_number(number);
+    let name = format!("{} {shown}", text(key::PAGE_FORMULA));
+    keyboard_scrollable(node, Some(name.trim().to_string()));
+    let corrections: Vec<_> = for_mark(calc.id, number).collect();
+    view! {
+        <div class="equation">
+            <div class="math" node_ref=node inner_html=format!("<math display=\"block\">{math}</math>")></div>
+            <span class="eq-number">{shown}</span>
+            {(!corrections.is_empty()).then(|| view! { <span class="cite-refs" inner_html=correction_refs(&corrections, links)></span> })}
+        </div>
+    }
+}
+
 fn equation_number(number: &str) -> String {
     if number.is_empty() {
         String::new()
@@ -130,6 +147,7 @@ fn equation_number(number: &str) -> String {
 /// The keys of the language tables that this module's texts use.
 pub(crate) mod key {
     crate::keys::keys! {
+        PAGE_FORMULA = "page.formula",
         PAGE_FORMULAS = "page.formulas",
         PAGE_FORMULAS_KEY = "page.formulas_key",
         PAGE_SHOW_WORKING = "page.show_working",

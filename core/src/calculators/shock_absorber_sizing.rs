@@ -66,7 +66,7 @@ pub static CALCULATOR: Calculator = Calculator {
             .when("motion", ROTATING),
         Input::number("s", "s", Quantity::Length, "50", "mm").positive(),
         Input::number("cycles", "c", Quantity::Rate, "500", "1/h").non_negative(),
-        Input::number("count", "N", Quantity::Dimensionless, "1", "").bounds(
+        Input::number("count", "N", Quantity::Count, "1", "").bounds(
             crate::model::Bound::Inclusive(1.0),
             crate::model::Bound::Inclusive(100.0),
         ),
