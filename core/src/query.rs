@@ -56,6 +56,9 @@ pub const GOAL_VARY: &str = "goal_vary";
 pub const GOAL_FROM: &str = "goal_from";
 pub const GOAL_TO: &str = "goal_to";
 pub const GOAL_SCALE: &str = "goal_scale";
+/// `work=1`: the formulas show their working. A preference of the reader, so
+/// kept everywhere like the language (and in the full-page link of an embed).
+pub const WORK: &str = "work";
 
 /// Every parameter of the page, in the order a link writes them.
 pub const PAGE_PARAMS: &[PageParam] = &[
@@ -74,6 +77,7 @@ pub const PAGE_PARAMS: &[PageParam] = &[
     param(GOAL_FROM, Scope::Calculator),
     param(GOAL_TO, Scope::Calculator),
     param(GOAL_SCALE, Scope::Calculator),
+    param(WORK, Scope::Site),
     param(LANGUAGE, Scope::Site),
 ];
 
@@ -289,6 +293,8 @@ pub struct View {
     pub embedded: bool,
     /// The parts to show (`PARTS` order); all of them unless `show=` names some.
     pub parts: Vec<&'static str>,
+    /// `work=1`: the formulas show their working.
+    pub working: bool,
 }
 
 impl View {
@@ -296,9 +302,12 @@ impl View {
     /// parts of `show=` that do not exist.
     pub fn from_query(search: &str) -> (View, Vec<Message>) {
         let pairs = parse_query(search);
-        let embedded = pairs
-            .iter()
-            .any(|(k, v)| k == EMBED && matches!(v.as_str(), "1" | "true" | "yes" | ""));
+        let on = |key: &str| {
+            pairs
+                .iter()
+                .any(|(k, v)| k == key && matches!(v.as_str(), "1" | "true" | "yes" | ""))
+        };
+        let embedded = on(EMBED);
         let mut notices = Vec::new();
         let mut parts = Vec::new();
         for (_, list) in pairs.iter().filter(|(k, _)| k == SHOW) {
@@ -322,7 +331,14 @@ impl View {
                 .filter(|p| parts.contains(p))
                 .collect()
         };
-        (View { embedded, parts }, notices)
+        (
+            View {
+                embedded,
+                parts,
+                working: on(WORK),
+            },
+            notices,
+        )
     }
 
     /// The `data-show` attribute: the shown parts, space-separated (for `[data-show~=…]`).
@@ -375,6 +391,21 @@ mod tests {
         assert_eq!(
             keep_page_params("?c=hammer", "?c=stopping&sweep=m&goal=x_b&embed=1"),
             "?c=hammer&embed=1"
+        );
+    }
+
+    #[test]
+    fn the_working_is_kept_everywhere_and_in_the_full_page_link() {
+        assert!(View::from_query("?c=hammer&work=1").0.working);
+        assert!(!View::from_query("?c=hammer&work=0").0.working);
+        assert_eq!(
+            keep_page_params("?c=stopping&m=2", "?c=hammer&work=1&embed=1"),
+            "?c=stopping&m=2&embed=1&work=1"
+        );
+        assert_eq!(keep_page_params("", "?work=1"), "?work=1");
+        assert_eq!(
+            without("?c=hammer&embed=1&show=formulas&work=1", Scope::View),
+            "?c=hammer&work=1"
         );
     }
 

@@ -290,6 +290,7 @@ static GAPPED: Calculator = Calculator {
     chapter: 2,
     section: "",
     equations: &[],
+    formulas: "",
     inputs: &[Input::number("x", "x", Quantity::Dimensionless, "0.5", "")],
     outputs: &[Output::number("y", "y", Quantity::Dimensionless, "")],
     plots: &[],

@@ -3,9 +3,9 @@
 //!
 //! Layers, each using only those below it: [`app`] (the site) → [`page`]
 //! (one calculator) → the parts of a page (fields, results, plots, sweep,
-//! design by target, pins, export, share, embed, language) → [`state`]
-//! (field signals, the address bar, navigation) → the presenter, the
-//! drawing and the core.
+//! design by target, pins, export, share, embed, language, formulas) →
+//! [`state`] (field signals, the address bar, navigation) → the presenter,
+//! the drawing and the core.
 
 pub(crate) mod animation;
 pub(crate) mod app;
@@ -13,6 +13,7 @@ mod clipboard;
 pub(crate) mod embed;
 pub(crate) mod export;
 pub(crate) mod field;
+pub(crate) mod formulas;
 mod frame;
 pub(crate) mod goal;
 pub(crate) mod index;

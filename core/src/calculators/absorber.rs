@@ -3,7 +3,7 @@
 
 use crate::calculators::forced_vibration::clipped_series;
 use crate::message::Label;
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::vibration::Absorber;
 use crate::plot::{Axis, Marker, Plot};
 use crate::units::{measure, Quantity};
@@ -15,24 +15,42 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "absorber",
     chapter: 7,
     section: "7.11",
-    equations: &[
-        Equation { number: "7.61–7.62", mathml: "<msub><mi>m</mi><mn>1</mn></msub><msub><mover><mi>x</mi><mo>¨</mo></mover><mn>1</mn></msub><mo>+</mo><msub><mi>k</mi><mn>1</mn></msub><msub><mi>x</mi><mn>1</mn></msub><mo>+</mo><msub><mi>k</mi><mn>2</mn></msub><mo>(</mo><msub><mi>x</mi><mn>1</mn></msub><mo>−</mo><msub><mi>x</mi><mn>2</mn></msub><mo>)</mo><mo>=</mo><msub><mi>F</mi><mn>0</mn></msub><mi>sin</mi><mi>Ω</mi><mi>t</mi><mo>,</mo><mspace width=\"1em\"/><msub><mi>m</mi><mn>2</mn></msub><msub><mover><mi>x</mi><mo>¨</mo></mover><mn>2</mn></msub><mo>+</mo><msub><mi>k</mi><mn>2</mn></msub><mo>(</mo><msub><mi>x</mi><mn>2</mn></msub><mo>−</mo><msub><mi>x</mi><mn>1</mn></msub><mo>)</mo><mo>=</mo><mn>0</mn>" },
-        Equation { number: "7.66–7.67", mathml: "<msub><mi>A</mi><mn>1</mn></msub><mo>=</mo><mfrac><mrow><msub><mi>F</mi><mn>0</mn></msub><mo>(</mo><msub><mi>k</mi><mn>2</mn></msub><mo>−</mo><msub><mi>m</mi><mn>2</mn></msub><msup><mi>Ω</mi><mn>2</mn></msup><mo>)</mo></mrow><mi>D</mi></mfrac><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>A</mi><mn>2</mn></msub><mo>=</mo><mfrac><mrow><msub><mi>F</mi><mn>0</mn></msub><msub><mi>k</mi><mn>2</mn></msub></mrow><mi>D</mi></mfrac><mo>,</mo><mspace width=\"0.5em\"/><mi>D</mi><mo>=</mo><mo>(</mo><msub><mi>k</mi><mn>1</mn></msub><mo>−</mo><msub><mi>m</mi><mn>1</mn></msub><msup><mi>Ω</mi><mn>2</mn></msup><mo>)</mo><mo>(</mo><msub><mi>k</mi><mn>2</mn></msub><mo>−</mo><msub><mi>m</mi><mn>2</mn></msub><msup><mi>Ω</mi><mn>2</mn></msup><mo>)</mo><mo>−</mo><msub><mi>k</mi><mn>2</mn></msub><msub><mi>m</mi><mn>2</mn></msub><msup><mi>Ω</mi><mn>2</mn></msup>" },
-        Equation { number: "", mathml: "<msub><mi>x</mi><mi>i</mi></msub><mo>=</mo><mo>|</mo><msub><mi>X</mi><mi>i</mi></msub><mo>|</mo><mi>sin</mi><mo>(</mo><mi>Ω</mi><mi>t</mi><mo>−</mo><msub><mi>φ</mi><mi>i</mi></msub><mo>)</mo><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>X</mi><mn>1</mn></msub><mo>=</mo><mfrac><mrow><msub><mi>F</mi><mn>0</mn></msub><msub><mi>Z</mi><mn>2</mn></msub></mrow><mi>D</mi></mfrac><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>X</mi><mn>2</mn></msub><mo>=</mo><mfrac><mrow><msub><mi>F</mi><mn>0</mn></msub><mo>(</mo><msub><mi>k</mi><mn>2</mn></msub><mo>+</mo><mi>i</mi><mi>Ω</mi><msub><mi>b</mi><mn>2</mn></msub><mo>)</mo></mrow><mi>D</mi></mfrac><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>Z</mi><mn>2</mn></msub><mo>=</mo><msub><mi>k</mi><mn>2</mn></msub><mo>−</mo><msub><mi>m</mi><mn>2</mn></msub><msup><mi>Ω</mi><mn>2</mn></msup><mo>+</mo><mi>i</mi><mi>Ω</mi><msub><mi>b</mi><mn>2</mn></msub><mo>,</mo><mspace width=\"0.5em\"/><mi>D</mi><mo>=</mo><mo>(</mo><msub><mi>k</mi><mn>1</mn></msub><mo>+</mo><msub><mi>k</mi><mn>2</mn></msub><mo>−</mo><msub><mi>m</mi><mn>1</mn></msub><msup><mi>Ω</mi><mn>2</mn></msup><mo>+</mo><mi>i</mi><mi>Ω</mi><msub><mi>b</mi><mn>2</mn></msub><mo>)</mo><msub><mi>Z</mi><mn>2</mn></msub><mo>−</mo><msup><mrow><mo>(</mo><msub><mi>k</mi><mn>2</mn></msub><mo>+</mo><mi>i</mi><mi>Ω</mi><msub><mi>b</mi><mn>2</mn></msub><mo>)</mo></mrow><mn>2</mn></msup><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>φ</mi><mi>i</mi></msub><mo>=</mo><mo>−</mo><mi>arg</mi><msub><mi>X</mi><mi>i</mi></msub><mo>∈</mo><mo>[</mo><mn>0</mn><mo>,</mo><mn>2</mn><mi>π</mi><mo>)</mo>" },
-        Equation { number: "7.68", mathml: "<msub><mi>A</mi><mn>1</mn></msub><mo>=</mo><mn>0</mn><mspace width=\"0.5em\"/><mtext>at</mtext><mspace width=\"0.5em\"/><mi>Ω</mi><mo>=</mo><msqrt><msub><mi>k</mi><mn>2</mn></msub><mo>/</mo><msub><mi>m</mi><mn>2</mn></msub></msqrt><mo>,</mo><mspace width=\"1em\"/><msub><mi>A</mi><mn>2</mn></msub><mo>=</mo><mo>−</mo><msub><mi>F</mi><mn>0</mn></msub><mo>/</mo><msub><mi>k</mi><mn>2</mn></msub>" },
-        Equation { number: "", mathml: "<mtext>Den Hartog:</mtext><mspace width=\"0.5em\"/><msqrt><msub><mi>k</mi><mn>2</mn></msub><mo>/</mo><msub><mi>m</mi><mn>2</mn></msub></msqrt><mo>=</mo><mfrac><msqrt><msub><mi>k</mi><mn>1</mn></msub><mo>/</mo><msub><mi>m</mi><mn>1</mn></msub></msqrt><mrow><mn>1</mn><mo>+</mo><mi>μ</mi></mrow></mfrac><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>ζ</mi><mtext>opt</mtext></msub><mo>=</mo><msqrt><mfrac><mrow><mn>3</mn><mi>μ</mi></mrow><mrow><mn>8</mn><msup><mrow><mo>(</mo><mn>1</mn><mo>+</mo><mi>μ</mi><mo>)</mo></mrow><mn>3</mn></msup></mrow></mfrac></msqrt><mo>,</mo><mspace width=\"0.5em\"/><msub><mrow><mo>|</mo><msub><mi>A</mi><mn>1</mn></msub><mo>|</mo></mrow><mtext>max</mtext></msub><mo>=</mo><mfrac><msub><mi>F</mi><mn>0</mn></msub><msub><mi>k</mi><mn>1</mn></msub></mfrac><msqrt><mn>1</mn><mo>+</mo><mn>2</mn><mo>/</mo><mi>μ</mi></msqrt><mo>,</mo><mspace width=\"0.5em\"/><mi>μ</mi><mo>=</mo><msub><mi>m</mi><mn>2</mn></msub><mo>/</mo><msub><mi>m</mi><mn>1</mn></msub>" },
-    ],
+    equations: &[],
+    formulas: r#"
+(7.61–7.62) m1*x_1'' + k1*x_1 + k2*(x_1 - x_2) = F0*sin(Omega*t) ! implicit; m2*x_2'' + k2*(x_2 - x_1) = 0 ! implicit
+(7.66–7.67) A1 = F0*(k2 - m2*Omega^2)/((k1 - m1*Omega^2)*(k2 - m2*Omega^2) - k2*m2*Omega^2) when b2 = 0
+            ; A2 = F0*k2/((k1 - m1*Omega^2)*(k2 - m2*Omega^2) - k2*m2*Omega^2) when b2 = 0
+()          x_i = abs(X_i)*sin(Omega*t - phi_i) ! plot
+            ; X_1 = F0*Z_2/D when b2 > 0 ! complex -> A1, ph1; X_2 = F0*(k2 + i*Omega*b2)/D when b2 > 0 ! complex -> A2, ph2
+            ; Z_2 = k2 - m2*Omega^2 + i*Omega*b2 ! complex
+            ; D = (k1 + k2 - m1*Omega^2 + i*Omega*b2)*Z_2 - (k2 + i*Omega*b2)^2 ! complex
+(7.68)      `A₁` = 0 "at" Omega_tuned = sqrt(k2//m2); `A₂`[mm] = -F0//k2
+()          "Den Hartog:" Omega_opt = sqrt(k2_opt//m2) = sqrt(k1//m1)/(1 + mu); zeta_opt = sqrt(3*mu/(8*(1 + mu)^3))
+            ; A1_peak_opt = F0/k1*sqrt(1 + 2//mu); mu = m2//m1
+"#,
     inputs: &[
         Input::number("m1", "m₁", Quantity::Mass, "1000", "kg").positive(),
         Input::number("k1", "k₁", Quantity::Stiffness, "1000", "kN/m").positive(),
         Input::number("m2", "m₂", Quantity::Mass, "100", "kg").positive(),
         Input::number("k2", "k₂", Quantity::Stiffness, "100", "kN/m").positive(),
         Input::number("F0", "F₀", Quantity::Force, "300", "N").positive(),
-        Input::number("Omega", "Ω", Quantity::AngularFrequency, "31.6227766", "rad/s").non_negative(),
+        Input::number(
+            "Omega",
+            "Ω",
+            Quantity::AngularFrequency,
+            "31.6227766",
+            "rad/s",
+        )
+        .non_negative(),
         Input::number("b2", "b₂", Quantity::Damping, "0", "N·s/m").non_negative(),
     ],
     outputs: &[
-        Output::number("Omega_tuned", "√(k₂/m₂)", Quantity::AngularFrequency, "rad/s"),
+        Output::number(
+            "Omega_tuned",
+            "√(k₂/m₂)",
+            Quantity::AngularFrequency,
+            "rad/s",
+        ),
         Output::number("w1", "ω₁", Quantity::AngularFrequency, "rad/s"),
         Output::number("w2", "ω₂", Quantity::AngularFrequency, "rad/s"),
         Output::number("A1_static", "F₀/k₁", Quantity::Length, "mm"),
@@ -41,7 +59,12 @@ pub static CALCULATOR: Calculator = Calculator {
         Output::number("ph1", "φ₁", Quantity::Angle, "deg"),
         Output::number("ph2", "φ₂", Quantity::Angle, "deg"),
         Output::number("mu", "μ", Quantity::Dimensionless, ""),
-        Output::number("Omega_opt", "√(k₂/m₂)_opt", Quantity::AngularFrequency, "rad/s"),
+        Output::number(
+            "Omega_opt",
+            "√(k₂/m₂)_opt",
+            Quantity::AngularFrequency,
+            "rad/s",
+        ),
         Output::number("k2_opt", "k₂,opt", Quantity::Stiffness, "kN/m"),
         Output::number("zeta_opt", "ζ_opt", Quantity::Dimensionless, ""),
         Output::number("b2_opt", "b₂,opt", Quantity::Damping, "N·s/m"),
@@ -49,9 +72,19 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["amplitudes"],
     presets: &[
-        Preset { id: "tuned", values: "m1=1000&k1=1000 kN/m&m2=100&k2=100 kN/m&F0=300&Omega=31.6227766 rad/s&b2=0" },
-        Preset { id: "detuned", values: "m1=1000&k1=1000 kN/m&m2=100&k2=100 kN/m&F0=300&Omega=27 rad/s&b2=0" },
-        Preset { id: "den-hartog", values: "m1=1000&k1=1000 kN/m&m2=100&k2=82.64 kN/m&F0=300&Omega=28.75 rad/s&b2=1061 N·s/m" },
+        Preset {
+            id: "tuned",
+            values: "m1=1000&k1=1000 kN/m&m2=100&k2=100 kN/m&F0=300&Omega=31.6227766 rad/s&b2=0",
+        },
+        Preset {
+            id: "detuned",
+            values: "m1=1000&k1=1000 kN/m&m2=100&k2=100 kN/m&F0=300&Omega=27 rad/s&b2=0",
+        },
+        Preset {
+            id: "den-hartog",
+            values:
+                "m1=1000&k1=1000 kN/m&m2=100&k2=82.64 kN/m&F0=300&Omega=28.75 rad/s&b2=1061 N·s/m",
+        },
     ],
     compute,
 };

@@ -2,9 +2,7 @@
 //! and crack length, energy release rate (Eqs. (5.22)–(5.27), Table 5.2).
 
 use crate::message::Label;
-use crate::model::{
-    Bound, CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values,
-};
+use crate::model::{Bound, CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::fracture::{breakage, crack, toughness_of_energy};
 use crate::plot::{Axis, Marker, Plot, Series};
 use crate::units::Quantity;
@@ -13,14 +11,16 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "fracture",
     chapter: 5,
     section: "5.8",
-    equations: &[
-        Equation { number: "5.22–5.23", mathml: "<msub><mi>K</mi><mi>I</mi></msub><mo>=</mo><msub><mi>σ</mi><mtext>nom</mtext></msub><mi>Y</mi><msqrt><mi>l</mi></msqrt><mo>,</mo><mspace width=\"1em\"/><mtext>fracture if</mtext><mspace width=\"0.5em\"/><mi>K</mi><mo>≥</mo><msub><mi>K</mi><mi>C</mi></msub>" },
-        Equation { number: "5.24*", mathml: "<msub><mi>σ</mi><mi>cr</mi></msub><mo>=</mo><mfrac><msub><mi>K</mi><mi>C</mi></msub><mrow><mi>Y</mi><msqrt><mi>l</mi></msqrt></mrow></mfrac>" },
-        Equation { number: "5.25", mathml: "<msub><mi>l</mi><mi>cr</mi></msub><mo>=</mo><msup><mrow><mo>(</mo><mfrac><msub><mi>K</mi><mi>C</mi></msub><mrow><mi>Y</mi><msub><mi>σ</mi><mtext>nom</mtext></msub></mrow></mfrac><mo>)</mo></mrow><mn>2</mn></msup>" },
-        Equation { number: "5.26", mathml: "<mi>G</mi><mo>≥</mo><mi>Γ</mi><mo>=</mo><msub><mi>G</mi><mi>C</mi></msub><mo>,</mo><mspace width=\"1em\"/><msub><mi>K</mi><mi>C</mi></msub><mo>=</mo><msqrt><mfrac><mrow><mi>Γ</mi><mi>E</mi></mrow><mrow><mn>1</mn><mo>−</mo><msup><mi>ν</mi><mn>2</mn></msup></mrow></mfrac></msqrt>" },
-        Equation { number: "", mathml: "<mtext>complete fracture only if</mtext><mspace width=\"0.5em\"/><msub><mi>W</mi><mtext>imp</mtext></msub><mo>&gt;</mo><mi>Γ</mi><mi>S</mi><mo>,</mo><mspace width=\"1em\"/><msub><mi>A</mi><mtext>max</mtext></msub><mo>=</mo><msub><mi>W</mi><mtext>imp</mtext></msub><mo>/</mo><mi>Γ</mi>" },
-        Equation { number: "5.27", mathml: "<msub><mi>G</mi><mi>I</mi></msub><mo>=</mo><mfrac><msubsup><mi>K</mi><mi>I</mi><mn>2</mn></msubsup><mrow><mi>E</mi><mo>/</mo><mo>(</mo><mn>1</mn><mo>−</mo><msup><mi>ν</mi><mn>2</mn></msup><mo>)</mo></mrow></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>G</mi><mi>C</mi></msub><mo>=</mo><mfrac><msubsup><mi>K</mi><mi>C</mi><mn>2</mn></msubsup><mrow><mi>E</mi><mo>/</mo><mo>(</mo><mn>1</mn><mo>−</mo><msup><mi>ν</mi><mn>2</mn></msup><mo>)</mo></mrow></mfrac>" },
-    ],
+    equations: &[],
+    formulas: r#"
+(5.22–5.23) K_I = sigma*Y*sqrt(l); "fracture if K ≥ K_C:"; safety_factor = K_C/K_I when toughness = K_C
+            ; safety_factor = K_C_of_Gamma/K_I when toughness = Gamma
+(5.24*)     sigma_cr = K_C/(Y*sqrt(l)) when toughness = K_C; sigma_cr = K_C_of_Gamma/(Y*sqrt(l)) when toughness = Gamma
+(5.25)      l_cr = (K_C/(Y*sigma))^2 when toughness = K_C; l_cr = (K_C_of_Gamma/(Y*sigma))^2 when toughness = Gamma
+(5.26)      "G ≥ Γ:" G_C = Gamma when toughness = Gamma; K_C_of_Gamma = sqrt(Gamma*E/(1 - nu^2)) when toughness = Gamma
+()          "complete fracture only if W_imp > Γ S:" W_fracture = G_C*S; A_max = W_imp//G_C
+(5.27)      G_I = K_I^2/(E//(1 - nu^2)); G_C = K_C^2/(E//(1 - nu^2)) when toughness = K_C
+"#,
     inputs: &[
         Input::choice("toughness", &["K_C", "Gamma"], "K_C"),
         Input::number("K_C", "K_C", Quantity::StressIntensity, "30", "MPa·√m").positive().when("toughness", &["K_C"]),
