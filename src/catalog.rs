@@ -9,7 +9,7 @@ use crate::{present, ui};
 
 /// The keys this crate's modules declare.
 pub fn all_keys() -> impl Iterator<Item = Key> {
-    let modules: [&[Key]; 18] = [
+    let modules: [&[Key]; 19] = [
         present::key::KEYS,
         present::formula::key::KEYS,
         ui::animation::key::KEYS,
