@@ -232,20 +232,11 @@ fn errors_display_without_the_language_table() {
     assert_eq!(error.to_string(), "error.param.out_of_range(e, 0, 1, 1.5)");
 }
 
-/// The words of every calculator's formulas: the contents of the `<mtext>`
-/// elements of its MathML ones, and the words in quotes of its sources.
+/// The words of every calculator's formulas: the words in quotes of its
+/// sources.
 fn formula_texts() -> BTreeSet<&'static str> {
     let mut texts = BTreeSet::new();
     for calc in impacts_core::calculators::ALL {
-        for equation in calc.equations {
-            let mut rest = equation.mathml;
-            while let Some(start) = rest.find("<mtext>") {
-                let after = &rest[start + "<mtext>".len()..];
-                let end = after.find("</mtext>").expect("an <mtext> is closed");
-                texts.insert(&after[..end]);
-                rest = &after[end..];
-            }
-        }
         for entry in impacts::present::formula::entries(calc) {
             for item in entry.items {
                 if let impacts_core::formula::ItemKind::Text(word) = item.kind {
@@ -322,7 +313,7 @@ fn every_word_in_a_formula_has_a_translation() {
             .any(|pair| pair.iter().all(u8::is_ascii_alphabetic))
     };
     let texts = formula_texts();
-    assert!(texts.len() > 50, "only {} formula texts found", texts.len());
+    assert!(texts.len() > 40, "only {} formula texts found", texts.len());
     let words: Vec<_> = texts
         .into_iter()
         .filter(|text| is_word(text) && !FORMULA_SYMBOLS.contains(text))
@@ -345,19 +336,6 @@ fn every_word_in_a_formula_has_a_translation() {
         .filter(|word| !words.contains(word))
         .collect();
     assert!(unused.is_empty(), "math.* keys no formula uses: {unused:?}");
-}
-
-#[test]
-fn formulas_are_written_in_the_current_language() {
-    use impacts::i18n::math;
-    let mathml = "<mtext>E</mtext><mtext>or</mtext><mtext>fracture if</mtext><msub><mi>a</mi><mtext>max</mtext></msub>";
-    set_language(Lang::Cs);
-    assert_eq!(
-        math(mathml),
-        "<mtext>E</mtext><mtext>nebo</mtext><mtext>lom, pokud</mtext><msub><mi>a</mi><mtext>max</mtext></msub>"
-    );
-    set_language(Lang::En);
-    assert_eq!(math(mathml), mathml);
 }
 
 #[test]

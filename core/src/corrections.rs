@@ -241,15 +241,10 @@ mod tests {
         }
     }
 
-    /// The equation numbers a calculator's formula panel shows: those of its
-    /// formula sources and of its MathML equations.
+    /// The equation numbers a calculator's formula panel shows.
     fn numbers(calc: &Calculator) -> Vec<&'static str> {
         let sources = crate::formula::parse::parse(calc.formulas).expect("formula sources parse");
-        sources
-            .iter()
-            .map(|e| e.number)
-            .chain(calc.equations.iter().map(|e| e.number))
-            .collect()
+        sources.iter().map(|e| e.number).collect()
     }
 
     #[test]
@@ -292,13 +287,6 @@ mod tests {
                     corrected != derived,
                     "{} ({number}): corrected {corrected}, derived {derived}",
                     calc.id,
-                );
-            }
-            for eq in calc.equations {
-                assert!(
-                    !eq.mathml.contains("<mtext>*</mtext>"),
-                    "{}: a star belongs in the number",
-                    calc.id
                 );
             }
         }

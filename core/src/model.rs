@@ -21,9 +21,6 @@ pub struct Calculator {
     pub chapter: u8,
     /// Book section(s), e.g. `"2.5–2.6"`.
     pub section: &'static str,
-    /// Key formulas with the book's equation numbers, as MathML (the
-    /// calculators whose formulas are not yet [`formulas`](Self::formulas)).
-    pub equations: &'static [Equation],
     /// The formula panel in the notation of [`crate::formula`]: shown, worked
     /// out with the current values and checked against `compute` by the tests.
     pub formulas: &'static str,
@@ -34,15 +31,6 @@ pub struct Calculator {
     pub presets: &'static [Preset],
     /// Maps valid inputs to results, plots and notes.
     pub compute: fn(&Values) -> Result<Computed, CalcError>,
-}
-
-/// A formula shown on the calculator page.
-pub struct Equation {
-    /// The book's equation number, e.g. `"2.30"`; empty if the formula is a
-    /// corrected one the book does not print.
-    pub number: &'static str,
-    /// MathML content (the inside of a `<math>` element).
-    pub mathml: &'static str,
 }
 
 /// A bound of a numeric input.

@@ -290,7 +290,6 @@ static GAPPED: Calculator = Calculator {
     chapter: 2,
     section: "",
     formulas: "",
-    equations: &[],
     inputs: &[Input::number("x", "x", Quantity::Dimensionless, "0.5", "")],
     outputs: &[Output::number("y", "y", Quantity::Dimensionless, "")],
     plots: &[],

@@ -3,8 +3,6 @@
 //! same formulas with the current values put in, under each entry. Every
 //! line of the working that gives a result is `[data-working="<result id>"]`
 //! and ends with that result's value and unit as the results show it.
-//! Calculators whose formulas are still MathML ([`Calculator::equations`])
-//! show those, without working.
 
 use leptos::prelude::*;
 
@@ -14,7 +12,7 @@ use impacts_core::formula::eval::Context;
 use impacts_core::model::Calculator;
 use impacts_core::query::{View, WORK};
 
-use crate::i18n::{decimal_mark, math};
+use crate::i18n::decimal_mark;
 use crate::present::formula::{entries, mathml, working, Units};
 use crate::present::text;
 use crate::ui::markup::correction_refs;
@@ -78,7 +76,7 @@ pub fn FormulaPanel(
         replace_page_params(|k| k == WORK, &param);
     };
     let shown = entries.with_value(Vec::len);
-    let new_entries = (0..shown)
+    let equations = (0..shown)
         .map(|n| {
             let (symbolic, number) = entries.with_value(|e| (mathml(calc, &e[n]), e[n].number));
             let lines = Memo::new(move |_| all.with(|w| w.get(n).cloned().unwrap_or_default()));
@@ -88,23 +86,15 @@ pub fn FormulaPanel(
             }
         })
         .collect_view();
-    let old_entries = calc
-        .equations
-        .iter()
-        .map(|eq| view! { <Equation calc=calc math=math(eq.mathml) number=eq.number links=links/> })
-        .collect_view();
-    (shown > 0 || !calc.equations.is_empty()).then(|| {
+    (shown > 0).then(|| {
         view! {
             <section class="formulas">
                 <h2>{text(key::PAGE_FORMULAS)}</h2>
-                {(shown > 0).then(|| view! {
-                    <label class="work-switch">
-                        <input type="checkbox" data-work="" prop:checked=move || work.get() on:change=toggle/>
-                        {text(key::PAGE_SHOW_WORKING)}
-                    </label>
-                })}
-                {new_entries}
-                {old_entries}
+                <label class="work-switch">
+                    <input type="checkbox" data-work="" prop:checked=move || work.get() on:change=toggle/>
+                    {text(key::PAGE_SHOW_WORKING)}
+                </label>
+                {equations}
                 <p class="hint">{text(key::PAGE_FORMULAS_KEY)}</p>
             </section>
         }

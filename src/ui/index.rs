@@ -20,7 +20,10 @@ fn matches(id: &str, query: &str) -> bool {
     let Some(calc) = calculators::find(id) else {
         return false;
     };
-    let equations: Vec<&str> = calc.equations.iter().map(|e| e.number).collect();
+    let equations: Vec<&str> = crate::present::formula::entries(calc)
+        .iter()
+        .map(|e| e.number)
+        .collect();
     let haystack = latin_lowercase(&format!(
         "{id} {} {} {} {} {}",
         derived(&format!("{id}.title")),

@@ -23,7 +23,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "ball-on-beam",
     chapter: 5,
     section: "5.9",
-    equations: &[],
     formulas: r#"
 (5.28) y_bend = F*C0; C0 = l^3/(48*E_beam*J_0) when mode = ball-beam and bending = quasi-static
        ; J_0[mm⁴] = b*t^3/12 when mode = ball-beam

@@ -8,7 +8,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "ballistic-pendulum",
     chapter: 2,
     section: "2.6",
-    equations: &[],
     formulas: r#"
 (2.24) m1*v10 = (m1 + m2)*vc
 (2.25) v10 = (m1 + m2)/m1*sqrt(2*g*h)

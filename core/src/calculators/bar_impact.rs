@@ -14,7 +14,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "bar-impact",
     chapter: 3,
     section: "3.1–3.2",
-    equations: &[],
     formulas: r#"
 (3.4)  sigma0 = v0*sqrt(E*rho) = rho*c*v0
 (3.6)  M*V' = -S*sigma(0, t) ! implicit

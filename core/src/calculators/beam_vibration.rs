@@ -13,7 +13,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "beam-vibration",
     chapter: 7,
     section: "7.6",
-    equations: &[],
     formulas: r#"
 (7.46–7.47) y = F*l^3/(48*E*J) ! implicit; k = 48*E*J/l^3; omega = sqrt(k//m)
 (7.49*)     y0 = xi*y_st; y_st = F0*l^3/(48*E*J) "(ξ from 7.24)"

@@ -12,7 +12,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "buckingham",
     chapter: 8,
     section: "8.1–8.3",
-    equations: &[],
     formulas: r#"
 (8.4)  n_groups = N - D when rank >= D
 (8.4*) n_groups = N - rank

@@ -12,7 +12,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "buckling",
     chapter: 5,
     section: "5.6",
-    equations: &[],
     formulas: r#"
 (5.15–5.16) sigma_tl[MPa] = F_cr/S; sigma_max = sigma_tl + moment_factor*F_cr*d/Z
             ; moment_factor = 1 when ends = pinned-pinned|clamped-free

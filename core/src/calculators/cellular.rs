@@ -10,7 +10,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "cellular",
     chapter: 6,
     section: "6.4",
-    equations: &[],
     formulas: r#"
 ()      r = rho_star//rho when density = densities; porosity = 1 - r
 (6.13*) F_cr = pi^2*E*J/(c_end*L^2) ! implicit; c_end = K^2 ! parts "1 pinned, 1/4 clamped, 4 cantilever"

@@ -13,7 +13,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "collision",
     chapter: 2,
     section: "2.2–2.5",
-    equations: &[],
     formulas: r#"
 (2.2)  vc = (m1*v10 + m2*v20)/(m1 + m2) when m2 != inf
 (2.13) e = abs((v1f - v2f)/(v10 - v20))

@@ -10,7 +10,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "damped-vibration",
     chapter: 7,
     section: "7.2",
-    equations: &[],
     formulas: r#"
 (7.6–7.8)  m*x'' + b*x' + k*x = 0 ! implicit; N = b//(2*m)
 (7.9–7.11) x = C*exp(-N*t)*sin(omega_d*t + phi_0) ! plot; omega_d = omega*sqrt(1 - zeta^2) when regime = under

@@ -4,7 +4,7 @@
 use std::f64::consts::{PI, SQRT_2};
 
 use crate::message::{message, Key, Label};
-use crate::model::{CalcError, Calculator, Computed, Equation, Input, Output, Preset, Values};
+use crate::model::{CalcError, Calculator, Computed, Input, Output, Preset, Values};
 use crate::physics::vibration::{
     eta_peak, phase_lag, xi, xi_max, xi_r, Forced, ForcedMotion, Oscillator,
 };
@@ -21,18 +21,21 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "forced-vibration",
     chapter: 7,
     section: "7.3–7.4",
-    equations: &[
-        Equation { number: "7.12", mathml: "<mi>m</mi><mover><mi>x</mi><mo>¨</mo></mover><mo>+</mo><mi>b</mi><mover><mi>x</mi><mo>˙</mo></mover><mo>+</mo><mi>k</mi><mi>x</mi><mo>=</mo><msub><mi>F</mi><mn>0</mn></msub><mi>sin</mi><mi>Ω</mi><mi>t</mi>" },
-        Equation { number: "7.20, 7.11", mathml: "<mi>η</mi><mo>=</mo><mi>Ω</mi><mo>/</mo><mi>ω</mi><mo>,</mo><mspace width=\"1em\"/><mi>δ</mi><mo>=</mo><mi>N</mi><mo>/</mo><mi>ω</mi><mo>=</mo><mfrac><mi>b</mi><mrow><mn>2</mn><msqrt><mi>k</mi><mi>m</mi></msqrt></mrow></mfrac>" },
-        Equation { number: "7.24", mathml: "<mi>ξ</mi><mo>=</mo><mfrac><mi>r</mi><msub><mi>r</mi><mtext>st</mtext></msub></mfrac><mo>=</mo><mfrac><mn>1</mn><msqrt><msup><mrow><mo>(</mo><mn>1</mn><mo>−</mo><msup><mi>η</mi><mn>2</mn></msup><mo>)</mo></mrow><mn>2</mn></msup><mo>+</mo><msup><mrow><mo>(</mo><mn>2</mn><mi>δ</mi><mi>η</mi><mo>)</mo></mrow><mn>2</mn></msup></msqrt></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>r</mi><mtext>st</mtext></msub><mo>=</mo><msub><mi>F</mi><mn>0</mn></msub><mo>/</mo><mi>k</mi>" },
-        Equation { number: "7.25*", mathml: "<mi>x</mi><mo>=</mo><mi>r</mi><mi>sin</mi><mo>(</mo><mi>Ω</mi><mi>t</mi><mo>−</mo><mi>φ</mi><mo>)</mo><mo>,</mo><mspace width=\"1em\"/><mi>φ</mi><mo>=</mo><mi>atan2</mi><mo>(</mo><mn>2</mn><mi>δ</mi><mi>η</mi><mo>,</mo><mn>1</mn><mo>−</mo><msup><mi>η</mi><mn>2</mn></msup><mo>)</mo><mo>∈</mo><mo>[</mo><mn>0</mn><mo>,</mo><mi>π</mi><mo>]</mo>" },
-        Equation { number: "7.30–7.31", mathml: "<msub><mi>η</mi><mi>p</mi></msub><mo>=</mo><msqrt><mn>1</mn><mo>−</mo><mn>2</mn><msup><mi>δ</mi><mn>2</mn></msup></msqrt><mo>,</mo><mspace width=\"1em\"/><msub><mi>ξ</mi><mtext>max</mtext></msub><mo>=</mo><mfrac><mn>1</mn><mrow><mn>2</mn><mi>δ</mi><msqrt><mn>1</mn><mo>−</mo><msup><mi>δ</mi><mn>2</mn></msup></msqrt></mrow></mfrac><mspace width=\"1em\"/><mtext>(δ &lt; 1/√2)</mtext>" },
-        Equation { number: "7.37–7.39", mathml: "<msub><mi>ξ</mi><mi>R</mi></msub><mo>=</mo><mfrac><msub><mi>R</mi><mn>0</mn></msub><msub><mi>F</mi><mn>0</mn></msub></mfrac><mo>=</mo><mfrac><msqrt><mn>1</mn><mo>+</mo><msup><mrow><mo>(</mo><mn>2</mn><mi>η</mi><mi>δ</mi><mo>)</mo></mrow><mn>2</mn></msup></msqrt><msqrt><msup><mrow><mo>(</mo><mn>1</mn><mo>−</mo><msup><mi>η</mi><mn>2</mn></msup><mo>)</mo></mrow><mn>2</mn></msup><mo>+</mo><msup><mrow><mo>(</mo><mn>2</mn><mi>η</mi><mi>δ</mi><mo>)</mo></mrow><mn>2</mn></msup></msqrt></mfrac>" },
-        Equation { number: "7.28–7.29", mathml: "<mtext>δ = 0, Ω = ω:</mtext><mspace width=\"0.5em\"/><msub><mi>x</mi><mi>p</mi></msub><mo>=</mo><mo>−</mo><mfrac><msub><mi>a</mi><mi>p</mi></msub><mrow><mn>2</mn><mi>ω</mi></mrow></mfrac><mi>t</mi><mi>cos</mi><mi>ω</mi><mi>t</mi><mo>,</mo><mspace width=\"1em\"/><msub><mi>a</mi><mi>p</mi></msub><mo>=</mo><msub><mi>F</mi><mn>0</mn></msub><mo>/</mo><mi>m</mi>" },
-        Equation { number: "7.15, 7.21", mathml: "<mi>x</mi><mo>=</mo><msub><mi>x</mi><mi>h</mi></msub><mo>+</mo><msub><mi>x</mi><mi>p</mi></msub><mo>=</mo><mi>C</mi><msup><mi>e</mi><mrow><mo>−</mo><mi>N</mi><mi>t</mi></mrow></msup><mi>sin</mi><mo>(</mo><msub><mi>ω</mi><mn>1</mn></msub><mi>t</mi><mo>+</mo><msub><mi>φ</mi><mn>0</mn></msub><mo>)</mo><mo>+</mo><mi>r</mi><mi>sin</mi><mo>(</mo><mi>Ω</mi><mi>t</mi><mo>−</mo><mi>φ</mi><mo>)</mo><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>x</mi><mi>h</mi></msub><mo>(</mo><mn>0</mn><mo>)</mo><mo>=</mo><msub><mi>x</mi><mn>0</mn></msub><mo>+</mo><mi>r</mi><mi>sin</mi><mi>φ</mi><mo>,</mo><mspace width=\"0.5em\"/><msub><mover><mi>x</mi><mo>˙</mo></mover><mi>h</mi></msub><mo>(</mo><mn>0</mn><mo>)</mo><mo>=</mo><msub><mi>v</mi><mn>0</mn></msub><mo>−</mo><mi>r</mi><mi>Ω</mi><mi>cos</mi><mi>φ</mi>" },
-        Equation { number: "7.60", mathml: "<mi>W</mi><mo>=</mo><mi>π</mi><msub><mi>F</mi><mn>0</mn></msub><mi>r</mi><mi>sin</mi><mi>φ</mi>" },
-    ],
-    formulas: "",
+    formulas: r#"
+(7.12)       m*x'' + b*x' + k*x = F0*sin(Omega*t) ! implicit
+(7.20, 7.11) eta = Omega//omega; zeta = N//omega = b/(2*sqrt(k*m))
+(7.24)       [b > 0] xi = r/r_st = 1/sqrt((1 - eta^2)^2 + (2*zeta*eta)^2); r_st = F0//k
+(7.25*)      [b > 0] x = r*sin(Omega*t - phi) ! plot; phi = atan2(2*zeta*eta, 1 - eta^2)
+(7.30–7.31)  eta_peak = sqrt(1 - 2*zeta^2) when zeta < 0.7071067811865476
+             ; xi_max = 1/(2*zeta*sqrt(1 - zeta^2))
+             when zeta > 0 and zeta < 0.7071067811865476 "(δ < 1/√2)"
+(7.37–7.39)  [b > 0] xi_R = R0/F0 = sqrt(1 + (2*eta*zeta)^2)/sqrt((1 - eta^2)^2 + (2*eta*zeta)^2)
+(7.28–7.29)  "δ = 0, Ω = ω:" x_p = -a_p/(2*omega)*t*cos(omega*t) ! plot; a_p[m/s²] = F0//m
+(7.15, 7.21) [b > 0] x = x_h + x_p = C*exp(-N*t)*sin(omega_d*t + phi0) + r*sin(Omega*t - phi) ! plot
+             ; x_h0[mm] = x0 + r*sin(phi); v_h0[m/s] = v0 - r*Omega*cos(phi)
+             ; C = sqrt(x_h0^2 + ((v_h0 + N*x_h0)/omega_d)^2); phi0 = atan2(omega_d*x_h0, v_h0 + N*x_h0)
+(7.60)       [b > 0] dissipated_per_cycle = pi*F0*r*sin(phi)
+"#,
     inputs: &[
         Input::number("m", "m", Quantity::Mass, "100", "kg").positive(),
         Input::number("k", "k", Quantity::Stiffness, "100", "kN/m").positive(),
@@ -66,10 +69,22 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["resonance", "phase", "transmissibility", "response"],
     presets: &[
-        Preset { id: "resonance-undamped", values: "m=100&k=100 kN/m&b=0&F0=1 kN&Omega=31.6227766 rad/s" },
-        Preset { id: "resonance-damped", values: "m=100&k=100 kN/m&b=632.5&F0=1 kN&Omega=31.6227766 rad/s" },
-        Preset { id: "isolation", values: "m=100&k=100 kN/m&b=632.5&F0=1 kN&Omega=94.87 rad/s" },
-        Preset { id: "heavy-damping", values: "m=100&k=100 kN/m&b=4473&F0=1 kN&Omega=30 rad/s" },
+        Preset {
+            id: "resonance-undamped",
+            values: "m=100&k=100 kN/m&b=0&F0=1 kN&Omega=31.6227766 rad/s",
+        },
+        Preset {
+            id: "resonance-damped",
+            values: "m=100&k=100 kN/m&b=632.5&F0=1 kN&Omega=31.6227766 rad/s",
+        },
+        Preset {
+            id: "isolation",
+            values: "m=100&k=100 kN/m&b=632.5&F0=1 kN&Omega=94.87 rad/s",
+        },
+        Preset {
+            id: "heavy-damping",
+            values: "m=100&k=100 kN/m&b=4473&F0=1 kN&Omega=30 rad/s",
+        },
     ],
     compute,
 };

@@ -12,7 +12,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "free-vibration",
     chapter: 7,
     section: "7.1",
-    equations: &[],
     formulas: r#"
 (7.1)     m*x'' + k*x = 0 ! implicit
 (7.3–7.4) omega = sqrt(k/(m + m_s//3)) = 2*pi*f; T = 1//f

@@ -9,7 +9,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "gas-cushion",
     chapter: 6,
     section: "6.7",
-    equations: &[],
     formulas: r#"
 (6.19)  p = p0*(1 - delta//H0)^(-n)
 (6.20*) F = (p - p_amb)*S when ambient = given; V0 = S*H0 "(6.25)"

@@ -12,7 +12,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "hammer",
     chapter: 2,
     section: "2.6",
-    equations: &[],
     formulas: r#"
 (2.22) `ΔE_kin`[kJ] = W_deformation = 1/2*m1*v10^2*(m2/(m1 + m2)) when e = 0
 (2.18) eta_forging = W_deformation/E_kin = m2/(m1 + m2)*(1 - e^2)

@@ -9,7 +9,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "homogeneity",
     chapter: 8,
     section: "8.1",
-    equations: &[],
     formulas: r#"
 (8.1) y = C*F*L^`S`/(E*J) ! linear -> exponent
 ()    `m` = 1*`N`*`m`^`S`/(`N`*`m`^(-2)*`m`^4) ! linear; "⇒" 1 = `S` - 2 ! linear

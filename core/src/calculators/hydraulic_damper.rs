@@ -2,9 +2,7 @@
 //! profile, and a real body of another mass or speed (B5, D6).
 
 use crate::message::{Label, MessageArg};
-use crate::model::{
-    CalcError, Calculator, Computed, Equation, Input, OutValue, Output, Preset, Values,
-};
+use crate::model::{CalcError, Calculator, Computed, Input, OutValue, Output, Preset, Values};
 use crate::physics::hydraulic_damper::{check_positions, mean_power, Damper, OffDesign};
 use crate::plot::{sample, Axis, Marker, Plot, Series};
 use crate::units::{measure, Quantity};
@@ -13,16 +11,15 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "hydraulic-damper",
     chapter: 6,
     section: "6.8",
-    equations: &[
-        Equation { number: "6.26–6.27", mathml: "<mi>p</mi><mo>=</mo><mfrac><mrow><mi>ξ</mi><mi>ρ</mi><msubsup><mi>v</mi><mi>k</mi><mn>2</mn></msubsup></mrow><mn>2</mn></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>v</mi><mi>k</mi></msub><mo>=</mo><mfrac><mrow><mi>v</mi><msub><mi>S</mi><mi>p</mi></msub></mrow><mi>S</mi></mfrac><mo>=</mo><mfrac><mrow><msub><mi>v</mi><mn>0</mn></msub><msub><mi>S</mi><mi>p</mi></msub></mrow><msub><mi>S</mi><mn>0</mn></msub></mfrac><mo>=</mo><msqrt><mfrac><mrow><mn>2</mn><mi>p</mi></mrow><mrow><mi>ξ</mi><mi>ρ</mi></mrow></mfrac></msqrt>" },
-        Equation { number: "6.28", mathml: "<mi>p</mi><mo>=</mo><mfrac><mrow><mi>ξ</mi><mi>ρ</mi><msubsup><mi>S</mi><mi>p</mi><mn>2</mn></msubsup></mrow><mn>2</mn></mfrac><msup><mrow><mo>(</mo><mfrac><mrow><mi>v</mi><mo>(</mo><mi>x</mi><mo>)</mo></mrow><mrow><mi>S</mi><mo>(</mo><mi>x</mi><mo>)</mo></mrow></mfrac><mo>)</mo></mrow><mn>2</mn></msup>" },
-        Equation { number: "6.30, 6.34", mathml: "<mi>v</mi><mo>(</mo><mi>x</mi><mo>)</mo><mo>=</mo><msub><mi>v</mi><mn>0</mn></msub><msqrt><mn>1</mn><mo>−</mo><mi>x</mi><mo>/</mo><msub><mi>x</mi><mi>b</mi></msub></msqrt><mo>,</mo><mspace width=\"1em\"/><msub><mi>a</mi><mi>b</mi></msub><mo>=</mo><mfrac><msubsup><mi>v</mi><mn>0</mn><mn>2</mn></msubsup><mrow><mn>2</mn><msub><mi>x</mi><mi>b</mi></msub></mrow></mfrac>" },
-        Equation { number: "6.31*", mathml: "<msub><mi>F</mi><mi>b</mi></msub><mo>=</mo><mi>m</mi><msub><mi>a</mi><mi>b</mi></msub><mo>=</mo><mi>p</mi><msub><mi>S</mi><mi>p</mi></msub>" },
-        Equation { number: "6.32–6.33", mathml: "<mi>S</mi><mo>(</mo><mi>x</mi><mo>)</mo><mo>=</mo><msub><mi>S</mi><mn>0</mn></msub><msqrt><mn>1</mn><mo>−</mo><mi>x</mi><mo>/</mo><msub><mi>x</mi><mi>b</mi></msub></msqrt><mo>,</mo><mspace width=\"1em\"/><msub><mi>S</mi><mn>0</mn></msub><mo>=</mo><msqrt><mi>ξ</mi><mi>ρ</mi><msubsup><mi>S</mi><mi>p</mi><mn>3</mn></msubsup><msub><mi>x</mi><mi>b</mi></msub><mo>/</mo><mi>m</mi></msqrt>" },
-        Equation { number: "6.35–6.36", mathml: "<mi>W</mi><mo>=</mo><mfrac><mrow><mi>m</mi><msubsup><mi>v</mi><mn>0</mn><mn>2</mn></msubsup></mrow><mn>2</mn></mfrac><mo>,</mo><mspace width=\"1em\"/><msub><mi>P</mi><mtext>mean</mtext></msub><mo>=</mo><mfrac><mi>W</mi><msub><mi>t</mi><mtext>cycle</mtext></msub></mfrac>" },
-        Equation { number: "", mathml: "<mtext>real body:</mtext><mspace width=\"0.5em\"/><mi>v</mi><mo>=</mo><msubsup><mi>v</mi><mn>0</mn><mo>′</mo></msubsup><msup><mrow><mo>(</mo><mn>1</mn><mo>−</mo><mi>x</mi><mo>/</mo><msub><mi>x</mi><mi>b</mi></msub><mo>)</mo></mrow><mrow><mi>m</mi><mo>/</mo><mo>(</mo><mn>2</mn><msup><mi>m</mi><mo>′</mo></msup><mo>)</mo></mrow></msup><mo>,</mo><mspace width=\"1em\"/><mi>F</mi><mo>=</mo><mfrac><mrow><mi>m</mi><msup><mi>v</mi><mn>2</mn></msup></mrow><mrow><mn>2</mn><msub><mi>x</mi><mi>b</mi></msub><mo>(</mo><mn>1</mn><mo>−</mo><mi>x</mi><mo>/</mo><msub><mi>x</mi><mi>b</mi></msub><mo>)</mo></mrow></mfrac>" },
-    ],
-    formulas: "",
+    formulas: r#"
+(6.26–6.27) p = xi*rho*v_k^2/2; v_k = v0*S_p/S0 = sqrt(2*p/(xi*rho))
+(6.28)      p = xi*rho*S_p^2/2*(v(x)/S(x))^2 ! plot
+(6.30, 6.34) v(x) = v0*sqrt(1 - x//x_b) ! plot; a_b = v0^2/(2*x_b)
+(6.31*)     F_b = m*a_b = p*S_p
+(6.32–6.33) S(x) = S0*sqrt(1 - x//x_b) ! plot; S0 = sqrt(xi*rho*S_p^3*x_b//m)
+(6.35–6.36) W = m*v0^2/2; P_mean = W/t_cycle
+()          "real body:" v(x) = v0_real*(1 - x//x_b)^(m//(2*m_real)) ! plot; F(x) = m*v(x)^2/(2*x_b*(1 - x//x_b)) ! plot
+"#,
     inputs: &[
         Input::number("xi", "ξ", Quantity::Dimensionless, "2", "").positive(),
         Input::number("rho", "ρ", Quantity::Density, "870", "kg/m³").positive(),
@@ -33,7 +30,13 @@ pub static CALCULATOR: Calculator = Calculator {
         Input::number("m_real", "m′", Quantity::Mass, "600", "kg").positive(),
         Input::number("v0_real", "v₀′", Quantity::Velocity, "1.5", "m/s").positive(),
         // x = 0, where the body meets the damper, is a position of the stroke too.
-        Input::non_negative_list("x_rel", "x/x_b", Quantity::Dimensionless, "0.25, 0.5, 0.75, 0.9", ""),
+        Input::non_negative_list(
+            "x_rel",
+            "x/x_b",
+            Quantity::Dimensionless,
+            "0.25, 0.5, 0.75, 0.9",
+            "",
+        ),
         Input::number("t_cycle", "t_cycle", Quantity::Time, "10", "s").positive(),
     ],
     outputs: &[
@@ -58,10 +61,22 @@ pub static CALCULATOR: Calculator = Calculator {
     ],
     plots: &["profile", "velocity", "force"],
     presets: &[
-        Preset { id: "design", values: "m=500 kg&v0=1.5 m/s&m_real=500 kg&v0_real=1.5 m/s" },
-        Preset { id: "heavier", values: "m=500 kg&v0=1.5 m/s&m_real=750 kg&v0_real=1.5 m/s" },
-        Preset { id: "lighter", values: "m=500 kg&v0=1.5 m/s&m_real=200 kg&v0_real=1.5 m/s" },
-        Preset { id: "faster", values: "m=500 kg&v0=1.5 m/s&m_real=500 kg&v0_real=2 m/s" },
+        Preset {
+            id: "design",
+            values: "m=500 kg&v0=1.5 m/s&m_real=500 kg&v0_real=1.5 m/s",
+        },
+        Preset {
+            id: "heavier",
+            values: "m=500 kg&v0=1.5 m/s&m_real=750 kg&v0_real=1.5 m/s",
+        },
+        Preset {
+            id: "lighter",
+            values: "m=500 kg&v0=1.5 m/s&m_real=200 kg&v0_real=1.5 m/s",
+        },
+        Preset {
+            id: "faster",
+            values: "m=500 kg&v0=1.5 m/s&m_real=500 kg&v0_real=2 m/s",
+        },
     ],
     compute,
 };

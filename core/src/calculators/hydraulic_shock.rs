@@ -10,7 +10,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "hydraulic-shock",
     chapter: 3,
     section: "3.5",
-    equations: &[],
     formulas: r#"
 (3.13) c_h = sqrt(K/rho)
 (3.14) p_h = v0*sqrt(rho*K)

@@ -16,7 +16,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "hysteresis",
     chapter: 7,
     section: "7.10",
-    equations: &[],
     formulas: r#"
 (7.57–7.58) F = F0*sin(omega*t) ! plot; x = x0*sin(omega*t - phi) ! plot
 (7.60)      W = pi*F0*x0*sin(phi)

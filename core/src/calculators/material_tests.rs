@@ -11,7 +11,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "material-tests",
     chapter: 5,
     section: "5.2",
-    equations: &[],
     formulas: r#"
 (5.5) A = (Lu - L0)/L0
 (5.6) Z = (S0 - Su)/S0

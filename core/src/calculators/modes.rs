@@ -21,7 +21,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "modes",
     chapter: 7,
     section: "7.12",
-    equations: &[],
     formulas: r#"
 (7.80) M*y'' + K*y = 0 ! eigen; K*phi = omega^2*M*phi ! eigen -> omegas
 ()     M = L*L^T ! eigen; (L^(-1)*K*L^(-T))*u = omega^2*u ! eigen -> omegas; phi = L^(-T)*u ! eigen

@@ -5,7 +5,7 @@ use std::f64::consts::{PI, TAU};
 
 use crate::message::{message, Label, MessageArg};
 use crate::model::{
-    Bound, CalcError, Calculator, Computed, Equation, Input, OutValue, Output, Preset, Values,
+    Bound, CalcError, Calculator, Computed, Input, OutValue, Output, Preset, Values,
 };
 use crate::numerics::shifted::C64;
 use crate::physics::network::{
@@ -48,14 +48,19 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "network",
     chapter: 7,
     section: "7.12",
-    formulas: "",
-    equations: &[
-        Equation { number: "7.80", mathml: "<mi mathvariant=\"bold\">M</mi><mover><mi mathvariant=\"bold\">y</mi><mo>¨</mo></mover><mo>+</mo><mi mathvariant=\"bold\">B</mi><mover><mi mathvariant=\"bold\">y</mi><mo>˙</mo></mover><mo>+</mo><mi mathvariant=\"bold\">K</mi><mi mathvariant=\"bold\">y</mi><mo>=</mo><msub><mi>F</mi><mn>0</mn></msub><msub><mi mathvariant=\"bold\">e</mi><mi>a</mi></msub><mi>sin</mi><mi>Ω</mi><mi>t</mi>" },
-        Equation { number: "", mathml: "<mi mathvariant=\"bold\">K</mi><mo>=</mo><munder><mo>∑</mo><mtext>springs</mtext></munder><mi>k</mi><mo>(</mo><msub><mi mathvariant=\"bold\">e</mi><mi>i</mi></msub><mo>−</mo><msub><mi mathvariant=\"bold\">e</mi><mi>j</mi></msub><mo>)</mo><msup><mrow><mo>(</mo><msub><mi mathvariant=\"bold\">e</mi><mi>i</mi></msub><mo>−</mo><msub><mi mathvariant=\"bold\">e</mi><mi>j</mi></msub><mo>)</mo></mrow><mi>T</mi></msup><mo>,</mo><mspace width=\"0.5em\"/><mi mathvariant=\"bold\">B</mi><mo>=</mo><munder><mo>∑</mo><mtext>dampers</mtext></munder><mi>b</mi><mo>(</mo><msub><mi mathvariant=\"bold\">e</mi><mi>i</mi></msub><mo>−</mo><msub><mi mathvariant=\"bold\">e</mi><mi>j</mi></msub><mo>)</mo><msup><mrow><mo>(</mo><msub><mi mathvariant=\"bold\">e</mi><mi>i</mi></msub><mo>−</mo><msub><mi mathvariant=\"bold\">e</mi><mi>j</mi></msub><mo>)</mo></mrow><mi>T</mi></msup><mo>,</mo><mspace width=\"0.5em\"/><msub><mi mathvariant=\"bold\">e</mi><mn>0</mn></msub><mo>=</mo><mn>0</mn><mo>,</mo><mspace width=\"0.5em\"/><mi mathvariant=\"bold\">M</mi><mo>=</mo><mi>diag</mi><mo>(</mo><msub><mi>m</mi><mi>i</mi></msub><mo>)</mo>" },
-        Equation { number: "", mathml: "<mi mathvariant=\"bold\">K</mi><mi mathvariant=\"bold\">φ</mi><mo>=</mo><msup><mi>ω</mi><mn>2</mn></msup><mi mathvariant=\"bold\">M</mi><mi mathvariant=\"bold\">φ</mi><mo>:</mo><mspace width=\"0.5em\"/><mi mathvariant=\"bold\">M</mi><mo>=</mo><mi mathvariant=\"bold\">L</mi><msup><mi mathvariant=\"bold\">L</mi><mi>T</mi></msup><mo>,</mo><mspace width=\"0.5em\"/><mo>(</mo><msup><mi mathvariant=\"bold\">L</mi><mrow><mo>−</mo><mn>1</mn></mrow></msup><mi mathvariant=\"bold\">K</mi><msup><mi mathvariant=\"bold\">L</mi><mrow><mo>−</mo><mi>T</mi></mrow></msup><mo>)</mo><mi mathvariant=\"bold\">u</mi><mo>=</mo><msup><mi>ω</mi><mn>2</mn></msup><mi mathvariant=\"bold\">u</mi><mo>,</mo><mspace width=\"0.5em\"/><mi mathvariant=\"bold\">φ</mi><mo>=</mo><msup><mi mathvariant=\"bold\">L</mi><mrow><mo>−</mo><mi>T</mi></mrow></msup><mi mathvariant=\"bold\">u</mi><mo>,</mo><mspace width=\"0.5em\"/><msup><mi mathvariant=\"bold\">φ</mi><mi>T</mi></msup><mi mathvariant=\"bold\">M</mi><mi mathvariant=\"bold\">φ</mi><mo>=</mo><mn>1</mn>" },
-        Equation { number: "", mathml: "<mi mathvariant=\"bold\">y</mi><mo>=</mo><mi>Im</mi><mo>(</mo><mi mathvariant=\"bold\">X</mi><msup><mi>e</mi><mrow><mi>i</mi><mi>Ω</mi><mi>t</mi></mrow></msup><mo>)</mo><mo>:</mo><mspace width=\"0.5em\"/><mo>(</mo><mi mathvariant=\"bold\">K</mi><mo>−</mo><msup><mi>Ω</mi><mn>2</mn></msup><mi mathvariant=\"bold\">M</mi><mo>+</mo><mi>i</mi><mi>Ω</mi><mi mathvariant=\"bold\">B</mi><mo>)</mo><mi mathvariant=\"bold\">X</mi><mo>=</mo><msub><mi>F</mi><mn>0</mn></msub><msub><mi mathvariant=\"bold\">e</mi><mi>a</mi></msub><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>y</mi><mi>i</mi></msub><mo>=</mo><mo>|</mo><msub><mi>X</mi><mi>i</mi></msub><mo>|</mo><mi>sin</mi><mo>(</mo><mi>Ω</mi><mi>t</mi><mo>−</mo><msub><mi>ψ</mi><mi>i</mi></msub><mo>)</mo><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>ψ</mi><mi>i</mi></msub><mo>=</mo><mo>−</mo><mi>arg</mi><msub><mi>X</mi><mi>i</mi></msub><mo>∈</mo><mo>[</mo><mn>0</mn><mo>,</mo><mn>2</mn><mi>π</mi><mo>)</mo>" },
-        Equation { number: "", mathml: "<mi mathvariant=\"bold\">B</mi><mo>=</mo><mi>α</mi><mi mathvariant=\"bold\">M</mi><mo>+</mo><mi>β</mi><mi mathvariant=\"bold\">K</mi><mo>:</mo><mspace width=\"0.5em\"/><msub><mi>X</mi><mi>i</mi></msub><mo>=</mo><munder><mo>∑</mo><mi>j</mi></munder><mfrac><mrow><msub><mi>φ</mi><mrow><mi>i</mi><mi>j</mi></mrow></msub><msub><mi>φ</mi><mrow><mi>a</mi><mi>j</mi></mrow></msub><msub><mi>F</mi><mn>0</mn></msub></mrow><mrow><msubsup><mi>ω</mi><mi>j</mi><mn>2</mn></msubsup><mo>−</mo><msup><mi>Ω</mi><mn>2</mn></msup><mo>+</mo><mn>2</mn><mi>i</mi><msub><mi>ζ</mi><mi>j</mi></msub><msub><mi>ω</mi><mi>j</mi></msub><mi>Ω</mi></mrow></mfrac><mo>,</mo><mspace width=\"0.5em\"/><msub><mi>ζ</mi><mi>j</mi></msub><mo>=</mo><mfrac><mi>α</mi><mrow><mn>2</mn><msub><mi>ω</mi><mi>j</mi></msub></mrow></mfrac><mo>+</mo><mfrac><mrow><mi>β</mi><msub><mi>ω</mi><mi>j</mi></msub></mrow><mn>2</mn></mfrac>" },
-    ],
+    formulas: r#"
+(7.80) M*y'' + B*y' + K*y = F0*e_a*sin(Omega*t) ! implicit
+()     K = sum(k*(e_i - e_j)*(e_i - e_j)^T) ! eigen "springs"; B = sum(b*(e_i - e_j)*(e_i - e_j)^T) ! complex "dampers"
+       ; e_0 = 0; M = diag(m_i) ! eigen; n = len(masses)
+()     K*phi = omega^2*M*phi ! eigen -> rigid, omegas, shapes; M = L*L^T ! eigen
+       ; (L^(-1)*K*L^(-T))*u = omega^2*u ! eigen; phi = L^(-T)*u ! eigen; phi^T*M*phi = 1 ! eigen
+       ; f_j = omega_j/(2*pi) ! eigen -> f
+()     y = Im(`X`*exp(i*Omega*t)) ! plot; (K - Omega^2*M + i*Omega*B)*`X` = F0*e_a ! complex -> X, phase
+       ; y_i = abs(X_i)*sin(Omega*t - psi_i) ! plot; psi_i = -arg(X_i) ! complex
+()     [damping = rayleigh] B = alpha*M + beta*K ! complex -> alpha, beta
+       ; X_i = sum(phi_ij*phi_aj*F0/(omega_j^2 - Omega^2 + 2*i*zeta_j*omega_j*Omega)) ! complex
+       ; zeta_j = alpha/(2*omega_j) + beta*omega_j/2 ! eigen -> zetas
+"#,
     inputs: &[
         Input::positive_list("masses", "m₁, m₂, …", Quantity::Mass, "1000, 100", "kg"),
         Input::text("springs", "k", "0-1:1000 kN/m, 1-2:100 kN/m").as_rows(&["ends", "value"]).with_numbers(),
@@ -90,6 +95,7 @@ pub static CALCULATOR: Calculator = Calculator {
         Preset { id: "car", values: "masses=1200, 90, 80&springs=0-2:400 kN/m, 0-3:400 kN/m, 1-2:44 kN/m, 1-3:40 kN/m&dampers=1-2:2.8 kN·s/m, 1-3:2.6 kN·s/m&F0=4 kN&at=2&Omega=8&axes=log" },
         Preset { id: "machine-absorber", values: "masses=400, 1500, 150&springs=0-1:20 MN/m, 1-2:4 MN/m, 2-3:273 kN/m&dampers=1-2:7.7 kN·s/m, 2-3:2.36 kN·s/m&F0=2 kN&at=2&Omega=47&axes=lin" },
         Preset { id: "floor-machines", values: "masses=5000, 800, 1200, 200&springs=0-1:50 MN/m, 1-2:2 MN/m, 1-3:3 MN/m, 3-4:1 MN/m&dampers=1-2:4 kN·s/m, 1-3:6 kN·s/m&F0=1 kN&at=2&Omega=50&axes=log" },
+        Preset { id: "rayleigh-3", values: "masses=1, 1, 1&springs=0-1:1000, 1-2:1000, 2-3:1000, 3-0:1000&dampers=0-1:2, 1-2:2, 2-3:2, 3-0:2&F0=1&at=1&Omega=30&axes=lin" },
         Preset { id: "two-wagons", values: "masses=20 t, 30 t&springs=1-2:2 MN/m&dampers=&F0=10 kN&at=1&Omega=10&axes=lin" },
     ],
     compute,

@@ -10,7 +10,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "notch",
     chapter: 5,
     section: "5.7",
-    equations: &[],
     formulas: r#"
 (5.20) sigma_max = alpha*sigma_nom
 (5.21) sigma_nom_fail = sigma_p/alpha

@@ -13,7 +13,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "oblique",
     chapter: 2,
     section: "2.6",
-    equations: &[],
     formulas: r#"
 ()     v1n0 = v1*cos(theta1); v1t0 = v1*sin(theta1); v2n0 = v2*cos(theta2); v2t0 = v2*sin(theta2)
 (2.20) [m2 != inf] v1n_f = v_c - m2/(m1 + m2)*(v1n0 - v2n0)*e; v_c[m/s] = (m1*v1n0 + m2*v2n0)/(m1 + m2)

@@ -11,7 +11,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "plastic-bending",
     chapter: 5,
     section: "5.5",
-    equations: &[],
     formulas: r#"
 (5.9)  sigma(z) = M/J*z ! plot; J = b*h^3/12
 (5.10) M_K = sigma_Y*Z = sigma_Y*b*h^2/6; F_K = 4*M_K/l

@@ -14,7 +14,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "restitution",
     chapter: 2,
     section: "2.5",
-    equations: &[],
     formulas: r#"
 (2.14) e = sqrt(hf/h0)
 (2.19) dissipated_fraction = 1 - e^2

@@ -13,7 +13,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "ring",
     chapter: 6,
     section: "6.1",
-    equations: &[],
     formulas: r#"
 (6.1)   M(phi) = 1/2*F*R*(2/pi - sin(phi)) ! plot "(n = 2)"
 (6.10)  M_A = 1/2*F*R*(1/phi - cot(phi)); M_B = 1/2*F*R*(1/phi - 1/sin(phi)); phi = pi//n

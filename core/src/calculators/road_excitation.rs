@@ -15,7 +15,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "road-excitation",
     chapter: 7,
     section: "7.5",
-    equations: &[],
     formulas: r#"
 (7.40–7.41)  y_1 = a*sin(Omega*t) ! plot; Omega = pi*v//L
 (7.42–7.44*) m*y'' + k*(y - y_1) = 0 ! implicit; y = a/(1 - eta^2)*sin(Omega*t) ! plot

@@ -9,7 +9,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "scaling",
     chapter: 8,
     section: "8.2, 8.4",
-    equations: &[],
     formulas: r#"
 (8.10) v_m/v_p = L_m/L_p when law = strain-rate
 ()     k_L = L_m/L_p; k_t = k_L/k_v; k_a = k_v/k_t; k_F = k_L^2*k_v^2; k_E = k_L^3*k_v^2

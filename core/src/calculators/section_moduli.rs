@@ -15,7 +15,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "section-moduli",
     chapter: 5,
     section: "5.5",
-    equations: &[],
     formulas: r#"
 (5.13) `M_M` = `σ_Y`*Z_pl ! implicit; Z_pl = int(abs(z), S, 0, S) ! implicit; Z = J/z_max
        ; z_max[mm] = h/2 when shape = rectangle; z_max[mm] = D/2 when shape = circle|tube

@@ -16,7 +16,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "shaft",
     chapter: 7,
     section: "7.7–7.9",
-    equations: &[],
     formulas: r#"
 (7.53)      Omega_c = sqrt(k//m)
 (7.54–7.56) m*(e + delta)*Omega^2 = k*delta; delta = e/(Omega_c^2//Omega^2 - 1); y = e + delta

@@ -15,7 +15,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "shock-absorber-sizing",
     chapter: 6,
     section: "6.8",
-    equations: &[],
     formulas: r#"
 ()     E_kin = 1/2*m*v_impact^2 when motion != rotating "or" E_kin = 1/2*J*omega^2 when motion = rotating
        ; E_drive = F_drive*s

@@ -15,7 +15,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "similarity",
     chapter: 8,
     section: "8.6",
-    equations: &[],
     formulas: r#"
 ()     Re = value = u*d/nu when number = Re; Fr = value = u^2/(g*d) when number = Fr
        ; Eu = value = dp/(rho*u^2) when number = Eu

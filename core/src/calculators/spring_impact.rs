@@ -12,7 +12,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "spring-impact",
     chapter: 2,
     section: "2.7",
-    equations: &[],
     formulas: r#"
 (2.30) F_max = sqrt(2*E_kin*k) = v0*sqrt(m*k) when direction = horizontal
 (2.32) a_max = F_max//m = v0*sqrt(k//m) when direction = horizontal

@@ -10,7 +10,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "springs",
     chapter: 4,
     section: "4.2",
-    equations: &[],
     formulas: r#"
 (4.24) [arrangement = series] "series:" C = sum(1/k_list); k = 1/C = 1/sum(1/k_list)
 (4.25) k = k_list(1)*k_list(2)/(k_list(1) + k_list(2)) when arrangement = series and len(k_list) = 2

@@ -11,7 +11,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "springs-limited",
     chapter: 4,
     section: "4.2",
-    equations: &[],
     formulas: r#"
 (4.26)  F_knee = k1*delta1
 (4.27*) x_knee = F_knee*C = delta1*(1 + k1//k2); C[mm/kN] = 1/k1 + 1/k2

@@ -21,7 +21,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "stopping",
     chapter: 4,
     section: "4.1–4.6",
-    equations: &[],
     formulas: r#"
 (4.7–4.8)   [case = constant-force] "constant force:" t_b = m*v0/F_t; x_b = m*v0^2/(2*F_t)
 (4.19–4.22) [case = spring] "spring:" t_b = pi/(2*omega); x_b = v0/omega; F_max = v0*sqrt(m*k)

@@ -11,7 +11,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "stopping-compare",
     chapter: 4,
     section: "4.1",
-    equations: &[],
     formulas: r#"
 (4.11) `η_F` = CFE_$ = F_mean/F_max_$ for $ = constant|falling|spring|square; F_mean[kN] = E_kin/x_b
 ()     int(F(x), x, 0, x_b) = 1/2*m*v0^2 ! plot; v(x)/v0 = sqrt(1 - int(F, x, 0, x)/E_kin) ! plot

@@ -11,7 +11,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "stress-strain",
     chapter: 5,
     section: "5.2",
-    equations: &[],
     formulas: r#"
 (5.2)  [model = bilinear] eps = sigma/E if sigma <= sigma_Y
        ; eps = eps_Y + (sigma - sigma_Y)/E_pl if sigma > sigma_Y

@@ -11,7 +11,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "tube",
     chapter: 6,
     section: "6.5",
-    equations: &[],
     formulas: r#"
 (6.15) W = F*x; W = W_tear + W_plast + W_f ! parts
 (6.16) W = F*x; W = `W_bend,1` + `W_bend,2` + W_membr + W_f ! parts

@@ -14,7 +14,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "viscoelastic",
     chapter: 5,
     section: "5.3",
-    equations: &[],
     formulas: r#"
 ()     [model = maxwell|kelvin-voigt] "Maxwell:" `J(t)`[GPa⁻¹] = 1/E + t/eta when model = maxwell
        ; "Kelvin–Voigt:" `J(t)`[GPa⁻¹] = 1/E*(1 - exp(-t/`τ`)) when model = kelvin-voigt

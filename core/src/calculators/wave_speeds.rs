@@ -11,7 +11,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "wave-speeds",
     chapter: 3,
     section: "3.1, 3.3–3.4",
-    equations: &[],
     formulas: r#"
 (3.3)  c = sqrt(E/rho)
 (3.4)  sigma0 = E*v0/c = v0*sqrt(E*rho)

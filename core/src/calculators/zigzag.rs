@@ -10,7 +10,6 @@ pub static CALCULATOR: Calculator = Calculator {
     id: "zigzag",
     chapter: 6,
     section: "6.2",
-    equations: &[],
     formulas: r#"
 (6.12)     M = F*a
 (6.4, 6.7) M_Y = sigma_Y*Z; M_pl = sigma_Y*Z_pl; M_final = M_pl*sqrt(2)

@@ -78,8 +78,10 @@
 //!   finding), `! eigen` (an eigenvalue problem), `! linear` (linear
 //!   equations in the exponents of the base units: dimensional analysis),
 //!   `! parts` (what a quantity is made of, where the calculator takes the
-//!   whole and not its parts: `W = W_tear + W_plast + W_f`); then, after
-//!   `->`, the results it gives (`! ode -> t_b`). Its working shows the values it
+//!   whole and not its parts: `W = W_tear + W_plast + W_f`), `! complex`
+//!   (complex amplitudes of a harmonic response, from linear equations in
+//!   complex numbers); then, after `->`, the results it gives
+//!   (`! ode -> t_b`). Its working shows the values it
 //!   takes and the results it gives, never a substitution. Only a formula
 //!   with a name that has no value (a curve's variable, a derivative) may
 //!   say so: anything else is evaluated.
@@ -171,11 +173,14 @@ pub enum Method {
     /// `parts`: what a quantity is made of, where the calculator takes the
     /// whole (from its inputs) and not its parts.
     Parts,
+    /// `complex`: complex amplitudes of a harmonic response, from linear
+    /// equations in complex numbers (the notation has no complex numbers).
+    Complex,
 }
 
 impl Method {
     /// The word of the notation.
-    pub const WORDS: [(&'static str, Method); 7] = [
+    pub const WORDS: [(&'static str, Method); 8] = [
         ("plot", Method::Plot),
         ("implicit", Method::Implicit),
         ("ode", Method::Ode),
@@ -183,6 +188,7 @@ impl Method {
         ("eigen", Method::Eigen),
         ("linear", Method::Linear),
         ("parts", Method::Parts),
+        ("complex", Method::Complex),
     ];
 
     /// The text that says how the results are obtained.
@@ -195,6 +201,7 @@ impl Method {
             Method::Eigen => key::METHOD_EIGEN,
             Method::Linear => key::METHOD_LINEAR,
             Method::Parts => key::METHOD_PARTS,
+            Method::Complex => key::METHOD_COMPLEX,
         }
     }
 }
@@ -411,6 +418,7 @@ impl Entry {
 /// The keys of the language tables that this module's texts use.
 pub(crate) mod key {
     crate::keys! {
+        METHOD_COMPLEX = "formula.method.complex",
         METHOD_EIGEN = "formula.method.eigen",
         METHOD_IMPLICIT = "formula.method.implicit",
         METHOD_LINEAR = "formula.method.linear",
