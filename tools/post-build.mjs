@@ -80,7 +80,9 @@ async function packWasm(dir) {
   const [wasm] = wasms;
   const bytes = fs.readFileSync(path.join(dir, wasm));
   // The most thorough preset: packing takes a few seconds, unpacking is no slower for it.
-  const packed = execFileSync('xz', ['--format=lzma', '-9e', '--stdout', path.join(dir, wasm)], { maxBuffer: 1 << 26 });
+  // lc=4 (literals coded in the context of the whole previous byte) and pb=0 (no position
+  // alignment: wasm code is a byte stream) pack it 1.2 KB smaller than the preset's lc=3, pb=2.
+  const packed = execFileSync('xz', ['--format=lzma', '--lzma1=preset=9e,lc=4,lp=0,pb=0', '--stdout', path.join(dir, wasm)], { maxBuffer: 1 << 26 });
   const packedName = `${wasm}.lzma`;
   fs.writeFileSync(path.join(dir, packedName), packed);
   fs.rmSync(path.join(dir, wasm));
