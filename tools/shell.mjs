@@ -43,10 +43,15 @@ function calculators(root) {
     .map((line) => line.split('\t'));
 }
 
-/** The shell's data: per language the site's and the calculators' texts (HTML-escaped), and the list. */
+/**
+ * The shell's data (texts HTML-escaped): per language the site's and the chapters' texts, and the
+ * list, each calculator's entry [chapter, section, id] followed by its title and summary in every
+ * language in the order of LANGS (side by side, gzip finds what they share: 0.2 KB less).
+ */
 function shellData(root) {
   const list = calculators(root);
   const texts = {};
+  const calc = Object.fromEntries(list.map(([, , id]) => [id, []]));
   for (const lang of LANGS) {
     const t = table(root, lang);
     const get = (key) => {
@@ -58,10 +63,10 @@ function shellData(root) {
     texts[lang] = {
       site: Object.fromEntries(SITE_KEYS.map((k) => [k, get(k)])),
       chapter: Object.fromEntries(chapters.map((c) => [c, get(`chapter.${c}`)])),
-      calc: Object.fromEntries(list.map(([, , id]) => [id, [get(`${id}.title`), get(`${id}.summary`)]])),
     };
+    for (const [, , id] of list) calc[id].push(get(`${id}.title`), get(`${id}.summary`));
   }
-  return { list: list.map(([chapter, section, id]) => [chapter, escapeHtml(section), id]), texts };
+  return { list: list.map(([chapter, section, id]) => [chapter, escapeHtml(section), id, ...calc[id]]), texts };
 }
 
 /** The writer, run in the page (no imports: it is inlined as a classic script). */
@@ -81,6 +86,7 @@ function writeShell(D, SHELL_ID) {
   }
   const T = D.texts[lang];
   const s = T.site;
+  const at = 3 + 2 * D.langs.indexOf(lang);
   const fill = (text, value) => text.replace('{0}', value);
   const plain = (html) => html.replace(/&lt;/g, '<').replace(/&gt;/g, '>').replace(/&quot;/g, '"').replace(/&amp;/g, '&');
   const calc = D.list.find(([, , id]) => id === q.get('c'));
@@ -103,8 +109,8 @@ function writeShell(D, SHELL_ID) {
     .join('');
   let main;
   if (calc) {
-    const [chapter, section, id] = calc;
-    const [title, summary] = T.calc[id];
+    const [chapter, section] = calc;
+    const [title, summary] = calc.slice(at, at + 2);
     main =
       `<section class="calculator"><nav class="crumbs"><a href="./">← ${s['site.back']}</a><span class="crumb-chapter">` +
       `${fill(s['site.chapter'], chapter)} · ${fill(s['site.section'], section)}</span></nav><h1>${title}</h1><p class="lead">${summary}</p></section>`;
@@ -121,9 +127,9 @@ function writeShell(D, SHELL_ID) {
             D.list
               .filter(([c]) => c === chapter)
               .map(
-                ([, section, id]) =>
-                  `<li><a class="card" href="?c=${id}"><span class="card-title">${T.calc[id][0]}</span>` +
-                  `<span class="card-section">${fill(s['site.section'], section)}</span><span class="card-summary">${T.calc[id][1]}</span></a></li>`,
+                (entry) =>
+                  `<li><a class="card" href="?c=${entry[2]}"><span class="card-title">${entry[at]}</span>` +
+                  `<span class="card-section">${fill(s['site.section'], entry[1])}</span><span class="card-summary">${entry[at + 1]}</span></a></li>`,
               )
               .join('') +
             '</ul></div>',
