@@ -81,7 +81,7 @@ describe('embedded in a course page', () => {
       assert.deepEqual(await f.evaluate(() => [...document.querySelectorAll('[data-notice]')].map((n) => n.textContent)), [], 'embed/show are not unknown parameters');
     }
     assert.ok((await visible(bounce, 'canvas[data-plot]')) >= 1, 'show= absent: plots shown');
-    assert.equal(await visible(collide, '.plots, .formulas'), 0, 'show=inputs,results hides plots and formulas');
+    assert.equal(await visible(collide, '.plots, .formulas, .sweep, .goal'), 0, 'show=inputs,results hides plots, formulas and the sweep and design panels, which draw plots');
     assert.equal(await visible(collide, '.notes'), 1, 'the notes go with the results');
     assert.equal(await visible(collide, '.inputs, .results'), 2, 'show=inputs,results shows inputs and results');
 

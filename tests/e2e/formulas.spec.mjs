@@ -109,6 +109,9 @@ describe('the working', () => {
     await h.openCalc('spring-impact', 'embed=1&show=formulas&work=1');
     assert.equal(await h.page.locator('.formulas').isVisible(), true);
     assert.equal(await h.page.locator('.inputs-column').isVisible(), false);
+    for (const part of ['.results-copy', '.sweep', '.goal']) {
+      assert.equal(await h.page.locator(part).isVisible(), false, `${part} is not part of show=formulas`);
+    }
     const si = await h.page.evaluate(() => parseFloat(document.querySelector('[data-out="F_max"]').getAttribute('data-si')));
     const line = await working('F_max');
     assert.ok(line && line.endsWith(`${fourDigits(si / 1000)} kN`), line);
