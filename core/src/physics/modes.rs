@@ -142,17 +142,7 @@ pub fn chain_modes(masses: &[f64], springs: &[f64]) -> Result<Modes, ModesError>
     for (j, lambda) in eig.values.iter().enumerate() {
         // K is positive definite (one end is always held), so λ > 0 up to rounding.
         omegas.push(lambda.max(0.0).sqrt());
-        let mut phi: Vec<f64> = (0..n)
-            .map(|i| eig.vectors[(i, j)] * inv_sqrt_m[i])
-            .collect();
-        let big = phi
-            .iter()
-            .copied()
-            .fold(0.0f64, |a, v| if v.abs() > a.abs() { v } else { a });
-        if big < 0.0 {
-            phi.iter_mut().for_each(|v| *v = -*v);
-        }
-        shapes.push(phi);
+        shapes.push(mass_normalised_shape(&eig.vectors, j, &inv_sqrt_m));
     }
     if omegas
         .iter()
@@ -195,4 +185,28 @@ pub(crate) mod key {
         SPRING_COUNT = "error.modes.spring_count",
         TOO_MANY = "error.modes.too_many",
     }
+}
+
+/// Column `j` of the eigenvectors `u` of M^(−½) K M^(−½) as a mass-normalised
+/// mode shape φ = M^(−½) u, signed so that its entry of largest magnitude is
+/// positive (a shape is defined up to its sign; this one makes plots and
+/// tables stable).
+pub(crate) fn mass_normalised_shape(
+    vectors: &DMatrix<f64>,
+    j: usize,
+    inv_sqrt_m: &[f64],
+) -> Vec<f64> {
+    let mut phi: Vec<f64> = inv_sqrt_m
+        .iter()
+        .enumerate()
+        .map(|(i, s)| vectors[(i, j)] * s)
+        .collect();
+    let big = phi
+        .iter()
+        .copied()
+        .fold(0.0f64, |a, v| if v.abs() > a.abs() { v } else { a });
+    if big < 0.0 {
+        phi.iter_mut().for_each(|v| *v = -*v);
+    }
+    phi
 }

@@ -39,6 +39,7 @@
 use nalgebra::DMatrix;
 use thiserror::Error;
 
+use super::modes::mass_normalised_shape;
 use super::{Fault, ParamError};
 use crate::message::{display_as_message, message, Message, MessageArg};
 use crate::numerics::shifted::{self, solve_tridiagonal, ShiftedHessenberg, C64};
@@ -463,15 +464,7 @@ impl Network {
         }
         for (j, lambda) in values.iter().enumerate().skip(rigid) {
             omegas.push(lambda.max(0.0).sqrt());
-            let mut phi: Vec<f64> = (0..n).map(|i| vectors[(i, j)] * inv_sqrt_m[i]).collect();
-            let big = phi
-                .iter()
-                .copied()
-                .fold(0.0f64, |a, v| if v.abs() > a.abs() { v } else { a });
-            if big < 0.0 {
-                phi.iter_mut().for_each(|v| *v = -*v);
-            }
-            shapes.push(phi);
+            shapes.push(mass_normalised_shape(&vectors, j, &inv_sqrt_m));
         }
         if omegas
             .iter()
