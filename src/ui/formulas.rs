@@ -5,6 +5,7 @@
 //! and ends with that result's value and unit as the results show it.
 
 use leptos::prelude::*;
+use wasm_bindgen::prelude::wasm_bindgen;
 
 use impacts_core::corrections::for_mark;
 use impacts_core::form::{collect_values_with, Outcome};
@@ -18,6 +19,14 @@ use crate::present::text;
 use crate::ui::markup::correction_refs;
 use crate::ui::scrollable::keyboard_scrollable;
 use crate::ui::state::{current_search, replace_page_params, Fields};
+
+#[wasm_bindgen(module = "/src/ui/markup_patch.js")]
+extern "C" {
+    /// Puts markup into the element, replacing only the texts that differ
+    /// where the elements stay the same (the working's numbers).
+    #[wasm_bindgen(js_name = setMarkup)]
+    fn set_markup(element: &web_sys::Element, html: &str);
+}
 
 /// The inside of each entry's working, one string of HTML per entry (empty
 /// where it shows none).
@@ -80,9 +89,18 @@ pub fn FormulaPanel(
         .map(|n| {
             let (symbolic, number) = entries.with_value(|e| (mathml(calc, &e[n]), e[n].number));
             let lines = Memo::new(move |_| all.with(|w| w.get(n).cloned().unwrap_or_default()));
+            let node = NodeRef::<leptos::html::Div>::new();
+            // Rewritten in place: on an input only the working's numbers change, and
+            // laying out a new MathML tree each time would cost more than the working.
+            Effect::new(move |_| {
+                let html = lines.get();
+                if let Some(div) = node.get() {
+                    set_markup(&div, &html);
+                }
+            });
             view! {
                 <Equation calc=calc math=symbolic number=number links=links/>
-                <div class="working" inner_html=move || lines.get()></div>
+                <div class="working" node_ref=node></div>
             }
         })
         .collect_view();
