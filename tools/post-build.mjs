@@ -1,7 +1,8 @@
 // Trunk's post-build hook (see Trunk.toml), on the staging dist:
 //  1. puts the page shell painted before the wasm runs into index.html (tools/shell.mjs);
 //  2. moves the stylesheets into index.html;
-//  3. in release builds, minifies the JavaScript with terser and writes the new integrity
+//  3. in release builds, shortens the names of the wasm's imports (tools/short-imports.mjs), then
+//     minifies the JavaScript with terser and writes the new integrity
 //     hashes into index.html (Trunk 0.21's own minifier gives up on wasm-bindgen's module and
 //     ships it as it is: 9.7 KB gzip instead of 7.4);
 //  4. in release builds, packs the wasm with LZMA (`xz`): 335 KB instead of the 426 KB gzip
@@ -24,6 +25,7 @@ import { fileURLToPath } from 'node:url';
 import { minify } from 'terser';
 import { shellScript } from './shell.mjs';
 import { writePolicy } from './csp.mjs';
+import { shortenImports } from './short-imports.mjs';
 import { siteFiles, WORKER, writeWorker } from './sw-gen.mjs';
 
 const integrity = (bytes) => `sha384-${crypto.createHash('sha384').update(bytes).digest('base64')}`;
@@ -47,6 +49,26 @@ async function minifyScripts(dir) {
     console.log(`post-build: ${rel} ${before.length} → ${Buffer.byteLength(code)} bytes`);
   }
   fs.writeFileSync(indexPath, index);
+}
+
+/** Shortens the wasm's import names in it and in its JavaScript (tools/short-imports.mjs); index.html's integrity attributes follow. */
+function shortenWasmImports(dir) {
+  const indexPath = path.join(dir, 'index.html');
+  let index = fs.readFileSync(indexPath, 'utf8');
+  const [wasm] = siteFiles(dir).filter((rel) => rel.endsWith('_bg.wasm'));
+  const glue = wasm?.replace(/_bg\.wasm$/, '.js');
+  if (!wasm || !fs.existsSync(path.join(dir, glue))) throw new Error('post-build: no wasm with its JavaScript');
+  const wasmBefore = fs.readFileSync(path.join(dir, wasm));
+  const jsBefore = fs.readFileSync(path.join(dir, glue));
+  const { wasm: wasmAfter, js, renamed } = shortenImports(wasmBefore, jsBefore.toString('utf8'));
+  const jsAfter = Buffer.from(js, 'utf8');
+  for (const [before, after, rel] of [[wasmBefore, wasmAfter, wasm], [jsBefore, jsAfter, glue]]) {
+    if (!index.includes(integrity(before))) throw new Error(`post-build: index.html has no integrity for ${rel}`);
+    index = index.replaceAll(integrity(before), integrity(after));
+    fs.writeFileSync(path.join(dir, rel), after);
+  }
+  fs.writeFileSync(indexPath, index);
+  console.log(`post-build: ${renamed} wasm imports renamed, ${wasmBefore.length} → ${wasmAfter.length} bytes`);
 }
 
 const ROOT = path.join(path.dirname(fileURLToPath(import.meta.url)), '..');
@@ -73,8 +95,9 @@ function replaceOnce(text, from, to, what) {
 }
 
 /**
- * Replaces the wasm of `dir` by its LZMA-packed copy `<name>.lzma` and points index.html's
- * preload and module script at it, through the unpacking module `unpack-<hash>.js`.
+ * Replaces the wasm of `dir` by its LZMA-packed copy `<name>.lzma`, drops Trunk's preload of the
+ * wasm and points index.html's module script at the packed copy, through the unpacking module
+ * `unpack-<hash>.js` (preloaded in its place).
  */
 async function packWasm(dir) {
   const indexPath = path.join(dir, 'index.html');
@@ -103,8 +126,8 @@ async function packWasm(dir) {
   index = replaceOnce(
     index,
     `<link as=fetch crossorigin href=./${wasm} integrity=${integrity(bytes)} rel=preload type=application/wasm>`,
-    `<link as=fetch crossorigin href=./${packedName} integrity=${packedIntegrity} rel=preload>` +
-      `<link crossorigin href=./${unpacker} integrity=${integrity(Buffer.from(code, 'utf8'))} rel=modulepreload>`,
+    // No preload of the packed wasm: `unpackedWasm` fetches it once the shell is painted.
+    `<link crossorigin href=./${unpacker} integrity=${integrity(Buffer.from(code, 'utf8'))} rel=modulepreload>`,
     'wasm preload',
   );
   index = replaceOnce(
@@ -157,6 +180,7 @@ const release = process.env.TRUNK_PROFILE === 'release';
 await writeShell(dir, release);
 inlineStyles(dir);
 if (release) {
+  shortenWasmImports(dir);
   await minifyScripts(dir);
   await packWasm(dir);
   const { scripts, styles } = writePolicy(dir);
