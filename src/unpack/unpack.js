@@ -31,14 +31,16 @@ const FAILURES = {
  * measure "impacts: unpack wasm" or a mark "impacts: unpacked wasm kept".
  */
 export async function unpackedWasm(url, size, integrity) {
+  // The page shell is painted first (tools/shell.mjs): on a slow link the wasm's download would
+  // otherwise start before that paint and compete with it, and Lighthouse would count the whole
+  // download into the time of the largest paint, which the shell makes.
+  await new Promise((painted) => requestAnimationFrame(() => setTimeout(painted, 0)));
   const begin = performance.now();
-  // Taken at once, so that it is the page's preload of the packed file (index.html).
   const fetching = fetch(url, { integrity });
   const key = new URL(url, location.href).href;
   const cache = await globalThis.caches?.open(CACHE).catch(() => null);
   const kept = await cache?.match(key).catch(() => undefined);
   if (kept) {
-    // The preload is not needed; taking it keeps the browser from warning about it.
     fetching.then((response) => response.body?.cancel()).catch(() => {});
     performance.mark('impacts: unpacked wasm kept');
     return kept;

@@ -89,7 +89,8 @@ test('the packed wasm of dist/ unpacks to the module index.html expects', async 
   assert.ok(!fs.readdirSync(DIST).some((f) => f.endsWith('.wasm')), 'no unpacked .wasm is shipped');
   const packed = fs.readFileSync(path.join(DIST, name));
   assert.equal(`sha384-${crypto.createHash('sha384').update(packed).digest('base64')}`, integrity, 'the integrity is the packed file’s');
-  assert.ok(index.includes(`href=./${name} integrity=${integrity} rel=preload`), 'the preload names it with the same integrity');
+  // Not preloaded: unpackedWasm fetches it once the page shell is painted.
+  assert.ok(!index.includes(`href=./${name}`), 'no preload of the packed wasm');
   const wasm = await unlzma(packed, Number(size));
   assert.equal(wasm.length, Number(size));
   assert.ok(WebAssembly.validate(wasm), 'a valid wasm module');
