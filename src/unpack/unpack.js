@@ -24,13 +24,17 @@ const FAILURES = {
 
 /**
  * The app's wasm as a `Response` for wasm-bindgen's `init`, from the packed file at `url` (`size`
- * bytes unpacked; `integrity` its hash). The body is unpacked as the browser's streaming
- * compiler asks for it, so compiling overlaps unpacking. A build is unpacked once: the result is
- * kept in Cache Storage, where the next load finds it (where there is no Cache Storage, as in a
- * page opened from a file, every load unpacks). The page's timeline records which it was: a
- * measure "impacts: unpack wasm" or a mark "impacts: unpacked wasm kept".
+ * bytes unpacked; `integrity` its hash). It is unpacked in a worker (this module, started as one),
+ * which sends it piece by piece: the browser's streaming compiler takes each piece while the next
+ * is unpacked, and the page's own thread stays free to paint and to answer the reader (where no
+ * worker starts, the page unpacks it itself as the compiler asks for it). A build is unpacked once:
+ * the result is kept in Cache Storage, where the next load finds it (where there is no Cache
+ * Storage, as in a page opened from a file, every load unpacks). The page's timeline records which
+ * it was: a measure "impacts: unpack wasm" or a mark "impacts: unpacked wasm kept".
  */
 export async function unpackedWasm(url, size, integrity) {
+  // Started at once: it loads while the wasm downloads.
+  const worker = startWorker();
   // The page shell is painted first (tools/shell.mjs): on a slow link the wasm's download would
   // otherwise start before that paint and compete with it, and Lighthouse would count the whole
   // download into the time of the largest paint, which the shell makes.
@@ -41,24 +45,68 @@ export async function unpackedWasm(url, size, integrity) {
   const cache = await globalThis.caches?.open(CACHE).catch(() => null);
   const kept = await cache?.match(key).catch(() => undefined);
   if (kept) {
+    worker?.terminate();
     fetching.then((response) => response.body?.cancel()).catch(() => {});
     performance.mark('impacts: unpacked wasm kept');
     return kept;
   }
-  const [response, unpacker] = await Promise.all([fetching, unpackerFor(size)]);
+  const response = await fetching;
   if (!response.ok) throw new Error(`${url}: HTTP ${response.status}`);
-  unpacker.start(new Uint8Array(await response.arrayBuffer()));
+  const packed = new Uint8Array(await response.arrayBuffer());
+  const pieces = [];
   const body = new ReadableStream({
-    pull(controller) {
-      const from = unpacker.done;
-      controller.enqueue(unpacker.decodeTo(from + PIECE).slice(from));
-      if (unpacker.done < size) return;
-      controller.close();
-      performance.measure('impacts: unpack wasm', { start: begin });
-      if (cache) keep(cache, key, wasmResponse(unpacker.decodeTo(size)));
+    start(controller) {
+      const take = (piece) => {
+        pieces.push(piece);
+        controller.enqueue(piece);
+      };
+      const finish = () => {
+        controller.close();
+        performance.measure('impacts: unpack wasm', { start: begin });
+        if (cache) keep(cache, key, wasmResponse(new Blob(pieces)));
+      };
+      const here = () => unpackHere(packed, size, take).then(finish, (error) => controller.error(error));
+      if (!worker) return here();
+      worker.onmessage = ({ data }) => {
+        if (data === null) {
+          worker.terminate();
+          finish();
+        } else if (data.error) {
+          controller.error(new Error(data.error));
+        } else {
+          take(data);
+        }
+      };
+      // A worker that does not start (no module workers): the page unpacks it itself.
+      worker.onerror = (event) => {
+        event.preventDefault();
+        worker.terminate();
+        if (pieces.length === 0) here();
+        else controller.error(new Error('unlzma: the worker failed'));
+      };
+      worker.postMessage({ packed, size });
     },
   });
   return wasmResponse(body);
+}
+
+/** This module as a worker that unpacks (see the end of the module), or null where none starts. */
+function startWorker() {
+  try {
+    return new Worker(import.meta.url, { type: 'module' });
+  } catch {
+    return null;
+  }
+}
+
+/** Unpacks `packed` (`size` bytes unpacked) and gives each piece to `take`, in order. */
+async function unpackHere(packed, size, take) {
+  const unpacker = await unpackerFor(size);
+  unpacker.start(packed);
+  while (unpacker.done < size) {
+    const from = unpacker.done;
+    take(unpacker.decodeTo(from + PIECE).slice(from));
+  }
 }
 
 /** The bytes the LZMA-alone stream `packed` unpacks to, `size` of them. */
@@ -109,4 +157,14 @@ async function keep(cache, key, response) {
   } catch (error) {
     console.warn('the unpacked wasm is not kept:', error?.message ?? error);
   }
+}
+
+// Started as a worker by `unpackedWasm`: unpacks what it is sent and sends back the pieces, then
+// null (or an error's message).
+if (typeof WorkerGlobalScope !== 'undefined' && globalThis instanceof WorkerGlobalScope) {
+  globalThis.onmessage = ({ data: { packed, size } }) =>
+    unpackHere(packed, size, (piece) => postMessage(piece, [piece.buffer])).then(
+      () => postMessage(null),
+      (error) => postMessage({ error: error.message }),
+    );
 }
