@@ -61,6 +61,17 @@ fn FullLink(calc: &'static Calculator, states: Memo<Vec<FieldState>>) -> impl In
     }
 }
 
+/// Its children, rendered in a task of their own after the one that mounts the
+/// page: what lies below the first screen (the design and sweep panels, the
+/// formulas and the notes) does not lengthen the task that shows the inputs,
+/// results and plots.
+#[component]
+fn Later(children: ChildrenFn) -> impl IntoView {
+    let ready = RwSignal::new(false);
+    set_timeout(move || ready.set(true), std::time::Duration::ZERO);
+    move || ready.get().then(|| children())
+}
+
 #[component]
 pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> impl IntoView {
     let fields = Fields::new(calc, initial);
@@ -217,25 +228,29 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
                                 .collect_view()}
                         </div>
                     </Show>
-                    <SweepPanel calc=calc outcome=outcome fields=fields/>
-                    <GoalPanel calc=calc outcome=outcome fields=fields states=states/>
+                    <Later>
+                        <SweepPanel calc=calc outcome=outcome fields=fields/>
+                        <GoalPanel calc=calc outcome=outcome fields=fields states=states/>
+                    </Later>
                 </div>
             </div>
-            <div class="explain">
-                <FormulaPanel calc=calc outcome=outcome fields=fields links=links/>
-                <section class="notes">
-                    <h2>{text(key::PAGE_NOTES)}</h2>
-                    {about.map(|text| view! { <div class="about" inner_html=text></div> })}
-                    {move || {
-                        notes.get().map(|notes| {
-                            notes
-                                .into_iter()
-                                .map(|note| view! { <p class="note" data-note=note.key.as_str() inner_html=cited_html(&escaped(&message(&note)), links)></p> })
-                                .collect_view()
-                        })
-                    }}
-                </section>
-            </div>
+            <Later>
+                <div class="explain">
+                    <FormulaPanel calc=calc outcome=outcome fields=fields links=links/>
+                    <section class="notes">
+                        <h2>{text(key::PAGE_NOTES)}</h2>
+                        {about.clone().map(|text| view! { <div class="about" inner_html=text></div> })}
+                        {move || {
+                            notes.get().map(|notes| {
+                                notes
+                                    .into_iter()
+                                    .map(|note| view! { <p class="note" data-note=note.key.as_str() inner_html=cited_html(&escaped(&message(&note)), links)></p> })
+                                    .collect_view()
+                            })
+                        }}
+                    </section>
+                </div>
+            </Later>
             {embedded.then(|| view! { <FullLink calc=calc states=states/> })}
         </section>
     }
