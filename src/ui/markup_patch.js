@@ -8,10 +8,12 @@
 /** The markup's tags and the texts between them: odd items are tags, even ones texts. */
 const split = (html) => html.split(/(<[^>]*>)/);
 
-const decoder = document.createElement('textarea');
+// Made when first needed: the plot worker imports this module too, and has no document.
+let decoder = null;
 /** The text a piece of markup between tags stands for (its character references decoded). */
 function decoded(text) {
   if (!text.includes('&')) return text;
+  decoder ??= document.createElement('textarea');
   decoder.innerHTML = text;
   return decoder.value;
 }
