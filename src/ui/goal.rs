@@ -27,7 +27,9 @@ use impacts_core::plot::{Axis, Marker, Plot, Series};
 use impacts_core::query::{
     pair, parse_query, GOAL, GOAL_FROM, GOAL_OP, GOAL_SCALE, GOAL_TARGET, GOAL_TO, GOAL_VARY,
 };
-use impacts_core::units::{format_plain, measure, parse_quantity_with, round_sig, Quantity};
+use impacts_core::units::{
+    format_plain, measure, parse_quantity_with, round_sig, split_number_text, DecimalMark, Quantity,
+};
 
 use crate::i18n::decimal_mark;
 use crate::present::{
@@ -112,6 +114,9 @@ struct Ready {
     scale: Scale,
     values: Values,
     units: (&'static str, &'static str),
+    /// The unit the target is written in: the one typed with it (`10 g`),
+    /// else the result's.
+    target_unit: &'static str,
 }
 
 impl PartialEq for Ready {
@@ -124,6 +129,7 @@ impl PartialEq for Ready {
             && self.scale == other.scale
             && self.values == other.values
             && self.units == other.units
+            && self.target_unit == other.target_unit
     }
 }
 
@@ -160,6 +166,13 @@ fn prepare(
         }
     };
     let target = target_of(output, &spec.target, units.output, mark)?;
+    let typed = match mark {
+        DecimalMark::Point => spec.target.clone(),
+        DecimalMark::Comma => spec.target.replacen(',', ".", 1),
+    };
+    let target_unit = split_number_text(&typed)
+        .and_then(|(_, unit)| quantity_of(output).find_unit(&unit))
+        .map_or(units.output, |unit| unit.symbol);
     if spec.vary.is_empty() {
         return Err(Message::key(key::GOAL_ERROR_NO_VARY));
     }
@@ -199,6 +212,7 @@ fn prepare(
         scale,
         values,
         units: (units.output, units.input),
+        target_unit,
     })
 }
 
@@ -367,7 +381,7 @@ fn lines(ready: &Ready, found: &Found) -> Vec<Line> {
     let (input, output) = (goal.input.symbol, goal.output.symbol);
     let input_quantity = goal.input.quantity().unwrap_or(Quantity::Dimensionless);
     let x = |v: f64| quantity(v, input_quantity, ready.units.1);
-    let target = measure(goal.target, quantity_of(goal.output), ready.units.0);
+    let target = measure(goal.target, quantity_of(goal.output), ready.target_unit);
     let heading = |key: Key| {
         let args = vec![
             output.into(),

@@ -32,6 +32,8 @@ describe('design by target', () => {
     const found = await waitUntil(roots, (r) => r.length > 0, { message: 'a value found' });
     assert.equal(found.length, 1, `${found}`);
     assertClose(found[0], m * ((10 * G) / v0) ** 2, 1e-8, 'k');
+    // The target is written as it was typed, in g.
+    assert.match(await panelText(), /a_max = 10\.00 g₀ at:/);
     await h.canvasDrawn('goal');
     await clean();
     await h.screenshot('design-spring-impact');
