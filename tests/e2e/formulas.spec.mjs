@@ -129,4 +129,19 @@ describe('the working', () => {
     const x = await h.readSi('x_b');
     assert.ok((await working('x_b')).endsWith(`${fourDigits(x * 1000)} mm`));
   });
+
+  test('every calculator with its working shown fits a 1280 px window: no sideways scrolling', async () => {
+    // A formula wider than its column scrolls within it (forced-vibration's made the page 1489 px wide).
+    await h.open('');
+    const ids = await h.page.evaluate(() => [...new Set([...document.querySelectorAll('[data-calc]')].map((a) => a.dataset.calc))]);
+    assert.ok(ids.length >= 42, `calculators listed: ${ids.length}`);
+    const wide = [];
+    for (const id of ids) {
+      await h.openCalc(id, 'work=1');
+      await h.page.locator('.formulas').waitFor();
+      const overflow = await h.page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
+      if (overflow > 0) wide.push(`${id} (${overflow} px too wide)`);
+    }
+    assert.deepEqual(wide, []);
+  });
 });
