@@ -1,8 +1,8 @@
 // Shortens the names under which the wasm imports wasm-bindgen's JavaScript functions. wasm-bindgen
 // names each import after the function with a 16-digit hash (`__wbg_setAttribute_5a6c…`), written
 // once in the wasm's import section and once in the JavaScript that provides it; neither compresses,
-// and the names mean nothing to a reader of either file. Renamed to `a`, `b`, … in both: 3.7 KB less
-// packed wasm and 1.5 KB less gzip JavaScript.
+// and the names mean nothing to a reader of either file. Renamed to `$a`, `$b`, … in both: 3.5 KB less
+// packed wasm and 3.0 KB less gzip JavaScript.
 //
 //   import { shortenImports } from './short-imports.mjs'; shortenImports(wasmBytes, jsText)
 //     → { wasm, js, renamed }

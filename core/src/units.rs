@@ -858,11 +858,17 @@ pub fn has_explicit_unit(text: &str) -> bool {
 /// [`has_explicit_unit`] of text typed with the decimal mark `mark` (with a
 /// comma, `3,925` is a bare number).
 pub fn has_explicit_unit_with(text: &str, mark: DecimalMark) -> bool {
+    typed_unit_with(text, mark).is_some_and(|unit| !unit.is_empty())
+}
+
+/// The unit typed after the number of `text` (empty where there is none),
+/// read with the decimal mark `mark`; `None` where `text` holds no number.
+pub fn typed_unit_with(text: &str, mark: DecimalMark) -> Option<String> {
     let text = match mark {
         DecimalMark::Point => text.to_string(),
         DecimalMark::Comma => text.replacen(',', ".", 1),
     };
-    split_number_text(&text).is_some_and(|(_, rest)| !rest.is_empty())
+    split_number_text(&text).map(|(_, rest)| rest)
 }
 
 /// Formats `value` with `sig` significant digits: plain decimals for

@@ -1038,3 +1038,21 @@ fn indices_and_powers_are_written_in_sub_and_superscript_digits() {
     assert_eq!(superscript(10), "¹⁰");
     assert_eq!(superscript(456_789), "⁴⁵⁶⁷⁸⁹");
 }
+
+#[test]
+fn the_unit_typed_after_a_number_in_either_decimal_format() {
+    use impacts_core::units::{typed_unit_with, DecimalMark};
+    assert_eq!(
+        typed_unit_with("10 g", DecimalMark::Point).as_deref(),
+        Some("g")
+    );
+    assert_eq!(
+        typed_unit_with("1,5 N/mm", DecimalMark::Comma).as_deref(),
+        Some("N/mm")
+    );
+    assert_eq!(
+        typed_unit_with("1.5e3", DecimalMark::Point).as_deref(),
+        Some("")
+    );
+    assert_eq!(typed_unit_with("mm", DecimalMark::Point), None);
+}

@@ -28,7 +28,7 @@ use impacts_core::query::{
     pair, parse_query, GOAL, GOAL_FROM, GOAL_OP, GOAL_SCALE, GOAL_TARGET, GOAL_TO, GOAL_VARY,
 };
 use impacts_core::units::{
-    format_plain, measure, parse_quantity_with, round_sig, split_number_text, DecimalMark, Quantity,
+    format_plain, measure, parse_quantity_with, round_sig, typed_unit_with, Quantity,
 };
 
 use crate::i18n::decimal_mark;
@@ -166,12 +166,8 @@ fn prepare(
         }
     };
     let target = target_of(output, &spec.target, units.output, mark)?;
-    let typed = match mark {
-        DecimalMark::Point => spec.target.clone(),
-        DecimalMark::Comma => spec.target.replacen(',', ".", 1),
-    };
-    let target_unit = split_number_text(&typed)
-        .and_then(|(_, unit)| quantity_of(output).find_unit(&unit))
+    let target_unit = typed_unit_with(&spec.target, mark)
+        .and_then(|unit| quantity_of(output).find_unit(&unit))
         .map_or(units.output, |unit| unit.symbol);
     if spec.vary.is_empty() {
         return Err(Message::key(key::GOAL_ERROR_NO_VARY));
