@@ -56,10 +56,12 @@ describe('small defects', () => {
     });
   }
 
-  test('modes: the unit of mass-normalised shapes reads kg^(−1/2)', async () => {
-    await h.openCalc('modes');
-    const text = await h.page.locator('section.results').innerText();
-    assert.ok(!text.includes('½'), text);
-    assert.ok(text.includes('kg^(−1/2)'));
-  });
+  for (const calc of ['modes', 'network']) {
+    test(`${calc}: the unit of mass-normalised shapes reads kg^(−1/2)`, async () => {
+      await h.openCalc(calc);
+      const text = await h.page.locator('section.results').innerText();
+      assert.ok(!text.includes('½'), text);
+      assert.ok(text.includes('kg^(−1/2)'));
+    });
+  }
 });

@@ -76,3 +76,39 @@ for (const [calc, value] of [
     });
   });
 }
+
+// Every result with its value and unit menu inside the results box on a phone, in both
+// languages (four columns beside each other made ring, absorber, modes, network … cut their
+// unit menus off at the box's edge, to be reached only by scrolling the box sideways).
+describe('the results on a phone', () => {
+  for (const viewport of [PHONE, { width: 360, height: 740 }]) {
+    test(`every calculator's results fit a ${viewport.width} px window`, async () => {
+      const cut = {};
+      // The language is chosen when the page loads; the app then goes from one calculator to the next itself.
+      for (const lang of ['en', 'cs']) {
+        await h.open(`lang=${lang}`, { viewport });
+        const calculators = await h.page.evaluate(() => [...document.querySelectorAll('a[data-calc]')].map((a) => a.dataset.calc));
+        assert.ok(calculators.length >= 40, `calculators on the index: ${calculators.length}`);
+        for (const id of calculators) {
+          await h.page.evaluate((url) => {
+            history.pushState(null, '', url);
+            dispatchEvent(new PopStateEvent('popstate'));
+          }, h.url(`c=${id}&lang=${lang}`));
+          await h.page.waitForSelector(`section[data-calculator="${id}"] [data-out]`, { state: 'attached' });
+          await h.settle();
+          const outside = await h.page.evaluate(() => {
+            const box = document.querySelector('section.results');
+            const edge = box.getBoundingClientRect().right - parseFloat(getComputedStyle(box).borderRightWidth);
+            const parts = [...box.querySelectorAll('[data-out], select[data-unit-out]')].filter((e) => e.checkVisibility());
+            return {
+              wider: box.scrollWidth > box.clientWidth,
+              parts: parts.filter((e) => e.getBoundingClientRect().right > edge + 0.5).map((e) => e.dataset.out ?? `unit of ${e.dataset.unitOut}`),
+            };
+          });
+          if (outside.wider || outside.parts.length) cut[`${id} (${lang})`] = outside;
+        }
+      }
+      assert.deepEqual(cut, {});
+    });
+  }
+});

@@ -308,7 +308,7 @@ pub enum Damping {
 pub struct NetworkModes {
     /// ωⱼ, rad/s, ascending; the rigid-body modes first, with ω = 0 exactly.
     pub omegas: Vec<f64>,
-    /// φⱼ with φⱼᵀ M φⱼ = 1 (kg^−½), largest component positive;
+    /// φⱼ with φⱼᵀ M φⱼ = 1 (kg^(−1/2)), largest component positive;
     /// `shapes[j][i]` is mass i in mode j.
     pub shapes: Vec<Vec<f64>>,
     /// Rigid-body modes: groups of masses that no spring holds to the ground.
