@@ -62,9 +62,9 @@ fn FullLink(calc: &'static Calculator, states: Memo<Vec<FieldState>>) -> impl In
 }
 
 /// Its children, rendered in a task of their own after the one that mounts the
-/// page: what lies below the first screen (the design and sweep panels, the
-/// formulas and the notes) does not lengthen the task that shows the inputs,
-/// results and plots.
+/// page: the plots, and what lies below the first screen (the design and sweep
+/// panels, the formulas and the notes), do not lengthen the task that shows
+/// the inputs and results. Each `Later` is a task of its own, in page order.
 #[component]
 fn Later(children: ChildrenFn) -> impl IntoView {
     let ready = RwSignal::new(false);
@@ -219,15 +219,17 @@ pub fn CalculatorPage(calc: &'static Calculator, initial: Vec<FieldState>) -> im
                 <div class="column results-column">
                     <Results calc=calc outcome=outcome fields=fields/>
                     <ResultsCopy calc=calc outcome=outcome fields=fields/>
-                    <Show when=move || !calc.plots.is_empty()>
-                        <div class="plots">
-                            {calc
-                                .plots
-                                .iter()
-                                .map(|plot_id| view! { <PlotView calc=calc plot_id=*plot_id outcome=outcome fields=fields/> })
-                                .collect_view()}
-                        </div>
-                    </Show>
+                    <Later>
+                        <Show when=move || !calc.plots.is_empty()>
+                            <div class="plots">
+                                {calc
+                                    .plots
+                                    .iter()
+                                    .map(|plot_id| view! { <PlotView calc=calc plot_id=*plot_id outcome=outcome fields=fields/> })
+                                    .collect_view()}
+                            </div>
+                        </Show>
+                    </Later>
                     <Later>
                         <SweepPanel calc=calc outcome=outcome fields=fields/>
                         <GoalPanel calc=calc outcome=outcome fields=fields states=states/>
