@@ -38,7 +38,7 @@ export async function unpackedWasm(url, size, integrity) {
   // The page shell is painted first (tools/shell.mjs): on a slow link the wasm's download would
   // otherwise start before that paint and compete with it, and Lighthouse would count the whole
   // download into the time of the largest paint, which the shell makes.
-  await new Promise((painted) => requestAnimationFrame(() => setTimeout(painted, 0)));
+  await shellPainted();
   const begin = performance.now();
   const fetching = fetch(url, { integrity });
   const key = new URL(url, location.href).href;
@@ -88,6 +88,34 @@ export async function unpackedWasm(url, size, integrity) {
     },
   });
   return wasmResponse(body);
+}
+
+/**
+ * Resolves once the browser reports the page's first contentful paint (the shell's), so that a
+ * request made then starts after that paint, not merely after the frame that will show it (a
+ * frame's callbacks run before it is presented: the download then began before the paint in
+ * about one Lighthouse run in eight, which counted all of it into the largest paint, 1.1 → 3.5 s).
+ * Where paints are not reported, after the next frame; after at most `limit` ms in any case
+ * (a page that paints nothing yet, as a tab in the background or an embed off screen).
+ */
+function shellPainted(limit = 1000) {
+  return new Promise((painted) => {
+    let observer = null;
+    const done = () => {
+      clearTimeout(timer);
+      observer?.disconnect();
+      painted();
+    };
+    const timer = setTimeout(done, limit);
+    if (globalThis.PerformanceObserver?.supportedEntryTypes?.includes('paint')) {
+      observer = new PerformanceObserver((list) => {
+        if (list.getEntriesByName('first-contentful-paint').length) done();
+      });
+      observer.observe({ type: 'paint', buffered: true });
+    } else {
+      requestAnimationFrame(() => setTimeout(done, 0));
+    }
+  });
 }
 
 /** This module as a worker that unpacks (see the end of the module), or null where none starts. */
