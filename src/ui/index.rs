@@ -7,32 +7,26 @@ use crate::present::{derived, text, text_with};
 use crate::ui::markup::site_link;
 use crate::ui::state::Navigator;
 use impacts_core::calculators;
+use impacts_core::model::Calculator;
 use impacts_core::query::{CORRECTIONS, PAGE};
 
-/// Does every word of the query occur in the calculator's id, title,
-/// summary, chapter title, section or equation numbers (so "4.38" finds
-/// the calculator that implements that equation)?
-fn matches(id: &str, query: &str) -> bool {
-    let query = latin_lowercase(query.trim());
-    if query.is_empty() {
-        return true;
-    }
-    let Some(calc) = calculators::find(id) else {
-        return false;
-    };
+/// The lowercased text that the search looks in for a calculator: its id,
+/// title, summary, chapter title, section and equation numbers (so "4.38"
+/// finds the calculator that implements that equation).
+fn search_text(calc: &'static Calculator) -> String {
+    let id = calc.id;
     let equations: Vec<&str> = crate::present::formula::entries(calc)
         .iter()
         .map(|e| e.number)
         .collect();
-    let haystack = latin_lowercase(&format!(
+    latin_lowercase(&format!(
         "{id} {} {} {} {} {}",
         derived(&format!("{id}.title")),
         derived(&format!("{id}.summary")),
         derived(&format!("chapter.{}", calc.chapter)),
         calc.section,
         equations.join(" ")
-    ));
-    query.split_whitespace().all(|word| haystack.contains(word))
+    ))
 }
 
 #[component]
@@ -40,10 +34,32 @@ pub fn Index() -> impl IntoView {
     let query = RwSignal::new(String::new());
     let navigator = use_context::<Navigator>();
     let chapters = calculators::chapters();
-    let any_match = move || {
-        let q = query.get();
-        calculators::ALL.iter().any(|c| matches(c.id, &q))
-    };
+    // Made on the first search, not at every keystroke (it parses every formula source).
+    let texts = StoredValue::new(Vec::<(&'static str, String)>::new());
+    // The ids of the calculators in which every word of the query occurs; None: no query, all.
+    let found = Memo::new(move |_| {
+        let query = latin_lowercase(query.get().trim());
+        if query.is_empty() {
+            return None;
+        }
+        if texts.with_value(Vec::is_empty) {
+            texts.set_value(
+                calculators::ALL
+                    .iter()
+                    .map(|calc| (calc.id, search_text(calc)))
+                    .collect(),
+            );
+        }
+        Some(texts.with_value(|texts| {
+            texts
+                .iter()
+                .filter(|(_, text)| query.split_whitespace().all(|word| text.contains(word)))
+                .map(|(id, _)| *id)
+                .collect::<Vec<_>>()
+        }))
+    });
+    let shown = move |id: &str| found.with(|f| f.as_ref().is_none_or(|ids| ids.contains(&id)));
+    let any_match = move || found.with(|f| f.as_ref().is_none_or(|ids| !ids.is_empty()));
     view! {
         <section class="index" data-index="">
             <h1>{text(key::SITE_INDEX_TITLE)}</h1>
@@ -71,14 +87,10 @@ pub fn Index() -> impl IntoView {
                 .into_iter()
                 .map(|(chapter, calcs)| {
                     let ids: Vec<&'static str> = calcs.iter().map(|c| c.id).collect();
-                    let ids_for_hide = ids.clone();
                     view! {
                         <div
                             class="chapter"
-                            hidden=move || {
-                                let q = query.get();
-                                !ids_for_hide.iter().any(|id| matches(id, &q))
-                            }
+                            hidden=move || !ids.iter().any(|id| shown(id))
                         >
                             <h2>
                                 <span class="chapter-no">{text_with(crate::present::key::SITE_CHAPTER, vec![usize::from(chapter).into()])}</span>
@@ -91,7 +103,7 @@ pub fn Index() -> impl IntoView {
                                         let id = calc.id;
                                         let href = format!("?c={id}");
                                         view! {
-                                            <li hidden=move || !matches(id, &query.get())>
+                                            <li hidden=move || !shown(id)>
                                                 <a
                                                     class="card"
                                                     href=href.clone()
