@@ -487,6 +487,9 @@ struct Writer<'c, 'v> {
     calc: &'static Calculator,
     values: Option<(&'c Context<'v>, &'c Units<'c>)>,
     out: String,
+    /// Each name's value as shown, once written: choosing the brackets
+    /// around a value reads it too, and writing a number asks the browser.
+    shown: std::cell::RefCell<Vec<(&'static str, Option<String>)>>,
 }
 
 impl<'c, 'v> Writer<'c, 'v> {
@@ -495,6 +498,7 @@ impl<'c, 'v> Writer<'c, 'v> {
             calc,
             values,
             out: String::new(),
+            shown: Default::default(),
         }
     }
 
@@ -574,6 +578,17 @@ impl<'c, 'v> Writer<'c, 'v> {
 
     /// The shown value of a name (in the working).
     fn shown_value(&self, name: &'static str) -> Option<String> {
+        self.values?;
+        if let Some((_, shown)) = self.shown.borrow().iter().find(|(n, _)| *n == name) {
+            return shown.clone();
+        }
+        let shown = self.written_value(name);
+        self.shown.borrow_mut().push((name, shown.clone()));
+        shown
+    }
+
+    /// [`Self::shown_value`] written anew.
+    fn written_value(&self, name: &'static str) -> Option<String> {
         let (cx, units) = self.values?;
         let si = cx.value(name)?;
         Some(match cx.source(name) {
