@@ -382,7 +382,7 @@ fn a_czech_message_starting_with_a_word_is_capitalised() {
 
 #[test]
 fn the_shipped_table_holds_every_text_as_written() {
-    // The app looks texts up in the interleaved text of tools/build.rs, not
+    // The app looks texts up in the three blocks of tools/build.rs, not
     // in the files themselves.
     for lang in Lang::ALL {
         set_language(lang);

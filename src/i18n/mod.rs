@@ -77,13 +77,13 @@ impl Lang {
         entries_of(self.source()).collect()
     }
 
-    /// The lookup table, from the interleaved text the build script writes
-    /// (`tools/build.rs`): one line per key, `key␟English␟Czech`. The app
-    /// ships that text, not the two files: plain text rather than a Rust array
-    /// of string pairs, whose pointer table would cost more shipped size than
-    /// parsing at start-up costs time, and interleaved so that the key is
-    /// stored once and gzip finds what the two texts share.
-    /// The lines come sorted by key, so a lookup is a binary search.
+    /// The lookup table, from the text the build script writes
+    /// (`tools/build.rs`): three blocks split by U+001F, the sorted keys, the
+    /// English texts and the Czech ones, a line each in the keys' order. The
+    /// app ships that text, not the two files: plain text rather than a Rust
+    /// array of string pairs, whose pointer table would cost more shipped size
+    /// than parsing at start-up costs time. The keys come sorted, so a lookup
+    /// is a binary search.
     fn table(self) -> &'static [(&'static str, &'static str)] {
         static TEXTS: &str = include_str!(concat!(env!("OUT_DIR"), "/texts.txt"));
         static EN_TABLE: OnceLock<Vec<(&'static str, &'static str)>> = OnceLock::new();
@@ -93,13 +93,11 @@ impl Lang {
             Lang::Cs => (&CS_TABLE, 2),
         };
         cell.get_or_init(|| {
-            TEXTS
-                .lines()
-                .filter_map(|line| {
-                    let key = line.split('\u{1f}').next()?;
-                    let text = line.split('\u{1f}').nth(column)?;
-                    (!text.is_empty()).then_some((key, text))
-                })
+            let keys = TEXTS.split('\u{1f}').next().unwrap_or("");
+            let texts = TEXTS.split('\u{1f}').nth(column).unwrap_or("");
+            keys.lines()
+                .zip(texts.lines())
+                .filter(|(_, text)| !text.is_empty())
                 .collect()
         })
     }
