@@ -5,10 +5,11 @@
 //     minifies the JavaScript with terser and writes the new integrity
 //     hashes into index.html (Trunk 0.21's own minifier gives up on wasm-bindgen's module and
 //     ships it as it is: 9.7 KB gzip instead of 7.4);
-//  4. in release builds, packs the wasm with LZMA (`xz`): 335 KB instead of the 426 KB gzip
-//     makes of it. The page's module script gets it from `unpackedWasm` (src/unpack/unpack.js,
-//     shipped minified beside it, with the decoder module built from src/unpack/lib.rs inside),
-//     which unpacks it once per build;
+//  4. in release builds, packs the wasm: its code split into streams of one kind each
+//     (src/unpack/code_streams.rs, by the `wasm-split` program built natively from src/unpack),
+//     then LZMA (`xz`). The page's module script gets it from `unpackedWasm`
+//     (src/unpack/unpack.js, shipped minified beside it, with the decoder module built from
+//     src/unpack/lib.rs inside), which unpacks and joins it once per build;
 //  5. in release builds, writes the page's Content-Security-Policy into index.html as a <meta>
 //     (tools/csp.mjs): everything from the page's own origin only, the inline scripts and
 //     styles by their hashes;
@@ -74,16 +75,30 @@ function shortenWasmImports(dir) {
 const ROOT = path.join(path.dirname(fileURLToPath(import.meta.url)), '..');
 const UNPACK = path.join(ROOT, 'src', 'unpack');
 
+/** The split form of the module `wasm` (src/unpack/code_streams.rs), by the native `wasm-split`. */
+function splitCode(wasm) {
+  const target = path.join(ROOT, 'target', 'unpack');
+  execFileSync('cargo', ['build', '--release', '--quiet', '--bin', 'wasm-split', '--manifest-path', path.join(UNPACK, 'Cargo.toml')], {
+    stdio: 'inherit',
+    env: { ...process.env, CARGO_TARGET_DIR: target },
+  });
+  const out = `${wasm}.split`;
+  execFileSync(path.join(target, 'release', 'wasm-split'), [wasm, out], { stdio: 'inherit' });
+  const split = fs.readFileSync(out);
+  fs.rmSync(out);
+  return split;
+}
+
 /** The decoder module (src/unpack/lib.rs), built for the browser and optimised by wasm-opt. */
 function buildDecoder() {
   const target = path.join(ROOT, 'target', 'unpack');
-  execFileSync('cargo', ['build', '--release', '--quiet', '--target', 'wasm32-unknown-unknown', '--manifest-path', path.join(UNPACK, 'Cargo.toml')], {
+  execFileSync('cargo', ['build', '--release', '--quiet', '--lib', '--target', 'wasm32-unknown-unknown', '--manifest-path', path.join(UNPACK, 'Cargo.toml')], {
     stdio: 'inherit',
     env: { ...process.env, CARGO_TARGET_DIR: target },
   });
   const built = path.join(target, 'wasm32-unknown-unknown', 'release', 'unpack.wasm');
   const optimised = path.join(target, 'unpack.opt.wasm');
-  execFileSync(path.join(ROOT, 'node_modules', '.bin', 'wasm-opt'), ['-O3', built, '-o', optimised], { stdio: 'inherit' });
+  execFileSync(path.join(ROOT, 'node_modules', '.bin', 'wasm-opt'), ['-O3', '--enable-bulk-memory', built, '-o', optimised], { stdio: 'inherit' });
   return fs.readFileSync(optimised);
 }
 
@@ -95,7 +110,7 @@ function replaceOnce(text, from, to, what) {
 }
 
 /**
- * Replaces the wasm of `dir` by its LZMA-packed copy `<name>.lzma`, drops Trunk's preload of the
+ * Replaces the wasm of `dir` by its packed copy `<name>.lzma` (the split form, LZMA-packed), drops Trunk's preload of the
  * wasm and points index.html's module script at the packed copy, through the unpacking module
  * `unpack-<hash>.js` (preloaded in its place).
  */
@@ -106,10 +121,13 @@ async function packWasm(dir) {
   if (wasms.length !== 1) throw new Error(`post-build: expected one .wasm, found ${wasms.join(', ')}`);
   const [wasm] = wasms;
   const bytes = fs.readFileSync(path.join(dir, wasm));
+  const split = splitCode(path.join(dir, wasm));
   // The most thorough preset: packing takes a few seconds, unpacking is no slower for it.
-  // lc=4 (literals coded in the context of the whole previous byte) and pb=0 (no position
-  // alignment: wasm code is a byte stream) pack it 1.2 KB smaller than the preset's lc=3, pb=2.
-  const packed = execFileSync('xz', ['--format=lzma', '--lzma1=preset=9e,lc=4,lp=0,pb=0', '--stdout', path.join(dir, wasm)], { maxBuffer: 1 << 26 });
+  // lc=2 (literals coded in the context of the previous byte's top two bits) and pb=0 (no
+  // position alignment: the streams are byte streams) pack the split form 1.6 KB smaller than
+  // the preset's lc=3, pb=2. Split, the app's wasm packs to 405.7 KB instead of 426.9 (build of
+  // 2026-12-22, wasm-opt -O2; -Os: 407.3 instead of 426.9).
+  const packed = execFileSync('xz', ['--format=lzma', '--lzma1=preset=9e,lc=2,lp=0,pb=0', '--stdout'], { input: split, maxBuffer: 1 << 26 });
   const packedName = `${wasm}.lzma`;
   fs.writeFileSync(path.join(dir, packedName), packed);
   fs.rmSync(path.join(dir, wasm));
@@ -133,12 +151,12 @@ async function packWasm(dir) {
   index = replaceOnce(
     index,
     `init({ module_or_path: './${wasm}' })`,
-    `init({ module_or_path: await unpackedWasm('./${packedName}', ${bytes.length}, '${packedIntegrity}') })`,
+    `init({ module_or_path: await unpackedWasm('./${packedName}', ${split.length}, ${bytes.length}, '${packedIntegrity}') })`,
     'wasm init call',
   );
   index = replaceOnce(index, '<script type=module>', `<script type=module>import { unpackedWasm } from './${unpacker}';\n`, 'module script');
   fs.writeFileSync(indexPath, index);
-  console.log(`post-build: ${wasm} ${bytes.length} → ${packedName} ${packed.length} bytes, unpacked by ${unpacker}`);
+  console.log(`post-build: ${wasm} ${bytes.length} → split ${split.length} → ${packedName} ${packed.length} bytes, unpacked by ${unpacker}`);
 }
 
 /** Puts the page shell's script (tools/shell.mjs) first in index.html's body; minified in release builds. */

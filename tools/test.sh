@@ -2,8 +2,10 @@
 # Full test run (also what CI runs, via .ci/run):
 #   1. tools/setup.sh          installs/checks the toolchain (idempotent)
 #   2. the style gate          cargo fmt --all --check; cargo clippy -D warnings, natively over the
-#                              workspace and for wasm32 over the web crate
-#   3. cargo test --workspace  native unit + integration tests of both crates (incl. proptest)
+#                              workspace and for wasm32 over the web crate; the same for the
+#                              unpacker (src/unpack, a crate of its own)
+#   3. cargo test --workspace  native unit + integration tests of both crates (incl. proptest),
+#                              then the unpacker's
 #   4. trunk build --release --offline   -> dist/
 #   5. node --test tests/e2e/*.spec.mjs  Playwright + Debian chromium against dist/ served under
 #                                        /course/impacts/ by tools/static-server.mjs
@@ -58,12 +60,20 @@ if [ "$SKIP_CARGO" = 0 ]; then
   cargo fmt --all --check
   cargo clippy --workspace --all-targets -- -D warnings
   cargo clippy -p impacts --target wasm32-unknown-unknown --all-targets -- -D warnings
+  UNPACK=(--manifest-path src/unpack/Cargo.toml)
+  cargo fmt "${UNPACK[@]}" --check
+  CARGO_TARGET_DIR=target/unpack cargo clippy "${UNPACK[@]}" --all-targets -- -D warnings
+  CARGO_TARGET_DIR=target/unpack cargo clippy "${UNPACK[@]}" --lib --target wasm32-unknown-unknown -- -D warnings
 
   step "cargo test"
   t0=$SECONDS
   set +e
   cargo test --workspace 2>&1 | tee "$OUT/cargo-test.log"
   rc=${PIPESTATUS[0]}
+  if [ "$rc" -eq 0 ]; then
+    CARGO_TARGET_DIR=target/unpack cargo test "${UNPACK[@]}" 2>&1 | tee -a "$OUT/cargo-test.log"
+    rc=${PIPESTATUS[0]}
+  fi
   set -e
   read -r cp cf < <(awk '/^test result: /{ for (i=1;i<=NF;i++) { if ($(i+1) ~ /^passed;?$/) p+=$i; if ($(i+1) ~ /^failed;?$/) f+=$i } } END { print p+0, f+0 }' "$OUT/cargo-test.log")
   PASSED=$((PASSED + cp)); FAILED=$((FAILED + cf))

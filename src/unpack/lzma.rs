@@ -6,16 +6,11 @@
 //! output is kept, so it is its own dictionary; there is one decoder, its state a static.
 //!
 //! The calls, in order: [`prepare`] (room for the packed and the unpacked bytes; the caller
-//! copies the packed ones in), [`start`], then [`decode_to`] until it returns the whole length.
-#![no_std]
+//! copies the packed ones in), [`start`], then [`decode_to`] until it returns the whole length;
+//! for the app's wasm, whose unpacked bytes are its split form, then [`join`].
 
 use core::arch::wasm32;
 use core::ptr::addr_of_mut;
-
-#[panic_handler]
-fn panic(_: &core::panic::PanicInfo) -> ! {
-    wasm32::unreachable()
-}
 
 /// Where each group of adaptive probabilities starts in the one table of them.
 const IS_MATCH: usize = 0; // 12 states × 16 position states
@@ -52,12 +47,15 @@ enum Failure {
     EndedEarly = -5,
     CutShort = -6,
     NotStarted = -7,
+    /// The unpacked bytes are not the split form of a module of the size asked for.
+    Streams = -8,
 }
 
 struct State {
     probs: [u16; PROBS],
     packed_len: usize,
     out_len: usize,
+    joined_len: usize,
     started: bool,
     at: usize,
     range: u32,
@@ -74,6 +72,7 @@ static mut STATE: State = State {
     probs: [0; PROBS],
     packed_len: 0,
     out_len: 0,
+    joined_len: 0,
     started: false,
     at: 0,
     range: 0,
@@ -100,14 +99,16 @@ fn state() -> &'static mut State {
     unsafe { &mut *addr_of_mut!(STATE) }
 }
 
-/// Makes room for `packed_len` packed bytes followed by `out_len` unpacked ones and returns
-/// where the packed ones go (0 if the memory cannot grow). The unpacked ones follow them.
+/// Makes room for `packed_len` packed bytes, `out_len` unpacked ones and the `joined_len` bytes
+/// of the module they are the split form of (0 for bytes that are not), in that order, and
+/// returns where the packed ones go (0 if the memory cannot grow).
 #[no_mangle]
-pub extern "C" fn prepare(packed_len: usize, out_len: usize) -> usize {
+pub extern "C" fn prepare(packed_len: usize, out_len: usize, joined_len: usize) -> usize {
     let start = buffers_start();
     let Some(end) = start
         .checked_add(packed_len)
         .and_then(|e| e.checked_add(out_len))
+        .and_then(|e| e.checked_add(joined_len))
     else {
         return 0;
     };
@@ -119,6 +120,7 @@ pub extern "C" fn prepare(packed_len: usize, out_len: usize) -> usize {
     let s = state();
     s.packed_len = packed_len;
     s.out_len = out_len;
+    s.joined_len = joined_len;
     s.started = false;
     start
 }
@@ -180,13 +182,39 @@ pub extern "C" fn decode_to(limit: usize) -> i32 {
     }
 }
 
+/// Writes the module whose split form the whole output is (`crate::code_streams`) after it;
+/// returns its length, or a [`Failure`].
+#[no_mangle]
+pub extern "C" fn join() -> i32 {
+    let s = state();
+    if !s.started || s.pos != s.out_len {
+        return Failure::NotStarted as i32;
+    }
+    let (split, joined) = unpacked_and_joined(s);
+    match crate::code_streams::join(split, joined) {
+        Ok(()) => joined.len() as i32,
+        Err(_) => Failure::Streams as i32,
+    }
+}
+
 fn buffers(s: &State) -> (&'static [u8], &'static mut [u8]) {
     let start = buffers_start();
-    // SAFETY: `prepare` grew the memory to hold both, and nothing else uses it.
+    // SAFETY: `prepare` grew the memory to hold the three buffers, and nothing else uses it.
     unsafe {
         (
             core::slice::from_raw_parts(start as *const u8, s.packed_len),
             core::slice::from_raw_parts_mut((start + s.packed_len) as *mut u8, s.out_len),
+        )
+    }
+}
+
+fn unpacked_and_joined(s: &State) -> (&'static [u8], &'static mut [u8]) {
+    let start = buffers_start() + s.packed_len;
+    // SAFETY: as in `buffers`; the joined bytes follow the unpacked ones.
+    unsafe {
+        (
+            core::slice::from_raw_parts(start as *const u8, s.out_len),
+            core::slice::from_raw_parts_mut((start + s.out_len) as *mut u8, s.joined_len),
         )
     }
 }

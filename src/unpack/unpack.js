@@ -1,15 +1,13 @@
-// Unpacks the app's wasm. The release build ships it compressed in the LZMA "alone" format
-// (`xz --format=lzma`), a fifth smaller than gzip makes it, and the module script of index.html
-// asks `unpackedWasm` for it (tools/post-build.mjs). The decoder is the tiny wasm module built
-// from lib.rs beside this file; tools/post-build.mjs writes it into DECODER, in base64.
+// Unpacks the app's wasm. The release build ships it split into code streams (code_streams.rs)
+// and compressed in the LZMA "alone" format (`xz --format=lzma`), a quarter smaller than gzip
+// makes the module, and the module script of index.html asks `unpackedWasm` for it
+// (tools/post-build.mjs). The decoder is the tiny wasm module built from lib.rs beside this file;
+// tools/post-build.mjs writes it into DECODER, in base64.
 
 const DECODER = '__DECODER__';
 
 /** The Cache Storage cache of unpacked wasm, one entry per copy of the site. */
 const CACHE = 'impacts unpacked wasm';
-
-/** How much is unpacked at a time: the compiler takes each piece while the next is unpacked. */
-const PIECE = 1 << 16;
 
 /** The decoder's failures (lib.rs, `Failure`), by their codes. */
 const FAILURES = {
@@ -20,19 +18,19 @@ const FAILURES = {
   [-5]: 'the stream ended early',
   [-6]: 'the stream is cut short',
   [-7]: 'not started',
+  [-8]: 'the streams do not join into a module of that size',
 };
 
 /**
- * The app's wasm as a `Response` for wasm-bindgen's `init`, from the packed file at `url` (`size`
- * bytes unpacked; `integrity` its hash). It is unpacked in a worker (this module, started as one),
- * which sends it piece by piece: the browser's streaming compiler takes each piece while the next
- * is unpacked, and the page's own thread stays free to paint and to answer the reader (where no
- * worker starts, the page unpacks it itself as the compiler asks for it). A build is unpacked once:
+ * The app's wasm (`wasmSize` bytes) as a `Response` for wasm-bindgen's `init`, from the packed file
+ * at `url` (`size` bytes unpacked, the module's split form; `integrity` its hash). It is unpacked
+ * in a worker (this module, started as one), so that the page's own thread stays free to paint and
+ * to answer the reader (where no worker starts, the page unpacks it itself). A build is unpacked once:
  * the result is kept in Cache Storage, where the next load finds it (where there is no Cache
  * Storage, as in a page opened from a file, every load unpacks). The page's timeline records which
  * it was: a measure "impacts: unpack wasm" or a mark "impacts: unpacked wasm kept".
  */
-export async function unpackedWasm(url, size, integrity) {
+export async function unpackedWasm(url, size, wasmSize, integrity) {
   // Started at once: it loads while the wasm downloads.
   const worker = startWorker();
   // The page shell is painted first (tools/shell.mjs): on a slow link the wasm's download would
@@ -65,7 +63,11 @@ export async function unpackedWasm(url, size, integrity) {
         performance.measure('impacts: unpack wasm', { start: begin });
         if (cache) keep(cache, key, wasmResponse(new Blob(pieces)));
       };
-      const here = () => unpackHere(packed, size, take).then(finish, (error) => controller.error(error));
+      const here = () =>
+        unpackWasm(packed, size, wasmSize).then((wasm) => {
+          take(wasm);
+          finish();
+        }, (error) => controller.error(error));
       if (!worker) return here();
       worker.onmessage = ({ data }) => {
         if (data === null) {
@@ -84,7 +86,7 @@ export async function unpackedWasm(url, size, integrity) {
         if (pieces.length === 0) here();
         else controller.error(new Error('unlzma: the worker failed'));
       };
-      worker.postMessage({ packed, size });
+      worker.postMessage({ packed, size, wasmSize });
     },
   });
   return wasmResponse(body);
@@ -127,49 +129,54 @@ function startWorker() {
   }
 }
 
-/** Unpacks `packed` (`size` bytes unpacked) and gives each piece to `take`, in order. */
-async function unpackHere(packed, size, take) {
-  const unpacker = await unpackerFor(size);
-  unpacker.start(packed);
-  while (unpacker.done < size) {
-    const from = unpacker.done;
-    take(unpacker.decodeTo(from + PIECE).slice(from));
-  }
-}
-
 /** The bytes the LZMA-alone stream `packed` unpacks to, `size` of them. */
 export async function unlzma(packed, size) {
-  const unpacker = await unpackerFor(size);
+  const unpacker = await unpackerFor(size, 0);
   unpacker.start(packed);
   return unpacker.decodeTo(size).slice();
 }
 
+/** The module of `wasmSize` bytes whose split form the LZMA-alone stream `packed` unpacks to (`size` bytes). */
+export async function unpackWasm(packed, size, wasmSize) {
+  const unpacker = await unpackerFor(size, wasmSize);
+  unpacker.start(packed);
+  unpacker.decodeTo(size);
+  return unpacker.join().slice();
+}
+
 const wasmResponse = (body) => new Response(body, { headers: { 'Content-Type': 'application/wasm' } });
 
-/** A decoder for an output of `size` bytes. */
-async function unpackerFor(size) {
+/** A decoder for an output of `size` bytes, the split form of a module of `wasmSize` bytes (or 0). */
+async function unpackerFor(size, wasmSize) {
   const module = Uint8Array.from(atob(DECODER), (c) => c.charCodeAt(0));
   const { instance } = await WebAssembly.instantiate(module);
-  const { memory, prepare, start, decode_to: decodeToLimit } = instance.exports;
+  const { memory, prepare, start, decode_to: decodeToLimit, join } = instance.exports;
   const check = (result) => {
     if (result < 0) throw new Error(`unlzma: ${FAILURES[result] ?? result}`);
     return result;
   };
   let output = null;
+  let joined = null;
   return {
     /** How many bytes are unpacked. */
     done: 0,
     start(packed) {
-      const at = prepare(packed.length, size);
+      const at = prepare(packed.length, size, wasmSize);
       if (at === 0) throw new Error('unlzma: no memory for the output');
       new Uint8Array(memory.buffer, at, packed.length).set(packed);
       check(start());
       output = new Uint8Array(memory.buffer, at + packed.length, size);
+      joined = new Uint8Array(memory.buffer, at + packed.length + size, wasmSize);
     },
     /** The output unpacked so far, at least up to `limit` bytes or to its end (a view). */
     decodeTo(limit) {
       this.done = check(decodeToLimit(Math.min(limit, size)));
       return output.subarray(0, this.done);
+    },
+    /** The module the whole output is the split form of (a view). */
+    join() {
+      check(join());
+      return joined;
     },
   };
 }
@@ -187,12 +194,15 @@ async function keep(cache, key, response) {
   }
 }
 
-// Started as a worker by `unpackedWasm`: unpacks what it is sent and sends back the pieces, then
+// Started as a worker by `unpackedWasm`: unpacks what it is sent and sends back the module, then
 // null (or an error's message).
 if (typeof WorkerGlobalScope !== 'undefined' && globalThis instanceof WorkerGlobalScope) {
-  globalThis.onmessage = ({ data: { packed, size } }) =>
-    unpackHere(packed, size, (piece) => postMessage(piece, [piece.buffer])).then(
-      () => postMessage(null),
+  globalThis.onmessage = ({ data: { packed, size, wasmSize } }) =>
+    unpackWasm(packed, size, wasmSize).then(
+      (wasm) => {
+        postMessage(wasm, [wasm.buffer]);
+        postMessage(null);
+      },
       (error) => postMessage({ error: error.message }),
     );
 }

@@ -1,7 +1,8 @@
 // The LZMA unpacker of the release build (src/unpack: lib.rs compiled into unpack.js by
 // tools/post-build.mjs), run in node on the built module of dist/: every stream `xz` writes with
 // the settings it offers decodes to the bytes it packed, a broken stream fails with a message,
-// and the app's packed wasm in dist/ unpacks to the module index.html expects.
+// and the app's packed wasm in dist/ unpacks and joins (code_streams.rs) to the module index.html
+// expects.
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
@@ -11,7 +12,7 @@ import path from 'node:path';
 import { DIST } from './harness.mjs';
 
 const unpacker = fs.readdirSync(DIST).find((f) => /^unpack-[0-9a-f]+\.js$/.test(f));
-const { unlzma } = await import(path.join(DIST, unpacker));
+const { unlzma, unpackWasm } = await import(path.join(DIST, unpacker));
 
 const xz = (bytes, options) => execFileSync('xz', ['--format=lzma', ...options, '--stdout'], { input: bytes, maxBuffer: 1 << 26 });
 
@@ -83,18 +84,35 @@ describe('a broken stream fails with a message', () => {
 
 test('the packed wasm of dist/ unpacks to the module index.html expects', async () => {
   const index = fs.readFileSync(path.join(DIST, 'index.html'), 'utf8');
-  const call = index.match(/unpackedWasm\('\.\/([^']+\.wasm\.lzma)', (\d+), '(sha384-[^']+)'\)/);
+  const call = index.match(/unpackedWasm\('\.\/([^']+\.wasm\.lzma)', (\d+), (\d+), '(sha384-[^']+)'\)/);
   assert.ok(call, 'index.html asks unpackedWasm for the packed wasm');
-  const [, name, size, integrity] = call;
+  const [, name, size, wasmSize, integrity] = call;
   assert.ok(!fs.readdirSync(DIST).some((f) => f.endsWith('.wasm')), 'no unpacked .wasm is shipped');
   const packed = fs.readFileSync(path.join(DIST, name));
   assert.equal(`sha384-${crypto.createHash('sha384').update(packed).digest('base64')}`, integrity, 'the integrity is the packed file’s');
   // Not preloaded: unpackedWasm fetches it once the page shell is painted.
   assert.ok(!index.includes(`href=./${name}`), 'no preload of the packed wasm');
-  const wasm = await unlzma(packed, Number(size));
-  assert.equal(wasm.length, Number(size));
+  const wasm = await unpackWasm(packed, Number(size), Number(wasmSize));
+  assert.equal(wasm.length, Number(wasmSize));
   assert.ok(WebAssembly.validate(wasm), 'a valid wasm module');
-  assert.ok(packed.length < 0.85 * zlibSize(wasm), `LZMA beats gzip by 15 % at least: ${packed.length} against ${zlibSize(wasm)}`);
+  assert.ok(packed.length < 0.8 * zlibSize(wasm), `packed 20 % smaller than gzip at least: ${packed.length} against ${zlibSize(wasm)}`);
+  // Split, the code packs smaller than the module LZMA-packed as it is.
+  const whole = xz(Buffer.from(wasm), ['--lzma1=preset=9e,lc=4,lp=0,pb=0']).length;
+  assert.ok(packed.length < 0.97 * whole, `the split form packs 3 % smaller at least: ${packed.length} against ${whole}`);
+});
+
+describe('a packed wasm that does not join fails with a message', () => {
+  const index = fs.readFileSync(path.join(DIST, 'index.html'), 'utf8');
+  const [, name, size, wasmSize] = index.match(/unpackedWasm\('\.\/([^']+)', (\d+), (\d+),/);
+  const packed = fs.readFileSync(path.join(DIST, name));
+  test('a module size other than the one split', async () => {
+    await assert.rejects(unpackWasm(packed, Number(size), Number(wasmSize) + 1), /unlzma: the streams do not join/);
+    await assert.rejects(unpackWasm(packed, Number(size), Number(wasmSize) - 1), /unlzma: the streams do not join/);
+  });
+  test('bytes that are no split form', async () => {
+    const text = xz(english, ['-6']);
+    await assert.rejects(unpackWasm(text, english.length, english.length), /unlzma: the streams do not join/);
+  });
 });
 
 function zlibSize(bytes) {
