@@ -105,14 +105,15 @@ function buildDecoder() {
 /** `text` with `from` replaced by `to`, which must be there exactly once. */
 function replaceOnce(text, from, to, what) {
   const at = text.indexOf(from);
-  if (at < 0 || text.indexOf(from, at + 1) >= 0) throw new Error(`post-build: index.html has not one ${what}`);
+  if (at < 0 || text.indexOf(from, at + 1) >= 0) throw new Error(`post-build: not exactly one ${what}`);
   return text.slice(0, at) + to + text.slice(at + from.length);
 }
 
 /**
- * Replaces the wasm of `dir` by its packed copy `<name>.lzma` (the split form, LZMA-packed), drops Trunk's preload of the
- * wasm and points index.html's module script at the packed copy, through the unpacking module
- * `unpack-<hash>.js` (preloaded in its place).
+ * Replaces the wasm of `dir` by its packed copy `<name>.lzma` (the split form, LZMA-packed), drops
+ * Trunk's preloads of the wasm and of the app's JavaScript, and points index.html's module script
+ * at the packed copy, through the unpacking module `unpack-<hash>.js` (preloaded in their place),
+ * which runs the decoder module `decoder-<hash>.js` as a worker.
  */
 async function packWasm(dir) {
   const indexPath = path.join(dir, 'index.html');
@@ -132,31 +133,49 @@ async function packWasm(dir) {
   fs.writeFileSync(path.join(dir, packedName), packed);
   fs.rmSync(path.join(dir, wasm));
 
-  const source = fs.readFileSync(path.join(UNPACK, 'unpack.js'), 'utf8');
-  if (!source.includes("'__DECODER__'")) throw new Error('post-build: src/unpack/unpack.js has no DECODER to fill in');
-  const decoder = buildDecoder().toString('base64');
-  const code = await minified(source.replace("'__DECODER__'", `'${decoder}'`), true);
-  const hash = crypto.createHash('sha256').update(code).digest('hex').slice(0, 16);
-  const unpacker = `unpack-${hash}.js`;
-  fs.writeFileSync(path.join(dir, unpacker), code);
+  const decoder = await writeModule(dir, 'decoder', fill('decoder.js', '__DECODER__', buildDecoder().toString('base64')));
+  const unpacker = await writeModule(dir, 'unpack', fill('unpack.js', '__DECODER_MODULE__', decoder.name));
 
+  // The app's JavaScript is preloaded by `preloadModules` once the shell is painted, not by
+  // Trunk's links in <head>: on a slow link they would compete with that first paint.
+  const preloads = [...index.matchAll(/<link crossorigin href=(\.\/[^ >]+\.js) integrity=(sha384-[^ >]+) rel=modulepreload>/g)];
+  if (!preloads.length) throw new Error('post-build: index.html preloads no module');
+  for (const [link] of preloads) index = replaceOnce(index, link, '', 'module preload');
+  const modules = JSON.stringify(preloads.map(([, href, hash]) => [href, hash]));
   const packedIntegrity = integrity(packed);
   index = replaceOnce(
     index,
     `<link as=fetch crossorigin href=./${wasm} integrity=${integrity(bytes)} rel=preload type=application/wasm>`,
     // No preload of the packed wasm: `unpackedWasm` fetches it once the shell is painted.
-    `<link crossorigin href=./${unpacker} integrity=${integrity(Buffer.from(code, 'utf8'))} rel=modulepreload>`,
+    `<link crossorigin href=./${unpacker.name} integrity=${unpacker.integrity} rel=modulepreload>`,
     'wasm preload',
   );
+  const glue = wasm.replace(/_bg\.wasm$/, '.js');
   index = replaceOnce(
     index,
-    `init({ module_or_path: './${wasm}' })`,
-    `init({ module_or_path: await unpackedWasm('./${packedName}', ${split.length}, ${bytes.length}, '${packedIntegrity}') })`,
-    'wasm init call',
+    `import init, * as bindings from './${glue}';\nconst wasm = await init({ module_or_path: './${wasm}' });`,
+    `import { preloadModules, shellPainted, unpackedWasm } from './${unpacker.name}';\n` +
+      `const module_or_path = unpackedWasm('./${packedName}', ${split.length}, ${bytes.length}, '${packedIntegrity}');\n` +
+      `await shellPainted();\npreloadModules(${modules});\n` +
+      `const bindings = await import('./${glue}');\nconst wasm = await bindings.default({ module_or_path: await module_or_path });`,
+    'wasm init',
   );
-  index = replaceOnce(index, '<script type=module>', `<script type=module>import { unpackedWasm } from './${unpacker}';\n`, 'module script');
   fs.writeFileSync(indexPath, index);
-  console.log(`post-build: ${wasm} ${bytes.length} → split ${split.length} → ${packedName} ${packed.length} bytes, unpacked by ${unpacker}`);
+  console.log(`post-build: ${wasm} ${bytes.length} → split ${split.length} → ${packedName} ${packed.length} bytes, unpacked by ${unpacker.name} with ${decoder.name}`);
+}
+
+/** The text of src/unpack/`file` with `placeholder` (a quoted string, there once) filled in with `value`. */
+function fill(file, placeholder, value) {
+  const source = fs.readFileSync(path.join(UNPACK, file), 'utf8');
+  return replaceOnce(source, placeholder, value, `${placeholder} in src/unpack/${file}`);
+}
+
+/** Writes the module `code` minified into `dir` as `<stem>-<hash>.js`: its name and integrity. */
+async function writeModule(dir, stem, code) {
+  const text = await minified(code, true);
+  const name = `${stem}-${crypto.createHash('sha256').update(text).digest('hex').slice(0, 16)}.js`;
+  fs.writeFileSync(path.join(dir, name), text);
+  return { name, integrity: integrity(Buffer.from(text, 'utf8')) };
 }
 
 /** Puts the page shell's script (tools/shell.mjs) first in index.html's body; minified in release builds. */

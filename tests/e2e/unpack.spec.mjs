@@ -1,4 +1,4 @@
-// The LZMA unpacker of the release build (src/unpack: lib.rs compiled into unpack.js by
+// The LZMA unpacker of the release build (src/unpack: lib.rs compiled into decoder.js by
 // tools/post-build.mjs), run in node on the built module of dist/: every stream `xz` writes with
 // the settings it offers decodes to the bytes it packed, a broken stream fails with a message,
 // and the app's packed wasm in dist/ unpacks and joins (code_streams.rs) to the module index.html
@@ -11,8 +11,8 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { DIST } from './harness.mjs';
 
-const unpacker = fs.readdirSync(DIST).find((f) => /^unpack-[0-9a-f]+\.js$/.test(f));
-const { unlzma, unpackWasm } = await import(path.join(DIST, unpacker));
+const decoder = fs.readdirSync(DIST).find((f) => /^decoder-[0-9a-f]+\.js$/.test(f));
+const { unlzma, unpackWasm } = await import(path.join(DIST, decoder));
 
 const xz = (bytes, options) => execFileSync('xz', ['--format=lzma', ...options, '--stdout'], { input: bytes, maxBuffer: 1 << 26 });
 
