@@ -5,6 +5,10 @@
 //! key is stored once, and each language's texts run on together, which LZMA
 //! (the release build's packing) packs 1.6 KB smaller than a line per key
 //! holding both texts.
+//!
+//! For the browser (wasm32) the calculators' titles and summaries are left
+//! out: the page shell carries them already, and the app reads them from it
+//! (tools/shell.mjs, src/i18n/mod.rs); 5 KB less shipped.
 
 use std::collections::HashMap;
 use std::{env, fs, path::Path};
@@ -26,7 +30,19 @@ fn main() {
     let english: HashMap<String, String> = entries("src/i18n/en.txt").into_iter().collect();
     let czech: HashMap<String, String> = entries("src/i18n/cs.txt").into_iter().collect();
     // Keys only in the Czech table are kept too (the completeness test names them).
-    let mut keys: Vec<&String> = english.keys().chain(czech.keys()).collect();
+    let in_shell: Vec<String> = if env::var("CARGO_CFG_TARGET_ARCH").as_deref() == Ok("wasm32") {
+        impacts_core::calculators::ALL
+            .iter()
+            .flat_map(|calc| [format!("{}.title", calc.id), format!("{}.summary", calc.id)])
+            .collect()
+    } else {
+        Vec::new()
+    };
+    let mut keys: Vec<&String> = english
+        .keys()
+        .chain(czech.keys())
+        .filter(|key| !in_shell.contains(key))
+        .collect();
     keys.sort();
     keys.dedup();
     let column = |table: &HashMap<String, String>| {
@@ -39,7 +55,11 @@ fn main() {
             .collect::<Vec<_>>()
             .join("\n")
     };
-    let keys_block = keys.iter().map(|key| key.as_str()).collect::<Vec<_>>().join("\n");
+    let keys_block = keys
+        .iter()
+        .map(|key| key.as_str())
+        .collect::<Vec<_>>()
+        .join("\n");
     let texts = [keys_block, column(&english), column(&czech)].join(&SEPARATOR.to_string());
     let out = Path::new(&env::var("OUT_DIR").expect("cargo sets OUT_DIR")).join("texts.txt");
     fs::write(out, texts).expect("OUT_DIR is writable");

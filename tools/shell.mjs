@@ -5,6 +5,10 @@
 // looks the same. The app removes it in the task in which it mounts (src/main.rs): no frame shows
 // both, nothing moves. The shell has no data-* hooks: those mark the app's own markup.
 //
+// The shell also leaves the calculators' titles and summaries in both languages for the app, as
+// `globalThis.impactsShellTexts` ({ en: [[key, text], …], cs: … }): the release build's wasm does
+// not carry them a second time (tools/build.rs, src/i18n/mod.rs).
+//
 // The texts come from src/i18n/<lang>.txt, the list from the core crate
 // (`cargo run -p impacts-core --example calculator_list`). The language is chosen as
 // src/ui/language.rs chooses it (`lang=`, else the first Czech/Slovak or English browser tag).
@@ -44,9 +48,10 @@ function calculators(root) {
 }
 
 /**
- * The shell's data (texts HTML-escaped): per language the site's and the chapters' texts, and the
- * list, each calculator's entry [chapter, section, id] followed by its title and summary in every
- * language in the order of LANGS (side by side, gzip finds what they share: 0.2 KB less).
+ * The shell's data: per language the site's and the chapters' texts (HTML-escaped), and the list,
+ * each calculator's entry [chapter, section, id] followed by its title and summary in every
+ * language in the order of LANGS (side by side, gzip finds what they share: 0.2 KB less; as
+ * written, for the app too).
  */
 function shellData(root) {
   const list = calculators(root);
@@ -54,23 +59,27 @@ function shellData(root) {
   const calc = Object.fromEntries(list.map(([, , id]) => [id, []]));
   for (const lang of LANGS) {
     const t = table(root, lang);
-    const get = (key) => {
+    const raw = (key) => {
       const v = t.get(key);
       if (v === undefined) throw new Error(`shell: ${lang}.txt has no ${key}`);
-      return escapeHtml(v);
+      return v;
     };
+    const get = (key) => escapeHtml(raw(key));
     const chapters = [...new Set(list.map(([chapter]) => chapter))];
     texts[lang] = {
       site: Object.fromEntries(SITE_KEYS.map((k) => [k, get(k)])),
       chapter: Object.fromEntries(chapters.map((c) => [c, get(`chapter.${c}`)])),
     };
-    for (const [, , id] of list) calc[id].push(get(`${id}.title`), get(`${id}.summary`));
+    for (const [, , id] of list) calc[id].push(raw(`${id}.title`), raw(`${id}.summary`));
   }
   return { list: list.map(([chapter, section, id]) => [chapter, escapeHtml(section), id, ...calc[id]]), texts };
 }
 
 /** The writer, run in the page (no imports: it is inlined as a classic script). */
 function writeShell(D, SHELL_ID) {
+  globalThis.impactsShellTexts = Object.fromEntries(
+    D.langs.map((code, n) => [code, D.list.flatMap((e) => [[`${e[2]}.title`, e[3 + 2 * n]], [`${e[2]}.summary`, e[4 + 2 * n]]])]),
+  );
   const q = new URLSearchParams(location.search);
   let lang = (q.get('lang') || '').trim().toLowerCase();
   if (!D.texts[lang]) {
@@ -89,6 +98,7 @@ function writeShell(D, SHELL_ID) {
   const at = 3 + 2 * D.langs.indexOf(lang);
   const fill = (text, value) => text.replace('{0}', value);
   const plain = (html) => html.replace(/&lt;/g, '<').replace(/&gt;/g, '>').replace(/&quot;/g, '"').replace(/&amp;/g, '&');
+  const esc = (text) => text.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
   const calc = D.list.find(([, , id]) => id === q.get('c'));
   const embed = q.getAll('embed').some((v) => ['1', 'true', 'yes', ''].includes(v));
   const parts = ['inputs', 'results', 'plots', 'formulas'];
@@ -113,8 +123,8 @@ function writeShell(D, SHELL_ID) {
     const [title, summary] = calc.slice(at, at + 2);
     main =
       `<section class="calculator"><nav class="crumbs"><a href="./">← ${s['site.back']}</a><span class="crumb-chapter">` +
-      `${fill(s['site.chapter'], chapter)} · ${fill(s['site.section'], section)}</span></nav><h1>${title}</h1><p class="lead">${summary}</p></section>`;
-    document.title = `${plain(title)} — ${plain(s['site.title'])}`;
+      `${fill(s['site.chapter'], chapter)} · ${fill(s['site.section'], section)}</span></nav><h1>${esc(title)}</h1><p class="lead">${esc(summary)}</p></section>`;
+    document.title = `${title} — ${plain(s['site.title'])}`;
   } else {
     const chapters = [...new Set(D.list.map(([chapter]) => chapter))];
     main =
@@ -128,8 +138,8 @@ function writeShell(D, SHELL_ID) {
               .filter(([c]) => c === chapter)
               .map(
                 (entry) =>
-                  `<li><a class="card" href="?c=${entry[2]}"><span class="card-title">${entry[at]}</span>` +
-                  `<span class="card-section">${fill(s['site.section'], entry[1])}</span><span class="card-summary">${entry[at + 1]}</span></a></li>`,
+                  `<li><a class="card" href="?c=${entry[2]}"><span class="card-title">${esc(entry[at])}</span>` +
+                  `<span class="card-section">${fill(s['site.section'], entry[1])}</span><span class="card-summary">${esc(entry[at + 1])}</span></a></li>`,
               )
               .join('') +
             '</ul></div>',

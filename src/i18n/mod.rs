@@ -83,7 +83,8 @@ impl Lang {
     /// app ships that text, not the two files: plain text rather than a Rust
     /// array of string pairs, whose pointer table would cost more shipped size
     /// than parsing at start-up costs time. The keys come sorted, so a lookup
-    /// is a binary search.
+    /// is a binary search. In the browser the calculators' titles and
+    /// summaries come from the page shell ([`shell_texts`]).
     fn table(self) -> &'static [(&'static str, &'static str)] {
         static TEXTS: &str = include_str!(concat!(env!("OUT_DIR"), "/texts.txt"));
         static EN_TABLE: OnceLock<Vec<(&'static str, &'static str)>> = OnceLock::new();
@@ -95,12 +96,48 @@ impl Lang {
         cell.get_or_init(|| {
             let keys = TEXTS.split('\u{1f}').next().unwrap_or("");
             let texts = TEXTS.split('\u{1f}').nth(column).unwrap_or("");
-            keys.lines()
+            let mut table: Vec<_> = keys
+                .lines()
                 .zip(texts.lines())
                 .filter(|(_, text)| !text.is_empty())
-                .collect()
+                .chain(shell_texts(self))
+                .collect();
+            // Sorted already but for the shell's texts (a stable sort finds the runs).
+            table.sort_by(|a, b| a.0.cmp(b.0));
+            table
         })
     }
+}
+
+/// Natively the table holds every text: no shell carries any.
+#[cfg(not(target_arch = "wasm32"))]
+fn shell_texts(_: Lang) -> Vec<(&'static str, &'static str)> {
+    Vec::new()
+}
+
+/// The texts the page shell carries in `lang` (`globalThis.impactsShellTexts`,
+/// written by tools/shell.mjs): the calculators' titles and summaries, which
+/// the build leaves out of the table (tools/build.rs). Kept for the page's
+/// life, as the table is; none where no shell ran (the plot worker).
+#[cfg(target_arch = "wasm32")]
+fn shell_texts(lang: Lang) -> Vec<(&'static str, &'static str)> {
+    use js_sys::{Array, Reflect};
+    use wasm_bindgen::{JsCast, JsValue};
+    let kept = |value: JsValue| -> Option<&'static str> {
+        Some(Box::leak(value.as_string()?.into_boxed_str()))
+    };
+    let pairs = Reflect::get(&js_sys::global(), &"impactsShellTexts".into())
+        .and_then(|texts| Reflect::get(&texts, &lang.code().into()))
+        .ok()
+        .and_then(|pairs| pairs.dyn_into::<Array>().ok());
+    pairs
+        .iter()
+        .flat_map(Array::iter)
+        .filter_map(|pair| {
+            let pair = pair.dyn_into::<Array>().ok()?;
+            Some((kept(pair.get(0))?, kept(pair.get(1))?))
+        })
+        .collect()
 }
 
 /// The `key = value` entries of a table's text; blank lines and `#` comments

@@ -71,6 +71,24 @@ describe('page shell before the wasm', () => {
 });
 
 describe('the app takes over', () => {
+  test('with the titles and summaries the shell carries, in both languages', async () => {
+    // The release build's wasm reads them from the shell (tools/build.rs, src/i18n/mod.rs).
+    for (const lang of ['en', 'cs']) {
+      await h.open(`lang=${lang}`);
+      const cards = await h.page.locator('[data-index] a.card').evaluateAll((links) =>
+        links.map((a) => [a.getAttribute('href'), a.querySelector('.card-title').textContent, a.querySelector('.card-summary').textContent]),
+      );
+      assert.ok(cards.length >= 40, `${cards.length} cards`);
+      for (const [href, title, summary] of cards) {
+        const id = new URLSearchParams(href.split('?')[1]).get('c');
+        assert.equal(title, textOf(lang, `${id}.title`), `${lang}: the title of ${id}`);
+        assert.equal(summary, textOf(lang, `${id}.summary`), `${lang}: the summary of ${id}`);
+      }
+      await h.open(`c=hydraulic-shock&lang=${lang}`);
+      assert.equal(await h.page.locator('[data-calculator] h1').textContent(), textOf(lang, 'hydraulic-shock.title'));
+    }
+  });
+
   for (const query of ['c=stopping', 'c=spring-impact&embed=1']) {
     test(`in place, without a layout shift (?${query}, phone)`, async () => {
       await openShellOnly(query);
