@@ -84,7 +84,8 @@ impl Lang {
     /// array of string pairs, whose pointer table would cost more shipped size
     /// than parsing at start-up costs time. The keys come sorted, so a lookup
     /// is a binary search. In the browser the calculators' titles and
-    /// summaries come from the page shell ([`shell_texts`]).
+    /// summaries are not in it: they come from the page shell
+    /// ([`shell_texts`]).
     fn table(self) -> &'static [(&'static str, &'static str)] {
         static TEXTS: &str = include_str!(concat!(env!("OUT_DIR"), "/texts.txt"));
         static EN_TABLE: OnceLock<Vec<(&'static str, &'static str)>> = OnceLock::new();
@@ -96,23 +97,18 @@ impl Lang {
         cell.get_or_init(|| {
             let keys = TEXTS.split('\u{1f}').next().unwrap_or("");
             let texts = TEXTS.split('\u{1f}').nth(column).unwrap_or("");
-            let mut table: Vec<_> = keys
-                .lines()
+            keys.lines()
                 .zip(texts.lines())
                 .filter(|(_, text)| !text.is_empty())
-                .chain(shell_texts(self))
-                .collect();
-            // Sorted already but for the shell's texts (a stable sort finds the runs).
-            table.sort_by(|a, b| a.0.cmp(b.0));
-            table
+                .collect()
         })
     }
 }
 
 /// Natively the table holds every text: no shell carries any.
 #[cfg(not(target_arch = "wasm32"))]
-fn shell_texts(_: Lang) -> Vec<(&'static str, &'static str)> {
-    Vec::new()
+fn shell_texts(_: Lang) -> &'static [(&'static str, &'static str)] {
+    &[]
 }
 
 /// The texts the page shell carries in `lang` (`globalThis.impactsShellTexts`,
@@ -120,7 +116,18 @@ fn shell_texts(_: Lang) -> Vec<(&'static str, &'static str)> {
 /// the build leaves out of the table (tools/build.rs). Kept for the page's
 /// life, as the table is; none where no shell ran (the plot worker).
 #[cfg(target_arch = "wasm32")]
-fn shell_texts(lang: Lang) -> Vec<(&'static str, &'static str)> {
+fn shell_texts(lang: Lang) -> &'static [(&'static str, &'static str)] {
+    static EN: OnceLock<Vec<(&'static str, &'static str)>> = OnceLock::new();
+    static CS: OnceLock<Vec<(&'static str, &'static str)>> = OnceLock::new();
+    match lang {
+        Lang::En => &EN,
+        Lang::Cs => &CS,
+    }
+    .get_or_init(|| read_shell_texts(lang))
+}
+
+#[cfg(target_arch = "wasm32")]
+fn read_shell_texts(lang: Lang) -> Vec<(&'static str, &'static str)> {
     use js_sys::{Array, Reflect};
     use wasm_bindgen::{JsCast, JsValue};
     let kept = |value: JsValue| -> Option<&'static str> {
@@ -187,11 +194,15 @@ pub fn decimal_mark() -> DecimalMark {
 
 /// The current language's text for `key`.
 fn text_of(key: &str) -> Option<&'static str> {
-    let table = language().table();
-    table
-        .binary_search_by(|(k, _)| (*k).cmp(key))
-        .ok()
-        .map(|n| table[n].1)
+    let lang = language();
+    let table = lang.table();
+    match table.binary_search_by(|(k, _)| (*k).cmp(key)) {
+        Ok(n) => Some(table[n].1),
+        Err(_) => shell_texts(lang)
+            .iter()
+            .find(|(k, _)| *k == key)
+            .map(|(_, text)| *text),
+    }
 }
 
 /// The placeholders (`{0}`, `{1}` …) that `text` uses, sorted.
