@@ -1,14 +1,19 @@
 //! Cargo build script: writes the language tables (`src/i18n/<lang>.txt`,
 //! one per language) into one text of three blocks, split by U+001F: the keys,
 //! sorted, a line each, then the English texts and the Czech ones, a line
-//! each in the keys' order (empty where a table has no text for a key). The
-//! key is stored once, and each language's texts run on together, which LZMA
-//! (the release build's packing) packs 1.6 KB smaller than a line per key
-//! holding both texts.
+//! each (empty where a table has no text for a key). Each language's texts
+//! run on together, which LZMA (the release build's packing) packs 1.6 KB
+//! smaller than a line per key holding both texts.
+//!
+//! The names of the calculators' inputs, outputs and presets come first in
+//! each language's block, in the order of
+//! `impacts_core::calculators::described_keys`, and their keys are not
+//! written: the app knows them from the calculators' descriptions (3 KB less
+//! shipped). The keys block holds the other keys, whose texts follow.
 //!
 //! For the browser (wasm32) the calculators' titles and summaries are left
 //! out: the page shell carries them already, and the app reads them from it
-//! (tools/shell.mjs, src/i18n/mod.rs); 5 KB less shipped.
+//! (tools/shell.mjs, src/i18n/mod.rs); 2.5 KB less shipped.
 
 use std::collections::HashMap;
 use std::{env, fs, path::Path};
@@ -38,17 +43,20 @@ fn main() {
     } else {
         Vec::new()
     };
+    let described: Vec<String> = impacts_core::calculators::described_keys().collect();
     let mut keys: Vec<&String> = english
         .keys()
         .chain(czech.keys())
-        .filter(|key| !in_shell.contains(key))
+        .filter(|key| !in_shell.contains(key) && !described.contains(key))
         .collect();
     keys.sort();
     keys.dedup();
     let column = |table: &HashMap<String, String>| {
-        keys.iter()
+        described
+            .iter()
+            .chain(keys.iter().copied())
             .map(|key| {
-                let text = table.get(*key).map_or("", String::as_str);
+                let text = table.get(key).map_or("", String::as_str);
                 assert!(!text.contains(SEPARATOR), "{key}: the text holds U+001F");
                 text
             })

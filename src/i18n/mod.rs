@@ -8,6 +8,7 @@
 use std::cell::Cell;
 use std::sync::OnceLock;
 
+use impacts_core::calculators::{described_count, described_position};
 use impacts_core::units::DecimalMark;
 
 /// A language of the interface.
@@ -79,30 +80,45 @@ impl Lang {
 
     /// The lookup table, from the text the build script writes
     /// (`tools/build.rs`): three blocks split by U+001F, the sorted keys, the
-    /// English texts and the Czech ones, a line each in the keys' order. The
-    /// app ships that text, not the two files: plain text rather than a Rust
-    /// array of string pairs, whose pointer table would cost more shipped size
-    /// than parsing at start-up costs time. The keys come sorted, so a lookup
-    /// is a binary search. In the browser the calculators' titles and
-    /// summaries are not in it: they come from the page shell
-    /// ([`shell_texts`]).
-    fn table(self) -> &'static [(&'static str, &'static str)] {
+    /// English texts and the Czech ones, a line each. The app ships that
+    /// text, not the two files: plain text rather than a Rust array of string
+    /// pairs, whose pointer table would cost more shipped size than parsing
+    /// at start-up costs time. Each language's block starts with the names of
+    /// the calculators' inputs, outputs and presets, whose keys the
+    /// calculators' descriptions imply
+    /// (`impacts_core::calculators::described_keys`); the other texts follow
+    /// in the order of the keys block, sorted, so a lookup is a binary search.
+    /// In the browser the calculators' titles and summaries are not in it:
+    /// they come from the page shell ([`shell_texts`]).
+    fn table(self) -> &'static Table {
         static TEXTS: &str = include_str!(concat!(env!("OUT_DIR"), "/texts.txt"));
-        static EN_TABLE: OnceLock<Vec<(&'static str, &'static str)>> = OnceLock::new();
-        static CS_TABLE: OnceLock<Vec<(&'static str, &'static str)>> = OnceLock::new();
+        static EN_TABLE: OnceLock<Table> = OnceLock::new();
+        static CS_TABLE: OnceLock<Table> = OnceLock::new();
         let (cell, column) = match self {
             Lang::En => (&EN_TABLE, 1),
             Lang::Cs => (&CS_TABLE, 2),
         };
         cell.get_or_init(|| {
             let keys = TEXTS.split('\u{1f}').next().unwrap_or("");
-            let texts = TEXTS.split('\u{1f}').nth(column).unwrap_or("");
-            keys.lines()
-                .zip(texts.lines())
+            let mut texts = TEXTS.split('\u{1f}').nth(column).unwrap_or("").lines();
+            let described = texts.by_ref().take(described_count()).collect();
+            let keyed = keys
+                .lines()
+                .zip(texts)
                 .filter(|(_, text)| !text.is_empty())
-                .collect()
+                .collect();
+            Table { described, keyed }
         })
     }
+}
+
+/// A language's texts (see [`Lang::table`]).
+struct Table {
+    /// The names of the calculators' inputs, outputs and presets, in the
+    /// order of `described_keys` (empty where the table has none).
+    described: Vec<&'static str>,
+    /// The other texts by key, sorted.
+    keyed: Vec<(&'static str, &'static str)>,
 }
 
 /// Natively the table holds every text: no shell carries any.
@@ -196,8 +212,15 @@ pub fn decimal_mark() -> DecimalMark {
 fn text_of(key: &str) -> Option<&'static str> {
     let lang = language();
     let table = lang.table();
-    match table.binary_search_by(|(k, _)| (*k).cmp(key)) {
-        Ok(n) => Some(table[n].1),
+    if let Some(at) = described_position(key) {
+        return table
+            .described
+            .get(at)
+            .copied()
+            .filter(|text| !text.is_empty());
+    }
+    match table.keyed.binary_search_by(|(k, _)| (*k).cmp(key)) {
+        Ok(n) => Some(table.keyed[n].1),
         Err(_) => shell_texts(lang)
             .iter()
             .find(|(k, _)| *k == key)

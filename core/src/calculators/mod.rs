@@ -114,6 +114,50 @@ pub fn find(id: &str) -> Option<&'static Calculator> {
     ALL.iter().copied().find(|c| c.id == id)
 }
 
+/// The ids of a calculator's inputs, then its outputs', then its presets',
+/// each with the word of its kind: the language tables name each under the
+/// key `<calc>.<word>.<id>` (`stopping.in.m`, `stopping.out.F_max`,
+/// `stopping.preset.<id>`).
+fn named_parts(calc: &Calculator) -> impl Iterator<Item = (&'static str, &'static str)> + '_ {
+    let inputs = calc.inputs.iter().map(|i| ("in", i.id));
+    let outputs = calc.outputs.iter().map(|o| ("out", o.id));
+    let presets = calc.presets.iter().map(|p| ("preset", p.id));
+    inputs.chain(outputs).chain(presets)
+}
+
+/// The keys of the names of every calculator's inputs, outputs and presets,
+/// in a fixed order (calculator by calculator, as [`named_parts`] lists
+/// them): the language tables ship these texts in this order, without their
+/// keys (tools/build.rs), and [`described_position`] finds one.
+pub fn described_keys() -> impl Iterator<Item = String> {
+    ALL.iter().flat_map(|calc| {
+        named_parts(calc).map(move |(word, id)| format!("{}.{word}.{id}", calc.id))
+    })
+}
+
+/// How many [`described_keys`] there are.
+pub fn described_count() -> usize {
+    ALL.iter()
+        .map(|calc| calc.inputs.len() + calc.outputs.len() + calc.presets.len())
+        .sum()
+}
+
+/// Where `key` stands in [`described_keys`], if it is one of them.
+pub fn described_position(key: &str) -> Option<usize> {
+    let (calc_id, part) = key.split_once('.')?;
+    let (word, id) = part.split_once('.')?;
+    let mut before = 0;
+    for calc in ALL {
+        if calc.id == calc_id {
+            return named_parts(calc)
+                .position(|named| named == (word, id))
+                .map(|at| before + at);
+        }
+        before += calc.inputs.len() + calc.outputs.len() + calc.presets.len();
+    }
+    None
+}
+
 /// Calculators grouped by chapter, in order.
 pub fn chapters() -> Vec<(u8, Vec<&'static Calculator>)> {
     (2..=8)
@@ -127,4 +171,21 @@ pub fn chapters() -> Vec<(u8, Vec<&'static Calculator>)> {
         })
         .filter(|(_, list)| !list.is_empty())
         .collect()
+}
+
+#[cfg(test)]
+mod described_tests {
+    use super::{described_count, described_keys, described_position};
+
+    #[test]
+    fn every_described_key_is_found_where_it_stands() {
+        for (at, key) in described_keys().enumerate() {
+            assert_eq!(described_position(&key), Some(at), "{key}");
+        }
+        assert_eq!(described_keys().count(), described_count());
+        assert_eq!(described_position("stopping.title"), None);
+        assert_eq!(described_position("stopping.in.no-such-input"), None);
+        assert_eq!(described_position("no-such-calculator.in.m"), None);
+        assert_eq!(described_position("site.title"), None);
+    }
 }
