@@ -114,48 +114,75 @@ pub fn find(id: &str) -> Option<&'static Calculator> {
     ALL.iter().copied().find(|c| c.id == id)
 }
 
-/// The ids of a calculator's inputs, then its outputs', then its presets',
-/// each with the word of its kind: the language tables name each under the
-/// key `<calc>.<word>.<id>` (`stopping.in.m`, `stopping.out.F_max`,
-/// `stopping.preset.<id>`).
-fn named_parts(calc: &Calculator) -> impl Iterator<Item = (&'static str, &'static str)> + '_ {
-    let inputs = calc.inputs.iter().map(|i| ("in", i.id));
-    let outputs = calc.outputs.iter().map(|o| ("out", o.id));
-    let presets = calc.presets.iter().map(|p| ("preset", p.id));
-    inputs.chain(outputs).chain(presets)
+/// A calculator's named parts, in order: its inputs, its outputs, its
+/// presets, the options of its choice inputs and its plots, each as the word
+/// of its kind and its id (an option's: its input's, then its own). The
+/// language tables name each under the key `<calc>.<word>.<id>`
+/// (`stopping.in.m`, `stopping.out.F_max`, `stopping.preset.<id>`,
+/// `stopping.opt.case.spring`, `stopping.plot.<id>`).
+fn named_parts(
+    calc: &Calculator,
+) -> impl Iterator<Item = (&'static str, &'static str, Option<&'static str>)> + '_ {
+    let inputs = calc.inputs.iter().map(|i| ("in", i.id, None));
+    let outputs = calc.outputs.iter().map(|o| ("out", o.id, None));
+    let presets = calc.presets.iter().map(|p| ("preset", p.id, None));
+    let options = calc.inputs.iter().flat_map(|i| {
+        let options = match i.kind {
+            crate::model::InputKind::Choice { options, .. } => options,
+            _ => &[],
+        };
+        options.iter().map(|option| ("opt", i.id, Some(*option)))
+    });
+    let plots = calc.plots.iter().map(|plot| ("plot", *plot, None));
+    inputs
+        .chain(outputs)
+        .chain(presets)
+        .chain(options)
+        .chain(plots)
 }
 
-/// The keys of the names of every calculator's inputs, outputs and presets,
-/// in a fixed order (calculator by calculator, as [`named_parts`] lists
-/// them): the language tables ship these texts in this order, without their
-/// keys (tools/build.rs), and [`described_position`] finds one.
+/// The keys of the names of every calculator's parts, in a fixed order
+/// (calculator by calculator, as [`named_parts`] lists them): the language
+/// tables ship these texts in this order, without their keys
+/// (tools/build.rs), and [`described_position`] finds one.
 pub fn described_keys() -> impl Iterator<Item = String> {
     ALL.iter().flat_map(|calc| {
-        named_parts(calc).map(move |(word, id)| format!("{}.{word}.{id}", calc.id))
+        named_parts(calc).map(move |(word, id, option)| match option {
+            Some(option) => format!("{}.{word}.{id}.{option}", calc.id),
+            None => format!("{}.{word}.{id}", calc.id),
+        })
     })
 }
 
 /// How many [`described_keys`] there are.
 pub fn described_count() -> usize {
-    ALL.iter()
-        .map(|calc| calc.inputs.len() + calc.outputs.len() + calc.presets.len())
-        .sum()
+    ALL.iter().map(|calc| named_parts(calc).count()).sum()
 }
 
 /// Where `key` stands in [`described_keys`], if it is one of them.
 pub fn described_position(key: &str) -> Option<usize> {
+    // Where each calculator's parts start, counted once.
+    static STARTS: std::sync::OnceLock<Vec<usize>> = std::sync::OnceLock::new();
+    let starts = STARTS.get_or_init(|| {
+        ALL.iter()
+            .scan(0, |start, calc| {
+                let this = *start;
+                *start += named_parts(calc).count();
+                Some(this)
+            })
+            .collect()
+    });
     let (calc_id, part) = key.split_once('.')?;
     let (word, id) = part.split_once('.')?;
-    let mut before = 0;
-    for calc in ALL {
-        if calc.id == calc_id {
-            return named_parts(calc)
-                .position(|named| named == (word, id))
-                .map(|at| before + at);
-        }
-        before += calc.inputs.len() + calc.outputs.len() + calc.presets.len();
-    }
-    None
+    let n = ALL.iter().position(|calc| calc.id == calc_id)?;
+    let at = named_parts(ALL[n]).position(|(w, first, option)| {
+        w == word
+            && match option {
+                Some(option) => id.split_once('.') == Some((first, option)),
+                None => id == first,
+            }
+    })?;
+    Some(starts[n] + at)
 }
 
 /// Calculators grouped by chapter, in order.
