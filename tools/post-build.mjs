@@ -126,8 +126,8 @@ async function packWasm(dir) {
   // The most thorough preset: packing takes a few seconds, unpacking is no slower for it.
   // lc=2 (literals coded in the context of the previous byte's top two bits) and pb=0 (no
   // position alignment: the streams are byte streams) pack the split form 1.6 KB smaller than
-  // the preset's lc=3, pb=2. Split, the app's wasm packs to 405.7 KB instead of 426.9 (build of
-  // 2026-12-22, wasm-opt -O2; -Os: 407.3 instead of 426.9).
+  // the preset's lc=3, pb=2. Split, the app's wasm packed to 407.3 KB instead of 426.9 (build of
+  // 2026-12-22, wasm-opt -Os).
   const packed = execFileSync('xz', ['--format=lzma', '--lzma1=preset=9e,lc=2,lp=0,pb=0', '--stdout'], { input: split, maxBuffer: 1 << 26 });
   const packedName = `${wasm}.lzma`;
   fs.writeFileSync(path.join(dir, packedName), packed);

@@ -212,6 +212,10 @@ pub fn decimal_mark() -> DecimalMark {
 fn text_of(key: &str) -> Option<&'static str> {
     let lang = language();
     let table = lang.table();
+    // The keyed texts first: most lookups are of keys the code declares.
+    if let Ok(n) = table.keyed.binary_search_by(|(k, _)| (*k).cmp(key)) {
+        return Some(table.keyed[n].1);
+    }
     if let Some(at) = described_position(key) {
         return table
             .described
@@ -219,13 +223,10 @@ fn text_of(key: &str) -> Option<&'static str> {
             .copied()
             .filter(|text| !text.is_empty());
     }
-    match table.keyed.binary_search_by(|(k, _)| (*k).cmp(key)) {
-        Ok(n) => Some(table.keyed[n].1),
-        Err(_) => shell_texts(lang)
-            .iter()
-            .find(|(k, _)| *k == key)
-            .map(|(_, text)| *text),
-    }
+    shell_texts(lang)
+        .iter()
+        .find(|(k, _)| *k == key)
+        .map(|(_, text)| *text)
 }
 
 /// The placeholders (`{0}`, `{1}` …) that `text` uses, sorted.

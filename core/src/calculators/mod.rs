@@ -174,6 +174,9 @@ pub fn described_position(key: &str) -> Option<usize> {
     });
     let (calc_id, part) = key.split_once('.')?;
     let (word, id) = part.split_once('.')?;
+    if !matches!(word, "in" | "out" | "preset" | "opt" | "plot") {
+        return None;
+    }
     let n = ALL.iter().position(|calc| calc.id == calc_id)?;
     let at = named_parts(ALL[n]).position(|(w, first, option)| {
         w == word
