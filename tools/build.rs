@@ -5,11 +5,11 @@
 //! run on together, which LZMA (the release build's packing) packs 1.6 KB
 //! smaller than a line per key holding both texts.
 //!
-//! The names of the calculators' inputs, outputs and presets come first in
-//! each language's block, in the order of
+//! The names of the calculators' inputs, outputs, presets, options and plots
+//! come first in each language's block, in the order of
 //! `impacts_core::calculators::described_keys`, and their keys are not
-//! written: the app knows them from the calculators' descriptions (3 KB less
-//! shipped). The keys block holds the other keys, whose texts follow.
+//! written: the app knows them from the calculators' descriptions (3.4 KB
+//! less shipped). The keys block holds the other keys, whose texts follow.
 //!
 //! For the browser (wasm32) the calculators' titles and summaries are left
 //! out: the page shell carries them already, and the app reads them from it

@@ -84,8 +84,8 @@ impl Lang {
     /// text, not the two files: plain text rather than a Rust array of string
     /// pairs, whose pointer table would cost more shipped size than parsing
     /// at start-up costs time. Each language's block starts with the names of
-    /// the calculators' inputs, outputs and presets, whose keys the
-    /// calculators' descriptions imply
+    /// the calculators' inputs, outputs, presets, options and plots, whose
+    /// keys the calculators' descriptions imply
     /// (`impacts_core::calculators::described_keys`); the other texts follow
     /// in the order of the keys block, sorted, so a lookup is a binary search.
     /// In the browser the calculators' titles and summaries are not in it:
@@ -114,8 +114,9 @@ impl Lang {
 
 /// A language's texts (see [`Lang::table`]).
 struct Table {
-    /// The names of the calculators' inputs, outputs and presets, in the
-    /// order of `described_keys` (empty where the table has none).
+    /// The names of the calculators' inputs, outputs, presets, options and
+    /// plots, in the order of `described_keys` (empty where the table has
+    /// none).
     described: Vec<&'static str>,
     /// The other texts by key, sorted.
     keyed: Vec<(&'static str, &'static str)>,
