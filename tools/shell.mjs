@@ -24,8 +24,6 @@ export const SHELL_ID = 'shell';
 const LANGS = ['en', 'cs'];
 const SITE_KEYS = ['site.title', 'site.subtitle', 'site.search', 'site.search_placeholder', 'site.back', 'site.chapter', 'site.section', 'site.language', 'site.language.en', 'site.language.cs'];
 
-const escapeHtml = (s) => s.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
-
 /** The `key = value` entries of a language table. */
 function table(root, lang) {
   const text = fs.readFileSync(path.join(root, 'src', 'i18n', `${lang}.txt`), 'utf8');
@@ -48,10 +46,10 @@ function calculators(root) {
 }
 
 /**
- * The shell's data: per language the site's and the chapters' texts (HTML-escaped), and the list,
+ * The shell's data, every text as written (the writer escapes what it puts into HTML; the app
+ * reads the titles and summaries): per language the site's and the chapters' texts, and the list,
  * each calculator's entry [chapter, section, id] followed by its title and summary in every
- * language in the order of LANGS (side by side, gzip finds what they share: 0.2 KB less; as
- * written, for the app too).
+ * language in the order of LANGS (side by side, gzip finds what they share: 0.2 KB less).
  */
 function shellData(root) {
   const list = calculators(root);
@@ -59,20 +57,19 @@ function shellData(root) {
   const calc = Object.fromEntries(list.map(([, , id]) => [id, []]));
   for (const lang of LANGS) {
     const t = table(root, lang);
-    const raw = (key) => {
+    const get = (key) => {
       const v = t.get(key);
       if (v === undefined) throw new Error(`shell: ${lang}.txt has no ${key}`);
       return v;
     };
-    const get = (key) => escapeHtml(raw(key));
     const chapters = [...new Set(list.map(([chapter]) => chapter))];
     texts[lang] = {
       site: Object.fromEntries(SITE_KEYS.map((k) => [k, get(k)])),
       chapter: Object.fromEntries(chapters.map((c) => [c, get(`chapter.${c}`)])),
     };
-    for (const [, , id] of list) calc[id].push(raw(`${id}.title`), raw(`${id}.summary`));
+    for (const [, , id] of list) calc[id].push(get(`${id}.title`), get(`${id}.summary`));
   }
-  return { list: list.map(([chapter, section, id]) => [chapter, escapeHtml(section), id, ...calc[id]]), texts };
+  return { list: list.map(([chapter, section, id]) => [chapter, section, id, ...calc[id]]), texts };
 }
 
 /** The writer, run in the page (no imports: it is inlined as a classic script). */
@@ -93,12 +90,12 @@ function writeShell(D, SHELL_ID) {
       if (primary === 'en') break;
     }
   }
+  const esc = (text) => text.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
   const T = D.texts[lang];
-  const s = T.site;
+  // The site's texts as HTML.
+  const s = Object.fromEntries(Object.entries(T.site).map(([key, text]) => [key, esc(text)]));
   const at = 3 + 2 * D.langs.indexOf(lang);
   const fill = (text, value) => text.replace('{0}', value);
-  const plain = (html) => html.replace(/&lt;/g, '<').replace(/&gt;/g, '>').replace(/&quot;/g, '"').replace(/&amp;/g, '&');
-  const esc = (text) => text.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
   const calc = D.list.find(([, , id]) => id === q.get('c'));
   const embed = q.getAll('embed').some((v) => ['1', 'true', 'yes', ''].includes(v));
   const parts = ['inputs', 'results', 'plots', 'formulas'];
@@ -123,8 +120,8 @@ function writeShell(D, SHELL_ID) {
     const [title, summary] = calc.slice(at, at + 2);
     main =
       `<section class="calculator"><nav class="crumbs"><a href="./">← ${s['site.back']}</a><span class="crumb-chapter">` +
-      `${fill(s['site.chapter'], chapter)} · ${fill(s['site.section'], section)}</span></nav><h1>${esc(title)}</h1><p class="lead">${esc(summary)}</p></section>`;
-    document.title = `${title} — ${plain(s['site.title'])}`;
+      `${fill(s['site.chapter'], chapter)} · ${fill(s['site.section'], esc(section))}</span></nav><h1>${esc(title)}</h1><p class="lead">${esc(summary)}</p></section>`;
+    document.title = `${title} — ${T.site['site.title']}`;
   } else {
     const chapters = [...new Set(D.list.map(([chapter]) => chapter))];
     main =
@@ -133,13 +130,13 @@ function writeShell(D, SHELL_ID) {
       chapters
         .map(
           (chapter) =>
-            `<div class="chapter"><h2><span class="chapter-no">${fill(s['site.chapter'], chapter)}</span>${T.chapter[chapter]}</h2><ul class="cards">` +
+            `<div class="chapter"><h2><span class="chapter-no">${fill(s['site.chapter'], chapter)}</span>${esc(T.chapter[chapter])}</h2><ul class="cards">` +
             D.list
               .filter(([c]) => c === chapter)
               .map(
                 (entry) =>
                   `<li><a class="card" href="?c=${entry[2]}"><span class="card-title">${esc(entry[at])}</span>` +
-                  `<span class="card-section">${fill(s['site.section'], entry[1])}</span><span class="card-summary">${esc(entry[at + 1])}</span></a></li>`,
+                  `<span class="card-section">${fill(s['site.section'], esc(entry[1]))}</span><span class="card-summary">${esc(entry[at + 1])}</span></a></li>`,
               )
               .join('') +
             '</ul></div>',
