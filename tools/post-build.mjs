@@ -1,7 +1,8 @@
 // Trunk's post-build hook (see Trunk.toml), on the staging dist:
 //  1. puts the page shell painted before the wasm runs into index.html (tools/shell.mjs);
 //  2. moves the stylesheets into index.html;
-//  3. in release builds, shortens the names of the wasm's imports (tools/short-imports.mjs), then
+//  3. in release builds, drops the wasm's unused exports (tools/drop-exports.mjs) and optimises it
+//     again, shortens the names of the wasm's imports (tools/short-imports.mjs), then
 //     minifies the JavaScript with terser and writes the new integrity
 //     hashes into index.html (Trunk 0.21's own minifier gives up on wasm-bindgen's module and
 //     ships it as it is: 9.7 KB gzip instead of 7.4);
@@ -27,6 +28,7 @@ import { minify } from 'terser';
 import { shellScript } from './shell.mjs';
 import { writePolicy } from './csp.mjs';
 import { shortenImports } from './short-imports.mjs';
+import { dropExports, pruneImports } from './drop-exports.mjs';
 import { siteFiles, WORKER, writeWorker } from './sw-gen.mjs';
 
 const integrity = (bytes) => `sha384-${crypto.createHash('sha384').update(bytes).digest('base64')}`;
@@ -52,8 +54,11 @@ async function minifyScripts(dir) {
   fs.writeFileSync(indexPath, index);
 }
 
-/** Shortens the wasm's import names in it and in its JavaScript (tools/short-imports.mjs); index.html's integrity attributes follow. */
-function shortenWasmImports(dir) {
+/**
+ * Rewrites the wasm of `dir` and wasm-bindgen's JavaScript beside it by `change(wasm, js)` →
+ * { wasm, js, report }; index.html's integrity attributes follow.
+ */
+function rewriteWasmAndGlue(dir, change) {
   const indexPath = path.join(dir, 'index.html');
   let index = fs.readFileSync(indexPath, 'utf8');
   const [wasm] = siteFiles(dir).filter((rel) => rel.endsWith('_bg.wasm'));
@@ -61,7 +66,7 @@ function shortenWasmImports(dir) {
   if (!wasm || !fs.existsSync(path.join(dir, glue))) throw new Error('post-build: no wasm with its JavaScript');
   const wasmBefore = fs.readFileSync(path.join(dir, wasm));
   const jsBefore = fs.readFileSync(path.join(dir, glue));
-  const { wasm: wasmAfter, js, renamed } = shortenImports(wasmBefore, jsBefore.toString('utf8'));
+  const { wasm: wasmAfter, js, report } = change(wasmBefore, jsBefore.toString('utf8'));
   const jsAfter = Buffer.from(js, 'utf8');
   for (const [before, after, rel] of [[wasmBefore, wasmAfter, wasm], [jsBefore, jsAfter, glue]]) {
     if (!index.includes(integrity(before))) throw new Error(`post-build: index.html has no integrity for ${rel}`);
@@ -69,7 +74,38 @@ function shortenWasmImports(dir) {
     fs.writeFileSync(path.join(dir, rel), after);
   }
   fs.writeFileSync(indexPath, index);
-  console.log(`post-build: ${renamed} wasm imports renamed, ${wasmBefore.length} → ${wasmAfter.length} bytes`);
+  console.log(`post-build: ${report}, ${wasmBefore.length} → ${wasmAfter.length} bytes`);
+}
+
+/**
+ * Drops wasm-streams' exports (tools/drop-exports.mjs), then optimises the wasm again as Trunk did
+ * (wasm-opt with the level and parameters of index.html's rust link), so that the code only they
+ * reached goes: 1.3 KB less packed (build of 2026-12-22). The glue loses their classes and the
+ * functions for the imports that went with that code.
+ */
+function dropUnusedExports(dir) {
+  const link = fs.readFileSync(path.join(ROOT, 'index.html'), 'utf8').match(/<link data-trunk rel="rust"[^>]*>/)?.[0] ?? '';
+  const level = link.match(/data-wasm-opt="(\w+)"/)?.[1];
+  const params = link.match(/data-wasm-opt-params="([^"]*)"/)?.[1].split(/\s+/).filter(Boolean) ?? [];
+  if (!level) throw new Error('post-build: index.html\'s rust link has no data-wasm-opt');
+  rewriteWasmAndGlue(dir, (wasm, js) => {
+    const { wasm: fewer, js: trimmed, dropped } = dropExports(wasm, js, /^(__wbg_)?intounderlying/);
+    const file = path.join(ROOT, 'target', 'drop-exports.wasm');
+    fs.writeFileSync(file, fewer);
+    execFileSync(path.join(ROOT, 'node_modules', '.bin', 'wasm-opt'), [`-O${level}`, ...params, file, '-o', file], { stdio: 'inherit' });
+    const optimised = fs.readFileSync(file);
+    fs.rmSync(file);
+    const { js: pruned, pruned: imports } = pruneImports(optimised, trimmed);
+    return { wasm: optimised, js: pruned, report: `${dropped.length} unused exports and ${imports} imports dropped` };
+  });
+}
+
+/** Shortens the wasm's import names in it and in its JavaScript (tools/short-imports.mjs). */
+function shortenWasmImports(dir) {
+  rewriteWasmAndGlue(dir, (wasm, js) => {
+    const shortened = shortenImports(wasm, js);
+    return { ...shortened, report: `${shortened.renamed} wasm imports renamed` };
+  });
 }
 
 const ROOT = path.join(path.dirname(fileURLToPath(import.meta.url)), '..');
@@ -217,6 +253,7 @@ const release = process.env.TRUNK_PROFILE === 'release';
 await writeShell(dir, release);
 inlineStyles(dir);
 if (release) {
+  dropUnusedExports(dir);
   shortenWasmImports(dir);
   await minifyScripts(dir);
   await packWasm(dir);

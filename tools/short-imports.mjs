@@ -9,28 +9,7 @@
 // Only imports of the glue module itself (`./<name>_bg.js`) are renamed, and only names that occur
 // in the JavaScript exactly as the key of the function that provides them.
 
-/** The unsigned LEB128 number at `at` of `bytes`: [value, position after it]. */
-function readLeb(bytes, at) {
-  let value = 0;
-  let shift = 0;
-  for (;;) {
-    const byte = bytes[at++];
-    value += (byte & 0x7f) * 2 ** shift;
-    shift += 7;
-    if (byte < 0x80) return [value, at];
-  }
-}
-
-function leb(value) {
-  const out = [];
-  do {
-    let byte = value % 128;
-    value = Math.floor(value / 128);
-    if (value > 0) byte |= 0x80;
-    out.push(byte);
-  } while (value > 0);
-  return out;
-}
+import { leb, readLeb, sections } from './wasm-sections.mjs';
 
 const utf8 = new TextDecoder();
 const bytesOf = (text) => [...new TextEncoder().encode(text)];
@@ -49,17 +28,11 @@ function shortName(n) {
 const IMPORT_SECTION = 2;
 
 export function shortenImports(wasm, js) {
-  if (utf8.decode(wasm.subarray(0, 4)) !== '\0asm') throw new Error('short-imports: not a wasm module');
   const parts = [wasm.subarray(0, 8)];
   const renamed = new Map();
-  let at = 8;
-  while (at < wasm.length) {
-    const id = wasm[at];
-    const [size, bodyAt] = readLeb(wasm, at + 1);
-    let body = wasm.subarray(bodyAt, bodyAt + size);
-    if (id === IMPORT_SECTION) body = Uint8Array.from(renameImports(body, js, renamed));
-    parts.push(Uint8Array.from([id, ...leb(body.length)]), body);
-    at = bodyAt + size;
+  for (const { id, body } of sections(wasm)) {
+    const kept = id === IMPORT_SECTION ? Uint8Array.from(renameImports(body, js, renamed)) : body;
+    parts.push(Uint8Array.from([id, ...leb(kept.length)]), kept);
   }
   let text = js;
   for (const [from, to] of renamed) {
