@@ -169,7 +169,10 @@ async function packWasm(dir) {
   fs.writeFileSync(path.join(dir, packedName), packed);
   fs.rmSync(path.join(dir, wasm));
 
-  const decoder = await writeModule(dir, 'decoder', fill('decoder.js', '__DECODER__', buildDecoder().toString('base64')));
+  // The decoder's bytes as the characters U+0000 … U+00FF of a string: gzip packs that 1.1 KB
+  // smaller than base64 (4.3 against 5.4 KB).
+  const decoderText = JSON.stringify(buildDecoder().toString('latin1'));
+  const decoder = await writeModule(dir, 'decoder', fill('decoder.js', "'__DECODER__'", decoderText));
   const unpacker = await writeModule(dir, 'unpack', fill('unpack.js', '__DECODER_MODULE__', decoder.name));
 
   // The app's JavaScript is preloaded by `preloadModules` once the shell is painted, not by
@@ -200,7 +203,7 @@ async function packWasm(dir) {
   console.log(`post-build: ${wasm} ${bytes.length} → split ${split.length} → ${packedName} ${packed.length} bytes, unpacked by ${unpacker.name} with ${decoder.name}`);
 }
 
-/** The text of src/unpack/`file` with `placeholder` (a quoted string, there once) filled in with `value`. */
+/** The text of src/unpack/`file` with `placeholder` (there once) replaced by `value`. */
 function fill(file, placeholder, value) {
   const source = fs.readFileSync(path.join(UNPACK, file), 'utf8');
   return replaceOnce(source, placeholder, value, `${placeholder} in src/unpack/${file}`);

@@ -1,7 +1,7 @@
 // The decoder of the app's packed wasm (tools/post-build.mjs): the module's split form
 // (code_streams.rs) compressed in the LZMA "alone" format (`xz --format=lzma`), unpacked and
 // joined by the tiny wasm module built from lib.rs beside this file, which tools/post-build.mjs
-// writes into DECODER, in base64. Run as a worker by unpack.js (or imported by it where no
+// writes into DECODER, a byte per character. Run as a worker by unpack.js (or imported by it where no
 // worker starts), and imported by the tests.
 
 const DECODER = '__DECODER__';
@@ -35,7 +35,7 @@ export async function unpackWasm(packed, size, wasmSize) {
 
 /** A decoder for an output of `size` bytes, the split form of a module of `wasmSize` bytes (or 0). */
 async function unpackerFor(size, wasmSize) {
-  const module = Uint8Array.from(atob(DECODER), (c) => c.charCodeAt(0));
+  const module = Uint8Array.from(DECODER, (c) => c.charCodeAt(0));
   const { instance } = await WebAssembly.instantiate(module);
   const { memory, prepare, start, decode_to: decodeToLimit, join } = instance.exports;
   const check = (result) => {
