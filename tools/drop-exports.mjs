@@ -23,6 +23,7 @@ export function dropExports(wasm, js, pattern) {
     const kept = id === EXPORT_SECTION ? keptExports(body, pattern, dropped) : body;
     parts.push(Uint8Array.from([id, ...leb(kept.length)]), kept);
   }
+  // None left to drop means the dependencies changed: the step is then to go, not to pass unseen.
   if (!dropped.length) throw new Error(`drop-exports: no export matches ${pattern}`);
   // The classes' names, as the glue writes them (`IntoUnderlyingSource` for
   // `intounderlyingsource_pull`): every top-level statement that names one goes.

@@ -91,6 +91,7 @@ function dropUnusedExports(dir) {
   rewriteWasmAndGlue(dir, (wasm, js) => {
     const { wasm: fewer, js: trimmed, dropped } = dropExports(wasm, js, /^(__wbg_)?intounderlying/);
     const file = path.join(ROOT, 'target', 'drop-exports.wasm');
+    fs.mkdirSync(path.dirname(file), { recursive: true });
     fs.writeFileSync(file, fewer);
     execFileSync(path.join(ROOT, 'node_modules', '.bin', 'wasm-opt'), [`-O${level}`, ...params, file, '-o', file], { stdio: 'inherit' });
     const optimised = fs.readFileSync(file);

@@ -1,8 +1,8 @@
 // The decoder of the app's packed wasm (tools/post-build.mjs): the module's split form
 // (code_streams.rs) compressed in the LZMA "alone" format (`xz --format=lzma`), unpacked and
 // joined by the tiny wasm module built from lib.rs beside this file, which tools/post-build.mjs
-// writes into DECODER, a byte per character. Run as a worker by unpack.js (or imported by it where no
-// worker starts), and imported by the tests.
+// writes into DECODER, a byte per character. Run as a worker by unpack.js (or imported by it
+// where no worker starts), and imported by the tests.
 
 const DECODER = '__DECODER__';
 
