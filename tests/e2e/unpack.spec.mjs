@@ -99,6 +99,12 @@ test('the packed wasm of dist/ unpacks to the module index.html expects', async 
   // Split, the code packs smaller than the module LZMA-packed as it is.
   const whole = xz(Buffer.from(wasm), ['--lzma1=preset=9e,lc=4,lp=0,pb=0']).length;
   assert.ok(packed.length < 0.97 * whole, `the split form packs 3 % smaller at least: ${packed.length} against ${whole}`);
+  // wasm-streams' exports, and their classes in the glue, are dropped (tools/drop-exports.mjs).
+  const exported = WebAssembly.Module.exports(new WebAssembly.Module(wasm)).map((e) => e.name);
+  assert.deepEqual(exported.filter((name) => /intounderlying/i.test(name)), [], 'no export of wasm-streams');
+  const glue = fs.readdirSync(DIST).find((f) => /^impacts-[0-9a-f]+\.js$/.test(f));
+  assert.doesNotMatch(fs.readFileSync(path.join(DIST, glue), 'utf8'), /IntoUnderlying/, 'no wasm-streams class in the glue');
+  assert.ok(exported.includes('__wbindgen_start'), `the glue's own exports stay: ${exported.slice(0, 8)}`);
 });
 
 describe('a packed wasm that does not join fails with a message', () => {
